@@ -1,0 +1,12 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_executable(brio_cli
+  brio/main.cpp
+  brio/cli_support.cpp
+  brio/maze_command.cpp
+  brio/sim_command.cpp)
+set_target_properties(brio_cli PROPERTIES OUTPUT_NAME brio)
+target_link_libraries(brio_cli PRIVATE brio::brio CLI11::CLI11 nlohmann_json::nlohmann_json)
+brio_enable_warnings(brio_cli)
+install(TARGETS brio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,59 @@
+#include "cli_support.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
+
+namespace brio::cli {
+
+std::array<double, 2> parse_pair(const std::string& text, const std::string& option) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    throw UsageError(option + ": expected two numbers separated by a comma, got '" + text + "'");
+  }
+  std::array<double, 2> out{};
+  const std::string parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
+  for (int i = 0; i < 2; ++i) {
+    const std::string& p = parts[i];
+    const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), out[static_cast<std::size_t>(i)]);
+    if (p.empty() || ec != std::errc() || ptr != p.data() + p.size() ||
+        !std::isfinite(out[static_cast<std::size_t>(i)])) {
+      throw UsageError(option + ": '" + p + "' is not a finite number (in '" + text + "')");
+    }
+  }
+  return out;
+}
+
+bool show_progress(bool json) {
+  if (json) return false;
+  if (const char* ci = std::getenv("CI"); ci != nullptr && *ci != '\0') return false;
+  return isatty(STDERR_FILENO) != 0;
+}
+
+Progress::Progress(std::string label, bool enabled) : label_(std::move(label)), enabled_(enabled) {}
+
+void Progress::update(double fraction) {
+  if (!enabled_) return;
+  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                       std::chrono::steady_clock::now().time_since_epoch())
+                       .count();
+  if (now - last_draw_ms_ < 100) return;
+  last_draw_ms_ = now;
+  constexpr int width = 30;
+  const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
+  std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################",
+               width - filled, "", static_cast<int>(fraction * 100.0));
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  if (!enabled_) return;
+  last_draw_ms_ = -1000;
+  update(1.0);
+  std::fprintf(stderr, "\n");
+}
+
+}  // namespace brio::cli

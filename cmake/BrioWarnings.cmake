@@ -1,0 +1,10 @@
+# brio_enable_warnings(TARGET): the project's warning set, -Werror when BRIO_WERROR is on.
+option(BRIO_WERROR "Treat compiler warnings as errors" OFF)
+function(brio_enable_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+    if(BRIO_WERROR)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+endfunction()

@@ -1,0 +1,46 @@
+#pragma once
+/// @file board_mechanism.hpp  The tilt mechanism (two revolute joints read from URDF) and its rate-limited servos.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+
+namespace brio {
+
+/// One motorised revolute joint of the board.
+struct TiltJoint {
+  std::string name;                          ///< joint name in the URDF ("roll" or "pitch")
+  Eigen::Vector3d axis{1.0, 0.0, 0.0};       ///< unit rotation axis in the parent link's frame
+  double lower = -0.05235987755982988;       ///< lowest angle (rad), -3 deg by default
+  double upper = 0.05235987755982988;        ///< highest angle (rad), +3 deg by default
+  double max_velocity = 1.0471975511965976;  ///< servo rate (rad/s), 60 deg/s by default
+};
+
+/// The board's gimbal: roll turns a ring about axis x of the base, pitch turns the board inside the ring.
+struct BoardMechanism {
+  TiltJoint roll{"roll", {1.0, 0.0, 0.0}};   ///< outer joint, about x by default
+  TiltJoint pitch{"pitch", {0.0, 1.0, 0.0}}; ///< inner joint, about y by default
+  Eigen::Vector3d pivot{0.0, 0.0, 0.0};      ///< rotation centre relative to the centre of the field surface (m)
+};
+
+/// Parses a URDF text holding revolute joints "roll" (base to gimbal) and "pitch" (gimbal to board); throws
+/// brio::ParseError naming source and the joint at fault.
+BoardMechanism parse_board_urdf(const std::string& xml, const std::string& source);
+
+/// Reads a URDF file (see parse_board_urdf).
+BoardMechanism load_board_mechanism(const std::filesystem::path& path);
+
+/// The command clamped into the joint's limits (rad).
+double clamp_to_limits(const TiltJoint& joint, double angle);
+
+/// Angle (rad) of a rate-limited servo after dt seconds moving from angle towards command at max_velocity.
+double servo_advance(const TiltJoint& joint, double angle, double command, double dt);
+
+/// Board orientation for the given joint angles (rad): R = R(roll axis, roll) * R(pitch axis, pitch).
+Eigen::Matrix3d board_rotation(const BoardMechanism& mechanism, double roll, double pitch);
+
+/// Board angular velocity in the base frame (rad/s) for joint angles (rad) and joint rates (rad/s).
+Eigen::Vector3d board_angular_velocity(const BoardMechanism& mechanism, double roll, double roll_rate,
+                                       double pitch_rate);
+
+}  // namespace brio

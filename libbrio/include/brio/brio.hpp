@@ -1,0 +1,12 @@
+#pragma once
+/// @file brio.hpp  Umbrella header: the whole public API of libbrio.
+
+#include <brio/board_mechanism.hpp>
+#include <brio/data_files.hpp>
+#include <brio/error.hpp>
+#include <brio/file_io.hpp>
+#include <brio/maze.hpp>
+#include <brio/maze_format.hpp>
+#include <brio/physics_params.hpp>
+#include <brio/simulation.hpp>
+#include <brio/version.hpp>

@@ -1,0 +1,105 @@
+#pragma once
+/// @file simulation.hpp  The ODE simulation of a ball on a tilting labyrinth board.
+
+#include <brio/board_mechanism.hpp>
+#include <brio/maze.hpp>
+#include <brio/physics_params.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+
+namespace brio {
+
+/// What ended (or did not end) a run: the ball fell into a hole, reached the goal, left the board, or the state
+/// became unstable (NaN or a speed above PhysicsParams::max_speed).
+enum class Event { none, hole, goal, left_board, unstable };
+
+/// Lowercase name of an event: "none", "hole", "goal", "left_board", "unstable".
+const char* to_string(Event event) noexcept;
+
+/// The complete mutable state of a simulation, world frame (the board frame when the board is level).
+struct SimState {
+  double time = 0.0;                                     ///< simulated time (s)
+  std::uint64_t steps = 0;                               ///< physics steps taken
+  Eigen::Vector3d ball_position{0.0, 0.0, 0.0};          ///< ball centre (m, world)
+  Eigen::Quaterniond ball_orientation{1.0, 0.0, 0.0, 0.0};  ///< ball orientation (unit quaternion, world)
+  Eigen::Vector3d ball_velocity{0.0, 0.0, 0.0};          ///< ball centre velocity (m/s, world)
+  Eigen::Vector3d ball_angular_velocity{0.0, 0.0, 0.0};  ///< ball angular velocity (rad/s, world)
+  double roll = 0.0;                                     ///< roll joint angle (rad)
+  double pitch = 0.0;                                    ///< pitch joint angle (rad)
+  double roll_command = 0.0;                             ///< commanded roll angle (rad), within the joint limits
+  double pitch_command = 0.0;                            ///< commanded pitch angle (rad), within the joint limits
+  double roll_rate = 0.0;                                ///< roll joint rate during the last step (rad/s)
+  double pitch_rate = 0.0;                               ///< pitch joint rate during the last step (rad/s)
+  Event event = Event::none;                             ///< the terminal event, none while running
+  int hole = -1;                                         ///< index of the hole the ball fell into, else -1
+};
+
+/// The ball as seen on the board: centre position and velocity relative to the board, board frame.
+struct BallOnBoard {
+  Eigen::Vector3d position{0.0, 0.0, 0.0};  ///< centre (m, board frame; z = radius when resting on the floor)
+  Eigen::Vector3d velocity{0.0, 0.0, 0.0};  ///< velocity relative to the board surface (m/s, board frame)
+};
+
+/// How to place the ball at a reset: on the floor at position, rolling without slipping at velocity.
+struct BallStart {
+  Vec2 position{0.0, 0.0};  ///< centre on the floor (m, board frame)
+  Vec2 velocity{0.0, 0.0};  ///< velocity along the floor (m/s, board frame)
+};
+
+/// A ball on a labyrinth board in ODE: owns all mutable state, refers to the maze it was built from.
+class Simulation {
+public:
+  /// Builds the ODE scene for maze (which must outlive the simulation); validates params; the ball starts at
+  /// the maze's start on a level board. Throws brio::Error on invalid parameters.
+  Simulation(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& params = {});
+  Simulation(Maze&&, const BoardMechanism&, const PhysicsParams& = {}) = delete;
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Puts the ball on the floor as described, the board at the given joint angles (rad, clamped to the limits)
+  /// and commanded to stay there; time restarts at 0. Throws brio::Error if the ball would overlap a wall.
+  void reset(const BallStart& ball, double roll = 0.0, double pitch = 0.0);
+
+  /// Commands the servos to the given joint angles (rad); they are clamped to the joint limits and reached at
+  /// the joints' velocity limits.
+  void command(double roll, double pitch);
+
+  /// Advances one physics step of PhysicsParams::time_step; returns the event (none while running). After an
+  /// event the state is frozen and step() returns the same event.
+  Event step();
+
+  /// Steps until seconds have passed or an event happens; returns the event.
+  Event run_for(double seconds);
+
+  /// The complete state.
+  const SimState& state() const noexcept;
+
+  /// Restores a state taken from state(); the continuation is bit-identical to the original one.
+  void set_state(const SimState& state);
+
+  /// The ball in the board frame.
+  BallOnBoard ball() const;
+
+  /// Total mechanical energy of the ball (J): translational and rotational kinetic plus gravitational potential
+  /// (height in the world frame, zero at the level floor's surface).
+  double ball_energy() const;
+
+  /// The maze being simulated.
+  const Maze& maze() const noexcept;
+  /// The board mechanism.
+  const BoardMechanism& mechanism() const noexcept;
+  /// The physical parameters.
+  const PhysicsParams& params() const noexcept;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace brio

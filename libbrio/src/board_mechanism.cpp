@@ -1,0 +1,126 @@
+#include "brio/board_mechanism.hpp"
+
+#include "brio/error.hpp"
+#include "brio/file_io.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <console_bridge/console.h>
+#include <mutex>
+#include <urdf_parser/urdf_parser.h>
+
+namespace brio {
+namespace {
+
+constexpr std::size_t max_urdf_bytes = 1 << 20;
+constexpr double max_tilt = 0.5;  // rad, sanity bound on joint limits
+
+// collects urdfdom's console messages so they become part of our error instead of stray stderr lines
+class CapturingHandler : public console_bridge::OutputHandler {
+public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      if (!messages.empty()) messages += "; ";
+      messages += text;
+    }
+  }
+  std::string messages;
+};
+
+std::mutex console_mutex;
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) {
+  throw ParseError(source + ": error: " + what, source, 0, 0);
+}
+
+TiltJoint read_joint(const urdf::ModelInterface& model, const std::string& name, const std::string& source) {
+  const auto joint = model.getJoint(name);
+  if (!joint) fail(source, "no joint named '" + name + "' (expected revolute joints 'roll' and 'pitch')");
+  const std::string where = "joint '" + name + "'";
+  if (joint->type != urdf::Joint::REVOLUTE) fail(source, where + " must be of type revolute");
+  if (!joint->limits) fail(source, where + " has no <limit> element");
+  const auto& o = joint->parent_to_joint_origin_transform.rotation;
+  double roll = 0, pitch = 0, yaw = 0;
+  o.getRPY(roll, pitch, yaw);
+  if (std::abs(roll) > 1e-12 || std::abs(pitch) > 1e-12 || std::abs(yaw) > 1e-12) {
+    fail(source, where + ": a rotated <origin> (rpy) is not supported; express the axis in <axis> instead");
+  }
+  TiltJoint out;
+  out.name = name;
+  const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+  if (!axis.allFinite() || axis.norm() < 1e-9) fail(source, where + ": <axis> must be a non-zero vector");
+  out.axis = axis.normalized();
+  out.lower = joint->limits->lower;
+  out.upper = joint->limits->upper;
+  out.max_velocity = joint->limits->velocity;
+  if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || !(out.lower <= 0.0 && 0.0 <= out.upper) ||
+      !(out.lower < out.upper)) {
+    fail(source, where + ": <limit lower upper> must be finite with lower <= 0 <= upper and lower < upper");
+  }
+  if (out.upper > max_tilt || out.lower < -max_tilt) {
+    fail(source, where + ": limits beyond +-0.5 rad (28.6 deg) are not a labyrinth");
+  }
+  if (!std::isfinite(out.max_velocity) || out.max_velocity <= 0.0) {
+    fail(source, where + ": <limit velocity> (the servo rate, rad/s) must be greater than zero");
+  }
+  return out;
+}
+
+Eigen::Vector3d origin_of(const urdf::ModelInterface& model, const std::string& name) {
+  const auto& p = model.getJoint(name)->parent_to_joint_origin_transform.position;
+  return {p.x, p.y, p.z};
+}
+
+}  // namespace
+
+BoardMechanism parse_board_urdf(const std::string& xml, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr model;
+  std::string messages;
+  {
+    std::lock_guard lock(console_mutex);
+    CapturingHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      handler.messages += e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    messages = handler.messages;
+  }
+  if (!model) fail(source, "not a valid URDF" + (messages.empty() ? std::string() : ": " + messages));
+  BoardMechanism out;
+  out.roll = read_joint(*model, "roll", source);
+  out.pitch = read_joint(*model, "pitch", source);
+  const auto roll = model->getJoint("roll");
+  const auto pitch = model->getJoint("pitch");
+  if (roll->child_link_name != pitch->parent_link_name) {
+    fail(source, "joint 'pitch' must hang from the child link of joint 'roll' (" + roll->child_link_name + ")");
+  }
+  out.pivot = origin_of(*model, "roll") + origin_of(*model, "pitch");
+  if (!out.pivot.allFinite() || out.pivot.norm() > 1.0) fail(source, "joint origins must be finite and within 1 m");
+  return out;
+}
+
+BoardMechanism load_board_mechanism(const std::filesystem::path& path) {
+  return parse_board_urdf(read_file(path, max_urdf_bytes), path.string());
+}
+
+double clamp_to_limits(const TiltJoint& joint, double angle) { return std::clamp(angle, joint.lower, joint.upper); }
+
+double servo_advance(const TiltJoint& joint, double angle, double command, double dt) {
+  const double target = clamp_to_limits(joint, command);
+  const double reach = joint.max_velocity * dt;
+  return angle + std::clamp(target - angle, -reach, reach);
+}
+
+Eigen::Matrix3d board_rotation(const BoardMechanism& m, double roll, double pitch) {
+  return (Eigen::AngleAxisd(roll, m.roll.axis) * Eigen::AngleAxisd(pitch, m.pitch.axis)).toRotationMatrix();
+}
+
+Eigen::Vector3d board_angular_velocity(const BoardMechanism& m, double roll, double roll_rate, double pitch_rate) {
+  return roll_rate * m.roll.axis + pitch_rate * (Eigen::AngleAxisd(roll, m.roll.axis) * m.pitch.axis);
+}
+
+}  // namespace brio

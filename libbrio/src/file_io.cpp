@@ -1,0 +1,69 @@
+#include "brio/file_io.hpp"
+
+#include "brio/error.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <system_error>
+
+namespace brio {
+
+std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(path.string() + ": error: is a directory, expected a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw Error(path.string() + ": error: cannot open: " + std::strerror(errno));
+  }
+  std::string text;
+  char buffer[65536];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (text.size() + got > max_bytes) {
+      throw Error(path.string() + ": error: file is larger than the limit of " + std::to_string(max_bytes) +
+                  " bytes");
+    }
+    text.append(buffer, got);
+  }
+  if (in.bad()) {
+    throw Error(path.string() + ": error: read failed");
+  }
+  return text;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw Error(path.string() + ": error: folder " + folder.string() + " does not exist");
+  }
+  // a unique temporary name beside the target, so the rename stays on one file system
+  std::random_device entropy;
+  const auto temp = folder / ("." + path.filename().string() + ".tmp" + std::to_string(entropy()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      throw Error(path.string() + ": error: cannot write " + temp.string() + ": " + std::strerror(errno));
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temp, ec);
+      throw Error(path.string() + ": error: write failed");
+    }
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw Error(path.string() + ": error: cannot replace file: " + ec.message());
+  }
+}
+
+}  // namespace brio

@@ -1,0 +1,255 @@
+#include "brio/maze.hpp"
+
+#include "brio/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace brio {
+namespace {
+
+// slack for geometry that touches the field edge exactly (m)
+constexpr double edge_slack = 1e-9;
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+std::string str(const Vec2& v) {
+  std::ostringstream out;
+  out << "(" << v.x() << ", " << v.y() << ")";
+  return out.str();
+}
+
+bool inside_field(const Vec2& p, const Vec2& field) {
+  return p.x() >= -edge_slack && p.y() >= -edge_slack && p.x() <= field.x() + edge_slack &&
+         p.y() <= field.y() + edge_slack;
+}
+
+class ProblemList {
+public:
+  void add(MazeElement element, std::size_t index, std::string message) {
+    problems.push_back({element, index, std::move(message)});
+  }
+  std::vector<MazeProblem> problems;
+};
+
+void check_positive(ProblemList& out, MazeElement element, std::size_t index, const char* what, double value,
+                    double upper) {
+  if (!std::isfinite(value)) {
+    out.add(element, index, std::string(what) + " must be a finite number");
+  } else if (value <= 0.0) {
+    out.add(element, index, std::string(what) + " must be greater than zero, got " + std::to_string(value));
+  } else if (value > upper) {
+    out.add(element, index, std::string(what) + " is absurdly large: " + std::to_string(value) + " m");
+  }
+}
+
+}  // namespace
+
+std::vector<Vec2> wall_corners(const Wall& wall) {
+  const Vec2 along = wall.b - wall.a;
+  const double length = along.norm();
+  const Vec2 unit = length > 0.0 ? Vec2(along / length) : Vec2(1.0, 0.0);
+  const Vec2 across = Vec2(-unit.y(), unit.x()) * (wall.thickness / 2.0);
+  return {wall.a - across, wall.b - across, wall.b + across, wall.a + across};
+}
+
+double distance_to_wall(const Wall& wall, const Vec2& p) {
+  const Vec2 along = wall.b - wall.a;
+  const double length = along.norm();
+  const Vec2 unit = length > 0.0 ? Vec2(along / length) : Vec2(1.0, 0.0);
+  const Vec2 d = p - wall.a;
+  const double u = d.dot(unit);
+  const double v = d.x() * -unit.y() + d.y() * unit.x();
+  const double du = std::max({0.0, -u, u - length});
+  const double dv = std::max(0.0, std::abs(v) - wall.thickness / 2.0);
+  return std::hypot(du, dv);
+}
+
+std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
+  ProblemList out;
+  const auto& field = def.field;
+
+  if (def.name.empty()) {
+    out.add(MazeElement::name, 0, "name must not be empty");
+  } else if (def.name.find_first_of(" \t\r\n") != std::string::npos) {
+    out.add(MazeElement::name, 0, "name must not contain spaces");
+  }
+
+  check_positive(out, MazeElement::field, 0, "field width", field.x(), MazeLimits::max_field);
+  check_positive(out, MazeElement::field, 0, "field depth", field.y(), MazeLimits::max_field);
+  const bool field_ok = std::isfinite(field.x()) && std::isfinite(field.y()) && field.x() > 0 && field.y() > 0;
+  check_positive(out, MazeElement::frame, 0, "frame thickness", def.frame.thickness, 1.0);
+  check_positive(out, MazeElement::frame, 0, "frame height", def.frame.height, 1.0);
+
+  if (def.walls.size() > MazeLimits::max_walls) {
+    out.add(MazeElement::wall, MazeLimits::max_walls, "too many walls (limit " +
+                                                          std::to_string(MazeLimits::max_walls) + ")");
+  }
+  if (def.holes.size() > MazeLimits::max_holes) {
+    out.add(MazeElement::hole, MazeLimits::max_holes, "too many holes (limit " +
+                                                          std::to_string(MazeLimits::max_holes) + ")");
+  }
+  if (def.path.size() > MazeLimits::max_path) {
+    out.add(MazeElement::path, MazeLimits::max_path, "too many path waypoints (limit " +
+                                                         std::to_string(MazeLimits::max_path) + ")");
+  }
+  if (def.areas.size() > MazeLimits::max_areas) {
+    out.add(MazeElement::area, MazeLimits::max_areas, "too many areas (limit " +
+                                                          std::to_string(MazeLimits::max_areas) + ")");
+  }
+
+  std::vector<bool> wall_ok(def.walls.size(), false);
+  for (std::size_t i = 0; i < def.walls.size(); ++i) {
+    const Wall& w = def.walls[i];
+    if (!finite(w.a) || !finite(w.b)) {
+      out.add(MazeElement::wall, i, "wall ends must be finite numbers");
+      continue;
+    }
+    const std::size_t before = out.problems.size();
+    check_positive(out, MazeElement::wall, i, "wall thickness", w.thickness, 1.0);
+    check_positive(out, MazeElement::wall, i, "wall height", w.height, 1.0);
+    if ((w.b - w.a).norm() < 1e-6) {
+      out.add(MazeElement::wall, i, "wall has zero length: both ends are " + str(w.a));
+    }
+    if (out.problems.size() != before) continue;
+    wall_ok[i] = true;
+    if (field_ok) {
+      for (const Vec2& c : wall_corners(w)) {
+        if (!inside_field(c, field)) {
+          out.add(MazeElement::wall, i, "wall from " + str(w.a) + " to " + str(w.b) +
+                                            " reaches outside the playing field at " + str(c));
+          break;
+        }
+      }
+    }
+  }
+
+  std::vector<bool> hole_ok(def.holes.size(), false);
+  for (std::size_t i = 0; i < def.holes.size(); ++i) {
+    const Hole& h = def.holes[i];
+    if (!finite(h.centre)) {
+      out.add(MazeElement::hole, i, "hole centre must be finite numbers");
+      continue;
+    }
+    const std::size_t before = out.problems.size();
+    check_positive(out, MazeElement::hole, i, "hole radius", h.radius, 0.5);
+    if (out.problems.size() != before) continue;
+    hole_ok[i] = true;
+    if (field_ok && (h.centre.x() - h.radius < -edge_slack || h.centre.y() - h.radius < -edge_slack ||
+                     h.centre.x() + h.radius > field.x() + edge_slack ||
+                     h.centre.y() + h.radius > field.y() + edge_slack)) {
+      out.add(MazeElement::hole, i, "hole at " + str(h.centre) + " reaches outside the playing field");
+    }
+    for (std::size_t j = 0; j < def.walls.size(); ++j) {
+      if (wall_ok[j] && distance_to_wall(def.walls[j], h.centre) < h.radius) {
+        out.add(MazeElement::hole, i, "hole at " + str(h.centre) + " cuts through wall " + std::to_string(j + 1));
+        break;
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (hole_ok[j] && (def.holes[j].centre - h.centre).norm() < h.radius + def.holes[j].radius) {
+        out.add(MazeElement::hole, i, "hole at " + str(h.centre) + " overlaps hole " + std::to_string(j + 1));
+        break;
+      }
+    }
+  }
+
+  // a point the ball is meant to occupy: inside the field, not in a hole, not in a wall
+  auto check_free_point = [&](MazeElement element, std::size_t index, const std::string& what, const Vec2& p) {
+    if (!finite(p)) {
+      out.add(element, index, what + " must be finite numbers");
+      return;
+    }
+    if (field_ok && !inside_field(p, field)) {
+      out.add(element, index, what + " " + str(p) + " lies outside the playing field");
+      return;
+    }
+    for (std::size_t j = 0; j < def.holes.size(); ++j) {
+      if (hole_ok[j] && (def.holes[j].centre - p).norm() <= def.holes[j].radius) {
+        out.add(element, index, what + " " + str(p) + " lies inside hole " + std::to_string(j + 1));
+        return;
+      }
+    }
+    for (std::size_t j = 0; j < def.walls.size(); ++j) {
+      if (wall_ok[j] && distance_to_wall(def.walls[j], p) <= 0.0) {
+        out.add(element, index, what + " " + str(p) + " lies inside wall " + std::to_string(j + 1));
+        return;
+      }
+    }
+  };
+  check_free_point(MazeElement::start, 0, "start", def.start);
+  if (def.goal) {
+    check_free_point(MazeElement::goal, 0, "goal", def.goal->centre);
+    check_positive(out, MazeElement::goal, 0, "goal radius", def.goal->radius, 1.0);
+  }
+
+  for (std::size_t i = 0; i < def.path.size() && i < MazeLimits::max_path; ++i) {
+    const Vec2& p = def.path[i];
+    if (!finite(p)) {
+      out.add(MazeElement::path, i, "path waypoint must be finite numbers");
+    } else if (field_ok && !inside_field(p, field)) {
+      out.add(MazeElement::path, i, "path waypoint " + str(p) + " lies outside the playing field");
+    }
+  }
+
+  std::set<std::string> area_names;
+  for (std::size_t i = 0; i < def.areas.size() && i < MazeLimits::max_areas; ++i) {
+    const Area& a = def.areas[i];
+    if (a.name.empty() || a.name.find_first_of(" \t\r\n") != std::string::npos) {
+      out.add(MazeElement::area, i, "area name must be one word");
+    } else if (!area_names.insert(a.name).second) {
+      out.add(MazeElement::area, i, "area name '" + a.name + "' is used twice");
+    }
+    if (!finite(a.min) || !finite(a.max) || !finite(a.subgoal)) {
+      out.add(MazeElement::area, i, "area corners and subgoal must be finite numbers");
+      continue;
+    }
+    if (!(a.min.x() < a.max.x() && a.min.y() < a.max.y())) {
+      out.add(MazeElement::area, i, "area corners must satisfy x0 < x1 and y0 < y1");
+      continue;
+    }
+    if (field_ok && (!inside_field(a.min, field) || !inside_field(a.max, field))) {
+      out.add(MazeElement::area, i, "area '" + a.name + "' reaches outside the playing field");
+    }
+    if (a.subgoal.x() < a.min.x() || a.subgoal.x() > a.max.x() || a.subgoal.y() < a.min.y() ||
+        a.subgoal.y() > a.max.y()) {
+      out.add(MazeElement::area, i, "subgoal " + str(a.subgoal) + " lies outside area '" + a.name + "'");
+    }
+  }
+  return std::move(out.problems);
+}
+
+Maze::Maze(MazeDef def) : def_(std::move(def)) {
+  const auto problems = find_maze_problems(def_);
+  if (!problems.empty()) {
+    std::string message = "maze '" + def_.name + "' is invalid:";
+    for (const auto& p : problems) message += "\n  " + p.message;
+    throw Error(message);
+  }
+}
+
+namespace {
+bool same(const Vec2& a, const Vec2& b) { return a.x() == b.x() && a.y() == b.y(); }
+}  // namespace
+
+bool operator==(const MazeDef& l, const MazeDef& r) {
+  auto same_walls = [](const Wall& a, const Wall& b) {
+    return same(a.a, b.a) && same(a.b, b.b) && a.thickness == b.thickness && a.height == b.height;
+  };
+  auto same_holes = [](const Hole& a, const Hole& b) { return same(a.centre, b.centre) && a.radius == b.radius; };
+  auto same_areas = [](const Area& a, const Area& b) {
+    return a.name == b.name && same(a.min, b.min) && same(a.max, b.max) && same(a.subgoal, b.subgoal);
+  };
+  return l.name == r.name && l.source == r.source && same(l.field, r.field) &&
+         l.frame.thickness == r.frame.thickness && l.frame.height == r.frame.height &&
+         std::equal(l.walls.begin(), l.walls.end(), r.walls.begin(), r.walls.end(), same_walls) &&
+         std::equal(l.holes.begin(), l.holes.end(), r.holes.begin(), r.holes.end(), same_holes) &&
+         same(l.start, r.start) && l.goal.has_value() == r.goal.has_value() &&
+         (!l.goal || (same(l.goal->centre, r.goal->centre) && l.goal->radius == r.goal->radius)) &&
+         std::equal(l.path.begin(), l.path.end(), r.path.begin(), r.path.end(), same) &&
+         std::equal(l.areas.begin(), l.areas.end(), r.areas.begin(), r.areas.end(), same_areas);
+}
+
+}  // namespace brio

@@ -1,0 +1,43 @@
+#include "brio/physics_params.hpp"
+
+#include "brio/error.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace brio {
+namespace {
+
+void require(const char* field, double value, double lo, double hi, bool lo_open) {
+  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
+  if (!ok) {
+    throw Error(std::string("physics parameter ") + field + " = " + std::to_string(value) + " is out of range " +
+                (lo_open ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+}
+
+}  // namespace
+
+void PhysicsParams::validate() const {
+  require("gravity", gravity, 0.0, 100.0, true);
+  require("time_step", time_step, 0.0, 0.02, true);
+  require("ball_radius", ball_radius, 0.0, 0.05, true);
+  require("ball_density", ball_density, 0.0, 30000.0, true);
+  require("floor_friction", floor_friction, 0.0, 10.0, false);
+  require("wall_friction", wall_friction, 0.0, 10.0, false);
+  require("wall_restitution", wall_restitution, 0.0, 1.0, false);
+  require("bounce_threshold", bounce_threshold, 0.0, 1.0, false);
+  require("rolling_resistance", rolling_resistance, 0.0, 0.1, false);
+  require("floor_thickness", floor_thickness, 0.0, 0.1, true);
+  require("contact_erp", contact_erp, 0.0, 1.0, true);
+  require("contact_cfm", contact_cfm, 0.0, 1.0, false);
+  require("surface_layer", surface_layer, 0.0, 0.001, false);
+  require("max_speed", max_speed, 0.0, 100.0, true);
+}
+
+double PhysicsParams::ball_mass() const noexcept {
+  return ball_density * 4.0 / 3.0 * std::numbers::pi * ball_radius * ball_radius * ball_radius;
+}
+
+}  // namespace brio

@@ -1,0 +1,349 @@
+#include "brio/simulation.hpp"
+
+#include "brio/error.hpp"
+#include "holed_floor.hpp"
+#include "nearby_index.hpp"
+#include "ode_handles.hpp"
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace brio {
+
+const char* to_string(Event event) noexcept {
+  switch (event) {
+    case Event::none: return "none";
+    case Event::hole: return "hole";
+    case Event::goal: return "goal";
+    case Event::left_board: return "left_board";
+    case Event::unstable: return "unstable";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double grid_cell = 0.01;      // m
+constexpr double grid_margin = 0.002;   // m beyond the ball radius
+constexpr int max_contacts_per_pair = 4;
+
+void set_rotation(dBodyID body, const Eigen::Matrix3d& R) {
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[4 * i + j] = R(i, j);
+    m[4 * i + 3] = 0.0;
+  }
+  dBodySetRotation(body, m);
+}
+
+Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
+
+struct Simulation::Impl {
+  const Maze& maze;
+  BoardMechanism mechanism;
+  PhysicsParams params;
+
+  detail::WorldHandle world;
+  detail::JointGroupHandle contacts;
+  dBodyID board = nullptr;
+  dBodyID ball = nullptr;
+  detail::GeomHandle ball_geom;
+  detail::HoledFloorShape floor_shape;
+  detail::GeomHandle floor_geom;
+  std::vector<detail::GeomHandle> wall_geoms;  // inner walls, then the four frame sides
+  detail::NearbyIndex wall_index;
+  Eigen::Vector3d pivot;  // rotation centre in board (= world) coordinates
+  dSurfaceParameters floor_surface{};
+  dSurfaceParameters wall_surface{};
+  SimState state;
+
+  Impl(const Maze& m, const BoardMechanism& mech, const PhysicsParams& p) : maze(m), mechanism(mech), params(p) {
+    params.validate();
+    detail::ensure_ode_ready();
+    const Vec2 field = maze.field();
+    pivot = Eigen::Vector3d(field.x() / 2.0, field.y() / 2.0, 0.0) + mechanism.pivot;
+
+    world.reset(dWorldCreate());
+    contacts.reset(dJointGroupCreate(0));
+    dWorldSetGravity(world.get(), 0.0, 0.0, -params.gravity);
+    dWorldSetERP(world.get(), params.contact_erp);
+    dWorldSetCFM(world.get(), params.contact_cfm);
+    dWorldSetContactSurfaceLayer(world.get(), params.surface_layer);
+    dWorldSetAutoDisableFlag(world.get(), 0);
+
+    board = dBodyCreate(world.get());
+    dBodySetKinematic(board);
+    dBodySetPosition(board, pivot.x(), pivot.y(), pivot.z());
+
+    ball = dBodyCreate(world.get());
+    dMass mass;
+    dMassSetSphere(&mass, params.ball_density, params.ball_radius);
+    dBodySetMass(ball, &mass);
+    ball_geom.reset(dCreateSphere(nullptr, params.ball_radius));
+    dGeomSetBody(ball_geom.get(), ball);
+
+    // the floor: one exact geom with the maze's holes
+    const double frame = maze.frame().thickness;
+    const Vec2 lo(-frame - params.ball_radius, -frame - params.ball_radius);
+    const Vec2 hi(field.x() + frame + params.ball_radius, field.y() + frame + params.ball_radius);
+    floor_shape.holes = maze.holes();
+    floor_shape.thickness = params.floor_thickness;
+    floor_shape.index = detail::NearbyIndex(lo, hi, grid_cell);
+    for (std::size_t i = 0; i < floor_shape.holes.size(); ++i) {
+      const Hole& h = floor_shape.holes[i];
+      const Vec2 extent(h.radius, h.radius);
+      floor_shape.index.insert(static_cast<int>(i), h.centre - extent, h.centre + extent);
+    }
+    floor_geom.reset(detail::create_holed_floor(&floor_shape));
+    dGeomSetBody(floor_geom.get(), board);
+    dGeomSetOffsetPosition(floor_geom.get(), -pivot.x(), -pivot.y(), -pivot.z());
+
+    // walls and frame sides as boxes; the grid lists those within reach of a ball centred in each cell
+    wall_index = detail::NearbyIndex(lo, hi, grid_cell);
+    auto add_box = [&](const Vec2& a, const Vec2& b, double thickness, double height) {
+      const Vec2 along = b - a;
+      const double length = along.norm();
+      dGeomID g = dCreateBox(nullptr, length, thickness, height);
+      dGeomSetBody(g, board);
+      const Vec2 mid = (a + b) / 2.0;
+      dGeomSetOffsetPosition(g, mid.x() - pivot.x(), mid.y() - pivot.y(), height / 2.0 - pivot.z());
+      dMatrix3 rot;
+      dRFromAxisAndAngle(rot, 0.0, 0.0, 1.0, std::atan2(along.y(), along.x()));
+      dGeomSetOffsetRotation(g, rot);
+      Vec2 box_lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+      Vec2 box_hi = -box_lo;
+      for (const Vec2& c : wall_corners(Wall{a, b, thickness, height})) {
+        box_lo = box_lo.cwiseMin(c);
+        box_hi = box_hi.cwiseMax(c);
+      }
+      const Vec2 reach(params.ball_radius + grid_margin, params.ball_radius + grid_margin);
+      wall_index.insert(static_cast<int>(wall_geoms.size()), box_lo - reach, box_hi + reach);
+      wall_geoms.emplace_back(g);
+    };
+    for (const Wall& w : maze.walls()) add_box(w.a, w.b, w.thickness, w.height);
+    const double t = frame, fh = maze.frame().height, W = field.x(), D = field.y();
+    add_box({-t, -t / 2}, {W + t, -t / 2}, t, fh);
+    add_box({-t, D + t / 2}, {W + t, D + t / 2}, t, fh);
+    add_box({-t / 2, 0.0}, {-t / 2, D}, t, fh);
+    add_box({W + t / 2, 0.0}, {W + t / 2, D}, t, fh);
+
+    const int approx = dContactApprox1;
+    floor_surface.mode = approx | dContactSoftERP | dContactSoftCFM;
+    floor_surface.mu = params.floor_friction;
+    if (params.rolling_resistance > 0.0) {
+      floor_surface.mode |= dContactRolling;
+      floor_surface.rho = params.rolling_resistance * params.ball_radius;
+      floor_surface.rho2 = floor_surface.rho;
+      floor_surface.rhoN = floor_surface.rho;
+    }
+    floor_surface.soft_erp = params.contact_erp;
+    floor_surface.soft_cfm = params.contact_cfm;
+    wall_surface.mode = approx | dContactBounce | dContactSoftERP | dContactSoftCFM;
+    wall_surface.mu = params.wall_friction;
+    wall_surface.bounce = params.wall_restitution;
+    wall_surface.bounce_vel = params.bounce_threshold;
+    wall_surface.soft_erp = params.contact_erp;
+    wall_surface.soft_cfm = params.contact_cfm;
+
+    reset({maze.start(), {0.0, 0.0}}, 0.0, 0.0);
+  }
+
+  Eigen::Matrix3d rotation() const { return board_rotation(mechanism, state.roll, state.pitch); }
+
+  Eigen::Vector3d to_world(const Eigen::Vector3d& board_point) const {
+    return pivot + rotation() * (board_point - pivot);
+  }
+
+  // sets the board body to the state's angles and joint rates
+  void place_board() {
+    set_rotation(board, rotation());
+    dBodySetPosition(board, pivot.x(), pivot.y(), pivot.z());
+    const Eigen::Vector3d w = board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
+    dBodySetAngularVel(board, w.x(), w.y(), w.z());
+    dBodySetLinearVel(board, 0.0, 0.0, 0.0);
+  }
+
+  void write_ball(const SimState& s) {
+    dBodySetPosition(ball, s.ball_position.x(), s.ball_position.y(), s.ball_position.z());
+    const dQuaternion q{s.ball_orientation.w(), s.ball_orientation.x(), s.ball_orientation.y(),
+                        s.ball_orientation.z()};
+    dBodySetQuaternion(ball, q);
+    dBodySetLinearVel(ball, s.ball_velocity.x(), s.ball_velocity.y(), s.ball_velocity.z());
+    dBodySetAngularVel(ball, s.ball_angular_velocity.x(), s.ball_angular_velocity.y(),
+                       s.ball_angular_velocity.z());
+  }
+
+  void read_ball() {
+    state.ball_position = vec(dBodyGetPosition(ball));
+    const dReal* q = dBodyGetQuaternion(ball);
+    state.ball_orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    state.ball_velocity = vec(dBodyGetLinearVel(ball));
+    state.ball_angular_velocity = vec(dBodyGetAngularVel(ball));
+  }
+
+  void reset(const BallStart& start, double roll, double pitch) {
+    if (!start.position.allFinite() || !start.velocity.allFinite()) {
+      throw Error("ball start position and velocity must be finite");
+    }
+    for (std::size_t i = 0; i < maze.walls().size(); ++i) {
+      if (distance_to_wall(maze.walls()[i], start.position) < params.ball_radius) {
+        throw Error("a ball of radius " + std::to_string(params.ball_radius) + " m at (" +
+                    std::to_string(start.position.x()) + ", " + std::to_string(start.position.y()) +
+                    ") overlaps wall " + std::to_string(i + 1));
+      }
+    }
+    const Vec2 f = maze.field();
+    const double r = params.ball_radius;
+    if (start.position.x() < r || start.position.y() < r || start.position.x() > f.x() - r ||
+        start.position.y() > f.y() - r) {
+      throw Error("a ball of radius " + std::to_string(r) + " m at (" + std::to_string(start.position.x()) + ", " +
+                  std::to_string(start.position.y()) + ") overlaps the frame of the playing field");
+    }
+    state = SimState{};
+    state.roll = state.roll_command = clamp_to_limits(mechanism.roll, roll);
+    state.pitch = state.pitch_command = clamp_to_limits(mechanism.pitch, pitch);
+    const Eigen::Matrix3d R = rotation();
+    state.ball_position = to_world({start.position.x(), start.position.y(), r});
+    state.ball_velocity = R * Eigen::Vector3d(start.velocity.x(), start.velocity.y(), 0.0);
+    const Eigen::Vector3d up = R.col(2);
+    state.ball_angular_velocity = up.cross(state.ball_velocity) / r;
+    write_ball(state);
+    place_board();
+  }
+
+  void collide_ball_with(dGeomID geom, const dSurfaceParameters& surface) {
+    std::array<dContactGeom, max_contacts_per_pair> found;
+    const int n = dCollide(geom, ball_geom.get(), max_contacts_per_pair, found.data(), sizeof(dContactGeom));
+    for (int i = 0; i < n; ++i) {
+      dContact contact{};
+      contact.surface = surface;
+      contact.geom = found[static_cast<std::size_t>(i)];
+      dJointID j = dJointCreateContact(world.get(), contacts.get(), &contact);
+      dJointAttach(j, board, ball);
+    }
+  }
+
+  BallOnBoard ball_on_board() const {
+    const Eigen::Matrix3d R = rotation();
+    const Eigen::Vector3d rel = state.ball_position - pivot;
+    const Eigen::Vector3d w = board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
+    BallOnBoard out;
+    out.position = pivot + R.transpose() * rel;
+    out.velocity = R.transpose() * (state.ball_velocity - w.cross(rel));
+    return out;
+  }
+
+  void detect_event() {
+    const bool finite = state.ball_position.allFinite() && state.ball_velocity.allFinite() &&
+                        state.ball_angular_velocity.allFinite() && state.ball_orientation.coeffs().allFinite();
+    if (!finite || state.ball_velocity.norm() > params.max_speed) {
+      state.event = Event::unstable;
+      return;
+    }
+    const BallOnBoard b = ball_on_board();
+    const Vec2 xy(b.position.x(), b.position.y());
+    const Vec2 f = maze.field();
+    const double t = maze.frame().thickness;
+    if (xy.x() < -t || xy.y() < -t || xy.x() > f.x() + t || xy.y() > f.y() + t || b.position.z() < -0.05 ||
+        b.position.z() > 0.1) {
+      state.event = Event::left_board;
+      return;
+    }
+    if (b.position.z() < 0.0) {
+      // the centre is below the floor surface: only a hole lets it get there, and no contact can lift it out
+      state.hole = detail::hole_under(floor_shape, xy);
+      state.event = state.hole >= 0 ? Event::hole : Event::unstable;
+      return;
+    }
+    if (maze.goal() && (xy - maze.goal()->centre).norm() <= maze.goal()->radius) state.event = Event::goal;
+  }
+
+  Event step() {
+    if (state.event != Event::none) return state.event;
+    const SimState before = state;
+    const double dt = params.time_step;
+    const double roll_next = servo_advance(mechanism.roll, state.roll, state.roll_command, dt);
+    const double pitch_next = servo_advance(mechanism.pitch, state.pitch, state.pitch_command, dt);
+    state.roll_rate = (roll_next - state.roll) / dt;
+    state.pitch_rate = (pitch_next - state.pitch) / dt;
+    place_board();
+
+    // contacts against the floor and the walls near the ball, in the board frame
+    const Eigen::Vector3d local = pivot + rotation().transpose() * (state.ball_position - pivot);
+    collide_ball_with(floor_geom.get(), floor_surface);
+    for (int id : wall_index.near({local.x(), local.y()})) {
+      collide_ball_with(wall_geoms[static_cast<std::size_t>(id)].get(), wall_surface);
+    }
+    dWorldStep(world.get(), dt);
+    dJointGroupEmpty(contacts.get());
+
+    state.roll = roll_next;
+    state.pitch = pitch_next;
+    state.time = static_cast<double>(before.steps + 1) * dt;
+    state.steps = before.steps + 1;
+    place_board();
+    read_ball();
+    detect_event();
+    if (state.event == Event::unstable) {
+      // keep the last good state so nothing non-finite reaches the caller
+      const Event e = state.event;
+      state = before;
+      state.event = e;
+      write_ball(state);
+      place_board();
+    }
+    return state.event;
+  }
+};
+
+Simulation::Simulation(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& params)
+    : impl_(std::make_unique<Impl>(maze, mechanism, params)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+void Simulation::reset(const BallStart& ball, double roll, double pitch) { impl_->reset(ball, roll, pitch); }
+
+void Simulation::command(double roll, double pitch) {
+  if (!std::isfinite(roll) || !std::isfinite(pitch)) throw Error("commanded board angles must be finite");
+  impl_->state.roll_command = clamp_to_limits(impl_->mechanism.roll, roll);
+  impl_->state.pitch_command = clamp_to_limits(impl_->mechanism.pitch, pitch);
+}
+
+Event Simulation::step() { return impl_->step(); }
+
+Event Simulation::run_for(double seconds) {
+  const auto steps = static_cast<std::uint64_t>(std::llround(seconds / impl_->params.time_step));
+  for (std::uint64_t i = 0; i < steps; ++i) {
+    if (impl_->step() != Event::none) break;
+  }
+  return impl_->state.event;
+}
+
+const SimState& Simulation::state() const noexcept { return impl_->state; }
+
+void Simulation::set_state(const SimState& s) {
+  impl_->state = s;
+  impl_->write_ball(s);
+  impl_->place_board();
+}
+
+BallOnBoard Simulation::ball() const { return impl_->ball_on_board(); }
+
+double Simulation::ball_energy() const {
+  const auto& s = impl_->state;
+  const double m = impl_->params.ball_mass();
+  const double r = impl_->params.ball_radius;
+  const double inertia = 0.4 * m * r * r;
+  return 0.5 * m * s.ball_velocity.squaredNorm() + 0.5 * inertia * s.ball_angular_velocity.squaredNorm() +
+         m * impl_->params.gravity * s.ball_position.z();
+}
+
+const Maze& Simulation::maze() const noexcept { return impl_->maze; }
+const BoardMechanism& Simulation::mechanism() const noexcept { return impl_->mechanism; }
+const PhysicsParams& Simulation::params() const noexcept { return impl_->params; }
+
+}  // namespace brio
