@@ -112,6 +112,8 @@ double clamp_to_limits(const TiltJoint& joint, double angle) { return std::clamp
 double servo_advance(const TiltJoint& joint, double angle, double command, double dt) {
   const double target = clamp_to_limits(joint, command);
   const double reach = joint.max_velocity * dt;
+  // within rounding of one step's reach the servo arrives exactly, so repeated steps do not fall short by ulps
+  if (std::abs(target - angle) <= reach * (1.0 + 1e-9)) return target;
   return angle + std::clamp(target - angle, -reach, reach);
 }
 

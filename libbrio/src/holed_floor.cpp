@@ -10,6 +10,7 @@ namespace brio::detail {
 namespace {
 
 int floor_class = -1;
+constexpr double touch_tolerance = 1e-9;  // m
 
 const HoledFloorShape& shape_of(dGeomID g) {
   return **static_cast<const HoledFloorShape**>(dGeomGetClassData(g));
@@ -59,7 +60,8 @@ int collide_floor_sphere(dGeomID floor, dGeomID sphere, int flags, dContactGeom*
     n[1] = v[1] / distance;
     n[2] = v[2] / distance;
   }
-  if (distance >= r) return 0;
+  // a contact exactly touching (as a ball placed on the floor is) still counts, within rounding
+  if (distance > r + touch_tolerance) return 0;
 
   for (int i = 0; i < 3; ++i) {
     contact->pos[i] = origin[i] + R[4 * i] * p[0] + R[4 * i + 1] * p[1] + R[4 * i + 2] * p[2];

@@ -166,11 +166,12 @@ struct Simulation::Impl {
     dBodySetLinearVel(board, 0.0, 0.0, 0.0);
   }
 
+  // the ball's orientation lives in the state; ODE's body always starts a step unrotated, so its rotation
+  // matrix (and the world inertia made from it) never carries history that a restored state would lack
   void write_ball(const SimState& s) {
     dBodySetPosition(ball, s.ball_position.x(), s.ball_position.y(), s.ball_position.z());
-    const dQuaternion q{s.ball_orientation.w(), s.ball_orientation.x(), s.ball_orientation.y(),
-                        s.ball_orientation.z()};
-    dBodySetQuaternion(ball, q);
+    const dQuaternion identity{1.0, 0.0, 0.0, 0.0};
+    dBodySetQuaternion(ball, identity);
     dBodySetLinearVel(ball, s.ball_velocity.x(), s.ball_velocity.y(), s.ball_velocity.z());
     dBodySetAngularVel(ball, s.ball_angular_velocity.x(), s.ball_angular_velocity.y(),
                        s.ball_angular_velocity.z());
@@ -179,7 +180,9 @@ struct Simulation::Impl {
   void read_ball() {
     state.ball_position = vec(dBodyGetPosition(ball));
     const dReal* q = dBodyGetQuaternion(ball);
-    state.ball_orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    state.ball_orientation = (Eigen::Quaterniond(q[0], q[1], q[2], q[3]) * state.ball_orientation).normalized();
+    const dQuaternion identity{1.0, 0.0, 0.0, 0.0};
+    dBodySetQuaternion(ball, identity);
     state.ball_velocity = vec(dBodyGetLinearVel(ball));
     state.ball_angular_velocity = vec(dBodyGetAngularVel(ball));
   }
