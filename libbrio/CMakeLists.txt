@@ -59,7 +59,8 @@ install(FILES data/brio_board.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/brio)
 set(BRIO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/brio)
 install(EXPORT brioTargets NAMESPACE brio:: DESTINATION ${BRIO_CMAKE_DIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/../cmake/brioConfig.cmake.in
-  "${CMAKE_CURRENT_BINARY_DIR}/brioConfig.cmake" INSTALL_DESTINATION ${BRIO_CMAKE_DIR})
+  "${CMAKE_CURRENT_BINARY_DIR}/brioConfig.cmake" INSTALL_DESTINATION ${BRIO_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/brioConfigVersion.cmake"
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/brioConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/brioConfigVersion.cmake"

@@ -10,3 +10,16 @@ function(brio_add_test name)
 endfunction()
 
 brio_add_test(test_physics)
+brio_add_test(test_maze_format)
+brio_add_test(test_board_mechanism)
+
+if(BRIO_BUILD_APPS)
+  add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
+  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+endif()
+
+# each library, built alone and installed, serves a project that only calls find_package
+add_test(NAME test_brio_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libbrio
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer/brio)
+set_tests_properties(test_brio_consumer PROPERTIES TIMEOUT 600)

@@ -51,6 +51,7 @@ TiltJoint read_joint(const urdf::ModelInterface& model, const std::string& name,
   const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
   if (!axis.allFinite() || axis.norm() < 1e-9) fail(source, where + ": <axis> must be a non-zero vector");
   out.axis = axis.normalized();
+  if (std::abs(out.axis.z()) > 1e-6) fail(source, where + ": <axis> must be horizontal (z = 0) to tilt the board");
   out.lower = joint->limits->lower;
   out.upper = joint->limits->upper;
   out.max_velocity = joint->limits->velocity;
@@ -93,6 +94,9 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
   BoardMechanism out;
   out.roll = read_joint(*model, "roll", source);
   out.pitch = read_joint(*model, "pitch", source);
+  if (std::abs(out.roll.axis.dot(out.pitch.axis)) > 0.999) {
+    fail(source, "the axes of joints 'roll' and 'pitch' must not be parallel");
+  }
   const auto roll = model->getJoint("roll");
   const auto pitch = model->getJoint("pitch");
   if (roll->child_link_name != pitch->parent_link_name) {

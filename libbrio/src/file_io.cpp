@@ -5,8 +5,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <atomic>
 #include <fstream>
-#include <random>
+#include <unistd.h>
 #include <system_error>
 
 namespace brio {
@@ -43,9 +44,15 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   if (!std::filesystem::is_directory(folder, ec)) {
     throw Error(path.string() + ": error: folder " + folder.string() + " does not exist");
   }
-  // a unique temporary name beside the target, so the rename stays on one file system
-  std::random_device entropy;
-  const auto temp = folder / ("." + path.filename().string() + ".tmp" + std::to_string(entropy()));
+  // a temporary name beside the target, unique per process and call, so the rename stays on one file system
+  static std::atomic<unsigned> counter{0};
+  std::string temp_name = ".";
+  temp_name += path.filename().string();
+  temp_name += ".tmp.";
+  temp_name += std::to_string(::getpid());
+  temp_name += '.';
+  temp_name += std::to_string(counter++);
+  const auto temp = folder / temp_name;
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) {

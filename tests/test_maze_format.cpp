@@ -1,0 +1,145 @@
+// The maze model and text format: round trips of every built-in maze, and a clear, located error for each kind
+// of bad input.
+#include "check.hpp"
+
+#include <brio/brio.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+const std::string header = "brio-maze 1\nname t\nfield 0.2 0.1\nstart 0.1 0.05\n";
+
+// parses text expected to be rejected; checks the first problem's line and that the message holds a phrase
+void expect_error(const std::string& text, int line, const std::string& phrase) {
+  try {
+    brio::parse_maze(text, "bad.maze");
+    test::fail(__FILE__, __LINE__, "accepted bad input expected to fail with '" + phrase + "'");
+  } catch (const brio::ParseError& e) {
+    const std::string what = e.what();
+    if (e.file() != "bad.maze" || e.line() != line || what.find(phrase) == std::string::npos ||
+        what.find("bad.maze:" + std::to_string(line) + ":") != 0) {
+      test::fail(__FILE__, __LINE__,
+                 "expected line " + std::to_string(line) + " and '" + phrase + "', got line " +
+                     std::to_string(e.line()) + ": " + what);
+    }
+  }
+}
+
+void builtins_round_trip() {
+  for (const std::string& name : brio::builtin_maze_names()) {
+    const brio::Maze maze = brio::load_maze_by_name(name);
+    const std::string text = brio::format_maze(maze);
+    const brio::Maze again = brio::parse_maze(text, name + " (formatted)");
+    CHECK(again.def() == maze.def());
+    CHECK(brio::format_maze(again) == text);
+  }
+  // the real boards keep their measured counts and their attribution
+  const brio::Maze classic = brio::load_maze_by_name("classic");
+  CHECK(classic.holes().size() == 40);
+  CHECK(brio::load_maze_by_name("medium").holes().size() == 16);
+  CHECK(brio::load_maze_by_name("easy").holes().size() == 8);
+  CHECK(!classic.def().source.empty());
+  CHECK(classic.path().size() > 10);
+  const brio::Maze two = brio::load_maze_by_name("two-holes");
+  CHECK(two.holes().size() == 2);
+  CHECK_NEAR(two.field().x(), 0.16, 1e-12);
+  CHECK_NEAR(two.field().y(), 0.032, 1e-12);
+}
+
+void save_and_load_a_file() {
+  const auto dir = std::filesystem::temp_directory_path() / "brio_test_maze_format";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "classic copy.maze";
+  const brio::Maze classic = brio::load_maze_by_name("classic");
+  brio::save_maze(classic, file);
+  CHECK(brio::load_maze(file).def() == classic.def());
+  // a path that exists wins over a built-in name
+  CHECK(brio::load_maze_by_name(file.string()).def() == classic.def());
+  CHECK_THROWS(brio::Error, brio::load_maze_by_name("no-such-maze"));
+  CHECK_THROWS(brio::Error, brio::load_maze(dir / "missing.maze"));
+  // saving into a folder that does not exist fails and leaves nothing behind
+  CHECK_THROWS(brio::Error, brio::save_maze(classic, dir / "nope" / "x.maze"));
+  CHECK(!std::filesystem::exists(dir / "nope"));
+  // an absurdly large file is refused before it is read whole
+  const auto big = dir / "big.maze";
+  {
+    std::ofstream out(big);
+    out << header;
+    const std::string comment = "# " + std::string(1000, 'x') + "\n";
+    for (int i = 0; i < 1200; ++i) out << comment;
+  }
+  CHECK_THROWS(brio::Error, brio::load_maze(big));
+  std::filesystem::remove_all(dir);
+}
+
+void bad_inputs_are_located() {
+  // syntax and structure
+  expect_error("", 1, "empty");
+  expect_error("brio-maze 2\n", 1, "unsupported format version");
+  expect_error("maze 1\n", 1, "header");
+  expect_error(header + "wal 0 0 1 1\n", 5, "unknown keyword 'wal'");
+  expect_error(header + "wall 0.01 0.01 0.05\n", 5, "wrong number of values");
+  expect_error(header + "field 0.2 0.1\n", 5, "given twice");
+  expect_error("brio-maze 1\nname t\nstart 0.1 0.05\n", 3, "missing required line 'field");
+  // wrong types and values
+  expect_error(header + "hole 0.05 abc\n", 5, "expected a number");
+  expect_error(header + "hole 0.05 nan\n", 5, "finite");
+  expect_error(header + "hole 0.05 inf\n", 5, "finite");
+  expect_error(header + "hole 0.05 1e999\n", 5, "out of range");
+  expect_error("brio-maze 1\nname t\nfield 0 0.1\nstart 0.1 0.05\n", 3, "field");
+  expect_error("brio-maze 1\nname t\nfield -0.2 0.1\nstart 0.1 0.05\n", 3, "field");
+  expect_error(header + "hole 0.05 0.05 -0.01\n", 5, "radius");
+  expect_error(header + "wall 0.05 0.02 0.05 0.02\n", 5, "length");
+  // geometry
+  expect_error(header + "hole 0.3 0.05\n", 5, "outside");
+  expect_error(header + "wall 0.01 0.01 0.5 0.01\n", 5, "outside");
+  expect_error(header + "hole 0.1 0.05\n", 4, "start");
+  expect_error(header + "wall 0.05 0.05 0.15 0.05\n", 4, "start");
+  expect_error("brio-maze 1\nname t\nfield 20 0.1\nstart 0.1 0.05\n", 3, "field");
+  // every problem is reported, not only the first
+  try {
+    brio::parse_maze(header + "hole 0.05 abc\nwal 1\nhole 0.3 0.05\n", "bad.maze");
+    test::fail(__FILE__, __LINE__, "accepted three bad lines");
+  } catch (const brio::ParseError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("bad.maze:5:") != std::string::npos);
+    CHECK(what.find("bad.maze:6:") != std::string::npos);
+  }
+  // absurd counts stop at the limit with an error instead of allocating without bound
+  std::string many = header;
+  for (std::size_t i = 0; i <= brio::MazeLimits::max_holes; ++i) many += "hole 0.15 0.05 0.001\n";
+  try {
+    brio::parse_maze(many, "bad.maze");
+    test::fail(__FILE__, __LINE__, "accepted too many holes");
+  } catch (const brio::ParseError& e) {
+    CHECK(std::string(e.what()).find("too many holes") != std::string::npos);
+  }
+  expect_error(std::string("brio-maze 1\nname t\0x\n", 21), 1, "NUL");
+}
+
+void model_validation() {
+  brio::MazeDef d;
+  d.name = "m";
+  d.field = {0.2, 0.1};
+  d.start = {0.1, 0.05};
+  CHECK(brio::find_maze_problems(d).empty());
+  d.holes.push_back({{0.1, 0.05}, 0.01});
+  CHECK(!brio::find_maze_problems(d).empty());
+  CHECK_THROWS(brio::Error, brio::Maze{d});
+  d.holes.clear();
+  d.goal = brio::Goal{{0.5, 0.05}, 0.01};
+  CHECK_THROWS(brio::Error, brio::Maze{d});
+}
+
+}  // namespace
+
+int main() {
+  builtins_round_trip();
+  save_and_load_a_file();
+  bad_inputs_are_located();
+  model_validation();
+  return test::finish("test_maze_format");
+}
