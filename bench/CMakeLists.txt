@@ -1,1 +1,6 @@
-
+# benchmarks: not tests; their numbers go to docs/benchmarks.md
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BENCH_ODE REQUIRED IMPORTED_TARGET ode)
+add_executable(bench_physics bench_physics.cpp)
+target_link_libraries(bench_physics PRIVATE brio::brio PkgConfig::BENCH_ODE)
+brio_enable_warnings(bench_physics)

@@ -50,7 +50,9 @@ struct Simulation::Impl {
   detail::JointGroupHandle contacts;
   dBodyID board = nullptr;
   dBodyID ball = nullptr;
-  detail::GeomHandle ball_geom;
+  // collision runs in the board frame: the board's geoms never move, a probe sphere stands in for the ball, and
+  // the contacts found are turned into the world frame; the board body carries no geoms, so tilting it is cheap
+  detail::GeomHandle ball_probe;
   detail::HoledFloorShape floor_shape;
   detail::GeomHandle floor_geom;
   std::vector<detail::GeomHandle> wall_geoms;  // inner walls, then the four frame sides
@@ -82,8 +84,7 @@ struct Simulation::Impl {
     dMass mass;
     dMassSetSphere(&mass, params.ball_density, params.ball_radius);
     dBodySetMass(ball, &mass);
-    ball_geom.reset(dCreateSphere(nullptr, params.ball_radius));
-    dGeomSetBody(ball_geom.get(), ball);
+    ball_probe.reset(dCreateSphere(nullptr, params.ball_radius));
 
     // the floor: one exact geom with the maze's holes
     const double frame = maze.frame().thickness;
@@ -98,8 +99,6 @@ struct Simulation::Impl {
       floor_shape.index.insert(static_cast<int>(i), h.centre - extent, h.centre + extent);
     }
     floor_geom.reset(detail::create_holed_floor(&floor_shape));
-    dGeomSetBody(floor_geom.get(), board);
-    dGeomSetOffsetPosition(floor_geom.get(), -pivot.x(), -pivot.y(), -pivot.z());
 
     // walls and frame sides as boxes; the grid lists those within reach of a ball centred in each cell
     wall_index = detail::NearbyIndex(lo, hi, grid_cell);
@@ -107,12 +106,11 @@ struct Simulation::Impl {
       const Vec2 along = b - a;
       const double length = along.norm();
       dGeomID g = dCreateBox(nullptr, length, thickness, height);
-      dGeomSetBody(g, board);
       const Vec2 mid = (a + b) / 2.0;
-      dGeomSetOffsetPosition(g, mid.x() - pivot.x(), mid.y() - pivot.y(), height / 2.0 - pivot.z());
+      dGeomSetPosition(g, mid.x(), mid.y(), height / 2.0);
       dMatrix3 rot;
       dRFromAxisAndAngle(rot, 0.0, 0.0, 1.0, std::atan2(along.y(), along.x()));
-      dGeomSetOffsetRotation(g, rot);
+      dGeomSetRotation(g, rot);
       Vec2 box_lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
       Vec2 box_hi = -box_lo;
       for (const Vec2& c : wall_corners(Wall{a, b, thickness, height})) {
@@ -153,8 +151,8 @@ struct Simulation::Impl {
 
   Eigen::Matrix3d rotation() const { return board_rotation(mechanism, state.roll, state.pitch); }
 
-  Eigen::Vector3d to_world(const Eigen::Vector3d& board_point) const {
-    return pivot + rotation() * (board_point - pivot);
+  Eigen::Vector3d to_world(const Eigen::Matrix3d& R, const Eigen::Vector3d& board_point) const {
+    return pivot + R * (board_point - pivot);
   }
 
   // sets the board body to the state's angles and joint rates
@@ -209,7 +207,7 @@ struct Simulation::Impl {
     state.roll = state.roll_command = clamp_to_limits(mechanism.roll, roll);
     state.pitch = state.pitch_command = clamp_to_limits(mechanism.pitch, pitch);
     const Eigen::Matrix3d R = rotation();
-    state.ball_position = to_world({start.position.x(), start.position.y(), r});
+    state.ball_position = to_world(R, {start.position.x(), start.position.y(), r});
     state.ball_velocity = R * Eigen::Vector3d(start.velocity.x(), start.velocity.y(), 0.0);
     const Eigen::Vector3d up = R.col(2);
     state.ball_angular_velocity = up.cross(state.ball_velocity) / r;
@@ -217,13 +215,20 @@ struct Simulation::Impl {
     place_board();
   }
 
-  void collide_ball_with(dGeomID geom, const dSurfaceParameters& surface) {
+  // contacts of the probe (at the ball's place in the board frame) with one board geom, joined in the world frame
+  void collide_ball_with(dGeomID geom, const dSurfaceParameters& surface, const Eigen::Matrix3d& R) {
     std::array<dContactGeom, max_contacts_per_pair> found;
-    const int n = dCollide(geom, ball_geom.get(), max_contacts_per_pair, found.data(), sizeof(dContactGeom));
+    const int n = dCollide(geom, ball_probe.get(), max_contacts_per_pair, found.data(), sizeof(dContactGeom));
     for (int i = 0; i < n; ++i) {
       dContact contact{};
       contact.surface = surface;
       contact.geom = found[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d p = to_world(R, vec(contact.geom.pos));
+      const Eigen::Vector3d normal = R * vec(contact.geom.normal);
+      for (int k = 0; k < 3; ++k) {
+        contact.geom.pos[k] = p[k];
+        contact.geom.normal[k] = normal[k];
+      }
       dJointID j = dJointCreateContact(world.get(), contacts.get(), &contact);
       dJointAttach(j, board, ball);
     }
@@ -274,11 +279,13 @@ struct Simulation::Impl {
     state.pitch_rate = (pitch_next - state.pitch) / dt;
     place_board();
 
-    // contacts against the floor and the walls near the ball, in the board frame
-    const Eigen::Vector3d local = pivot + rotation().transpose() * (state.ball_position - pivot);
-    collide_ball_with(floor_geom.get(), floor_surface);
+    // contacts against the floor and the walls near the ball, found in the board frame
+    const Eigen::Matrix3d R = rotation();
+    const Eigen::Vector3d local = pivot + R.transpose() * (state.ball_position - pivot);
+    dGeomSetPosition(ball_probe.get(), local.x(), local.y(), local.z());
+    collide_ball_with(floor_geom.get(), floor_surface, R);
     for (int id : wall_index.near({local.x(), local.y()})) {
-      collide_ball_with(wall_geoms[static_cast<std::size_t>(id)].get(), wall_surface);
+      collide_ball_with(wall_geoms[static_cast<std::size_t>(id)].get(), wall_surface, R);
     }
     dWorldStep(world.get(), dt);
     dJointGroupEmpty(contacts.get());
@@ -287,7 +294,6 @@ struct Simulation::Impl {
     state.pitch = pitch_next;
     state.time = static_cast<double>(before.steps + 1) * dt;
     state.steps = before.steps + 1;
-    place_board();
     read_ball();
     detect_event();
     if (state.event == Event::unstable) {

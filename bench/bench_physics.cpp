@@ -1,0 +1,142 @@
+// Physics speed: steps per second on the classic board at a 1 ms step, against a bare ODE scene (one ball on a
+// plane with 26 boxes in a dSimpleSpace) measured in the same run, and start-up time (maze + URDF + scene).
+#include <brio/brio.hpp>
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <vector>
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+constexpr double deg = std::numbers::pi / 180.0;
+
+double seconds_since(clock_type::time_point start) {
+  return std::chrono::duration<double>(clock_type::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// the ball rolls around classic under a slowly turning tilt; a run restarts at the start after any event
+double brio_steps_per_second(const brio::Maze& maze, const brio::BoardMechanism& mech, int steps) {
+  brio::Simulation sim(maze, mech);
+  const auto start = clock_type::now();
+  for (int i = 0; i < steps; ++i) {
+    if (i % 100 == 0) {
+      const double t = i * 1e-3;
+      sim.command(2.5 * deg * std::sin(0.9 * t), 2.5 * deg * std::cos(0.7 * t));
+    }
+    if (sim.step() != brio::Event::none) sim.reset({maze.start(), {0.0, 0.0}});
+  }
+  return steps / seconds_since(start);
+}
+
+dWorldID bare_world;
+dJointGroupID bare_contacts;
+
+void bare_near(void*, dGeomID a, dGeomID b) {
+  dContact c[4];
+  const int n = dCollide(a, b, 4, &c[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    c[i].surface.mode = dContactApprox1 | dContactBounce;
+    c[i].surface.mu = 0.4;
+    c[i].surface.bounce = 0.5;
+    c[i].surface.bounce_vel = 0.005;
+    dJointAttach(dJointCreateContact(bare_world, bare_contacts, &c[i]), dGeomGetBody(a), dGeomGetBody(b));
+  }
+}
+
+// the reference: one steel ball rolling on a plane among 26 static boxes, dSimpleSpace, dWorldStep
+double bare_ode_steps_per_second(int steps) {
+  bare_world = dWorldCreate();
+  bare_contacts = dJointGroupCreate(0);
+  dWorldSetGravity(bare_world, std::sin(2.0 * deg) * 9.81, 0.0, -9.81);
+  dSpaceID space = dSimpleSpaceCreate(nullptr);
+  // static geoms collide only with the ball, never with each other
+  constexpr unsigned static_bits = 1, ball_bits = 2;
+  auto make_static = [&](dGeomID g) {
+    dGeomSetCategoryBits(g, static_bits);
+    dGeomSetCollideBits(g, ball_bits);
+  };
+  make_static(dCreatePlane(space, 0, 0, 1, 0));
+  for (int i = 0; i < 26; ++i) {
+    dGeomID box = dCreateBox(space, 0.05, 0.005, 0.012);
+    dGeomSetPosition(box, 0.02 + 0.01 * i, (i % 2 ? 0.02 : -0.02), 0.006);
+    make_static(box);
+  }
+  dBodyID ball = dBodyCreate(bare_world);
+  dMass m;
+  dMassSetSphere(&m, 7850.0, 0.00635);
+  dBodySetMass(ball, &m);
+  dGeomID sphere = dCreateSphere(space, 0.00635);
+  dGeomSetBody(sphere, ball);
+  dGeomSetCategoryBits(sphere, ball_bits);
+  dGeomSetCollideBits(sphere, static_bits);
+  dBodySetPosition(ball, 0.0, 0.0, 0.00635);
+  const auto start = clock_type::now();
+  for (int i = 0; i < steps; ++i) {
+    dSpaceCollide(space, nullptr, &bare_near);
+    dWorldStep(bare_world, 0.001);
+    dJointGroupEmpty(bare_contacts);
+    if (i % 2000 == 1999) {
+      dBodySetPosition(ball, 0.0, 0.0, 0.00635);
+      dBodySetLinearVel(ball, 0, 0, 0);
+      dBodySetAngularVel(ball, 0, 0, 0);
+    }
+  }
+  const double rate = steps / seconds_since(start);
+  dSpaceDestroy(space);
+  dJointGroupDestroy(bare_contacts);
+  dWorldDestroy(bare_world);
+  return rate;
+}
+
+double startup_seconds() {
+  const auto start = clock_type::now();
+  const brio::Maze maze = brio::load_maze_by_name("classic");
+  const brio::BoardMechanism mech = brio::load_board_mechanism(brio::default_board_urdf_path());
+  brio::Simulation sim(maze, mech);
+  sim.step();
+  return seconds_since(start);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::atoi(argv[1]) : 7;
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 200000;
+  if (repeats < 1 || steps < 1000) {
+    std::fprintf(stderr, "usage: bench_physics [REPEATS >= 1] [STEPS >= 1000]\n");
+    return 2;
+  }
+  dInitODE2(0);
+  const brio::Maze maze = brio::load_maze_by_name("classic");
+  const brio::BoardMechanism mech = brio::load_board_mechanism(brio::default_board_urdf_path());
+  std::vector<double> brio_rates, bare_rates, ratios, startups;
+  for (int r = 0; r < repeats; ++r) {
+    // interleaved, so both see the same machine load
+    const double b = brio_steps_per_second(maze, mech, steps);
+    const double o = bare_ode_steps_per_second(steps);
+    brio_rates.push_back(b);
+    bare_rates.push_back(o);
+    ratios.push_back(b / o);
+  }
+  for (int r = 0; r < 21; ++r) startups.push_back(startup_seconds());
+  std::printf("brio classic, 1 ms step:        median %.0f steps/s (min %.0f, max %.0f) over %d runs of %d steps\n",
+              median(brio_rates), *std::min_element(brio_rates.begin(), brio_rates.end()),
+              *std::max_element(brio_rates.begin(), brio_rates.end()), repeats, steps);
+  std::printf("bare ODE, ball + 26 boxes:      median %.0f steps/s\n", median(bare_rates));
+  std::printf("ratio brio / bare (same run):   median %.2f\n", median(ratios));
+  std::printf("start-up (maze + URDF + scene): median %.2f ms over %zu runs\n", 1e3 * median(startups),
+              startups.size());
+  return 0;
+}
