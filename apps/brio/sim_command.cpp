@@ -109,16 +109,16 @@ int run(const SimOptions& o) {
     std::printf("maze %s, tilt (%g, %g) deg, start (%g, %g) m\n", maze.name().c_str(), tilt[0], tilt[1], start.x(),
                 start.y());
     std::printf("after %.3f s (%llu steps): ", s.time, static_cast<unsigned long long>(s.steps));
+    const double speed = std::hypot(b.velocity.x(), b.velocity.y());
     if (s.event == Event::hole) {
-      std::printf("fell into hole %d at (%.4f, %.4f)\n", s.hole + 1, maze.holes()[static_cast<std::size_t>(s.hole)].centre.x(),
-                  maze.holes()[static_cast<std::size_t>(s.hole)].centre.y());
+      const Hole& h = maze.holes()[static_cast<std::size_t>(s.hole)];
+      std::printf("fell into hole %d at (%.4f, %.4f)\n", s.hole + 1, h.centre.x(), h.centre.y());
     } else if (s.event == Event::none) {
-      std::printf("still rolling\n");
+      std::printf(speed < 1e-4 ? "no event, the ball is at rest\n" : "no event, the ball is still rolling\n");
     } else {
       std::printf("%s\n", to_string(s.event));
     }
-    std::printf("ball at (%.4f, %.4f) m, speed %.4f m/s\n", b.position.x(), b.position.y(),
-                std::hypot(b.velocity.x(), b.velocity.y()));
+    std::printf("ball at (%.4f, %.4f) m, speed %.4f m/s\n", b.position.x(), b.position.y(), speed);
     if (tracing) std::printf("trace written to %s\n", o.trace.c_str());
   }
   return s.event == Event::unstable ? exit_failure : exit_ok;
