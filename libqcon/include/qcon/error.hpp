@@ -1,0 +1,16 @@
+#pragma once
+/// @file error.hpp  The error type libqcon throws.
+
+#include <stdexcept>
+#include <string>
+
+namespace qcon {
+
+/// Every error libqcon throws: invalid configuration, bad arguments, unreadable or malformed agent files.
+class Error : public std::runtime_error {
+public:
+  /// Wraps a complete, human-readable message (for files: "FILE:LINE: error: ...").
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace qcon

@@ -1,0 +1,105 @@
+#pragma once
+/// @file qcon_agent.hpp  Lin's QCON: Q values from small feed-forward nets trained by backprop on Q-learning targets.
+
+#include <qcon/learner.hpp>
+#include <qcon/net.hpp>
+#include <qcon/replay.hpp>
+#include <qcon/schedule.hpp>
+#include <qcon/selection.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace qcon {
+
+/// How Q values are represented.
+enum class Architecture {
+  net_per_action,  ///< one net per action, each with one output (the thesis's QCON); only the executed one learns
+  single_net       ///< one net with one output per action; only the executed action's output gets an error
+};
+
+/// The file and CLI name: "net-per-action", "single-net".
+std::string_view to_string(Architecture a) noexcept;
+/// The architecture named name, or nullopt.
+std::optional<Architecture> architecture_from_string(std::string_view name) noexcept;
+
+/// A periodically synchronised copy of the nets for the bootstrap target (Mnih et al., Nature 2015); off by default.
+struct TargetNetConfig {
+  bool enabled = false;     ///< bootstrap from the copy instead of the nets being trained
+  int sync_interval = 500;  ///< updates between copies (>= 1)
+};
+
+/// Everything that defines a QCON agent; defaults are the thesis's configuration.
+struct QconConfig {
+  int state_size = 6;                                ///< inputs of each net
+  int action_count = 4;                              ///< discrete actions
+  std::vector<int> hidden{10};                       ///< hidden layer sizes (the thesis: one layer of H = 10)
+  Activation hidden_activation = Activation::lin;    ///< Lin's f(x) = 1/(1+e^-x) - 0.5
+  Activation output_activation = Activation::linear; ///< linear output, so Q can reach the rewards +-1
+  double slope = 1.0;                                ///< logistic slope c (when an activation is logistic)
+  double init_range = 0.5;                           ///< initial weights uniform in [-init_range, init_range]
+  double learning_rate = 0.1;                        ///< backprop step eta
+  double discount = 0.9;                             ///< gamma in r + gamma max Q(s', a')
+  Architecture architecture = Architecture::net_per_action;  ///< one net per action (thesis) or one net
+  Exploration exploration = Exploration::boltzmann;  ///< action selection while learning
+  double epsilon = 0.1;                              ///< for epsilon-greedy
+  TemperatureSchedule schedule{};                    ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
+  ReplayConfig replay{};                             ///< Lin's experience replay (off)
+  TargetNetConfig target{};                          ///< target nets (off)
+  bool double_q = false;                             ///< Double Q-learning (van Hasselt et al. 2016); needs target
+
+  /// Throws qcon::Error naming the first invalid field.
+  void validate() const;
+  /// The shape of each net this configuration makes.
+  NetShape net_shape() const;
+};
+
+/// The learnt state of a QCON agent: what an agent file stores besides the config.
+struct QconState {
+  std::vector<NetParams> nets;         ///< one per action (net_per_action) or one (single_net)
+  std::vector<NetParams> target_nets;  ///< copies for the bootstrap (empty unless target nets are on)
+  long long trial = 0;                 ///< trials ended so far (the schedule's position)
+  long long updates = 0;               ///< learn() calls so far, replays included
+};
+
+/// A QCON agent: owns its nets and scratch; no allocation per act or learn call (replay aside).
+class QconAgent : public Learner {
+public:
+  /// New agent with weights drawn from a generator seeded with seed; throws qcon::Error on a bad config.
+  QconAgent(const QconConfig& config, std::uint64_t seed);
+  /// An agent from saved state; throws qcon::Error when the state does not fit the config's shapes.
+  QconAgent(const QconConfig& config, QconState state);
+
+  int state_size() const override { return config_.state_size; }
+  int action_count() const override { return config_.action_count; }
+  int explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng) override;
+  int greedy(const Eigen::Ref<const Eigen::VectorXd>& state) override;
+  double learn(const Transition& transition) override;
+  void end_trial() override;
+  double temperature() const override { return config_.schedule.temperature(state_.trial); }
+
+  /// Q(state, a) for every action (a view valid until the next call on this agent).
+  const Eigen::VectorXd& q_values(const Eigen::Ref<const Eigen::VectorXd>& state);
+  /// The configuration.
+  const QconConfig& config() const noexcept { return config_; }
+  /// Nets, schedule position and update count.
+  const QconState& state() const noexcept { return state_; }
+
+private:
+  const Eigen::VectorXd& evaluate(const std::vector<NetParams>& nets, const Eigen::Ref<const Eigen::VectorXd>& s,
+                                  Eigen::VectorXd& out);
+  double learn_one(const Transition& t);
+
+  QconConfig config_;
+  NetShape shape_;
+  QconState state_;
+  NetScratch scratch_;
+  Eigen::VectorXd q_;
+  Eigen::VectorXd q_next_;
+  Eigen::VectorXd q_online_next_;
+  LessonMemory memory_;
+};
+
+}  // namespace qcon

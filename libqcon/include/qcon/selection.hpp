@@ -1,0 +1,38 @@
+#pragma once
+/// @file selection.hpp  Choosing an action from Q values: Boltzmann (the thesis), greedy, epsilon-greedy.
+
+#include <qcon/random.hpp>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+
+namespace qcon {
+
+/// How an agent explores while it learns (evaluation is always greedy).
+enum class Exploration {
+  boltzmann,       ///< P(a) = exp(Q(a)/T) / sum_b exp(Q(b)/T) with the scheduled temperature T (the thesis)
+  epsilon_greedy,  ///< a uniformly random action with probability epsilon, else the greedy one
+  greedy           ///< always the greedy action (no exploration)
+};
+
+/// The file and CLI name: "boltzmann", "epsilon-greedy", "greedy".
+std::string_view to_string(Exploration e) noexcept;
+/// The exploration named name, or nullopt.
+std::optional<Exploration> exploration_from_string(std::string_view name) noexcept;
+
+/// Boltzmann probabilities of q at temperature T > 0 into probabilities (same size), computed as
+/// exp((Q - max Q)/T) so that a tiny T gives the greedy distribution instead of overflow.
+void boltzmann_probabilities(const Eigen::Ref<const Eigen::VectorXd>& q, double temperature,
+                             Eigen::Ref<Eigen::VectorXd> probabilities);
+
+/// Draws an action from the Boltzmann distribution of q at temperature T (one uniform draw).
+int select_boltzmann(const Eigen::Ref<const Eigen::VectorXd>& q, double temperature, Rng& rng);
+
+/// The action of highest Q; ties go to the lowest index.
+int select_greedy(const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// With probability epsilon a uniformly random action, else the greedy one.
+int select_epsilon_greedy(const Eigen::Ref<const Eigen::VectorXd>& q, double epsilon, Rng& rng);
+
+}  // namespace qcon

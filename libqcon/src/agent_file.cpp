@@ -1,0 +1,350 @@
+#include "qcon/agent_file.hpp"
+
+#include "qcon/error.hpp"
+#include "text_reader.hpp"
+
+#include <limits>
+#include <sstream>
+
+namespace qcon {
+namespace {
+
+using detail::exact;
+using detail::Line;
+using detail::TextReader;
+
+constexpr long long max_count = std::numeric_limits<int>::max();
+
+void put_matrix(std::ostringstream& out, const std::string& prefix, const Eigen::MatrixXd& m) {
+  out << prefix << " weights " << m.rows() << ' ' << m.cols();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) out << ' ' << exact(m(r, c));
+  }
+  out << '\n';
+}
+
+void put_vector(std::ostringstream& out, const std::string& prefix, const Eigen::VectorXd& v) {
+  out << prefix << " biases " << v.size();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << ' ' << exact(v[i]);
+  out << '\n';
+}
+
+void put_nets(std::ostringstream& out, const char* keyword, const std::vector<NetParams>& nets) {
+  for (std::size_t n = 0; n < nets.size(); ++n) {
+    for (std::size_t l = 0; l < nets[n].weights.size(); ++l) {
+      const std::string prefix = std::string(keyword) + ' ' + std::to_string(n) + " layer " + std::to_string(l);
+      put_matrix(out, prefix, nets[n].weights[l]);
+      put_vector(out, prefix, nets[n].biases[l]);
+    }
+  }
+}
+
+void put_agent(std::ostringstream& out, const QconAgent& agent) {
+  const QconConfig& c = agent.config();
+  out << "agent\n";
+  out << "state-size " << c.state_size << '\n';
+  out << "actions " << c.action_count << '\n';
+  out << "hidden";
+  for (int h : c.hidden) out << ' ' << h;
+  out << '\n';
+  out << "hidden-activation " << to_string(c.hidden_activation) << '\n';
+  out << "output-activation " << to_string(c.output_activation) << '\n';
+  out << "slope " << exact(c.slope) << '\n';
+  out << "init-range " << exact(c.init_range) << '\n';
+  out << "learning-rate " << exact(c.learning_rate) << '\n';
+  out << "discount " << exact(c.discount) << '\n';
+  out << "architecture " << to_string(c.architecture) << '\n';
+  out << "exploration " << to_string(c.exploration) << '\n';
+  out << "epsilon " << exact(c.epsilon) << '\n';
+  out << "schedule " << to_string(c.schedule.kind) << ' ' << exact(c.schedule.start) << ' ' << exact(c.schedule.end)
+      << ' ' << exact(c.schedule.step) << ' ' << exact(c.schedule.factor) << '\n';
+  out << "replay " << (c.replay.enabled ? "on" : "off") << ' ' << c.replay.lessons << ' ' << c.replay.passes << ' '
+      << (c.replay.backwards ? "backwards" : "forwards") << '\n';
+  out << "target " << (c.target.enabled ? "on" : "off") << ' ' << c.target.sync_interval << '\n';
+  out << "double-q " << (c.double_q ? "on" : "off") << '\n';
+  out << "trial " << agent.state().trial << '\n';
+  out << "updates " << agent.state().updates << '\n';
+  put_nets(out, "net", agent.state().nets);
+  put_nets(out, "target-net", agent.state().target_nets);
+  out << "end-agent\n";
+}
+
+std::string header(const char* kind) {
+  return "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n";
+}
+
+template <class Enum>
+Enum read_enum(TextReader& in, const char* keyword, std::optional<Enum> (*from)(std::string_view),
+               const char* expected) {
+  const Line& line = in.expect(keyword, 1);
+  const auto v = from(line.tokens[1]);
+  if (!v) in.fail(line.number, std::string(keyword) + ": unknown value '" + std::string(line.tokens[1]) +
+                                   "'; expected " + expected);
+  return *v;
+}
+
+bool read_switch(TextReader& in, const Line& line, std::size_t index, const char* what) {
+  const std::string_view t = line.tokens[index];
+  if (t == "on") return true;
+  if (t == "off") return false;
+  in.fail(line.number, std::string(what) + ": expected 'on' or 'off', got '" + std::string(t) + "'");
+}
+
+NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const NetShape& shape) {
+  NetParams p;
+  for (int l = 0; l < shape.layers(); ++l) {
+    const auto rows = shape.sizes[static_cast<std::size_t>(l) + 1];
+    const auto cols = shape.sizes[static_cast<std::size_t>(l)];
+    const std::string where = std::string(keyword) + " " + std::to_string(index) + " layer " + std::to_string(l);
+    const Line& w = in.expect(keyword);
+    if (w.tokens.size() < 6 || w.tokens[1] != std::to_string(index) || w.tokens[2] != "layer" ||
+        w.tokens[3] != std::to_string(l) || w.tokens[4] != "weights") {
+      in.fail(w.number, "expected '" + where + " weights ROWS COLS ...'");
+    }
+    const long long r = in.integer(w, 5, "rows", 1, max_count);
+    const long long c = in.integer(w, 6, "columns", 1, max_count);
+    if (r != rows || c != cols) {
+      in.fail(w.number, where + " is " + std::to_string(r) + " x " + std::to_string(c) + " but the config makes it " +
+                            std::to_string(rows) + " x " + std::to_string(cols) + " (wrong shape)");
+    }
+    if (w.tokens.size() != static_cast<std::size_t>(7 + r * c)) {
+      in.fail(w.number, where + ": expected " + std::to_string(r * c) + " weights, got " +
+                            std::to_string(w.tokens.size() - 7) + " (truncated or corrupt)");
+    }
+    Eigen::MatrixXd m(rows, cols);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      for (Eigen::Index j = 0; j < cols; ++j) {
+        m(i, j) = in.number(w, static_cast<std::size_t>(7 + i * cols + j), "a weight");
+      }
+    }
+    const Line& b = in.expect(keyword);
+    if (b.tokens.size() < 6 || b.tokens[1] != std::to_string(index) || b.tokens[3] != std::to_string(l) ||
+        b.tokens[4] != "biases") {
+      in.fail(b.number, "expected '" + where + " biases COUNT ...'");
+    }
+    const long long n = in.integer(b, 5, "bias count", 1, max_count);
+    if (n != rows || b.tokens.size() != static_cast<std::size_t>(6 + n)) {
+      in.fail(b.number, where + ": expected " + std::to_string(rows) + " biases (wrong shape, truncated or corrupt)");
+    }
+    Eigen::VectorXd v(rows);
+    for (Eigen::Index i = 0; i < rows; ++i) v[i] = in.number(b, static_cast<std::size_t>(6 + i), "a bias");
+    p.weights.push_back(std::move(m));
+    p.biases.push_back(std::move(v));
+  }
+  return p;
+}
+
+QconAgent read_agent(TextReader& in) {
+  const Line& start = in.expect("agent", 0);
+  QconConfig c;
+  c.state_size = static_cast<int>(in.integer(in.expect("state-size", 1), 1, "state-size", 1, 4096));
+  c.action_count = static_cast<int>(in.integer(in.expect("actions", 1), 1, "actions", 1, 1024));
+  const Line& hidden = in.expect("hidden");
+  if (hidden.tokens.size() > 9) in.fail(hidden.number, "at most 8 hidden layers");
+  c.hidden.clear();
+  for (std::size_t i = 1; i < hidden.tokens.size(); ++i) {
+    c.hidden.push_back(static_cast<int>(in.integer(hidden, i, "a hidden layer size", 1, 4096)));
+  }
+  c.hidden_activation = read_enum<Activation>(in, "hidden-activation", activation_from_string,
+                                              "lin, logistic, symmetric, tanh or linear");
+  c.output_activation = read_enum<Activation>(in, "output-activation", activation_from_string,
+                                              "lin, logistic, symmetric, tanh or linear");
+  c.slope = in.number(in.expect("slope", 1), 1, "slope");
+  c.init_range = in.number(in.expect("init-range", 1), 1, "init-range");
+  c.learning_rate = in.number(in.expect("learning-rate", 1), 1, "learning-rate");
+  c.discount = in.number(in.expect("discount", 1), 1, "discount");
+  c.architecture = read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action or single-net");
+  c.exploration = read_enum<Exploration>(in, "exploration", exploration_from_string,
+                                         "boltzmann, epsilon-greedy or greedy");
+  c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
+  {
+    const Line& s = in.expect("schedule", 5);
+    const auto kind = schedule_from_string(s.tokens[1]);
+    if (!kind) in.fail(s.number, "schedule: unknown kind '" + std::string(s.tokens[1]) + "'");
+    c.schedule.kind = *kind;
+    c.schedule.start = in.number(s, 2, "schedule start");
+    c.schedule.end = in.number(s, 3, "schedule end");
+    c.schedule.step = in.number(s, 4, "schedule step");
+    c.schedule.factor = in.number(s, 5, "schedule factor");
+  }
+  {
+    const Line& r = in.expect("replay", 4);
+    c.replay.enabled = read_switch(in, r, 1, "replay");
+    c.replay.lessons = static_cast<int>(in.integer(r, 2, "replay lessons", 1, 10000));
+    c.replay.passes = static_cast<int>(in.integer(r, 3, "replay passes", 1, 100));
+    if (r.tokens[4] != "backwards" && r.tokens[4] != "forwards") in.fail(r.number, "replay: expected backwards or forwards");
+    c.replay.backwards = r.tokens[4] == "backwards";
+  }
+  {
+    const Line& t = in.expect("target", 2);
+    c.target.enabled = read_switch(in, t, 1, "target");
+    c.target.sync_interval = static_cast<int>(in.integer(t, 2, "target sync interval", 1, max_count));
+  }
+  c.double_q = read_switch(in, in.expect("double-q", 1), 1, "double-q");
+  try {
+    c.validate();
+  } catch (const Error& e) {
+    in.fail(start.number, std::string("the agent's config is invalid: ") + e.what());
+  }
+  QconState state;
+  state.trial = in.integer(in.expect("trial", 1), 1, "trial", 0, std::numeric_limits<long long>::max());
+  state.updates = in.integer(in.expect("updates", 1), 1, "updates", 0, std::numeric_limits<long long>::max());
+  const NetShape shape = c.net_shape();
+  const std::size_t nets = c.architecture == Architecture::net_per_action ? static_cast<std::size_t>(c.action_count) : 1;
+  for (std::size_t n = 0; n < nets; ++n) state.nets.push_back(read_net(in, "net", n, shape));
+  if (c.target.enabled) {
+    for (std::size_t n = 0; n < nets; ++n) state.target_nets.push_back(read_net(in, "target-net", n, shape));
+  }
+  in.expect("end-agent", 0);
+  try {
+    return QconAgent(c, std::move(state));
+  } catch (const Error& e) {
+    in.fail(start.number, e.what());
+  }
+}
+
+AgentFileKind read_header(TextReader& in) {
+  const Line& h = in.expect("qcon-agent", 1);
+  if (h.tokens[1] != std::to_string(agent_format_version)) {
+    in.fail(h.number, "unsupported agent format version '" + std::string(h.tokens[1]) + "'; this build reads version " +
+                          std::to_string(agent_format_version));
+  }
+  const Line& k = in.expect("kind", 1);
+  if (k.tokens[1] == "qcon") return AgentFileKind::qcon;
+  if (k.tokens[1] == "committee") return AgentFileKind::committee;
+  in.fail(k.number, "kind: expected 'qcon' or 'committee', got '" + std::string(k.tokens[1]) + "'");
+}
+
+void expect_end(TextReader& in) {
+  in.expect("end", 0);
+  if (!in.at_end()) in.fail_here("unexpected text after 'end'");
+}
+
+Eigen::VectorXd read_values(TextReader& in, const char* keyword, std::size_t count) {
+  const Line& line = in.expect(keyword, static_cast<int>(count));
+  Eigen::VectorXd v(static_cast<Eigen::Index>(count));
+  for (std::size_t i = 0; i < count; ++i) v[static_cast<Eigen::Index>(i)] = in.number(line, i + 1, keyword);
+  return v;
+}
+
+}  // namespace
+
+std::string format_agent(const QconAgent& agent) {
+  std::ostringstream out;
+  out << header("qcon");
+  put_agent(out, agent);
+  out << "end\n";
+  return out.str();
+}
+
+std::string format_committee(const Committee& committee) {
+  std::ostringstream out;
+  out << header("committee");
+  out << "agents " << committee.agents().size() << '\n';
+  out << "fallback " << committee.fallback() << '\n';
+  for (const Region& r : committee.regions()) {
+    out << "region " << r.name << ' ' << (r.kind == RegionKind::box ? "box" : "polygon") << ' ' << r.priority << '\n';
+    out << "dims";
+    for (int d : r.dims) out << ' ' << d;
+    out << '\n';
+    if (r.kind == RegionKind::box) {
+      out << "lo";
+      for (Eigen::Index i = 0; i < r.lo.size(); ++i) out << ' ' << exact(r.lo[i]);
+      out << "\nhi";
+      for (Eigen::Index i = 0; i < r.hi.size(); ++i) out << ' ' << exact(r.hi[i]);
+      out << '\n';
+    } else {
+      out << "vertices " << r.vertices.size();
+      for (const auto& v : r.vertices) out << ' ' << exact(v.x()) << ' ' << exact(v.y());
+      out << '\n';
+    }
+  }
+  for (const QconAgent& a : committee.agents()) put_agent(out, a);
+  out << "end\n";
+  return out.str();
+}
+
+AgentFileKind agent_file_kind(std::string_view text, const std::string& source) {
+  TextReader in(text, source);
+  return read_header(in);
+}
+
+QconAgent parse_agent(std::string_view text, const std::string& source) {
+  TextReader in(text, source);
+  if (read_header(in) != AgentFileKind::qcon) in.fail(in.last().number, "the file holds a committee, not one agent");
+  QconAgent agent = read_agent(in);
+  expect_end(in);
+  return agent;
+}
+
+Committee parse_committee(std::string_view text, const std::string& source) {
+  TextReader in(text, source);
+  if (read_header(in) != AgentFileKind::committee) in.fail(in.last().number, "the file holds one agent, not a committee");
+  const long long count = in.integer(in.expect("agents", 1), 1, "agents", 1, 100000);
+  const Line& fallback_line = in.expect("fallback", 1);
+  const int fallback = static_cast<int>(in.integer(fallback_line, 1, "fallback", -1, count - 1));
+  std::vector<Region> regions;
+  for (long long i = 0; i < count; ++i) {
+    const Line& head = in.expect("region", 3);
+    Region r;
+    r.name = std::string(head.tokens[1]);
+    if (head.tokens[2] == "box") {
+      r.kind = RegionKind::box;
+    } else if (head.tokens[2] == "polygon") {
+      r.kind = RegionKind::polygon;
+    } else {
+      in.fail(head.number, "region kind: expected 'box' or 'polygon', got '" + std::string(head.tokens[2]) + "'");
+    }
+    r.priority = static_cast<int>(in.integer(head, 3, "priority", -1000000, 1000000));
+    const Line& dims = in.expect("dims");
+    if (dims.tokens.size() < 2 || dims.tokens.size() > 4097) in.fail(dims.number, "dims: expected 1 to 4096 indices");
+    for (std::size_t k = 1; k < dims.tokens.size(); ++k) {
+      r.dims.push_back(static_cast<int>(in.integer(dims, k, "a dimension", 0, 4095)));
+    }
+    if (r.kind == RegionKind::box) {
+      r.lo = read_values(in, "lo", r.dims.size());
+      r.hi = read_values(in, "hi", r.dims.size());
+    } else {
+      const Line& v = in.expect("vertices");
+      const long long n = in.integer(v, 1, "vertex count", 3, 100000);
+      if (v.tokens.size() != static_cast<std::size_t>(2 + 2 * n)) {
+        in.fail(v.number, "vertices: expected " + std::to_string(2 * n) + " coordinates");
+      }
+      for (long long k = 0; k < n; ++k) {
+        const auto at = static_cast<std::size_t>(2 + 2 * k);
+        r.vertices.emplace_back(in.number(v, at, "a vertex x"), in.number(v, at + 1, "a vertex y"));
+      }
+    }
+    regions.push_back(std::move(r));
+  }
+  std::vector<QconAgent> agents;
+  for (long long i = 0; i < count; ++i) agents.push_back(read_agent(in));
+  expect_end(in);
+  try {
+    return Committee(std::move(agents), std::move(regions), fallback);
+  } catch (const Error& e) {
+    in.fail(fallback_line.number, e.what());
+  }
+}
+
+void save_agent(const QconAgent& agent, const std::filesystem::path& path) {
+  detail::write_atomically(path, format_agent(agent));
+}
+
+void save_committee(const Committee& committee, const std::filesystem::path& path) {
+  detail::write_atomically(path, format_committee(committee));
+}
+
+QconAgent load_agent(const std::filesystem::path& path) {
+  return parse_agent(detail::read_bounded(path, max_agent_file_bytes), path.string());
+}
+
+Committee load_committee(const std::filesystem::path& path) {
+  return parse_committee(detail::read_bounded(path, max_agent_file_bytes), path.string());
+}
+
+AgentFileKind load_agent_file_kind(const std::filesystem::path& path) {
+  return agent_file_kind(detail::read_bounded(path, max_agent_file_bytes), path.string());
+}
+
+}  // namespace qcon

@@ -1,0 +1,208 @@
+#include "qcon/qcon_agent.hpp"
+
+#include "qcon/error.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace qcon {
+
+std::string_view to_string(Architecture a) noexcept {
+  return a == Architecture::net_per_action ? "net-per-action" : "single-net";
+}
+
+std::optional<Architecture> architecture_from_string(std::string_view name) noexcept {
+  if (name == "net-per-action") return Architecture::net_per_action;
+  if (name == "single-net") return Architecture::single_net;
+  return std::nullopt;
+}
+
+void QconConfig::validate() const {
+  if (state_size < 1 || state_size > 4096) throw Error("qcon config: state_size must be 1 to 4096");
+  if (action_count < 1 || action_count > 1024) throw Error("qcon config: action_count must be 1 to 1024");
+  if (hidden.size() > 8) throw Error("qcon config: at most 8 hidden layers");
+  for (int h : hidden) {
+    if (h < 1 || h > 4096) throw Error("qcon config: hidden layer sizes must be 1 to 4096");
+  }
+  if (!std::isfinite(slope) || slope <= 0.0) throw Error("qcon config: slope must be > 0");
+  if (!std::isfinite(init_range) || init_range < 0.0 || init_range > 100.0) {
+    throw Error("qcon config: init_range must be in [0, 100]");
+  }
+  if (!std::isfinite(learning_rate) || learning_rate <= 0.0 || learning_rate > 100.0) {
+    throw Error("qcon config: learning_rate must be in (0, 100]");
+  }
+  if (!std::isfinite(discount) || discount < 0.0 || discount > 1.0) throw Error("qcon config: discount must be in [0, 1]");
+  if (!std::isfinite(epsilon) || epsilon < 0.0 || epsilon > 1.0) throw Error("qcon config: epsilon must be in [0, 1]");
+  schedule.validate();
+  replay.validate();
+  if (target.sync_interval < 1) throw Error("qcon config: target sync_interval must be >= 1");
+  if (double_q && !target.enabled) throw Error("qcon config: double Q-learning needs target nets (target.enabled)");
+}
+
+NetShape QconConfig::net_shape() const {
+  NetShape s;
+  s.sizes.clear();
+  s.sizes.push_back(state_size);
+  for (int h : hidden) s.sizes.push_back(h);
+  s.sizes.push_back(architecture == Architecture::net_per_action ? 1 : action_count);
+  s.hidden = hidden_activation;
+  s.output = output_activation;
+  s.slope = slope;
+  return s;
+}
+
+namespace {
+
+const QconConfig& validated(const QconConfig& c) {
+  c.validate();
+  return c;
+}
+
+std::size_t net_count(const QconConfig& c) {
+  return c.architecture == Architecture::net_per_action ? static_cast<std::size_t>(c.action_count) : 1;
+}
+
+void check_shape(const NetShape& shape, const NetParams& p, const std::string& what) {
+  const bool layers_ok = static_cast<int>(p.weights.size()) == shape.layers() && p.biases.size() == p.weights.size();
+  bool ok = layers_ok;
+  for (std::size_t l = 0; ok && l < p.weights.size(); ++l) {
+    ok = p.weights[l].rows() == shape.sizes[l + 1] && p.weights[l].cols() == shape.sizes[l] &&
+         p.biases[l].size() == shape.sizes[l + 1] && p.weights[l].allFinite() && p.biases[l].allFinite();
+  }
+  if (!ok) throw Error(what + " does not have the configured shape (or holds non-finite weights)");
+}
+
+}  // namespace
+
+QconAgent::QconAgent(const QconConfig& config, std::uint64_t seed)
+    : config_(validated(config)),
+      shape_(config_.net_shape()),
+      scratch_(shape_),
+      q_(config_.action_count),
+      q_next_(config_.action_count),
+      q_online_next_(config_.action_count),
+      memory_(config_.replay.lessons) {
+  Rng rng(seed);
+  for (std::size_t i = 0; i < net_count(config_); ++i) {
+    state_.nets.push_back(random_params(shape_, config_.init_range, rng));
+  }
+  if (config_.target.enabled) state_.target_nets = state_.nets;
+}
+
+QconAgent::QconAgent(const QconConfig& config, QconState state)
+    : config_(validated(config)),
+      shape_(config_.net_shape()),
+      state_(std::move(state)),
+      scratch_(shape_),
+      q_(config_.action_count),
+      q_next_(config_.action_count),
+      q_online_next_(config_.action_count),
+      memory_(config_.replay.lessons) {
+  if (state_.nets.size() != net_count(config_)) {
+    throw Error("qcon agent: expected " + std::to_string(net_count(config_)) + " nets, got " +
+                std::to_string(state_.nets.size()));
+  }
+  for (std::size_t i = 0; i < state_.nets.size(); ++i) check_shape(shape_, state_.nets[i], "net " + std::to_string(i));
+  if (config_.target.enabled) {
+    if (state_.target_nets.size() != state_.nets.size()) throw Error("qcon agent: target nets missing");
+    for (std::size_t i = 0; i < state_.target_nets.size(); ++i) {
+      check_shape(shape_, state_.target_nets[i], "target net " + std::to_string(i));
+    }
+  } else if (!state_.target_nets.empty()) {
+    throw Error("qcon agent: target nets given but target nets are off in the config");
+  }
+  if (state_.trial < 0 || state_.updates < 0) throw Error("qcon agent: trial and update counts must be >= 0");
+}
+
+const Eigen::VectorXd& QconAgent::evaluate(const std::vector<NetParams>& nets,
+                                           const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::VectorXd& out) {
+  if (s.size() != config_.state_size) {
+    throw Error("qcon agent: expected a state of " + std::to_string(config_.state_size) + " values, got " +
+                std::to_string(s.size()));
+  }
+  if (config_.architecture == Architecture::net_per_action) {
+    for (std::size_t a = 0; a < nets.size(); ++a) out[static_cast<Eigen::Index>(a)] = forward(shape_, nets[a], s, scratch_)[0];
+  } else {
+    out = forward(shape_, nets[0], s, scratch_);
+  }
+  return out;
+}
+
+const Eigen::VectorXd& QconAgent::q_values(const Eigen::Ref<const Eigen::VectorXd>& state) {
+  return evaluate(state_.nets, state, q_);
+}
+
+int QconAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng) {
+  const Eigen::VectorXd& q = q_values(state);
+  switch (config_.exploration) {
+    case Exploration::boltzmann: return select_boltzmann(q, temperature(), rng);
+    case Exploration::epsilon_greedy: return select_epsilon_greedy(q, config_.epsilon, rng);
+    case Exploration::greedy: return select_greedy(q);
+  }
+  return select_greedy(q);
+}
+
+int QconAgent::greedy(const Eigen::Ref<const Eigen::VectorXd>& state) { return select_greedy(q_values(state)); }
+
+double QconAgent::learn_one(const Transition& t) {
+  if (t.action < 0 || t.action >= config_.action_count) {
+    throw Error("qcon agent: action " + std::to_string(t.action) + " is out of range");
+  }
+  if (!std::isfinite(t.reward)) throw Error("qcon agent: reward must be finite");
+  // the Q-learning target: r on a terminal step, else r + gamma * max_a' Q(s', a')
+  double target = t.reward;
+  if (!t.terminal) {
+    const std::vector<NetParams>& bootstrap = config_.target.enabled ? state_.target_nets : state_.nets;
+    const Eigen::VectorXd& next = evaluate(bootstrap, t.next_state, q_next_);
+    double future = 0.0;
+    if (config_.double_q) {
+      // the online nets choose a', the target nets value it
+      future = next[select_greedy(evaluate(state_.nets, t.next_state, q_online_next_))];
+    } else {
+      future = next.maxCoeff();
+    }
+    target += config_.discount * future;
+  }
+  double before = 0.0;
+  if (config_.architecture == Architecture::net_per_action) {
+    before = train_sample(shape_, state_.nets[static_cast<std::size_t>(t.action)], t.state, 0, target,
+                          config_.learning_rate, scratch_);
+  } else {
+    before = train_sample(shape_, state_.nets[0], t.state, t.action, target, config_.learning_rate, scratch_);
+  }
+  ++state_.updates;
+  if (config_.target.enabled && state_.updates % config_.target.sync_interval == 0) {
+    for (std::size_t i = 0; i < state_.nets.size(); ++i) {
+      for (std::size_t l = 0; l < state_.nets[i].weights.size(); ++l) {
+        state_.target_nets[i].weights[l] = state_.nets[i].weights[l];
+        state_.target_nets[i].biases[l] = state_.nets[i].biases[l];
+      }
+    }
+  }
+  return target - before;
+}
+
+double QconAgent::learn(const Transition& transition) {
+  const double td = learn_one(transition);
+  if (config_.replay.enabled) memory_.record(transition);
+  return td;
+}
+
+void QconAgent::end_trial() {
+  ++state_.trial;
+  if (!config_.replay.enabled) return;
+  memory_.close_lesson();
+  for (int pass = 0; pass < config_.replay.passes; ++pass) {
+    // newest lesson first; within a lesson from its last step back to its first (Lin 1992)
+    const auto& lessons = memory_.lessons();
+    for (auto lesson = lessons.rbegin(); lesson != lessons.rend(); ++lesson) {
+      if (config_.replay.backwards) {
+        for (auto t = lesson->rbegin(); t != lesson->rend(); ++t) learn_one(*t);
+      } else {
+        for (const Transition& t : *lesson) learn_one(t);
+      }
+    }
+  }
+}
+
+}  // namespace qcon
