@@ -23,3 +23,16 @@ add_test(NAME test_brio_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libbrio
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer/brio)
 set_tests_properties(test_brio_consumer PROPERTIES TIMEOUT 600)
+
+# libqcon tests link qcon alone (never brio); the examples folder holds their shared environments
+function(qcon_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE qcon::qcon)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  brio_enable_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+qcon_add_test(test_net)
+qcon_add_test(test_qlearning)

@@ -1,0 +1,222 @@
+// Nets: backprop gradients against central finite differences, XOR, a 1-D regression, no allocation per call.
+#include "check.hpp"
+
+#include <qcon/qcon.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <numbers>
+#include <vector>
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+// counts every allocation; the replaced operators pair malloc with free, which g++ cannot see through
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n) {
+  ++allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using qcon::Activation;
+
+double loss(const qcon::NetShape& shape, const qcon::NetParams& p, const Eigen::VectorXd& x, const Eigen::VectorXd& t,
+            qcon::NetScratch& scratch) {
+  return 0.5 * (t - qcon::forward(shape, p, x, scratch)).squaredNorm();
+}
+
+// the descent direction from backprop equals -dE/dw by central differences, for every parameter
+void gradients_match_finite_differences() {
+  const std::vector<std::vector<int>> shapes{{3, 5, 1}, {6, 10, 1}, {4, 7, 5, 3}, {2, 1}};
+  const Activation all[] = {Activation::lin, Activation::logistic, Activation::symmetric, Activation::tanh,
+                            Activation::linear};
+  qcon::Rng rng(7);
+  double worst = 0.0;
+  int checked = 0;
+  for (const auto& sizes : shapes) {
+    for (Activation hidden : all) {
+      for (Activation output : all) {
+        qcon::NetShape shape;
+        shape.sizes = sizes;
+        shape.hidden = hidden;
+        shape.output = output;
+        shape.slope = 1.7;
+        qcon::NetParams p = qcon::random_params(shape, 0.8, rng);
+        qcon::NetScratch scratch(shape);
+        Eigen::VectorXd x(shape.inputs()), t(shape.outputs());
+        for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = rng.uniform(-1.0, 1.0);
+        for (Eigen::Index i = 0; i < t.size(); ++i) t[i] = rng.uniform(-0.4, 0.4);
+        const Eigen::VectorXd y = qcon::forward(shape, p, x, scratch);
+        qcon::backpropagate(shape, p, t - y, scratch);
+        qcon::NetParams direction = qcon::zero_params(shape);
+        qcon::accumulate_descent(shape, scratch, direction);
+        auto check = [&](double& w, double analytic) {
+          // fourth-order central difference: truncation O(h^4), rounding about 1e-16 / h
+          const double h = 1e-4;
+          const double saved = w;
+          auto at = [&](double v) {
+            w = v;
+            return loss(shape, p, x, t, scratch);
+          };
+          const double numeric = -(-at(saved + 2 * h) + 8 * at(saved + h) - 8 * at(saved - h) + at(saved - 2 * h)) /
+                                 (12.0 * h);
+          w = saved;
+          // relative to the gradient's size, or to 1e-3 for smaller gradients, where rounding dominates
+          const double scale = std::max({std::abs(numeric), std::abs(analytic), 1e-3});
+          const double err = std::abs(numeric - analytic) / scale;
+          worst = std::max(worst, err);
+          ++checked;
+          if (!(err < 1e-6)) {
+            test::fail(__FILE__, __LINE__, "gradient mismatch: numeric " + std::to_string(numeric) + ", backprop " +
+                                               std::to_string(analytic));
+          }
+        };
+        for (std::size_t l = 0; l < p.weights.size(); ++l) {
+          for (Eigen::Index i = 0; i < p.weights[l].size(); ++i) check(p.weights[l].data()[i], direction.weights[l].data()[i]);
+          for (Eigen::Index i = 0; i < p.biases[l].size(); ++i) check(p.biases[l][i], direction.biases[l][i]);
+        }
+      }
+    }
+  }
+  std::printf("gradients: %d parameters checked, worst relative difference %.2g\n", checked, worst);
+}
+
+// the activations are the stated formulas
+void activations_are_the_formulas() {
+  for (double x : {-3.0, -0.5, 0.0, 0.7, 4.0}) {
+    CHECK_NEAR(qcon::activate(Activation::lin, x, 1.0), 1.0 / (1.0 + std::exp(-x)) - 0.5, 1e-15);
+    CHECK_NEAR(qcon::activate(Activation::logistic, x, 2.0), 1.0 / (1.0 + std::exp(-2.0 * x)), 1e-15);
+    CHECK_NEAR(qcon::activate(Activation::symmetric, x, 1.0), (1.0 - std::exp(-x)) / (1.0 + std::exp(-x)), 1e-15);
+    CHECK_NEAR(qcon::activate(Activation::tanh, x, 1.0), std::tanh(x), 1e-15);
+    CHECK_NEAR(qcon::activate(Activation::linear, x, 1.0), x, 0.0);
+  }
+  // the net uses the same functions as the scalar ones
+  qcon::NetShape shape;
+  shape.sizes = {1, 1};
+  shape.output = Activation::lin;
+  qcon::NetParams p = qcon::zero_params(shape);
+  p.weights[0](0, 0) = 1.0;
+  qcon::NetScratch scratch(shape);
+  Eigen::VectorXd x(1);
+  x << 0.3;
+  CHECK_NEAR(qcon::forward(shape, p, x, scratch)[0], qcon::activate(Activation::lin, 0.3, 1.0), 1e-15);
+}
+
+// online backprop (Algorithm 1) learns XOR with Lin's units
+void learns_xor() {
+  qcon::NetShape shape;
+  shape.sizes = {2, 4, 1};
+  shape.hidden = Activation::tanh;
+  shape.output = Activation::lin;
+  const double inputs[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+  const double targets[4] = {-0.4, 0.4, 0.4, -0.4};
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    qcon::Rng rng(seed);
+    qcon::NetParams p = qcon::random_params(shape, 0.5, rng);
+    qcon::NetScratch scratch(shape);
+    Eigen::VectorXd x(2);
+    for (int epoch = 0; epoch < 5000; ++epoch) {
+      for (int k = 0; k < 4; ++k) {
+        x << inputs[k][0], inputs[k][1];
+        qcon::train_sample(shape, p, x, 0, targets[k], 0.5, scratch);
+      }
+    }
+    double worst = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      x << inputs[k][0], inputs[k][1];
+      worst = std::max(worst, std::abs(qcon::forward(shape, p, x, scratch)[0] - targets[k]));
+    }
+    if (worst < 0.1) ++solved;
+  }
+  std::printf("xor: solved from %d of 5 seeds\n", solved);
+  CHECK(solved >= 4);
+}
+
+// a 1-D regression of sin(pi x) on [-1, 1] converges: the error falls by two orders of magnitude
+void regression_converges() {
+  qcon::NetShape shape;
+  shape.sizes = {1, 10, 1};
+  shape.hidden = Activation::lin;
+  shape.output = Activation::linear;
+  qcon::Rng rng(3);
+  qcon::NetParams p = qcon::random_params(shape, 0.5, rng);
+  qcon::NetScratch scratch(shape);
+  Eigen::VectorXd x(1);
+  auto mse = [&] {
+    double s = 0.0;
+    for (int i = 0; i <= 100; ++i) {
+      x << -1.0 + 0.02 * i;
+      const double e = qcon::forward(shape, p, x, scratch)[0] - std::sin(std::numbers::pi * x[0]);
+      s += e * e;
+    }
+    return s / 101.0;
+  };
+  const double before = mse();
+  for (int i = 0; i < 400000; ++i) {
+    x << rng.uniform(-1.0, 1.0);
+    qcon::train_sample(shape, p, x, 0, std::sin(std::numbers::pi * x[0]), 0.05, scratch);
+  }
+  const double after = mse();
+  std::printf("regression: mean squared error %.3g before, %.3g after\n", before, after);
+  CHECK(after < 0.01 * before);
+  CHECK(after < 0.005);
+}
+
+void no_allocation_per_call() {
+  qcon::NetShape shape;
+  shape.sizes = {6, 10, 1};
+  qcon::Rng rng(1);
+  qcon::NetParams p = qcon::random_params(shape, 0.5, rng);
+  qcon::NetScratch scratch(shape);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(6, 0.1);
+  const long before = allocations.load();
+  for (int i = 0; i < 1000; ++i) qcon::train_sample(shape, p, x, 0, 0.3, 0.1, scratch);
+  CHECK(allocations.load() == before);
+
+  qcon::QconConfig c;
+  qcon::QconAgent agent(c, 5);
+  qcon::Transition t;
+  t.state = Eigen::VectorXd::Constant(6, 0.2);
+  t.next_state = Eigen::VectorXd::Constant(6, -0.1);
+  t.action = 2;
+  const long agent_before = allocations.load();
+  for (int i = 0; i < 1000; ++i) {
+    agent.learn(t);
+    t.action = agent.explore(t.state, rng);
+  }
+  CHECK(allocations.load() == agent_before);
+}
+
+void same_seed_same_weights() {
+  qcon::NetShape shape;
+  qcon::Rng a(42), b(42), c(43);
+  CHECK(qcon::random_params(shape, 0.5, a) == qcon::random_params(shape, 0.5, b));
+  CHECK(!(qcon::random_params(shape, 0.5, a) == qcon::random_params(shape, 0.5, c)));
+  qcon::Rng r(9);
+  const qcon::NetParams p = qcon::random_params(shape, 0.25, r);
+  for (const auto& w : p.weights) CHECK(w.cwiseAbs().maxCoeff() <= 0.25);
+  CHECK_THROWS(qcon::Error, qcon::NetShape{{3}}.validate());
+  CHECK_THROWS(qcon::Error, (qcon::NetShape{{3, 0, 1}}.validate()));
+}
+
+}  // namespace
+
+int main() {
+  gradients_match_finite_differences();
+  activations_are_the_formulas();
+  learns_xor();
+  regression_converges();
+  no_allocation_per_call();
+  same_seed_same_weights();
+  return test::finish("test_net");
+}

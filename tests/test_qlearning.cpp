@@ -1,0 +1,268 @@
+// Q-learning against the thesis: the small maze MDP (value iteration and tabular Q-learning reach the analytic
+// values), Boltzmann selection frequencies, temperature schedules, a QCON learning a continuous task, the trainer.
+#include "check.hpp"
+#include "plane_environment.hpp"
+
+#include <qcon/qcon.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+// the thesis's 2x3 maze (chapter 3, Fig 3.5) as we read it: rows 0 (top) and 1, columns 0..2; the hole at (0,1)
+// gives -1, the goal at (0,2) gives +1, both end the trial; a wall separates (0,0) from (0,1); moves into a wall
+// or off the board leave the agent in place with reward 0. Actions: 0 left, 1 right, 2 up, 3 down.
+constexpr int cols = 3;
+int cell(int r, int c) { return r * cols + c; }
+const int hole = cell(0, 1), goal = cell(0, 2);
+
+qcon::FiniteMdp small_maze() {
+  qcon::FiniteMdp mdp(6, 4);
+  const int dr[4] = {0, 0, -1, 1}, dc[4] = {-1, 1, 0, 0};
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const int s = cell(r, c);
+      for (int a = 0; a < 4; ++a) {
+        if (s == hole || s == goal) {
+          mdp.set(s, a, {{1.0, s, 0.0, true}});  // terminal cells: nothing more happens
+          continue;
+        }
+        int nr = r + dr[a], nc = c + dc[a];
+        const bool off = nr < 0 || nr > 1 || nc < 0 || nc >= cols;
+        const bool wall = (s == cell(0, 0) && a == 1);
+        if (off || wall) {
+          nr = r;
+          nc = c;
+        }
+        const int n = cell(nr, nc);
+        mdp.set(s, a, {{1.0, n, n == hole ? -1.0 : n == goal ? 1.0 : 0.0, n == hole || n == goal}});
+      }
+    }
+  }
+  return mdp;
+}
+
+// V*: the goal is reached by the shortest path that avoids the hole; the reward +1 comes on the last step
+Eigen::VectorXd analytic_values(double g) {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+  v[cell(1, 2)] = 1.0;        // up into the goal
+  v[cell(1, 1)] = g;          // right, up (up would fall into the hole: -1 < g)
+  v[cell(1, 0)] = g * g;      // right, right, up
+  v[cell(0, 0)] = g * g * g;  // down, right, right, up (right is walled)
+  return v;
+}
+
+void small_maze_values() {
+  const double g = 0.9;
+  const qcon::FiniteMdp mdp = small_maze();
+  const Eigen::VectorXd v = qcon::value_iteration(mdp, g);
+  const Eigen::VectorXd expected = analytic_values(g);
+  std::printf("small maze: V* = [%g %g %g; %g %g %g], analytic V*(start) = g^2 = %g\n", v[0], v[1], v[2], v[3], v[4],
+              v[5], g * g);
+  CHECK((v - expected).cwiseAbs().maxCoeff() < 1e-10);
+
+  // the analytic Q*: r + g V*(s') from each move
+  const Eigen::MatrixXd q_star = qcon::q_from_values(mdp, expected, g);
+  CHECK_NEAR(q_star(cell(1, 1), 2), -1.0, 1e-15);  // up from (1,1) falls into the hole
+  CHECK_NEAR(q_star(cell(1, 1), 1), 1.0 * g, 1e-15);
+  CHECK_NEAR(q_star(cell(0, 0), 1), g * g * g * g, 1e-15);  // bumping the wall costs a step
+
+  // tabular Q-learning with uniformly random actions from random starts converges to Q*
+  qcon::TabularQ learner(6, 4, 0.5, g);
+  qcon::Rng rng(11);
+  const int starts[4] = {cell(0, 0), cell(1, 0), cell(1, 1), cell(1, 2)};
+  for (int trial = 0; trial < 20000; ++trial) {
+    int s = starts[rng.below(4)];
+    for (int k = 0; k < 100; ++k) {
+      const int a = static_cast<int>(rng.below(4));
+      const qcon::MdpOutcome& o = mdp.sample(s, a, rng);
+      learner.update(s, a, o.reward, o.next_state, o.terminal);
+      if (o.terminal) break;
+      s = o.next_state;
+    }
+  }
+  double worst = 0.0;
+  for (int s : starts) worst = std::max(worst, (learner.table().row(s) - q_star.row(s)).cwiseAbs().maxCoeff());
+  std::printf("small maze: tabular Q-learning, largest |Q - Q*| over the live cells = %.2g\n", worst);
+  CHECK(worst < 1e-9);
+}
+
+void boltzmann_frequencies() {
+  const Eigen::Vector4d q(0.1, 0.5, -0.2, 0.3);
+  const double T = 0.3;
+  Eigen::Vector4d p;
+  qcon::boltzmann_probabilities(q, T, p);
+  // the formula, written out
+  double z = 0.0;
+  for (int i = 0; i < 4; ++i) z += std::exp(q[i] / T);
+  for (int i = 0; i < 4; ++i) CHECK_NEAR(p[i], std::exp(q[i] / T) / z, 1e-15);
+  qcon::Rng rng(2024);
+  Eigen::Vector4d counts = Eigen::Vector4d::Zero();
+  const int draws = 100000;
+  for (int k = 0; k < draws; ++k) counts[qcon::select_boltzmann(q, T, rng)] += 1.0;
+  const Eigen::Vector4d f = counts / draws;
+  std::printf("boltzmann: p = [%.4f %.4f %.4f %.4f], frequencies over 100k = [%.4f %.4f %.4f %.4f]\n", p[0], p[1],
+              p[2], p[3], f[0], f[1], f[2], f[3]);
+  for (int i = 0; i < 4; ++i) CHECK(std::abs(f[i] - p[i]) <= 0.01 * p[i] + 1e-3);
+
+  // tiny temperatures and huge values neither overflow nor divide by zero: the greedy action gets everything
+  qcon::boltzmann_probabilities(q, 1e-300, p);
+  CHECK(p[1] == 1.0 && p[0] < 1e-300 && p.allFinite());
+  const Eigen::Vector2d big(1e300, -1e300);
+  Eigen::Vector2d pb;
+  qcon::boltzmann_probabilities(big, 1.0, pb);
+  CHECK(pb[0] == 1.0 && pb.allFinite());
+  for (int k = 0; k < 100; ++k) CHECK(qcon::select_boltzmann(q, 1e-300, rng) == 1);
+  CHECK_THROWS(qcon::Error, qcon::select_boltzmann(q, 0.0, rng));
+  // epsilon-greedy: epsilon 0 is greedy, epsilon 1 uniform
+  for (int k = 0; k < 100; ++k) CHECK(qcon::select_epsilon_greedy(q, 0.0, rng) == 1);
+  counts.setZero();
+  for (int k = 0; k < draws; ++k) counts[qcon::select_epsilon_greedy(q, 1.0, rng)] += 1.0;
+  for (int i = 0; i < 4; ++i) CHECK_NEAR(counts[i] / draws, 0.25, 0.01);
+}
+
+void schedules() {
+  qcon::TemperatureSchedule linear;  // the thesis: 1 down to 0.0002 by 0.001 per trial
+  CHECK_NEAR(linear.temperature(0), 1.0, 1e-15);
+  CHECK_NEAR(linear.temperature(500), 0.5, 1e-12);
+  CHECK_NEAR(linear.temperature(999), 0.001, 1e-12);
+  CHECK_NEAR(linear.temperature(1000), 0.0002, 1e-15);
+  CHECK_NEAR(linear.temperature(100000), 0.0002, 1e-15);
+  qcon::TemperatureSchedule e;
+  e.kind = qcon::ScheduleKind::exponential;
+  e.factor = 0.99;
+  CHECK_NEAR(e.temperature(100), std::pow(0.99, 100), 1e-12);
+  CHECK_NEAR(e.temperature(1000000), 0.0002, 1e-15);
+  qcon::TemperatureSchedule c;
+  c.kind = qcon::ScheduleKind::constant;
+  c.start = 0.3;
+  CHECK_NEAR(c.temperature(12345), 0.3, 0.0);
+  qcon::TemperatureSchedule bad;
+  bad.end = 2.0;
+  CHECK_THROWS(qcon::Error, bad.validate());
+}
+
+qcon::QconConfig plane_config() {
+  qcon::QconConfig c;
+  c.state_size = 2;
+  c.action_count = 4;
+  c.hidden_activation = qcon::Activation::tanh;
+  c.learning_rate = 0.1;
+  c.discount = 0.9;
+  c.schedule.step = 2.0 / 20000;  // annealed to the floor over the first half of the trials
+  return c;
+}
+
+double goal_fraction(const qcon::EvaluationInfo& e) {
+  const auto it = e.reasons.find(examples::PlaneEnvironment::reason_goal);
+  return it == e.reasons.end() ? 0.0 : static_cast<double>(it->second) / e.trials;
+}
+
+// a QCON learns the plane task: from random starts the greedy policy reaches the goal past the hole
+void qcon_learns_a_continuous_task() {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    examples::PlaneEnvironment env;
+    qcon::QconAgent agent(plane_config(), seed);
+    qcon::Rng before_rng(99);
+    const double untrained = goal_fraction(qcon::evaluate(env, agent, 100, 50, before_rng));
+    qcon::TrainerConfig t;
+    t.trials = 20000;
+    t.max_steps = 50;
+    t.evaluate_every = 0;
+    t.seed = seed;
+    qcon::train(env, agent, t);
+    qcon::Rng after_rng(99);
+    const double trained = goal_fraction(qcon::evaluate(env, agent, 100, 50, after_rng));
+    std::printf("plane task, seed %llu: greedy reaches the goal from %.0f %% of 100 starts untrained, %.0f %% after "
+                "20000 trials\n",
+                static_cast<unsigned long long>(seed), 100 * untrained, 100 * trained);
+    CHECK(trained >= 0.8);
+  }
+}
+
+void trainer_is_deterministic_and_reports() {
+  examples::PlaneEnvironment env;
+  auto run = [&](std::uint64_t seed, long long& steps_seen, int& trials_seen, std::vector<long long>& eval_at) {
+    qcon::QconAgent agent(plane_config(), 5);
+    qcon::TrainerConfig t;
+    t.trials = 200;
+    t.max_steps = 50;
+    t.evaluate_every = 10;
+    t.evaluation_trials = 5;
+    t.seed = seed;
+    qcon::TrainerCallbacks cb;
+    cb.on_step = [&](const qcon::StepInfo&) { ++steps_seen; };
+    cb.on_trial = [&](const qcon::TrialInfo&) { ++trials_seen; };
+    cb.on_evaluation = [&](const qcon::EvaluationInfo& e) { eval_at.push_back(e.after_trials); };
+    const qcon::TrainingSummary s = qcon::train(env, agent, t, cb);
+    CHECK(s.steps == steps_seen);
+    return std::make_pair(s, qcon::format_agent(agent));
+  };
+  long long steps_a = 0, steps_b = 0, steps_c = 0;
+  int trials_a = 0, trials_b = 0, trials_c = 0;
+  std::vector<long long> eval_a, eval_b, eval_c;
+  const auto a = run(7, steps_a, trials_a, eval_a);
+  const auto b = run(7, steps_b, trials_b, eval_b);
+  const auto c = run(8, steps_c, trials_c, eval_c);
+  CHECK(a.second == b.second);  // same seed: the same weights, bit for bit
+  CHECK(steps_a == steps_b);
+  CHECK(a.second != c.second);
+  CHECK(trials_a == 200);
+  CHECK(eval_a.size() == 20 && eval_a.front() == 10 && eval_a.back() == 200);
+  qcon::QconConfig wrong = plane_config();
+  wrong.state_size = 3;
+  qcon::QconAgent mismatched(wrong, 1);
+  CHECK_THROWS(qcon::Error, qcon::train(env, mismatched, qcon::TrainerConfig{}));
+}
+
+// the opt-in extensions run, stay finite, and learn the task too
+void extensions_learn() {
+  struct Variant {
+    const char* name;
+    qcon::QconConfig config;
+  };
+  std::vector<Variant> variants;
+  qcon::QconConfig single = plane_config();
+  single.architecture = qcon::Architecture::single_net;
+  single.hidden = {20};
+  variants.push_back({"single net", single});
+  qcon::QconConfig replay = plane_config();
+  replay.replay.enabled = true;
+  replay.replay.lessons = 5;
+  variants.push_back({"lesson replay", replay});
+  qcon::QconConfig target = plane_config();
+  target.target.enabled = true;
+  target.target.sync_interval = 200;
+  target.double_q = true;
+  variants.push_back({"target nets + double Q", target});
+  for (const Variant& v : variants) {
+    examples::PlaneEnvironment env;
+    qcon::QconAgent agent(v.config, 1);
+    qcon::TrainerConfig t;
+    t.trials = 20000;
+    t.max_steps = 50;
+    t.evaluate_every = 0;
+    t.seed = 1;
+    qcon::train(env, agent, t);
+    qcon::Rng rng(99);
+    const double trained = goal_fraction(qcon::evaluate(env, agent, 100, 50, rng));
+    std::printf("plane task, %s: greedy reaches the goal from %.0f %% of 100 starts\n", v.name, 100 * trained);
+    CHECK(trained >= 0.5);
+  }
+  qcon::QconConfig bad = plane_config();
+  bad.double_q = true;
+  CHECK_THROWS(qcon::Error, bad.validate());
+}
+
+}  // namespace
+
+int main() {
+  small_maze_values();
+  boltzmann_frequencies();
+  schedules();
+  qcon_learns_a_continuous_task();
+  trainer_is_deterministic_and_reports();
+  extensions_learn();
+  return test::finish("test_qlearning");
+}
