@@ -4,3 +4,7 @@ pkg_check_modules(BENCH_ODE REQUIRED IMPORTED_TARGET ode)
 add_executable(bench_physics bench_physics.cpp)
 target_link_libraries(bench_physics PRIVATE brio::brio PkgConfig::BENCH_ODE)
 brio_enable_warnings(bench_physics)
+
+add_executable(bench_qcon bench_qcon.cpp)
+target_link_libraries(bench_qcon PRIVATE qcon::qcon)
+brio_enable_warnings(bench_qcon)

@@ -39,6 +39,7 @@ target_include_directories(qcon
 target_link_libraries(qcon PUBLIC Eigen3::Eigen)
 brio_enable_warnings(qcon)
 
+
 install(TARGETS qcon EXPORT qconTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -36,3 +36,10 @@ endfunction()
 
 qcon_add_test(test_net)
 qcon_add_test(test_qlearning)
+qcon_add_test(test_committee)
+qcon_add_test(test_agent_file)
+
+add_test(NAME test_qcon_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libqcon
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer/qcon)
+set_tests_properties(test_qcon_consumer PROPERTIES TIMEOUT 600)

@@ -2,9 +2,12 @@
 
 #include "qcon/error.hpp"
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace qcon {
@@ -70,41 +73,121 @@ NetParams random_params(const NetShape& shape, double range, Rng& rng) {
 
 namespace {
 
+// two doubles in one SSE2 register (GCC vector extension); loads and stores go through memcpy, so no alignment
+// is assumed
+using Pair = double __attribute__((vector_size(16)));
+
+Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+
+// x <- 1/(1+e^(-c x)) - offset: the exponentials first (glibc's), then the divisions two at a time
+void logistic_in_place(double* x, Eigen::Index n, double c, double offset) {
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = 1.0 + std::exp(-c * x[i]);
+  const Pair one = {1.0, 1.0}, shift = {offset, offset};
+  Eigen::Index i = 0;
+  for (; i + 2 <= n; i += 2) store_pair(x + i, one / load_pair(x + i) - shift);
+  for (; i < n; ++i) x[i] = 1.0 / x[i] - offset;
+}
+
 void squash(Activation a, double slope, Eigen::VectorXd& v) {
+  double* x = v.data();
+  const Eigen::Index n = v.size();
   switch (a) {
-    case Activation::lin: v = (1.0 + (-v.array()).exp()).inverse() - 0.5; break;
-    case Activation::logistic: v = (1.0 + (-slope * v.array()).exp()).inverse(); break;
-    case Activation::symmetric: v = (0.5 * v.array()).tanh(); break;
-    case Activation::tanh: v = v.array().tanh(); break;
+    case Activation::lin: logistic_in_place(x, n, 1.0, 0.5); break;
+    case Activation::logistic: logistic_in_place(x, n, slope, 0.0); break;
+    case Activation::symmetric:
+      for (Eigen::Index i = 0; i < n; ++i) x[i] = std::tanh(0.5 * x[i]);
+      break;
+    case Activation::tanh:
+      for (Eigen::Index i = 0; i < n; ++i) x[i] = std::tanh(x[i]);
+      break;
     case Activation::linear: break;
   }
 }
 
 // multiplies v element-wise by f'(y) for outputs y
 void times_derivative(Activation a, double slope, const Eigen::VectorXd& y, Eigen::VectorXd& v) {
+  const double* __restrict o = y.data();
+  double* __restrict d = v.data();
+  const Eigen::Index n = v.size();
   switch (a) {
-    case Activation::lin: v.array() *= (0.5 + y.array()) * (0.5 - y.array()); break;
-    case Activation::logistic: v.array() *= slope * y.array() * (1.0 - y.array()); break;
-    case Activation::symmetric: v.array() *= 0.5 * (1.0 - y.array().square()); break;
-    case Activation::tanh: v.array() *= 1.0 - y.array().square(); break;
+    case Activation::lin: {
+      const Pair half = {0.5, 0.5};
+      Eigen::Index i = 0;
+      for (; i + 2 <= n; i += 2) {
+        const Pair out = load_pair(o + i);
+        store_pair(d + i, load_pair(d + i) * ((half + out) * (half - out)));
+      }
+      for (; i < n; ++i) d[i] *= (0.5 + o[i]) * (0.5 - o[i]);
+      break;
+    }
+    case Activation::logistic:
+      for (Eigen::Index i = 0; i < n; ++i) d[i] *= slope * o[i] * (1.0 - o[i]);
+      break;
+    case Activation::symmetric:
+      for (Eigen::Index i = 0; i < n; ++i) d[i] *= 0.5 * (1.0 - o[i] * o[i]);
+      break;
+    case Activation::tanh:
+      for (Eigen::Index i = 0; i < n; ++i) d[i] *= 1.0 - o[i] * o[i];
+      break;
     case Activation::linear: break;
   }
 }
 
 }  // namespace
 
+// the layers are small (tens of units): plain loops over the column-major storage beat Eigen's general
+// matrix-vector kernels, whose dispatch costs more than the arithmetic at this size
 const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params,
                                const Eigen::Ref<const Eigen::VectorXd>& input, NetScratch& scratch) {
   if (input.size() != shape.inputs()) {
     throw Error("net forward: expected " + std::to_string(shape.inputs()) + " inputs, got " +
                 std::to_string(input.size()));
   }
-  scratch.outputs[0] = input;
+  double* __restrict first = scratch.outputs[0].data();
+  for (Eigen::Index i = 0; i < input.size(); ++i) first[i] = input[i];
   for (std::size_t l = 0; l < params.weights.size(); ++l) {
-    Eigen::VectorXd& out = scratch.outputs[l + 1];
-    out = params.biases[l];
-    out.noalias() += params.weights[l] * scratch.outputs[l];
-    squash(shape.activation_of(static_cast<int>(l)), shape.slope, out);
+    const Eigen::MatrixXd& W = params.weights[l];
+    const Eigen::Index rows = W.rows(), cols = W.cols();
+    const double* __restrict in = scratch.outputs[l].data();
+    double* __restrict out = scratch.outputs[l + 1].data();
+    const double* __restrict b = params.biases[l].data();
+    const double* __restrict w = W.data();
+    // four units at a time in register accumulators: independent chains, and no store per multiply-add
+    Eigen::Index j = 0;
+    for (; j + 4 <= rows; j += 4) {
+      Pair low = load_pair(b + j), high = load_pair(b + j + 2);
+      for (Eigen::Index i = 0; i < cols; ++i) {
+        const Pair x = {in[i], in[i]};
+        const double* c = w + i * rows + j;
+        low += load_pair(c) * x;
+        high += load_pair(c + 2) * x;
+      }
+      store_pair(out + j, low);
+      store_pair(out + j + 2, high);
+    }
+    for (; j + 2 <= rows; j += 2) {
+      Pair sum = load_pair(b + j);
+      for (Eigen::Index i = 0; i < cols; ++i) sum += load_pair(w + i * rows + j) * Pair{in[i], in[i]};
+      store_pair(out + j, sum);
+    }
+    for (; j < rows; ++j) {
+      // a lone unit (an output): two partial sums halve its dependency chain
+      double even = b[j], odd = 0.0;
+      Eigen::Index i = 0;
+      for (; i + 2 <= cols; i += 2) {
+        even += w[i * rows + j] * in[i];
+        odd += w[(i + 1) * rows + j] * in[i + 1];
+      }
+      if (i < cols) even += w[i * rows + j] * in[i];
+      out[j] = even + odd;
+    }
+    squash(shape.activation_of(static_cast<int>(l)), shape.slope, scratch.outputs[l + 1]);
   }
   return scratch.outputs.back();
 }
@@ -112,36 +195,88 @@ const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params,
 void backpropagate(const NetShape& shape, const NetParams& params, const Eigen::Ref<const Eigen::VectorXd>& output_error,
                    NetScratch& scratch) {
   const std::size_t last = params.weights.size() - 1;
-  scratch.deltas[last] = output_error;
+  double* __restrict top = scratch.deltas[last].data();
+  for (Eigen::Index j = 0; j < output_error.size(); ++j) top[j] = output_error[j];
   times_derivative(shape.output, shape.slope, scratch.outputs[last + 1], scratch.deltas[last]);
   for (std::size_t l = last; l-- > 0;) {
-    scratch.deltas[l].noalias() = params.weights[l + 1].transpose() * scratch.deltas[l + 1];
+    // delta of unit i below = f'(o_i) * sum_j w_ji delta_j: one dot product per column of the layer above
+    const Eigen::MatrixXd& W = params.weights[l + 1];
+    const Eigen::Index rows = W.rows(), cols = W.cols();
+    const double* upper = scratch.deltas[l + 1].data();
+    double* lower = scratch.deltas[l].data();
+    if (rows == 1) {
+      // below a single unit: its weight row scaled by its delta
+      const Pair u = {upper[0], upper[0]};
+      Eigen::Index i = 0;
+      for (; i + 2 <= cols; i += 2) store_pair(lower + i, load_pair(W.data() + i) * u);
+      for (; i < cols; ++i) lower[i] = W.data()[i] * upper[0];
+      times_derivative(shape.hidden, shape.slope, scratch.outputs[l + 1], scratch.deltas[l]);
+      continue;
+    }
+    for (Eigen::Index i = 0; i < cols; ++i) {
+      const double* column = W.data() + i * rows;
+      double sum = 0.0;
+      for (Eigen::Index j = 0; j < rows; ++j) sum += column[j] * upper[j];
+      lower[i] = sum;
+    }
     times_derivative(shape.hidden, shape.slope, scratch.outputs[l + 1], scratch.deltas[l]);
   }
 }
 
+namespace {
+
+// w_ji += scale * delta_j * o_i for every weight and b_j += scale * delta_j, column by column
+void add_outer(Eigen::MatrixXd& W, Eigen::VectorXd& bias, const Eigen::VectorXd& delta, const Eigen::VectorXd& o,
+               double scale) {
+  const Eigen::Index rows = W.rows(), cols = W.cols();
+  const double* __restrict d = delta.data();
+  if (rows == 1) {
+    // a single unit's weights are one contiguous row
+    const double f = scale * d[0];
+    const Pair ff = {f, f};
+    double* __restrict w = W.data();
+    const double* __restrict x = o.data();
+    Eigen::Index i = 0;
+    for (; i + 2 <= cols; i += 2) store_pair(w + i, load_pair(w + i) + ff * load_pair(x + i));
+    for (; i < cols; ++i) w[i] += f * x[i];
+    bias[0] += f;
+    return;
+  }
+  for (Eigen::Index i = 0; i < cols; ++i) {
+    const double f = scale * o[i];
+    const Pair ff = {f, f};
+    double* __restrict column = W.data() + i * rows;
+    Eigen::Index j = 0;
+    for (; j + 2 <= rows; j += 2) store_pair(column + j, load_pair(column + j) + ff * load_pair(d + j));
+    for (; j < rows; ++j) column[j] += f * d[j];
+  }
+  double* b = bias.data();
+  const Pair ss = {scale, scale};
+  Eigen::Index j = 0;
+  for (; j + 2 <= rows; j += 2) store_pair(b + j, load_pair(b + j) + ss * load_pair(d + j));
+  for (; j < rows; ++j) b[j] += scale * d[j];
+}
+
+}  // namespace
+
 void apply_update(const NetShape&, NetParams& params, const NetScratch& scratch, double eta) {
   for (std::size_t l = 0; l < params.weights.size(); ++l) {
-    // column by column: a scaled vector added in place, no temporary outer product
-    const Eigen::VectorXd& o = scratch.outputs[l];
-    for (Eigen::Index c = 0; c < o.size(); ++c) params.weights[l].col(c) += (eta * o[c]) * scratch.deltas[l];
-    params.biases[l] += eta * scratch.deltas[l];
+    add_outer(params.weights[l], params.biases[l], scratch.deltas[l], scratch.outputs[l], eta);
   }
 }
 
 void accumulate_descent(const NetShape&, const NetScratch& scratch, NetParams& direction) {
   for (std::size_t l = 0; l < direction.weights.size(); ++l) {
-    const Eigen::VectorXd& o = scratch.outputs[l];
-    for (Eigen::Index c = 0; c < o.size(); ++c) direction.weights[l].col(c) += o[c] * scratch.deltas[l];
-    direction.biases[l] += scratch.deltas[l];
+    add_outer(direction.weights[l], direction.biases[l], scratch.deltas[l], scratch.outputs[l], 1.0);
   }
 }
 
 double train_sample(const NetShape& shape, NetParams& params, const Eigen::Ref<const Eigen::VectorXd>& input,
                     int output_index, double target, double eta, NetScratch& scratch) {
   const double before = forward(shape, params, input, scratch)[output_index];
-  scratch.error.setZero();
-  scratch.error[output_index] = target - before;
+  double* error = scratch.error.data();
+  for (Eigen::Index j = 0; j < scratch.error.size(); ++j) error[j] = 0.0;
+  error[output_index] = target - before;
   backpropagate(shape, params, scratch.error, scratch);
   apply_update(shape, params, scratch, eta);
   return before;

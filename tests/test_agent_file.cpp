@@ -1,0 +1,214 @@
+// Agent files: exact round trips of agents and committees, identical behaviour after loading, and a clear error
+// for truncated, corrupt, wrong-version and wrong-shape files.
+#include "check.hpp"
+
+#include <qcon/qcon.hpp>
+
+#include <bit>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+qcon::QconAgent trained_agent(qcon::QconConfig c, std::uint64_t seed) {
+  qcon::QconAgent agent(c, seed);
+  qcon::Rng rng(seed);
+  qcon::Transition t;
+  t.state = Eigen::VectorXd(c.state_size);
+  t.next_state = Eigen::VectorXd(c.state_size);
+  for (int i = 0; i < 300; ++i) {
+    for (int k = 0; k < c.state_size; ++k) {
+      t.state[k] = rng.uniform(-1, 1);
+      t.next_state[k] = rng.uniform(-1, 1);
+    }
+    t.action = agent.explore(t.state, rng);
+    t.reward = rng.uniform(-1, 1);
+    t.terminal = i % 17 == 0;
+    agent.learn(t);
+    if (i % 30 == 29) agent.end_trial();
+  }
+  return agent;
+}
+
+bool same_state(const qcon::QconAgent& a, const qcon::QconAgent& b) {
+  const auto& x = a.state();
+  const auto& y = b.state();
+  if (x.nets.size() != y.nets.size() || x.target_nets.size() != y.target_nets.size()) return false;
+  for (std::size_t i = 0; i < x.nets.size(); ++i) {
+    if (!(x.nets[i] == y.nets[i])) return false;
+  }
+  for (std::size_t i = 0; i < x.target_nets.size(); ++i) {
+    if (!(x.target_nets[i] == y.target_nets[i])) return false;
+  }
+  return x.trial == y.trial && x.updates == y.updates;
+}
+
+// the same Q values bit for bit and the same exploring choices from the same generator
+bool acts_identically(qcon::QconAgent& a, qcon::QconAgent& b) {
+  qcon::Rng states(5), ra(6), rb(6);
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd s(a.state_size());
+    for (Eigen::Index k = 0; k < s.size(); ++k) s[k] = states.uniform(-2, 2);
+    const Eigen::VectorXd qa = a.q_values(s);
+    const Eigen::VectorXd qb = b.q_values(s);
+    for (Eigen::Index k = 0; k < qa.size(); ++k) {
+      if (std::bit_cast<std::uint64_t>(qa[k]) != std::bit_cast<std::uint64_t>(qb[k])) return false;
+    }
+    if (a.explore(s, ra) != b.explore(s, rb) || a.greedy(s) != b.greedy(s)) return false;
+  }
+  return true;
+}
+
+std::vector<qcon::QconConfig> configs() {
+  std::vector<qcon::QconConfig> out;
+  out.emplace_back();  // the thesis's defaults: 6 inputs, 4 nets of 6-10-1, Lin's units
+  qcon::QconConfig b;
+  b.state_size = 3;
+  b.action_count = 5;
+  b.hidden = {7, 4};
+  b.architecture = qcon::Architecture::single_net;
+  b.hidden_activation = qcon::Activation::logistic;
+  b.slope = 1.3;
+  b.output_activation = qcon::Activation::symmetric;
+  b.exploration = qcon::Exploration::epsilon_greedy;
+  b.epsilon = 0.07;
+  b.schedule.kind = qcon::ScheduleKind::exponential;
+  b.schedule.factor = 0.995;
+  b.target.enabled = true;
+  b.target.sync_interval = 50;
+  b.double_q = true;
+  b.replay.enabled = true;
+  b.replay.backwards = false;
+  out.push_back(b);
+  qcon::QconConfig c;
+  c.state_size = 2;
+  c.action_count = 2;
+  c.hidden.clear();  // no hidden layer: a linear Q function
+  c.learning_rate = 0.3333333333333333;
+  out.push_back(c);
+  return out;
+}
+
+void agents_round_trip() {
+  for (const qcon::QconConfig& c : configs()) {
+    qcon::QconAgent agent = trained_agent(c, 3);
+    const std::string text = qcon::format_agent(agent);
+    qcon::QconAgent loaded = qcon::parse_agent(text, "memory");
+    CHECK(same_state(agent, loaded));
+    CHECK(qcon::format_agent(loaded) == text);
+    CHECK(loaded.config().hidden == c.hidden && loaded.config().architecture == c.architecture &&
+          loaded.config().double_q == c.double_q && loaded.config().slope == c.slope);
+    CHECK(acts_identically(agent, loaded));
+  }
+  // files on disk
+  const auto dir = std::filesystem::temp_directory_path() / "qcon_test_agent_file";
+  std::filesystem::create_directories(dir);
+  qcon::QconAgent agent = trained_agent(configs()[0], 9);
+  qcon::save_agent(agent, dir / "a.qcon");
+  qcon::QconAgent loaded = qcon::load_agent(dir / "a.qcon");
+  CHECK(same_state(agent, loaded));
+  CHECK(qcon::load_agent_file_kind(dir / "a.qcon") == qcon::AgentFileKind::qcon);
+  CHECK_THROWS(qcon::Error, qcon::save_agent(agent, dir / "missing" / "a.qcon"));
+  CHECK(!std::filesystem::exists(dir / "missing"));
+  CHECK_THROWS(qcon::Error, qcon::load_agent(dir / "none.qcon"));
+  std::filesystem::remove_all(dir);
+}
+
+void committees_round_trip() {
+  qcon::QconConfig c;
+  c.state_size = 3;
+  c.action_count = 2;
+  std::vector<qcon::QconAgent> agents{trained_agent(c, 1), trained_agent(c, 2)};
+  qcon::Region b;
+  b.name = "left";
+  b.dims = {0, 1};
+  b.lo = Eigen::Vector2d(-1.0, -0.1);
+  b.hi = Eigen::Vector2d(0.0, 0.1);
+  qcon::Region p;
+  p.name = "corner";
+  p.kind = qcon::RegionKind::polygon;
+  p.dims = {1, 2};
+  p.vertices = {{0.0, 0.0}, {0.3, 0.0}, {0.1, 0.7}};
+  p.priority = 3;
+  qcon::Committee committee(agents, {b, p}, 1);
+  const std::string text = qcon::format_committee(committee);
+  qcon::Committee loaded = qcon::parse_committee(text, "memory");
+  CHECK(qcon::format_committee(loaded) == text);
+  CHECK(loaded.fallback() == 1);
+  CHECK(loaded.regions()[1].priority == 3 && loaded.regions()[1].vertices.size() == 3);
+  for (int i = 0; i < 2; ++i) CHECK(same_state(committee.agents()[static_cast<std::size_t>(i)], loaded.agents()[static_cast<std::size_t>(i)]));
+  qcon::Rng states(4);
+  bool same = true;
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d s(states.uniform(-1, 1), states.uniform(-1, 1), states.uniform(-1, 1));
+    same = same && committee.select(s) == loaded.select(s) && committee.greedy(s) == loaded.greedy(s);
+  }
+  CHECK(same);
+  CHECK_THROWS(qcon::Error, qcon::parse_agent(text, "memory"));  // a committee is not one agent
+  CHECK_THROWS(qcon::Error, qcon::parse_committee(qcon::format_agent(agents[0]), "memory"));
+}
+
+// the message names the source and a line, and holds the phrase
+void expect_error(const std::string& text, const std::string& phrase) {
+  try {
+    qcon::parse_agent(text, "bad.qcon");
+    test::fail(__FILE__, __LINE__, "accepted a bad agent file, expected '" + phrase + "'");
+  } catch (const qcon::Error& e) {
+    const std::string what = e.what();
+    if (what.rfind("bad.qcon:", 0) != 0 || what.find(phrase) == std::string::npos) {
+      test::fail(__FILE__, __LINE__, "expected 'bad.qcon:LINE:' and '" + phrase + "', got: " + what);
+    }
+  }
+}
+
+std::string replace_line(const std::string& text, const std::string& start, const std::string& with) {
+  const auto at = text.find("\n" + start);
+  const auto end = text.find('\n', at + 1);
+  return text.substr(0, at + 1) + with + text.substr(end);
+}
+
+void bad_files_are_refused() {
+  const std::string good = qcon::format_agent(trained_agent(configs()[0], 2));
+  expect_error("", "ends early");
+  expect_error("hello\n", "expected a 'qcon-agent' line");
+  expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 2").substr(1), "unsupported agent format version");
+  // truncated anywhere: never accepted, never a crash
+  int refused = 0, cuts = 0;
+  for (std::size_t cut = 0; cut + 1 < good.size(); cut += 97) {
+    ++cuts;
+    try {
+      qcon::parse_agent(good.substr(0, cut), "bad.qcon");
+    } catch (const qcon::Error&) {
+      ++refused;
+    }
+  }
+  CHECK(refused == cuts);
+  expect_error(good.substr(0, good.size() - 4), "ends early");
+  // a weight line cut short inside the file
+  const auto weights = good.find("net 1 layer 0 weights");
+  const auto weights_end = good.find('\n', weights);
+  expect_error(good.substr(0, weights_end - 30) + good.substr(weights_end), "truncated or corrupt");
+  // corrupt numbers and values
+  std::string corrupt = good;
+  corrupt.replace(good.find(' ', weights + 30), 1, " x");
+  expect_error(corrupt, "expected a number");
+  expect_error(replace_line(good, "learning-rate", "learning-rate nan"), "finite");
+  expect_error(replace_line(good, "learning-rate", "learning-rate -1"), "learning_rate");
+  expect_error(replace_line(good, "hidden-activation", "hidden-activation relu"), "unknown value 'relu'");
+  expect_error(replace_line(good, "architecture", "architecture big-net"), "unknown value");
+  // the config says another shape than the weights have
+  expect_error(replace_line(good, "hidden", "hidden 12"), "wrong shape");
+  expect_error(replace_line(good, "state-size", "state-size 5"), "wrong shape");
+  expect_error(replace_line(good, "actions", "actions 3"), "expected a 'end-agent' line");
+  expect_error(good + "extra\n", "unexpected text after 'end'");
+  expect_error(std::string("qcon-agent 1\0kind qcon\n", 23), "NUL");
+}
+
+}  // namespace
+
+int main() {
+  agents_round_trip();
+  committees_round_trip();
+  bad_files_are_refused();
+  return test::finish("test_agent_file");
+}
