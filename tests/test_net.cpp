@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <numbers>
 #include <vector>
@@ -109,6 +110,31 @@ void activations_are_the_formulas() {
   Eigen::VectorXd x(1);
   x << 0.3;
   CHECK_NEAR(qcon::forward(shape, p, x, scratch)[0], qcon::activate(Activation::lin, 0.3, 1.0), 1e-15);
+  // over the whole range, extremes included, the net's units (here two, computed as a pair) agree with the
+  // formulas written with std::exp
+  shape.sizes = {1, 2};
+  p = qcon::zero_params(shape);
+  p.weights[0] << 1.0, -1.0;
+  qcon::NetScratch pair_scratch(shape);
+  double worst = 0.0;
+  for (Activation a : {Activation::lin, Activation::logistic}) {
+    shape.output = a;
+    shape.slope = a == Activation::logistic ? 1.7 : 1.0;
+    for (double v = -50.0; v <= 50.0; v += 0.00731) {
+      for (double input : {v, v * 30.0}) {
+        x << input;
+        const Eigen::VectorXd net = qcon::forward(shape, p, x, pair_scratch);
+        const double offset = a == Activation::lin ? 0.5 : 0.0;
+        worst = std::max(worst, std::abs(net[0] - (1.0 / (1.0 + std::exp(-shape.slope * input)) - offset)));
+        worst = std::max(worst, std::abs(net[1] - (1.0 / (1.0 + std::exp(shape.slope * input)) - offset)));
+      }
+    }
+  }
+  // a NaN reaching a unit stays a NaN (a diverged net is never hidden behind finite outputs)
+  x << std::nan("");
+  CHECK(std::isnan(qcon::forward(shape, p, x, pair_scratch)[0]) && std::isnan(qcon::forward(shape, p, x, pair_scratch)[1]));
+  std::printf("activations: largest difference from the std::exp formulas over [-1500, 1500]: %.2g\n", worst);
+  CHECK(worst <= 2.0 * std::numeric_limits<double>::epsilon());  // two units in the last place of 1
 }
 
 // online backprop (Algorithm 1) learns XOR with Lin's units

@@ -1,13 +1,11 @@
 #include "qcon/net.hpp"
 
+#include "pair_math.hpp"
 #include "qcon/error.hpp"
 
-#include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <string>
 
 namespace qcon {
@@ -73,25 +71,17 @@ NetParams random_params(const NetShape& shape, double range, Rng& rng) {
 
 namespace {
 
-// two doubles in one SSE2 register (GCC vector extension); loads and stores go through memcpy, so no alignment
-// is assumed
-using Pair = double __attribute__((vector_size(16)));
+using detail::exp_pair;
+using detail::load_pair;
+using detail::Pair;
+using detail::store_pair;
 
-Pair load_pair(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
-
-// x <- 1/(1+e^(-c x)) - offset: the exponentials first (glibc's), then the divisions two at a time
+// x <- 1/(1+e^(-c x)) - offset, two at a time (offset 0.5: Lin's f)
 void logistic_in_place(double* x, Eigen::Index n, double c, double offset) {
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = 1.0 + std::exp(-c * x[i]);
-  const Pair one = {1.0, 1.0}, shift = {offset, offset};
+  const Pair one = {1.0, 1.0}, shift = {offset, offset}, minus_c = {-c, -c};
   Eigen::Index i = 0;
-  for (; i + 2 <= n; i += 2) store_pair(x + i, one / load_pair(x + i) - shift);
-  for (; i < n; ++i) x[i] = 1.0 / x[i] - offset;
+  for (; i + 2 <= n; i += 2) store_pair(x + i, one / (one + exp_pair(load_pair(x + i) * minus_c)) - shift);
+  if (i < n) x[i] = 1.0 / (1.0 + std::exp(-c * x[i])) - offset;
 }
 
 void squash(Activation a, double slope, Eigen::VectorXd& v) {
@@ -158,8 +148,24 @@ const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params,
     double* __restrict out = scratch.outputs[l + 1].data();
     const double* __restrict b = params.biases[l].data();
     const double* __restrict w = W.data();
-    // four units at a time in register accumulators: independent chains, and no store per multiply-add
+    // eight, four or two units at a time in register accumulators: independent chains, one broadcast of each
+    // input per block, and no store per multiply-add
     Eigen::Index j = 0;
+    for (; j + 8 <= rows; j += 8) {
+      Pair a0 = load_pair(b + j), a1 = load_pair(b + j + 2), a2 = load_pair(b + j + 4), a3 = load_pair(b + j + 6);
+      for (Eigen::Index i = 0; i < cols; ++i) {
+        const Pair x = {in[i], in[i]};
+        const double* c = w + i * rows + j;
+        a0 += load_pair(c) * x;
+        a1 += load_pair(c + 2) * x;
+        a2 += load_pair(c + 4) * x;
+        a3 += load_pair(c + 6) * x;
+      }
+      store_pair(out + j, a0);
+      store_pair(out + j + 2, a1);
+      store_pair(out + j + 4, a2);
+      store_pair(out + j + 6, a3);
+    }
     for (; j + 4 <= rows; j += 4) {
       Pair low = load_pair(b + j), high = load_pair(b + j + 2);
       for (Eigen::Index i = 0; i < cols; ++i) {
@@ -242,7 +248,25 @@ void add_outer(Eigen::MatrixXd& W, Eigen::VectorXd& bias, const Eigen::VectorXd&
     bias[0] += f;
     return;
   }
-  for (Eigen::Index i = 0; i < cols; ++i) {
+  // two columns at a time share each load of the deltas
+  Eigen::Index i = 0;
+  for (; i + 2 <= cols; i += 2) {
+    const double f0 = scale * o[i], f1 = scale * o[i + 1];
+    const Pair g0 = {f0, f0}, g1 = {f1, f1};
+    double* __restrict c0 = W.data() + i * rows;
+    double* __restrict c1 = c0 + rows;
+    Eigen::Index j = 0;
+    for (; j + 2 <= rows; j += 2) {
+      const Pair dd = load_pair(d + j);
+      store_pair(c0 + j, load_pair(c0 + j) + g0 * dd);
+      store_pair(c1 + j, load_pair(c1 + j) + g1 * dd);
+    }
+    for (; j < rows; ++j) {
+      c0[j] += f0 * d[j];
+      c1[j] += f1 * d[j];
+    }
+  }
+  for (; i < cols; ++i) {
     const double f = scale * o[i];
     const Pair ff = {f, f};
     double* __restrict column = W.data() + i * rows;
