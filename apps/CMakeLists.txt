@@ -5,8 +5,13 @@ add_executable(brio_cli
   brio/main.cpp
   brio/cli_support.cpp
   brio/maze_command.cpp
-  brio/sim_command.cpp)
+  brio/sim_command.cpp
+  brio/sweep_command.cpp
+  brio/train_command.cpp
+  brio/training.cpp)
 set_target_properties(brio_cli PROPERTIES OUTPUT_NAME brio)
-target_link_libraries(brio_cli PRIVATE brio::brio CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(brio_cli PRIVATE brio::brio qcon::qcon CLI11::CLI11 nlohmann_json::nlohmann_json)
 brio_enable_warnings(brio_cli)
+find_package(Threads REQUIRED)
+target_link_libraries(brio_cli PRIVATE Threads::Threads)
 install(TARGETS brio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

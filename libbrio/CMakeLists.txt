@@ -23,6 +23,7 @@ add_library(brio
   src/data_files.cpp
   src/file_io.cpp
   src/holed_floor.cpp
+  src/learning_task.cpp
   src/maze.cpp
   src/maze_format.cpp
   src/nearby_index.cpp

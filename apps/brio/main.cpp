@@ -1,8 +1,9 @@
-// brio: the headless command line (maze checks, simulation).
+// brio: the headless command line (maze checks, simulation, training, sweeps).
 #include "cli_support.hpp"
 
 #include <brio/error.hpp>
 #include <brio/version.hpp>
+#include <qcon/error.hpp>
 
 #include <cstdio>
 #include <exception>
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   int exit_code = brio::cli::exit_ok;
   brio::cli::add_maze_commands(app, exit_code);
   brio::cli::add_sim_command(app, exit_code);
+  brio::cli::add_train_command(app, exit_code);
+  brio::cli::add_sweep_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +35,9 @@ int main(int argc, char** argv) {
     return brio::cli::exit_bad_input;
   } catch (const brio::Error& e) {
     std::cerr << e.what() << "\n";
+    return brio::cli::exit_bad_input;
+  } catch (const qcon::Error& e) {
+    std::cerr << "brio: error: " << e.what() << "\n";
     return brio::cli::exit_bad_input;
   } catch (const std::exception& e) {
     std::cerr << "brio: internal error: " << e.what() << "\n";

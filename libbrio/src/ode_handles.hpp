@@ -16,7 +16,14 @@ struct JointGroupDeleter {
   void operator()(dxJointGroup* g) const noexcept { dJointGroupDestroy(g); }
 };
 
+struct ThreadingDeleter {
+  void operator()(dxThreadingImplementation* t) const noexcept { dThreadingFreeImplementation(t); }
+};
+
 using WorldHandle = std::unique_ptr<dxWorld, WorldDeleter>;
+// a world's own stepping "threading" (single-threaded): ODE's built-in default is one object shared by every
+// world, which breaks when worlds step on several threads at once
+using ThreadingHandle = std::unique_ptr<dxThreadingImplementation, ThreadingDeleter>;
 using GeomHandle = std::unique_ptr<dxGeom, GeomDeleter>;
 using JointGroupHandle = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
 

@@ -46,6 +46,7 @@ struct Simulation::Impl {
   BoardMechanism mechanism;
   PhysicsParams params;
 
+  detail::ThreadingHandle threading;  // declared before the world, so it outlives it
   detail::WorldHandle world;
   detail::JointGroupHandle contacts;
   dBodyID board = nullptr;
@@ -69,6 +70,9 @@ struct Simulation::Impl {
     pivot = Eigen::Vector3d(field.x() / 2.0, field.y() / 2.0, 0.0) + mechanism.pivot;
 
     world.reset(dWorldCreate());
+    threading.reset(dThreadingAllocateSelfThreadedImplementation());
+    dWorldSetStepThreadingImplementation(world.get(), dThreadingImplementationGetFunctions(threading.get()),
+                                         threading.get());
     contacts.reset(dJointGroupCreate(0));
     dWorldSetGravity(world.get(), 0.0, 0.0, -params.gravity);
     dWorldSetERP(world.get(), params.contact_erp);

@@ -105,6 +105,7 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
       if (callbacks.on_evaluation) callbacks.on_evaluation(e);
       summary.evaluations.push_back(std::move(e));
     }
+    if (callbacks.stop && callbacks.stop(info)) break;
   }
   return summary;
 }

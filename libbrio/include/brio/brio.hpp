@@ -5,6 +5,7 @@
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
 #include <brio/file_io.hpp>
+#include <brio/learning_task.hpp>
 #include <brio/maze.hpp>
 #include <brio/maze_format.hpp>
 #include <brio/physics_params.hpp>

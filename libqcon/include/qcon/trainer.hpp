@@ -58,6 +58,7 @@ struct TrainerCallbacks {
   std::function<void(const StepInfo&)> on_step;              ///< after every learning step
   std::function<void(const TrialInfo&)> on_trial;            ///< after every learning trial
   std::function<void(const EvaluationInfo&)> on_evaluation;  ///< after every evaluation
+  std::function<bool(const TrialInfo&)> stop;                 ///< after each trial and its evaluation: true ends training
 };
 
 /// What a training run did.

@@ -1,0 +1,172 @@
+// brio train: train one QCON on the two holes problem or one area of a maze.
+#include "cli_support.hpp"
+#include "training.hpp"
+
+#include <brio/data_files.hpp>
+#include <brio/file_io.hpp>
+#include <brio/maze_format.hpp>
+#include <qcon/agent_file.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace brio::cli {
+namespace {
+
+struct TrainOptions {
+  RunSpec spec = default_run_spec();
+  std::vector<std::string> settings;  // NAME=VALUE pairs, applied in order
+  std::string alpha, hidden, gamma, schedule, temperature, period, reward, activation;
+  std::string out, log, urdf;
+  bool json = false;
+  bool keep_going = false;
+  int random_trials = 0;
+};
+
+void apply_options(TrainOptions& o) {
+  RunSpec& s = o.spec;
+  if (!o.alpha.empty()) apply_parameter(s, "alpha", o.alpha);
+  if (!o.hidden.empty()) apply_parameter(s, "hidden", o.hidden);
+  if (!o.gamma.empty()) apply_parameter(s, "gamma", o.gamma);
+  if (!o.schedule.empty()) apply_parameter(s, "schedule", o.schedule);
+  if (!o.period.empty()) apply_parameter(s, "period", o.period);
+  if (!o.reward.empty()) apply_parameter(s, "reward", o.reward);
+  if (!o.activation.empty()) apply_parameter(s, "activation", o.activation);
+  if (!o.temperature.empty()) {
+    const auto colon = o.temperature.find(':');
+    if (colon == std::string::npos) throw UsageError("--temperature: expected START:END, got '" + o.temperature + "'");
+    const auto t = parse_pair(o.temperature.substr(0, colon) + "," + o.temperature.substr(colon + 1), "--temperature");
+    if (!(t[0] > 0.0) || !(t[1] > 0.0) || t[1] > t[0]) {
+      throw UsageError("--temperature: expected START:END with 0 < END <= START, got '" + o.temperature + "'");
+    }
+    s.agent.schedule.start = t[0];
+    s.agent.schedule.end = t[1];
+  }
+  for (const std::string& kv : o.settings) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
+    apply_parameter(s, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
+  if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
+  if (s.evaluation_starts < 1 || s.evaluation_starts > 1000) throw UsageError("--eval-starts: expected 1 to 1000");
+  s.stop_when_learned = !o.keep_going;
+}
+
+int run(TrainOptions& o) {
+  apply_options(o);
+  const Maze maze = load_maze(resolve_maze_path(o.spec.maze));
+  const BoardMechanism mechanism =
+      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  if (o.spec.task.area >= static_cast<int>(maze.areas().size())) {
+    throw UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
+  }
+  if (o.spec.task.area >= 0) {
+    o.spec.task.rewards.hole = o.reward.empty() ? -0.5 : o.spec.task.rewards.hole;  // the thesis's area rewards
+    o.spec.task.random_start = true;
+  }
+  if (o.random_trials > 0) {
+    // the baseline: a uniformly random policy, no learning
+    const RandomPolicyResult b = random_policy(maze, mechanism, o.spec, o.random_trials);
+    if (o.json) {
+      nlohmann::json j;
+      j["maze"] = maze.name();
+      j["random_policy_trials"] = b.trials;
+      j["survived"] = b.survived;
+      j["mean_steps"] = b.mean_steps;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("random policy on %s: %d of %d trials lasted %d actions (%.1f %%), %.1f actions on average\n",
+                  maze.name().c_str(), b.survived, b.trials, o.spec.max_steps, 100.0 * b.survived / b.trials,
+                  b.mean_steps);
+    }
+    return exit_ok;
+  }
+  // check the output folders before spending the time
+  for (const std::string& path : {o.out, o.log}) {
+    if (path.empty()) continue;
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+      throw UsageError("the folder of '" + path + "' does not exist");
+    }
+  }
+  Progress progress("train", show_progress(o.json));
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult r = run_training(maze, mechanism, o.spec,
+                                   [&](long long trial) { progress.update(static_cast<double>(trial) / static_cast<double>(o.spec.max_trials)); });
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.log.empty()) write_file_atomically(o.log, trial_log_csv(r));
+  if (!o.out.empty()) qcon::save_agent(*r.agent, o.out);
+  if (o.json) {
+    nlohmann::json j;
+    j["maze"] = maze.name();
+    j["area"] = o.spec.task.area;
+    j["seed"] = o.spec.seed;
+    j["trials"] = r.trials;
+    j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
+    j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
+    j["actions"] = r.actions;
+    j["physics_steps"] = r.physics_steps;
+    j["wall_seconds"] = seconds;
+    if (!o.out.empty()) j["agent"] = o.out;
+    if (!o.log.empty()) j["log"] = o.log;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("maze %s%s, seed %llu: %lld trials\n", maze.name().c_str(),
+                o.spec.task.area >= 0 ? (", area " + std::to_string(o.spec.task.area)).c_str() : "",
+                static_cast<unsigned long long>(o.spec.seed), r.trials);
+    if (r.first_full_trial > 0) {
+      std::printf("first trial lasting %d actions: %lld\n", o.spec.max_steps, r.first_full_trial);
+    } else {
+      std::printf("no trial lasted %d actions\n", o.spec.max_steps);
+    }
+    if (r.greedy_learned > 0) {
+      std::printf("greedy policy lasts %d actions from %d of %d starts after trial %lld\n", o.spec.max_steps,
+                  o.spec.evaluation_starts, o.spec.evaluation_starts, r.greedy_learned);
+    } else {
+      std::printf("the greedy policy did not last %d actions from all %d starts\n", o.spec.max_steps,
+                  o.spec.evaluation_starts);
+    }
+    std::printf("%lld actions, %lld physics steps in %.2f s (%.0f steps/s)\n", r.actions, r.physics_steps, seconds,
+                static_cast<double>(r.physics_steps) / seconds);
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, int& exit_code) {
+  static TrainOptions o;
+  auto* c = app.add_subcommand("train", "Train one QCON on the two holes problem or one area of a maze");
+  c->add_option("--maze", o.spec.maze, "maze file or built-in name (default two-holes)");
+  c->add_option("--area", o.spec.task.area, "area index to train on (default: the whole field, no subgoal)");
+  c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)");
+  c->add_option("--alpha", o.alpha, "backprop learning rate (default 0.2, thesis Table 4.3)");
+  c->add_option("--hidden", o.hidden, "hidden units (default 10)");
+  c->add_option("--gamma", o.gamma, "discount (default 0.8)");
+  c->add_option("--schedule", o.schedule,
+                "temperature schedule linear:START:END:STEP | exponential:START:END:FACTOR | constant:T "
+                "(default exponential:1:0.0002:0.91)");
+  c->add_option("--temperature", o.temperature, "temperature START:END (default 1:0.0002)");
+  c->add_option("--period", o.period, "seconds between actions (default 0.05)");
+  c->add_option("--reward", o.reward, "rewards HOLE/STEP (default -1/0; areas -0.5/0 and +1 at the subgoal)");
+  c->add_option("--activation", o.activation, "hidden unit function: lin (default), logistic, symmetric, tanh");
+  c->add_option("--set", o.settings, "NAME=VALUE for any sweep parameter (repeatable)");
+  c->add_option("--trials", o.spec.max_trials, "trial cap (default 1000)");
+  c->add_option("--steps", o.spec.max_steps, "actions per trial before it is cut off (default 600)");
+  c->add_option("--eval-starts", o.spec.evaluation_starts, "greedy evaluation starts (default 10)");
+  c->add_flag("--random-start", o.spec.task.random_start, "start training trials anywhere in the area");
+  c->add_flag("--keep-going", o.keep_going, "train to the trial cap even after the greedy policy has learnt");
+  c->add_option("--out", o.out, "write the trained agent here (docs/agent-format.md)");
+  c->add_option("--log", o.log, "write the per-trial CSV here (columns in docs/learning.md)");
+  c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
+  c->add_option("--random-policy", o.random_trials,
+                 "run this many trials of a uniformly random policy instead of learning (the task's baseline)");
+  c->add_flag("--json", o.json, "print one JSON object instead of text");
+  c->callback([&exit_code] { exit_code = run(o); });
+}
+
+}  // namespace brio::cli

@@ -1,0 +1,237 @@
+#include "training.hpp"
+
+#include "cli_support.hpp"
+#include "labyrinth_environment.hpp"
+
+#include <brio/data_files.hpp>
+#include <qcon/error.hpp>
+#include <qcon/trainer.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace brio::cli {
+namespace {
+
+double number(const std::string& name, const std::string& text) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
+    throw UsageError(name + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const auto at = text.find(separator, start);
+    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
+  }
+}
+
+qcon::TemperatureSchedule parse_schedule(const std::string& text) {
+  const auto parts = split(text, ':');
+  qcon::TemperatureSchedule s;
+  const auto kind = qcon::schedule_from_string(parts[0]);
+  if (!kind) throw UsageError("schedule: unknown kind '" + parts[0] + "' (linear, exponential or constant)");
+  s.kind = *kind;
+  if (s.kind == qcon::ScheduleKind::constant) {
+    if (parts.size() != 2) throw UsageError("schedule: expected 'constant:T', got '" + text + "'");
+    s.start = s.end = number("schedule", parts[1]);
+  } else {
+    if (parts.size() != 4) {
+      throw UsageError("schedule: expected 'linear:START:END:STEP' or 'exponential:START:END:FACTOR', got '" + text +
+                       "'");
+    }
+    s.start = number("schedule", parts[1]);
+    s.end = number("schedule", parts[2]);
+    const double rate = number("schedule", parts[3]);
+    if (s.kind == qcon::ScheduleKind::linear) {
+      s.step = rate;
+    } else {
+      s.factor = rate;
+    }
+  }
+  try {
+    s.validate();
+  } catch (const qcon::Error& e) {
+    throw UsageError(std::string("schedule '") + text + "': " + e.what());
+  }
+  return s;
+}
+
+}  // namespace
+
+const std::vector<std::string>& sweep_parameters() {
+  static const std::vector<std::string> names{"alpha",  "hidden", "gamma",  "schedule", "reward", "activation",
+                                              "period", "maze",   "replay", "target",   "rolling"};
+  return names;
+}
+
+void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value) {
+  if (name == "alpha") {
+    const double v = number(name, value);
+    if (v <= 0.0 || v > 100.0) throw UsageError("alpha: the learning rate must be in (0, 100], got " + value);
+    spec.agent.learning_rate = v;
+  } else if (name == "hidden") {
+    const double v = number(name, value);
+    if (v < 1 || v > 4096 || v != std::floor(v)) throw UsageError("hidden: expected 1 to 4096 units, got " + value);
+    spec.agent.hidden = {static_cast<int>(v)};
+  } else if (name == "gamma") {
+    const double v = number(name, value);
+    if (v < 0.0 || v > 1.0) throw UsageError("gamma: the discount must be in [0, 1], got " + value);
+    spec.agent.discount = v;
+  } else if (name == "schedule") {
+    spec.agent.schedule = parse_schedule(value);
+  } else if (name == "reward") {
+    const auto parts = split(value, '/');
+    if (parts.size() != 2) throw UsageError("reward: expected 'HOLE/STEP' (e.g. -1/0), got '" + value + "'");
+    spec.task.rewards.hole = number(name, parts[0]);
+    spec.task.rewards.step = number(name, parts[1]);
+  } else if (name == "activation") {
+    const auto a = qcon::activation_from_string(value);
+    if (!a) throw UsageError("activation: unknown '" + value + "' (lin, logistic, symmetric, tanh, linear)");
+    spec.agent.hidden_activation = *a;
+  } else if (name == "period") {
+    const double v = number(name, value);
+    if (v <= 0.0 || v > 10.0) throw UsageError("period: the action period must be in (0, 10] s, got " + value);
+    spec.task.action_period = v;
+  } else if (name == "maze") {
+    spec.maze = value;
+  } else if (name == "replay") {
+    if (value == "off") {
+      spec.agent.replay.enabled = false;
+    } else {
+      const double v = number(name, value);
+      if (v < 1 || v > 10000 || v != std::floor(v)) throw UsageError("replay: expected 'off' or 1 to 10000 lessons");
+      spec.agent.replay.enabled = true;
+      spec.agent.replay.lessons = static_cast<int>(v);
+    }
+  } else if (name == "target") {
+    if (value == "off") {
+      spec.agent.target.enabled = false;
+    } else {
+      const double v = number(name, value);
+      if (v < 1 || v != std::floor(v)) throw UsageError("target: expected 'off' or a sync interval >= 1");
+      spec.agent.target.enabled = true;
+      spec.agent.target.sync_interval = static_cast<int>(v);
+    }
+  } else if (name == "rolling") {
+    const double v = number(name, value);
+    if (v < 0.0 || v > 1.0) throw UsageError("rolling: the rolling resistance must be in [0, 1], got " + value);
+    spec.physics.rolling_resistance = v;
+  } else {
+    std::string known;
+    for (const auto& n : sweep_parameters()) known += (known.empty() ? "" : ", ") + n;
+    throw UsageError("unknown parameter '" + name + "' (known: " + known + ")");
+  }
+}
+
+RunResult run_training(const Maze& maze, const BoardMechanism& mechanism, const RunSpec& spec,
+                       const std::function<void(long long)>& progress) {
+  LabyrinthEnvironment env(maze, mechanism, spec.physics, spec.task);
+  TaskConfig evaluation_task = spec.task;
+  evaluation_task.random_start = true;
+  LabyrinthEnvironment evaluation_env(maze, mechanism, spec.physics, evaluation_task);
+  qcon::QconConfig agent_config = spec.agent;
+  agent_config.state_size = LearningTask::state_size;
+  agent_config.action_count = static_cast<int>(LearningTask::actions.size());
+  qcon::QconAgent agent(agent_config, spec.seed);
+
+  RunResult result;
+  qcon::TrainerConfig trainer;
+  trainer.trials = spec.max_trials;
+  trainer.max_steps = spec.max_steps;
+  trainer.evaluate_every = 0;  // evaluated below, once a trial has lasted max_steps
+  trainer.seed = spec.seed;
+  qcon::TrainerCallbacks callbacks;
+  callbacks.on_trial = [&](const qcon::TrialInfo& info) {
+    TrialRow row;
+    row.trial = info.trial + 1;
+    row.steps = info.steps;
+    row.end = info.terminal ? static_cast<TaskEnd>(info.reason) : TaskEnd::none;
+    row.total_reward = info.total_reward;
+    row.temperature = info.temperature;
+    if (result.first_full_trial < 0 && info.steps >= spec.max_steps && !info.terminal) {
+      result.first_full_trial = row.trial;
+    }
+    if (result.first_full_trial >= 0 && spec.evaluate_every > 0 && row.trial % spec.evaluate_every == 0 &&
+        result.greedy_learned < 0) {
+      // the same starts for every evaluation of this run
+      qcon::Rng starts(spec.seed ^ 0xe7a1e7a1e7a1e7a1ull);
+      const qcon::EvaluationInfo e = qcon::evaluate(evaluation_env, agent, spec.evaluation_starts, spec.max_steps, starts);
+      row.evaluation = e.cut_off;
+      if (e.cut_off == spec.evaluation_starts) result.greedy_learned = row.trial;
+    }
+    result.rows.push_back(row);
+    if (progress) progress(row.trial);
+  };
+  callbacks.stop = [&](const qcon::TrialInfo&) { return spec.stop_when_learned && result.greedy_learned >= 0; };
+  const qcon::TrainingSummary summary = qcon::train(env, agent, trainer, callbacks);
+  result.trials = summary.trials;
+  result.actions = env.actions() + evaluation_env.actions();
+  result.physics_steps = result.actions * env.task().steps_per_action();
+  result.agent.emplace(std::move(agent));
+  return result;
+}
+
+std::string trial_log_csv(const RunResult& result) {
+  std::string csv = "trial,steps,end,total_reward,temperature,greedy_full_of_starts\n";
+  char row[200];
+  for (const TrialRow& r : result.rows) {
+    std::snprintf(row, sizeof row, "%lld,%d,%s,%.9g,%.9g,%s\n", r.trial, r.steps,
+                  r.end == TaskEnd::none ? "cut_off" : to_string(r.end), r.total_reward, r.temperature,
+                  r.evaluation < 0 ? "" : std::to_string(r.evaluation).c_str());
+    csv += row;
+  }
+  return csv;
+}
+
+}  // namespace brio::cli
+
+namespace brio::cli {
+
+RunSpec default_run_spec() {
+  RunSpec spec;
+  spec.agent.learning_rate = 0.2;  // thesis Table 4.3
+  spec.agent.hidden = {10};
+  spec.agent.discount = 0.8;
+  spec.agent.hidden_activation = qcon::Activation::lin;
+  spec.agent.output_activation = qcon::Activation::linear;
+  spec.agent.schedule.kind = qcon::ScheduleKind::exponential;  // "a factor 0.09": read as T <- 0.91 T per trial
+  spec.agent.schedule.start = 1.0;
+  spec.agent.schedule.end = 0.0002;
+  spec.agent.schedule.factor = 0.91;
+  spec.task.rewards.hole = -1.0;
+  spec.task.rewards.step = 0.0;
+  return spec;
+}
+
+}  // namespace brio::cli
+
+namespace brio::cli {
+
+RandomPolicyResult random_policy(const Maze& maze, const BoardMechanism& mechanism, const RunSpec& spec, int trials) {
+  LabyrinthEnvironment env(maze, mechanism, spec.physics, spec.task);
+  qcon::Rng rng(spec.seed);
+  RandomPolicyResult out;
+  out.trials = trials;
+  double steps = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    env.reset(rng);
+    int k = 0;
+    bool ended = false;
+    for (; k < spec.max_steps && !ended; ++k) ended = env.step(static_cast<int>(rng.below(4))).terminal;
+    steps += k;
+    if (!ended) ++out.survived;
+  }
+  out.mean_steps = steps / trials;
+  return out;
+}
+
+}  // namespace brio::cli

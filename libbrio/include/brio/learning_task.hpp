@@ -1,0 +1,127 @@
+#pragma once
+/// @file learning_task.hpp  The labyrinth as the thesis's learning problem: a 6-value state, four relative motor
+/// actions, rewards and terminal events, for one area of a maze (or the whole field). Knows nothing of nets.
+
+#include <brio/board_mechanism.hpp>
+#include <brio/maze.hpp>
+#include <brio/physics_params.hpp>
+#include <brio/simulation.hpp>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+
+namespace brio {
+
+/// The state s = (x, y, Vx, Vy, P1, P2): ball position and velocity relative to the area's centre in the board
+/// frame, multiplied by state_scale (10, as the thesis: metres become decimetres), and the motor positions P1 =
+/// pitch (tilts about y, moves the ball along x) and P2 = roll (about x, moves it along -y), in degrees.
+using TaskState = std::array<double, 6>;
+
+/// Why a step ended a trial.
+enum class TaskEnd {
+  none,        ///< still running
+  hole,        ///< the ball fell into a hole
+  subgoal,     ///< the ball reached the area's subgoal (or the maze's goal)
+  left_area,   ///< the ball rolled out of the area
+  left_board,  ///< the ball left the board
+  unstable     ///< the simulation became unstable
+};
+
+/// Lowercase name: "none", "hole", "subgoal", "left_area", "left_board", "unstable".
+const char* to_string(TaskEnd end) noexcept;
+
+/// Rewards of a step by how it ended (the thesis: two holes -1 in a hole, 0 otherwise; areas -0.5 in a hole, +1 at
+/// the subgoal, 0 otherwise).
+struct TaskRewards {
+  double hole = -1.0;       ///< falling into a hole
+  double subgoal = 1.0;     ///< reaching the subgoal
+  double left_area = 0.0;   ///< rolling out of the area
+  double step = 0.0;        ///< any other step
+};
+
+/// Optional realism for sim-to-real work; all off by default.
+struct TaskRealism {
+  double observation_noise = 0.0;  ///< standard deviation of Gaussian noise on each observed (scaled) state value
+  int action_delay = 0;            ///< actions take effect this many action periods late (0 to 100)
+  double friction_spread = 0.0;    ///< per trial, floor friction and rolling resistance scaled by 1 + U(-f, f)
+  double mass_spread = 0.0;        ///< per trial, ball density scaled by 1 + U(-m, m)
+};
+
+/// How the task is set up.
+struct TaskConfig {
+  int area = -1;                  ///< index into the maze's areas; -1: the whole field, no subgoal (two holes)
+  double action_period = 0.05;    ///< seconds between actions (the thesis's "motor frequency"); physics steps between
+  double action_step_deg = 0.1;   ///< size of each motor offset (deg)
+  double state_scale = 10.0;      ///< position and velocity scale of the state (thesis: 10)
+  double subgoal_radius = 0.01;   ///< the subgoal is reached within this distance of its point (m)
+  bool random_start = false;      ///< start anywhere in the area (else at the fixed start)
+  std::optional<Vec2> start;      ///< fixed start (m, board frame); default: the maze's start, else the area centre
+  TaskRewards rewards{};          ///< rewards by outcome
+  TaskRealism realism{};          ///< noise, delay, randomised physics (off)
+  /// Throws brio::Error naming the first invalid field.
+  void validate() const;
+};
+
+/// One action's outcome.
+struct TaskStep {
+  TaskState state{};          ///< the observed next state
+  double reward = 0.0;        ///< reward of the step
+  TaskEnd end = TaskEnd::none;  ///< why the trial ended, none while it runs
+  int hole = -1;              ///< the hole the ball fell into (0-based), else -1
+};
+
+/// The learning problem over one area of a maze; owns its simulation, refers to the maze.
+class LearningTask {
+public:
+  /// The four actions as (pitch, roll) offsets in units of action_step_deg: (-,+), (-,-), (+,+), (+,-).
+  static constexpr std::array<std::array<int, 2>, 4> actions{{{-1, 1}, {-1, -1}, {1, 1}, {1, -1}}};
+  /// Length of the state.
+  static constexpr int state_size = 6;
+
+  /// Sets up the task; throws brio::Error on a bad config or an area index the maze lacks.
+  LearningTask(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
+               const TaskConfig& config);
+  LearningTask(Maze&&, const BoardMechanism&, const PhysicsParams&, const TaskConfig&) = delete;
+
+  /// Starts a trial from a level board; seed drives the random start and the realism draws of this trial.
+  TaskState reset(std::uint64_t seed);
+  /// Applies action 0..3 for one action period and returns the outcome.
+  TaskStep step(int action);
+
+  /// The area's rectangle lower and upper corners (m, board frame): the area, or the whole field.
+  std::pair<Vec2, Vec2> bounds() const noexcept { return {lo_, hi_}; }
+  /// The area's centre (m, board frame), the origin of the state's positions.
+  Vec2 centre() const noexcept { return (lo_ + hi_) / 2.0; }
+  /// The subgoal (m, board frame), if the task has one.
+  const std::optional<Vec2>& subgoal() const noexcept { return subgoal_; }
+  /// The simulation (its state, the ball).
+  const Simulation& simulation() const noexcept { return *sim_; }
+  /// Physics steps per action.
+  int steps_per_action() const noexcept { return substeps_; }
+  /// The configuration.
+  const TaskConfig& config() const noexcept { return config_; }
+  /// The state of the ball and motors now, without noise.
+  TaskState true_state() const;
+
+private:
+  Vec2 random_start();
+  double uniform();
+  double gaussian();
+
+  const Maze& maze_;
+  BoardMechanism mechanism_;
+  PhysicsParams physics_;
+  TaskConfig config_;
+  Vec2 lo_, hi_;
+  std::optional<Vec2> subgoal_;
+  int substeps_ = 1;
+  std::optional<Simulation> sim_;
+  std::uint64_t random_state_ = 0;
+  std::deque<int> pending_;  // actions chosen but not yet applied (realism.action_delay)
+  double pitch_command_ = 0.0, roll_command_ = 0.0;  // rad
+};
+
+}  // namespace brio

@@ -1,0 +1,197 @@
+#include "brio/learning_task.hpp"
+
+#include "brio/error.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace brio {
+
+const char* to_string(TaskEnd end) noexcept {
+  switch (end) {
+    case TaskEnd::none: return "none";
+    case TaskEnd::hole: return "hole";
+    case TaskEnd::subgoal: return "subgoal";
+    case TaskEnd::left_area: return "left_area";
+    case TaskEnd::left_board: return "left_board";
+    case TaskEnd::unstable: return "unstable";
+  }
+  return "unknown";
+}
+
+void TaskConfig::validate() const {
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (!finite(action_period) || action_period <= 0.0 || action_period > 10.0) {
+    throw Error("task: action_period must be in (0, 10] s");
+  }
+  if (!finite(action_step_deg) || action_step_deg <= 0.0 || action_step_deg > 10.0) {
+    throw Error("task: action_step_deg must be in (0, 10] deg");
+  }
+  if (!finite(state_scale) || state_scale <= 0.0) throw Error("task: state_scale must be > 0");
+  if (!finite(subgoal_radius) || subgoal_radius <= 0.0) throw Error("task: subgoal_radius must be > 0");
+  if (start && !start->allFinite()) throw Error("task: start must be finite");
+  for (double r : {rewards.hole, rewards.subgoal, rewards.left_area, rewards.step}) {
+    if (!finite(r)) throw Error("task: rewards must be finite");
+  }
+  if (!finite(realism.observation_noise) || realism.observation_noise < 0.0) {
+    throw Error("task: observation_noise must be >= 0");
+  }
+  if (realism.action_delay < 0 || realism.action_delay > 100) throw Error("task: action_delay must be 0 to 100");
+  if (!finite(realism.friction_spread) || realism.friction_spread < 0.0 || realism.friction_spread >= 1.0) {
+    throw Error("task: friction_spread must be in [0, 1)");
+  }
+  if (!finite(realism.mass_spread) || realism.mass_spread < 0.0 || realism.mass_spread >= 1.0) {
+    throw Error("task: mass_spread must be in [0, 1)");
+  }
+}
+
+LearningTask::LearningTask(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
+                           const TaskConfig& config)
+    : maze_(maze), mechanism_(mechanism), physics_(physics), config_(config) {
+  config_.validate();
+  physics_.validate();
+  if (config_.area >= static_cast<int>(maze_.areas().size())) {
+    throw Error("task: maze '" + maze_.name() + "' has " + std::to_string(maze_.areas().size()) +
+                " areas, no area " + std::to_string(config_.area));
+  }
+  if (config_.area < -1) throw Error("task: area must be an area index or -1 (the whole field)");
+  if (config_.area >= 0) {
+    const Area& a = maze_.areas()[static_cast<std::size_t>(config_.area)];
+    lo_ = a.min;
+    hi_ = a.max;
+    subgoal_ = a.subgoal;
+  } else {
+    lo_ = Vec2(0.0, 0.0);
+    hi_ = maze_.field();
+  }
+  const double ratio = config_.action_period / physics_.time_step;
+  substeps_ = static_cast<int>(std::llround(ratio));
+  if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6 * ratio) {
+    throw Error("task: action_period " + std::to_string(config_.action_period) +
+                " s is not a whole number of physics steps of " + std::to_string(physics_.time_step) + " s");
+  }
+  sim_.emplace(maze_, mechanism_, physics_);
+}
+
+// splitmix64: the per-trial generator of random starts and realism draws (seeded by reset)
+double LearningTask::uniform() {
+  std::uint64_t z = (random_state_ += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+double LearningTask::gaussian() {
+  // Box-Muller from two uniforms; 1 - u keeps the logarithm finite
+  const double u = 1.0 - uniform();
+  const double v = uniform();
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * std::numbers::pi * v);
+}
+
+Vec2 LearningTask::random_start() {
+  const double r = physics_.ball_radius;
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    const Vec2 p(lo_.x() + r + (hi_.x() - lo_.x() - 2 * r) * uniform(),
+                 lo_.y() + r + (hi_.y() - lo_.y() - 2 * r) * uniform());
+    bool free = p.x() >= r && p.y() >= r && p.x() <= maze_.field().x() - r && p.y() <= maze_.field().y() - r;
+    for (const Hole& h : maze_.holes()) free = free && (p - h.centre).norm() > h.radius;
+    for (const Wall& w : maze_.walls()) free = free && distance_to_wall(w, p) >= r;
+    if (subgoal_) free = free && (p - *subgoal_).norm() > config_.subgoal_radius;
+    if (free) return p;
+  }
+  throw Error("task: found no free start in the area after 10000 tries");
+}
+
+TaskState LearningTask::true_state() const {
+  const BallOnBoard b = sim_->ball();
+  const Vec2 c = centre();
+  const double k = config_.state_scale;
+  const double deg = 180.0 / std::numbers::pi;
+  return {k * (b.position.x() - c.x()), k * (b.position.y() - c.y()), k * b.velocity.x(), k * b.velocity.y(),
+          sim_->state().pitch * deg, sim_->state().roll * deg};
+}
+
+TaskState LearningTask::reset(std::uint64_t seed) {
+  random_state_ = seed;
+  const TaskRealism& real = config_.realism;
+  if (real.friction_spread > 0.0 || real.mass_spread > 0.0) {
+    PhysicsParams p = physics_;
+    const double f = 1.0 + real.friction_spread * (2.0 * uniform() - 1.0);
+    const double m = 1.0 + real.mass_spread * (2.0 * uniform() - 1.0);
+    p.floor_friction *= f;
+    p.rolling_resistance *= f;
+    p.ball_density *= m;
+    sim_.emplace(maze_, mechanism_, p);
+  }
+  Vec2 start;
+  if (config_.random_start) {
+    start = random_start();
+  } else if (config_.start) {
+    start = *config_.start;
+  } else if (config_.area < 0) {
+    start = maze_.start();
+  } else {
+    start = centre();
+  }
+  sim_->reset({start, {0.0, 0.0}}, 0.0, 0.0);
+  pitch_command_ = roll_command_ = 0.0;
+  pending_.clear();
+  TaskState s = true_state();
+  if (real.observation_noise > 0.0) {
+    for (double& v : s) v += real.observation_noise * gaussian();
+  }
+  return s;
+}
+
+TaskStep LearningTask::step(int action) {
+  if (action < 0 || action > 3) throw Error("task: action must be 0 to 3, got " + std::to_string(action));
+  pending_.push_back(action);
+  if (static_cast<int>(pending_.size()) > config_.realism.action_delay) {
+    const auto& offsets = actions[static_cast<std::size_t>(pending_.front())];
+    pending_.pop_front();
+    const double step = config_.action_step_deg * std::numbers::pi / 180.0;
+    pitch_command_ = clamp_to_limits(mechanism_.pitch, pitch_command_ + offsets[0] * step);
+    roll_command_ = clamp_to_limits(mechanism_.roll, roll_command_ + offsets[1] * step);
+    sim_->command(roll_command_, pitch_command_);
+  }
+  TaskStep out;
+  Event event = Event::none;
+  bool left_area = false, at_subgoal = false;
+  for (int i = 0; i < substeps_ && event == Event::none; ++i) {
+    event = sim_->step();
+    if (event != Event::none) break;
+    const BallOnBoard b = sim_->ball();
+    const Vec2 p(b.position.x(), b.position.y());
+    if (subgoal_ && (p - *subgoal_).norm() <= config_.subgoal_radius) {
+      at_subgoal = true;
+      break;
+    }
+    if (config_.area >= 0 && (p.x() < lo_.x() || p.y() < lo_.y() || p.x() > hi_.x() || p.y() > hi_.y())) {
+      left_area = true;
+      break;
+    }
+  }
+  switch (event) {
+    case Event::hole: out.end = TaskEnd::hole; break;
+    case Event::goal: out.end = TaskEnd::subgoal; break;
+    case Event::left_board: out.end = TaskEnd::left_board; break;
+    case Event::unstable: out.end = TaskEnd::unstable; break;
+    case Event::none: out.end = at_subgoal ? TaskEnd::subgoal : left_area ? TaskEnd::left_area : TaskEnd::none; break;
+  }
+  out.hole = sim_->state().hole;
+  switch (out.end) {
+    case TaskEnd::hole: out.reward = config_.rewards.hole; break;
+    case TaskEnd::subgoal: out.reward = config_.rewards.subgoal; break;
+    case TaskEnd::left_area: out.reward = config_.rewards.left_area; break;
+    default: out.reward = config_.rewards.step; break;
+  }
+  out.state = true_state();
+  if (config_.realism.observation_noise > 0.0) {
+    for (double& v : out.state) v += config_.realism.observation_noise * gaussian();
+  }
+  return out;
+}
+
+}  // namespace brio
