@@ -12,6 +12,7 @@ endfunction()
 brio_add_test(test_physics)
 brio_add_test(test_maze_format)
 brio_add_test(test_board_mechanism)
+brio_add_test(test_learning_task)
 
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)

@@ -19,7 +19,7 @@ expect() {
   fi
 }
 
-for sub in "" "maze" "maze check" "maze info" "sim"; do
+for sub in "" "maze" "maze check" "maze info" "sim" "train" "sweep"; do
   # shellcheck disable=SC2086
   expect 0 "" -- "$brio" $sub --help
   grep -q "Usage" "$work/out" || fail "'brio $sub --help' prints no usage"
@@ -73,6 +73,37 @@ ls "$work" | grep -q '\.tmp' && fail "temporary files left behind"
 expect 0 "" -- "$brio" sim --maze two-holes --tilt 0,-1 --seconds 5 --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["event"]=="hole" and d["hole"]==1, d' \
   "$work/out" || fail "two-holes pitch -1 deg did not end in hole 1: $(cat "$work/out")"
+
+# training: a few seeded two holes runs learn within 100 trials; the same seed writes the same trial log
+for seed in 1 2 3; do
+  expect 0 "" -- "$brio" train --seed "$seed" --trials 100 --log "$work/log$seed.csv" --out "$work/agent$seed.qcon" --json
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["greedy_learned_trial"] is not None and d["greedy_learned_trial"] <= 100, d' \
+    "$work/out" || fail "train --seed $seed did not learn within 100 trials: $(cat "$work/out")"
+done
+head -1 "$work/log1.csv" | grep -qx "trial,steps,end,total_reward,temperature,greedy_full_of_starts" ||
+  fail "trial log header: $(head -1 "$work/log1.csv")"
+head -2 "$work/agent1.qcon" | grep -q "qcon-agent 1" || fail "train --out did not write an agent file"
+expect 0 "" -- "$brio" train --seed 1 --trials 100 --log "$work/again1.csv"
+cmp -s "$work/log1.csv" "$work/again1.csv" || fail "the same seed gave a different trial log"
+expect 0 "" -- "$brio" train --random-policy 20
+grep -q "random policy on two-holes" "$work/out" || fail "train --random-policy printed: $(cat "$work/out")"
+expect 2 "alpha" -- "$brio" train --alpha -1
+expect 2 "unknown parameter 'nope'" -- "$brio" train --set nope=1
+expect 2 "schedule" -- "$brio" train --schedule linear:1
+expect 2 "" -- "$brio" train --trials 0
+expect 2 "does not exist" -- "$brio" train --trials 5 --log "$work/none/log.csv"
+
+# sweeps: the same CSV whatever --jobs is
+expect 0 "" -- "$brio" sweep --param alpha --values 0.2,0.5 --runs 2 --trials 60 --jobs 1 --csv "$work/s1.csv"
+expect 0 "" -- "$brio" sweep --param alpha --values 0.2,0.5 --runs 2 --trials 60 --jobs 2 --csv "$work/s2.csv" \
+  --summary "$work/summary.csv" --json
+cmp -s "$work/s1.csv" "$work/s2.csv" || fail "sweep CSVs differ between --jobs 1 and --jobs 2"
+[ "$(wc -l <"$work/s1.csv")" -eq 5 ] || fail "sweep CSV should hold a header and 4 runs"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["summary"]) == 2, d' "$work/out" ||
+  fail "sweep --json summary"
+expect 2 "unknown parameter 'speed'" -- "$brio" sweep --param speed --values 1,2 --runs 1
+expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
+expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 
 if [ "$failures" -ne 0 ]; then
   echo "test_cli: $failures failure(s)"

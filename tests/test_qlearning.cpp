@@ -210,6 +210,17 @@ void trainer_is_deterministic_and_reports() {
   CHECK(a.second != c.second);
   CHECK(trials_a == 200);
   CHECK(eval_a.size() == 20 && eval_a.front() == 10 && eval_a.back() == 200);
+  // a stop callback ends training after the trial it returns true for
+  {
+    qcon::QconAgent agent(plane_config(), 5);
+    qcon::TrainerConfig t;
+    t.trials = 200;
+    t.max_steps = 50;
+    qcon::TrainerCallbacks cb;
+    cb.stop = [](const qcon::TrialInfo& i) { return i.trial == 36; };
+    CHECK(qcon::train(env, agent, t, cb).trials == 37);
+    CHECK(agent.state().trial == 37);
+  }
   qcon::QconConfig wrong = plane_config();
   wrong.state_size = 3;
   qcon::QconAgent mismatched(wrong, 1);

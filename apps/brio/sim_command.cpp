@@ -103,6 +103,7 @@ int run(const SimOptions& o) {
     j["hole"] = s.hole >= 0 ? nlohmann::json(s.hole + 1) : nlohmann::json(nullptr);
     j["position_m"] = {b.position.x(), b.position.y(), b.position.z()};
     j["velocity_m_s"] = {b.velocity.x(), b.velocity.y(), b.velocity.z()};
+    j["solver_warnings"] = sim.solver_warnings();
     if (tracing) j["trace"] = o.trace;
     std::cout << j.dump(2) << "\n";
   } else {

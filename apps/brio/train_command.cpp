@@ -110,6 +110,7 @@ int run(TrainOptions& o) {
     j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
     j["actions"] = r.actions;
     j["physics_steps"] = r.physics_steps;
+    j["solver_warnings"] = r.solver_warnings;
     j["wall_seconds"] = seconds;
     if (!o.out.empty()) j["agent"] = o.out;
     if (!o.log.empty()) j["log"] = o.log;

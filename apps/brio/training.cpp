@@ -162,11 +162,22 @@ RunResult run_training(const Maze& maze, const BoardMechanism& mechanism, const 
     }
     if (result.first_full_trial >= 0 && spec.evaluate_every > 0 && row.trial % spec.evaluate_every == 0 &&
         result.greedy_learned < 0) {
-      // the same starts for every evaluation of this run
+      // greedy trials from the same starts at every evaluation of this run; the first one that fails ends the
+      // evaluation, since learnt means all of them last
       qcon::Rng starts(spec.seed ^ 0xe7a1e7a1e7a1e7a1ull);
-      const qcon::EvaluationInfo e = qcon::evaluate(evaluation_env, agent, spec.evaluation_starts, spec.max_steps, starts);
-      row.evaluation = e.cut_off;
-      if (e.cut_off == spec.evaluation_starts) result.greedy_learned = row.trial;
+      int passed = 0;
+      for (; passed < spec.evaluation_starts; ++passed) {
+        Eigen::VectorXd s = evaluation_env.reset(starts);
+        bool ended = false;
+        for (int k = 0; k < spec.max_steps && !ended; ++k) {
+          qcon::StepResult r = evaluation_env.step(agent.greedy(s));
+          ended = r.terminal;
+          s = std::move(r.state);
+        }
+        if (ended) break;
+      }
+      row.evaluation = passed;
+      if (passed == spec.evaluation_starts) result.greedy_learned = row.trial;
     }
     result.rows.push_back(row);
     if (progress) progress(row.trial);
@@ -176,6 +187,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& mechanism, const 
   result.trials = summary.trials;
   result.actions = env.actions() + evaluation_env.actions();
   result.physics_steps = result.actions * env.task().steps_per_action();
+  result.solver_warnings = env.task().simulation().solver_warnings() + evaluation_env.task().simulation().solver_warnings();
   result.agent.emplace(std::move(agent));
   return result;
 }

@@ -36,7 +36,7 @@ struct TrialRow {
   TaskEnd end = TaskEnd::none;  // none when cut off at max_steps
   double total_reward = 0.0;
   double temperature = 0.0;
-  int evaluation = -1;       // greedy trials (of evaluation_starts) that lasted max_steps, -1 when none ran
+  int evaluation = -1;       // greedy trials that lasted max_steps before the first that did not, -1 when none ran
 };
 
 struct RunResult {
@@ -45,6 +45,7 @@ struct RunResult {
   long long trials = 0;             // trials run
   long long actions = 0;            // actions taken in training and evaluation
   long long physics_steps = 0;      // physics steps taken
+  unsigned long long solver_warnings = 0;  // ODE solver messages during the run (it recovers from them)
   std::vector<TrialRow> rows;
   std::optional<qcon::QconAgent> agent;
 };

@@ -3,6 +3,8 @@
 #include "ode_handles.hpp"
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdint>
 #include <cmath>
 #include <mutex>
 
@@ -93,10 +95,22 @@ int hole_under(const HoledFloorShape& shape, const Vec2& p) {
   return -1;
 }
 
+namespace {
+
+thread_local std::uint64_t ode_messages = 0;
+
+// ODE's non-fatal messages (such as a degenerate contact LCP it recovers from) are counted, not printed
+void count_message(int, const char*, va_list) { ++ode_messages; }
+
+}  // namespace
+
+std::uint64_t ode_message_count() noexcept { return ode_messages; }
+
 void ensure_ode_ready() {
   static std::once_flag once;
   std::call_once(once, [] {
     dInitODE2(0);
+    dSetMessageHandler(&count_message);
     dGeomClass c{};
     c.bytes = static_cast<int>(sizeof(const HoledFloorShape*));
     c.collider = &floor_collider;

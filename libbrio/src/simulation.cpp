@@ -62,6 +62,7 @@ struct Simulation::Impl {
   dSurfaceParameters floor_surface{};
   dSurfaceParameters wall_surface{};
   SimState state;
+  std::uint64_t solver_warnings = 0;
 
   Impl(const Maze& m, const BoardMechanism& mech, const PhysicsParams& p) : maze(m), mechanism(mech), params(p) {
     params.validate();
@@ -291,7 +292,9 @@ struct Simulation::Impl {
     for (int id : wall_index.near({local.x(), local.y()})) {
       collide_ball_with(wall_geoms[static_cast<std::size_t>(id)].get(), wall_surface, R);
     }
+    const std::uint64_t messages_before = detail::ode_message_count();
     dWorldStep(world.get(), dt);
+    solver_warnings += detail::ode_message_count() - messages_before;
     dJointGroupEmpty(contacts.get());
 
     state.roll = roll_next;
@@ -354,6 +357,8 @@ double Simulation::ball_energy() const {
   return 0.5 * m * s.ball_velocity.squaredNorm() + 0.5 * inertia * s.ball_angular_velocity.squaredNorm() +
          m * impl_->params.gravity * s.ball_position.z();
 }
+
+std::uint64_t Simulation::solver_warnings() const noexcept { return impl_->solver_warnings; }
 
 const Maze& Simulation::maze() const noexcept { return impl_->maze; }
 const BoardMechanism& Simulation::mechanism() const noexcept { return impl_->mechanism; }

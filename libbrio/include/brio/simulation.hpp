@@ -90,6 +90,10 @@ public:
   /// (height in the world frame, zero at the level floor's surface).
   double ball_energy() const;
 
+  /// Messages ODE's solver raised during this simulation's steps (such as a degenerate contact LCP, from which it
+  /// recovers); counted instead of printed.
+  std::uint64_t solver_warnings() const noexcept;
+
   /// The maze being simulated.
   const Maze& maze() const noexcept;
   /// The board mechanism.

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# regenerates every table and figure of docs/results.md (about 40 minutes on 2 cores); run from the repository
+# root after building the default preset. Results are bit-identical from run to run.
+set -euo pipefail
+brio=./build/default/apps/brio
+out=docs/results
+mkdir -p "$out" "$out/mazes"
+
+# the two holes geometry: a random policy's survival, and QCON's trials to learn, against the hole radius
+for r in 0.0075 0.0085 0.009 0.0095 0.010; do
+  sed "s/^hole-radius .*/hole-radius $r/; s/^name .*/name two-holes-r$r/" libbrio/data/mazes/two-holes.maze >"$out/mazes/two-holes-r$r.maze"
+  "$brio" train --maze "$out/mazes/two-holes-r$r.maze" --random-policy 500 --seed 7
+done
+"$brio" sweep --param maze --runs 10 --trials 300 \
+  --values "$(ls "$out"/mazes/two-holes-r*.maze | paste -sd,)" \
+  --csv "$out/geometry-runs.csv" --summary "$out/geometry-summary.csv" --plot "$out/geometry.png"
+
+# the thesis's tables 4.1 (learning rate) and 4.2 (hidden units), 20 runs each
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+  --csv "$out/alpha-runs.csv" --summary "$out/alpha-summary.csv" --plot "$out/alpha.png"
+"$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 \
+  --csv "$out/hidden-runs.csv" --summary "$out/hidden-summary.csv" --plot "$out/hidden.png"
+
+# discount, temperature schedule (both readings of the thesis), action period
+"$brio" sweep --param gamma --values 0.5,0.8,0.9,0.95 --runs 10 --trials 500 \
+  --csv "$out/gamma-runs.csv" --summary "$out/gamma-summary.csv" --plot "$out/gamma.png"
+"$brio" sweep --param schedule --values exponential:1:0.0002:0.91,linear:1:0.0002:0.09 --runs 10 --trials 500 \
+  --csv "$out/schedule-runs.csv" --summary "$out/schedule-summary.csv" --plot "$out/schedule.png"
+"$brio" sweep --param period --values 0.02,0.05,0.1 --runs 10 --trials 500 \
+  --csv "$out/period-runs.csv" --summary "$out/period-summary.csv" --plot "$out/period.png"
+
+# beyond the thesis: Lin's lesson replay and target nets
+"$brio" sweep --param replay --values off,5,20 --runs 10 --trials 500 \
+  --csv "$out/replay-runs.csv" --summary "$out/replay-summary.csv" --plot "$out/replay.png"
+"$brio" sweep --param target --values off,100,1000 --runs 10 --trials 500 \
+  --csv "$out/target-runs.csv" --summary "$out/target-summary.csv" --plot "$out/target.png"

@@ -1,0 +1,189 @@
+// The labyrinth as the thesis's learning problem: state scaling, the four relative actions and their limits, the
+// action period, rewards and terminal events, areas and subgoals, starts, realism options, bad configs.
+#include "check.hpp"
+
+#include <brio/brio.hpp>
+
+#include <cmath>
+
+namespace {
+
+const brio::BoardMechanism mechanism{};
+const brio::PhysicsParams physics{};
+
+void state_and_actions() {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  brio::TaskConfig config;
+  brio::LearningTask task(maze, mechanism, physics, config);
+  CHECK(task.steps_per_action() == 50);  // 0.05 s at 1 ms
+  const brio::TaskState s0 = task.reset(1);
+  // the start is the corridor's middle: position (0, 0) in the area frame, at rest, motors level
+  for (double v : s0) CHECK_NEAR(v, 0.0, 1e-12);
+  // (+0.1, +0.1): P1 (pitch) and P2 (roll) go up by 0.1 deg each
+  brio::TaskStep st = task.step(2);
+  CHECK_NEAR(st.state[4], 0.1, 1e-9);
+  CHECK_NEAR(st.state[5], 0.1, 1e-9);
+  CHECK_NEAR(task.simulation().state().time, 0.05, 1e-12);
+  // positive pitch sends the ball to +x: after a second its scaled x velocity is positive and x = 10 (x_m - centre)
+  for (int i = 0; i < 5; ++i) st = task.step(2);
+  const double x_m = task.simulation().ball().position.x();
+  CHECK_NEAR(st.state[0], 10.0 * (x_m - 0.08), 1e-9);
+  CHECK(st.state[2] > 0.0);
+  // the motors stop at the +-3 deg limits (on a board without holes, so the trial lasts)
+  brio::MazeDef open;
+  open.name = "open";
+  open.field = {0.276, 0.231};
+  open.start = {0.138, 0.1155};
+  const brio::Maze open_maze(open);
+  brio::LearningTask open_task(open_maze, mechanism, physics, config);
+  open_task.reset(1);
+  for (int i = 0; i < 40; ++i) st = open_task.step(3);  // (+, -)
+  CHECK(st.end == brio::TaskEnd::none);
+  CHECK_NEAR(st.state[4], 3.0, 1e-9);
+  CHECK_NEAR(st.state[5], -3.0, 1e-9);
+  CHECK_THROWS(brio::Error, task.step(4));
+  CHECK_THROWS(brio::Error, task.step(-1));
+}
+
+void holes_end_the_trial() {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  brio::LearningTask task(maze, mechanism, physics, brio::TaskConfig{});
+  task.reset(1);
+  brio::TaskStep st;
+  int steps = 0;
+  // always pitch down: the ball rolls to -x, into the first hole
+  while (st.end == brio::TaskEnd::none && steps < 600) {
+    st = task.step(steps % 2 == 0 ? 0 : 1);
+    ++steps;
+  }
+  std::printf("learning task: pitching down, the ball falls into hole %d after %d actions\n", st.hole, steps);
+  CHECK(st.end == brio::TaskEnd::hole);
+  CHECK(st.hole == 0);
+  CHECK_NEAR(st.reward, -1.0, 0.0);
+  CHECK(st.state[0] < -0.5);  // near the -x end, in decimetres from the centre
+}
+
+brio::MazeDef area_maze() {
+  brio::MazeDef d;
+  d.name = "areas";
+  d.field = {0.2, 0.1};
+  d.start = {0.03, 0.05};
+  d.holes = {{{0.17, 0.02}, 0.0075}};
+  d.areas = {{"left", {0.0, 0.0}, {0.1, 0.1}, {0.09, 0.05}}, {"right", {0.1, 0.0}, {0.2, 0.1}, {0.19, 0.09}}};
+  return d;
+}
+
+void areas_and_subgoals() {
+  const brio::Maze maze(area_maze());
+  brio::TaskConfig config;
+  config.area = 0;
+  config.start = brio::Vec2(0.03, 0.05);
+  config.rewards.hole = -0.5;
+  brio::LearningTask task(maze, mechanism, physics, config);
+  // the state is relative to the area's centre (0.05, 0.05)
+  const brio::TaskState s = task.reset(3);
+  CHECK_NEAR(s[0], 10.0 * (0.03 - 0.05), 1e-12);
+  CHECK_NEAR(s[1], 0.0, 1e-12);
+  // pitch up and keep roll level: the ball rolls along +x to the subgoal at (0.09, 0.05)
+  brio::TaskStep st;
+  int k = 0;
+  for (; k < 600 && st.end == brio::TaskEnd::none; ++k) st = task.step(k % 2 == 0 ? 2 : 3);
+  CHECK(st.end == brio::TaskEnd::subgoal);
+  CHECK_NEAR(st.reward, 1.0, 0.0);
+  // without a subgoal in the way the ball leaves the area
+  config.start = brio::Vec2(0.05, 0.03);
+  brio::LearningTask off(maze, mechanism, physics, config);
+  off.reset(3);
+  st = {};
+  for (k = 0; k < 600 && st.end == brio::TaskEnd::none; ++k) st = off.step(k % 2 == 0 ? 2 : 3);
+  CHECK(st.end == brio::TaskEnd::left_area);
+  CHECK_NEAR(st.reward, 0.0, 0.0);
+}
+
+void random_starts() {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  brio::TaskConfig config;
+  config.random_start = true;
+  brio::LearningTask task(maze, mechanism, physics, config);
+  const double r = physics.ball_radius;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    task.reset(seed);
+    const auto b = task.simulation().ball();
+    const brio::Vec2 p(b.position.x(), b.position.y());
+    for (const brio::Hole& h : maze.holes()) CHECK((p - h.centre).norm() > h.radius);
+    CHECK(p.x() >= r && p.y() >= r && p.x() <= 0.16 - r && p.y() <= 0.032 - r);
+  }
+  const brio::TaskState a = task.reset(42);
+  const brio::TaskState b = task.reset(42);
+  const brio::TaskState c = task.reset(43);
+  CHECK(a == b);
+  CHECK(a != c);
+}
+
+void realism() {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  brio::TaskConfig config;
+  config.realism.action_delay = 2;
+  brio::LearningTask delayed(maze, mechanism, physics, config);
+  delayed.reset(1);
+  CHECK_NEAR(delayed.step(2).state[4], 0.0, 1e-12);  // nothing applied yet
+  CHECK_NEAR(delayed.step(2).state[4], 0.0, 1e-12);
+  CHECK_NEAR(delayed.step(2).state[4], 0.1, 1e-9);  // the first action, two periods late
+
+  brio::TaskConfig noisy;
+  noisy.realism.observation_noise = 0.01;
+  brio::LearningTask task(maze, mechanism, physics, noisy);
+  double sum_sq = 0.0;
+  int n = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const brio::TaskState s = task.reset(seed);
+    const brio::TaskState truth = task.true_state();
+    for (int i = 0; i < 6; ++i) {
+      sum_sq += (s[static_cast<std::size_t>(i)] - truth[static_cast<std::size_t>(i)]) *
+                (s[static_cast<std::size_t>(i)] - truth[static_cast<std::size_t>(i)]);
+      ++n;
+    }
+  }
+  const double sd = std::sqrt(sum_sq / n);
+  std::printf("learning task: observation noise sd 0.01 measured as %.4f over %d values\n", sd, n);
+  CHECK_NEAR(sd, 0.01, 0.001);
+
+  brio::TaskConfig spread;
+  spread.realism.mass_spread = 0.2;
+  spread.realism.friction_spread = 0.5;
+  brio::LearningTask varied(maze, mechanism, physics, spread);
+  varied.reset(5);
+  CHECK(varied.simulation().params().ball_density != physics.ball_density);
+  CHECK(std::abs(varied.simulation().params().ball_density / physics.ball_density - 1.0) <= 0.2);
+}
+
+void bad_configs() {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  brio::TaskConfig c;
+  c.action_period = 0.0505;  // not a whole number of 1 ms steps
+  CHECK_THROWS(brio::Error, brio::LearningTask(maze, mechanism, physics, c));
+  c = {};
+  c.area = 0;  // two-holes has no areas
+  CHECK_THROWS(brio::Error, brio::LearningTask(maze, mechanism, physics, c));
+  c = {};
+  c.action_period = -1.0;
+  CHECK_THROWS(brio::Error, c.validate());
+  c = {};
+  c.rewards.hole = std::nan("");
+  CHECK_THROWS(brio::Error, c.validate());
+  c = {};
+  c.realism.action_delay = 1000;
+  CHECK_THROWS(brio::Error, c.validate());
+}
+
+}  // namespace
+
+int main() {
+  state_and_actions();
+  holes_end_the_trial();
+  areas_and_subgoals();
+  random_starts();
+  realism();
+  bad_configs();
+  return test::finish("test_learning_task");
+}
