@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# regenerates every table and figure of docs/results.md (about 40 minutes on 2 cores); run from the repository
+# regenerates every table and figure of docs/results.md (over an hour on 2 cores); run from the repository
 # root after building the default preset. Results are bit-identical from run to run.
 set -euo pipefail
 brio=./build/default/apps/brio
@@ -16,21 +16,21 @@ done
   --csv "$out/geometry-runs.csv" --summary "$out/geometry-summary.csv" --plot "$out/geometry.png"
 
 # the thesis's tables 4.1 (learning rate) and 4.2 (hidden units), 20 runs each
-"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
   --csv "$out/alpha-runs.csv" --summary "$out/alpha-summary.csv" --plot "$out/alpha.png"
-"$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 \
+"$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 300 \
   --csv "$out/hidden-runs.csv" --summary "$out/hidden-summary.csv" --plot "$out/hidden.png"
 
 # discount, temperature schedule (both readings of the thesis), action period
-"$brio" sweep --param gamma --values 0.5,0.8,0.9,0.95 --runs 10 --trials 500 \
+"$brio" sweep --param gamma --values 0.5,0.8,0.9,0.95 --runs 10 --trials 300 \
   --csv "$out/gamma-runs.csv" --summary "$out/gamma-summary.csv" --plot "$out/gamma.png"
-"$brio" sweep --param schedule --values exponential:1:0.0002:0.91,linear:1:0.0002:0.09 --runs 10 --trials 500 \
+"$brio" sweep --param schedule --values exponential:1:0.0002:0.91,linear:1:0.0002:0.09 --runs 10 --trials 300 \
   --csv "$out/schedule-runs.csv" --summary "$out/schedule-summary.csv" --plot "$out/schedule.png"
-"$brio" sweep --param period --values 0.02,0.05,0.1 --runs 10 --trials 500 \
+"$brio" sweep --param period --values 0.02,0.05,0.1 --runs 10 --trials 300 \
   --csv "$out/period-runs.csv" --summary "$out/period-summary.csv" --plot "$out/period.png"
 
 # beyond the thesis: Lin's lesson replay and target nets
-"$brio" sweep --param replay --values off,5,20 --runs 10 --trials 500 \
+"$brio" sweep --param replay --values off,5,20 --runs 10 --trials 300 \
   --csv "$out/replay-runs.csv" --summary "$out/replay-summary.csv" --plot "$out/replay.png"
-"$brio" sweep --param target --values off,100,1000 --runs 10 --trials 500 \
+"$brio" sweep --param target --values off,100,1000 --runs 10 --trials 300 \
   --csv "$out/target-runs.csv" --summary "$out/target-summary.csv" --plot "$out/target.png"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # installs the Debian 12 packages brio needs; does nothing when all are present.
 set -euo pipefail
-packages=(build-essential cmake pkg-config python3 libode-dev libeigen3-dev liburdfdom-dev libcli11-dev nlohmann-json3-dev)
+packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeigen3-dev liburdfdom-dev libcli11-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

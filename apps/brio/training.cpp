@@ -137,6 +137,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& mechanism, const 
   LabyrinthEnvironment env(maze, mechanism, spec.physics, spec.task);
   TaskConfig evaluation_task = spec.task;
   evaluation_task.random_start = true;
+  evaluation_task.start_span = spec.evaluation_span;
   LabyrinthEnvironment evaluation_env(maze, mechanism, spec.physics, evaluation_task);
   qcon::QconConfig agent_config = spec.agent;
   agent_config.state_size = LearningTask::state_size;

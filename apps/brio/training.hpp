@@ -25,6 +25,7 @@ struct RunSpec {
   int max_steps = 600;          // actions per trial before it is cut off (the thesis: 600)
   int evaluate_every = 10;      // greedy evaluations every K trials once a trial has lasted max_steps
   int evaluation_starts = 10;   // greedy trials per evaluation, from random starts in the area
+  double evaluation_span = 0.5; // the evaluation starts come from this central fraction of the area
   std::uint64_t seed = 1;
   bool stop_when_learned = true;  // stop once the strict measure is met
 };

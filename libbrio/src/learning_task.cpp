@@ -30,6 +30,7 @@ void TaskConfig::validate() const {
   }
   if (!finite(state_scale) || state_scale <= 0.0) throw Error("task: state_scale must be > 0");
   if (!finite(subgoal_radius) || subgoal_radius <= 0.0) throw Error("task: subgoal_radius must be > 0");
+  if (!finite(start_span) || start_span <= 0.0 || start_span > 1.0) throw Error("task: start_span must be in (0, 1]");
   if (start && !start->allFinite()) throw Error("task: start must be finite");
   for (double r : {rewards.hole, rewards.subgoal, rewards.left_area, rewards.step}) {
     if (!finite(r)) throw Error("task: rewards must be finite");
@@ -93,8 +94,10 @@ double LearningTask::gaussian() {
 Vec2 LearningTask::random_start() {
   const double r = physics_.ball_radius;
   for (int attempt = 0; attempt < 10000; ++attempt) {
-    const Vec2 p(lo_.x() + r + (hi_.x() - lo_.x() - 2 * r) * uniform(),
-                 lo_.y() + r + (hi_.y() - lo_.y() - 2 * r) * uniform());
+    // uniform over the central start_span of the area, kept a ball radius inside it
+    const Vec2 half = (hi_ - lo_) * (0.5 * config_.start_span) - Vec2(r, r);
+    const Vec2 c = centre();
+    const Vec2 p(c.x() + half.x() * (2.0 * uniform() - 1.0), c.y() + half.y() * (2.0 * uniform() - 1.0));
     bool free = p.x() >= r && p.y() >= r && p.x() <= maze_.field().x() - r && p.y() <= maze_.field().y() - r;
     for (const Hole& h : maze_.holes()) free = free && (p - h.centre).norm() > h.radius;
     for (const Wall& w : maze_.walls()) free = free && distance_to_wall(w, p) >= r;

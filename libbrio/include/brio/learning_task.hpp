@@ -58,6 +58,7 @@ struct TaskConfig {
   double state_scale = 10.0;      ///< position and velocity scale of the state (thesis: 10)
   double subgoal_radius = 0.01;   ///< the subgoal is reached within this distance of its point (m)
   bool random_start = false;      ///< start anywhere in the area (else at the fixed start)
+  double start_span = 1.0;        ///< random starts come from this central fraction of the area's extent (0, 1]
   std::optional<Vec2> start;      ///< fixed start (m, board frame); default: the maze's start, else the area centre
   TaskRewards rewards{};          ///< rewards by outcome
   TaskRealism realism{};          ///< noise, delay, randomised physics (off)
