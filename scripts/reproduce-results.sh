@@ -34,3 +34,8 @@ done
   --csv "$out/replay-runs.csv" --summary "$out/replay-summary.csv" --plot "$out/replay.png"
 "$brio" sweep --param target --values off,100,1000 --runs 10 --trials 300 \
   --csv "$out/target-runs.csv" --summary "$out/target-summary.csv" --plot "$out/target.png"
+
+# the blocking 10 mm holes: can a shorter action period or a longer horizon make them learnable?
+"$brio" sweep --param period --values 0.02,0.05 --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set gamma=0.95 \
+  --csv "$out/blocking-period-runs.csv" --summary "$out/blocking-period-summary.csv" --plot "$out/blocking-period.png"

@@ -86,9 +86,15 @@ void write_plot(const std::string& path, const std::string& param, const std::ve
   const auto dir = std::filesystem::temp_directory_path() /
                    ("brio-plot-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   std::filesystem::create_directories(dir);
+  // a value that is a file (a maze) is labelled by its name alone
+  std::vector<std::string> labels;
+  for (const auto& v : values) {
+    labels.push_back(v.find('/') != std::string::npos || v.ends_with(".maze") ? std::filesystem::path(v).stem().string()
+                                                                                : v);
+  }
   std::string data;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    data += std::to_string(i) + " \"" + values[i] + "\" " + (numeric ? values[i] : std::to_string(i)) + " " +
+    data += std::to_string(i) + " \"" + labels[i] + "\" " + (numeric ? values[i] : std::to_string(i)) + " " +
             std::to_string(loose[i].mean) + " " + std::to_string(loose[i].sd) + " " + std::to_string(strict[i].mean) +
             " " + std::to_string(strict[i].sd) + "\n";
   }
@@ -105,7 +111,7 @@ void write_plot(const std::string& path, const std::string& param, const std::ve
       "set xlabel '" + param + "'\nset ylabel 'training trials'\nset grid\nset key top left\n"
       "set yrange [0:*]\nset xtics (" ;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    script += (i ? ", " : "") + std::string("\"") + values[i] + "\" " + (numeric ? values[i] : std::to_string(i));
+    script += (i ? ", " : "") + std::string("\"") + labels[i] + "\" " + (numeric ? values[i] : std::to_string(i));
   }
   script += ")\n";
   if (numeric) script += "set offsets graph 0.05, graph 0.05, 0, 0\n";
