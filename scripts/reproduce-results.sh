@@ -39,3 +39,6 @@ done
 "$brio" sweep --param period --values 0.02,0.05 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set gamma=0.95 \
   --csv "$out/blocking-period-runs.csv" --summary "$out/blocking-period-summary.csv" --plot "$out/blocking-period.png"
+"$brio" sweep --param gamma --values 0.8,0.9,0.95 --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 \
+  --csv "$out/blocking-gamma-runs.csv" --summary "$out/blocking-gamma-summary.csv" --plot "$out/blocking-gamma.png"
