@@ -42,3 +42,8 @@ done
 "$brio" sweep --param gamma --values 0.8,0.9,0.95 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 \
   --csv "$out/blocking-gamma-runs.csv" --summary "$out/blocking-gamma-summary.csv" --plot "$out/blocking-gamma.png"
+
+# Table 4.1 on the candidate default (blocking holes, gamma 0.95, actions every 0.02 s), 10 runs
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.3,0.5,0.7 --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
+  --csv "$out/candidate-alpha-runs.csv" --summary "$out/candidate-alpha-summary.csv" --plot "$out/candidate-alpha.png"
