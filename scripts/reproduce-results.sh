@@ -47,3 +47,10 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.3,0.5,0.7 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-alpha-runs.csv" --summary "$out/candidate-alpha-summary.csv" --plot "$out/candidate-alpha.png"
+
+# the baseline that "first full trial" must beat: nets that do not learn (alpha = 1e-9), same seeds
+"$brio" sweep --param alpha --values 1e-9 --runs 20 --trials 300 \
+  --csv "$out/frozen-runs.csv" --summary "$out/frozen-summary.csv"
+"$brio" sweep --param alpha --values 1e-9 --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
+  --csv "$out/candidate-frozen-runs.csv" --summary "$out/candidate-frozen-summary.csv"
