@@ -54,3 +54,6 @@ done
 "$brio" sweep --param alpha --values 1e-9 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-frozen-runs.csv" --summary "$out/candidate-frozen-summary.csv"
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
+  --csv "$out/candidate-table41-runs.csv" --summary "$out/candidate-table41-summary.csv" --plot "$out/candidate-table41.png"
