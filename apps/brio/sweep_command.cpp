@@ -108,7 +108,7 @@ void write_plot(const std::string& path, const std::string& param, const std::ve
       "set output '" + temp_png + "'\n"
       "set title 'Trials to learn against " + param + " (mean +- sd over runs; capped at " + std::to_string(cap) +
       ")'\n"
-      "set xlabel '" + param + "'\nset ylabel 'training trials'\nset grid\nset key top left\n"
+      "set xlabel '" + param + "'\nset ylabel 'training trials'\nset grid\nset key outside top center horizontal\n"
       "set yrange [0:*]\nset xtics (" ;
   for (std::size_t i = 0; i < values.size(); ++i) {
     script += (i ? ", " : "") + std::string("\"") + labels[i] + "\" " + (numeric ? values[i] : std::to_string(i));
