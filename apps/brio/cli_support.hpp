@@ -4,7 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <array>
 #include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace brio::cli {
 
@@ -17,8 +21,17 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// the whole text as a finite number, or nullopt
+std::optional<double> parse_finite(const std::string& text);
+
 // parses "A,B" into two finite numbers; option names the flag in the error
 std::array<double, 2> parse_pair(const std::string& text, const std::string& option);
+
+// the pieces of text between separators (an empty text is one empty piece)
+std::vector<std::string> split(const std::string& text, char separator);
+
+// throws UsageError when a non-empty output path names a folder that does not exist
+void require_output_folders(std::initializer_list<std::string> paths);
 
 // true when progress may be drawn: stderr is a terminal, not in CI, not --json
 bool show_progress(bool json);

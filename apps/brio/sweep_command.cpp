@@ -67,14 +67,7 @@ Stats stats_of(const std::vector<long long>& trials, long long cap) {
 }
 
 std::vector<std::string> split_values(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto at = text.find(',', start);
-    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos) break;
-    start = at + 1;
-  }
+  const std::vector<std::string> out = split(text, ',');
   for (const auto& v : out) {
     if (v.empty()) throw UsageError("--values: empty value in '" + text + "'");
   }
@@ -144,11 +137,7 @@ int run(const SweepOptions& o) {
   RunSpec base = default_run_spec();
   base.max_trials = o.trials;
   base.max_steps = o.steps;
-  for (const std::string& kv : o.settings) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
-    apply_parameter(base, kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  apply_settings(base, o.settings);
   // every value is checked, and every maze loaded, before any run starts
   std::map<std::string, Maze> mazes;
   std::vector<RunSpec> specs;
@@ -160,13 +149,7 @@ int run(const SweepOptions& o) {
   }
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
-  for (const std::string& path : {o.csv, o.summary, o.plot}) {
-    if (path.empty()) continue;
-    const auto parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-      throw UsageError("the folder of '" + path + "' does not exist");
-    }
-  }
+  require_output_folders({o.csv, o.summary, o.plot});
 
   std::vector<Cell> cells;
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -248,7 +231,7 @@ int run(const SweepOptions& o) {
   if (!o.summary.empty()) write_file_atomically(o.summary, summary);
   if (!o.plot.empty()) {
     bool numeric = true;
-    for (const auto& v : values) numeric = numeric && std::strtod(v.c_str(), nullptr) != 0.0 && v.find_first_not_of("0123456789.eE+-") == std::string::npos;
+    for (const auto& v : values) numeric = numeric && parse_finite(v).has_value();
     write_plot(o.plot, o.param, values, loose, strict, o.trials, numeric);
   }
   if (o.json) {

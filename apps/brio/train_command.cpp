@@ -44,11 +44,7 @@ void apply_options(TrainOptions& o) {
     s.agent.schedule.start = t[0];
     s.agent.schedule.end = t[1];
   }
-  for (const std::string& kv : o.settings) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
-    apply_parameter(s, kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  apply_settings(s, o.settings);
   if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
   if (s.evaluation_starts < 1 || s.evaluation_starts > 1000) throw UsageError("--eval-starts: expected 1 to 1000");
@@ -85,13 +81,7 @@ int run(TrainOptions& o) {
     return exit_ok;
   }
   // check the output folders before spending the time
-  for (const std::string& path : {o.out, o.log}) {
-    if (path.empty()) continue;
-    const auto parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-      throw UsageError("the folder of '" + path + "' does not exist");
-    }
-  }
+  require_output_folders({o.out, o.log});
   Progress progress("train", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
   const RunResult r = run_training(maze, mechanism, o.spec,

@@ -7,7 +7,6 @@
 #include <qcon/error.hpp>
 #include <qcon/trainer.hpp>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -15,23 +14,9 @@ namespace brio::cli {
 namespace {
 
 double number(const std::string& name, const std::string& text) {
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
-    throw UsageError(name + ": '" + text + "' is not a finite number");
-  }
-  return v;
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto at = text.find(separator, start);
-    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos) return out;
-    start = at + 1;
-  }
+  const auto v = parse_finite(text);
+  if (!v) throw UsageError(name + ": '" + text + "' is not a finite number");
+  return *v;
 }
 
 qcon::TemperatureSchedule parse_schedule(const std::string& text) {
@@ -129,6 +114,14 @@ void apply_parameter(RunSpec& spec, const std::string& name, const std::string& 
     std::string known;
     for (const auto& n : sweep_parameters()) known += (known.empty() ? "" : ", ") + n;
     throw UsageError("unknown parameter '" + name + "' (known: " + known + ")");
+  }
+}
+
+void apply_settings(RunSpec& spec, const std::vector<std::string>& settings) {
+  for (const std::string& kv : settings) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
+    apply_parameter(spec, kv.substr(0, eq), kv.substr(eq + 1));
   }
 }
 

@@ -73,5 +73,7 @@ std::string trial_log_csv(const RunResult& result);
 // naming the parameter for a bad value
 const std::vector<std::string>& sweep_parameters();
 void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value);
+// applies NAME=VALUE pairs (the --set options) in order
+void apply_settings(RunSpec& spec, const std::vector<std::string>& settings);
 
 }  // namespace brio::cli
