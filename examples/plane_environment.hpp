@@ -2,6 +2,7 @@
 // a non-labyrinth qcon environment: a point on the unit square moving towards a goal past a hole.
 
 #include <qcon/environment.hpp>
+#include <qcon/qcon_agent.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -57,5 +58,18 @@ private:
   Eigen::Vector2d p_{0.0, 0.0};
   qcon::Rng slip_{0};
 };
+
+/// The QCON that learns the plane task in the tests and the example: one 2-10-1 net per action with tanh hidden
+/// units, Boltzmann selection annealed to its floor over the first half of 20000 trials.
+inline qcon::QconConfig plane_qcon_config() {
+  qcon::QconConfig c;
+  c.state_size = 2;
+  c.action_count = 4;
+  c.hidden_activation = qcon::Activation::tanh;
+  c.learning_rate = 0.1;
+  c.discount = 0.9;
+  c.schedule.step = 2.0 / 20000;
+  return c;
+}
 
 }  // namespace examples

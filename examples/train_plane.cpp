@@ -13,12 +13,7 @@ int main(int argc, char** argv) {
     const std::uint64_t seed = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1;
     const char* out = argc > 2 ? argv[2] : "plane-agent.qcon";
 
-    qcon::QconConfig config;  // the thesis's QCON: one 2-10-1 net per action, Boltzmann with annealing
-    config.state_size = 2;
-    config.action_count = 4;
-    config.hidden_activation = qcon::Activation::tanh;
-    config.schedule.step = 2.0 / 20000;
-    qcon::QconAgent agent(config, seed);
+    qcon::QconAgent agent(examples::plane_qcon_config(), seed);
 
     examples::PlaneEnvironment env;
     qcon::TrainerConfig trainer;

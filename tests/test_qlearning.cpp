@@ -143,16 +143,7 @@ void schedules() {
   CHECK_THROWS(qcon::Error, bad.validate());
 }
 
-qcon::QconConfig plane_config() {
-  qcon::QconConfig c;
-  c.state_size = 2;
-  c.action_count = 4;
-  c.hidden_activation = qcon::Activation::tanh;
-  c.learning_rate = 0.1;
-  c.discount = 0.9;
-  c.schedule.step = 2.0 / 20000;  // annealed to the floor over the first half of the trials
-  return c;
-}
+qcon::QconConfig plane_config() { return examples::plane_qcon_config(); }
 
 double goal_fraction(const qcon::EvaluationInfo& e) {
   const auto it = e.reasons.find(examples::PlaneEnvironment::reason_goal);

@@ -162,7 +162,7 @@ TaskStep LearningTask::step(int action) {
   TaskStep out;
   Event event = Event::none;
   bool left_area = false, at_subgoal = false;
-  for (int i = 0; i < substeps_ && event == Event::none; ++i) {
+  for (int i = 0; i < substeps_; ++i) {
     event = sim_->step();
     if (event != Event::none) break;
     const BallOnBoard b = sim_->ball();

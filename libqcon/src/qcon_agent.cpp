@@ -171,14 +171,8 @@ double QconAgent::learn_one(const Transition& t) {
     before = train_sample(shape_, state_.nets[0], t.state, t.action, target, config_.learning_rate, scratch_);
   }
   ++state_.updates;
-  if (config_.target.enabled && state_.updates % config_.target.sync_interval == 0) {
-    for (std::size_t i = 0; i < state_.nets.size(); ++i) {
-      for (std::size_t l = 0; l < state_.nets[i].weights.size(); ++l) {
-        state_.target_nets[i].weights[l] = state_.nets[i].weights[l];
-        state_.target_nets[i].biases[l] = state_.nets[i].biases[l];
-      }
-    }
-  }
+  // equal shapes: the copy reuses the target nets' storage
+  if (config_.target.enabled && state_.updates % config_.target.sync_interval == 0) state_.target_nets = state_.nets;
   return target - before;
 }
 
