@@ -162,9 +162,12 @@ TaskStep LearningTask::step(int action) {
   TaskStep out;
   Event event = Event::none;
   bool left_area = false, at_subgoal = false;
+  // the whole field (two holes) has neither a subgoal nor an area edge to watch between physics steps
+  const bool watch_area = subgoal_.has_value() || config_.area >= 0;
   for (int i = 0; i < substeps_; ++i) {
     event = sim_->step();
     if (event != Event::none) break;
+    if (!watch_area) continue;
     const BallOnBoard b = sim_->ball();
     const Vec2 p(b.position.x(), b.position.y());
     if (subgoal_ && (p - *subgoal_).norm() <= config_.subgoal_radius) {
