@@ -15,3 +15,9 @@ brio_enable_warnings(brio_cli)
 find_package(Threads REQUIRED)
 target_link_libraries(brio_cli PRIVATE Threads::Threads)
 install(TARGETS brio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# the viewer builds only where OpenGL (with EGL), GLFW, FreeType and libpng are found
+option(BRIO_BUILD_VIEWER "Build brio-view when its libraries are found" ON)
+if(BRIO_BUILD_VIEWER)
+  add_subdirectory(brio-view)
+endif()

@@ -1,0 +1,261 @@
+#include "episodes.hpp"
+
+#include <brio/error.hpp>
+#include <brio/file_io.hpp>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+namespace brio::view {
+namespace {
+
+constexpr double deg = 180.0 / std::numbers::pi;
+
+std::string format(const char* f, double a) {
+  char b[96];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+std::string format(const char* f, double a, double b2) {
+  char b[96];
+  std::snprintf(b, sizeof b, f, a, b2);
+  return b;
+}
+
+}  // namespace
+
+ViewState view_of(const Simulation& sim, int active_area) {
+  const SimState& s = sim.state();
+  ViewState v;
+  v.roll = s.roll;
+  v.pitch = s.pitch;
+  v.ball = sim.ball().position;
+  const Eigen::Matrix3d r = board_rotation(sim.mechanism(), s.roll, s.pitch);
+  v.ball_orientation = Eigen::Quaterniond(r.transpose() * s.ball_orientation.toRotationMatrix());
+  v.ball_radius = sim.params().ball_radius;
+  v.active_area = active_area;
+  return v;
+}
+
+ViewState blend(const ViewState& a, const ViewState& b, double t) {
+  ViewState v = b;
+  v.roll = a.roll + (b.roll - a.roll) * t;
+  v.pitch = a.pitch + (b.pitch - a.pitch) * t;
+  v.ball = a.ball + (b.ball - a.ball) * t;
+  v.ball_orientation = a.ball_orientation.slerp(t, b.ball_orientation);
+  return v;
+}
+
+AgentEpisode::AgentEpisode(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
+                           const TaskConfig& task, qcon::QconAgent agent, std::uint64_t seed, int max_actions)
+    : maze_(maze), task_(maze, mechanism, physics, task), agent_(std::move(agent)), seed_(seed),
+      max_actions_(max_actions) {
+  if (agent_.state_size() != LearningTask::state_size || agent_.action_count() != 4) {
+    throw brio::Error("the agent has " + std::to_string(agent_.state_size()) + " inputs and " +
+                      std::to_string(agent_.action_count()) + " actions; the labyrinth task needs 6 and 4");
+  }
+  reset();
+}
+
+void AgentEpisode::reset() {
+  ++episode_;
+  // each episode's start comes from its own seed
+  state_ = task_.reset(seed_ + static_cast<std::uint64_t>(episode_));
+  actions_ = 0;
+  ended_ = false;
+  end_ = TaskEnd::none;
+  hole_ = -1;
+  const Eigen::VectorXd& q = agent_.q_values(Eigen::Map<const Eigen::VectorXd>(state_.data(), 6));
+  for (int k = 0; k < 4; ++k) q_[static_cast<std::size_t>(k)] = q[k];
+  chosen_ = static_cast<int>(std::max_element(q_.begin(), q_.end()) - q_.begin());
+}
+
+bool AgentEpisode::step() {
+  if (ended_) return false;
+  const Eigen::Map<const Eigen::VectorXd> s(state_.data(), 6);
+  const Eigen::VectorXd& q = agent_.q_values(s);
+  for (int k = 0; k < 4; ++k) q_[static_cast<std::size_t>(k)] = q[k];
+  chosen_ = agent_.greedy(s);
+  const TaskStep r = task_.step(chosen_);
+  state_ = r.state;
+  ++actions_;
+  end_ = r.end;
+  hole_ = r.hole;
+  ended_ = r.end != TaskEnd::none || actions_ >= max_actions_;
+  return !ended_;
+}
+
+ViewState AgentEpisode::view() const { return view_of(task_.simulation(), task_.config().area); }
+
+HudInfo AgentEpisode::hud() const {
+  HudInfo h;
+  const SimState& s = task_.simulation().state();
+  h.lines.push_back("agent on " + maze_.name() +
+                    (task_.config().area >= 0 ? ", area " + maze_.areas()[static_cast<std::size_t>(task_.config().area)].name
+                                              : std::string()));
+  h.lines.push_back("episode " + std::to_string(episode_) + "   action " + std::to_string(actions_) + " / " +
+                    std::to_string(max_actions_));
+  h.lines.push_back(format("time %6.2f s", s.time));
+  h.lines.push_back(format("motors  P1 %+5.2f deg  P2 %+5.2f deg", s.pitch * deg, s.roll * deg));
+  h.q_values = q_;
+  h.chosen_action = chosen_;
+  if (end_ == TaskEnd::hole) {
+    h.banner = "hole " + std::to_string(hole_ + 1);
+  } else if (end_ == TaskEnd::subgoal) {
+    h.banner = "subgoal reached";
+  } else if (end_ == TaskEnd::left_area) {
+    h.banner = "left the area";
+  } else if (ended_) {
+    h.banner = "lasted " + std::to_string(actions_) + " actions";
+  }
+  return h;
+}
+
+TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filename().string()) {
+  const std::string text = brio::read_file(file, 256u << 20);
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  std::vector<std::string> header;
+  auto fail = [&](int col, const std::string& what) {
+    throw brio::ParseError(file.string() + ":" + std::to_string(number) + ":" + std::to_string(col) +
+                               ": error: " + what,
+                           file.string(), number, col);
+  };
+  int c_time = -1, c_x = -1, c_y = -1, c_z = -1, c_roll = -1, c_pitch = -1, c_event = -1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream row(line);
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
+        const std::string& n = cells[static_cast<std::size_t>(k)];
+        if (n == "time_s") c_time = k;
+        if (n == "x_m") c_x = k;
+        if (n == "y_m") c_y = k;
+        if (n == "z_m") c_z = k;
+        if (n == "roll_deg") c_roll = k;
+        if (n == "pitch_deg") c_pitch = k;
+        if (n == "event") c_event = k;
+      }
+      if (c_time < 0 || c_x < 0 || c_y < 0 || c_z < 0 || c_roll < 0 || c_pitch < 0) {
+        fail(1, "the header lacks one of time_s, x_m, y_m, z_m, roll_deg, pitch_deg (a brio sim --trace file)");
+      }
+      continue;
+    }
+    if (cells.size() < header.size()) fail(static_cast<int>(line.size()), "expected " +
+                                               std::to_string(header.size()) + " columns, got " +
+                                               std::to_string(cells.size()));
+    auto number_at = [&](int col) {
+      const std::string& t = cells[static_cast<std::size_t>(col)];
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v)) {
+        fail(col + 1, "column '" + header[static_cast<std::size_t>(col)] + "': '" + t + "' is not a finite number");
+      }
+      return v;
+    };
+    Row r{number_at(c_time), number_at(c_x), number_at(c_y), number_at(c_z), number_at(c_roll) / deg,
+          number_at(c_pitch) / deg, c_event >= 0 ? cells[static_cast<std::size_t>(c_event)] : std::string()};
+    if (!rows_.empty() && r.time < rows_.back().time) fail(c_time + 1, "time goes backwards");
+    rows_.push_back(std::move(r));
+  }
+  if (rows_.empty()) throw brio::ParseError(file.string() + ": error: the trace has no rows", file.string(), 0, 0);
+}
+
+std::size_t TraceReplay::index_at(double t) const {
+  const auto it = std::upper_bound(rows_.begin(), rows_.end(), t, [](double v, const Row& r) { return v < r.time; });
+  return it == rows_.begin() ? 0 : static_cast<std::size_t>(it - rows_.begin() - 1);
+}
+
+ViewState TraceReplay::view_at(double t, double ball_radius) const {
+  const std::size_t i = index_at(t);
+  const Row& a = rows_[i];
+  const Row& b = rows_[std::min(i + 1, rows_.size() - 1)];
+  const double u = b.time > a.time ? std::clamp((t - a.time) / (b.time - a.time), 0.0, 1.0) : 0.0;
+  ViewState v;
+  v.roll = a.roll + (b.roll - a.roll) * u;
+  v.pitch = a.pitch + (b.pitch - a.pitch) * u;
+  v.ball = Eigen::Vector3d(a.x + (b.x - a.x) * u, a.y + (b.y - a.y) * u, a.z + (b.z - a.z) * u);
+  v.ball_radius = ball_radius;
+  return v;
+}
+
+HudInfo TraceReplay::hud_at(double t) const {
+  const Row& r = rows_[index_at(t)];
+  HudInfo h;
+  h.lines.push_back("trace " + name_);
+  h.lines.push_back(format("time %6.2f s of %.2f s", std::min(t, duration()), duration()));
+  h.lines.push_back(format("motors  P1 %+5.2f deg  P2 %+5.2f deg", r.pitch * deg, r.roll * deg));
+  if (!r.event.empty() && r.event != "none") h.banner = r.event;
+  return h;
+}
+
+HumanGame::HumanGame(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics)
+    : maze_(maze), sim_(maze, mechanism, physics), progress_(maze.path()) {
+  restart();
+}
+
+void HumanGame::restart() {
+  sim_.reset(BallStart{maze_.start(), {0.0, 0.0}}, 0.0, 0.0);
+  roll_command_ = pitch_command_ = 0.0;
+  carry_ = 0.0;
+  progress_.reset();
+  progress_.update(maze_.start());
+}
+
+void HumanGame::turn_knobs(double pitch_input, double roll_input, double seconds) {
+  const BoardMechanism& m = sim_.mechanism();
+  pitch_command_ = clamp_to_limits(m.pitch, pitch_command_ + std::clamp(pitch_input, -1.0, 1.0) * knob_speed * seconds);
+  roll_command_ = clamp_to_limits(m.roll, roll_command_ + std::clamp(roll_input, -1.0, 1.0) * knob_speed * seconds);
+  sim_.command(roll_command_, pitch_command_);
+}
+
+void HumanGame::set_command(double roll, double pitch) {
+  roll_command_ = clamp_to_limits(sim_.mechanism().roll, roll);
+  pitch_command_ = clamp_to_limits(sim_.mechanism().pitch, pitch);
+  sim_.command(roll_command_, pitch_command_);
+}
+
+void HumanGame::advance(double seconds) {
+  if (sim_.state().event != Event::none) return;
+  carry_ += std::clamp(seconds, 0.0, 0.1);
+  const double dt = sim_.params().time_step;
+  while (carry_ >= dt && sim_.state().event == Event::none) {
+    sim_.step();
+    carry_ -= dt;
+  }
+  const auto p = sim_.ball().position;
+  if (p.z() > 0.0) progress_.update({p.x(), p.y()});
+}
+
+ViewState HumanGame::view() const { return view_of(sim_, -1); }
+
+HudInfo HumanGame::hud() const {
+  HudInfo h;
+  const SimState& s = sim_.state();
+  h.lines.push_back("play " + maze_.name());
+  h.lines.push_back(format("time %6.2f s", s.time));
+  h.lines.push_back(format("path %5.1f %% of %.0f cm", 100.0 * progress_.best(), 100.0 * progress_.length()));
+  h.lines.push_back(format("knobs  pitch %+5.2f deg  roll %+5.2f deg", s.pitch * deg, s.roll * deg));
+  if (s.event == Event::hole) {
+    h.banner = "hole " + std::to_string(s.hole + 1) + format(" after %.1f s", s.time);
+  } else if (s.event == Event::goal) {
+    h.banner = format("goal in %.1f s!", s.time);
+  } else if (s.event == Event::left_board) {
+    h.banner = "off the board";
+  }
+  h.footer = "arrows / drag: tilt    R: restart    C: camera    drag right button: orbit    wheel: zoom    Esc: quit";
+  return h;
+}
+
+}  // namespace brio::view

@@ -1,0 +1,109 @@
+#pragma once
+// the three things the viewer can show moving: a trained agent playing, a recorded trace, and a person playing
+// with the arrow keys or the mouse; each gives the frame's ViewState and HUD
+
+#include "path_progress.hpp"
+#include "view_state.hpp"
+
+#include <brio/learning_task.hpp>
+#include <brio/simulation.hpp>
+#include <qcon/qcon_agent.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brio::view {
+
+// the view of a simulation's state: board angles and the ball in the board frame
+ViewState view_of(const Simulation& sim, int active_area);
+// a state between two (t in [0, 1]): angles and position linear, orientation spherical
+ViewState blend(const ViewState& a, const ViewState& b, double t);
+
+// a QCON playing its task greedily, one action per action period; episodes restart from seeded starts
+class AgentEpisode {
+public:
+  // the maze must outlive the episode; max_actions ends an episode that lasts (the thesis: 600)
+  AgentEpisode(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
+               const TaskConfig& task, qcon::QconAgent agent, std::uint64_t seed, int max_actions = 600);
+  // starts the next episode
+  void reset();
+  // takes one greedy action; false once the episode has ended (hole, subgoal, left the area or max_actions)
+  bool step();
+  bool ended() const noexcept { return ended_; }
+  ViewState view() const;
+  HudInfo hud() const;
+  // seconds between actions
+  double action_period() const noexcept { return task_.config().action_period; }
+  int actions() const noexcept { return actions_; }
+  int episode() const noexcept { return episode_; }
+  TaskEnd end() const noexcept { return end_; }
+
+private:
+  const Maze& maze_;
+  LearningTask task_;
+  qcon::QconAgent agent_;
+  std::uint64_t seed_;
+  int max_actions_;
+  int episode_ = 0;
+  int actions_ = 0;
+  bool ended_ = false;
+  TaskEnd end_ = TaskEnd::none;
+  int hole_ = -1;
+  TaskState state_{};
+  std::array<double, 4> q_{};
+  int chosen_ = -1;
+};
+
+// a trace CSV of brio sim (or any file with its columns), replayed against time
+class TraceReplay {
+public:
+  // reads the file; throws brio::Error naming the file, line and column on a bad row
+  explicit TraceReplay(const std::filesystem::path& file);
+  // the state at time t (s), between the recorded rows
+  ViewState view_at(double t, double ball_radius) const;
+  HudInfo hud_at(double t) const;
+  double duration() const noexcept { return rows_.empty() ? 0.0 : rows_.back().time; }
+  std::size_t rows() const noexcept { return rows_.size(); }
+
+private:
+  struct Row {
+    double time, x, y, z, roll, pitch;  // s, m (board frame), rad
+    std::string event;
+  };
+  std::size_t index_at(double t) const;
+  std::string name_;
+  std::vector<Row> rows_;
+};
+
+// a person at the knobs: commands move at a knob speed while keys are held, or follow a mouse drag; real time
+class HumanGame {
+public:
+  HumanGame(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics);
+  // the ball back at the start, the board level, the clock at 0
+  void restart();
+  // knob input for the coming interval: each in [-1, 1] (full speed one way or the other)
+  void turn_knobs(double pitch_input, double roll_input, double seconds);
+  // sets both commands directly (rad; clamped to the joint limits), as a mouse drag does
+  void set_command(double roll, double pitch);
+  // advances the physics by seconds of real time (whole 1 ms steps, the rest carried over)
+  void advance(double seconds);
+  ViewState view() const;
+  HudInfo hud() const;
+  const Simulation& simulation() const noexcept { return sim_; }
+  double elapsed() const noexcept { return sim_.state().time; }
+  double progress() const noexcept { return progress_.best(); }
+  // knob speed (rad/s) at full input
+  static constexpr double knob_speed = 0.0349;
+
+private:
+  const Maze& maze_;
+  Simulation sim_;
+  PathProgress progress_;
+  double roll_command_ = 0.0, pitch_command_ = 0.0;
+  double carry_ = 0.0;
+};
+
+}  // namespace brio::view

@@ -1,0 +1,130 @@
+// brio-view: watch an agent, replay a trace, play by hand, edit a maze, or render pictures and videos offscreen.
+#include "offscreen_app.hpp"
+#include "view_session.hpp"
+#include "window_app.hpp"
+
+#include <brio/error.hpp>
+#include <brio/version.hpp>
+#include <qcon/error.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t count) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(v)) {
+      throw brio::view::UsageError(option + ": '" + part + "' is not a finite number");
+    }
+    out.push_back(v);
+  }
+  if (out.size() != count) {
+    throw brio::view::UsageError(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
+                                 text + "'");
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using brio::view::UsageError;
+  brio::view::ViewOptions o;
+  CLI::App app{"brio-view: see, play and edit the BRIO labyrinth (OpenGL)"};
+  app.set_version_flag("--version", std::string("brio-view ") + brio::version());
+  std::string tilt, ball, camera, size;
+  app.add_option("--maze", o.maze, "maze file or built-in name (default classic; two-holes with --agent)");
+  app.add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
+  app.add_option("--agent", o.agent, "watch this QCON agent file play (brio train --out)");
+  app.add_option("--trace", o.trace, "replay a trace CSV (brio sim --trace)");
+  app.add_flag("--play", o.play, "play with the arrow keys or the mouse");
+  app.add_flag("--edit", o.edit, "edit the maze");
+  app.add_option("--save-as", o.save_as, "where the editor saves (default: the maze file itself)");
+  app.add_flag("--offscreen", o.offscreen, "render without a display (EGL)");
+  app.add_option("--png", o.png, "offscreen: write one frame to this PNG");
+  app.add_option("--frames", o.frames, "offscreen: write every frame of the episode or trace into this folder");
+  app.add_option("--video", o.video, "offscreen: encode the episode or trace to this .mp4 or .gif (ffmpeg)");
+  app.add_option("--size", size, "offscreen image or window size WIDTHxHEIGHT (default 1280x720)");
+  app.add_option("--tilt", tilt, "still frame: board joint angles ROLL_DEG,PITCH_DEG");
+  app.add_option("--ball", ball, "still frame: ball position X,Y (m, board frame; default the maze's start)");
+  app.add_option("--camera", camera, "camera YAW_DEG,ELEVATION_DEG,DISTANCE_M");
+  app.add_flag("--top", o.top, "camera straight down");
+  app.add_flag("!--no-hud", o.hud, "leave the heads-up display out");
+  app.add_option("--fps", o.fps, "offscreen frames per second (default 30)")->check(CLI::Range(1.0, 240.0));
+  app.add_option("--seconds", o.seconds, "offscreen: longest stretch rendered (s, default 30)")
+      ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--at", o.at, "offscreen --png of an episode or trace: the time shown (s)")->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--episodes", o.episodes, "agent episodes to render offscreen (default 1)")->check(CLI::Range(1, 1000));
+  app.add_option("--seed", o.seed, "seed of the agent's episode starts (default 1)");
+  app.add_option("--area", o.area, "the agent plays this area of the maze (0-based; default the whole field)")
+      ->check(CLI::Range(0, 255));
+  app.add_option("--period", o.period, "the agent's action period (s, default 0.05)")->check(CLI::Range(0.001, 10.0));
+  app.add_option("--max-actions", o.max_actions, "actions before an agent's episode is cut off (default 600)")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--quit-after", o.quit_after, "window: close after this many seconds")->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--report", o.report, "window: write a JSON report (frames, motor angles, events) when it closes");
+  try {
+    app.parse(argc, argv);
+    const int modes = (o.play ? 1 : 0) + (o.edit ? 1 : 0) + (!o.agent.empty() ? 1 : 0) + (!o.trace.empty() ? 1 : 0);
+    if (modes > 1) throw UsageError("choose one of --play, --edit, --agent and --trace");
+    if (o.offscreen && (o.play || o.edit)) throw UsageError("--play and --edit need a window, not --offscreen");
+    if (!o.offscreen && (!o.png.empty() || !o.frames.empty() || !o.video.empty())) {
+      throw UsageError("--png, --frames and --video need --offscreen");
+    }
+    if (!size.empty()) {
+      int w = 0, h = 0;
+      char x = 0, rest = 0;
+      std::stringstream in(size);
+      if (!(in >> w >> x >> h) || x != 'x' || (in >> rest) || w < 16 || h < 16 || w > 8192 || h > 8192) {
+        throw UsageError("--size: expected WIDTHxHEIGHT, each 16 to 8192, got '" + size + "'");
+      }
+      o.width = w;
+      o.height = h;
+    }
+    if (!tilt.empty()) {
+      const auto v = numbers("--tilt", tilt, 2);
+      o.tilt_deg = {v[0], v[1]};
+    }
+    if (!ball.empty()) {
+      const auto v = numbers("--ball", ball, 2);
+      o.ball = brio::Vec2(v[0], v[1]);
+    }
+    if (!camera.empty()) {
+      const auto v = numbers("--camera", camera, 3);
+      if (v[1] < -89.0 || v[1] > 90.0 || v[2] <= 0.0) {
+        throw UsageError("--camera: elevation must be in [-89, 90] degrees and the distance positive");
+      }
+      o.camera = {v[0], v[1], v[2]};
+    }
+    const brio::view::ViewSession session = brio::view::load_session(o);
+    return o.offscreen ? brio::view::run_offscreen(session, o) : brio::view::run_window(session, o);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "brio-view: error: " << e.what() << "\nrun 'brio-view --help' for usage\n";
+    return 2;
+  } catch (const UsageError& e) {
+    std::cerr << "brio-view: error: " << e.what() << "\n";
+    return 2;
+  } catch (const brio::Error& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const qcon::Error& e) {
+    std::cerr << "brio-view: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "brio-view: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,115 @@
+#include "offscreen_app.hpp"
+
+#include "font_atlas.hpp"
+#include "frame_sources.hpp"
+#include "gl_renderer.hpp"
+#include "offscreen_context.hpp"
+#include "video_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <unistd.h>
+
+namespace brio::view {
+namespace {
+
+RgbImage grab(OffscreenContext& context) {
+  return {context.width(), context.height(), context.read_rgb()};
+}
+
+bool on_terminal() { return isatty(2) != 0 && std::getenv("CI") == nullptr; }
+
+}  // namespace
+
+int run_offscreen(const ViewSession& session, const ViewOptions& o) {
+  if (o.png.empty() && o.frames.empty() && o.video.empty()) {
+    throw UsageError("--offscreen needs --png FILE, --frames DIR or --video FILE");
+  }
+  if (!o.video.empty()) {
+    const auto ext = std::filesystem::path(o.video).extension();
+    if (ext != ".mp4" && ext != ".gif") throw UsageError("--video " + o.video + ": expected a .mp4 or .gif name");
+    if (!ffmpeg_available()) {
+      throw UsageError("--video needs ffmpeg (Debian: apt-get install ffmpeg); --frames DIR writes PNGs instead");
+    }
+  }
+  for (const std::string& f : {o.png, o.video}) {
+    if (f.empty()) continue;
+    const auto parent = std::filesystem::absolute(f).parent_path();
+    if (!std::filesystem::is_directory(parent)) throw UsageError(f + ": the folder " + parent.string() + " does not exist");
+  }
+  if (!o.frames.empty()) {
+    const auto parent = std::filesystem::absolute(o.frames).parent_path();
+    if (!std::filesystem::is_directory(parent)) {
+      throw UsageError("--frames " + o.frames + ": the folder " + parent.string() + " does not exist");
+    }
+  }
+
+  // what moves: an agent, a trace, or nothing
+  std::optional<FrameSource> source;
+  if (!o.agent.empty()) {
+    source = agent_frames(std::shared_ptr<AgentEpisode>(make_agent_episode(session, o)), o.episodes);
+  } else if (!o.trace.empty()) {
+    source = trace_frames(std::make_shared<TraceReplay>(o.trace), session.physics.ball_radius);
+  }
+
+  const FontAtlas font = load_font_atlas(default_font_path(), 18);
+  OffscreenContext context(o.width, o.height);
+  GlRenderer renderer(session.mechanism, font);
+  renderer.set_maze(session.maze->def());
+  const OrbitCamera camera = initial_camera(session, o);
+
+  auto render = [&](const ViewState& v, const HudInfo& h) {
+    context.bind();
+    renderer.draw(v, camera, o.width, o.height, o.hud ? &h : nullptr);
+    return grab(context);
+  };
+
+  if (!o.png.empty()) {
+    ViewState v = still_view(session, o);
+    HudInfo h;
+    h.lines.push_back("maze " + session.maze->name());
+    if (source) {
+      // step the source up to the requested time
+      bool any = false;
+      for (double t = 0.0; t <= o.at + 1e-9; t += 1.0 / o.fps) any = (*source)(t, v, h) || any;
+      if (!any) throw UsageError("--at " + std::to_string(o.at) + ": nothing to show at that time");
+    }
+    write_png(o.png, render(v, h));
+    std::printf("wrote %s (%dx%d, %s)\n", o.png.c_str(), o.width, o.height, context.renderer());
+    if (o.frames.empty() && o.video.empty()) return 0;
+    // the episode starts again from its beginning for the frames or the video
+    if (!o.agent.empty()) source = agent_frames(std::shared_ptr<AgentEpisode>(make_agent_episode(session, o)), o.episodes);
+    if (!o.trace.empty()) source = trace_frames(std::make_shared<TraceReplay>(o.trace), session.physics.ball_radius);
+  }
+  if (o.frames.empty() && o.video.empty()) return 0;
+  if (!source) throw UsageError("--frames and --video need an --agent or a --trace to animate");
+
+  std::optional<VideoWriter> video;
+  if (!o.video.empty()) video.emplace(o.video, o.width, o.height, o.fps);
+  if (!o.frames.empty()) std::filesystem::create_directories(o.frames);
+  const long long last = static_cast<long long>(std::floor(o.seconds * o.fps));
+  long long count = 0;
+  for (long long k = 0; k <= last; ++k) {
+    ViewState v;
+    HudInfo h;
+    if (!(*source)(static_cast<double>(k) / o.fps, v, h)) break;
+    const RgbImage image = render(v, h);
+    if (video) video->add(image);
+    if (!o.frames.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05lld.png", k);
+      write_png(std::filesystem::path(o.frames) / name, image);
+    }
+    ++count;
+    if (on_terminal() && k % 10 == 0) std::fprintf(stderr, "\rrendering frame %lld", k);
+  }
+  if (on_terminal()) std::fprintf(stderr, "\r\033[K");
+  if (video) video->finish();
+  std::printf("rendered %lld frames at %.0f fps%s%s%s%s\n", count, o.fps, o.video.empty() ? "" : " to ",
+              o.video.c_str(), o.frames.empty() ? "" : " into ", o.frames.c_str());
+  return 0;
+}
+
+}  // namespace brio::view
