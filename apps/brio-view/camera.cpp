@@ -36,6 +36,7 @@ Eigen::Matrix4d OrbitCamera::projection(double aspect) const {
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
   p(0, 0) = t / aspect;
   p(1, 1) = t;
+  p(1, 2) = -lens_shift;
   p(2, 2) = (far_plane + near_plane) / (near_plane - far_plane);
   p(2, 3) = 2.0 * far_plane * near_plane / (near_plane - far_plane);
   p(3, 2) = -1.0;
@@ -66,6 +67,8 @@ OrbitCamera framing_camera(double field_x, double field_y) {
   // far enough that the longer side, with its frame, fills about 85 % of the view
   const double extent = std::max(field_x, field_y * 1.3) + 0.04;
   c.distance = extent / (2.0 * std::tan(c.fov_y / 2.0)) * 0.98;
+  // a long narrow board sits low in the picture, clear of the heads-up display
+  c.lens_shift = field_y / field_x < 0.5 ? -0.35 : -0.04;
   return c;
 }
 

@@ -12,6 +12,7 @@ struct OrbitCamera {
   double elevation = 0.95;                     // angle of the eye above the horizontal
   double distance = 0.48;                      // eye to target
   double fov_y = 0.7;                          // vertical field of view
+  double lens_shift = 0.0;                     // image moved up (+) or down (-), in half-heights
 
   // the eye position (m, world)
   Eigen::Vector3d eye() const;
