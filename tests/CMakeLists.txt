@@ -44,3 +44,19 @@ add_test(NAME test_qcon_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libqcon
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer/qcon)
 set_tests_properties(test_qcon_consumer PROPERTIES TIMEOUT 600)
+
+# the viewer's tests, where brio-view is built
+if(TARGET brio_view_core)
+  add_executable(test_view_model test_view_model.cpp)
+  target_link_libraries(test_view_model PRIVATE brio_view_core)
+  brio_enable_warnings(test_view_model)
+  add_test(NAME test_view_model COMMAND test_view_model ${CMAKE_CURRENT_SOURCE_DIR}/data/edited.maze)
+  set_tests_properties(test_view_model PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 120)
+endif()
+if(TARGET brio_view_core)
+  add_executable(test_view_render test_view_render.cpp)
+  target_link_libraries(test_view_render PRIVATE brio_view_core)
+  brio_enable_warnings(test_view_render)
+  add_test(NAME test_view_render COMMAND test_view_render)
+  set_tests_properties(test_view_render PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 120)
+endif()

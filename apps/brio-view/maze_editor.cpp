@@ -166,7 +166,7 @@ Pick MazeEditor::pick(const Vec2& p, double tolerance) const {
   Pick best;
   double nearest = tolerance;
   auto consider = [&](Pick::Kind kind, std::size_t index, double d) {
-    if (d <= nearest) {
+    if (d < nearest || (d == nearest && best.kind == Pick::Kind::none)) {
       nearest = d;
       best = {kind, index};
     }

@@ -1,0 +1,173 @@
+// The viewer's model layer without GL: a scripted editor session saved to a file identical to one written by
+// hand from the maze format, refused edits, undo and redo; path progress; camera projection; trace parsing.
+#include "check.hpp"
+
+#include "camera.hpp"
+#include "episodes.hpp"
+#include "maze_editor.hpp"
+#include "path_progress.hpp"
+
+#include <brio/brio.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool contains(const brio::view::EditResult& r, const std::string& phrase) {
+  return r && r->find(phrase) != std::string::npos;
+}
+
+void editor_session(const std::filesystem::path& expected, const std::filesystem::path& out) {
+  using brio::Vec2;
+  using brio::view::Pick;
+  brio::MazeDef start;
+  start.name = "edited";
+  start.field = {0.16, 0.08};
+  start.start = {0.03125, 0.03125};
+  // a grid of 1/128 m, so that every cell centre is exact in binary and prints exactly
+  const double c = 0.0078125;
+  brio::view::MazeEditor e(start, c, 0.0075);
+
+  CHECK(!e.toggle_wall_cell(10, 5));  // wall 1 at cell (10, 5)
+  CHECK(!e.toggle_wall_cell(11, 5));  // wall 2 beside it
+  CHECK(!e.toggle_wall_cell(10, 5));  // the first one toggled away again
+  CHECK(e.maze().walls.size() == 1);
+  CHECK(!e.toggle_hole_cell(4, 2));
+  CHECK(e.maze().holes.size() == 1);
+
+  // refused edits leave the maze as it was and say why
+  const brio::MazeDef before = e.maze();
+  CHECK(contains(e.add_hole({0.08984375, 0.04296875}, 0.005), "cuts through wall 1"));
+  CHECK(contains(e.set_start({0.03515625, 0.01953125}), "inside hole 1"));
+  const auto [sc, sr] = e.cell_at(e.maze().start);
+  CHECK(contains(e.toggle_hole_cell(sc, sr), "start"));
+  CHECK(contains(e.set_goal({0.2, 0.05}), "outside the playing field"));
+  CHECK(contains(e.add_wall({0.0, 0.03625}, {0.05, 0.03625}), "the ball at the start would overlap wall 2"));
+  CHECK(e.maze() == before);
+
+  CHECK(!e.set_goal({0.140625, 0.0625}, 0.01));
+  CHECK(!e.add_waypoint({0.03125, 0.03125}));
+  CHECK(!e.add_waypoint({0.0625, 0.0625}));
+  CHECK(!e.add_waypoint({0.140625, 0.0625}));
+  CHECK(!e.add_area("left", {0.078125, 0.078125}, {0.0, 0.0}));  // corners in either order
+
+  // select the hole by a point on it and drag it one cell to +x; undo, redo
+  const Pick hole = e.pick({0.036, 0.0195});
+  CHECK(hole.kind == Pick::Kind::hole && hole.index == 0);
+  CHECK(!e.move(hole, {c, 0.0}));
+  CHECK(e.maze().holes[0].centre.x() == 0.04296875);
+  CHECK(e.undo());
+  CHECK(e.maze().holes[0].centre.x() == 0.03515625);
+  CHECK(e.redo());
+  CHECK(e.maze().holes[0].centre.x() == 0.04296875);
+  CHECK(!e.redo());
+
+  const Pick middle = e.pick({0.0625, 0.0625});
+  CHECK(middle.kind == Pick::Kind::waypoint && middle.index == 1);
+  CHECK(!e.remove(middle));
+  CHECK(contains(e.remove(e.pick(e.maze().start)), "cannot be deleted"));
+
+  CHECK(e.modified());
+  e.save(out);
+  CHECK(!e.modified());
+  const std::string written = slurp(out);
+  if (written != slurp(expected)) test::fail(__FILE__, __LINE__, "saved maze differs from the expected file:\n" + written);
+  // and brio's own reader accepts it
+  CHECK(brio::load_maze(out).def() == e.maze());
+}
+
+void path_progress() {
+  using brio::Vec2;
+  // a U-shaped path: along y = 0, up, and back along y = 0.02 (0.22 m)
+  brio::view::PathProgress p({{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.02}, {0.0, 0.02}});
+  CHECK_NEAR(p.length(), 0.22, 1e-12);
+  p.update({0.0, 0.0});
+  // next to the path's far end but at its start: no jump across to the last stretch
+  CHECK(p.update({0.01, 0.019}) < 0.1);
+  p.reset();
+  double last = 0.0;
+  bool monotone = true;
+  for (int k = 0; k <= 220; ++k) {
+    const double s = k * 0.001;
+    const Vec2 ball = s <= 0.1 ? Vec2(s, 0.002) : s <= 0.12 ? Vec2(0.098, s - 0.1) : Vec2(0.22 - s, 0.018);
+    const double f = p.update(ball);
+    monotone = monotone && f >= last;
+    last = f;
+  }
+  CHECK(monotone);
+  CHECK(last > 0.97);
+}
+
+void camera() {
+  brio::view::OrbitCamera cam = brio::view::framing_camera(0.276, 0.231);
+  cam.lens_shift = 0.0;
+  // the target is at the image centre; a pixel's ray projects back to that pixel
+  const Eigen::Vector3d centre = cam.project(cam.target, 800, 600);
+  CHECK_NEAR(centre.x(), 400.0, 1e-9);
+  CHECK_NEAR(centre.y(), 300.0, 1e-9);
+  const auto [o, d] = cam.ray(123.0, 456.0, 800, 600);
+  const Eigen::Vector3d back = cam.project(o + 0.3 * d, 800, 600);
+  CHECK_NEAR(back.x(), 123.0, 1e-6);
+  CHECK_NEAR(back.y(), 456.0, 1e-6);
+  // looking down from above the field's centre, +x is to the right and +y up the image
+  cam.elevation = 1.5707963267948966;
+  const Eigen::Vector3d right = cam.project(cam.target + Eigen::Vector3d(0.01, 0.0, 0.0), 800, 600);
+  const Eigen::Vector3d up = cam.project(cam.target + Eigen::Vector3d(0.0, 0.01, 0.0), 800, 600);
+  CHECK(right.x() > 400.0 + 1.0 && std::abs(right.y() - 300.0) < 1e-6);
+  CHECK(up.y() < 300.0 - 1.0 && std::abs(up.x() - 400.0) < 1e-6);
+}
+
+void traces(const std::filesystem::path& dir) {
+  const auto good = dir / "good.csv";
+  std::ofstream(good) << "time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event\n"
+                         "0,0.1,0.05,0.00635,0,0,0,0,0,none\n"
+                         "1,0.2,0.05,0.00635,0,0,0,0,2,hole\n";
+  const brio::view::TraceReplay t(good);
+  CHECK(t.rows() == 2);
+  CHECK_NEAR(t.duration(), 1.0, 0.0);
+  const auto v = t.view_at(0.25, 0.00635);
+  CHECK_NEAR(v.ball.x(), 0.125, 1e-12);
+  CHECK_NEAR(v.pitch, 0.5 * 3.141592653589793 / 180.0, 1e-12);
+  CHECK(t.hud_at(1.0).banner == "hole");
+
+  const auto bad = dir / "bad.csv";
+  std::ofstream(bad) << "time_s,x_m,y_m,z_m,roll_deg,pitch_deg\n0,0.1,0.05,0.00635,0,0\n0.1,0.1,abc,0.00635,0,0\n";
+  try {
+    const brio::view::TraceReplay r(bad);
+    test::fail(__FILE__, __LINE__, "a trace with a bad number was accepted");
+  } catch (const brio::ParseError& e) {
+    const std::string what = e.what();
+    CHECK(e.line() == 3 && e.column() == 3);
+    CHECK(what.find("y_m") != std::string::npos && what.find("abc") != std::string::npos);
+  }
+  const auto headless = dir / "headless.csv";
+  std::ofstream(headless) << "a,b\n1,2\n";
+  CHECK_THROWS(brio::ParseError, brio::view::TraceReplay{headless});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: test_view_model EXPECTED_MAZE\n");
+    return 2;
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("brio_view_model_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  editor_session(argv[1], dir / "edited.maze");
+  path_progress();
+  camera();
+  traces(dir);
+  std::filesystem::remove_all(dir);
+  return test::finish("test_view_model");
+}
