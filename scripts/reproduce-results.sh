@@ -57,3 +57,20 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-table41-runs.csv" --summary "$out/candidate-table41-summary.csv" --plot "$out/candidate-table41.png"
+# physics and set-up knobs: rolling resistance, servo rate, random training starts (10 runs each)
+"$brio" sweep --param rolling --values 0,1e-4,1e-3,3e-3,1e-2 --runs 10 --trials 300 \
+  --csv "$out/rolling-runs.csv" --summary "$out/rolling-summary.csv" --plot "$out/rolling.png"
+"$brio" sweep --param rolling --values 1e-4,1e-3,3e-3,1e-2 --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" \
+  --csv "$out/blocking-rolling-runs.csv" --summary "$out/blocking-rolling-summary.csv" --plot "$out/blocking-rolling.png"
+"$brio" sweep --param servo --values 6,20,60,600 --runs 10 --trials 300 \
+  --csv "$out/servo-runs.csv" --summary "$out/servo-summary.csv" --plot "$out/servo.png"
+"$brio" sweep --param start --values fixed,random --runs 10 --trials 300 \
+  --csv "$out/start-runs.csv" --summary "$out/start-summary.csv"
+"$brio" sweep --param start --values fixed,random --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
+  --csv "$out/candidate-start-runs.csv" --summary "$out/candidate-start-summary.csv"
+for r in 1e-3 3e-3 1e-2; do
+  "$brio" train --random-policy 500 --seed 7 --set rolling=$r
+  "$brio" train --maze "$out/mazes/two-holes-r0.010.maze" --random-policy 500 --seed 7 --set rolling=$r
+done

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # installs the Debian 12 packages brio needs; does nothing when all are present.
 set -euo pipefail
-packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeigen3-dev liburdfdom-dev libcli11-dev nlohmann-json3-dev)
+packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeigen3-dev liburdfdom-dev libcli11-dev nlohmann-json3-dev
+  # brio-view: OpenGL through GLFW and EGL with Mesa's software renderer, FreeType and DejaVu for the HUD, PNGs
+  libgl-dev libegl-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri libglfw3-dev libfreetype-dev fonts-dejavu-core libpng-dev
+  # its tests and videos: a virtual X server, synthetic input, and the video encoder
+  xvfb xdotool ffmpeg)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

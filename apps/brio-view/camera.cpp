@@ -68,7 +68,7 @@ OrbitCamera framing_camera(double field_x, double field_y) {
   const double extent = std::max(field_x, field_y * 1.3) + 0.04;
   c.distance = extent / (2.0 * std::tan(c.fov_y / 2.0)) * 0.98;
   // a long narrow board sits low in the picture, clear of the heads-up display
-  c.lens_shift = field_y / field_x < 0.5 ? -0.35 : -0.04;
+  c.lens_shift = field_y / field_x < 0.5 ? -0.45 : -0.04;
   return c;
 }
 

@@ -257,7 +257,7 @@ struct GlRenderer::Impl {
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, font_texture);
     glUniform1i(at(overlay, "u_font"), 1);
-    const float scale = std::clamp(static_cast<float>(height) / 720.0f, 0.75f, 2.0f);
+    const float scale = std::clamp(static_cast<float>(height) / 720.0f, 0.55f, 2.0f);
     const float line = static_cast<float>(font.line_height) * scale;
     const float pad = 10.0f * scale;
 
@@ -265,7 +265,7 @@ struct GlRenderer::Impl {
     for (const auto& l : hud.lines) widest = std::max(widest, font.text_width(l));
     const int bar_rows = hud.q_values ? 4 : 0;
     if (!hud.lines.empty() || bar_rows > 0) {
-      const float panel_w = std::max(static_cast<float>(widest) * scale, 300.0f * scale) + 2 * pad;
+      const float panel_w = std::max(static_cast<float>(widest) * scale, 260.0f * scale) + 2 * pad;
       const float panel_h = (static_cast<float>(hud.lines.size()) + (bar_rows > 0 ? 1.3f + static_cast<float>(bar_rows) : 0.0f)) * line +
                             2 * pad;
       std::vector<float> q;

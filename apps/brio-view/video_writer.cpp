@@ -25,8 +25,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   if (ext == ".mp4") {
     codec = "-c:v libx264 -pix_fmt yuv420p -crf 23 -movflags +faststart";
   } else if (ext == ".gif") {
-    codec = "-vf 'split[a][b];[a]palettegen=max_colors=128:stats_mode=diff[p];[b][p]paletteuse=dither=bayer:"
-            "bayer_scale=4:diff_mode=rectangle'";
+    codec = "-vf 'split[a][b];[a]palettegen=max_colors=64:stats_mode=diff[p];[b][p]paletteuse=dither=none:"
+            "diff_mode=rectangle'";
   } else {
     throw std::runtime_error(path.string() + ": --video needs a .mp4 or .gif file name");
   }

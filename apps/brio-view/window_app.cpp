@@ -357,7 +357,12 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
     renderer.set_maze(a.editor ? a.editor->maze() : session.maze->def());
     a.renderer = &renderer;
     a.home = a.camera = initial_camera(session, options);
-    if (a.mode == Mode::edit && !options.camera) a.home.elevation = a.camera.elevation = std::numbers::pi / 2.0;
+    // the editor looks straight down with the board centred
+    if (a.mode == Mode::edit && !options.camera) {
+      a.home.elevation = std::numbers::pi / 2.0;
+      a.home.lens_shift = 0.0;
+      a.camera = a.home;
+    }
     glfwSetWindowUserPointer(window, &a);
     glfwSetKeyCallback(window, on_key);
     glfwSetMouseButtonCallback(window, on_mouse_button);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace brio::cli {
 namespace {
@@ -50,11 +51,17 @@ qcon::TemperatureSchedule parse_schedule(const std::string& text) {
   return s;
 }
 
+// the mechanism with both servos at rate (rad/s); rate 0 keeps the URDF's limits
+BoardMechanism with_servo_rate(BoardMechanism mechanism, double rate) {
+  if (rate > 0.0) mechanism.roll.max_velocity = mechanism.pitch.max_velocity = rate;
+  return mechanism;
+}
+
 }  // namespace
 
 const std::vector<std::string>& sweep_parameters() {
   static const std::vector<std::string> names{"alpha",  "hidden", "gamma",  "schedule", "reward", "activation",
-                                              "period", "maze",   "replay", "target",   "rolling"};
+                                              "period", "maze",   "replay", "target",   "rolling",  "servo",  "start"};
   return names;
 }
 
@@ -110,6 +117,15 @@ void apply_parameter(RunSpec& spec, const std::string& name, const std::string& 
     const double v = number(name, value);
     if (v < 0.0 || v > 1.0) throw UsageError("rolling: the rolling resistance must be in [0, 1], got " + value);
     spec.physics.rolling_resistance = v;
+  } else if (name == "servo") {
+    const double v = number(name, value);
+    if (v <= 0.0 || v > 1e6) throw UsageError("servo: the servo rate must be in (0, 1e6] deg/s, got " + value);
+    spec.servo_rate = v * std::numbers::pi / 180.0;
+  } else if (name == "start") {
+    if (value != "fixed" && value != "random") {
+      throw UsageError("start: expected 'fixed' or 'random', got '" + value + "'");
+    }
+    spec.task.random_start = value == "random";
   } else {
     std::string known;
     for (const auto& n : sweep_parameters()) known += (known.empty() ? "" : ", ") + n;
@@ -125,8 +141,9 @@ void apply_settings(RunSpec& spec, const std::vector<std::string>& settings) {
   }
 }
 
-RunResult run_training(const Maze& maze, const BoardMechanism& mechanism, const RunSpec& spec,
+RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                        const std::function<void(long long)>& progress) {
+  const BoardMechanism mechanism = with_servo_rate(urdf_mechanism, spec.servo_rate);
   LabyrinthEnvironment env(maze, mechanism, spec.physics, spec.task);
   TaskConfig evaluation_task = spec.task;
   evaluation_task.random_start = true;
@@ -223,7 +240,7 @@ RunSpec default_run_spec() {
 namespace brio::cli {
 
 RandomPolicyResult random_policy(const Maze& maze, const BoardMechanism& mechanism, const RunSpec& spec, int trials) {
-  LabyrinthEnvironment env(maze, mechanism, spec.physics, spec.task);
+  LabyrinthEnvironment env(maze, with_servo_rate(mechanism, spec.servo_rate), spec.physics, spec.task);
   qcon::Rng rng(spec.seed);
   RandomPolicyResult out;
   out.trials = trials;

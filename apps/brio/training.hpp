@@ -21,6 +21,7 @@ struct RunSpec {
   TaskConfig task{};
   qcon::QconConfig agent{};
   PhysicsParams physics{};
+  double servo_rate = 0.0;      // servo rate (rad/s) for both joints; 0: the URDF's velocity limits
   long long max_trials = 1000;  // trial cap
   int max_steps = 600;          // actions per trial before it is cut off (the thesis: 600)
   int evaluate_every = 10;      // greedy evaluations every K trials once a trial has lasted max_steps

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# brio-view's command line: bad options and files exit 2 with a message that names them and write nothing;
+# offscreen it writes a PNG of a still board, PNG frames of a brio sim trace, and a video of a trained agent.
+set -euo pipefail
+view="$1"
+brio="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "test_view_cli: FAIL: $*"; exit 1; }
+
+# expect_error PHRASE ARGS...: exit status 2, PHRASE on stderr
+expect_error() {
+  local phrase="$1"; shift
+  local status=0
+  "$view" "$@" >"$work/out" 2>"$work/err" || status=$?
+  [ "$status" -eq 2 ] || fail "brio-view $* exited $status, expected 2"
+  grep -qF -- "$phrase" "$work/err" || fail "brio-view $*: expected '$phrase' in: $(cat "$work/err")"
+}
+expect_error "--png, --frames and --video need --offscreen" --png "$work/x.png"
+expect_error "--offscreen needs --png FILE" --offscreen
+expect_error "outside the board's joint limits" --offscreen --png "$work/x.png" --tilt 5,0
+expect_error "--tilt: expected 2 comma-separated numbers" --offscreen --png "$work/x.png" --tilt 1
+expect_error "--size: expected WIDTHxHEIGHT" --offscreen --png "$work/x.png" --size 10x10
+expect_error "--camera: elevation" --offscreen --png "$work/x.png" --camera 0,120,0.3
+expect_error "choose one of" --play --edit
+expect_error "does not exist" --offscreen --png "$work/no/such/dir/x.png"
+expect_error "no-such-maze" --offscreen --png "$work/x.png" --maze no-such-maze
+expect_error "expected a .mp4 or .gif" --offscreen --video "$work/x.avi" --trace "$work/none.csv"
+expect_error "--frames and --video need an --agent or a --trace" --offscreen --frames "$work/frames"
+printf 'time_s,x_m,y_m\n0,0.1,0.1\n' >"$work/short.csv"
+expect_error "lacks one of time_s" --offscreen --png "$work/x.png" --trace "$work/short.csv"
+printf 'qcon-agent 1\nkind qcon\nagent\nstate-size 6\n' >"$work/broken.qcon"
+expect_error "broken.qcon" --offscreen --png "$work/x.png" --agent "$work/broken.qcon"
+[ ! -e "$work/x.png" ] || fail "a failed run left x.png behind"
+[ ! -e "$work/frames" ] || fail "a failed run left the frames folder behind"
+
+# a still frame of each built-in board
+for maze in classic medium easy two-holes; do
+  "$view" --offscreen --maze "$maze" --png "$work/$maze.png" --size 320x200 --no-hud >/dev/null
+  python3 - "$work/$maze.png" <<'PY'
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+w, h = struct.unpack(">II", data[16:24])
+assert (w, h) == (320, 200), (w, h)
+PY
+done
+
+# a trace of brio sim, replayed into PNG frames: one per 1/10 s of its 0.5 s, plus the held last second
+"$brio" sim --maze classic --tilt 0,2 --seconds 0.5 --trace "$work/trace.csv" >/dev/null
+"$view" --offscreen --trace "$work/trace.csv" --frames "$work/frames" --fps 10 --size 320x200 >/dev/null
+frames=$(ls "$work/frames" | grep -c '^frame_[0-9]*\.png$')
+[ "$frames" -ge 15 ] && [ "$frames" -le 16 ] || fail "expected 15 or 16 trace frames, got $frames"
+
+# a trained two holes agent: one PNG at 1 s, and a GIF of its episode when ffmpeg is present
+"$brio" train --maze two-holes --seed 1 --trials 60 --out "$work/agent.qcon" >/dev/null
+"$view" --offscreen --agent "$work/agent.qcon" --png "$work/agent.png" --at 1 --size 320x200 >/dev/null
+[ -s "$work/agent.png" ] || fail "no agent PNG"
+if command -v ffmpeg >/dev/null; then
+  "$view" --offscreen --agent "$work/agent.qcon" --video "$work/agent.gif" --seconds 2 --fps 10 --size 160x100 >/dev/null
+  [ -s "$work/agent.gif" ] || fail "no GIF"
+  [ ! -e "$work/agent.gif.part.gif" ] || fail "the partial video was left behind"
+fi
+echo "test_view_cli: all checks passed"
