@@ -51,16 +51,13 @@ uniform float u_shininess;
 uniform int u_metal;
 uniform int u_unlit;
 uniform int u_cut_holes;
-uniform int u_hole_count;
-uniform sampler2D u_holes;
+uniform sampler2D u_hole_distance;
+uniform float u_texel;
+uniform vec2 u_grid;
 out vec4 frag;
 void main() {
-  if (u_cut_holes == 1) {
-    for (int i = 0; i < u_hole_count; ++i) {
-      vec3 h = texelFetch(u_holes, ivec2(i, 0), 0).xyz;
-      if (distance(v_board, h.xy) < h.z) discard;
-    }
-  }
+  // the distance to the nearest hole's rim, sampled from a grid over the field: negative inside a hole
+  if (u_cut_holes == 1 && texture(u_hole_distance, (v_board / u_texel + 0.5) / u_grid).r < 0.0) discard;
   vec3 colour = v_colour.rgb;
   if (u_unlit == 0) {
     vec3 n = normalize(v_normal);
@@ -191,7 +188,8 @@ struct GlRenderer::Impl {
   GLuint lit = 0, overlay = 0;
   GLuint holes_texture = 0, font_texture = 0;
   GLuint overlay_vao = 0, overlay_vbo = 0;
-  int hole_count = 0;
+  double texel = 1.0;                  // hole distance grid pitch (m)
+  int grid_x = 1, grid_y = 1;          // its size (texels)
   GpuMesh floor, solid, slab, holes, markings, base, ball;
   std::vector<GpuMesh> area_fills, area_outlines;
 
@@ -379,19 +377,28 @@ void GlRenderer::set_maze(const MazeDef& maze) {
     m.area_fills[k].upload(meshes.area_fills[k]);
     m.area_outlines[k].upload(meshes.area_outlines[k]);
   }
-  // the holes as a one-row float texture: centre x, y and radius per texel
-  std::vector<float> texels;
-  for (const Hole& h : maze.holes) {
-    texels.insert(texels.end(), {static_cast<float>(h.centre.x()), static_cast<float>(h.centre.y()),
-                                 static_cast<float>(h.radius), 0.0f});
+  // the signed distance to the nearest hole rim on a grid of texel centres i * texel: interpolated linearly it
+  // gives circles accurate to microns, with one texture read per pixel
+  m.texel = std::max(maze.field.x(), maze.field.y()) / 768.0;
+  m.grid_x = static_cast<int>(std::ceil(maze.field.x() / m.texel)) + 2;
+  m.grid_y = static_cast<int>(std::ceil(maze.field.y() / m.texel)) + 2;
+  std::vector<float> distance(static_cast<std::size_t>(m.grid_x) * static_cast<std::size_t>(m.grid_y), 1.0f);
+  for (int j = 0; j < m.grid_y; ++j) {
+    for (int i = 0; i < m.grid_x; ++i) {
+      const Vec2 p(i * m.texel, j * m.texel);
+      double d = 1.0;
+      for (const Hole& h : maze.holes) d = std::min(d, (p - h.centre).norm() - h.radius);
+      distance[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.grid_x) + static_cast<std::size_t>(i)] =
+          static_cast<float>(d);
+    }
   }
-  if (texels.empty()) texels.assign(4, 0.0f);
-  m.hole_count = static_cast<int>(maze.holes.size());
   glBindTexture(GL_TEXTURE_2D, m.holes_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, static_cast<GLsizei>(texels.size() / 4), 1, 0, GL_RGBA, GL_FLOAT,
-               texels.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, m.grid_x, m.grid_y, 0, GL_RED, GL_FLOAT, distance.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int width, int height, const HudInfo* hud) {
@@ -421,8 +428,9 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
               static_cast<float>(eye.z()));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, m.holes_texture);
-  glUniform1i(m.at(m.lit, "u_holes"), 0);
-  glUniform1i(m.at(m.lit, "u_hole_count"), m.hole_count);
+  glUniform1i(m.at(m.lit, "u_hole_distance"), 0);
+  glUniform1f(m.at(m.lit, "u_texel"), static_cast<float>(m.texel));
+  glUniform2f(m.at(m.lit, "u_grid"), static_cast<float>(m.grid_x), static_cast<float>(m.grid_y));
   glUniform1i(m.at(m.lit, "u_unlit"), 0);
   m.tint(nullptr);
 
@@ -477,8 +485,8 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
   }
   glDisable(GL_STENCIL_TEST);
 
-  // areas: translucent, the active one brighter
-  glUniform1i(m.at(m.lit, "u_cut_holes"), 0);
+  // areas: translucent over the floor (not over the holes), the active one brighter
+  glUniform1i(m.at(m.lit, "u_cut_holes"), 1);
   m.uniforms(board_f, identity);
   for (std::size_t k = 0; k < m.area_fills.size(); ++k) {
     const bool active = static_cast<int>(k) == state.active_area;
@@ -491,6 +499,7 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
     m.area_outlines[k].draw();
   }
   // editor overlays: selection boxes and the cursor
+  glUniform1i(m.at(m.lit, "u_cut_holes"), 0);
   for (const auto& box : state.highlight_boxes) {
     Mesh outline;
     const Vec2 lo = box[0], hi = box[1];
