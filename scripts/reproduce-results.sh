@@ -74,3 +74,7 @@ for r in 1e-3 3e-3 1e-2; do
   "$brio" train --random-policy 500 --seed 7 --set rolling=$r
   "$brio" train --maze "$out/mazes/two-holes-r0.010.maze" --random-policy 500 --seed 7 --set rolling=$r
 done
+# blocking holes with more rolling resistance: nets that cannot learn, against learning ones (same seeds)
+"$brio" sweep --param alpha --values 1e-9,0.2 --runs 10 --trials 300 \
+  --set maze="$out/mazes/two-holes-r0.010.maze" --set rolling=3e-3 \
+  --csv "$out/blocking-rolling-frozen-runs.csv" --summary "$out/blocking-rolling-frozen-summary.csv"

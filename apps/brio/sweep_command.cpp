@@ -230,8 +230,20 @@ int run(const SweepOptions& o) {
   if (!o.csv.empty()) write_file_atomically(o.csv, csv);
   if (!o.summary.empty()) write_file_atomically(o.summary, summary);
   if (!o.plot.empty()) {
+    // a numeric axis unless the values are not numbers or crowd together on it (then evenly spaced labels)
     bool numeric = true;
-    for (const auto& v : values) numeric = numeric && parse_finite(v).has_value();
+    std::vector<double> xs;
+    for (const auto& v : values) {
+      const auto x = parse_finite(v);
+      numeric = numeric && x.has_value();
+      if (x) xs.push_back(*x);
+    }
+    if (numeric && xs.size() >= 2) {
+      std::sort(xs.begin(), xs.end());
+      double gap = xs.back() - xs.front();
+      for (std::size_t k = 1; k < xs.size(); ++k) gap = std::min(gap, xs[k] - xs[k - 1]);
+      numeric = gap >= 0.03 * (xs.back() - xs.front());
+    }
     write_plot(o.plot, o.param, values, loose, strict, o.trials, numeric);
   }
   if (o.json) {
