@@ -38,7 +38,8 @@ assert r["frames"] >= 5, f"only {r['frames']} frames rendered"
 assert 0.1 <= r["pitch_command_deg"] <= 3.0, f"pitch command {r['pitch_command_deg']}"
 assert -3.0 <= r["roll_command_deg"] <= -0.1, f"roll command {r['roll_command_deg']}"
 assert abs(r["pitch_deg"] - r["pitch_command_deg"]) < 0.5, "the board did not follow the pitch command"
-print(f"play: {r['frames']} frames, pitch {r['pitch_deg']:.2f} deg, roll {r['roll_deg']:.2f} deg")
+print(f"play: {r['frames']} frames, pitch {r['pitch_deg']:.2f} deg (command {r['pitch_command_deg']:.2f}), "
+      f"roll {r['roll_deg']:.2f} deg (command {r['roll_command_deg']:.2f})")
 PY
 
 # the editor opens on a copy of a maze, a click with the hole tool adds a hole, Ctrl+S saves a valid maze
@@ -47,12 +48,12 @@ cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/edit.maze"
 pid=$!
 for _ in $(seq 100); do xdotool search --name "brio-view" >/dev/null 2>&1 && break; sleep 0.1; done
 sleep 1
-# a click at the centre would put the hole on the start: refused; a fifth of the width to the left is free floor
+# a click at the centre would put the hole on the start: refused; a tenth of the width to the left is free floor
 xdotool mousemove 400 250
 xdotool key 2
 xdotool click 1
 sleep 0.3
-xdotool mousemove 280 250
+xdotool mousemove 320 250
 xdotool click 1
 sleep 0.5
 xdotool key ctrl+s

@@ -254,7 +254,7 @@ HudInfo HumanGame::hud() const {
   } else if (s.event == Event::left_board) {
     h.banner = "off the board";
   }
-  h.footer = "arrows / drag: tilt    R: restart    C: camera    drag right button: orbit    wheel: zoom    Esc: quit";
+  h.footer = "arrows / drag: tilt   R: restart   C: camera   right drag: orbit   wheel: zoom   Esc: quit";
   return h;
 }
 

@@ -192,6 +192,8 @@ struct GlRenderer::Impl {
   int grid_x = 1, grid_y = 1;          // its size (texels)
   GpuMesh floor, solid, slab, holes, markings, base, ball;
   std::vector<GpuMesh> area_fills, area_outlines;
+  GpuMesh grid;
+  double grid_pitch = 0.0;  // the pitch grid was built for
 
   Impl(const BoardMechanism& m, const FontAtlas& f) : mechanism(m), font(f) {}
 
@@ -348,7 +350,7 @@ GlRenderer::GlRenderer(const BoardMechanism& mechanism, const FontAtlas& font)
 
 GlRenderer::~GlRenderer() {
   Impl& m = *impl_;
-  for (GpuMesh* g : {&m.floor, &m.solid, &m.slab, &m.holes, &m.markings, &m.base, &m.ball}) g->release();
+  for (GpuMesh* g : {&m.floor, &m.solid, &m.slab, &m.holes, &m.markings, &m.base, &m.ball, &m.grid}) g->release();
   for (auto& g : m.area_fills) g.release();
   for (auto& g : m.area_outlines) g.release();
   glDeleteTextures(1, &m.holes_texture);
@@ -369,6 +371,7 @@ void GlRenderer::set_maze(const MazeDef& maze) {
   m.holes.upload(meshes.holes);
   m.markings.upload(meshes.markings);
   m.base.upload(build_base_mesh(maze));
+  m.grid_pitch = 0.0;
   for (auto& g : m.area_fills) g.release();
   for (auto& g : m.area_outlines) g.release();
   m.area_fills.assign(meshes.area_fills.size(), {});
@@ -507,6 +510,29 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
     GpuMesh g;
     g.upload(outline);
     const std::array<float, 4> c{1.0f, 0.3f, 0.9f, 0.95f};
+    m.tint(&c);
+    g.draw();
+    g.release();
+  }
+  if (state.grid > 0.0) {
+    if (state.grid != m.grid_pitch) {
+      Mesh lines;
+      const double fx = m.maze.field.x(), fy = m.maze.field.y();
+      for (double x = 0.0; x <= fx + 1e-9; x += state.grid) lines.add_polyline({{x, 0.0}, {x, fy}}, 0.0003, 0.0003, {1, 1, 1, 1});
+      for (double y = 0.0; y <= fy + 1e-9; y += state.grid) lines.add_polyline({{0.0, y}, {fx, y}}, 0.0003, 0.0003, {1, 1, 1, 1});
+      m.grid.upload(lines);
+      m.grid_pitch = state.grid;
+    }
+    const std::array<float, 4> c{0.25f, 0.2f, 0.15f, 0.22f};
+    m.tint(&c);
+    m.grid.draw();
+  }
+  if (state.segment) {
+    Mesh line;
+    line.add_polyline({(*state.segment)[0], (*state.segment)[1]}, 0.005, 0.0007, {1, 1, 1, 1});
+    GpuMesh g;
+    g.upload(line);
+    const std::array<float, 4> c{1.0f, 0.3f, 0.9f, 0.6f};
     m.tint(&c);
     g.draw();
     g.release();

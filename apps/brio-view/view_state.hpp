@@ -21,6 +21,8 @@ struct ViewState {
   bool show_ball = true;
   int active_area = -1;                   // index into the maze's areas, -1 for none
   std::optional<Eigen::Vector2d> cursor;  // editor cursor on the floor (m, board frame)
+  double grid = 0.0;                      // editor grid pitch (m), drawn over the floor when positive
+  std::optional<std::array<Eigen::Vector2d, 2>> segment;  // editor: a wall being drawn (m, board frame)
   std::vector<std::array<Eigen::Vector2d, 2>> highlight_boxes;  // editor selection rectangles (m, board frame)
 };
 

@@ -100,8 +100,16 @@ struct App {
     renderer->set_maze(editor->maze());
   }
 
-  void apply_tool(const Vec2& p) {
+  void apply_tool(const Vec2& p, bool free) {
     MazeEditor& e = *editor;
+    if (free && tool == Tool::wall) {
+      drag_from = p;  // a free wall from here to where the button is released
+      return;
+    }
+    if (free && tool == Tool::hole) {
+      note(e.add_hole(p, 0.0075), "hole placed");
+      return;
+    }
     switch (tool) {
       case Tool::wall: {
         const auto [c, r] = e.cell_at(p);
@@ -139,7 +147,9 @@ struct App {
   void finish_drag(const Vec2& p) {
     if (!drag_from) return;
     MazeEditor& e = *editor;
-    if (tool == Tool::select && selected.kind != Pick::Kind::none && (p - *drag_from).norm() > 1e-4) {
+    if (tool == Tool::wall && (p - *drag_from).norm() > 0.002) {
+      note(e.add_wall(*drag_from, p), "wall added");
+    } else if (tool == Tool::select && selected.kind != Pick::Kind::none && (p - *drag_from).norm() > 1e-4) {
       note(e.move(selected, p - *drag_from), std::string("moved ") + pick_name(selected.kind));
     } else if (tool == Tool::area && (p - *drag_from).cwiseAbs().minCoeff() > 0.005) {
       const std::string name = "area" + std::to_string(e.maze().areas.size() + 1);
@@ -162,7 +172,7 @@ struct App {
     h.lines.push_back(std::to_string(m.walls.size()) + " walls, " + std::to_string(m.holes.size()) + " holes, " +
                       std::to_string(m.path.size()) + " waypoints, " + std::to_string(m.areas.size()) + " areas");
     if (!message.empty()) h.lines.push_back(message);
-    h.footer = "1-8 tools  click: apply  Del: delete selected  Ctrl+Z/Y: undo/redo  Ctrl+S: save  right drag: orbit";
+    h.footer = "1-8: tool  click: apply  shift: free wall/hole  Del: delete  ^Z/^Y: undo/redo  ^S: save";
     return h;
   }
 };
@@ -218,7 +228,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   }
 }
 
-void on_mouse_button(GLFWwindow* w, int button, int action, int) {
+void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   App& a = *app_of(w);
   glfwGetCursorPos(w, &a.cursor_x, &a.cursor_y);
   const bool press = action == GLFW_PRESS;
@@ -232,8 +242,9 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int) {
   } else if (button == GLFW_MOUSE_BUTTON_LEFT && a.mode == Mode::edit) {
     const auto p = a.floor_under_cursor();
     if (press && p) {
-      a.apply_tool(*p);
-      a.painting = a.tool == Tool::wall;
+      const bool free = (mods & GLFW_MOD_SHIFT) != 0;
+      a.apply_tool(*p, free);
+      a.painting = a.tool == Tool::wall && !free;
     } else if (!press) {
       a.painting = false;
       if (p) a.finish_drag(*p);
@@ -361,6 +372,7 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
     if (a.mode == Mode::edit && !options.camera) {
       a.home.elevation = std::numbers::pi / 2.0;
       a.home.lens_shift = 0.0;
+      a.home.distance *= 1.12;  // room for the HUD around the board
       a.camera = a.home;
     }
     glfwSetWindowUserPointer(window, &a);
@@ -375,7 +387,8 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
     while (glfwWindowShouldClose(window) == GLFW_FALSE) {
       glfwPollEvents();
       const double now = glfwGetTime();
-      const double dt = std::min(now - last, 0.1);
+      const double real_dt = std::min(now - last, 0.5);  // knobs turn in real time
+      const double dt = std::min(real_dt, 0.1);           // the physics catches up at most 0.1 s per frame
       last = now;
       if (options.quit_after > 0.0 && now - started >= options.quit_after) break;
       int ww = 1, wh = 1;
@@ -393,7 +406,7 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
         const double roll_in = (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS ? 1.0 : 0.0) -
                                (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS ? 1.0 : 0.0);
         if (!a.paused) {
-          if (pitch_in != 0.0 || roll_in != 0.0) a.game->turn_knobs(pitch_in, roll_in, dt);
+          if (pitch_in != 0.0 || roll_in != 0.0) a.game->turn_knobs(pitch_in, roll_in, real_dt);
           const Event before = a.game->simulation().state().event;
           a.game->advance(dt);
           const Event after = a.game->simulation().state().event;
@@ -424,6 +437,8 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
         if (a.tool == Tool::area && a.drag_from && view.cursor) {
           view.highlight_boxes.push_back({a.drag_from->cwiseMin(*view.cursor), a.drag_from->cwiseMax(*view.cursor)});
         }
+        if (a.tool == Tool::wall && a.drag_from && view.cursor) view.segment = {*a.drag_from, *view.cursor};
+        view.grid = a.editor->cell();
         hud = a.edit_hud();
       } else {
         hud.lines.push_back("maze " + session.maze->name());
