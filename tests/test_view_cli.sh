@@ -27,6 +27,8 @@ expect_error "does not exist" --offscreen --png "$work/no/such/dir/x.png"
 expect_error "no-such-maze" --offscreen --png "$work/x.png" --maze no-such-maze
 expect_error "expected a .mp4 or .gif" --offscreen --video "$work/x.avi" --trace "$work/none.csv"
 expect_error "--frames and --video need an --agent or a --trace" --offscreen --frames "$work/frames"
+touch "$work/a-file"
+expect_error "exists and is not a folder" --offscreen --frames "$work/a-file" --trace "$work/none.csv"
 printf 'time_s,x_m,y_m\n0,0.1,0.1\n' >"$work/short.csv"
 expect_error "lacks one of time_s" --offscreen --png "$work/x.png" --trace "$work/short.csv"
 printf 'qcon-agent 1\nkind qcon\nagent\nstate-size 6\n' >"$work/broken.qcon"

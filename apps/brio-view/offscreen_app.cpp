@@ -44,6 +44,9 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
     if (!std::filesystem::is_directory(parent)) {
       throw UsageError("--frames " + o.frames + ": the folder " + parent.string() + " does not exist");
     }
+    if (std::filesystem::exists(o.frames) && !std::filesystem::is_directory(o.frames)) {
+      throw UsageError("--frames " + o.frames + ": exists and is not a folder");
+    }
   }
 
   // what moves: an agent, a trace, or nothing
