@@ -78,3 +78,9 @@ done
 "$brio" sweep --param alpha --values 1e-9,0.2 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set rolling=3e-3 \
   --csv "$out/blocking-rolling-frozen-runs.csv" --summary "$out/blocking-rolling-frozen-summary.csv"
+# Table 4.1 with a trial cap of 1000: does the strict measure catch up given more trials?
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+  --csv "$out/alpha-cap1000-runs.csv" --summary "$out/alpha-cap1000-summary.csv" --plot "$out/alpha-cap1000.png"
+# the temperature's floor: exploration that never quite stops
+"$brio" sweep --param schedule --values exponential:1:0.0002:0.91,exponential:1:0.002:0.91,exponential:1:0.01:0.91 \
+  --runs 10 --trials 1000 --csv "$out/floor-runs.csv" --summary "$out/floor-summary.csv" --plot "$out/floor.png"

@@ -80,7 +80,7 @@ struct App {
   Pick selected;
   std::optional<Vec2> drag_from;      // editor: where a drag began (m, board frame)
   std::string message;                // editor: the last edit's outcome
-  int last_area = -1;
+  int last_episode = -1;
 
   App(const ViewSession& s, const ViewOptions& o) : session(s), options(o) {}
 
@@ -424,8 +424,8 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
         std::snprintf(b, sizeof b, "speed x%g%s", a.speed, a.paused ? "  (paused)" : "");
         hud.lines.push_back(b);
         hud.footer = "space: pause  +/-: speed  R: restart  C: camera  drag: orbit  wheel: zoom  Esc: quit";
-        if (a.agent && a.agent->episode() != a.last_area) {
-          a.last_area = a.agent->episode();
+        if (a.agent && a.agent->episode() != a.last_episode) {
+          a.last_episode = a.agent->episode();
           a.events.push_back("episode " + std::to_string(a.agent->episode()));
         }
       } else if (a.mode == Mode::edit) {
