@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# regenerates every table and figure of docs/results.md (over an hour on 2 cores); run from the repository
+# regenerates every table and figure of docs/results.md (about two hours on 2 cores); run from the repository
 # root after building the default preset. Results are bit-identical from run to run.
 set -euo pipefail
 brio=./build/default/apps/brio
@@ -82,5 +82,9 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
   --csv "$out/alpha-cap1000-runs.csv" --summary "$out/alpha-cap1000-summary.csv" --plot "$out/alpha-cap1000.png"
 # the temperature's floor: exploration that never quite stops
-"$brio" sweep --param schedule --values exponential:1:0.0002:0.91,exponential:1:0.002:0.91,exponential:1:0.01:0.91 \
+"$brio" sweep --param schedule --values exponential:1:0.0002:0.91,exponential:1:0.002:0.91,exponential:1:0.01:0.91,exponential:1:0.05:0.91,exponential:1:0.1:0.91 \
   --runs 10 --trials 1000 --csv "$out/floor-runs.csv" --summary "$out/floor-summary.csv" --plot "$out/floor.png"
+# Table 4.1 again with the temperature's floor at 0.1 (exploration never stops), cap 1000
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+  --set schedule=exponential:1:0.1:0.91 \
+  --csv "$out/floor-alpha-runs.csv" --summary "$out/floor-alpha-summary.csv" --plot "$out/floor-alpha.png"
