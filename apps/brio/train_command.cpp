@@ -140,8 +140,8 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--gamma", o.gamma, "discount (default 0.8)");
   c->add_option("--schedule", o.schedule,
                 "temperature schedule linear:START:END:STEP | exponential:START:END:FACTOR | constant:T "
-                "(default exponential:1:0.0002:0.91)");
-  c->add_option("--temperature", o.temperature, "temperature START:END (default 1:0.0002)");
+                "(default exponential:1:0.1:0.91; the thesis's floor is 0.0002)");
+  c->add_option("--temperature", o.temperature, "temperature START:END (default 1:0.1; the thesis: 1:0.0002)");
   c->add_option("--period", o.period, "seconds between actions (default 0.05)");
   c->add_option("--reward", o.reward, "rewards HOLE/STEP (default -1/0; areas -0.5/0 and +1 at the subgoal)");
   c->add_option("--activation", o.activation, "hidden unit function: lin (default), logistic, symmetric, tanh");

@@ -228,7 +228,9 @@ RunSpec default_run_spec() {
   spec.agent.output_activation = qcon::Activation::linear;
   spec.agent.schedule.kind = qcon::ScheduleKind::exponential;  // "a factor 0.09": read as T <- 0.91 T per trial
   spec.agent.schedule.start = 1.0;
-  spec.agent.schedule.end = 0.0002;
+  // the thesis's floor is 0.0002; at it most runs lock onto one action for good, at 0.1 all of them learn
+  // (docs/results.md, "the temperature's floor")
+  spec.agent.schedule.end = 0.1;
   spec.agent.schedule.factor = 0.91;
   spec.task.rewards.hole = -1.0;
   spec.task.rewards.step = 0.0;
