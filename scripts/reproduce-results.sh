@@ -5,69 +5,71 @@ set -euo pipefail
 brio=./build/default/apps/brio
 out=docs/results
 mkdir -p "$out" "$out/mazes"
+# sections 1 to 7 of docs/results.md ran with the thesis's temperature floor (0.0002), the default before section 0
+thesis="--set schedule=exponential:1:0.0002:0.91"
 
 # the two holes geometry: a random policy's survival, and QCON's trials to learn, against the hole radius
 for r in 0.0075 0.0085 0.009 0.0095 0.010; do
   sed "s/^hole-radius .*/hole-radius $r/; s/^name .*/name two-holes-r$r/" libbrio/data/mazes/two-holes.maze >"$out/mazes/two-holes-r$r.maze"
   "$brio" train --maze "$out/mazes/two-holes-r$r.maze" --random-policy 500 --seed 7
 done
-"$brio" sweep --param maze --runs 10 --trials 300 \
+"$brio" sweep $thesis --param maze --runs 10 --trials 300 \
   --values "$(ls "$out"/mazes/two-holes-r*.maze | paste -sd,)" \
   --csv "$out/geometry-runs.csv" --summary "$out/geometry-summary.csv" --plot "$out/geometry.png"
 
 # the thesis's tables 4.1 (learning rate) and 4.2 (hidden units), 20 runs each
-"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
+"$brio" sweep $thesis --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
   --csv "$out/alpha-runs.csv" --summary "$out/alpha-summary.csv" --plot "$out/alpha.png"
-"$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 300 \
+"$brio" sweep $thesis --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 300 \
   --csv "$out/hidden-runs.csv" --summary "$out/hidden-summary.csv" --plot "$out/hidden.png"
 
 # discount, temperature schedule (both readings of the thesis), action period
-"$brio" sweep --param gamma --values 0.5,0.8,0.9,0.95 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param gamma --values 0.5,0.8,0.9,0.95 --runs 10 --trials 300 \
   --csv "$out/gamma-runs.csv" --summary "$out/gamma-summary.csv" --plot "$out/gamma.png"
 "$brio" sweep --param schedule --values exponential:1:0.0002:0.91,linear:1:0.0002:0.09 --runs 10 --trials 300 \
   --csv "$out/schedule-runs.csv" --summary "$out/schedule-summary.csv" --plot "$out/schedule.png"
-"$brio" sweep --param period --values 0.02,0.05,0.1 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param period --values 0.02,0.05,0.1 --runs 10 --trials 300 \
   --csv "$out/period-runs.csv" --summary "$out/period-summary.csv" --plot "$out/period.png"
 
 # beyond the thesis: Lin's lesson replay and target nets
-"$brio" sweep --param replay --values off,5,20 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param replay --values off,5,20 --runs 10 --trials 300 \
   --csv "$out/replay-runs.csv" --summary "$out/replay-summary.csv" --plot "$out/replay.png"
-"$brio" sweep --param target --values off,100,1000 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param target --values off,100,1000 --runs 10 --trials 300 \
   --csv "$out/target-runs.csv" --summary "$out/target-summary.csv" --plot "$out/target.png"
 
 # the blocking 10 mm holes: can a shorter action period or a longer horizon make them learnable?
-"$brio" sweep --param period --values 0.02,0.05 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param period --values 0.02,0.05 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set gamma=0.95 \
   --csv "$out/blocking-period-runs.csv" --summary "$out/blocking-period-summary.csv" --plot "$out/blocking-period.png"
-"$brio" sweep --param gamma --values 0.8,0.9,0.95 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param gamma --values 0.8,0.9,0.95 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 \
   --csv "$out/blocking-gamma-runs.csv" --summary "$out/blocking-gamma-summary.csv" --plot "$out/blocking-gamma.png"
 
 # Table 4.1 on the candidate default (blocking holes, gamma 0.95, actions every 0.02 s), 10 runs
-"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.3,0.5,0.7 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param alpha --values 0.01,0.1,0.2,0.3,0.5,0.7 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-alpha-runs.csv" --summary "$out/candidate-alpha-summary.csv" --plot "$out/candidate-alpha.png"
 
 # the baseline that "first full trial" must beat: nets that do not learn (alpha = 1e-9), same seeds
-"$brio" sweep --param alpha --values 1e-9 --runs 20 --trials 300 \
+"$brio" sweep $thesis --param alpha --values 1e-9 --runs 20 --trials 300 \
   --csv "$out/frozen-runs.csv" --summary "$out/frozen-summary.csv"
-"$brio" sweep --param alpha --values 1e-9 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param alpha --values 1e-9 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-frozen-runs.csv" --summary "$out/candidate-frozen-summary.csv"
-"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
+"$brio" sweep $thesis --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-table41-runs.csv" --summary "$out/candidate-table41-summary.csv" --plot "$out/candidate-table41.png"
 # physics and set-up knobs: rolling resistance, servo rate, random training starts (10 runs each)
-"$brio" sweep --param rolling --values 0,1e-4,1e-3,3e-3,1e-2 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param rolling --values 0,1e-4,1e-3,3e-3,1e-2 --runs 10 --trials 300 \
   --csv "$out/rolling-runs.csv" --summary "$out/rolling-summary.csv" --plot "$out/rolling.png"
-"$brio" sweep --param rolling --values 1e-4,1e-3,3e-3,1e-2 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param rolling --values 1e-4,1e-3,3e-3,1e-2 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" \
   --csv "$out/blocking-rolling-runs.csv" --summary "$out/blocking-rolling-summary.csv" --plot "$out/blocking-rolling.png"
-"$brio" sweep --param servo --values 6,20,60,600 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param servo --values 6,20,60,600 --runs 10 --trials 300 \
   --csv "$out/servo-runs.csv" --summary "$out/servo-summary.csv" --plot "$out/servo.png"
-"$brio" sweep --param start --values fixed,random --runs 10 --trials 300 \
+"$brio" sweep $thesis --param start --values fixed,random --runs 10 --trials 300 \
   --csv "$out/start-runs.csv" --summary "$out/start-summary.csv"
-"$brio" sweep --param start --values fixed,random --runs 10 --trials 300 \
+"$brio" sweep $thesis --param start --values fixed,random --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set period=0.02 --set gamma=0.95 \
   --csv "$out/candidate-start-runs.csv" --summary "$out/candidate-start-summary.csv"
 for r in 1e-3 3e-3 1e-2; do
@@ -75,11 +77,11 @@ for r in 1e-3 3e-3 1e-2; do
   "$brio" train --maze "$out/mazes/two-holes-r0.010.maze" --random-policy 500 --seed 7 --set rolling=$r
 done
 # blocking holes with more rolling resistance: nets that cannot learn, against learning ones (same seeds)
-"$brio" sweep --param alpha --values 1e-9,0.2 --runs 10 --trials 300 \
+"$brio" sweep $thesis --param alpha --values 1e-9,0.2 --runs 10 --trials 300 \
   --set maze="$out/mazes/two-holes-r0.010.maze" --set rolling=3e-3 \
   --csv "$out/blocking-rolling-frozen-runs.csv" --summary "$out/blocking-rolling-frozen-summary.csv"
 # Table 4.1 with a trial cap of 1000: does the strict measure catch up given more trials?
-"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+"$brio" sweep $thesis --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
   --csv "$out/alpha-cap1000-runs.csv" --summary "$out/alpha-cap1000-summary.csv" --plot "$out/alpha-cap1000.png"
 # the temperature's floor: exploration that never quite stops
 "$brio" sweep --param schedule --values exponential:1:0.0002:0.91,exponential:1:0.002:0.91,exponential:1:0.01:0.91,exponential:1:0.05:0.91,exponential:1:0.1:0.91 \
@@ -88,3 +90,14 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
   --set schedule=exponential:1:0.1:0.91 \
   --csv "$out/floor-alpha-runs.csv" --summary "$out/floor-alpha-summary.csv" --plot "$out/floor-alpha.png"
+
+# section 0: the default (floor 0.1), cap 1000
+"$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 \
+  --csv "$out/floor-hidden-runs.csv" --summary "$out/floor-hidden-summary.csv" --plot "$out/floor-hidden.png"
+"$brio" sweep --param alpha --values 1e-9 --runs 10 --trials 1000 \
+  --csv "$out/floor-frozen-runs.csv" --summary "$out/floor-frozen-summary.csv"
+for p in "gamma 0.5,0.8,0.9,0.95" "period 0.02,0.05,0.1" "replay off,5,20" "target off,100,1000"; do
+  set -- $p
+  "$brio" sweep --param "$1" --values "$2" --runs 10 --trials 1000 \
+    --csv "$out/floor-$1-runs.csv" --summary "$out/floor-$1-summary.csv" --plot "$out/floor-$1.png"
+done
