@@ -27,7 +27,7 @@ struct ViewOptions {
   bool top = false;          // camera straight down
   bool hud = true;
   double fps = 30.0;
-  double seconds = 30.0;     // longest episode or trace time rendered offscreen
+  double seconds = 32.0;     // longest episode or trace time rendered offscreen (a 600-action episode and its hold)
   double at = 0.0;           // time of the --png frame in an episode or trace (s)
   int episodes = 1;
   std::uint64_t seed = 1;
