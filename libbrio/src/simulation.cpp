@@ -154,7 +154,19 @@ struct Simulation::Impl {
     reset({maze.start(), {0.0, 0.0}}, 0.0, 0.0);
   }
 
-  Eigen::Matrix3d rotation() const { return board_rotation(mechanism, state.roll, state.pitch); }
+  // the board's rotation at the state's angles, computed once per pair of angles (a step asks for it three times)
+  const Eigen::Matrix3d& rotation() const {
+    if (state.roll != cached_roll || state.pitch != cached_pitch || !rotation_cached) {
+      cached_rotation = board_rotation(mechanism, state.roll, state.pitch);
+      cached_roll = state.roll;
+      cached_pitch = state.pitch;
+      rotation_cached = true;
+    }
+    return cached_rotation;
+  }
+  mutable Eigen::Matrix3d cached_rotation = Eigen::Matrix3d::Identity();
+  mutable double cached_roll = 0.0, cached_pitch = 0.0;
+  mutable bool rotation_cached = false;
 
   Eigen::Vector3d to_world(const Eigen::Matrix3d& R, const Eigen::Vector3d& board_point) const {
     return pivot + R * (board_point - pivot);
