@@ -2,6 +2,7 @@
 
 #include <brio/error.hpp>
 #include <brio/file_io.hpp>
+#include <qcon/selection.hpp>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -69,17 +70,18 @@ void AgentEpisode::reset() {
   ended_ = false;
   end_ = TaskEnd::none;
   hole_ = -1;
+  evaluate();
+}
+
+void AgentEpisode::evaluate() {
   const Eigen::VectorXd& q = agent_.q_values(Eigen::Map<const Eigen::VectorXd>(state_.data(), 6));
   for (int k = 0; k < 4; ++k) q_[static_cast<std::size_t>(k)] = q[k];
-  chosen_ = static_cast<int>(std::max_element(q_.begin(), q_.end()) - q_.begin());
+  chosen_ = qcon::select_greedy(q);
 }
 
 bool AgentEpisode::step() {
   if (ended_) return false;
-  const Eigen::Map<const Eigen::VectorXd> s(state_.data(), 6);
-  const Eigen::VectorXd& q = agent_.q_values(s);
-  for (int k = 0; k < 4; ++k) q_[static_cast<std::size_t>(k)] = q[k];
-  chosen_ = agent_.greedy(s);
+  evaluate();
   const TaskStep r = task_.step(chosen_);
   state_ = r.state;
   ++actions_;

@@ -42,6 +42,9 @@ public:
   TaskEnd end() const noexcept { return end_; }
 
 private:
+  // the Q values of the current state and the greedy action among them
+  void evaluate();
+
   const Maze& maze_;
   LearningTask task_;
   qcon::QconAgent agent_;

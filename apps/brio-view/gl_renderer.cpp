@@ -420,6 +420,10 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
   const Eigen::Matrix4f view_projection =
       to_float(camera.projection(static_cast<double>(width) / height) * camera.view());
+  // the unit sphere scaled, turned and placed as the ball (board frame)
+  Eigen::Matrix4d ball_model = Eigen::Matrix4d::Identity();
+  ball_model.block<3, 3>(0, 0) = state.ball_orientation.toRotationMatrix() * state.ball_radius;
+  ball_model.block<3, 1>(0, 3) = state.ball;
   const Eigen::Vector3d light_world = Eigen::Vector3d(-0.35, 0.35, 1.0).normalized();
   const Eigen::Vector3d eye = camera.eye();
 
@@ -480,9 +484,6 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
   m.uniforms(board_f, flatten);
   m.solid.draw();
   if (state.show_ball && state.ball.z() > 0.0) {
-    Eigen::Matrix4d ball_model = Eigen::Matrix4d::Identity();
-    ball_model.block<3, 3>(0, 0) = state.ball_orientation.toRotationMatrix() * state.ball_radius;
-    ball_model.block<3, 1>(0, 3) = state.ball;
     m.uniforms(board_f, flatten * to_float(ball_model));
     m.ball.draw();
   }
@@ -554,9 +555,6 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
   glUniform1i(m.at(m.lit, "u_unlit"), 0);
 
   if (state.show_ball) {
-    Eigen::Matrix4d ball_model = Eigen::Matrix4d::Identity();
-    ball_model.block<3, 3>(0, 0) = state.ball_orientation.toRotationMatrix() * state.ball_radius;
-    ball_model.block<3, 1>(0, 3) = state.ball;
     m.uniforms(to_float(board * ball_model), identity);
     m.material(0.25f, 0.9f, 90.0f, 1);
     m.ball.draw();

@@ -190,20 +190,15 @@ Pick MazeEditor::pick(const Vec2& p, double tolerance) const {
   return best;
 }
 
-bool MazeEditor::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(std::move(maze_));
-  maze_ = std::move(undo_.back());
-  undo_.pop_back();
-  modified_ = true;
-  return true;
-}
+bool MazeEditor::undo() { return step_history(undo_, redo_); }
 
-bool MazeEditor::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(std::move(maze_));
-  maze_ = std::move(redo_.back());
-  redo_.pop_back();
+bool MazeEditor::redo() { return step_history(redo_, undo_); }
+
+bool MazeEditor::step_history(std::vector<MazeDef>& from, std::vector<MazeDef>& to) {
+  if (from.empty()) return false;
+  to.push_back(std::move(maze_));
+  maze_ = std::move(from.back());
+  from.pop_back();
   modified_ = true;
   return true;
 }

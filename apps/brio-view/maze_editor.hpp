@@ -33,6 +33,8 @@ public:
   // a point snapped to the nearest cell centre
   Vec2 snap(const Vec2& p) const;
 
+  // whether the cell holds a wall block placed by toggle_wall_cell
+  bool wall_cell_at(int column, int row) const { return wall_block_at(cell_centre(column, row)).has_value(); }
   // the thesis's cell edits: a square wall block the size of a cell, or a hole centred on the cell, toggled
   EditResult toggle_wall_cell(int column, int row);
   EditResult toggle_hole_cell(int column, int row);
@@ -63,6 +65,8 @@ private:
   // applies a changed copy if it is a valid maze, else refuses with the first problem
   EditResult commit(MazeDef changed);
   std::optional<std::size_t> wall_block_at(const Vec2& centre) const;
+  // moves the maze onto `to` and takes the last state of `from` (undo and redo, mirrored)
+  bool step_history(std::vector<MazeDef>& from, std::vector<MazeDef>& to);
 
   MazeDef maze_;
   double cell_, hole_radius_, ball_radius_;

@@ -1,6 +1,7 @@
 #include "view_session.hpp"
 
 #include <brio/data_files.hpp>
+#include <brio/maze_format.hpp>
 #include <qcon/agent_file.hpp>
 
 #include <numbers>
@@ -11,7 +12,7 @@ ViewSession load_session(const ViewOptions& options) {
   ViewSession s;
   const std::string name = !options.maze.empty() ? options.maze : (!options.agent.empty() ? "two-holes" : "classic");
   s.maze_file = resolve_maze_path(name);
-  s.maze = std::make_unique<Maze>(load_maze_by_name(name));
+  s.maze = std::make_unique<Maze>(load_maze(s.maze_file));
   s.mechanism = load_board_mechanism(options.urdf.empty() ? default_board_urdf_path()
                                                           : std::filesystem::path(options.urdf));
   if (options.area >= static_cast<int>(s.maze->areas().size())) {

@@ -274,10 +274,7 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   if (a.painting && a.mode == Mode::edit) {
     if (const auto p = a.floor_under_cursor()) {
       const auto [c, r] = a.editor->cell_at(*p);
-      const Vec2 centre = a.editor->cell_centre(c, r);
-      bool present = false;
-      for (const Wall& wall : a.editor->maze().walls) present = present || ((wall.a + wall.b) / 2.0 - centre).norm() < 1e-6;
-      if (!present) a.note(a.editor->toggle_wall_cell(c, r), "wall cell added");
+      if (!a.editor->wall_cell_at(c, r)) a.note(a.editor->toggle_wall_cell(c, r), "wall cell added");
     }
   }
 }
