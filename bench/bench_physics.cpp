@@ -1,5 +1,6 @@
 // Physics speed: steps per second on the classic board at a 1 ms step, against a bare ODE scene (one ball on a
-// plane with 26 boxes in a dSimpleSpace) measured in the same run, and start-up time (maze + URDF + scene).
+// plane with 26 boxes in a dSimpleSpace) and ODE's floor (one ball on a plane, nothing else) measured in the same
+// run, and start-up time (maze + URDF + scene).
 #include <brio/brio.hpp>
 
 #include <ode/ode.h>
@@ -40,6 +41,25 @@ double brio_steps_per_second(const brio::Maze& maze, const brio::BoardMechanism&
   return steps / seconds_since(start);
 }
 
+// a steel ball of 12.7 mm at rest at the origin, its sphere geom in space (or none); returns the geom
+dGeomID make_ball(dWorldID world, dSpaceID space) {
+  dBodyID ball = dBodyCreate(world);
+  dMass m;
+  dMassSetSphere(&m, 7850.0, 0.00635);
+  dBodySetMass(ball, &m);
+  dGeomID sphere = dCreateSphere(space, 0.00635);
+  dGeomSetBody(sphere, ball);
+  dBodySetPosition(ball, 0.0, 0.0, 0.00635);
+  return sphere;
+}
+
+// puts a bench ball back at rest at the origin, before it rolls out of the scene
+void restart_ball(dBodyID ball) {
+  dBodySetPosition(ball, 0.0, 0.0, 0.00635);
+  dBodySetLinearVel(ball, 0, 0, 0);
+  dBodySetAngularVel(ball, 0, 0, 0);
+}
+
 dWorldID bare_world;
 dJointGroupID bare_contacts;
 
@@ -73,30 +93,49 @@ double bare_ode_steps_per_second(int steps) {
     dGeomSetPosition(box, 0.02 + 0.01 * i, (i % 2 ? 0.02 : -0.02), 0.006);
     make_static(box);
   }
-  dBodyID ball = dBodyCreate(bare_world);
-  dMass m;
-  dMassSetSphere(&m, 7850.0, 0.00635);
-  dBodySetMass(ball, &m);
-  dGeomID sphere = dCreateSphere(space, 0.00635);
-  dGeomSetBody(sphere, ball);
+  dGeomID sphere = make_ball(bare_world, space);
+  dBodyID ball = dGeomGetBody(sphere);
   dGeomSetCategoryBits(sphere, ball_bits);
   dGeomSetCollideBits(sphere, static_bits);
-  dBodySetPosition(ball, 0.0, 0.0, 0.00635);
   const auto start = clock_type::now();
   for (int i = 0; i < steps; ++i) {
     dSpaceCollide(space, nullptr, &bare_near);
     dWorldStep(bare_world, 0.001);
     dJointGroupEmpty(bare_contacts);
-    if (i % 2000 == 1999) {
-      dBodySetPosition(ball, 0.0, 0.0, 0.00635);
-      dBodySetLinearVel(ball, 0, 0, 0);
-      dBodySetAngularVel(ball, 0, 0, 0);
-    }
+    if (i % 2000 == 1999) restart_ball(ball);
   }
   const double rate = steps / seconds_since(start);
   dSpaceDestroy(space);
   dJointGroupDestroy(bare_contacts);
   dWorldDestroy(bare_world);
+  return rate;
+}
+
+// the floor of any one-ball ODE step: a ball rolling down a 2 degree plane, its one contact found directly
+double lone_ball_steps_per_second(int steps) {
+  dWorldID world = dWorldCreate();
+  dJointGroupID contacts = dJointGroupCreate(0);
+  dWorldSetGravity(world, std::sin(2.0 * deg) * 9.81, 0.0, -9.81);
+  dGeomID plane = dCreatePlane(nullptr, 0, 0, 1, 0);
+  dGeomID sphere = make_ball(world, nullptr);
+  dBodyID ball = dGeomGetBody(sphere);
+  const auto start = clock_type::now();
+  for (int i = 0; i < steps; ++i) {
+    dContact c{};
+    if (dCollide(plane, sphere, 1, &c.geom, sizeof(dContact)) == 1) {
+      c.surface.mode = dContactApprox1;
+      c.surface.mu = 0.4;
+      dJointAttach(dJointCreateContact(world, contacts, &c), nullptr, ball);
+    }
+    dWorldStep(world, 0.001);
+    dJointGroupEmpty(contacts);
+    if (i % 2000 == 1999) restart_ball(ball);
+  }
+  const double rate = steps / seconds_since(start);
+  dGeomDestroy(sphere);
+  dGeomDestroy(plane);
+  dJointGroupDestroy(contacts);
+  dWorldDestroy(world);
   return rate;
 }
 
@@ -121,11 +160,12 @@ int main(int argc, char** argv) {
   dInitODE2(0);
   const brio::Maze maze = brio::load_maze_by_name("classic");
   const brio::BoardMechanism mech = brio::load_board_mechanism(brio::default_board_urdf_path());
-  std::vector<double> brio_rates, bare_rates, ratios, startups;
+  std::vector<double> brio_rates, bare_rates, lone_rates, ratios, startups;
   for (int r = 0; r < repeats; ++r) {
     // interleaved, so both see the same machine load
     const double b = brio_steps_per_second(maze, mech, steps);
     const double o = bare_ode_steps_per_second(steps);
+    lone_rates.push_back(lone_ball_steps_per_second(steps));
     brio_rates.push_back(b);
     bare_rates.push_back(o);
     ratios.push_back(b / o);
@@ -135,6 +175,7 @@ int main(int argc, char** argv) {
               median(brio_rates), *std::min_element(brio_rates.begin(), brio_rates.end()),
               *std::max_element(brio_rates.begin(), brio_rates.end()), repeats, steps);
   std::printf("bare ODE, ball + 26 boxes:      median %.0f steps/s\n", median(bare_rates));
+  std::printf("ODE floor, ball on a plane:     median %.0f steps/s\n", median(lone_rates));
   std::printf("ratio brio / bare (same run):   median %.2f\n", median(ratios));
   std::printf("start-up (maze + URDF + scene): median %.2f ms over %zu runs\n", 1e3 * median(startups),
               startups.size());

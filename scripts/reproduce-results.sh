@@ -101,3 +101,8 @@ for p in "gamma 0.5,0.8,0.9,0.95" "period 0.02,0.05,0.1" "replay off,5,20" "targ
   "$brio" sweep --param "$1" --values "$2" --runs 10 --trials 1000 \
     --csv "$out/floor-$1-runs.csv" --summary "$out/floor-$1-summary.csv" --plot "$out/floor-$1.png"
 done
+
+# section 0b: the same Table 4.1 at a 2 ms physics step
+"$brio" train --random-policy 500 --seed 7 --set step=0.002
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 --set step=0.002 \
+  --csv "$out/step2ms-alpha-runs.csv" --summary "$out/step2ms-alpha-summary.csv" --plot "$out/step2ms-alpha.png"

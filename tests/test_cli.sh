@@ -111,6 +111,11 @@ python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["summa
 expect 2 "unknown parameter 'speed'" -- "$brio" sweep --param speed --values 1,2 --runs 1
 expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
 expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
+# a value that clashes with the rest of the task is refused before any run, and nothing is written
+expect 2 "step=0.003: task: action_period" -- "$brio" sweep --param step --values 0.001,0.003 --runs 1 --trials 2 \
+  --csv "$work/clash.csv"
+[ ! -e "$work/clash.csv" ] || fail "a refused sweep wrote its CSV"
+expect 2 "step: the physics time step" -- "$brio" sweep --param step --values 0.001,0.05 --runs 1
 
 if [ "$failures" -ne 0 ]; then
   echo "test_cli: $failures failure(s)"

@@ -4,6 +4,7 @@
 #include <brio/brio.hpp>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <vector>
@@ -11,9 +12,13 @@
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
-const brio::PhysicsParams physics{};
+// the physics under test; main() may set another time step (the learning runs' coarser one)
+brio::PhysicsParams physics{};
 const double g = physics.gravity;
 const double r = physics.ball_radius;
+
+// the number of physics steps that make up the given simulated time (s)
+int steps_for(double seconds) { return static_cast<int>(std::lround(seconds / physics.time_step)); }
 
 brio::MazeDef open_board() {
   brio::MazeDef d;
@@ -46,12 +51,12 @@ void rolling_law() {
   const brio::BoardMechanism mech;
   for (double angle_deg : {1.0, 2.0, 3.0}) {
     for (int axis = 0; axis < 2; ++axis) {
-      brio::Simulation sim(maze, mech);
+      brio::Simulation sim(maze, mech, physics);
       // pitch > 0 sends the ball towards +x, roll > 0 towards -y
       const brio::Vec2 start = axis == 0 ? brio::Vec2(0.02, 0.1155) : brio::Vec2(0.138, 0.21);
       sim.reset({start, {0, 0}}, axis == 0 ? 0.0 : angle_deg * deg, axis == 0 ? angle_deg * deg : 0.0);
       std::vector<double> t, x;
-      for (int i = 0; i < 700; ++i) {
+      for (int i = 0, n = steps_for(0.7); i < n; ++i) {
         sim.step();
         const auto b = sim.ball();
         t.push_back(sim.state().time);
@@ -70,10 +75,10 @@ void rolling_law() {
 // 2. a ball at rest on a level board stays put
 void rest_on_level_board() {
   const brio::Maze maze(open_board());
-  brio::Simulation sim(maze, brio::BoardMechanism{});
+  brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   const auto before = sim.ball().position;
   double worst = 0.0;
-  for (int i = 0; i < 10000; ++i) {
+  for (int i = 0, n = steps_for(10.0); i < n; ++i) {
     sim.step();
     worst = std::max(worst, (sim.ball().position - before).norm());
   }
@@ -87,7 +92,7 @@ void no_bumps_at_seams() {
   // a row of holes beside the ball's line: each hole edge passes 1 mm from the point under the ball centre
   for (int i = 0; i < 8; ++i) d.holes.push_back({{0.03 + 0.03 * i, 0.1155 + 0.0085}, 0.0075});
   const brio::Maze maze(d);
-  brio::Simulation sim(maze, brio::BoardMechanism{});
+  brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   sim.reset({{0.015, 0.1155}, {0.5, 0.0}});
   double worst_vz = 0.0, worst_dz = 0.0;
   while (sim.ball().position.x() < 0.26 && sim.state().time < 1.0) {
@@ -121,7 +126,7 @@ void holes_catch_slow_balls_only() {
   std::printf("holes: falls below %.3f m/s, crosses above %.3f m/s (centre line)\n", falls_below, crosses_above);
 
   for (double v : {0.02, 0.05, 0.5 * falls_below}) {
-    brio::Simulation sim(maze, brio::BoardMechanism{});
+    brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, 0.0), {v, 0.0}});
     const auto e = sim.run_for(5.0);
     std::printf("holes: %.3f m/s on the centre line -> %s %d\n", v, brio::to_string(e), sim.state().hole);
@@ -129,7 +134,7 @@ void holes_catch_slow_balls_only() {
     CHECK(sim.state().hole == 1);
   }
   for (double v : {1.25 * crosses_above, 2.0 * crosses_above}) {
-    brio::Simulation sim(maze, brio::BoardMechanism{});
+    brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, 0.0), {v, 0.0}});
     while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {
     }
@@ -149,7 +154,7 @@ void holes_catch_slow_balls_only() {
   const double rim_gap = R - (offset - inward);
   CHECK(rim_gap < r);  // the derivation's premise: the rim still holds the ball
   {
-    brio::Simulation sim(maze, brio::BoardMechanism{});
+    brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, offset), {v_skim, 0.0}});
     while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {
     }
@@ -157,7 +162,7 @@ void holes_catch_slow_balls_only() {
     CHECK(sim.state().event == brio::Event::none);
   }
   {
-    brio::Simulation sim(maze, brio::BoardMechanism{});
+    brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, offset), {0.02, 0.0}});
     const auto e = sim.run_for(5.0);
     std::printf("holes: skimming at 0.02 m/s -> %s\n", brio::to_string(e));
@@ -180,7 +185,7 @@ void walls_hold_and_bounce() {
   const brio::Maze maze(d);
   for (double speed : {0.5 * v_max, v_max, 1.5 * v_max}) {
     for (double angle : {0.0, 30.0, 60.0}) {
-      brio::Simulation sim(maze, mech);
+      brio::Simulation sim(maze, mech, physics);
       const brio::Vec2 dir(std::cos(angle * deg), std::sin(angle * deg));
       const brio::Vec2 start = brio::Vec2(0.2, 0.1155) - dir * 0.05;
       sim.reset({start, dir * speed});
@@ -188,7 +193,7 @@ void walls_hold_and_bounce() {
       double rebound = 0.0;
       double closest = 1.0;
       bool touched = false;
-      for (int i = 0; i < 400; ++i) {
+      for (int i = 0, n = steps_for(0.4); i < n; ++i) {
         if (sim.step() != brio::Event::none) break;
         const auto b = sim.ball();
         closest = std::min(closest, 0.2 - 0.0025 - b.position.x());
@@ -220,7 +225,7 @@ brio::MazeDef walled_board_without_holes() {
 // penetration beyond the resting depth (the surface layer)
 void energy_never_grows() {
   const brio::Maze maze(walled_board_without_holes());
-  brio::Simulation sim(maze, brio::BoardMechanism{});
+  brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   sim.reset({maze.start(), {0.3, -0.2}}, 3.0 * deg, -2.0 * deg);
   const double m = physics.ball_mass();
   const double initial = sim.ball_energy();
@@ -228,7 +233,7 @@ void energy_never_grows() {
   double worst_rise = 0.0;
   double highest = initial;
   double deepest = 0.0;  // m below the resting height z = r
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0, n = steps_for(100.0); i < n; ++i) {
     if (sim.step() != brio::Event::none) break;
     const double e = sim.ball_energy();
     worst_rise = std::max(worst_rise, e - running_min);
@@ -267,7 +272,7 @@ std::uint64_t hash_state(const brio::SimState& s) {
 
 // a scripted knob sequence on the classic board
 std::uint64_t scripted_run(const brio::Maze& maze, int steps) {
-  brio::Simulation sim(maze, brio::BoardMechanism{});
+  brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   for (int i = 0; i < steps; ++i) {
     if (i % 250 == 0) sim.command(2.0 * deg * std::sin(i * 0.01), 2.0 * deg * std::cos(i * 0.007));
     if (sim.step() != brio::Event::none) break;
@@ -282,12 +287,12 @@ void deterministic() {
   CHECK(a == b);
 
   // restoring a saved state continues bit for bit
-  brio::Simulation one(maze, brio::BoardMechanism{});
+  brio::Simulation one(maze, brio::BoardMechanism{}, physics);
   one.command(1.5 * deg, -1.0 * deg);
   one.run_for(0.5);
   const brio::SimState saved = one.state();
   one.run_for(0.5);
-  brio::Simulation two(maze, brio::BoardMechanism{});
+  brio::Simulation two(maze, brio::BoardMechanism{}, physics);
   two.set_state(saved);
   two.run_for(0.5);
   CHECK(hash_state(one.state()) == hash_state(two.state()));
@@ -298,11 +303,11 @@ void deterministic() {
 void servo_is_rate_limited() {
   const brio::Maze maze(open_board());
   const brio::BoardMechanism mech;
-  brio::Simulation sim(maze, mech);
+  brio::Simulation sim(maze, mech, physics);
   sim.command(10.0 * deg, -3.0 * deg);  // beyond the limit: clamped to +3 deg
   const double expected_time = mech.roll.upper / mech.roll.max_velocity;  // 3 deg at 60 deg/s = 0.05 s
   double reached = -1.0;
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0, n = steps_for(0.2); i < n; ++i) {
     sim.step();
     if (reached < 0 && sim.state().roll >= mech.roll.upper) reached = sim.state().time;
     CHECK(sim.state().roll <= mech.roll.upper);
@@ -317,7 +322,7 @@ void servo_is_rate_limited() {
 void failures_are_reported() {
   brio::MazeDef d = open_board();
   const brio::Maze maze(d);
-  brio::PhysicsParams p;
+  brio::PhysicsParams p = physics;
   p.max_speed = 0.1;
   brio::Simulation sim(maze, brio::BoardMechanism{}, p);
   sim.reset({{0.1, 0.1}, {0.2, 0.0}});
@@ -325,24 +330,34 @@ void failures_are_reported() {
   CHECK(sim.state().ball_position.allFinite());
   CHECK(sim.step() == brio::Event::unstable);
 
-  brio::PhysicsParams bad;
+  brio::PhysicsParams bad = physics;
   bad.time_step = -1.0;
   CHECK_THROWS(brio::Error, brio::Simulation(maze, brio::BoardMechanism{}, bad));
-  brio::Simulation ok(maze, brio::BoardMechanism{});
+  brio::Simulation ok(maze, brio::BoardMechanism{}, physics);
   CHECK_THROWS(brio::Error, ok.reset({{0.001, 0.1}, {0, 0}}));  // overlaps the frame
   CHECK_THROWS(brio::Error, ok.command(std::nan(""), 0.0));
 
   // goal
   d.goal = brio::Goal{{0.2, 0.1155}, 0.01};
   const brio::Maze with_goal(d);
-  brio::Simulation to_goal(with_goal, brio::BoardMechanism{});
+  brio::Simulation to_goal(with_goal, brio::BoardMechanism{}, physics);
   to_goal.reset({{0.1, 0.1155}, {0.3, 0.0}});
   CHECK(to_goal.run_for(2.0) == brio::Event::goal);
 }
 
 }  // namespace
 
-int main() {
+// usage: test_physics [TIME_STEP_S]; without an argument the default step (1 ms)
+int main(int argc, char** argv) {
+  if (argc > 1) {
+    char* end = nullptr;
+    physics.time_step = std::strtod(argv[1], &end);
+    if (end == argv[1] || *end != '\0' || !(physics.time_step > 0.0 && physics.time_step <= 0.02)) {
+      std::fprintf(stderr, "test_physics: the time step must be in (0, 0.02] s, got '%s'\n", argv[1]);
+      return 2;
+    }
+  }
+  std::printf("test_physics: time step %g s\n", physics.time_step);
   rolling_law();
   rest_on_level_board();
   no_bumps_at_seams();

@@ -153,6 +153,14 @@ int run(const SweepOptions& o) {
   }
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  // a value may be fine alone and clash with the rest of the task (a period that is no whole number of steps)
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    try {
+      const LearningTask probe(mazes.at(specs[i].maze), mechanism, specs[i].physics, specs[i].task);
+    } catch (const brio::Error& e) {
+      throw UsageError(o.param + "=" + values[i] + ": " + e.what());
+    }
+  }
   require_output_folders({o.csv, o.summary, o.plot});
 
   std::vector<Cell> cells;

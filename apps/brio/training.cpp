@@ -61,7 +61,8 @@ BoardMechanism with_servo_rate(BoardMechanism mechanism, double rate) {
 
 const std::vector<std::string>& sweep_parameters() {
   static const std::vector<std::string> names{"alpha",  "hidden", "gamma",  "schedule", "reward", "activation",
-                                              "period", "maze",   "replay", "target",   "rolling",  "servo",  "start"};
+                                              "period", "maze",   "replay", "target",   "rolling",  "servo",  "start",
+                                              "step"};
   return names;
 }
 
@@ -117,6 +118,10 @@ void apply_parameter(RunSpec& spec, const std::string& name, const std::string& 
     const double v = number(name, value);
     if (v < 0.0 || v > 1.0) throw UsageError("rolling: the rolling resistance must be in [0, 1], got " + value);
     spec.physics.rolling_resistance = v;
+  } else if (name == "step") {
+    const double v = number(name, value);
+    if (v <= 0.0 || v > 0.02) throw UsageError("step: the physics time step must be in (0, 0.02] s, got " + value);
+    spec.physics.time_step = v;
   } else if (name == "servo") {
     const double v = number(name, value);
     if (v <= 0.0 || v > 1e6) throw UsageError("servo: the servo rate must be in (0, 1e6] deg/s, got " + value);
