@@ -106,3 +106,8 @@ done
 "$brio" train --random-policy 500 --seed 7 --set step=0.002
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 --set step=0.002 \
   --csv "$out/step2ms-alpha-runs.csv" --summary "$out/step2ms-alpha-summary.csv" --plot "$out/step2ms-alpha.png"
+# section 0: floors above the default, and random training starts, 10 runs each
+"$brio" sweep --param schedule --values exponential:1:0.1:0.91,exponential:1:0.2:0.91,exponential:1:0.3:0.91,exponential:1:0.5:0.91 \
+  --runs 10 --trials 1000 --csv "$out/floor-high-runs.csv" --summary "$out/floor-high-summary.csv" --plot "$out/floor-high.png"
+"$brio" sweep --param start --values random --runs 10 --trials 1000 \
+  --csv "$out/floor-start-runs.csv" --summary "$out/floor-start-summary.csv"
