@@ -1,5 +1,7 @@
 #include "episodes.hpp"
 
+#include "text_values.hpp"
+
 #include <brio/error.hpp>
 #include <brio/file_io.hpp>
 #include <qcon/selection.hpp>
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace brio::view {
@@ -133,10 +136,7 @@ TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filenam
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream row(line);
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    const std::vector<std::string> cells = brio::app::split(line, ',');
     if (header.empty()) {
       header = cells;
       for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
@@ -159,12 +159,9 @@ TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filenam
                                                std::to_string(cells.size()));
     auto number_at = [&](int col) {
       const std::string& t = cells[static_cast<std::size_t>(col)];
-      char* end = nullptr;
-      const double v = std::strtod(t.c_str(), &end);
-      if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v)) {
-        fail(col + 1, "column '" + header[static_cast<std::size_t>(col)] + "': '" + t + "' is not a finite number");
-      }
-      return v;
+      const std::optional<double> v = brio::app::parse_finite(t);
+      if (!v) fail(col + 1, "column '" + header[static_cast<std::size_t>(col)] + "': '" + t + "' is not a finite number");
+      return *v;
     };
     Row r{number_at(c_time), number_at(c_x), number_at(c_y), number_at(c_z), number_at(c_roll) / deg,
           number_at(c_pitch) / deg, c_event >= 0 ? cells[static_cast<std::size_t>(c_event)] : std::string()};

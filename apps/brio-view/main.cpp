@@ -1,5 +1,6 @@
 // brio-view: watch an agent, replay a trace, play by hand, edit a maze, or render pictures and videos offscreen.
 #include "offscreen_app.hpp"
+#include "text_values.hpp"
 #include "view_session.hpp"
 #include "window_app.hpp"
 
@@ -9,32 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <iostream>
 #include <sstream>
-
-namespace {
-
-std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t count) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(v)) {
-      throw brio::view::UsageError(option + ": '" + part + "' is not a finite number");
-    }
-    out.push_back(v);
-  }
-  if (out.size() != count) {
-    throw brio::view::UsageError(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
-                                 text + "'");
-  }
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using brio::view::UsageError;
@@ -91,15 +68,15 @@ int main(int argc, char** argv) {
       o.height = h;
     }
     if (!tilt.empty()) {
-      const auto v = numbers("--tilt", tilt, 2);
+      const auto v = brio::app::parse_numbers(tilt, 2, "--tilt");
       o.tilt_deg = {v[0], v[1]};
     }
     if (!ball.empty()) {
-      const auto v = numbers("--ball", ball, 2);
+      const auto v = brio::app::parse_numbers(ball, 2, "--ball");
       o.ball = brio::Vec2(v[0], v[1]);
     }
     if (!camera.empty()) {
-      const auto v = numbers("--camera", camera, 3);
+      const auto v = brio::app::parse_numbers(camera, 3, "--camera");
       if (v[1] < -89.0 || v[1] > 90.0 || v[2] <= 0.0) {
         throw UsageError("--camera: elevation must be in [-89, 90] degrees and the distance positive");
       }

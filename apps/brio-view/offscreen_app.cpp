@@ -4,6 +4,7 @@
 #include "frame_sources.hpp"
 #include "gl_renderer.hpp"
 #include "offscreen_context.hpp"
+#include "output_paths.hpp"
 #include "video_writer.hpp"
 
 #include <cmath>
@@ -34,19 +35,10 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
       throw UsageError("--video needs ffmpeg (Debian: apt-get install ffmpeg); --frames DIR writes PNGs instead");
     }
   }
-  for (const std::string& f : {o.png, o.video}) {
-    if (f.empty()) continue;
-    const auto parent = std::filesystem::absolute(f).parent_path();
-    if (!std::filesystem::is_directory(parent)) throw UsageError(f + ": the folder " + parent.string() + " does not exist");
-  }
-  if (!o.frames.empty()) {
-    const auto parent = std::filesystem::absolute(o.frames).parent_path();
-    if (!std::filesystem::is_directory(parent)) {
-      throw UsageError("--frames " + o.frames + ": the folder " + parent.string() + " does not exist");
-    }
-    if (std::filesystem::exists(o.frames) && !std::filesystem::is_directory(o.frames)) {
-      throw UsageError("--frames " + o.frames + ": exists and is not a folder");
-    }
+  // --frames names a folder that may not exist yet; its parent must
+  brio::app::require_output_folders({o.png, o.video, o.frames});
+  if (!o.frames.empty() && std::filesystem::exists(o.frames) && !std::filesystem::is_directory(o.frames)) {
+    throw UsageError("--frames " + o.frames + ": exists and is not a folder");
   }
 
   // what moves: an agent, a trace, or nothing

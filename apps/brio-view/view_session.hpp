@@ -3,6 +3,7 @@
 
 #include "camera.hpp"
 #include "episodes.hpp"
+#include "usage_error.hpp"
 #include "view_options.hpp"
 
 #include <brio/board_mechanism.hpp>
@@ -10,16 +11,12 @@
 #include <brio/physics_params.hpp>
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 namespace brio::view {
 
 // bad options or input files: reported with exit status 2
-class UsageError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
+using app::UsageError;
 
 struct ViewSession {
   std::unique_ptr<Maze> maze;

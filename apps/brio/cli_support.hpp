@@ -1,37 +1,25 @@
 #pragma once
 // shared pieces of the brio command line: exit codes, value parsing, progress display.
 
+#include "output_paths.hpp"
+#include "text_values.hpp"
+#include "usage_error.hpp"
+
 #include <CLI/CLI.hpp>
-#include <array>
 #include <cstdint>
-#include <initializer_list>
-#include <optional>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace brio::cli {
 
-inline constexpr int exit_ok = 0;
-inline constexpr int exit_bad_input = 2;
-inline constexpr int exit_failure = 1;
-
-// thrown for bad command-line values; main prints it and exits 2
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// the whole text as a finite number, or nullopt
-std::optional<double> parse_finite(const std::string& text);
-
-// parses "A,B" into two finite numbers; option names the flag in the error
-std::array<double, 2> parse_pair(const std::string& text, const std::string& option);
-
-// the pieces of text between separators (an empty text is one empty piece)
-std::vector<std::string> split(const std::string& text, char separator);
-
-// throws UsageError when a non-empty output path names a folder that does not exist
-void require_output_folders(std::initializer_list<std::string> paths);
+// the pieces both programs share (apps/support)
+using app::exit_bad_input;
+using app::exit_failure;
+using app::exit_ok;
+using app::parse_finite;
+using app::parse_pair;
+using app::require_output_folders;
+using app::split;
+using app::UsageError;
 
 // true when progress may be drawn: stderr is a terminal, not in CI, not --json
 bool show_progress(bool json);

@@ -1,0 +1,47 @@
+#include "text_values.hpp"
+
+#include "usage_error.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace brio::app {
+
+std::optional<double> parse_finite(const std::string& text) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const auto at = text.find(separator, start);
+    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
+  }
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option) {
+  const std::vector<std::string> parts = split(text, ',');
+  if (parts.size() != count) {
+    throw UsageError(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  }
+  std::vector<double> out;
+  for (const std::string& part : parts) {
+    const auto v = parse_finite(part);
+    if (!v) throw UsageError(option + ": '" + part + "' is not a finite number (in '" + text + "')");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::array<double, 2> parse_pair(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parse_numbers(text, 2, option);
+  return {v[0], v[1]};
+}
+
+}  // namespace brio::app

@@ -1,0 +1,24 @@
+#pragma once
+// numbers and lists from command-line text, with errors that name the option
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brio::app {
+
+// the whole text as a finite number, or nullopt
+std::optional<double> parse_finite(const std::string& text);
+
+// the pieces of text between separators (an empty text is one empty piece; a trailing separator ends in one)
+std::vector<std::string> split(const std::string& text, char separator);
+
+// exactly count comma-separated finite numbers; throws UsageError naming option otherwise
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option);
+
+// parses "A,B" into two finite numbers; option names the flag in the error
+std::array<double, 2> parse_pair(const std::string& text, const std::string& option);
+
+}  // namespace brio::app
