@@ -27,6 +27,7 @@ add_library(brio
   src/maze.cpp
   src/maze_format.cpp
   src/nearby_index.cpp
+  src/ode_runtime.cpp
   src/physics_params.cpp
   src/simulation.cpp
   src/version.cpp

@@ -1,10 +1,8 @@
 #include "holed_floor.hpp"
 
-#include "ode_handles.hpp"
+#include "ode_runtime.hpp"
 
 #include <algorithm>
-#include <cstdarg>
-#include <cstdint>
 #include <cmath>
 #include <mutex>
 
@@ -95,22 +93,10 @@ int hole_under(const HoledFloorShape& shape, const Vec2& p) {
   return -1;
 }
 
-namespace {
-
-thread_local std::uint64_t ode_messages = 0;
-
-// ODE's non-fatal messages (such as a degenerate contact LCP it recovers from) are counted, not printed
-void count_message(int, const char*, va_list) { ++ode_messages; }
-
-}  // namespace
-
-std::uint64_t ode_message_count() noexcept { return ode_messages; }
-
-void ensure_ode_ready() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    dInitODE2(0);
-    dSetMessageHandler(&count_message);
+dGeomID create_holed_floor(const HoledFloorShape* shape) {
+  ensure_ode_ready();
+  static std::once_flag registered;
+  std::call_once(registered, [] {
     dGeomClass c{};
     c.bytes = static_cast<int>(sizeof(const HoledFloorShape*));
     c.collider = &floor_collider;
@@ -119,15 +105,6 @@ void ensure_ode_ready() {
     c.dtor = nullptr;
     floor_class = dCreateGeomClass(&c);
   });
-  thread_local bool thread_ready = false;
-  if (!thread_ready) {
-    dAllocateODEDataForThread(dAllocateMaskAll);
-    thread_ready = true;
-  }
-}
-
-dGeomID create_holed_floor(const HoledFloorShape* shape) {
-  ensure_ode_ready();
   dGeomID g = dCreateGeom(floor_class);
   *static_cast<const HoledFloorShape**>(dGeomGetClassData(g)) = shape;
   return g;

@@ -1,7 +1,6 @@
 #pragma once
 // move-only owners of ODE handles; ODE types never leave the library's private sources.
 
-#include <cstdint>
 #include <memory>
 #include <ode/ode.h>
 
@@ -27,11 +26,5 @@ using WorldHandle = std::unique_ptr<dxWorld, WorldDeleter>;
 using ThreadingHandle = std::unique_ptr<dxThreadingImplementation, ThreadingDeleter>;
 using GeomHandle = std::unique_ptr<dxGeom, GeomDeleter>;
 using JointGroupHandle = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
-
-// initialises ODE once per process and its per-thread data once per thread
-void ensure_ode_ready();
-
-// ODE messages raised on this thread so far
-std::uint64_t ode_message_count() noexcept;
 
 }  // namespace brio::detail

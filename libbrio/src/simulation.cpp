@@ -4,6 +4,7 @@
 #include "holed_floor.hpp"
 #include "nearby_index.hpp"
 #include "ode_handles.hpp"
+#include "ode_runtime.hpp"
 
 #include <array>
 #include <cmath>
