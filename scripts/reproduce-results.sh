@@ -111,3 +111,9 @@ done
   --runs 10 --trials 1000 --csv "$out/floor-high-runs.csv" --summary "$out/floor-high-summary.csv" --plot "$out/floor-high.png"
 "$brio" sweep --param start --values random --runs 10 --trials 1000 \
   --csv "$out/floor-start-runs.csv" --summary "$out/floor-start-summary.csv"
+# section 0c: epsilon-greedy exploration instead of Boltzmann
+"$brio" sweep --param explore --values boltzmann,epsilon-greedy:0.02,epsilon-greedy:0.05,epsilon-greedy:0.1,epsilon-greedy:0.2 \
+  --runs 10 --trials 1000 --csv "$out/explore-runs.csv" --summary "$out/explore-summary.csv" --plot "$out/explore.png"
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+  --set explore=epsilon-greedy:0.1 \
+  --csv "$out/eps-alpha-runs.csv" --summary "$out/eps-alpha-summary.csv" --plot "$out/eps-alpha.png"

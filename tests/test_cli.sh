@@ -116,6 +116,8 @@ expect 2 "step=0.003: task: action_period" -- "$brio" sweep --param step --value
   --csv "$work/clash.csv"
 [ ! -e "$work/clash.csv" ] || fail "a refused sweep wrote its CSV"
 expect 2 "step: the physics time step" -- "$brio" sweep --param step --values 0.001,0.05 --runs 1
+expect 2 "explore: expected 'boltzmann'" -- "$brio" sweep --param explore --values boltzmann,epsilon-greedy --runs 1
+expect 2 "explore: epsilon must be in [0, 1]" -- "$brio" train --set explore=epsilon-greedy:1.5 --trials 1
 
 if [ "$failures" -ne 0 ]; then
   echo "test_cli: $failures failure(s)"

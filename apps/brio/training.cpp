@@ -62,7 +62,7 @@ BoardMechanism with_servo_rate(BoardMechanism mechanism, double rate) {
 const std::vector<std::string>& sweep_parameters() {
   static const std::vector<std::string> names{"alpha",  "hidden", "gamma",  "schedule", "reward", "activation",
                                               "period", "maze",   "replay", "target",   "rolling",  "servo",  "start",
-                                              "step"};
+                                              "step",   "explore"};
   return names;
 }
 
@@ -118,6 +118,19 @@ void apply_parameter(RunSpec& spec, const std::string& name, const std::string& 
     const double v = number(name, value);
     if (v < 0.0 || v > 1.0) throw UsageError("rolling: the rolling resistance must be in [0, 1], got " + value);
     spec.physics.rolling_resistance = v;
+  } else if (name == "explore") {
+    // boltzmann (the thesis, with the schedule's temperature), greedy, or epsilon-greedy:EPSILON
+    const auto parts = split(value, ':');
+    const auto e = qcon::exploration_from_string(parts[0]);
+    if (!e || (parts.size() != (*e == qcon::Exploration::epsilon_greedy ? 2u : 1u))) {
+      throw UsageError("explore: expected 'boltzmann', 'greedy' or 'epsilon-greedy:EPSILON', got '" + value + "'");
+    }
+    spec.agent.exploration = *e;
+    if (*e == qcon::Exploration::epsilon_greedy) {
+      const double v = number(name, parts[1]);
+      if (v < 0.0 || v > 1.0) throw UsageError("explore: epsilon must be in [0, 1], got " + parts[1]);
+      spec.agent.epsilon = v;
+    }
   } else if (name == "step") {
     const double v = number(name, value);
     if (v <= 0.0 || v > 0.02) throw UsageError("step: the physics time step must be in (0, 0.02] s, got " + value);
