@@ -117,3 +117,5 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
   --set explore=epsilon-greedy:0.1 \
   --csv "$out/eps-alpha-runs.csv" --summary "$out/eps-alpha-summary.csv" --plot "$out/eps-alpha.png"
+"$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 --set explore=epsilon-greedy:0.1 \
+  --csv "$out/eps-hidden-runs.csv" --summary "$out/eps-hidden-summary.csv" --plot "$out/eps-hidden.png"
