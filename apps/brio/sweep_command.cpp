@@ -110,7 +110,9 @@ void write_plot(const std::string& path, const std::string& param, const std::ve
   // long labels (schedules) would run into each other: slant them
   std::size_t longest = 0;
   for (const auto& l : labels) longest = std::max(longest, l.size());
-  if (longest * values.size() > 90) script += "set xtics rotate by -20 left\nset bmargin 8\nset xlabel offset 0,-1\n";
+  if (longest * values.size() > 90) {
+    script += "set xtics rotate by -20 left\nset bmargin 8\nset rmargin 12\nset xlabel offset 0,-1\n";
+  }
   if (numeric) script += "set offsets graph 0.05, graph 0.05, 0, 0\n";
   else script += "set xrange [-0.5:" + std::to_string(static_cast<double>(values.size()) - 0.5) + "]\n";
   script += "plot '" + (dir / "data.txt").string() +
