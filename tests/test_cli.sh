@@ -109,6 +109,11 @@ cmp -s "$work/s1.csv" "$work/s2.csv" || fail "sweep CSVs differ between --jobs 1
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["summary"]) == 2, d' "$work/out" ||
   fail "sweep --json summary"
 expect 2 "unknown parameter 'speed'" -- "$brio" sweep --param speed --values 1,2 --runs 1
+# the help names every parameter docs/cli.md documents
+expect 0 "" -- "$brio" sweep --help
+for p in alpha hidden gamma schedule reward activation period maze replay target rolling servo start step explore; do
+  grep -q "[ ,]$p[,) ]" "$work/out" || fail "brio sweep --help does not name the parameter '$p'"
+done
 expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
 expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 # a value that clashes with the rest of the task is refused before any run, and nothing is written

@@ -289,9 +289,9 @@ int run(const SweepOptions& o) {
 void add_sweep_command(CLI::App& app, int& exit_code) {
   static SweepOptions o;
   auto* c = app.add_subcommand("sweep", "Seeded training runs for each value of one learning parameter");
-  c->add_option("--param", o.param, "alpha, hidden, gamma, schedule, reward, activation, period, maze, replay, "
-                                    "target or rolling")
-      ->required();
+  std::string names;
+  for (const auto& n : sweep_parameters()) names += (names.empty() ? "" : ", ") + n;
+  c->add_option("--param", o.param, "one of " + names + " (docs/cli.md)")->required();
   c->add_option("--values", o.values, "comma-separated values, e.g. 0.01,0.1,0.2")->required();
   c->add_option("--runs", o.runs, "runs per value (default 20, as the thesis)");
   c->add_option("--jobs", o.jobs, "threads (default 0: all cores); results do not depend on it");
