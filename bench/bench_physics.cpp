@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   const brio::BoardMechanism mech = brio::load_board_mechanism(brio::default_board_urdf_path());
   std::vector<double> brio_rates, bare_rates, lone_rates, ratios, startups;
   for (int r = 0; r < repeats; ++r) {
-    // interleaved, so both see the same machine load
+    // interleaved, so all three see the same machine load
     const double b = brio_steps_per_second(maze, mech, steps);
     const double o = bare_ode_steps_per_second(steps);
     lone_rates.push_back(lone_ball_steps_per_second(steps));
