@@ -2,6 +2,15 @@ cmake_minimum_required(VERSION 3.20)
 include(cmake/BrioVersion.cmake)
 project(brio_project VERSION ${BRIO_PROJECT_VERSION} LANGUAGES CXX)
 
+# each library carries its own copy of the version so that its folder builds alone; they must not drift
+foreach(lib libbrio libqcon)
+  file(STRINGS "${PROJECT_SOURCE_DIR}/${lib}/VERSION" lib_version LIMIT_COUNT 1)
+  string(STRIP "${lib_version}" lib_version)
+  if(NOT lib_version STREQUAL BRIO_PROJECT_VERSION)
+    message(FATAL_ERROR "${lib}/VERSION says ${lib_version} but VERSION says ${BRIO_PROJECT_VERSION}: make them equal")
+  endif()
+endforeach()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()

@@ -1,10 +1,30 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# what both programs share: usage errors and exit codes, number and list parsing, output-folder checks
-add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp)
+# what both programs share: usage errors and exit codes, number and list parsing, output-folder checks, file I/O
+add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp support/file_io.cpp
+                                    support/exit_codes.cpp)
 target_include_directories(brio_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(brio_app_support PUBLIC CLI11::CLI11)
 brio_enable_warnings(brio_app_support)
+
+# the learning layer, the one place where libbrio and libqcon meet: the labyrinth environment, training, greedy
+# evaluation and play, the random baseline, sweeps, the parameter table and agents' task records
+add_library(brio_learning STATIC
+  learning/run_spec.cpp
+  learning/parameters.cpp
+  learning/training.cpp
+  learning/task_record.cpp
+  learning/greedy_play.cpp
+  learning/play_log.cpp
+  learning/sweep.cpp
+  learning/sweep_stats.cpp
+  learning/sweep_report.cpp)
+target_include_directories(brio_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/learning)
+target_link_libraries(brio_learning PUBLIC brio_app_support brio::brio qcon::qcon nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(brio_learning PRIVATE Threads::Threads)
+brio_enable_warnings(brio_learning)
 
 add_executable(brio_cli
   brio/main.cpp
@@ -13,12 +33,11 @@ add_executable(brio_cli
   brio/sim_command.cpp
   brio/sweep_command.cpp
   brio/train_command.cpp
-  brio/training.cpp)
+  brio/eval_command.cpp
+  brio/parameters_command.cpp)
 set_target_properties(brio_cli PROPERTIES OUTPUT_NAME brio)
-target_link_libraries(brio_cli PRIVATE brio_app_support brio::brio qcon::qcon CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(brio_cli PRIVATE brio_learning CLI11::CLI11 nlohmann_json::nlohmann_json)
 brio_enable_warnings(brio_cli)
-find_package(Threads REQUIRED)
-target_link_libraries(brio_cli PRIVATE Threads::Threads)
 install(TARGETS brio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # the viewer builds only where OpenGL (with EGL), GLFW, FreeType and libpng are found

@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
     qcon::TrainerConfig trainer;
     trainer.trials = 20000;
     trainer.max_steps = 50;
-    trainer.evaluate_every = 2000;
-    trainer.evaluation_trials = 100;
+    trainer.evaluation.every = 2000;
+    trainer.evaluation.starts = 100;
     trainer.seed = seed;
     qcon::TrainerCallbacks callbacks;
     callbacks.on_evaluation = [&](const qcon::EvaluationInfo& e) {

@@ -1,8 +1,7 @@
 # libbrio: the BRIO Labyrinth model and its ODE physics; builds and installs on its own.
 cmake_minimum_required(VERSION 3.20)
-include(${CMAKE_CURRENT_LIST_DIR}/../cmake/BrioVersion.cmake)
-include(${CMAKE_CURRENT_LIST_DIR}/../cmake/BrioWarnings.cmake)
-project(brio VERSION ${BRIO_PROJECT_VERSION} LANGUAGES CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/cmake/BrioBuild.cmake)
+project(brio VERSION ${BRIO_VERSION_TEXT} LANGUAGES CXX)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -26,6 +25,7 @@ add_library(brio
   src/learning_task.cpp
   src/maze.cpp
   src/maze_format.cpp
+  src/model.cpp
   src/nearby_index.cpp
   src/ode_runtime.cpp
   src/physics_params.cpp
@@ -60,7 +60,7 @@ install(FILES data/brio_board.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/brio)
 
 set(BRIO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/brio)
 install(EXPORT brioTargets NAMESPACE brio:: DESTINATION ${BRIO_CMAKE_DIR})
-configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/../cmake/brioConfig.cmake.in
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cmake/brioConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/brioConfig.cmake" INSTALL_DESTINATION ${BRIO_CMAKE_DIR}
   PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/brioConfigVersion.cmake"

@@ -1,8 +1,7 @@
 # libqcon: connectionist Q-learning after Lin's QCON; depends on Eigen alone; builds and installs on its own.
 cmake_minimum_required(VERSION 3.20)
-include(${CMAKE_CURRENT_LIST_DIR}/../cmake/BrioVersion.cmake)
-include(${CMAKE_CURRENT_LIST_DIR}/../cmake/BrioWarnings.cmake)
-project(qcon VERSION ${BRIO_PROJECT_VERSION} LANGUAGES CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/cmake/QconBuild.cmake)
+project(qcon VERSION ${QCON_VERSION_TEXT} LANGUAGES CXX)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -16,6 +15,7 @@ add_library(qcon
   src/activation.cpp
   src/agent_file.cpp
   src/committee.cpp
+  src/episode.cpp
   src/net.cpp
   src/qcon_agent.cpp
   src/random.cpp
@@ -37,7 +37,7 @@ target_include_directories(qcon
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(qcon PUBLIC Eigen3::Eigen)
-brio_enable_warnings(qcon)
+qcon_enable_warnings(qcon)
 
 
 install(TARGETS qcon EXPORT qconTargets
@@ -50,7 +50,7 @@ install(FILES "${QCON_GENERATED_INCLUDE}/qcon/version.hpp" DESTINATION ${CMAKE_I
 
 set(QCON_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/qcon)
 install(EXPORT qconTargets NAMESPACE qcon:: DESTINATION ${QCON_CMAKE_DIR})
-configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/../cmake/qconConfig.cmake.in
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cmake/qconConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/qconConfig.cmake" INSTALL_DESTINATION ${QCON_CMAKE_DIR})
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/qconConfigVersion.cmake"
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)

@@ -171,7 +171,7 @@ void bad_files_are_refused() {
   const std::string good = qcon::format_agent(trained_agent(configs()[0], 2));
   expect_error("", "ends early");
   expect_error("hello\n", "expected a 'qcon-agent' line");
-  expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 2").substr(1), "unsupported agent format version");
+  expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 3").substr(1), "unsupported agent format version");
   // truncated anywhere: never accepted, never a crash
   int refused = 0, cuts = 0;
   for (std::size_t cut = 0; cut + 1 < good.size(); cut += 97) {
@@ -193,6 +193,10 @@ void bad_files_are_refused() {
   corrupt.replace(good.find(' ', weights + 30), 1, " x");
   expect_error(corrupt, "expected a number");
   expect_error(replace_line(good, "learning-rate", "learning-rate nan"), "finite");
+  expect_error(replace_line(good, "metadata", "metadata 1\nmeta bad%zz x"), "key 'bad%zz'");
+  expect_error(replace_line(good, "metadata", "metadata 1\nmeta k v%4"), "two hex digits");
+  expect_error(replace_line(good, "metadata", "metadata 1\nmeta k v%G1"), "two hex digits");
+  expect_error(replace_line(good, "metadata", "metadata 2\nmeta k v"), "expected a 'meta' line");
   expect_error(replace_line(good, "learning-rate", "learning-rate -1"), "learning_rate");
   expect_error(replace_line(good, "hidden-activation", "hidden-activation relu"), "unknown value 'relu'");
   expect_error(replace_line(good, "architecture", "architecture big-net"), "unknown value");
@@ -206,9 +210,46 @@ void bad_files_are_refused() {
 
 }  // namespace
 
+// metadata is stored and returned as it was given, whatever its bytes; version 1 files (no metadata) still load
+void metadata_round_trips_and_old_files_load() {
+  const qcon::QconAgent agent = trained_agent(configs()[0], 3);
+  const qcon::AgentMetadata meta{{"brio.maze", "my maze #1 (100% wood)"},
+                                 {"empty", ""},
+                                 {"odd.bytes", std::string("tab\there\nnewline \xc3\xa9 %41", 24)},
+                                 {"Key-2_x", "plain"}};
+  const std::string text = qcon::format_agent(agent, meta);
+  const qcon::AgentFile back = qcon::parse_agent_file(text, "memory");
+  CHECK(back.metadata == meta);
+  CHECK(back.version == 2);
+  CHECK(qcon::format_agent(back.agent, back.metadata) == text);
+  // the same agent written by version 1: no metadata block
+  std::string old = text;
+  old.replace(old.find("qcon-agent 2"), 12, "qcon-agent 1");
+  const auto from = old.find("metadata ");
+  old.erase(from, old.find("agent\n", from) - from);
+  const qcon::AgentFile v1 = qcon::parse_agent_file(old, "old.qcon");
+  CHECK(v1.version == 1);
+  CHECK(v1.metadata.empty());
+  CHECK(qcon::format_agent(v1.agent) == qcon::format_agent(agent));
+  // keys the format cannot hold are refused on writing
+  CHECK_THROWS(qcon::Error, qcon::format_agent(agent, {{"has space", "x"}}));
+  CHECK_THROWS(qcon::Error, qcon::format_agent(agent, {{"", "x"}}));
+  CHECK_THROWS(qcon::Error, qcon::format_agent(agent, {{std::string(65, 'k'), "x"}}));
+  // a committee carries metadata too
+  qcon::Region all;
+  all.name = "all";
+  all.dims = {0};
+  all.lo = Eigen::VectorXd::Constant(1, -10.0);
+  all.hi = Eigen::VectorXd::Constant(1, 10.0);
+  const qcon::CommitteeFile c =
+      qcon::parse_committee_file(qcon::format_committee(qcon::Committee({agent}, {all}, -1), meta), "memory");
+  CHECK(c.metadata == meta);
+}
+
 int main() {
   agents_round_trip();
   committees_round_trip();
   bad_files_are_refused();
+  metadata_round_trips_and_old_files_load();
   return test::finish("test_agent_file");
 }

@@ -89,7 +89,7 @@ done
 [ "$learnt" -ge 2 ] || fail "only $learnt of seeds 1 to 3 met the strict measure within 250 trials"
 head -1 "$work/log1.csv" | grep -qx "trial,steps,end,total_reward,temperature,greedy_full_of_starts" ||
   fail "trial log header: $(head -1 "$work/log1.csv")"
-head -2 "$work/agent1.qcon" | grep -q "qcon-agent 1" || fail "train --out did not write an agent file"
+head -2 "$work/agent1.qcon" | grep -q "qcon-agent 2" || fail "train --out did not write an agent file"
 expect 0 "" -- "$brio" train --seed 2 --trials 250 --log "$work/again2.csv"
 cmp -s "$work/log2.csv" "$work/again2.csv" || fail "the same seed gave a different trial log"
 expect 0 "" -- "$brio" train --random-policy 20
@@ -120,9 +120,9 @@ expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 expect 2 "step=0.003: task: action_period" -- "$brio" sweep --param step --values 0.001,0.003 --runs 1 --trials 2 \
   --csv "$work/clash.csv"
 [ ! -e "$work/clash.csv" ] || fail "a refused sweep wrote its CSV"
-expect 2 "step: the physics time step" -- "$brio" sweep --param step --values 0.001,0.05 --runs 1
+expect 2 "step=0.05: physics parameter time_step" -- "$brio" sweep --param step --values 0.001,0.05 --runs 1
 expect 2 "explore: expected 'boltzmann'" -- "$brio" sweep --param explore --values boltzmann,epsilon-greedy --runs 1
-expect 2 "explore: epsilon must be in [0, 1]" -- "$brio" train --set explore=epsilon-greedy:1.5 --trials 1
+expect 2 "explore=epsilon-greedy:1.5: qcon config: epsilon must be in [0, 1]" -- "$brio" train --set explore=epsilon-greedy:1.5 --trials 1
 
 if [ "$failures" -ne 0 ]; then
   echo "test_cli: $failures failure(s)"

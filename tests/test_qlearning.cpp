@@ -160,7 +160,7 @@ void qcon_learns_a_continuous_task() {
     qcon::TrainerConfig t;
     t.trials = 20000;
     t.max_steps = 50;
-    t.evaluate_every = 0;
+    t.evaluation.every = 0;
     t.seed = seed;
     qcon::train(env, agent, t);
     qcon::Rng after_rng(99);
@@ -179,8 +179,8 @@ void trainer_is_deterministic_and_reports() {
     qcon::TrainerConfig t;
     t.trials = 200;
     t.max_steps = 50;
-    t.evaluate_every = 10;
-    t.evaluation_trials = 5;
+    t.evaluation.every = 10;
+    t.evaluation.starts = 5;
     t.seed = seed;
     qcon::TrainerCallbacks cb;
     cb.on_step = [&](const qcon::StepInfo&) { ++steps_seen; };
@@ -244,7 +244,7 @@ void extensions_learn() {
     qcon::TrainerConfig t;
     t.trials = 20000;
     t.max_steps = 50;
-    t.evaluate_every = 0;
+    t.evaluation.every = 0;
     t.seed = 1;
     qcon::train(env, agent, t);
     qcon::Rng rng(99);

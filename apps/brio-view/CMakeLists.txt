@@ -24,7 +24,7 @@ add_library(brio_view_core STATIC
   maze_editor.cpp
   offscreen_app.cpp)
 target_include_directories(brio_view_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brio_view_core PUBLIC brio_app_support brio::brio qcon::qcon OpenGL::OpenGL OpenGL::EGL Freetype::Freetype
+target_link_libraries(brio_view_core PUBLIC brio_learning OpenGL::OpenGL OpenGL::EGL Freetype::Freetype
                                             PNG::PNG)
 brio_enable_warnings(brio_view_core)
 

@@ -3,8 +3,8 @@
 #include "text_values.hpp"
 
 #include <brio/error.hpp>
-#include <brio/file_io.hpp>
-#include <qcon/selection.hpp>
+#include "file_io.hpp"
+#include "play_log.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -54,74 +54,47 @@ ViewState blend(const ViewState& a, const ViewState& b, double t) {
   return v;
 }
 
-AgentEpisode::AgentEpisode(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
-                           const TaskConfig& task, qcon::QconAgent agent, std::uint64_t seed, int max_actions)
-    : maze_(maze), task_(maze, mechanism, physics, task), agent_(std::move(agent)), seed_(seed),
-      max_actions_(max_actions) {
-  if (agent_.state_size() != LearningTask::state_size || agent_.action_count() != 4) {
-    throw brio::Error("the agent has " + std::to_string(agent_.state_size()) + " inputs and " +
-                      std::to_string(agent_.action_count()) + " actions; the labyrinth task needs 6 and 4");
-  }
-  reset();
-}
+AgentEpisode::AgentEpisode(std::unique_ptr<learning::GreedyPlay> play) : play_(std::move(play)) {}
 
-void AgentEpisode::reset() {
-  ++episode_;
-  // each episode's start comes from its own seed
-  state_ = task_.reset(seed_ + static_cast<std::uint64_t>(episode_));
-  actions_ = 0;
-  ended_ = false;
-  end_ = TaskEnd::none;
-  hole_ = -1;
-  evaluate();
-}
-
-void AgentEpisode::evaluate() {
-  const Eigen::VectorXd& q = agent_.q_values(Eigen::Map<const Eigen::VectorXd>(state_.data(), 6));
-  for (int k = 0; k < 4; ++k) q_[static_cast<std::size_t>(k)] = q[k];
-  chosen_ = qcon::select_greedy(q);
-}
+void AgentEpisode::reset() { play_->begin(); }
 
 bool AgentEpisode::step() {
-  if (ended_) return false;
-  evaluate();
-  const TaskStep r = task_.step(chosen_);
-  state_ = r.state;
-  ++actions_;
-  end_ = r.end;
-  hole_ = r.hole;
-  ended_ = r.end != TaskEnd::none || actions_ >= max_actions_;
-  return !ended_;
+  if (play_->ended()) return false;
+  const bool running = play_->step();
+  if (log_) *log_ += learning::play_log_row(*play_);
+  return running;
 }
 
-ViewState AgentEpisode::view() const { return view_of(task_.simulation(), task_.config().area); }
+ViewState AgentEpisode::view() const { return view_of(play_->task().simulation(), play_->task().config().area); }
 
 HudInfo AgentEpisode::hud() const {
   HudInfo h;
-  const SimState& s = task_.simulation().state();
-  h.lines.push_back("agent on " + maze_.name() +
-                    (task_.config().area >= 0 ? ", area " + maze_.areas()[static_cast<std::size_t>(task_.config().area)].name
-                                              : std::string()));
-  h.lines.push_back("episode " + std::to_string(episode_) + "   action " + std::to_string(actions_) + " / " +
-                    std::to_string(max_actions_));
+  const LearningTask& task = play_->task();
+  const Maze& maze = task.model()->maze();
+  const SimState& s = task.simulation().state();
+  h.lines.push_back("agent on " + maze.name() +
+                    (task.config().area >= 0 ? ", area " + maze.areas()[static_cast<std::size_t>(task.config().area)].name
+                                             : std::string()));
+  h.lines.push_back("episode " + std::to_string(play_->episode()) + "   action " + std::to_string(play_->actions()) +
+                    " / " + std::to_string(play_->max_actions()));
   h.lines.push_back(format("time %6.2f s", s.time));
   h.lines.push_back(format("motors  P1 %+5.2f deg  P2 %+5.2f deg", s.pitch * deg, s.roll * deg));
-  h.q_values = q_;
-  h.chosen_action = chosen_;
-  if (end_ == TaskEnd::hole) {
-    h.banner = "hole " + std::to_string(hole_ + 1);
-  } else if (end_ == TaskEnd::subgoal) {
+  h.q_values = play_->q_values();
+  h.chosen_action = play_->chosen_action();
+  if (play_->end() == TaskEnd::hole) {
+    h.banner = "hole " + std::to_string(play_->hole() + 1);
+  } else if (play_->end() == TaskEnd::subgoal) {
     h.banner = "subgoal reached";
-  } else if (end_ == TaskEnd::left_area) {
+  } else if (play_->end() == TaskEnd::left_area) {
     h.banner = "left the area";
-  } else if (ended_) {
-    h.banner = "lasted " + std::to_string(actions_) + " actions";
+  } else if (play_->ended()) {
+    h.banner = "lasted " + std::to_string(play_->actions()) + " actions";
   }
   return h;
 }
 
 TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filename().string()) {
-  const std::string text = brio::read_file(file, 256u << 20);
+  const std::string text = brio::app::read_text_file(file, 256u << 20);
   std::istringstream in(text);
   std::string line;
   int number = 0;
@@ -199,17 +172,16 @@ HudInfo TraceReplay::hud_at(double t) const {
   return h;
 }
 
-HumanGame::HumanGame(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics)
-    : maze_(maze), sim_(maze, mechanism, physics), progress_(maze.path()) {
+HumanGame::HumanGame(ModelPtr model) : sim_(std::move(model)), progress_(sim_.maze().path()) {
   restart();
 }
 
 void HumanGame::restart() {
-  sim_.reset(BallStart{maze_.start(), {0.0, 0.0}}, 0.0, 0.0);
+  sim_.reset(BallStart{sim_.maze().start(), {0.0, 0.0}}, 0.0, 0.0);
   roll_command_ = pitch_command_ = 0.0;
   carry_ = 0.0;
   progress_.reset();
-  progress_.update(maze_.start());
+  progress_.update(sim_.maze().start());
 }
 
 void HumanGame::turn_knobs(double pitch_input, double roll_input, double seconds) {
@@ -242,7 +214,7 @@ ViewState HumanGame::view() const { return view_of(sim_, -1); }
 HudInfo HumanGame::hud() const {
   HudInfo h;
   const SimState& s = sim_.state();
-  h.lines.push_back("play " + maze_.name());
+  h.lines.push_back("play " + sim_.maze().name());
   h.lines.push_back(format("time %6.2f s", s.time));
   h.lines.push_back(format("path %5.1f %% of %.0f cm", 100.0 * progress_.best(), 100.0 * progress_.length()));
   h.lines.push_back(format("knobs  pitch %+5.2f deg  roll %+5.2f deg", s.pitch * deg, s.roll * deg));

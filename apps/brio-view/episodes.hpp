@@ -5,12 +5,14 @@
 #include "path_progress.hpp"
 #include "view_state.hpp"
 
+#include "greedy_play.hpp"
+
 #include <brio/learning_task.hpp>
 #include <brio/simulation.hpp>
-#include <qcon/qcon_agent.hpp>
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,42 +24,29 @@ ViewState view_of(const Simulation& sim, int active_area);
 // a state between two (t in [0, 1]): angles and position linear, orientation spherical
 ViewState blend(const ViewState& a, const ViewState& b, double t);
 
-// a QCON playing its task greedily, one action per action period; episodes restart from seeded starts
+// a trained agent playing its task greedily (learning::GreedyPlay: the starts and choices of brio eval), one action
+// per action period; each new episode starts from the next evaluation start
 class AgentEpisode {
 public:
-  // the maze must outlive the episode; max_actions ends an episode that lasts (the thesis: 600)
-  AgentEpisode(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
-               const TaskConfig& task, qcon::QconAgent agent, std::uint64_t seed, int max_actions = 600);
+  explicit AgentEpisode(std::unique_ptr<learning::GreedyPlay> play);
   // starts the next episode
   void reset();
   // takes one greedy action; false once the episode has ended (hole, subgoal, left the area or max_actions)
   bool step();
-  bool ended() const noexcept { return ended_; }
+  bool ended() const noexcept { return play_->ended(); }
   ViewState view() const;
   HudInfo hud() const;
   // seconds between actions
-  double action_period() const noexcept { return task_.config().action_period; }
-  int actions() const noexcept { return actions_; }
-  int episode() const noexcept { return episode_; }
-  TaskEnd end() const noexcept { return end_; }
+  double action_period() const noexcept { return play_->task().config().action_period; }
+  int actions() const noexcept { return play_->actions(); }
+  int episode() const noexcept { return play_->episode(); }
+  TaskEnd end() const noexcept { return play_->end(); }
+  // appends a play-log row (learning/play_log.hpp) to log after every action from now on (null: stop)
+  void record_to(std::string* log) noexcept { log_ = log; }
 
 private:
-  // the Q values of the current state and the greedy action among them
-  void evaluate();
-
-  const Maze& maze_;
-  LearningTask task_;
-  qcon::QconAgent agent_;
-  std::uint64_t seed_;
-  int max_actions_;
-  int episode_ = 0;
-  int actions_ = 0;
-  bool ended_ = false;
-  TaskEnd end_ = TaskEnd::none;
-  int hole_ = -1;
-  TaskState state_{};
-  std::array<double, 4> q_{};
-  int chosen_ = -1;
+  std::unique_ptr<learning::GreedyPlay> play_;
+  std::string* log_ = nullptr;
 };
 
 // a trace CSV of brio sim (or any file with its columns), replayed against time
@@ -84,7 +73,7 @@ private:
 // a person at the knobs: commands move at a knob speed while keys are held, or follow a mouse drag; real time
 class HumanGame {
 public:
-  HumanGame(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics);
+  explicit HumanGame(ModelPtr model);
   // the ball back at the start, the board level, the clock at 0
   void restart();
   // knob input for the coming interval: each in [-1, 1] (full speed one way or the other)
@@ -102,7 +91,6 @@ public:
   static constexpr double knob_speed = 0.0349;
 
 private:
-  const Maze& maze_;
   Simulation sim_;
   PathProgress progress_;
   double roll_command_ = 0.0, pitch_command_ = 0.0;

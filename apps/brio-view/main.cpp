@@ -4,13 +4,13 @@
 #include "view_session.hpp"
 #include "window_app.hpp"
 
-#include <brio/error.hpp>
+#include "exit_codes.hpp"
+
 #include <brio/version.hpp>
-#include <qcon/error.hpp>
 
 #include <CLI/CLI.hpp>
 
-#include <iostream>
+#include <cstdio>
 #include <sstream>
 
 int main(int argc, char** argv) {
@@ -41,16 +41,36 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--at", o.at, "offscreen --png of an episode or trace: the time shown (s)")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--episodes", o.episodes, "agent episodes to render offscreen (default 1)")->check(CLI::Range(1, 1000));
-  app.add_option("--seed", o.seed, "seed of the agent's episode starts (default 1)");
-  app.add_option("--area", o.area, "the agent plays this area of the maze (0-based; default the whole field)")
+  app.add_option("--seed", o.seed, "seed of the agent's episode starts (default: the agent's recorded seed, so its "
+                                   "episodes are those of brio eval)");
+  app.add_option("--area", o.area, "the area shown; with --agent, play this area instead of the recorded one "
+                                   "(0-based)")
       ->check(CLI::Range(0, 255));
-  app.add_option("--period", o.period, "the agent's action period (s, default 0.05)")->check(CLI::Range(0.001, 10.0));
-  app.add_option("--max-actions", o.max_actions, "actions before an agent's episode is cut off (default 600)")
+  double period = 0.0;
+  app.add_option("--period", period, "with --agent: the action period instead of the recorded one (s; as --set "
+                                     "period=)")
+      ->check(CLI::Range(0.001, 10.0));
+  app.add_option("--max-actions", o.max_actions, "actions before an agent's episode is cut off (default: the "
+                                                 "recorded, 600)")
       ->check(CLI::Range(1, 1000000));
+  app.add_option("--set", o.settings, "with --agent: NAME=VALUE overriding a recorded setting (brio parameters)");
+  app.add_option("--log", o.log, "offscreen with --agent: write every action of the rendered episodes here (CSV, "
+                                 "as brio eval --log)");
   app.add_option("--quit-after", o.quit_after, "window: close after this many seconds")->check(CLI::Range(0.0, 86400.0));
   app.add_option("--report", o.report, "window: write a JSON report (frames, motor angles, events) when it closes");
-  try {
+  return brio::app::run_main("brio-view", app, [&] {
     app.parse(argc, argv);
+    o.seed_given = app.count("--seed") > 0;
+    o.area_given = app.count("--area") > 0;
+    o.max_actions_given = app.count("--max-actions") > 0;
+    if (app.count("--period") > 0) {
+      char text[40];
+      std::snprintf(text, sizeof text, "period=%.17g", period);
+      o.settings.insert(o.settings.begin(), text);
+    }
+    if (o.agent.empty() && (o.seed_given || o.max_actions_given || !o.settings.empty() || !o.log.empty())) {
+      throw UsageError("--seed, --period, --max-actions, --set and --log go with --agent");
+    }
     const int modes = (o.play ? 1 : 0) + (o.edit ? 1 : 0) + (!o.agent.empty() ? 1 : 0) + (!o.trace.empty() ? 1 : 0);
     if (modes > 1) throw UsageError("choose one of --play, --edit, --agent and --trace");
     if (o.offscreen && (o.play || o.edit)) throw UsageError("--play and --edit need a window, not --offscreen");
@@ -84,24 +104,5 @@ int main(int argc, char** argv) {
     }
     const brio::view::ViewSession session = brio::view::load_session(o);
     return o.offscreen ? brio::view::run_offscreen(session, o) : brio::view::run_window(session, o);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "brio-view: error: " << e.what() << "\nrun 'brio-view --help' for usage\n";
-    return 2;
-  } catch (const UsageError& e) {
-    std::cerr << "brio-view: error: " << e.what() << "\n";
-    return 2;
-  } catch (const brio::Error& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const qcon::Error& e) {
-    std::cerr << "brio-view: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "brio-view: error: " << e.what() << "\n";
-    return 1;
-  }
+  }, "run 'brio-view --help' for usage");
 }

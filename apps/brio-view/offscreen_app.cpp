@@ -4,7 +4,9 @@
 #include "frame_sources.hpp"
 #include "gl_renderer.hpp"
 #include "offscreen_context.hpp"
+#include "file_io.hpp"
 #include "output_paths.hpp"
+#include "play_log.hpp"
 #include "video_writer.hpp"
 
 #include <cmath>
@@ -41,10 +43,27 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
     throw UsageError("--frames " + o.frames + ": exists and is not a folder");
   }
 
+  if (!o.log.empty() && o.agent.empty()) throw UsageError("--log needs --agent");
+  brio::app::require_output_folders({o.log});
+  // the play log of the agent's episodes as rendered (the last rendering when there are several)
+  std::string log;
+  auto agent_source = [&] {
+    auto episode = std::shared_ptr<AgentEpisode>(make_agent_episode(session));
+    if (!o.log.empty()) {
+      log = learning::play_log_header();
+      episode->record_to(&log);
+    }
+    return agent_frames(std::move(episode), o.episodes);
+  };
+  auto finish = [&] {
+    if (!o.log.empty()) brio::app::write_file_atomically(o.log, log);
+    return 0;
+  };
+
   // what moves: an agent, a trace, or nothing
   std::optional<FrameSource> source;
   if (!o.agent.empty()) {
-    source = agent_frames(std::shared_ptr<AgentEpisode>(make_agent_episode(session, o)), o.episodes);
+    source = agent_source();
   } else if (!o.trace.empty()) {
     source = trace_frames(std::make_shared<TraceReplay>(o.trace), session.physics.ball_radius);
   }
@@ -73,9 +92,9 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
     }
     write_png(o.png, render(v, h));
     std::printf("wrote %s (%dx%d, %s)\n", o.png.c_str(), o.width, o.height, context.renderer());
-    if (o.frames.empty() && o.video.empty()) return 0;
+    if (o.frames.empty() && o.video.empty()) return finish();
     // the episode starts again from its beginning for the frames or the video
-    if (!o.agent.empty()) source = agent_frames(std::shared_ptr<AgentEpisode>(make_agent_episode(session, o)), o.episodes);
+    if (!o.agent.empty()) source = agent_source();
     if (!o.trace.empty()) source = trace_frames(std::make_shared<TraceReplay>(o.trace), session.physics.ball_radius);
   }
   if (o.frames.empty() && o.video.empty()) return 0;
@@ -104,7 +123,7 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
   if (video) video->finish();
   std::printf("rendered %lld frames at %.0f fps%s%s%s%s\n", count, o.fps, o.video.empty() ? "" : " to ",
               o.video.c_str(), o.frames.empty() ? "" : " into ", o.frames.c_str());
-  return 0;
+  return finish();
 }
 
 }  // namespace brio::view

@@ -1,6 +1,6 @@
 #include "png_file.hpp"
 
-#include <brio/file_io.hpp>
+#include "file_io.hpp"
 #include <png.h>
 
 #include <cstdio>
@@ -30,7 +30,7 @@ std::vector<std::uint8_t> encode_png(const RgbImage& image) {
 
 void write_png(const std::filesystem::path& path, const RgbImage& image) {
   const std::vector<std::uint8_t> bytes = encode_png(image);
-  brio::write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
+  brio::app::write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
 RgbImage read_png(const std::filesystem::path& path) {

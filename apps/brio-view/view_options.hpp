@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace brio::view {
 
@@ -30,10 +31,14 @@ struct ViewOptions {
   double seconds = 32.0;     // longest episode or trace time rendered offscreen (a 600-action episode and its hold)
   double at = 0.0;           // time of the --png frame in an episode or trace (s)
   int episodes = 1;
-  std::uint64_t seed = 1;
-  int area = -1;
-  double period = 0.05;      // the agent's action period (s)
-  int max_actions = 600;
+  std::uint64_t seed = 1;    // with --agent: replaces the recorded seed of the episode starts when seed_given
+  bool seed_given = false;
+  int area = -1;             // the area shown (with --agent: replaces the recorded one when area_given)
+  bool area_given = false;
+  int max_actions = 600;     // with --agent: replaces the recorded actions per episode when max_actions_given
+  bool max_actions_given = false;
+  std::vector<std::string> settings;  // with --agent: NAME=VALUE overrides of the recorded task (--set)
+  std::string log;           // offscreen with --agent: write the play log of every action here
   double quit_after = 0.0;   // window: close after this many seconds (0: never)
   std::string report;        // window: write a JSON report here when it closes
 };

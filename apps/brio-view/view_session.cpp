@@ -2,7 +2,8 @@
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
-#include <qcon/agent_file.hpp>
+
+#include <iostream>
 
 #include <numbers>
 
@@ -10,11 +11,32 @@ namespace brio::view {
 
 ViewSession load_session(const ViewOptions& options) {
   ViewSession s;
-  const std::string name = !options.maze.empty() ? options.maze : (!options.agent.empty() ? "two-holes" : "classic");
+  if (!options.agent.empty()) {
+    // the agent's recorded maze, task, physics and mechanism, unless an option names another
+    learning::ReplayOverrides overrides;
+    if (!options.maze.empty()) overrides.maze = options.maze;
+    if (options.area_given) overrides.area = options.area;
+    overrides.urdf = options.urdf;
+    overrides.settings = options.settings;
+    auto replay = std::make_shared<learning::ReplayAgent>(learning::load_replay_agent(options.agent, overrides));
+    for (const std::string& w : replay->warnings) std::cerr << "brio-view: warning: " << w << "\n";
+    if (options.seed_given) replay->spec.seed = options.seed;
+    if (options.max_actions_given) replay->spec.max_steps = options.max_actions;
+    s.model = replay->model;
+    s.maze_file = resolve_maze_path(replay->spec.maze);
+    s.maze = std::make_unique<Maze>(s.model->maze());
+    s.mechanism = s.model->mechanism();
+    s.physics = s.model->physics();
+    s.replay = std::move(replay);
+    return s;
+  }
+  const std::string name = !options.maze.empty() ? options.maze : "classic";
   s.maze_file = resolve_maze_path(name);
   s.maze = std::make_unique<Maze>(load_maze(s.maze_file));
   s.mechanism = load_board_mechanism(options.urdf.empty() ? default_board_urdf_path()
                                                           : std::filesystem::path(options.urdf));
+  if (!options.settings.empty()) throw UsageError("--set: only with --agent (it overrides the agent's recorded task)");
+  s.model = make_model(*s.maze, s.mechanism, s.physics);
   if (options.area >= static_cast<int>(s.maze->areas().size())) {
     throw UsageError("--area " + std::to_string(options.area) + ": maze '" + s.maze->name() + "' has " +
                      std::to_string(s.maze->areas().size()) + " areas (0-based)");
@@ -22,18 +44,10 @@ ViewSession load_session(const ViewOptions& options) {
   return s;
 }
 
-std::unique_ptr<AgentEpisode> make_agent_episode(const ViewSession& session, const ViewOptions& options) {
-  if (qcon::load_agent_file_kind(options.agent) != qcon::AgentFileKind::qcon) {
-    throw UsageError(options.agent + ": a committee file; brio-view plays single QCON agents (a whole-board "
-                                     "committee player is not built yet)");
-  }
-  TaskConfig task;
-  task.area = options.area;
-  task.action_period = options.period;
-  task.random_start = options.area >= 0;
-  task.validate();
-  return std::make_unique<AgentEpisode>(*session.maze, session.mechanism, session.physics, task,
-                                        qcon::load_agent(options.agent), options.seed, options.max_actions);
+std::unique_ptr<AgentEpisode> make_agent_episode(const ViewSession& session) {
+  if (!session.replay) throw UsageError("no --agent was given");
+  return std::make_unique<AgentEpisode>(
+      std::make_unique<learning::GreedyPlay>(session.replay->model, session.replay->spec, session.replay->agent));
 }
 
 OrbitCamera initial_camera(const ViewSession& session, const ViewOptions& options) {

@@ -3,6 +3,7 @@
 
 #include "camera.hpp"
 #include "episodes.hpp"
+#include "task_record.hpp"
 #include "usage_error.hpp"
 #include "view_options.hpp"
 
@@ -23,12 +24,16 @@ struct ViewSession {
   std::filesystem::path maze_file;
   BoardMechanism mechanism;
   PhysicsParams physics;
+  ModelPtr model;  // maze, mechanism and physics together, for simulations
+  // with --agent: the agent and the task it replays (its record, with the options given as overrides)
+  std::shared_ptr<const learning::ReplayAgent> replay;
 };
 
-// loads the maze and board; throws brio::Error or UsageError
+// loads the maze and board, and with --agent the agent and its recorded task (warnings go to stderr); throws
+// brio::Error or UsageError
 ViewSession load_session(const ViewOptions& options);
-// the agent episode for --agent; throws qcon::Error, brio::Error or UsageError
-std::unique_ptr<AgentEpisode> make_agent_episode(const ViewSession& session, const ViewOptions& options);
+// the agent's greedy episodes for --agent: the plays of brio eval with the same seed; throws UsageError without one
+std::unique_ptr<AgentEpisode> make_agent_episode(const ViewSession& session);
 // the initial camera: --camera, --top, else one that frames the board
 OrbitCamera initial_camera(const ViewSession& session, const ViewOptions& options);
 // a still frame from --tilt and --ball (the maze's start by default)

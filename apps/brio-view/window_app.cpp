@@ -7,7 +7,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <brio/file_io.hpp>
+#include "file_io.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -314,7 +314,7 @@ void write_report(const App& a, const std::string& path) {
     json += (k ? ", \"" : "\"") + e + "\"";
   }
   json += "]\n}\n";
-  write_file_atomically(path, json);
+  brio::app::write_file_atomically(path, json);
 }
 
 }  // namespace
@@ -328,14 +328,14 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
                                     : Mode::look;
   // load everything that can fail on bad input before a window opens
   if (a.mode == Mode::agent) {
-    a.agent = std::shared_ptr<AgentEpisode>(make_agent_episode(session, options));
+    a.agent = std::shared_ptr<AgentEpisode>(make_agent_episode(session));
     a.source = agent_frames(a.agent, 0);
   }
   if (a.mode == Mode::trace) {
     a.trace = std::make_shared<TraceReplay>(options.trace);
     a.source = trace_frames(a.trace, session.physics.ball_radius);
   }
-  if (a.mode == Mode::play) a.game.emplace(*session.maze, session.mechanism, session.physics);
+  if (a.mode == Mode::play) a.game.emplace(session.model);
   if (a.mode == Mode::edit) a.editor.emplace(session.maze->def());
   const FontAtlas font = load_font_atlas(default_font_path(), 18);
 

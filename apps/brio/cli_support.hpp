@@ -1,6 +1,8 @@
 #pragma once
 // shared pieces of the brio command line: exit codes, value parsing, progress display.
 
+#include "exit_codes.hpp"
+#include "file_io.hpp"
 #include "output_paths.hpp"
 #include "text_values.hpp"
 #include "usage_error.hpp"
@@ -17,7 +19,9 @@ using app::exit_failure;
 using app::exit_ok;
 using app::parse_finite;
 using app::parse_pair;
+using app::read_text_file;
 using app::require_output_folders;
+using app::write_file_atomically;
 using app::split;
 using app::UsageError;
 
@@ -41,5 +45,7 @@ void add_maze_commands(CLI::App& app, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 void add_train_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
+void add_eval_command(CLI::App& app, int& exit_code);
+void add_parameters_command(CLI::App& app, int& exit_code);
 
 }  // namespace brio::cli

@@ -3,7 +3,6 @@
 
 #include <brio/board_mechanism.hpp>
 #include <brio/data_files.hpp>
-#include <brio/file_io.hpp>
 #include <brio/maze_format.hpp>
 #include <brio/simulation.hpp>
 

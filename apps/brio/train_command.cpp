@@ -1,71 +1,70 @@
 // brio train: train one QCON on the two holes problem or one area of a maze.
 #include "cli_support.hpp"
+
+#include "parameters.hpp"
+#include "task_record.hpp"
 #include "training.hpp"
 
 #include <brio/data_files.hpp>
-#include <brio/file_io.hpp>
 #include <brio/maze_format.hpp>
 #include <qcon/agent_file.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 namespace brio::cli {
 namespace {
 
+using learning::RunSpec;
+
 struct TrainOptions {
-  RunSpec spec = default_run_spec();
-  std::vector<std::string> settings;  // NAME=VALUE pairs, applied in order
-  std::string alpha, hidden, gamma, schedule, temperature, period, reward, activation;
+  RunSpec spec = learning::default_run_spec();
+  std::map<std::string, std::string> flags;  // --NAME VALUE for the table's parameters
+  std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
   std::string out, log, urdf;
   bool json = false;
   bool keep_going = false;
+  bool random_start = false;
   int random_trials = 0;
+  CLI::App* command = nullptr;
 };
 
-void apply_options(TrainOptions& o) {
+void apply_options(TrainOptions& o, bool& hole_reward_given) {
   RunSpec& s = o.spec;
-  if (!o.alpha.empty()) apply_parameter(s, "alpha", o.alpha);
-  if (!o.hidden.empty()) apply_parameter(s, "hidden", o.hidden);
-  if (!o.gamma.empty()) apply_parameter(s, "gamma", o.gamma);
-  if (!o.schedule.empty()) apply_parameter(s, "schedule", o.schedule);
-  if (!o.period.empty()) apply_parameter(s, "period", o.period);
-  if (!o.reward.empty()) apply_parameter(s, "reward", o.reward);
-  if (!o.activation.empty()) apply_parameter(s, "activation", o.activation);
-  if (!o.temperature.empty()) {
-    const auto colon = o.temperature.find(':');
-    if (colon == std::string::npos) throw UsageError("--temperature: expected START:END, got '" + o.temperature + "'");
-    const auto t = parse_pair(o.temperature.substr(0, colon) + "," + o.temperature.substr(colon + 1), "--temperature");
-    if (!(t[0] > 0.0) || !(t[1] > 0.0) || t[1] > t[0]) {
-      throw UsageError("--temperature: expected START:END with 0 < END <= START, got '" + o.temperature + "'");
-    }
-    s.agent.schedule.start = t[0];
-    s.agent.schedule.end = t[1];
+  hole_reward_given = false;
+  for (const learning::Parameter& p : learning::parameters()) {
+    if (p.name == "maze" || o.command->count("--" + p.name) == 0) continue;
+    learning::apply_parameter(s, p.name, o.flags[p.name]);
+    hole_reward_given = hole_reward_given || p.name == "reward";
   }
-  apply_settings(s, o.settings);
+  if (o.random_start) s.task.random_start = true;
+  for (const std::string& kv : o.settings) hole_reward_given = hole_reward_given || kv.rfind("reward=", 0) == 0;
+  learning::apply_settings(s, o.settings);
   if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
   if (s.evaluation_starts < 1 || s.evaluation_starts > 1000) throw UsageError("--eval-starts: expected 1 to 1000");
+  if (o.command->count("--random-policy") > 0 && o.random_trials < 1) {
+    throw UsageError("--random-policy: expected a number of trials >= 1");
+  }
   s.stop_when_learned = !o.keep_going;
 }
 
 int run(TrainOptions& o) {
-  apply_options(o);
-  const Maze maze = load_maze(resolve_maze_path(o.spec.maze));
+  bool hole_reward_given = false;
+  apply_options(o, hole_reward_given);
+  const Maze maze = load_maze_by_name(o.spec.maze);
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   if (o.spec.task.area >= static_cast<int>(maze.areas().size())) {
     throw UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
   }
-  if (o.spec.task.area >= 0) {
-    o.spec.task.rewards.hole = o.reward.empty() ? -0.5 : o.spec.task.rewards.hole;  // the thesis's area rewards
-    o.spec.task.random_start = true;
-  }
+  learning::use_area_defaults(o.spec, hole_reward_given);
   if (o.random_trials > 0) {
     // the baseline: a uniformly random policy, no learning
-    const RandomPolicyResult b = random_policy(maze, mechanism, o.spec, o.random_trials);
+    const learning::RandomPolicyResult b = learning::random_policy(maze, mechanism, o.spec, o.random_trials);
     if (o.json) {
       nlohmann::json j;
       j["maze"] = maze.name();
@@ -82,14 +81,16 @@ int run(TrainOptions& o) {
   }
   // check the output folders before spending the time
   require_output_folders({o.out, o.log});
+  const learning::TaskRecord record = learning::make_task_record(o.spec, maze, mechanism);
   Progress progress("train", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
-  const RunResult r = run_training(maze, mechanism, o.spec,
-                                   [&](long long trial) { progress.update(static_cast<double>(trial) / static_cast<double>(o.spec.max_trials)); });
+  const learning::RunResult r = learning::run_training(maze, mechanism, o.spec, [&](long long trial) {
+    progress.update(static_cast<double>(trial) / static_cast<double>(o.spec.max_trials));
+  });
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.log.empty()) write_file_atomically(o.log, trial_log_csv(r));
-  if (!o.out.empty()) qcon::save_agent(*r.agent, o.out);
+  if (!o.log.empty()) write_file_atomically(o.log, learning::trial_log_csv(r));
+  if (!o.out.empty()) qcon::save_agent(*r.agent, o.out, learning::to_metadata(record));
   if (o.json) {
     nlohmann::json j;
     j["maze"] = maze.name();
@@ -98,6 +99,13 @@ int run(TrainOptions& o) {
     j["trials"] = r.trials;
     j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
     j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
+    nlohmann::json plays = nlohmann::json::array();
+    for (const qcon::TrialInfo& p : r.last_evaluation) {
+      plays.push_back({{"steps", p.steps},
+                       {"end", p.terminal ? to_string(static_cast<TaskEnd>(p.reason)) : "cut_off"},
+                       {"reward", p.total_reward}});
+    }
+    j["last_evaluation"] = plays;
     j["actions"] = r.actions;
     j["physics_steps"] = r.physics_steps;
     j["solver_warnings"] = r.solver_warnings;
@@ -132,31 +140,28 @@ int run(TrainOptions& o) {
 void add_train_command(CLI::App& app, int& exit_code) {
   static TrainOptions o;
   auto* c = app.add_subcommand("train", "Train one QCON on the two holes problem or one area of a maze");
-  c->add_option("--maze", o.spec.maze, "maze file or built-in name (default two-holes)");
+  o.command = c;
+  c->add_option("--maze", o.spec.maze, learning::find_parameter("maze")->help);
   c->add_option("--area", o.spec.task.area, "area index to train on (default: the whole field, no subgoal)");
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)");
-  c->add_option("--alpha", o.alpha, "backprop learning rate (default 0.2, thesis Table 4.3)");
-  c->add_option("--hidden", o.hidden, "hidden units (default 10)");
-  c->add_option("--gamma", o.gamma, "discount (default 0.8)");
-  c->add_option("--schedule", o.schedule,
-                "temperature schedule linear:START:END:STEP | exponential:START:END:FACTOR | constant:T "
-                "(default exponential:1:0.1:0.91; the thesis's floor is 0.0002)");
-  c->add_option("--temperature", o.temperature, "temperature START:END (default 1:0.1; the thesis: 1:0.0002)");
-  c->add_option("--period", o.period, "seconds between actions (default 0.05)");
-  c->add_option("--reward", o.reward, "rewards HOLE/STEP (default -1/0; areas -0.5/0 and +1 at the subgoal)");
-  c->add_option("--activation", o.activation, "hidden unit function: lin (default), logistic, symmetric, tanh");
-  c->add_option("--set", o.settings, "NAME=VALUE for any sweep parameter (repeatable)");
+  for (const learning::Parameter& p : learning::parameters()) {
+    if (p.name == "maze") continue;
+    c->add_option("--" + p.name, o.flags[p.name], p.help + (p.unit == "-" ? "" : " [" + p.unit + "]"))
+        ->type_name(p.syntax);
+  }
+  c->add_option("--set", o.settings, "NAME=VALUE for any parameter below (repeatable)");
   c->add_option("--trials", o.spec.max_trials, "trial cap (default 1000)");
   c->add_option("--steps", o.spec.max_steps, "actions per trial before it is cut off (default 600)");
   c->add_option("--eval-starts", o.spec.evaluation_starts, "greedy evaluation starts (default 10)");
-  c->add_flag("--random-start", o.spec.task.random_start, "start training trials anywhere in the area");
+  c->add_flag("--random-start", o.random_start, "start training trials anywhere in the area (as --start random)");
   c->add_flag("--keep-going", o.keep_going, "train to the trial cap even after the greedy policy has learnt");
-  c->add_option("--out", o.out, "write the trained agent here (docs/agent-format.md)");
+  c->add_option("--out", o.out, "write the trained agent and its task record here (docs/agent-format.md)");
   c->add_option("--log", o.log, "write the per-trial CSV here (columns in docs/learning.md)");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
   c->add_option("--random-policy", o.random_trials,
-                 "run this many trials of a uniformly random policy instead of learning (the task's baseline)");
+                "run this many trials of a uniformly random policy instead of learning (the task's baseline)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
+  c->footer(learning::parameters_help());
   c->callback([&exit_code] { exit_code = run(o); });
 }
 

@@ -1,7 +1,7 @@
 #include "brio/board_mechanism.hpp"
 
 #include "brio/error.hpp"
-#include "brio/file_io.hpp"
+#include "file_io.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -108,7 +108,29 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
 }
 
 BoardMechanism load_board_mechanism(const std::filesystem::path& path) {
-  return parse_board_urdf(read_file(path, max_urdf_bytes), path.string());
+  return parse_board_urdf(detail::read_file(path, max_urdf_bytes), path.string());
+}
+
+namespace {
+
+void check_joint(const TiltJoint& j) {
+  if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper) {
+    throw Error("mechanism: joint '" + j.name + "' needs finite limits with lower <= upper");
+  }
+  if (!std::isfinite(j.max_velocity) || j.max_velocity <= 0.0) {
+    throw Error("mechanism: joint '" + j.name + "' needs a finite servo rate > 0 rad/s");
+  }
+  if (!j.axis.allFinite() || std::abs(j.axis.norm() - 1.0) > 1e-9) {
+    throw Error("mechanism: joint '" + j.name + "' needs a unit axis");
+  }
+}
+
+}  // namespace
+
+void validate_mechanism(const BoardMechanism& mechanism) {
+  check_joint(mechanism.roll);
+  check_joint(mechanism.pitch);
+  if (!mechanism.pivot.allFinite()) throw Error("mechanism: the pivot must be finite");
 }
 
 double clamp_to_limits(const TiltJoint& joint, double angle) { return std::clamp(angle, joint.lower, joint.upper); }

@@ -1,4 +1,4 @@
-#include "brio/file_io.hpp"
+#include "file_io.hpp"
 
 #include "brio/error.hpp"
 
@@ -10,7 +10,7 @@
 #include <unistd.h>
 #include <system_error>
 
-namespace brio {
+namespace brio::detail {
 
 std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {
   std::error_code ec;
@@ -48,7 +48,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   static std::atomic<unsigned> counter{0};
   std::string temp_name = ".";
   temp_name += path.filename().string();
-  temp_name += ".tmp.";
+  temp_name += ".part.";
   temp_name += std::to_string(::getpid());
   temp_name += '.';
   temp_name += std::to_string(counter++);
@@ -63,14 +63,16 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     if (!out) {
       out.close();
       std::filesystem::remove(temp, ec);
-      throw Error(path.string() + ": error: write failed");
+      throw Error(path.string() + ": error: cannot write " + temp.string());
     }
   }
   std::filesystem::rename(temp, path, ec);
   if (ec) {
+    // the reason is read before remove() overwrites the error code
+    const std::string why = ec.message();
     std::filesystem::remove(temp, ec);
-    throw Error(path.string() + ": error: cannot replace file: " + ec.message());
+    throw Error(path.string() + ": error: cannot replace the file: " + why);
   }
 }
 
-}  // namespace brio
+}  // namespace brio::detail

@@ -47,11 +47,23 @@ void TaskConfig::validate() const {
   }
 }
 
+namespace {
+
+ModelPtr require(ModelPtr model) {
+  if (!model) throw Error("task: no model");
+  return model;
+}
+
+}  // namespace
+
 LearningTask::LearningTask(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
                            const TaskConfig& config)
-    : maze_(maze), mechanism_(mechanism), physics_(physics), config_(config) {
+    : LearningTask(make_model(maze, mechanism, physics), config) {}
+
+LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
+    : model_(require(std::move(model))), maze_(model_->maze()), mechanism_(model_->mechanism()),
+      physics_(model_->physics()), config_(config) {
   config_.validate();
-  physics_.validate();
   if (config_.area >= static_cast<int>(maze_.areas().size())) {
     throw Error("task: maze '" + maze_.name() + "' has " + std::to_string(maze_.areas().size()) +
                 " areas, no area " + std::to_string(config_.area));
@@ -72,7 +84,7 @@ LearningTask::LearningTask(const Maze& maze, const BoardMechanism& mechanism, co
     throw Error("task: action_period " + std::to_string(config_.action_period) +
                 " s is not a whole number of physics steps of " + std::to_string(physics_.time_step) + " s");
   }
-  sim_.emplace(maze_, mechanism_, physics_);
+  sim_ = std::make_unique<Simulation>(model_);
 }
 
 // splitmix64: the per-trial generator of random starts and realism draws (seeded by reset)
@@ -120,13 +132,10 @@ TaskState LearningTask::reset(std::uint64_t seed) {
   random_state_ = seed;
   const TaskRealism& real = config_.realism;
   if (real.friction_spread > 0.0 || real.mass_spread > 0.0) {
-    PhysicsParams p = physics_;
-    const double f = 1.0 + real.friction_spread * (2.0 * uniform() - 1.0);
-    const double m = 1.0 + real.mass_spread * (2.0 * uniform() - 1.0);
-    p.floor_friction *= f;
-    p.rolling_resistance *= f;
-    p.ball_density *= m;
-    sim_.emplace(maze_, mechanism_, p);
+    PhysicsVariation v;
+    v.friction = 1.0 + real.friction_spread * (2.0 * uniform() - 1.0);
+    v.density = 1.0 + real.mass_spread * (2.0 * uniform() - 1.0);
+    sim_->set_variation(v);
   }
   Vec2 start;
   if (config_.random_start) {

@@ -1,7 +1,7 @@
 #include "brio/maze_format.hpp"
 
 #include "brio/error.hpp"
-#include "brio/file_io.hpp"
+#include "file_io.hpp"
 
 #include <array>
 #include <charconv>
@@ -372,7 +372,7 @@ Maze parse_maze(std::string_view text, const std::string& source) {
 }
 
 Maze load_maze(const std::filesystem::path& path) {
-  return parse_maze(read_file(path, max_maze_file_bytes), path.string());
+  return parse_maze(detail::read_file(path, max_maze_file_bytes), path.string());
 }
 
 std::string format_maze(const Maze& maze) {
@@ -421,7 +421,7 @@ std::string format_maze(const Maze& maze) {
 }
 
 void save_maze(const Maze& maze, const std::filesystem::path& path) {
-  write_file_atomically(path, format_maze(maze));
+  detail::write_file_atomically(path, format_maze(maze));
 }
 
 }  // namespace brio

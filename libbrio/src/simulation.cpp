@@ -43,9 +43,11 @@ Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 struct Simulation::Impl {
+  ModelPtr model;
   const Maze& maze;
-  BoardMechanism mechanism;
-  PhysicsParams params;
+  const BoardMechanism& mechanism;
+  PhysicsParams params;  // the model's, with the variation applied
+  PhysicsVariation variation;
 
   detail::ThreadingHandle threading;  // declared before the world, so it outlives it
   detail::WorldHandle world;
@@ -65,8 +67,8 @@ struct Simulation::Impl {
   SimState state;
   std::uint64_t solver_warnings = 0;
 
-  Impl(const Maze& m, const BoardMechanism& mech, const PhysicsParams& p) : maze(m), mechanism(mech), params(p) {
-    params.validate();
+  explicit Impl(ModelPtr m)
+      : model(std::move(m)), maze(model->maze()), mechanism(model->mechanism()), params(model->physics()) {
     detail::ensure_ode_ready();
     const Vec2 field = maze.field();
     pivot = Eigen::Vector3d(field.x() / 2.0, field.y() / 2.0, 0.0) + mechanism.pivot;
@@ -87,9 +89,7 @@ struct Simulation::Impl {
     dBodySetPosition(board, pivot.x(), pivot.y(), pivot.z());
 
     ball = dBodyCreate(world.get());
-    dMass mass;
-    dMassSetSphere(&mass, params.ball_density, params.ball_radius);
-    dBodySetMass(ball, &mass);
+    set_ball_mass();
     ball_probe.reset(dCreateSphere(nullptr, params.ball_radius));
 
     // the floor: one exact geom with the maze's holes
@@ -135,16 +135,7 @@ struct Simulation::Impl {
     add_box({W + t / 2, 0.0}, {W + t / 2, D}, t, fh);
 
     const int approx = dContactApprox1;
-    floor_surface.mode = approx | dContactSoftERP | dContactSoftCFM;
-    floor_surface.mu = params.floor_friction;
-    if (params.rolling_resistance > 0.0) {
-      floor_surface.mode |= dContactRolling;
-      floor_surface.rho = params.rolling_resistance * params.ball_radius;
-      floor_surface.rho2 = floor_surface.rho;
-      floor_surface.rhoN = floor_surface.rho;
-    }
-    floor_surface.soft_erp = params.contact_erp;
-    floor_surface.soft_cfm = params.contact_cfm;
+    set_floor_surface();
     wall_surface.mode = approx | dContactBounce | dContactSoftERP | dContactSoftCFM;
     wall_surface.mu = params.wall_friction;
     wall_surface.bounce = params.wall_restitution;
@@ -201,6 +192,42 @@ struct Simulation::Impl {
     dBodySetQuaternion(ball, identity);
     state.ball_velocity = vec(dBodyGetLinearVel(ball));
     state.ball_angular_velocity = vec(dBodyGetAngularVel(ball));
+  }
+
+  void set_ball_mass() {
+    dMass mass;
+    dMassSetSphere(&mass, params.ball_density, params.ball_radius);
+    dBodySetMass(ball, &mass);
+  }
+
+  void set_floor_surface() {
+    const int approx = dContactApprox1;
+    floor_surface = dSurfaceParameters{};
+    floor_surface.mode = approx | dContactSoftERP | dContactSoftCFM;
+    floor_surface.mu = params.floor_friction;
+    if (params.rolling_resistance > 0.0) {
+      floor_surface.mode |= dContactRolling;
+      floor_surface.rho = params.rolling_resistance * params.ball_radius;
+      floor_surface.rho2 = floor_surface.rho;
+      floor_surface.rhoN = floor_surface.rho;
+    }
+    floor_surface.soft_erp = params.contact_erp;
+    floor_surface.soft_cfm = params.contact_cfm;
+  }
+
+  void set_variation(const PhysicsVariation& v) {
+    if (!std::isfinite(v.friction) || !std::isfinite(v.density) || v.friction <= 0.0 || v.density <= 0.0) {
+      throw Error("physics variation: the friction and density factors must be finite and > 0");
+    }
+    PhysicsParams p = model->physics();
+    p.floor_friction *= v.friction;
+    p.rolling_resistance *= v.friction;
+    p.ball_density *= v.density;
+    p.validate();
+    params = p;
+    variation = v;
+    set_ball_mass();
+    set_floor_surface();
   }
 
   void reset(const BallStart& start, double roll, double pitch) {
@@ -328,8 +355,18 @@ struct Simulation::Impl {
   }
 };
 
+namespace {
+
+ModelPtr require(ModelPtr model) {
+  if (!model) throw Error("simulation: no model");
+  return model;
+}
+
+}  // namespace
+
+Simulation::Simulation(ModelPtr model) : impl_(std::make_unique<Impl>(require(std::move(model)))) {}
 Simulation::Simulation(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& params)
-    : impl_(std::make_unique<Impl>(maze, mechanism, params)) {}
+    : Simulation(make_model(maze, mechanism, params)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
@@ -373,6 +410,9 @@ double Simulation::ball_energy() const {
 
 std::uint64_t Simulation::solver_warnings() const noexcept { return impl_->solver_warnings; }
 
+void Simulation::set_variation(const PhysicsVariation& variation) { impl_->set_variation(variation); }
+const PhysicsVariation& Simulation::variation() const noexcept { return impl_->variation; }
+const ModelPtr& Simulation::model() const noexcept { return impl_->model; }
 const Maze& Simulation::maze() const noexcept { return impl_->maze; }
 const BoardMechanism& Simulation::mechanism() const noexcept { return impl_->mechanism; }
 const PhysicsParams& Simulation::params() const noexcept { return impl_->params; }

@@ -3,6 +3,7 @@
 #include "qcon/error.hpp"
 #include "text_reader.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -69,8 +70,40 @@ void put_agent(std::ostringstream& out, const QconAgent& agent) {
   out << "end-agent\n";
 }
 
-std::string header(const char* kind) {
-  return "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n";
+bool key_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
+         c == '-';
+}
+
+// a value becomes one token: bytes that are blanks, controls, '%', '#' or not ASCII are written as %XX
+std::string encode_value(const std::string& v) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out = v.empty() ? "%" : "";
+  for (const char ch : v) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c <= 0x20 || c >= 0x7f || c == '%' || c == '#') {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+std::string header(const char* kind, const AgentMetadata& metadata) {
+  validate_metadata(metadata);
+  std::string h = "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n";
+  h += "metadata " + std::to_string(metadata.size()) + "\n";
+  for (const auto& [k, v] : metadata) h += "meta " + k + " " + encode_value(v) + "\n";
+  return h;
 }
 
 template <class Enum>
@@ -203,16 +236,55 @@ QconAgent read_agent(TextReader& in) {
   }
 }
 
-AgentFileKind read_header(TextReader& in) {
+struct Header {
+  AgentFileKind kind = AgentFileKind::qcon;
+  int version = agent_format_version;
+  AgentMetadata metadata;
+};
+
+Header read_header(TextReader& in) {
+  Header out;
   const Line& h = in.expect("qcon-agent", 1);
-  if (h.tokens[1] != std::to_string(agent_format_version)) {
-    in.fail(h.number, "unsupported agent format version '" + std::string(h.tokens[1]) + "'; this build reads version " +
+  if (h.tokens[1] == "1") {
+    out.version = 1;
+  } else if (h.tokens[1] != std::to_string(agent_format_version)) {
+    in.fail(h.number, "unsupported agent format version '" + std::string(h.tokens[1]) + "'; this build reads versions 1 to " +
                           std::to_string(agent_format_version));
   }
   const Line& k = in.expect("kind", 1);
-  if (k.tokens[1] == "qcon") return AgentFileKind::qcon;
-  if (k.tokens[1] == "committee") return AgentFileKind::committee;
-  in.fail(k.number, "kind: expected 'qcon' or 'committee', got '" + std::string(k.tokens[1]) + "'");
+  if (k.tokens[1] == "qcon") {
+    out.kind = AgentFileKind::qcon;
+  } else if (k.tokens[1] == "committee") {
+    out.kind = AgentFileKind::committee;
+  } else {
+    in.fail(k.number, "kind: expected 'qcon' or 'committee', got '" + std::string(k.tokens[1]) + "'");
+  }
+  if (out.version == 1) return out;
+  const long long count = in.integer(in.expect("metadata", 1), 1, "metadata count", 0, 10000);
+  for (long long i = 0; i < count; ++i) {
+    const Line& m = in.expect("meta", 2);
+    const std::string key(m.tokens[1]);
+    if (key.size() > 64 || !std::all_of(key.begin(), key.end(), key_char)) {
+      in.fail(m.number, "meta: key '" + key + "' must be 1 to 64 characters of A-Z a-z 0-9 . _ -");
+    }
+    const std::string_view enc = m.tokens[2];
+    std::string value;
+    if (enc != "%") {
+      for (std::size_t i2 = 0; i2 < enc.size(); ++i2) {
+        if (enc[i2] != '%') {
+          value += enc[i2];
+          continue;
+        }
+        if (i2 + 2 >= enc.size()) in.fail(m.number, "meta " + key + ": '%' must be followed by two hex digits");
+        const int a = hex_digit(enc[i2 + 1]), b = hex_digit(enc[i2 + 2]);
+        if (a < 0 || b < 0) in.fail(m.number, "meta " + key + ": '%' must be followed by two hex digits");
+        value += static_cast<char>(a * 16 + b);
+        i2 += 2;
+      }
+    }
+    out.metadata.emplace_back(key, std::move(value));
+  }
+  return out;
 }
 
 void expect_end(TextReader& in) {
@@ -229,17 +301,27 @@ Eigen::VectorXd read_values(TextReader& in, const char* keyword, std::size_t cou
 
 }  // namespace
 
-std::string format_agent(const QconAgent& agent) {
+void validate_metadata(const AgentMetadata& metadata) {
+  if (metadata.size() > 10000) throw Error("agent metadata: at most 10000 entries");
+  for (const auto& [k, v] : metadata) {
+    if (k.empty() || k.size() > 64 || !std::all_of(k.begin(), k.end(), key_char)) {
+      throw Error("agent metadata: key '" + k + "' must be 1 to 64 characters of A-Z a-z 0-9 . _ -");
+    }
+    if (v.size() > 65536) throw Error("agent metadata: the value of '" + k + "' is longer than 64 KiB");
+  }
+}
+
+std::string format_agent(const QconAgent& agent, const AgentMetadata& metadata) {
   std::ostringstream out;
-  out << header("qcon");
+  out << header("qcon", metadata);
   put_agent(out, agent);
   out << "end\n";
   return out.str();
 }
 
-std::string format_committee(const Committee& committee) {
+std::string format_committee(const Committee& committee, const AgentMetadata& metadata) {
   std::ostringstream out;
-  out << header("committee");
+  out << header("committee", metadata);
   out << "agents " << committee.agents().size() << '\n';
   out << "fallback " << committee.fallback() << '\n';
   for (const Region& r : committee.regions()) {
@@ -266,20 +348,30 @@ std::string format_committee(const Committee& committee) {
 
 AgentFileKind agent_file_kind(std::string_view text, const std::string& source) {
   TextReader in(text, source);
-  return read_header(in);
+  return read_header(in).kind;
+}
+
+AgentFile parse_agent_file(std::string_view text, const std::string& source) {
+  TextReader in(text, source);
+  Header h = read_header(in);
+  if (h.kind != AgentFileKind::qcon) in.fail(in.last().number, "the file holds a committee, not one agent");
+  QconAgent agent = read_agent(in);
+  expect_end(in);
+  return {std::move(agent), std::move(h.metadata), h.version};
 }
 
 QconAgent parse_agent(std::string_view text, const std::string& source) {
-  TextReader in(text, source);
-  if (read_header(in) != AgentFileKind::qcon) in.fail(in.last().number, "the file holds a committee, not one agent");
-  QconAgent agent = read_agent(in);
-  expect_end(in);
-  return agent;
+  return std::move(parse_agent_file(text, source).agent);
 }
 
 Committee parse_committee(std::string_view text, const std::string& source) {
+  return std::move(parse_committee_file(text, source).committee);
+}
+
+CommitteeFile parse_committee_file(std::string_view text, const std::string& source) {
   TextReader in(text, source);
-  if (read_header(in) != AgentFileKind::committee) in.fail(in.last().number, "the file holds one agent, not a committee");
+  Header h = read_header(in);
+  if (h.kind != AgentFileKind::committee) in.fail(in.last().number, "the file holds one agent, not a committee");
   const long long count = in.integer(in.expect("agents", 1), 1, "agents", 1, 100000);
   const Line& fallback_line = in.expect("fallback", 1);
   const int fallback = static_cast<int>(in.integer(fallback_line, 1, "fallback", -1, count - 1));
@@ -321,18 +413,26 @@ Committee parse_committee(std::string_view text, const std::string& source) {
   for (long long i = 0; i < count; ++i) agents.push_back(read_agent(in));
   expect_end(in);
   try {
-    return Committee(std::move(agents), std::move(regions), fallback);
+    return {Committee(std::move(agents), std::move(regions), fallback), std::move(h.metadata), h.version};
   } catch (const Error& e) {
     in.fail(fallback_line.number, e.what());
   }
 }
 
-void save_agent(const QconAgent& agent, const std::filesystem::path& path) {
-  detail::write_atomically(path, format_agent(agent));
+void save_agent(const QconAgent& agent, const std::filesystem::path& path, const AgentMetadata& metadata) {
+  detail::write_atomically(path, format_agent(agent, metadata));
 }
 
-void save_committee(const Committee& committee, const std::filesystem::path& path) {
-  detail::write_atomically(path, format_committee(committee));
+void save_committee(const Committee& committee, const std::filesystem::path& path, const AgentMetadata& metadata) {
+  detail::write_atomically(path, format_committee(committee, metadata));
+}
+
+AgentFile load_agent_file(const std::filesystem::path& path) {
+  return parse_agent_file(detail::read_bounded(path, max_agent_file_bytes), path.string());
+}
+
+CommitteeFile load_committee_file(const std::filesystem::path& path) {
+  return parse_committee_file(detail::read_bounded(path, max_agent_file_bytes), path.string());
 }
 
 QconAgent load_agent(const std::filesystem::path& path) {

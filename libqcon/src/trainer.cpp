@@ -6,11 +6,15 @@
 
 namespace qcon {
 
+void EvaluationConfig::validate() const {
+  if (every < 0) throw Error("trainer: evaluation every must be >= 0");
+  if (starts < 1) throw Error("trainer: evaluation starts must be >= 1");
+}
+
 void TrainerConfig::validate() const {
   if (trials < 1) throw Error("trainer: trials must be >= 1");
   if (max_steps < 1) throw Error("trainer: max_steps must be >= 1");
-  if (evaluate_every < 0) throw Error("trainer: evaluate_every must be >= 0");
-  if (evaluation_trials < 1) throw Error("trainer: evaluation_trials must be >= 1");
+  evaluation.validate();
 }
 
 namespace {
@@ -29,43 +33,54 @@ void check_state(const Environment& env, const Eigen::VectorXd& s) {
   }
 }
 
+bool lasted(const TrialInfo& t, int max_steps) { return !t.terminal && t.steps >= max_steps; }
+
 }  // namespace
 
-EvaluationInfo evaluate(Environment& env, Learner& learner, int trials, int max_steps, Rng& rng) {
+std::uint64_t default_evaluation_seed(std::uint64_t trainer_seed) noexcept {
+  return trainer_seed ^ 0x5eed5eed5eed5eedull;
+}
+
+EvaluationInfo evaluate(Environment& env, Learner& learner, const EvaluationConfig& config, int max_steps, Rng& rng) {
   check_sizes(env, learner);
   EvaluationInfo info;
-  info.trials = trials;
   double steps = 0.0, reward = 0.0;
-  for (int t = 0; t < trials; ++t) {
-    Eigen::VectorXd s = env.reset(rng);
-    check_state(env, s);
-    int k = 0;
-    int reason = 0;
-    bool terminal = false;
-    for (; k < max_steps && !terminal; ++k) {
-      StepResult r = env.step(learner.greedy(s));
-      reward += r.reward;
-      terminal = r.terminal;
-      reason = r.reason;
-      s = std::move(r.state);
-      if (!terminal) check_state(env, s);
-    }
-    steps += k;
-    if (terminal) {
-      ++info.reasons[reason];
+  for (int t = 0; t < config.starts; ++t) {
+    TrialInfo play = play_greedy(env, learner, max_steps, rng);
+    play.trial = t;
+    ++info.trials;
+    steps += play.steps;
+    reward += play.total_reward;
+    if (play.terminal) {
+      ++info.reasons[play.reason];
     } else {
       ++info.cut_off;
     }
+    const bool ok = config.success ? config.success(play) : lasted(play, max_steps);
+    if (ok) ++info.passed;
+    info.plays.push_back(play);
+    if (!ok && config.stop_at_first_failure) break;
   }
-  info.mean_steps = steps / trials;
-  info.mean_reward = reward / trials;
+  info.mean_steps = steps / info.trials;
+  info.mean_reward = reward / info.trials;
   return info;
 }
 
+EvaluationInfo evaluate(Environment& env, Learner& learner, int trials, int max_steps, Rng& rng) {
+  EvaluationConfig c;
+  c.starts = trials;
+  c.validate();
+  return evaluate(env, learner, c, max_steps, rng);
+}
+
 TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& config,
-                      const TrainerCallbacks& callbacks) {
+                      const TrainerCallbacks& callbacks, Environment* evaluation_env) {
   config.validate();
   check_sizes(env, learner);
+  Environment& judge = evaluation_env ? *evaluation_env : env;
+  check_sizes(judge, learner);
+  const EvaluationConfig& ev = config.evaluation;
+  const std::uint64_t evaluation_seed = ev.seed.value_or(default_evaluation_seed(config.seed));
   Rng rng(config.seed);
   TrainingSummary summary;
   Transition t;
@@ -96,15 +111,21 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
     }
     learner.end_trial();
     ++summary.trials;
+    if (summary.first_full_trial < 0 && lasted(info, config.max_steps)) summary.first_full_trial = trial + 1;
     if (callbacks.on_trial) callbacks.on_trial(info);
-    if (config.evaluate_every > 0 && (trial + 1) % config.evaluate_every == 0) {
+    const bool due = ev.every > 0 && (trial + 1) % ev.every == 0 &&
+                     (!ev.after_first_full_trial || summary.first_full_trial > 0) &&
+                     !(ev.until_all_pass && summary.all_passed_after > 0);
+    if (due) {
       // every evaluation starts from the same states, so successive ones are comparable
-      Rng evaluation_rng(config.seed ^ 0x5eed5eed5eed5eedull);
-      EvaluationInfo e = evaluate(env, learner, config.evaluation_trials, config.max_steps, evaluation_rng);
+      Rng evaluation_rng(evaluation_seed);
+      EvaluationInfo e = evaluate(judge, learner, ev, config.max_steps, evaluation_rng);
       e.after_trials = trial + 1;
+      if (e.passed == ev.starts && summary.all_passed_after < 0) summary.all_passed_after = trial + 1;
       if (callbacks.on_evaluation) callbacks.on_evaluation(e);
       summary.evaluations.push_back(std::move(e));
     }
+    if (ev.stop_when_all_pass && summary.all_passed_after > 0) break;
     if (callbacks.stop && callbacks.stop(info)) break;
   }
   return summary;

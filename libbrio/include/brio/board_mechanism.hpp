@@ -30,6 +30,10 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
 /// Reads a URDF file (see parse_board_urdf).
 BoardMechanism load_board_mechanism(const std::filesystem::path& path);
 
+/// Throws brio::Error naming the joint whose axis is not a unit vector, whose limits are not finite with lower <=
+/// upper, or whose servo rate is not finite and > 0 rad/s.
+void validate_mechanism(const BoardMechanism& mechanism);
+
 /// The command clamped into the joint's limits (rad).
 double clamp_to_limits(const TiltJoint& joint, double angle);
 

@@ -4,10 +4,10 @@
 #include <brio/board_mechanism.hpp>
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
-#include <brio/file_io.hpp>
 #include <brio/learning_task.hpp>
 #include <brio/maze.hpp>
 #include <brio/maze_format.hpp>
+#include <brio/model.hpp>
 #include <brio/physics_params.hpp>
 #include <brio/simulation.hpp>
 #include <brio/version.hpp>

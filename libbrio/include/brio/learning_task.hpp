@@ -4,12 +4,14 @@
 
 #include <brio/board_mechanism.hpp>
 #include <brio/maze.hpp>
+#include <brio/model.hpp>
 #include <brio/physics_params.hpp>
 #include <brio/simulation.hpp>
 
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -74,7 +76,7 @@ struct TaskStep {
   int hole = -1;              ///< the hole the ball fell into (0-based), else -1
 };
 
-/// The learning problem over one area of a maze; owns its simulation, refers to the maze.
+/// The learning problem over one area of a maze; owns its simulation, shares the immutable model.
 class LearningTask {
 public:
   /// The four actions as (pitch, roll) offsets in units of action_step_deg: (-,+), (-,-), (+,+), (+,-).
@@ -82,10 +84,11 @@ public:
   /// Length of the state.
   static constexpr int state_size = 6;
 
-  /// Sets up the task; throws brio::Error on a bad config or an area index the maze lacks.
+  /// Sets up the task on model; throws brio::Error on a bad config or an area index the maze lacks.
+  LearningTask(ModelPtr model, const TaskConfig& config);
+  /// Sets up the task on a model of copies of the parts (see make_model).
   LearningTask(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& physics,
                const TaskConfig& config);
-  LearningTask(Maze&&, const BoardMechanism&, const PhysicsParams&, const TaskConfig&) = delete;
 
   /// Starts a trial from a level board; seed drives the random start and the realism draws of this trial.
   TaskState reset(std::uint64_t seed);
@@ -98,6 +101,8 @@ public:
   Vec2 centre() const noexcept { return (lo_ + hi_) / 2.0; }
   /// The subgoal (m, board frame), if the task has one.
   const std::optional<Vec2>& subgoal() const noexcept { return subgoal_; }
+  /// The shared model.
+  const ModelPtr& model() const noexcept { return model_; }
   /// The simulation (its state, the ball).
   const Simulation& simulation() const noexcept { return *sim_; }
   /// Physics steps per action.
@@ -112,14 +117,15 @@ private:
   double uniform();
   double gaussian();
 
+  ModelPtr model_;
   const Maze& maze_;
-  BoardMechanism mechanism_;
-  PhysicsParams physics_;
+  const BoardMechanism& mechanism_;
+  const PhysicsParams& physics_;
   TaskConfig config_;
   Vec2 lo_, hi_;
   std::optional<Vec2> subgoal_;
   int substeps_ = 1;
-  std::optional<Simulation> sim_;
+  std::unique_ptr<Simulation> sim_;
   std::uint64_t random_state_ = 0;
   std::deque<int> pending_;  // actions chosen but not yet applied (realism.action_delay)
   double pitch_command_ = 0.0, roll_command_ = 0.0;  // rad

@@ -3,6 +3,7 @@
 
 #include <brio/board_mechanism.hpp>
 #include <brio/maze.hpp>
+#include <brio/model.hpp>
 #include <brio/physics_params.hpp>
 
 #include <Eigen/Core>
@@ -49,13 +50,20 @@ struct BallStart {
   Vec2 velocity{0.0, 0.0};  ///< velocity along the floor (m/s, board frame)
 };
 
-/// A ball on a labyrinth board in ODE: owns all mutable state, refers to the maze it was built from.
+/// Per-trial variation of the ball and floor, as factors on the model's values (1: unchanged).
+struct PhysicsVariation {
+  double friction = 1.0;  ///< scales floor friction and rolling resistance (> 0)
+  double density = 1.0;   ///< scales the ball's density, hence its mass (> 0)
+};
+
+/// A ball on a labyrinth board in ODE: owns all mutable state, shares the immutable model it was built from.
 class Simulation {
 public:
-  /// Builds the ODE scene for maze (which must outlive the simulation); validates params; the ball starts at
-  /// the maze's start on a level board. Throws brio::Error on invalid parameters.
+  /// Builds the ODE scene for model; the ball starts at the maze's start on a level board. Throws brio::Error on a
+  /// null model.
+  explicit Simulation(ModelPtr model);
+  /// Builds a model of copies of the parts and the scene for it (see make_model).
   Simulation(const Maze& maze, const BoardMechanism& mechanism, const PhysicsParams& params = {});
-  Simulation(Maze&&, const BoardMechanism&, const PhysicsParams& = {}) = delete;
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -80,8 +88,15 @@ public:
   /// The complete state.
   const SimState& state() const noexcept;
 
-  /// Restores a state taken from state(); the continuation is bit-identical to the original one.
+  /// Restores a state taken from state(); the continuation is bit-identical to the original one (under the same
+  /// variation).
   void set_state(const SimState& state);
+
+  /// Applies a per-trial variation of friction and mass to the model's values (not cumulative); throws
+  /// brio::Error on factors that are not finite and positive or that leave the physics invalid.
+  void set_variation(const PhysicsVariation& variation);
+  /// The variation in force.
+  const PhysicsVariation& variation() const noexcept;
 
   /// The ball in the board frame.
   BallOnBoard ball() const;
@@ -94,11 +109,13 @@ public:
   /// recovers); counted instead of printed.
   std::uint64_t solver_warnings() const noexcept;
 
+  /// The shared model.
+  const ModelPtr& model() const noexcept;
   /// The maze being simulated.
   const Maze& maze() const noexcept;
   /// The board mechanism.
   const BoardMechanism& mechanism() const noexcept;
-  /// The physical parameters.
+  /// The physical parameters in force: the model's, with the variation applied.
   const PhysicsParams& params() const noexcept;
 
 private:

@@ -5,6 +5,7 @@
 #include <qcon/agent_file.hpp>
 #include <qcon/committee.hpp>
 #include <qcon/environment.hpp>
+#include <qcon/episode.hpp>
 #include <qcon/error.hpp>
 #include <qcon/learner.hpp>
 #include <qcon/net.hpp>

@@ -1,0 +1,206 @@
+#include "parameters.hpp"
+
+#include "text_values.hpp"
+#include "usage_error.hpp"
+
+#include <brio/error.hpp>
+#include <qcon/error.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace brio::learning {
+namespace {
+
+using app::UsageError;
+
+double number(const std::string& name, const std::string& text) {
+  const auto v = app::parse_finite(text);
+  if (!v) throw UsageError(name + ": '" + text + "' is not a finite number");
+  return *v;
+}
+
+int whole(const std::string& name, const std::string& text) {
+  const double v = number(name, text);
+  if (v != std::floor(v) || std::abs(v) > 1e9) throw UsageError(name + ": '" + text + "' is not a whole number");
+  return static_cast<int>(v);
+}
+
+qcon::TemperatureSchedule parse_schedule(const std::string& text) {
+  const auto parts = app::split(text, ':');
+  qcon::TemperatureSchedule s;
+  const auto kind = qcon::schedule_from_string(parts[0]);
+  if (!kind) throw UsageError("schedule: unknown kind '" + parts[0] + "' (linear, exponential or constant)");
+  s.kind = *kind;
+  if (s.kind == qcon::ScheduleKind::constant) {
+    if (parts.size() != 2) throw UsageError("schedule: expected 'constant:T', got '" + text + "'");
+    s.start = s.end = number("schedule", parts[1]);
+    return s;
+  }
+  if (parts.size() != 4) {
+    throw UsageError("schedule: expected 'linear:START:END:STEP' or 'exponential:START:END:FACTOR', got '" + text +
+                     "'");
+  }
+  s.start = number("schedule", parts[1]);
+  s.end = number("schedule", parts[2]);
+  const double rate = number("schedule", parts[3]);
+  if (s.kind == qcon::ScheduleKind::linear) {
+    s.step = rate;
+  } else {
+    s.factor = rate;
+  }
+  return s;
+}
+
+// "off" or a whole number
+std::optional<int> off_or_count(const std::string& name, const std::string& text) {
+  if (text == "off") return std::nullopt;
+  return whole(name, text);
+}
+
+std::vector<Parameter> make_table() {
+  std::vector<Parameter> t;
+  t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.2, thesis Table 4.3)",
+               [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
+  t.push_back({"hidden", "COUNT", "units", "hidden units of each action's net (default 10)",
+               [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; }});
+  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.8)",
+               [](RunSpec& s, const std::string& v) { s.agent.discount = number("gamma", v); }});
+  t.push_back({"schedule", "linear:START:END:STEP | exponential:START:END:FACTOR | constant:T", "-",
+               "temperature per trial (default exponential:1:0.1:0.91; the thesis's floor is 0.0002)",
+               [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule(v); }});
+  t.push_back({"temperature", "START:END", "-", "the schedule's first and last temperature, keeping its kind and rate",
+               [](RunSpec& s, const std::string& v) {
+                 const auto parts = app::split(v, ':');
+                 if (parts.size() != 2) throw UsageError("temperature: expected START:END, got '" + v + "'");
+                 s.agent.schedule.start = number("temperature", parts[0]);
+                 s.agent.schedule.end = number("temperature", parts[1]);
+               }});
+  t.push_back({"reward", "HOLE/STEP", "-", "rewards in a hole and on any other step (default -1/0; areas -0.5/0, +1 at "
+                                           "the subgoal)",
+               [](RunSpec& s, const std::string& v) {
+                 const auto parts = app::split(v, '/');
+                 if (parts.size() != 2) throw UsageError("reward: expected 'HOLE/STEP' (e.g. -1/0), got '" + v + "'");
+                 s.task.rewards.hole = number("reward", parts[0]);
+                 s.task.rewards.step = number("reward", parts[1]);
+               }});
+  t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-", "hidden unit function (default lin)",
+               [](RunSpec& s, const std::string& v) {
+                 const auto a = qcon::activation_from_string(v);
+                 if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
+                 s.agent.hidden_activation = *a;
+               }});
+  t.push_back({"period", "SECONDS", "s", "time between actions, a whole number of physics steps (default 0.05)",
+               [](RunSpec& s, const std::string& v) { s.task.action_period = number("period", v); }});
+  t.push_back({"maze", "FILE | NAME", "-", "maze file or built-in name (default two-holes)",
+               [](RunSpec& s, const std::string& v) {
+                 if (v.empty()) throw UsageError("maze: expected a file or a built-in name, got ''");
+                 s.maze = v;
+               }});
+  t.push_back({"replay", "off | LESSONS", "lessons", "Lin's experience replay of the last LESSONS trials (default off)",
+               [](RunSpec& s, const std::string& v) {
+                 const auto n = off_or_count("replay", v);
+                 s.agent.replay.enabled = n.has_value();
+                 if (n) s.agent.replay.lessons = *n;
+               }});
+  t.push_back({"target", "off | UPDATES", "updates", "target nets copied every UPDATES updates (default off)",
+               [](RunSpec& s, const std::string& v) {
+                 const auto n = off_or_count("target", v);
+                 s.agent.target.enabled = n.has_value();
+                 if (n) s.agent.target.sync_interval = *n;
+               }});
+  t.push_back({"rolling", "NUMBER", "-", "rolling resistance coefficient (default 1e-4)",
+               [](RunSpec& s, const std::string& v) { s.physics.rolling_resistance = number("rolling", v); }});
+  t.push_back({"servo", "DEG_PER_S", "deg/s", "servo rate of both joints (default: the URDF's, 60)",
+               [](RunSpec& s, const std::string& v) { s.servo_rate = number("servo", v) * std::numbers::pi / 180.0; }});
+  t.push_back({"start", "fixed | random", "-", "training trials start at the maze's start or anywhere in the area "
+                                               "(default fixed; areas random)",
+               [](RunSpec& s, const std::string& v) {
+                 if (v != "fixed" && v != "random") throw UsageError("start: expected 'fixed' or 'random', got '" + v + "'");
+                 s.task.random_start = v == "random";
+               }});
+  t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)",
+               [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
+  t.push_back({"explore", "boltzmann | greedy | epsilon-greedy:EPSILON", "-",
+               "action selection while learning (default boltzmann, with the schedule's temperature)",
+               [](RunSpec& s, const std::string& v) {
+                 const auto parts = app::split(v, ':');
+                 const auto e = qcon::exploration_from_string(parts[0]);
+                 if (!e || (parts.size() != (*e == qcon::Exploration::epsilon_greedy ? 2u : 1u))) {
+                   throw UsageError("explore: expected 'boltzmann', 'greedy' or 'epsilon-greedy:EPSILON', got '" + v + "'");
+                 }
+                 s.agent.exploration = *e;
+                 if (*e == qcon::Exploration::epsilon_greedy) s.agent.epsilon = number("explore", parts[1]);
+               }});
+  return t;
+}
+
+}  // namespace
+
+const std::vector<Parameter>& parameters() {
+  static const std::vector<Parameter> table = make_table();
+  return table;
+}
+
+const Parameter* find_parameter(const std::string& name) {
+  for (const Parameter& p : parameters()) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+std::string parameter_names() {
+  std::string out;
+  for (const Parameter& p : parameters()) out += (out.empty() ? "" : ", ") + p.name;
+  return out;
+}
+
+void validate_spec(const RunSpec& spec) {
+  spec.agent.validate();
+  spec.task.validate();
+  spec.physics.validate();
+  if (spec.servo_rate) validate_mechanism(with_servo_rate(BoardMechanism{}, spec.servo_rate));
+}
+
+void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value) {
+  const Parameter* p = find_parameter(name);
+  if (!p) throw UsageError("unknown parameter '" + name + "' (known: " + parameter_names() + ")");
+  RunSpec next = spec;
+  p->assign(next, value);
+  try {
+    validate_spec(next);
+  } catch (const brio::Error& e) {
+    throw UsageError(name + "=" + value + ": " + e.what());
+  } catch (const qcon::Error& e) {
+    throw UsageError(name + "=" + value + ": " + e.what());
+  }
+  spec = std::move(next);
+}
+
+void apply_settings(RunSpec& spec, const std::vector<std::string>& settings) {
+  for (const std::string& kv : settings) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
+    apply_parameter(spec, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+}
+
+std::string parameters_help() {
+  std::string out = "Parameters (--set NAME=VALUE, --param NAME):\n";
+  for (const Parameter& p : parameters()) {
+    out += "  " + p.name + "=" + p.syntax + (p.unit == "-" ? "" : " (" + p.unit + ")") + "\n      " + p.help + "\n";
+  }
+  return out;
+}
+
+std::string parameters_markdown() {
+  std::string out = "| parameter | value | unit | what it sets |\n|---|---|---|---|\n";
+  for (const Parameter& p : parameters()) {
+    std::string syntax = p.syntax;
+    for (std::size_t i = 0; (i = syntax.find('|', i)) != std::string::npos; i += 2) syntax.replace(i, 1, "\\|");
+    out += "| `" + p.name + "` | `" + syntax + "` | " + p.unit + " | " + p.help + " |\n";
+  }
+  return out;
+}
+
+}  // namespace brio::learning

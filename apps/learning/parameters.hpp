@@ -1,0 +1,42 @@
+#pragma once
+// the one table of learning parameters: each once, with its name, help, unit and how its text is parsed into a
+// RunSpec and written back; brio train's flags, --set, brio sweep --param, their --help and docs/cli.md come from it
+
+#include "run_spec.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace brio::learning {
+
+struct Parameter {
+  std::string name;    // as in --set NAME=VALUE, --param NAME and brio train --NAME
+  std::string syntax;  // what a value looks like, e.g. "NUMBER" or "linear:START:END:STEP"
+  std::string unit;    // SI or "-" for none
+  std::string help;    // one sentence, with the default
+  // parses text into spec; throws UsageError on text that does not parse (ranges are the libraries' to check)
+  std::function<void(RunSpec&, const std::string&)> assign;
+};
+
+// every parameter, in the order they are listed
+const std::vector<Parameter>& parameters();
+// the parameter called name, or nullptr
+const Parameter* find_parameter(const std::string& name);
+// the names, comma-separated
+std::string parameter_names();
+
+// parses value into spec and validates the result with the libraries' own checks; throws UsageError naming the
+// parameter and the value on bad text, an unknown name, or a value a library refuses
+void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value);
+// applies NAME=VALUE pairs (the --set options) in order
+void apply_settings(RunSpec& spec, const std::vector<std::string>& settings);
+// the libraries' checks of a spec's agent, task, physics and servo rate; throws their brio::Error or qcon::Error
+void validate_spec(const RunSpec& spec);
+
+// the table as text for --help: one parameter per line with its syntax, unit and help
+std::string parameters_help();
+// the table as a Markdown table (docs/cli.md)
+std::string parameters_markdown();
+
+}  // namespace brio::learning

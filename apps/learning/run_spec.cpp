@@ -1,0 +1,49 @@
+#include "run_spec.hpp"
+
+namespace brio::learning {
+
+RunSpec default_run_spec() {
+  RunSpec spec;
+  spec.agent.learning_rate = 0.2;  // thesis Table 4.3
+  spec.agent.hidden = {10};
+  spec.agent.discount = 0.8;
+  spec.agent.hidden_activation = qcon::Activation::lin;
+  spec.agent.output_activation = qcon::Activation::linear;
+  spec.agent.schedule.kind = qcon::ScheduleKind::exponential;  // "a factor 0.09": read as T <- 0.91 T per trial
+  spec.agent.schedule.start = 1.0;
+  // the thesis's floor is 0.0002; at it most runs lock onto one action for good, at 0.1 all of them learn
+  // (docs/results.md, "the temperature's floor")
+  spec.agent.schedule.end = 0.1;
+  spec.agent.schedule.factor = 0.91;
+  spec.agent.state_size = LearningTask::state_size;
+  spec.agent.action_count = static_cast<int>(LearningTask::actions.size());
+  spec.task.rewards.hole = -1.0;
+  spec.task.rewards.step = 0.0;
+  return spec;
+}
+
+void use_area_defaults(RunSpec& spec, bool hole_reward_given) {
+  if (spec.task.area < 0) return;
+  if (!hole_reward_given) spec.task.rewards.hole = -0.5;
+  spec.task.random_start = true;
+}
+
+BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> rate) {
+  if (rate) mechanism.roll.max_velocity = mechanism.pitch.max_velocity = *rate;
+  return mechanism;
+}
+
+ModelPtr make_run_model(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec) {
+  return make_model(maze, with_servo_rate(urdf_mechanism, spec.servo_rate), spec.physics);
+}
+
+TaskConfig evaluation_task(const RunSpec& spec) {
+  TaskConfig t = spec.task;
+  t.random_start = true;
+  t.start_span = spec.evaluation_span;
+  return t;
+}
+
+std::uint64_t evaluation_seed(std::uint64_t seed) noexcept { return seed ^ 0xe7a1e7a1e7a1e7a1ull; }
+
+}  // namespace brio::learning

@@ -1,0 +1,50 @@
+#pragma once
+// everything one training run needs (maze, task, agent, physics, mechanism, limits, seed), the project's defaults,
+// and the one seeding rule of greedy evaluations
+
+#include <brio/board_mechanism.hpp>
+#include <brio/learning_task.hpp>
+#include <brio/model.hpp>
+#include <qcon/qcon_agent.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace brio::learning {
+
+struct RunSpec {
+  std::string maze = "two-holes";  // file or built-in name
+  TaskConfig task{};
+  qcon::QconConfig agent{};
+  PhysicsParams physics{};
+  std::optional<double> servo_rate;  // servo rate (rad/s) for both joints; unset: the URDF's velocity limits
+  long long max_trials = 1000;    // trial cap
+  int max_steps = 600;            // actions per trial before it is cut off (the thesis: 600)
+  int evaluate_every = 10;        // greedy evaluations every K trials once a trial has lasted max_steps
+  int evaluation_starts = 10;     // greedy plays per evaluation, from random starts in the area
+  double evaluation_span = 0.5;   // the evaluation starts come from this central fraction of the area
+  std::uint64_t seed = 1;
+  bool stop_when_learned = true;  // stop once the greedy policy lasted from every start
+};
+
+// the thesis's defaults for the two holes problem (Table 4.3) and our documented choices (docs/learning.md)
+RunSpec default_run_spec();
+
+// the thesis's area rewards and random starts when the spec trains an area (hole -0.5 unless the user set one)
+void use_area_defaults(RunSpec& spec, bool hole_reward_given);
+
+// the mechanism with both servos at rate (rad/s; unset keeps the URDF's limits)
+BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> rate);
+
+// the shared model a run of spec uses: the maze, the mechanism at the spec's servo rate, the spec's physics
+ModelPtr make_run_model(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec);
+
+// the task greedy evaluations play: random starts from the central evaluation_span of the area
+TaskConfig evaluation_task(const RunSpec& spec);
+
+// the one seeding rule: every greedy evaluation of a run with this seed (in training, brio eval and brio-view)
+// draws its starts in order from a generator seeded with evaluation_seed(seed)
+std::uint64_t evaluation_seed(std::uint64_t seed) noexcept;
+
+}  // namespace brio::learning

@@ -1,0 +1,165 @@
+#include "sweep_report.hpp"
+
+#include "file_io.hpp"
+#include "text_values.hpp"
+#include "usage_error.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace brio::learning {
+namespace {
+
+// gnuplot string literals: single-quoted ones double their quotes, double-quoted ones escape quotes and backslashes
+std::string single_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string double_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// runs gnuplot on a script file, without a shell; its exit status
+int run_gnuplot(const std::string& script) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const char* argv[] = {"gnuplot", script.c_str(), nullptr};
+    ::execvp("gnuplot", const_cast<char* const*>(argv));
+    ::_exit(127);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// a numeric axis unless the values are not numbers or crowd together on it (then evenly spaced labels)
+bool numeric_axis(const std::vector<ValueSummary>& summary) {
+  bool numeric = true;
+  std::vector<double> xs;
+  for (const auto& v : summary) {
+    const auto x = app::parse_finite(v.value);
+    numeric = numeric && x.has_value();
+    if (x) xs.push_back(*x);
+  }
+  if (numeric && xs.size() >= 2) {
+    std::sort(xs.begin(), xs.end());
+    double gap = xs.back() - xs.front();
+    for (std::size_t k = 1; k < xs.size(); ++k) gap = std::min(gap, xs[k] - xs[k - 1]);
+    numeric = gap >= 0.03 * (xs.back() - xs.front());
+  }
+  return numeric;
+}
+
+}  // namespace
+
+std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells) {
+  std::string csv = "param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps\n";
+  for (const SweepCell& c : cells) {
+    const RunResult& r = c.result;
+    csv += param + "," + c.value + "," + std::to_string(c.run) + "," + std::to_string(c.seed) + "," +
+           (r.first_full_trial > 0 ? std::to_string(r.first_full_trial) : "") + "," +
+           (r.greedy_learned > 0 ? std::to_string(r.greedy_learned) : "") + "," + std::to_string(r.trials) + "," +
+           std::to_string(r.actions) + "," + std::to_string(r.physics_steps) + "\n";
+  }
+  return csv;
+}
+
+std::string sweep_summary_csv(const std::vector<ValueSummary>& summary) {
+  std::string out =
+      "value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
+      "greedy_sd,greedy_median\n";
+  for (const ValueSummary& v : summary) {
+    char line[400];
+    std::snprintf(line, sizeof line, "%s,%d,%d,%.2f,%.2f,%.1f,%d,%.2f,%.2f,%.1f\n", v.value.c_str(), v.runs,
+                  v.first_full.learnt, v.first_full.mean, v.first_full.sd, v.first_full.median, v.greedy.learnt,
+                  v.greedy.mean, v.greedy.sd, v.greedy.median);
+    out += line;
+  }
+  return out;
+}
+
+nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary) {
+  nlohmann::json table = nlohmann::json::array();
+  for (const ValueSummary& v : summary) {
+    table.push_back({{"value", v.value},
+                     {"runs", v.runs},
+                     {"first_full", {{"learnt", v.first_full.learnt}, {"mean", v.first_full.mean},
+                                     {"sd", v.first_full.sd}, {"median", v.first_full.median}}},
+                     {"greedy", {{"learnt", v.greedy.learnt}, {"mean", v.greedy.mean}, {"sd", v.greedy.sd},
+                                 {"median", v.greedy.median}}}});
+  }
+  return table;
+}
+
+void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
+                      long long cap) {
+  const bool numeric = numeric_axis(summary);
+  const auto dir = app::temporary_beside(std::filesystem::temp_directory_path() / "brio-plot");
+  std::filesystem::create_directories(dir);
+  // a value that is a file (a maze) is labelled by its name alone
+  std::vector<std::string> labels, xs;
+  for (std::size_t i = 0; i < summary.size(); ++i) {
+    const std::string& v = summary[i].value;
+    labels.push_back(v.find('/') != std::string::npos || v.ends_with(".maze") ? std::filesystem::path(v).stem().string()
+                                                                                : v);
+    xs.push_back(numeric ? v : std::to_string(i));
+  }
+  std::string data;
+  for (std::size_t i = 0; i < summary.size(); ++i) {
+    data += std::to_string(i) + " " + double_quoted(labels[i]) + " " + xs[i] + " " +
+            std::to_string(summary[i].first_full.mean) + " " + std::to_string(summary[i].first_full.sd) + " " +
+            std::to_string(summary[i].greedy.mean) + " " + std::to_string(summary[i].greedy.sd) + "\n";
+  }
+  app::write_file_atomically(dir / "data.txt", data);
+  const std::filesystem::path temp_png = app::temporary_beside(path).string() + ".png";
+  std::string script =
+      "set terminal pngcairo size 900,560 enhanced font 'DejaVu Sans,11'\n"
+      "set output " + single_quoted(temp_png.string()) + "\n"
+      "set title " + single_quoted("Trials to learn against " + param + " (mean +- sd over runs; capped at " +
+                                   std::to_string(cap) + ")") + "\n"
+      "set xlabel " + single_quoted(param) + "\nset ylabel 'training trials'\nset grid\n"
+      "set key outside top center horizontal\nset yrange [0:*]\nset xtics (";
+  for (std::size_t i = 0; i < summary.size(); ++i) script += (i ? ", " : "") + double_quoted(labels[i]) + " " + xs[i];
+  script += ")\n";
+  // long labels (schedules) would run into each other: slant them
+  std::size_t longest = 0;
+  for (const auto& l : labels) longest = std::max(longest, l.size());
+  if (longest * summary.size() > 90) {
+    script += "set xtics rotate by -20 left\nset bmargin 8\nset rmargin 12\nset xlabel offset 0,-1\n";
+  }
+  if (numeric) {
+    script += "set offsets graph 0.05, graph 0.05, 0, 0\n";
+  } else {
+    script += "set xrange [-0.5:" + std::to_string(static_cast<double>(summary.size()) - 0.5) + "]\n";
+  }
+  script += "plot " + single_quoted((dir / "data.txt").string()) +
+            " using 3:4:5 with yerrorlines lw 2 pt 7 lc rgb '#1f77b4' title 'first trial lasting the full trial', "
+            "'' using 3:6:7 with yerrorlines lw 2 pt 5 lc rgb '#d62728' title 'greedy policy from all starts'\n";
+  app::write_file_atomically(dir / "plot.gp", script);
+  const int rc = run_gnuplot((dir / "plot.gp").string());
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  if (rc != 0 || !std::filesystem::exists(temp_png)) {
+    std::filesystem::remove(temp_png, ec);
+    throw app::UsageError("--plot: gnuplot failed (is the Debian package gnuplot-nox installed?)");
+  }
+  std::filesystem::rename(temp_png, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(temp_png, ec);
+    throw app::UsageError(path + ": cannot replace the file: " + why);
+  }
+}
+
+}  // namespace brio::learning

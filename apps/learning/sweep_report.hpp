@@ -1,0 +1,22 @@
+#pragma once
+// what a sweep writes: the runs CSV, the summary CSV, the JSON summary and the plot (columns in docs/learning.md)
+
+#include "sweep_stats.hpp"
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace brio::learning {
+
+// one row per run: param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps
+std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells);
+// one row per value with both measures' learnt count, mean, sd and median
+std::string sweep_summary_csv(const std::vector<ValueSummary>& summary);
+// the summary as a JSON array
+nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary);
+// a PNG of both measures (mean +- sd) against the parameter, drawn by gnuplot and moved into place when complete;
+// throws UsageError when gnuplot fails
+void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
+                      long long cap);
+
+}  // namespace brio::learning

@@ -1,0 +1,274 @@
+#include "task_record.hpp"
+
+#include "parameters.hpp"
+#include "text_values.hpp"
+#include "usage_error.hpp"
+
+#include <brio/data_files.hpp>
+#include <brio/maze_format.hpp>
+#include <brio/version.hpp>
+
+#include <cstdio>
+#include <functional>
+#include <map>
+
+namespace brio::learning {
+namespace {
+
+using app::UsageError;
+
+std::string exact(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// one recorded field: its key, how it is written and how it is read back
+struct Field {
+  std::string key;
+  std::function<std::string()> get;
+  std::function<bool(const std::string&)> set;  // false: the text is not a valid value
+};
+
+Field real(std::string key, double& v) {
+  return {std::move(key), [&v] { return exact(v); }, [&v](const std::string& t) {
+            const auto x = app::parse_finite(t);
+            if (x) v = *x;
+            return x.has_value();
+          }};
+}
+
+Field integer(std::string key, int& v) {
+  return {std::move(key), [&v] { return std::to_string(v); }, [&v](const std::string& t) {
+            const auto x = app::parse_finite(t);
+            if (!x || *x != static_cast<double>(static_cast<long long>(*x)) || *x < -1e9 || *x > 1e9) return false;
+            v = static_cast<int>(*x);
+            return true;
+          }};
+}
+
+Field count(std::string key, long long& v) {
+  return {std::move(key), [&v] { return std::to_string(v); }, [&v](const std::string& t) {
+            try {
+              std::size_t used = 0;
+              v = std::stoll(t, &used);
+              return used == t.size();
+            } catch (const std::exception&) {
+              return false;
+            }
+          }};
+}
+
+Field flag(std::string key, bool& v) {
+  return {std::move(key), [&v] { return std::string(v ? "on" : "off"); }, [&v](const std::string& t) {
+            if (t != "on" && t != "off") return false;
+            v = t == "on";
+            return true;
+          }};
+}
+
+Field text(std::string key, std::string& v) {
+  return {std::move(key), [&v] { return v; }, [&v](const std::string& t) {
+            v = t;
+            return true;
+          }};
+}
+
+Field joint(std::vector<Field>& out, const std::string& prefix, TiltJoint& j) {
+  out.push_back(text(prefix + ".name", j.name));
+  out.push_back(real(prefix + ".axis.x", j.axis.x()));
+  out.push_back(real(prefix + ".axis.y", j.axis.y()));
+  out.push_back(real(prefix + ".axis.z", j.axis.z()));
+  out.push_back(real(prefix + ".lower", j.lower));
+  out.push_back(real(prefix + ".upper", j.upper));
+  return real(prefix + ".max_velocity", j.max_velocity);
+}
+
+// every field of a record; the same list writes and reads, so they cannot drift apart
+std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, bool& has_servo, bool& has_start,
+                          Vec2& start, std::string& agent_text) {
+  std::vector<Field> f;
+  RunSpec& s = r.spec;
+  f.push_back(text("brio.version", r.brio_version));
+  f.push_back(text("brio.maze", s.maze));
+  f.push_back(text("brio.maze.name", r.maze_name));
+  f.push_back(text("brio.maze.hash", r.maze_hash));
+  f.push_back({"brio.seed", [&seed] { return std::to_string(seed); }, [&seed](const std::string& t) {
+                 try {
+                   std::size_t used = 0;
+                   if (t.empty() || t[0] == '-') return false;
+                   seed = std::stoull(t, &used);
+                   return used == t.size();
+                 } catch (const std::exception&) {
+                   return false;
+                 }
+               }});
+  f.push_back(count("brio.run.max_trials", s.max_trials));
+  f.push_back(integer("brio.run.max_steps", s.max_steps));
+  f.push_back(integer("brio.run.evaluate_every", s.evaluate_every));
+  f.push_back(integer("brio.run.evaluation_starts", s.evaluation_starts));
+  f.push_back(real("brio.run.evaluation_span", s.evaluation_span));
+  f.push_back(flag("brio.run.stop_when_learned", s.stop_when_learned));
+  f.push_back(flag("brio.run.servo", has_servo));
+  f.push_back(real("brio.run.servo_rate", servo));
+  TaskConfig& t = s.task;
+  f.push_back(integer("brio.task.area", t.area));
+  f.push_back(real("brio.task.action_period", t.action_period));
+  f.push_back(real("brio.task.action_step_deg", t.action_step_deg));
+  f.push_back(real("brio.task.state_scale", t.state_scale));
+  f.push_back(real("brio.task.subgoal_radius", t.subgoal_radius));
+  f.push_back(flag("brio.task.random_start", t.random_start));
+  f.push_back(real("brio.task.start_span", t.start_span));
+  f.push_back(flag("brio.task.fixed_start", has_start));
+  f.push_back(real("brio.task.start.x", start.x()));
+  f.push_back(real("brio.task.start.y", start.y()));
+  f.push_back(real("brio.task.rewards.hole", t.rewards.hole));
+  f.push_back(real("brio.task.rewards.subgoal", t.rewards.subgoal));
+  f.push_back(real("brio.task.rewards.left_area", t.rewards.left_area));
+  f.push_back(real("brio.task.rewards.step", t.rewards.step));
+  f.push_back(real("brio.task.realism.observation_noise", t.realism.observation_noise));
+  f.push_back(integer("brio.task.realism.action_delay", t.realism.action_delay));
+  f.push_back(real("brio.task.realism.friction_spread", t.realism.friction_spread));
+  f.push_back(real("brio.task.realism.mass_spread", t.realism.mass_spread));
+  PhysicsParams& p = s.physics;
+  f.push_back(real("brio.physics.gravity", p.gravity));
+  f.push_back(real("brio.physics.time_step", p.time_step));
+  f.push_back(real("brio.physics.ball_radius", p.ball_radius));
+  f.push_back(real("brio.physics.ball_density", p.ball_density));
+  f.push_back(real("brio.physics.floor_friction", p.floor_friction));
+  f.push_back(real("brio.physics.wall_friction", p.wall_friction));
+  f.push_back(real("brio.physics.wall_restitution", p.wall_restitution));
+  f.push_back(real("brio.physics.bounce_threshold", p.bounce_threshold));
+  f.push_back(real("brio.physics.rolling_resistance", p.rolling_resistance));
+  f.push_back(real("brio.physics.floor_thickness", p.floor_thickness));
+  f.push_back(real("brio.physics.contact_erp", p.contact_erp));
+  f.push_back(real("brio.physics.contact_cfm", p.contact_cfm));
+  f.push_back(real("brio.physics.surface_layer", p.surface_layer));
+  f.push_back(real("brio.physics.max_speed", p.max_speed));
+  f.push_back(joint(f, "brio.mechanism.roll", r.mechanism.roll));
+  f.push_back(joint(f, "brio.mechanism.pitch", r.mechanism.pitch));
+  f.push_back(real("brio.mechanism.pivot.x", r.mechanism.pivot.x()));
+  f.push_back(real("brio.mechanism.pivot.y", r.mechanism.pivot.y()));
+  f.push_back(real("brio.mechanism.pivot.z", r.mechanism.pivot.z()));
+  // the agent's learning settings are qcon's own and live in the agent block; its text here says how it was set
+  f.push_back(text("brio.agent", agent_text));
+  return f;
+}
+
+std::string agent_summary(const qcon::QconConfig& a) {
+  std::string h;
+  for (int n : a.hidden) h += (h.empty() ? "" : "x") + std::to_string(n);
+  return "alpha=" + exact(a.learning_rate) + " hidden=" + h + " gamma=" + exact(a.discount) +
+         " exploration=" + std::string(qcon::to_string(a.exploration));
+}
+
+}  // namespace
+
+std::string maze_hash(const Maze& maze) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : format_maze(maze)) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+TaskRecord make_task_record(const RunSpec& spec, const Maze& maze, const BoardMechanism& urdf_mechanism) {
+  TaskRecord r;
+  r.spec = spec;
+  const auto file = resolve_maze_path(spec.maze);
+  const bool builtin = !std::filesystem::exists(spec.maze);
+  r.spec.maze = builtin ? spec.maze : std::filesystem::absolute(file).lexically_normal().string();
+  r.maze_name = maze.name();
+  r.maze_hash = maze_hash(maze);
+  r.mechanism = with_servo_rate(urdf_mechanism, spec.servo_rate);
+  r.brio_version = brio::version();
+  return r;
+}
+
+qcon::AgentMetadata to_metadata(const TaskRecord& record) {
+  TaskRecord r = record;
+  std::uint64_t seed = r.spec.seed;
+  double servo = r.spec.servo_rate.value_or(0.0);
+  bool has_servo = r.spec.servo_rate.has_value();
+  bool has_start = r.spec.task.start.has_value();
+  Vec2 start = r.spec.task.start.value_or(Vec2(0.0, 0.0));
+  std::string agent_text = agent_summary(r.spec.agent);
+  qcon::AgentMetadata out;
+  for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text)) out.emplace_back(f.key, f.get());
+  return out;
+}
+
+std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, const std::string& source) {
+  std::map<std::string, std::string> values;
+  for (const auto& [k, v] : metadata) {
+    if (k.rfind("brio.", 0) == 0) values[k] = v;
+  }
+  if (values.empty()) return std::nullopt;
+  TaskRecord r;
+  r.spec = default_run_spec();
+  std::uint64_t seed = 0;
+  double servo = 0.0;
+  bool has_servo = false, has_start = false;
+  Vec2 start(0.0, 0.0);
+  std::string agent_text;
+  for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text)) {
+    const auto it = values.find(f.key);
+    if (it == values.end()) throw UsageError(source + ": the task record lacks '" + f.key + "' (damaged file?)");
+    if (!f.set(it->second)) {
+      throw UsageError(source + ": the task record's '" + f.key + "' has the invalid value '" + it->second + "'");
+    }
+  }
+  r.spec.seed = seed;
+  r.spec.servo_rate = has_servo ? std::optional<double>(servo) : std::nullopt;
+  r.spec.task.start = has_start ? std::optional<Vec2>(start) : std::nullopt;
+  return r;
+}
+
+ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOverrides& overrides) {
+  if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) {
+    throw UsageError(path.string() + ": a committee file; this plays single QCON agents (a whole-board committee "
+                                     "player is not built yet)");
+  }
+  qcon::AgentFile file = qcon::load_agent_file(path);
+  const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());
+  ReplayAgent out{std::move(file.agent), default_run_spec(), nullptr, record.has_value(), {}};
+  BoardMechanism mechanism;
+  if (record) {
+    out.spec = record->spec;
+    mechanism = record->mechanism;
+  } else {
+    out.warnings.push_back(path.string() + ": an agent file of format version " + std::to_string(file.version) +
+                           " without a task record: its task is unknown, so it plays under the defaults (and the "
+                           "options given)");
+    mechanism = load_board_mechanism(default_board_urdf_path());
+  }
+  out.spec.agent = out.agent.config();
+  if (overrides.maze) out.spec.maze = *overrides.maze;
+  if (overrides.area) out.spec.task.area = *overrides.area;
+  if (!overrides.urdf.empty()) mechanism = load_board_mechanism(overrides.urdf);
+  const std::optional<double> recorded_servo = out.spec.servo_rate;
+  apply_settings(out.spec, overrides.settings);
+  const Maze maze = load_maze_by_name(out.spec.maze);
+  if (record && maze_hash(maze) != record->maze_hash) {
+    const std::string what = path.string() + ": the maze '" + out.spec.maze + "' (" + maze.name() + ", hash " +
+                             maze_hash(maze) + ") is not the one the agent was trained on ('" + record->maze_name +
+                             "', hash " + record->maze_hash + ")";
+    if (!overrides.maze) throw UsageError(what + "; pass --maze to play it on this maze anyway");
+    out.warnings.push_back(what + ": playing on it as asked");
+  }
+  if (out.spec.task.area >= static_cast<int>(maze.areas().size())) {
+    throw UsageError("--area " + std::to_string(out.spec.task.area) + ": maze '" + maze.name() + "' has " +
+                     std::to_string(maze.areas().size()) + " areas (0-based)");
+  }
+  // the recorded mechanism already carries its servo rate; a --set servo= override replaces it
+  if (out.spec.servo_rate != recorded_servo || !overrides.urdf.empty() || !record) {
+    mechanism = with_servo_rate(mechanism, out.spec.servo_rate);
+  }
+  out.model = make_model(maze, mechanism, out.spec.physics);
+  return out;
+}
+
+}  // namespace brio::learning

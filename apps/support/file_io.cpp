@@ -1,0 +1,67 @@
+#include "file_io.hpp"
+
+#include "usage_error.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+#include <unistd.h>
+
+namespace brio::app {
+
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw UsageError(path.string() + ": is a directory, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(path.string() + ": cannot open: " + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (text.size() + got > max_bytes) {
+      throw UsageError(path.string() + ": file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+    }
+    text.append(buffer, got);
+  }
+  if (in.bad()) throw UsageError(path.string() + ": read failed");
+  return text;
+}
+
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  static std::atomic<unsigned> counter{0};
+  return folder / ("." + path.filename().string() + ".part." + std::to_string(::getpid()) + "." +
+                   std::to_string(counter++));
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw UsageError(path.string() + ": folder " + folder.string() + " does not exist");
+  }
+  const auto temp = temporary_beside(path);
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw UsageError(path.string() + ": cannot write " + temp.string() + ": " + std::strerror(errno));
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temp, ec);
+      throw UsageError(path.string() + ": cannot write " + temp.string());
+    }
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    // the reason is read before remove() overwrites the error code
+    const std::string why = ec.message();
+    std::filesystem::remove(temp, ec);
+    throw UsageError(path.string() + ": cannot replace the file: " + why);
+  }
+}
+
+}  // namespace brio::app

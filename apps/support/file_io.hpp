@@ -1,0 +1,20 @@
+#pragma once
+// the apps' own bounded file reading and atomic file writing (temporary file beside the target, then rename)
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace brio::app {
+
+// reads a whole file, refusing files larger than max_bytes; throws UsageError naming the path
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes);
+
+// writes text to path through a temporary file in the same folder and a rename; throws UsageError naming the path
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+// a fresh temporary path beside path (same folder, hidden, unique per process and call) for outputs made by others
+std::filesystem::path temporary_beside(const std::filesystem::path& path);
+
+}  // namespace brio::app
