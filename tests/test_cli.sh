@@ -109,11 +109,57 @@ cmp -s "$work/s1.csv" "$work/s2.csv" || fail "sweep CSVs differ between --jobs 1
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["summary"]) == 2, d' "$work/out" ||
   fail "sweep --json summary"
 expect 2 "unknown parameter 'speed'" -- "$brio" sweep --param speed --values 1,2 --runs 1
-# the help names every parameter docs/cli.md documents
+# the parameter table: every entry is accepted by --set (with its documented example), by brio train --NAME, and
+# appears in both --help texts; docs/cli.md holds the table as brio prints it
+expect 0 "" -- "$brio" train --help
+cp "$work/out" "$work/train-help"
 expect 0 "" -- "$brio" sweep --help
-for p in alpha hidden gamma schedule reward activation period maze replay target rolling servo start step explore; do
-  grep -q "[ ,]$p[,) ]" "$work/out" || fail "brio sweep --help does not name the parameter '$p'"
-done
+cp "$work/out" "$work/sweep-help"
+expect 0 "" -- "$brio" parameters --examples
+cp "$work/out" "$work/examples"
+[ "$(wc -l <"$work/examples")" -ge 16 ] || fail "brio parameters --examples lists $(wc -l <"$work/examples") parameters"
+while IFS= read -r setting; do
+  name="${setting%%=*}"
+  value="${setting#*=}"
+  expect 0 "" -- "$brio" train --set "$setting" --trials 1 --steps 5
+  if [ "$name" != maze ]; then expect 0 "" -- "$brio" train "--$name" "$value" --trials 1 --steps 5; fi
+  grep -q -- "  $name=" "$work/train-help" || fail "brio train --help does not list the parameter '$name'"
+  grep -q -- "  $name=" "$work/sweep-help" || fail "brio sweep --help does not list the parameter '$name'"
+  grep -q -- "[ ,]$name[,) ]" "$work/sweep-help" || fail "brio sweep --param's help does not name '$name'"
+done <"$work/examples"
+expect 0 "" -- "$brio" parameters --markdown
+docs_cli="$(dirname "$0")/../docs/cli.md"
+python3 -c 'import sys; sys.exit(0 if open(sys.argv[1]).read() in open(sys.argv[2]).read() else 1)' "$work/out" "$docs_cli" ||
+  fail "docs/cli.md does not hold the parameter table as 'brio parameters --markdown' prints it"
+# a library's refusal names the parameter and the value
+expect 2 "rolling=0.5: physics parameter rolling_resistance" -- "$brio" train --set rolling=0.5 --trials 1
+expect 2 "servo=0: mechanism" -- "$brio" train --set servo=0 --trials 1
+expect 2 "alpha: '' is not a finite number" -- "$brio" train --alpha '' --trials 1
+
+# brio eval: the saved agent under its recorded task; the same seed gives the same output; the first plays are the
+# trainer's last evaluation (train stopped there, so they all lasted)
+expect 0 "" -- "$brio" eval --agent "$work/agent2.qcon" --starts 12 --json
+cp "$work/out" "$work/eval-a.json"
+expect 0 "" -- "$brio" eval --agent "$work/agent2.qcon" --starts 12 --json
+cmp -s "$work/eval-a.json" "$work/out" || fail "brio eval of the same agent and seed printed different output"
+expect 0 "" -- "$brio" train --seed 2 --trials 250 --json
+python3 -c 'import json,sys
+t, e = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert t["greedy_learned_trial"] is not None, t
+trainer = [(p["steps"], p["end"]) for p in t["last_evaluation"]]
+assert trainer == [(p["steps"], p["end"]) for p in e["plays"][:len(trainer)]], (trainer, e["plays"])
+assert e["task_recorded"] and e["success"] == "lasted" and e["successes"] >= len(trainer), e' "$work/out"   "$work/eval-a.json" || fail "brio eval does not replay the trainer's evaluation: $(head -c 300 "$work/eval-a.json")"
+expect 2 "--starts" -- "$brio" eval --agent "$work/agent2.qcon" --starts 0
+expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
+# an agent remembers its maze: a changed maze file is refused, --maze plays it anyway with a warning
+cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/mine.maze"
+expect 0 "" -- "$brio" train --maze "$work/mine.maze" --seed 1 --trials 3 --out "$work/mine.qcon"
+sed -i 's/^name .*/name changed/' "$work/mine.maze"
+expect 2 "is not the one the agent was trained on" -- "$brio" eval --agent "$work/mine.qcon" --starts 1
+expect 0 "playing on it as asked" -- "$brio" eval --agent "$work/mine.qcon" --maze "$work/mine.maze" --starts 1
+# an agent file of format 1 has no task record: it still plays, with a warning
+sed -e 's/^qcon-agent 2$/qcon-agent 1/' -e '/^metadata /d' -e '/^meta /d' "$work/agent1.qcon" >"$work/old.qcon"
+expect 0 "its task is unknown" -- "$brio" eval --agent "$work/old.qcon" --starts 1
 expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
 expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 # a value that clashes with the rest of the task is refused before any run, and nothing is written

@@ -299,6 +299,49 @@ void deterministic() {
   CHECK(one.state().time == two.state().time);
 }
 
+// a per-trial variation changes the simulation in place exactly as a world built with the varied physics would
+// behave, leaves the shared model alone, and is not cumulative; a floor made slippery enough lets the ball slide
+// at g (sin - mu cos), faster than the rolling 5/7 g sin
+void variation_is_physics() {
+  const brio::ModelPtr model = brio::make_model(brio::load_maze_by_name("classic"), brio::BoardMechanism{}, physics);
+  brio::PhysicsParams varied = physics;
+  varied.floor_friction *= 0.7;
+  varied.rolling_resistance *= 0.7;
+  varied.ball_density *= 1.3;
+  auto run = [](brio::Simulation& sim) {
+    sim.reset({sim.maze().start(), {0.0, 0.0}}, 0.0, 0.0);
+    sim.command(1.5 * deg, -1.0 * deg);
+    sim.run_for(1.0);
+    return hash_state(sim.state());
+  };
+  brio::Simulation in_place(model);
+  in_place.set_variation({0.5, 2.0});
+  in_place.set_variation({0.7, 1.3});  // replaces the first, does not compound it
+  brio::Simulation rebuilt(model->maze(), model->mechanism(), varied);
+  CHECK(run(in_place) == run(rebuilt));
+  CHECK(in_place.params().ball_density == varied.ball_density);
+  CHECK(model->physics().ball_density == physics.ball_density);
+  in_place.set_variation({});
+  brio::Simulation plain(model);
+  CHECK(run(in_place) == run(plain));
+  CHECK_THROWS(brio::Error, in_place.set_variation({0.0, 1.0}));
+  CHECK_THROWS(brio::Error, in_place.set_variation({1.0, -1.0}));
+
+  const brio::Maze open{open_board()};
+  const double tilt = 3.0 * deg;
+  brio::Simulation slide(open, brio::BoardMechanism{}, physics);
+  const double mu = 0.01 * physics.floor_friction;
+  slide.set_variation({0.01, 1.0});
+  slide.reset({open.start(), {0.0, 0.0}}, 0.0, tilt);
+  const double t = 0.3;
+  slide.run_for(t);
+  const double a = 2.0 * (slide.ball().position.x() - open.start().x()) / (t * t);
+  const double expected = g * (std::sin(tilt) - mu * std::cos(tilt));
+  std::printf("slipping ball: a = %.4f m/s^2, g (sin - mu cos) = %.4f, rolling 5/7 g sin = %.4f\n", a, expected,
+              5.0 / 7.0 * g * std::sin(tilt));
+  CHECK(std::abs(a - expected) < 0.02 * expected);
+}
+
 // the board follows a command at the servo rate from the URDF
 void servo_is_rate_limited() {
   const brio::Maze maze(open_board());
@@ -365,6 +408,7 @@ int main(int argc, char** argv) {
   walls_hold_and_bounce();
   energy_never_grows();
   deterministic();
+  variation_is_physics();
   servo_is_rate_limited();
   failures_are_reported();
   return test::finish("test_physics");

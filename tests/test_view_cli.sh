@@ -63,4 +63,31 @@ if command -v ffmpeg >/dev/null; then
   [ -s "$work/agent.gif" ] || fail "no GIF"
   [ ! -e "$work/agent.gif.part.gif" ] || fail "the partial video was left behind"
 fi
+
+# an agent remembers its task: trained with two non-default settings (servo 20 deg/s, a 40 ms action period),
+# brio-view replays it under exactly those, the same greedy episode bit for bit as the trainer's evaluation (whose
+# first play brio eval repeats with the agent's seed; every action logged with 17 digits)
+"$brio" train --maze two-holes --seed 3 --trials 40 --set servo=20 --set period=0.04 --out "$work/tuned.qcon" \
+  --json >"$work/train.json"
+"$brio" eval --agent "$work/tuned.qcon" --starts 2 --log "$work/eval.csv" --json >"$work/eval.json"
+"$view" --offscreen --agent "$work/tuned.qcon" --png "$work/tuned.png" --at 40 --fps 5 --size 160x100 \
+  --log "$work/view.csv" >/dev/null
+python3 - "$work/train.json" "$work/eval.json" "$work/eval.csv" "$work/view.csv" <<'PY'
+import json, sys
+train, ev = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+eval_rows, view_rows = open(sys.argv[3]).read().splitlines(), open(sys.argv[4]).read().splitlines()
+first = [r for r in eval_rows[1:] if r.split(",")[0] == "1"]
+assert eval_rows[0] == view_rows[0], "the two logs have different columns"
+assert view_rows[1:] == first, "brio-view's episode differs from brio eval's first play"
+play = train["last_evaluation"][0]
+assert ev["plays"][0]["steps"] == play["steps"] == len(first), (play, ev["plays"][0], len(first))
+assert ev["plays"][0]["end"] == play["end"], (play, ev["plays"][0])
+PY
+[ $? -eq 0 ] || fail "brio-view did not replay the trained agent's evaluation"
+# without its record the default 50 ms period would play a different episode: the test above can fail
+"$view" --offscreen --agent "$work/tuned.qcon" --set period=0.05 --png "$work/tuned.png" --at 40 --fps 5 \
+  --size 160x100 --log "$work/other.csv" >/dev/null
+cmp -s "$work/other.csv" "$work/view.csv" && fail "an overridden period replayed the same episode"
+expect_error "--seed, --period, --max-actions, --set and --log go with --agent" --offscreen --png "$work/y.png" \
+  --set period=0.04
 echo "test_view_cli: all checks passed"

@@ -7,7 +7,6 @@
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
-#include <qcon/agent_file.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -90,7 +89,7 @@ int run(TrainOptions& o) {
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.log.empty()) write_file_atomically(o.log, learning::trial_log_csv(r));
-  if (!o.out.empty()) qcon::save_agent(*r.agent, o.out, learning::to_metadata(record));
+  if (!o.out.empty()) learning::save_trained_agent(o.out, *r.agent, record);
   if (o.json) {
     nlohmann::json j;
     j["maze"] = maze.name();
@@ -100,7 +99,7 @@ int run(TrainOptions& o) {
     j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
     j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
     nlohmann::json plays = nlohmann::json::array();
-    for (const qcon::TrialInfo& p : r.last_evaluation) {
+    for (const auto& p : r.last_evaluation) {
       plays.push_back({{"steps", p.steps},
                        {"end", p.terminal ? to_string(static_cast<TaskEnd>(p.reason)) : "cut_off"},
                        {"reward", p.total_reward}});

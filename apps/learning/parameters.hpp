@@ -15,6 +15,7 @@ struct Parameter {
   std::string syntax;  // what a value looks like, e.g. "NUMBER" or "linear:START:END:STEP"
   std::string unit;    // SI or "-" for none
   std::string help;    // one sentence, with the default
+  std::string example; // a valid value other than the default (docs and tests)
   // parses text into spec; throws UsageError on text that does not parse (ranges are the libraries' to check)
   std::function<void(RunSpec&, const std::string&)> assign;
 };
@@ -34,6 +35,8 @@ void apply_settings(RunSpec& spec, const std::vector<std::string>& settings);
 // the libraries' checks of a spec's agent, task, physics and servo rate; throws their brio::Error or qcon::Error
 void validate_spec(const RunSpec& spec);
 
+// NAME=EXAMPLE per line: one valid, non-default setting of every parameter
+std::string parameter_examples();
 // the table as text for --help: one parameter per line with its syntax, unit and help
 std::string parameters_help();
 // the table as a Markdown table (docs/cli.md)

@@ -227,6 +227,10 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   return r;
 }
 
+void save_trained_agent(const std::filesystem::path& path, const qcon::QconAgent& agent, const TaskRecord& record) {
+  qcon::save_agent(agent, path, to_metadata(record));
+}
+
 ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOverrides& overrides) {
   if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) {
     throw UsageError(path.string() + ": a committee file; this plays single QCON agents (a whole-board committee "

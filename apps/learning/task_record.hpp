@@ -35,6 +35,9 @@ qcon::AgentMetadata to_metadata(const TaskRecord& record);
 // and the key when it holds a broken one
 std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, const std::string& source);
 
+// writes agent with its task record atomically (docs/agent-format.md)
+void save_trained_agent(const std::filesystem::path& path, const qcon::QconAgent& agent, const TaskRecord& record);
+
 // what the user asks to change when replaying an agent
 struct ReplayOverrides {
   std::optional<std::string> maze;    // another maze (then the hash check only warns)

@@ -1,15 +1,20 @@
-// rolls the ball on the installed classic maze for a second and checks it moved the way the board tilts
+// rolls the ball on the installed classic maze for a fraction of a second and checks it moved the way the board
+// tilts; a learning task shares the same immutable model
 #include <brio/brio.hpp>
 
 #include <cstdio>
 
 int main() {
-  const brio::Maze maze = brio::load_maze_by_name("classic");
-  brio::Simulation sim(maze, brio::load_board_mechanism(brio::default_board_urdf_path()));
-  sim.reset({maze.start(), {0.0, 0.0}}, 0.0, 0.01);
+  const brio::ModelPtr model =
+      brio::make_model(brio::load_maze_by_name("classic"), brio::load_board_mechanism(brio::default_board_urdf_path()));
+  brio::Simulation sim(model);
+  const brio::Vec2 start = model->maze().start();
+  sim.reset({start, {0.0, 0.0}}, 0.0, 0.01);
   sim.run_for(0.2);
-  const double moved = sim.ball().position.x() - maze.start().x();
-  std::printf("brio %s from %s: ball moved %.4f m towards +x\n", brio::version(), brio::data_directory().c_str(),
-              moved);
-  return moved > 0.001 && sim.state().event == brio::Event::none ? 0 : 1;
+  const double moved = sim.ball().position.x() - start.x();
+  brio::LearningTask task(model, brio::TaskConfig{});
+  const brio::TaskState s = task.reset(1);
+  std::printf("brio %s from %s: ball moved %.4f m towards +x; a task on the same model starts at x = %.3f\n",
+              brio::version(), brio::data_directory().c_str(), moved, s[0]);
+  return moved > 0.001 && sim.state().event == brio::Event::none && model.use_count() >= 3 ? 0 : 1;
 }
