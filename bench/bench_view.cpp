@@ -56,8 +56,8 @@ int main() {
       read_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       if (pixels.empty()) return 1;
     }
-    std::printf("%dx%d (%s): draw %.2f ms per frame (%.0f frames/s), read back %.2f ms (medians of 7 x 20 frames)\n",
-                w, h, context.renderer(), median(draw_ms), 1000.0 / median(draw_ms), median(read_ms));
+    std::printf("%dx%d (%s): draw %.2f ms per frame (%.0f frames/s), read back %.2f ms (medians of 7 x 20 frames)\n", w,
+                h, context.renderer(), median(draw_ms), 1000.0 / median(draw_ms), median(read_ms));
   }
   return 0;
 }

@@ -28,30 +28,30 @@ inline int finish(const char* name) {
 
 }  // namespace test
 
-#define CHECK(expr)                                        \
-  do {                                                     \
+#define CHECK(expr)                                       \
+  do {                                                    \
     if (!(expr)) ::test::fail(__FILE__, __LINE__, #expr); \
   } while (0)
 
 // checks |actual - expected| <= tolerance and prints the numbers when it is not
-#define CHECK_NEAR(actual, expected, tolerance)                                                                \
-  do {                                                                                                         \
-    const double a_ = (actual), e_ = (expected), t_ = (tolerance);                                             \
-    if (!(std::abs(a_ - e_) <= t_)) {                                                                          \
-      ::test::fail(__FILE__, __LINE__,                                                                         \
-                   std::string(#actual) + " = " + std::to_string(a_) + ", expected " + std::to_string(e_) + \
-                       " +- " + std::to_string(t_));                                                           \
-    }                                                                                                          \
+#define CHECK_NEAR(actual, expected, tolerance)                                                                      \
+  do {                                                                                                               \
+    const double a_ = (actual), e_ = (expected), t_ = (tolerance);                                                   \
+    if (!(std::abs(a_ - e_) <= t_)) {                                                                                \
+      ::test::fail(__FILE__, __LINE__,                                                                               \
+                   std::string(#actual) + " = " + std::to_string(a_) + ", expected " + std::to_string(e_) + " +- " + \
+                       std::to_string(t_));                                                                          \
+    }                                                                                                                \
   } while (0)
 
 // checks that the statement throws an exception of type E
-#define CHECK_THROWS(E, statement)                                            \
-  do {                                                                        \
-    bool thrown_ = false;                                                     \
-    try {                                                                     \
-      statement;                                                              \
-    } catch (const E&) {                                                      \
-      thrown_ = true;                                                         \
-    }                                                                         \
+#define CHECK_THROWS(E, statement)                                                      \
+  do {                                                                                  \
+    bool thrown_ = false;                                                               \
+    try {                                                                               \
+      statement;                                                                        \
+    } catch (const E&) {                                                                \
+      thrown_ = true;                                                                   \
+    }                                                                                   \
     if (!thrown_) ::test::fail(__FILE__, __LINE__, "expected " #E " from " #statement); \
   } while (0)

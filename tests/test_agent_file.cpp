@@ -136,7 +136,8 @@ void committees_round_trip() {
   CHECK(qcon::format_committee(loaded) == text);
   CHECK(loaded.fallback() == 1);
   CHECK(loaded.regions()[1].priority == 3 && loaded.regions()[1].vertices.size() == 3);
-  for (int i = 0; i < 2; ++i) CHECK(same_state(committee.agents()[static_cast<std::size_t>(i)], loaded.agents()[static_cast<std::size_t>(i)]));
+  for (int i = 0; i < 2; ++i)
+    CHECK(same_state(committee.agents()[static_cast<std::size_t>(i)], loaded.agents()[static_cast<std::size_t>(i)]));
   qcon::Rng states(4);
   bool same = true;
   for (int i = 0; i < 100; ++i) {

@@ -16,8 +16,9 @@ std::string urdf(const std::string& roll_limit, const std::string& pitch_axis = 
 <robot name="b"><link name="base"/><link name="gimbal"/><link name="board"/>
 <joint name="roll" type="revolute"><parent link="base"/><child link="gimbal"/><axis xyz="1 0 0"/>)" +
          roll_limit + R"(</joint>
-<joint name="pitch" type=")" + pitch_type + R"("><parent link="gimbal"/><child link="board"/><axis xyz=")" +
-         pitch_axis + R"("/><limit lower="-0.1" upper="0.1" velocity="0.5" effort="1"/></joint></robot>)";
+<joint name="pitch" type=")" +
+         pitch_type + R"("><parent link="gimbal"/><child link="board"/><axis xyz=")" + pitch_axis +
+         R"("/><limit lower="-0.1" upper="0.1" velocity="0.5" effort="1"/></joint></robot>)";
 }
 
 void shipped_urdf_gives_the_thesis_limits() {
@@ -57,7 +58,7 @@ void expect_urdf_error(const std::string& xml, const std::string& phrase) {
 void bad_urdfs_are_rejected() {
   expect_urdf_error("<robot", "bad.urdf");
   expect_urdf_error("", "bad.urdf");
-  expect_urdf_error(urdf(""), "roll");                                                          // no limit
+  expect_urdf_error(urdf(""), "roll");                                                              // no limit
   expect_urdf_error(urdf(R"(<limit lower="0.1" upper="-0.1" velocity="1" effort="1"/>)"), "roll");  // reversed
   expect_urdf_error(urdf(R"(<limit lower="-0.1" upper="0.1" velocity="0" effort="1"/>)"), "velocity");
   expect_urdf_error(urdf(R"(<limit lower="-0.1" upper="0.1" velocity="1" effort="1"/>)", "0 0 1"), "pitch");
@@ -90,8 +91,8 @@ void servo_and_rotation() {
   CHECK(std::abs(R.determinant() - 1.0) < 1e-12);
   // the angular velocity of the composed rotation: roll rate about x plus pitch rate about the rolled y axis
   const Eigen::Vector3d w = brio::board_angular_velocity(m, 2.0 * deg, 0.3, 0.5);
-  const Eigen::Vector3d w_expected = Eigen::Vector3d(0.3, 0.0, 0.0) +
-                                     0.5 * Eigen::Vector3d(0.0, std::cos(2.0 * deg), std::sin(2.0 * deg));
+  const Eigen::Vector3d w_expected =
+      Eigen::Vector3d(0.3, 0.0, 0.0) + 0.5 * Eigen::Vector3d(0.0, std::cos(2.0 * deg), std::sin(2.0 * deg));
   CHECK((w - w_expected).norm() < 1e-12);
 }
 

@@ -38,8 +38,8 @@ qcon::QconConfig config() {
 void regions_contain_what_they_should() {
   const qcon::Region b = box("b", {0, 1}, {0.0, -1.0}, {1.0, 1.0});
   b.validate(3);
-  CHECK(b.contains(Eigen::Vector3d(0.5, 0.0, 99.0)));   // dimension 2 is not looked at
-  CHECK(b.contains(Eigen::Vector3d(1.0, 1.0, 0.0)));    // edges belong to the box
+  CHECK(b.contains(Eigen::Vector3d(0.5, 0.0, 99.0)));  // dimension 2 is not looked at
+  CHECK(b.contains(Eigen::Vector3d(1.0, 1.0, 0.0)));   // edges belong to the box
   CHECK(!b.contains(Eigen::Vector3d(1.01, 0.0, 0.0)));
   CHECK(!b.contains(Eigen::Vector3d(std::nan(""), 0.0, 0.0)));
   const qcon::Region t = triangle("t", 0);
@@ -52,8 +52,8 @@ void regions_contain_what_they_should() {
   std::reverse(reversed.vertices.begin(), reversed.vertices.end());
   CHECK(reversed.contains(Eigen::Vector3d(0.2, 0.0, 0.2)));
 
-  CHECK_THROWS(qcon::Error, box("x", {0, 5}, {0, 0}, {1, 1}).validate(3));     // dimension outside the state
-  CHECK_THROWS(qcon::Error, box("x", {0}, {1.0}, {0.0}).validate(3));           // lo > hi
+  CHECK_THROWS(qcon::Error, box("x", {0, 5}, {0, 0}, {1, 1}).validate(3));  // dimension outside the state
+  CHECK_THROWS(qcon::Error, box("x", {0}, {1.0}, {0.0}).validate(3));       // lo > hi
   CHECK_THROWS(qcon::Error, box("two words", {0}, {0.0}, {1.0}).validate(3));
   qcon::Region dent = t;
   dent.vertices = {{0, 0}, {2, 0}, {1, 0.2}, {2, 2}, {0, 2}};  // not convex
@@ -70,10 +70,10 @@ void selector_uses_priority_and_fallback() {
   std::vector<qcon::Region> regions{box("wide", {0}, {-1.0}, {1.0}, 0), triangle("corner", 5),
                                     box("far", {0}, {10.0}, {11.0}, 0)};
   qcon::Committee committee(std::move(agents), regions, 0);
-  CHECK(committee.select(Eigen::Vector3d(0.9, 0.0, 0.9)) == 0);   // wide only
-  CHECK(committee.select(Eigen::Vector3d(0.2, 0.0, 0.2)) == 1);   // wide and corner: corner's priority wins
+  CHECK(committee.select(Eigen::Vector3d(0.9, 0.0, 0.9)) == 0);  // wide only
+  CHECK(committee.select(Eigen::Vector3d(0.2, 0.0, 0.2)) == 1);  // wide and corner: corner's priority wins
   CHECK(committee.select(Eigen::Vector3d(10.5, 0.0, 0.0)) == 2);
-  CHECK(committee.select(Eigen::Vector3d(5.0, 0.0, 0.0)) == 0);   // nowhere: the fallback
+  CHECK(committee.select(Eigen::Vector3d(5.0, 0.0, 0.0)) == 0);  // nowhere: the fallback
   // overlapping equal priorities: the lower index wins
   std::vector<qcon::QconAgent> two;
   two.emplace_back(config(), 1);

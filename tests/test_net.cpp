@@ -68,8 +68,8 @@ void gradients_match_finite_differences() {
             w = v;
             return loss(shape, p, x, t, scratch);
           };
-          const double numeric = -(-at(saved + 2 * h) + 8 * at(saved + h) - 8 * at(saved - h) + at(saved - 2 * h)) /
-                                 (12.0 * h);
+          const double numeric =
+              -(-at(saved + 2 * h) + 8 * at(saved + h) - 8 * at(saved - h) + at(saved - 2 * h)) / (12.0 * h);
           w = saved;
           // relative to the gradient's size, or to 1e-3 for smaller gradients, where rounding dominates
           const double scale = std::max({std::abs(numeric), std::abs(analytic), 1e-3});
@@ -77,12 +77,14 @@ void gradients_match_finite_differences() {
           worst = std::max(worst, err);
           ++checked;
           if (!(err < 1e-6)) {
-            test::fail(__FILE__, __LINE__, "gradient mismatch: numeric " + std::to_string(numeric) + ", backprop " +
-                                               std::to_string(analytic));
+            test::fail(
+                __FILE__, __LINE__,
+                "gradient mismatch: numeric " + std::to_string(numeric) + ", backprop " + std::to_string(analytic));
           }
         };
         for (std::size_t l = 0; l < p.weights.size(); ++l) {
-          for (Eigen::Index i = 0; i < p.weights[l].size(); ++i) check(p.weights[l].data()[i], direction.weights[l].data()[i]);
+          for (Eigen::Index i = 0; i < p.weights[l].size(); ++i)
+            check(p.weights[l].data()[i], direction.weights[l].data()[i]);
           for (Eigen::Index i = 0; i < p.biases[l].size(); ++i) check(p.biases[l][i], direction.biases[l][i]);
         }
       }
@@ -132,7 +134,8 @@ void activations_are_the_formulas() {
   }
   // a NaN reaching a unit stays a NaN (a diverged net is never hidden behind finite outputs)
   x << std::nan("");
-  CHECK(std::isnan(qcon::forward(shape, p, x, pair_scratch)[0]) && std::isnan(qcon::forward(shape, p, x, pair_scratch)[1]));
+  CHECK(std::isnan(qcon::forward(shape, p, x, pair_scratch)[0]) &&
+        std::isnan(qcon::forward(shape, p, x, pair_scratch)[1]));
   std::printf("activations: largest difference from the std::exp formulas over [-1500, 1500]: %.2g\n", worst);
   CHECK(worst <= 2.0 * std::numeric_limits<double>::epsilon());  // two units in the last place of 1
 }

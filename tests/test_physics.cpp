@@ -136,8 +136,7 @@ void holes_catch_slow_balls_only() {
   for (double v : {1.25 * crosses_above, 2.0 * crosses_above}) {
     brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, 0.0), {v, 0.0}});
-    while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {
-    }
+    while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {}
     std::printf("holes: %.3f m/s on the centre line -> %s, x = %.4f\n", v, brio::to_string(sim.state().event),
                 sim.ball().position.x());
     CHECK(sim.state().event == brio::Event::none);
@@ -156,8 +155,7 @@ void holes_catch_slow_balls_only() {
   {
     brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, offset), {v_skim, 0.0}});
-    while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {
-    }
+    while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {}
     std::printf("holes: skimming at %.2f m/s -> %s\n", v_skim, brio::to_string(sim.state().event));
     CHECK(sim.state().event == brio::Event::none);
   }
@@ -242,9 +240,10 @@ void energy_never_grows() {
     deepest = std::max(deepest, r - sim.ball().position.z());
   }
   const double allowed = m * g * std::max(0.0, deepest - physics.surface_layer);
-  std::printf("energy: %.3g J at the start, %.3g J after %.0f s; largest rise over the running minimum %.3g J, "
-              "deepest floor penetration %.3g m (allowed rise %.3g J)\n",
-              initial, sim.ball_energy(), sim.state().time, worst_rise, deepest, allowed);
+  std::printf(
+      "energy: %.3g J at the start, %.3g J after %.0f s; largest rise over the running minimum %.3g J, "
+      "deepest floor penetration %.3g m (allowed rise %.3g J)\n",
+      initial, sim.ball_energy(), sim.state().time, worst_rise, deepest, allowed);
   CHECK(sim.state().event == brio::Event::none);
   CHECK(sim.state().time > 99.9);
   CHECK(deepest < 1e-4);  // the contacts hold the ball within a tenth of a millimetre of the surface
@@ -260,11 +259,21 @@ std::uint64_t hash_state(const brio::SimState& s) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
   };
   const double values[] = {s.time,
-                           s.ball_position.x(), s.ball_position.y(), s.ball_position.z(),
-                           s.ball_orientation.w(), s.ball_orientation.x(), s.ball_orientation.y(),
-                           s.ball_orientation.z(), s.ball_velocity.x(), s.ball_velocity.y(), s.ball_velocity.z(),
-                           s.ball_angular_velocity.x(), s.ball_angular_velocity.y(), s.ball_angular_velocity.z(),
-                           s.roll, s.pitch};
+                           s.ball_position.x(),
+                           s.ball_position.y(),
+                           s.ball_position.z(),
+                           s.ball_orientation.w(),
+                           s.ball_orientation.x(),
+                           s.ball_orientation.y(),
+                           s.ball_orientation.z(),
+                           s.ball_velocity.x(),
+                           s.ball_velocity.y(),
+                           s.ball_velocity.z(),
+                           s.ball_angular_velocity.x(),
+                           s.ball_angular_velocity.y(),
+                           s.ball_angular_velocity.z(),
+                           s.roll,
+                           s.pitch};
   mix(values, sizeof values);
   mix(&s.steps, sizeof s.steps);
   return h;
@@ -347,7 +356,7 @@ void servo_is_rate_limited() {
   const brio::Maze maze(open_board());
   const brio::BoardMechanism mech;
   brio::Simulation sim(maze, mech, physics);
-  sim.command(10.0 * deg, -3.0 * deg);  // beyond the limit: clamped to +3 deg
+  sim.command(10.0 * deg, -3.0 * deg);                                    // beyond the limit: clamped to +3 deg
   const double expected_time = mech.roll.upper / mech.roll.max_velocity;  // 3 deg at 60 deg/s = 0.05 s
   double reached = -1.0;
   for (int i = 0, n = steps_for(0.2); i < n; ++i) {

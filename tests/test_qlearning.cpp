@@ -102,8 +102,8 @@ void boltzmann_frequencies() {
   const int draws = 100000;
   for (int k = 0; k < draws; ++k) counts[qcon::select_boltzmann(q, T, rng)] += 1.0;
   const Eigen::Vector4d f = counts / draws;
-  std::printf("boltzmann: p = [%.4f %.4f %.4f %.4f], frequencies over 100k = [%.4f %.4f %.4f %.4f]\n", p[0], p[1],
-              p[2], p[3], f[0], f[1], f[2], f[3]);
+  std::printf("boltzmann: p = [%.4f %.4f %.4f %.4f], frequencies over 100k = [%.4f %.4f %.4f %.4f]\n", p[0], p[1], p[2],
+              p[3], f[0], f[1], f[2], f[3]);
   for (int i = 0; i < 4; ++i) CHECK(std::abs(f[i] - p[i]) <= 0.01 * p[i] + 1e-3);
 
   // tiny temperatures and huge values neither overflow nor divide by zero: the greedy action gets everything
@@ -165,9 +165,10 @@ void qcon_learns_a_continuous_task() {
     qcon::train(env, agent, t);
     qcon::Rng after_rng(99);
     const double trained = goal_fraction(qcon::evaluate(env, agent, 100, 50, after_rng));
-    std::printf("plane task, seed %llu: greedy reaches the goal from %.0f %% of 100 starts untrained, %.0f %% after "
-                "20000 trials\n",
-                static_cast<unsigned long long>(seed), 100 * untrained, 100 * trained);
+    std::printf(
+        "plane task, seed %llu: greedy reaches the goal from %.0f %% of 100 starts untrained, %.0f %% after "
+        "20000 trials\n",
+        static_cast<unsigned long long>(seed), 100 * untrained, 100 * trained);
     CHECK(trained >= 0.8);
   }
 }

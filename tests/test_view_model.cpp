@@ -81,7 +81,8 @@ void editor_session(const std::filesystem::path& expected, const std::filesystem
   e.save(out);
   CHECK(!e.modified());
   const std::string written = slurp(out);
-  if (written != slurp(expected)) test::fail(__FILE__, __LINE__, "saved maze differs from the expected file:\n" + written);
+  if (written != slurp(expected))
+    test::fail(__FILE__, __LINE__, "saved maze differs from the expected file:\n" + written);
   // and brio's own reader accepts it
   CHECK(brio::load_maze(out).def() == e.maze());
 }

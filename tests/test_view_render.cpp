@@ -53,7 +53,6 @@ brio::Vec2 open_floor(const brio::Maze& corridor) {
 bool is_wood(const Rgb& c) { return c.r - c.b > 50.0 && c.r > 120.0; }
 bool is_steel(const Rgb& c) { return std::abs(c.r - c.b) < 30.0 && c.luma() > 90.0; }
 
-
 // one frame of maze at the given tilt with the ball at ball (board frame), seen by camera
 brio::view::RgbImage render(brio::view::OffscreenContext& context, brio::view::GlRenderer& renderer,
                             const brio::view::OrbitCamera& camera, const brio::view::ViewState& v) {
@@ -106,20 +105,23 @@ int main() {
     const Eigen::Vector3d ball_px = pixel_of(camera, board, v.ball + Eigen::Vector3d(0, 0, r * 0.5), w, h);
     const Rgb ball = patch(image, ball_px.x(), ball_px.y());
     if (!is_steel(ball)) {
-      test::fail(__FILE__, __LINE__, "no ball at its projected pixel (" + std::to_string(ball.r) + ", " +
-                                         std::to_string(ball.g) + ", " + std::to_string(ball.b) + ")");
+      test::fail(__FILE__, __LINE__,
+                 "no ball at its projected pixel (" + std::to_string(ball.r) + ", " + std::to_string(ball.g) + ", " +
+                     std::to_string(ball.b) + ")");
     }
     // and just beside it, along the corridor either way, the floor is wood
     for (const double side : {1.8 * r, -1.8 * r}) {
       const Eigen::Vector3d px = pixel_of(camera, board, {v.ball.x() + side, v.ball.y(), 0.0}, w, h);
       const Rgb c = patch(image, px.x(), px.y());
       if (!is_wood(c)) {
-        test::fail(__FILE__, __LINE__, "no floor beside the ball (" + std::to_string(c.r) + ", " +
-                                           std::to_string(c.g) + ", " + std::to_string(c.b) + ")");
+        test::fail(__FILE__, __LINE__,
+                   "no floor beside the ball (" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " +
+                       std::to_string(c.b) + ")");
       }
     }
     CHECK(luma_spread(image) > 20.0);
-    if (tilt_deg > 0.0) brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_ball.png", image);
+    if (tilt_deg > 0.0)
+      brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_ball.png", image);
   }
 
   // the ball moved along the corridor: its old place shows floor, its new place steel
@@ -157,12 +159,13 @@ int main() {
       lit_floor += (!free || patch(top, rim.x(), rim.y()).luma() > 100.0) ? 1 : 0;
     }
     if (dark != static_cast<int>(classic.holes().size())) {
-      test::fail(__FILE__, __LINE__, std::to_string(dark) + " of " + std::to_string(classic.holes().size()) +
-                                         " hole centres are dark");
+      test::fail(__FILE__, __LINE__,
+                 std::to_string(dark) + " of " + std::to_string(classic.holes().size()) + " hole centres are dark");
     }
     CHECK(lit_floor >= static_cast<int>(classic.holes().size()) - 4);
     CHECK(luma_spread(top) > 20.0);
-    if (tilt_deg == 0.0) brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_holes.png", top);
+    if (tilt_deg == 0.0)
+      brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_holes.png", top);
   }
   return test::finish("test_view_render");
 }

@@ -73,8 +73,9 @@ HudInfo AgentEpisode::hud() const {
   const Maze& maze = task.model()->maze();
   const SimState& s = task.simulation().state();
   h.lines.push_back("agent on " + maze.name() +
-                    (task.config().area >= 0 ? ", area " + maze.areas()[static_cast<std::size_t>(task.config().area)].name
-                                             : std::string()));
+                    (task.config().area >= 0
+                         ? ", area " + maze.areas()[static_cast<std::size_t>(task.config().area)].name
+                         : std::string()));
   h.lines.push_back("episode " + std::to_string(play_->episode()) + "   action " + std::to_string(play_->actions()) +
                     " / " + std::to_string(play_->max_actions()));
   h.lines.push_back(format("time %6.2f s", s.time));
@@ -100,9 +101,9 @@ TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filenam
   int number = 0;
   std::vector<std::string> header;
   auto fail = [&](int col, const std::string& what) {
-    throw brio::ParseError(file.string() + ":" + std::to_string(number) + ":" + std::to_string(col) +
-                               ": error: " + what,
-                           file.string(), number, col);
+    throw brio::ParseError(
+        file.string() + ":" + std::to_string(number) + ":" + std::to_string(col) + ": error: " + what, file.string(),
+        number, col);
   };
   int c_time = -1, c_x = -1, c_y = -1, c_z = -1, c_roll = -1, c_pitch = -1, c_event = -1;
   while (std::getline(in, line)) {
@@ -127,17 +128,23 @@ TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filenam
       }
       continue;
     }
-    if (cells.size() < header.size()) fail(static_cast<int>(line.size()), "expected " +
-                                               std::to_string(header.size()) + " columns, got " +
-                                               std::to_string(cells.size()));
+    if (cells.size() < header.size())
+      fail(static_cast<int>(line.size()),
+           "expected " + std::to_string(header.size()) + " columns, got " + std::to_string(cells.size()));
     auto number_at = [&](int col) {
       const std::string& t = cells[static_cast<std::size_t>(col)];
       const std::optional<double> v = brio::app::parse_finite(t);
-      if (!v) fail(col + 1, "column '" + header[static_cast<std::size_t>(col)] + "': '" + t + "' is not a finite number");
+      if (!v)
+        fail(col + 1, "column '" + header[static_cast<std::size_t>(col)] + "': '" + t + "' is not a finite number");
       return *v;
     };
-    Row r{number_at(c_time), number_at(c_x), number_at(c_y), number_at(c_z), number_at(c_roll) / deg,
-          number_at(c_pitch) / deg, c_event >= 0 ? cells[static_cast<std::size_t>(c_event)] : std::string()};
+    Row r{number_at(c_time),
+          number_at(c_x),
+          number_at(c_y),
+          number_at(c_z),
+          number_at(c_roll) / deg,
+          number_at(c_pitch) / deg,
+          c_event >= 0 ? cells[static_cast<std::size_t>(c_event)] : std::string()};
     if (!rows_.empty() && r.time < rows_.back().time) fail(c_time + 1, "time goes backwards");
     rows_.push_back(std::move(r));
   }
@@ -172,9 +179,7 @@ HudInfo TraceReplay::hud_at(double t) const {
   return h;
 }
 
-HumanGame::HumanGame(ModelPtr model) : sim_(std::move(model)), progress_(sim_.maze().path()) {
-  restart();
-}
+HumanGame::HumanGame(ModelPtr model) : sim_(std::move(model)), progress_(sim_.maze().path()) { restart(); }
 
 void HumanGame::restart() {
   sim_.reset(BallStart{sim_.maze().start(), {0.0, 0.0}}, 0.0, 0.0);

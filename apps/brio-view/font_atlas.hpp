@@ -18,11 +18,11 @@ struct Glyph {
 
 // the atlas for characters 32..126 at one pixel size
 struct FontAtlas {
-  int width = 0, height = 0;        // atlas size (px)
-  std::vector<std::uint8_t> pixels; // coverage, row by row from the top
+  int width = 0, height = 0;         // atlas size (px)
+  std::vector<std::uint8_t> pixels;  // coverage, row by row from the top
   std::array<Glyph, 95> glyphs{};
-  int line_height = 0;              // px between baselines
-  int ascent = 0;                   // px from the top of a line to its baseline
+  int line_height = 0;  // px between baselines
+  int ascent = 0;       // px from the top of a line to its baseline
 
   // glyph for c, or for '?' outside 32..126
   const Glyph& glyph(char c) const;

@@ -188,8 +188,8 @@ struct GlRenderer::Impl {
   GLuint lit = 0, overlay = 0;
   GLuint holes_texture = 0, font_texture = 0;
   GLuint overlay_vao = 0, overlay_vbo = 0;
-  double texel = 1.0;                  // hole distance grid pitch (m)
-  int grid_x = 1, grid_y = 1;          // its size (texels)
+  double texel = 1.0;          // hole distance grid pitch (m)
+  int grid_x = 1, grid_y = 1;  // its size (texels)
   GpuMesh floor, solid, slab, holes, markings, base, ball;
   std::vector<GpuMesh> area_fills, area_outlines;
   GpuMesh grid;
@@ -266,8 +266,9 @@ struct GlRenderer::Impl {
     const int bar_rows = hud.q_values ? 4 : 0;
     if (!hud.lines.empty() || bar_rows > 0) {
       const float panel_w = std::max(static_cast<float>(widest) * scale, 260.0f * scale) + 2 * pad;
-      const float panel_h = (static_cast<float>(hud.lines.size()) + (bar_rows > 0 ? 1.3f + static_cast<float>(bar_rows) : 0.0f)) * line +
-                            2 * pad;
+      const float panel_h =
+          (static_cast<float>(hud.lines.size()) + (bar_rows > 0 ? 1.3f + static_cast<float>(bar_rows) : 0.0f)) * line +
+          2 * pad;
       std::vector<float> q;
       push_quad(q, pad, pad, pad + panel_w, pad + panel_h);
       overlay_quads(q, {0.02f, 0.03f, 0.05f, 0.62f}, false);
@@ -289,15 +290,17 @@ struct GlRenderer::Impl {
           const bool chosen = k == hud.chosen_action;
           char label[64];
           std::snprintf(label, sizeof label, "%s %+8.4f", names[k], qv[static_cast<std::size_t>(k)]);
-          text(label, 2 * pad, y, scale, chosen ? std::array<float, 4>{1.0f, 0.85f, 0.2f, 1.0f}
-                                                : std::array<float, 4>{0.9f, 0.9f, 0.9f, 1.0f});
+          text(label, 2 * pad, y, scale,
+               chosen ? std::array<float, 4>{1.0f, 0.85f, 0.2f, 1.0f} : std::array<float, 4>{0.9f, 0.9f, 0.9f, 1.0f});
           const float bx = 2 * pad + static_cast<float>(font.text_width(label) + 12) * scale;
           const float bw = panel_w - (bx - pad) - pad;
           const float frac = static_cast<float>(0.08 + 0.92 * (qv[static_cast<std::size_t>(k)] - lo) / span);
           std::vector<float> bar;
           push_quad(bar, bx, y - line * 0.62f, bx + bw * frac, y + line * 0.08f);
-          overlay_quads(bar, chosen ? std::array<float, 4>{1.0f, 0.78f, 0.15f, 0.95f}
-                                    : std::array<float, 4>{0.45f, 0.6f, 0.85f, 0.85f}, false);
+          overlay_quads(bar,
+                        chosen ? std::array<float, 4>{1.0f, 0.78f, 0.15f, 0.95f}
+                               : std::array<float, 4>{0.45f, 0.6f, 0.85f, 0.85f},
+                        false);
         }
       }
     }
@@ -497,8 +500,8 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
     const std::array<float, 4> fill = active ? palette::active_area : palette::area;
     m.tint(&fill);
     m.area_fills[k].draw();
-    const std::array<float, 4> edge = active ? std::array<float, 4>{1.0f, 0.8f, 0.1f, 0.95f}
-                                             : std::array<float, 4>{0.25f, 0.45f, 0.95f, 0.55f};
+    const std::array<float, 4> edge =
+        active ? std::array<float, 4>{1.0f, 0.8f, 0.1f, 0.95f} : std::array<float, 4>{0.25f, 0.45f, 0.95f, 0.55f};
     m.tint(&edge);
     m.area_outlines[k].draw();
   }
@@ -519,8 +522,10 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
     if (state.grid != m.grid_pitch) {
       Mesh lines;
       const double fx = m.maze.field.x(), fy = m.maze.field.y();
-      for (double x = 0.0; x <= fx + 1e-9; x += state.grid) lines.add_polyline({{x, 0.0}, {x, fy}}, 0.0003, 0.0003, {1, 1, 1, 1});
-      for (double y = 0.0; y <= fy + 1e-9; y += state.grid) lines.add_polyline({{0.0, y}, {fx, y}}, 0.0003, 0.0003, {1, 1, 1, 1});
+      for (double x = 0.0; x <= fx + 1e-9; x += state.grid)
+        lines.add_polyline({{x, 0.0}, {x, fy}}, 0.0003, 0.0003, {1, 1, 1, 1});
+      for (double y = 0.0; y <= fy + 1e-9; y += state.grid)
+        lines.add_polyline({{0.0, y}, {fx, y}}, 0.0003, 0.0003, {1, 1, 1, 1});
       m.grid.upload(lines);
       m.grid_pitch = state.grid;
     }

@@ -119,7 +119,9 @@ EditResult MazeEditor::remove(const Pick& what) {
     case Pick::Kind::wall: changed.walls.erase(changed.walls.begin() + static_cast<std::ptrdiff_t>(what.index)); break;
     case Pick::Kind::hole: changed.holes.erase(changed.holes.begin() + static_cast<std::ptrdiff_t>(what.index)); break;
     case Pick::Kind::goal: changed.goal.reset(); break;
-    case Pick::Kind::waypoint: changed.path.erase(changed.path.begin() + static_cast<std::ptrdiff_t>(what.index)); break;
+    case Pick::Kind::waypoint:
+      changed.path.erase(changed.path.begin() + static_cast<std::ptrdiff_t>(what.index));
+      break;
     case Pick::Kind::area: changed.areas.erase(changed.areas.begin() + static_cast<std::ptrdiff_t>(what.index)); break;
     case Pick::Kind::start: return "the start cannot be deleted, only moved";
     case Pick::Kind::none: return "nothing is selected";
@@ -178,7 +180,8 @@ Pick MazeEditor::pick(const Vec2& p, double tolerance) const {
   if (maze_.goal) consider(Pick::Kind::goal, 0, (maze_.goal->centre - p).norm());
   for (std::size_t k = 0; k < maze_.path.size(); ++k) consider(Pick::Kind::waypoint, k, (maze_.path[k] - p).norm());
   if (best.kind != Pick::Kind::none) return best;
-  for (std::size_t k = 0; k < maze_.walls.size(); ++k) consider(Pick::Kind::wall, k, distance_to_wall(maze_.walls[k], p));
+  for (std::size_t k = 0; k < maze_.walls.size(); ++k)
+    consider(Pick::Kind::wall, k, distance_to_wall(maze_.walls[k], p));
   if (best.kind != Pick::Kind::none) return best;
   for (std::size_t k = 0; k < maze_.areas.size(); ++k) {
     const Area& a = maze_.areas[k];

@@ -18,9 +18,7 @@
 namespace brio::view {
 namespace {
 
-RgbImage grab(OffscreenContext& context) {
-  return {context.width(), context.height(), context.read_rgb()};
-}
+RgbImage grab(OffscreenContext& context) { return {context.width(), context.height(), context.read_rgb()}; }
 
 bool on_terminal() { return isatty(2) != 0 && std::getenv("CI") == nullptr; }
 

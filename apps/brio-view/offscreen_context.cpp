@@ -24,8 +24,8 @@ namespace {
 
 OffscreenContext::OffscreenContext(int width, int height) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 8192 || height > 8192) {
-    throw std::runtime_error("offscreen rendering: image size " + std::to_string(width) + "x" +
-                             std::to_string(height) + " is outside 1..8192");
+    throw std::runtime_error("offscreen rendering: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is outside 1..8192");
   }
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -42,11 +42,11 @@ OffscreenContext::OffscreenContext(int width, int height) : width_(width), heigh
   EGLConfig config = nullptr;
   EGLint configs = 0;
   if (eglChooseConfig(display, config_attributes, &config, 1, &configs) == EGL_FALSE) configs = 0;
-  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                       EGL_NONE};
-  EGLContext context = eglCreateContext(display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
-                                        context_attributes);
+  const EGLint context_attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  EGLContext context =
+      eglCreateContext(display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
   if (context == EGL_NO_CONTEXT) fail("creating an OpenGL 3.3 core context");
   context_ = context;
   if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) == EGL_FALSE) fail("eglMakeCurrent");

@@ -25,7 +25,7 @@ private:
   std::vector<Vec2> points_;
   std::vector<double> along_;  // arc length at each waypoint (m)
   double length_ = 0.0;
-  double current_ = 0.0;       // arc length of the ball's nearest point now (m)
+  double current_ = 0.0;  // arc length of the ball's nearest point now (m)
   double best_ = 0.0;
 };
 

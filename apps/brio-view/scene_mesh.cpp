@@ -52,7 +52,8 @@ void Mesh::add_prism(const std::vector<Vec2>& footprint, double z0, double z1, c
 void Mesh::add_polygon(const std::vector<Vec2>& outline, double z, const std::array<float, 4>& colour) {
   const std::uint32_t first = static_cast<std::uint32_t>(vertices.size());
   for (const Vec2& p : outline) add_vertex(*this, at(p, z), {0.0, 0.0, 1.0}, colour);
-  for (std::uint32_t k = 1; k + 1 < outline.size(); ++k) indices.insert(indices.end(), {first, first + k, first + k + 1});
+  for (std::uint32_t k = 1; k + 1 < outline.size(); ++k)
+    indices.insert(indices.end(), {first, first + k, first + k + 1});
 }
 
 void Mesh::add_tube_inside(const Vec2& centre, double radius, double z0, double z1, int segments,

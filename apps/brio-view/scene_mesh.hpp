@@ -63,11 +63,11 @@ inline constexpr double base_depth = 0.035;
 
 // the parts of a board, each drawn its own way
 struct BoardMeshes {
-  Mesh floor;     // the floor's top face; holes are cut out per pixel
-  Mesh solid;     // frame and walls: lit, cast shadows
-  Mesh slab;      // the board's sides and its underside (holes cut out per pixel)
-  Mesh holes;     // the insides of the holes
-  Mesh markings;  // path, start and goal, just above the floor
+  Mesh floor;                       // the floor's top face; holes are cut out per pixel
+  Mesh solid;                       // frame and walls: lit, cast shadows
+  Mesh slab;                        // the board's sides and its underside (holes cut out per pixel)
+  Mesh holes;                       // the insides of the holes
+  Mesh markings;                    // path, start and goal, just above the floor
   std::vector<Mesh> area_fills;     // one translucent rectangle per area (white: the renderer tints it)
   std::vector<Mesh> area_outlines;  // one outline and subgoal ring per area (white)
 };

@@ -25,8 +25,9 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   if (ext == ".mp4") {
     codec = "-c:v libx264 -pix_fmt yuv420p -crf 23 -movflags +faststart";
   } else if (ext == ".gif") {
-    codec = "-vf 'split[a][b];[a]palettegen=max_colors=64:stats_mode=diff[p];[b][p]paletteuse=dither=none:"
-            "diff_mode=rectangle'";
+    codec =
+        "-vf 'split[a][b];[a]palettegen=max_colors=64:stats_mode=diff[p];[b][p]paletteuse=dither=none:"
+        "diff_mode=rectangle'";
   } else {
     throw std::runtime_error(path.string() + ": --video needs a .mp4 or .gif file name");
   }
@@ -37,8 +38,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   temporary_ += ".part" + ext;
   char size[64];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
-  const std::string command = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::string(size) +
-                              " -r " + std::to_string(fps) + " -i - " + codec + " " + quoted(temporary_.string());
+  const std::string command = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::string(size) + " -r " +
+                              std::to_string(fps) + " -i - " + codec + " " + quoted(temporary_.string());
   pipe_ = popen(command.c_str(), "w");
   if (pipe_ == nullptr) throw std::runtime_error("could not start ffmpeg");
 }

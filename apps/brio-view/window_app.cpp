@@ -67,7 +67,7 @@ struct App {
   double press_roll = 0, press_pitch = 0;
   bool paused = false;
   double speed = 1.0;
-  double clock = 0.0;                 // playback time of an agent or trace (s)
+  double clock = 0.0;  // playback time of an agent or trace (s)
   long long frames = 0;
   std::vector<std::string> events;
 
@@ -78,8 +78,8 @@ struct App {
   std::optional<MazeEditor> editor;
   Tool tool = Tool::wall;
   Pick selected;
-  std::optional<Vec2> drag_from;      // editor: where a drag began (m, board frame)
-  std::string message;                // editor: the last edit's outcome
+  std::optional<Vec2> drag_from;  // editor: where a drag began (m, board frame)
+  std::string message;            // editor: the last edit's outcome
   int last_episode = -1;
 
   App(const ViewSession& s, const ViewOptions& o) : session(s), options(o) {}
@@ -212,7 +212,8 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
       a.renderer->set_maze(a.editor->maze());
     }
     if (ctrl && key == GLFW_KEY_S) {
-      const std::filesystem::path target = a.options.save_as.empty() ? a.session.maze_file : std::filesystem::path(a.options.save_as);
+      const std::filesystem::path target =
+          a.options.save_as.empty() ? a.session.maze_file : std::filesystem::path(a.options.save_as);
       try {
         a.editor->save(target);
         a.message = "saved " + target.string();
@@ -232,8 +233,8 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   App& a = *app_of(w);
   glfwGetCursorPos(w, &a.cursor_x, &a.cursor_y);
   const bool press = action == GLFW_PRESS;
-  if (button == GLFW_MOUSE_BUTTON_RIGHT || (button == GLFW_MOUSE_BUTTON_LEFT && a.mode != Mode::play &&
-                                            a.mode != Mode::edit)) {
+  if (button == GLFW_MOUSE_BUTTON_RIGHT ||
+      (button == GLFW_MOUSE_BUTTON_LEFT && a.mode != Mode::play && a.mode != Mode::edit)) {
     a.orbiting = press;
   } else if (button == GLFW_MOUSE_BUTTON_LEFT && a.mode == Mode::play) {
     a.tilting = press;
@@ -304,8 +305,8 @@ void write_report(const App& a, const std::string& path) {
     json += b;
   }
   if (a.editor) {
-    json += "  \"walls\": " + std::to_string(a.editor->maze().walls.size()) + ",\n  \"holes\": " +
-            std::to_string(a.editor->maze().holes.size()) + ",\n";
+    json += "  \"walls\": " + std::to_string(a.editor->maze().walls.size()) +
+            ",\n  \"holes\": " + std::to_string(a.editor->maze().holes.size()) + ",\n";
   }
   json += "  \"events\": [";
   for (std::size_t k = 0; k < a.events.size(); ++k) {
@@ -321,8 +322,8 @@ void write_report(const App& a, const std::string& path) {
 
 int run_window(const ViewSession& session, const ViewOptions& options) {
   App a(session, options);
-  a.mode = options.play ? Mode::play
-           : options.edit ? Mode::edit
+  a.mode = options.play             ? Mode::play
+           : options.edit           ? Mode::edit
            : !options.agent.empty() ? Mode::agent
            : !options.trace.empty() ? Mode::trace
                                     : Mode::look;
@@ -385,7 +386,7 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
       glfwPollEvents();
       const double now = glfwGetTime();
       const double real_dt = std::min(now - last, 0.5);  // knobs turn in real time
-      const double dt = std::min(real_dt, 0.1);           // the physics catches up at most 0.1 s per frame
+      const double dt = std::min(real_dt, 0.1);          // the physics catches up at most 0.1 s per frame
       last = now;
       if (options.quit_after > 0.0 && now - started >= options.quit_after) break;
       int ww = 1, wh = 1;

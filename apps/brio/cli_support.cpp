@@ -18,15 +18,15 @@ Progress::Progress(std::string label, bool enabled) : label_(std::move(label)), 
 
 void Progress::update(double fraction) {
   if (!enabled_) return;
-  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                       std::chrono::steady_clock::now().time_since_epoch())
-                       .count();
+  const auto now =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count();
   if (now - last_draw_ms_ < 100) return;
   last_draw_ms_ = now;
   constexpr int width = 30;
   const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
-  std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################",
-               width - filled, "", static_cast<int>(fraction * 100.0));
+  std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################", width - filled,
+               "", static_cast<int>(fraction * 100.0));
   std::fflush(stderr);
 }
 

@@ -21,9 +21,9 @@ using app::parse_finite;
 using app::parse_pair;
 using app::read_text_file;
 using app::require_output_folders;
-using app::write_file_atomically;
 using app::split;
 using app::UsageError;
+using app::write_file_atomically;
 
 // true when progress may be drawn: stderr is a terminal, not in CI, not --json
 bool show_progress(bool json);

@@ -42,8 +42,8 @@ int run(const EvalOptions& o) {
   require_output_folders({o.log});
   const bool area_task = a.spec.task.area >= 0;
   learning::GreedyPlay play(a.model, a.spec, std::move(a.agent));
-  std::map<std::string, int> outcomes{{"lasted", 0}, {"hole", 0}, {"subgoal", 0}, {"left_area", 0}, {"timeout", 0},
-                                      {"left_board", 0}, {"unstable", 0}};
+  std::map<std::string, int> outcomes{{"lasted", 0},  {"hole", 0},       {"subgoal", 0}, {"left_area", 0},
+                                      {"timeout", 0}, {"left_board", 0}, {"unstable", 0}};
   std::string log = learning::play_log_header();
   nlohmann::json plays = nlohmann::json::array();
   int successes = 0;
@@ -86,8 +86,7 @@ int run(const EvalOptions& o) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("%s on %s%s, seed %llu: %d of %d greedy plays succeeded (%s), %.1f %%\n", o.agent.c_str(),
-                a.model->maze().name().c_str(),
-                area_task ? (", area " + std::to_string(a.spec.task.area)).c_str() : "",
+                a.model->maze().name().c_str(), area_task ? (", area " + std::to_string(a.spec.task.area)).c_str() : "",
                 static_cast<unsigned long long>(a.spec.seed), successes, o.starts,
                 area_task ? "reached the subgoal" : "lasted the trial", 100.0 * rate);
     for (const auto& [name, n] : outcomes) {
@@ -107,8 +106,9 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   c->add_option("--maze", o.maze, "play on this maze instead of the recorded one (the hash check then only warns)");
   c->add_option("--area", o.area, "play this area instead of the recorded one");
   c->add_option("--starts", o.starts, "greedy plays, from the evaluation's starts in order (default 50)");
-  c->add_option("--seed", o.seed, "seed of the starts (default: the agent's training seed, so the first plays are "
-                                  "those of its training evaluations)");
+  c->add_option("--seed", o.seed,
+                "seed of the starts (default: the agent's training seed, so the first plays are "
+                "those of its training evaluations)");
   c->add_option("--steps", o.steps, "actions per play before it is cut off (default: the recorded, 600)");
   c->add_option("--set", o.settings, "NAME=VALUE to override a recorded setting (repeatable)");
   c->add_option("--urdf", o.urdf, "board mechanism URDF instead of the recorded mechanism");

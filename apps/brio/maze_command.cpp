@@ -36,8 +36,8 @@ nlohmann::json describe(const Maze& maze, const std::string& file) {
   j["path_length_m"] = path_length(maze);
   nlohmann::json areas = nlohmann::json::array();
   for (const auto& a : maze.areas()) {
-    areas.push_back({{"name", a.name}, {"min_m", point(a.min)}, {"max_m", point(a.max)},
-                     {"subgoal_m", point(a.subgoal)}});
+    areas.push_back(
+        {{"name", a.name}, {"min_m", point(a.min)}, {"max_m", point(a.max)}, {"subgoal_m", point(a.subgoal)}});
   }
   j["areas"] = areas;
   return j;
@@ -51,8 +51,7 @@ void add_maze_commands(CLI::App& app, int& exit_code) {
 
   static std::string check_target;
   auto* check = maze->add_subcommand("check", "Validate a maze file or built-in maze; exit 2 on any problem");
-  check->add_option("maze", check_target, "maze file or built-in name (classic, medium, easy, two-holes)")
-      ->required();
+  check->add_option("maze", check_target, "maze file or built-in name (classic, medium, easy, two-holes)")->required();
   check->callback([&exit_code] {
     const auto path = resolve_maze_path(check_target);
     const Maze m = load_maze(path);

@@ -56,7 +56,8 @@ int run(const SimOptions& o) {
   }
   const auto maze_path = resolve_maze_path(o.maze);
   const Maze maze = load_maze(maze_path);
-  const BoardMechanism mechanism = load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  const BoardMechanism mechanism =
+      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   const auto tilt = parse_pair(o.tilt, "--tilt");
   check_tilt(mechanism.roll, tilt[0]);
   check_tilt(mechanism.pitch, tilt[1]);

@@ -22,8 +22,11 @@ qcon::QconAgent checked(qcon::QconAgent agent) {
 }  // namespace
 
 GreedyPlay::GreedyPlay(ModelPtr model, const RunSpec& spec, qcon::QconAgent agent)
-    : spec_(spec), env_(std::move(model), evaluation_task(spec)), agent_(checked(std::move(agent))),
-      starts_(evaluation_seed(spec.seed)), episode_(env_, spec.max_steps) {
+    : spec_(spec),
+      env_(std::move(model), evaluation_task(spec)),
+      agent_(checked(std::move(agent))),
+      starts_(evaluation_seed(spec.seed)),
+      episode_(env_, spec.max_steps) {
   begin();
 }
 

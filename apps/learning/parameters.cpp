@@ -60,90 +60,78 @@ std::optional<int> off_or_count(const std::string& name, const std::string& text
 
 std::vector<Parameter> make_table() {
   std::vector<Parameter> t;
-  t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.2, thesis Table 4.3)",
-               "0.5",
+  t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.2, thesis Table 4.3)", "0.5",
                [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
-  t.push_back({"hidden", "COUNT", "units", "hidden units of each action's net (default 10)",
-               "4",
+  t.push_back({"hidden", "COUNT", "units", "hidden units of each action's net (default 10)", "4",
                [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; }});
-  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.8)",
-               "0.9",
+  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.8)", "0.9",
                [](RunSpec& s, const std::string& v) { s.agent.discount = number("gamma", v); }});
   t.push_back({"schedule", "linear:START:END:STEP | exponential:START:END:FACTOR | constant:T", "-",
                "temperature per trial (default exponential:1:0.1:0.91; the thesis's floor is 0.0002)",
-               "linear:1:0.01:0.01",
-               [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule(v); }});
+               "linear:1:0.01:0.01", [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule(v); }});
   t.push_back({"temperature", "START:END", "-", "the schedule's first and last temperature, keeping its kind and rate",
-               "2:0.05",
-               [](RunSpec& s, const std::string& v) {
+               "2:0.05", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  if (parts.size() != 2) throw UsageError("temperature: expected START:END, got '" + v + "'");
                  s.agent.schedule.start = number("temperature", parts[0]);
                  s.agent.schedule.end = number("temperature", parts[1]);
                }});
-  t.push_back({"reward", "HOLE/STEP", "-", "rewards in a hole and on any other step (default -1/0; areas -0.5/0, +1 at "
-                                           "the subgoal)",
-               "-0.5/0.01",
-               [](RunSpec& s, const std::string& v) {
+  t.push_back({"reward", "HOLE/STEP", "-",
+               "rewards in a hole and on any other step (default -1/0; areas -0.5/0, +1 at "
+               "the subgoal)",
+               "-0.5/0.01", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, '/');
                  if (parts.size() != 2) throw UsageError("reward: expected 'HOLE/STEP' (e.g. -1/0), got '" + v + "'");
                  s.task.rewards.hole = number("reward", parts[0]);
                  s.task.rewards.step = number("reward", parts[1]);
                }});
   t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-", "hidden unit function (default lin)",
-               "tanh",
-               [](RunSpec& s, const std::string& v) {
+               "tanh", [](RunSpec& s, const std::string& v) {
                  const auto a = qcon::activation_from_string(v);
                  if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
                  s.agent.hidden_activation = *a;
                }});
-  t.push_back({"period", "SECONDS", "s", "time between actions, a whole number of physics steps (default 0.05)",
-               "0.04",
+  t.push_back({"period", "SECONDS", "s", "time between actions, a whole number of physics steps (default 0.05)", "0.04",
                [](RunSpec& s, const std::string& v) { s.task.action_period = number("period", v); }});
-  t.push_back({"maze", "FILE | NAME", "-", "maze file or built-in name (default two-holes)",
-               "easy",
+  t.push_back({"maze", "FILE | NAME", "-", "maze file or built-in name (default two-holes)", "easy",
                [](RunSpec& s, const std::string& v) {
                  if (v.empty()) throw UsageError("maze: expected a file or a built-in name, got ''");
                  s.maze = v;
                }});
   t.push_back({"replay", "off | LESSONS", "lessons", "Lin's experience replay of the last LESSONS trials (default off)",
-               "20",
-               [](RunSpec& s, const std::string& v) {
+               "20", [](RunSpec& s, const std::string& v) {
                  const auto n = off_or_count("replay", v);
                  s.agent.replay.enabled = n.has_value();
                  if (n) s.agent.replay.lessons = *n;
                }});
-  t.push_back({"target", "off | UPDATES", "updates", "target nets copied every UPDATES updates (default off)",
-               "100",
+  t.push_back({"target", "off | UPDATES", "updates", "target nets copied every UPDATES updates (default off)", "100",
                [](RunSpec& s, const std::string& v) {
                  const auto n = off_or_count("target", v);
                  s.agent.target.enabled = n.has_value();
                  if (n) s.agent.target.sync_interval = *n;
                }});
-  t.push_back({"rolling", "NUMBER", "-", "rolling resistance coefficient (default 1e-4)",
-               "0.001",
+  t.push_back({"rolling", "NUMBER", "-", "rolling resistance coefficient (default 1e-4)", "0.001",
                [](RunSpec& s, const std::string& v) { s.physics.rolling_resistance = number("rolling", v); }});
-  t.push_back({"servo", "DEG_PER_S", "deg/s", "servo rate of both joints (default: the URDF's, 60)",
-               "20",
+  t.push_back({"servo", "DEG_PER_S", "deg/s", "servo rate of both joints (default: the URDF's, 60)", "20",
                [](RunSpec& s, const std::string& v) { s.servo_rate = number("servo", v) * std::numbers::pi / 180.0; }});
-  t.push_back({"start", "fixed | random", "-", "training trials start at the maze's start or anywhere in the area "
-                                               "(default fixed; areas random)",
-               "random",
-               [](RunSpec& s, const std::string& v) {
-                 if (v != "fixed" && v != "random") throw UsageError("start: expected 'fixed' or 'random', got '" + v + "'");
+  t.push_back({"start", "fixed | random", "-",
+               "training trials start at the maze's start or anywhere in the area "
+               "(default fixed; areas random)",
+               "random", [](RunSpec& s, const std::string& v) {
+                 if (v != "fixed" && v != "random")
+                   throw UsageError("start: expected 'fixed' or 'random', got '" + v + "'");
                  s.task.random_start = v == "random";
                }});
-  t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)",
-               "0.002",
+  t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
   t.push_back({"explore", "boltzmann | greedy | epsilon-greedy:EPSILON", "-",
                "action selection while learning (default boltzmann, with the schedule's temperature)",
-               "epsilon-greedy:0.1",
-               [](RunSpec& s, const std::string& v) {
+               "epsilon-greedy:0.1", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  const auto e = qcon::exploration_from_string(parts[0]);
                  if (!e || (parts.size() != (*e == qcon::Exploration::epsilon_greedy ? 2u : 1u))) {
-                   throw UsageError("explore: expected 'boltzmann', 'greedy' or 'epsilon-greedy:EPSILON', got '" + v + "'");
+                   throw UsageError("explore: expected 'boltzmann', 'greedy' or 'epsilon-greedy:EPSILON', got '" + v +
+                                    "'");
                  }
                  s.agent.exploration = *e;
                  if (*e == qcon::Exploration::epsilon_greedy) s.agent.epsilon = number("explore", parts[1]);

@@ -11,11 +11,11 @@
 namespace brio::learning {
 
 struct Parameter {
-  std::string name;    // as in --set NAME=VALUE, --param NAME and brio train --NAME
-  std::string syntax;  // what a value looks like, e.g. "NUMBER" or "linear:START:END:STEP"
-  std::string unit;    // SI or "-" for none
-  std::string help;    // one sentence, with the default
-  std::string example; // a valid value other than the default (docs and tests)
+  std::string name;     // as in --set NAME=VALUE, --param NAME and brio train --NAME
+  std::string syntax;   // what a value looks like, e.g. "NUMBER" or "linear:START:END:STEP"
+  std::string unit;     // SI or "-" for none
+  std::string help;     // one sentence, with the default
+  std::string example;  // a valid value other than the default (docs and tests)
   // parses text into spec; throws UsageError on text that does not parse (ranges are the libraries' to check)
   std::function<void(RunSpec&, const std::string&)> assign;
 };

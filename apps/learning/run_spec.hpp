@@ -19,11 +19,11 @@ struct RunSpec {
   qcon::QconConfig agent{};
   PhysicsParams physics{};
   std::optional<double> servo_rate;  // servo rate (rad/s) for both joints; unset: the URDF's velocity limits
-  long long max_trials = 1000;    // trial cap
-  int max_steps = 600;            // actions per trial before it is cut off (the thesis: 600)
-  int evaluate_every = 10;        // greedy evaluations every K trials once a trial has lasted max_steps
-  int evaluation_starts = 10;     // greedy plays per evaluation, from random starts in the area
-  double evaluation_span = 0.5;   // the evaluation starts come from this central fraction of the area
+  long long max_trials = 1000;       // trial cap
+  int max_steps = 600;               // actions per trial before it is cut off (the thesis: 600)
+  int evaluate_every = 10;           // greedy evaluations every K trials once a trial has lasted max_steps
+  int evaluation_starts = 10;        // greedy plays per evaluation, from random starts in the area
+  double evaluation_span = 0.5;      // the evaluation starts come from this central fraction of the area
   std::uint64_t seed = 1;
   bool stop_when_learned = true;  // stop once the greedy policy lasted from every start
 };

@@ -49,7 +49,8 @@ std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
                                  const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<SweepCell> cells;
   for (std::size_t i = 0; i < plan.values.size(); ++i) {
-    for (int r = 0; r < plan.runs; ++r) cells.push_back({plan.values[i], r, plan.seed + static_cast<std::uint64_t>(r), {}});
+    for (int r = 0; r < plan.runs; ++r)
+      cells.push_back({plan.values[i], r, plan.seed + static_cast<std::uint64_t>(r), {}});
   }
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};

@@ -17,9 +17,9 @@ struct SweepPlan {
   std::vector<std::string> values;  // its values, in order
   int runs = 20;                    // runs per value; run r uses seed + r
   std::uint64_t seed = 1;
-  std::vector<RunSpec> specs;       // one per value: the base spec with the value applied
+  std::vector<RunSpec> specs;         // one per value: the base spec with the value applied
   std::map<std::string, Maze> mazes;  // every maze the specs name, loaded
-  BoardMechanism mechanism;         // the URDF's
+  BoardMechanism mechanism;           // the URDF's
 };
 
 // one run's outcome (its agent and trial rows dropped)

@@ -92,12 +92,16 @@ std::string sweep_summary_csv(const std::vector<ValueSummary>& summary) {
 nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary) {
   nlohmann::json table = nlohmann::json::array();
   for (const ValueSummary& v : summary) {
-    table.push_back({{"value", v.value},
-                     {"runs", v.runs},
-                     {"first_full", {{"learnt", v.first_full.learnt}, {"mean", v.first_full.mean},
-                                     {"sd", v.first_full.sd}, {"median", v.first_full.median}}},
-                     {"greedy", {{"learnt", v.greedy.learnt}, {"mean", v.greedy.mean}, {"sd", v.greedy.sd},
-                                 {"median", v.greedy.median}}}});
+    table.push_back(
+        {{"value", v.value},
+         {"runs", v.runs},
+         {"first_full",
+          {{"learnt", v.first_full.learnt},
+           {"mean", v.first_full.mean},
+           {"sd", v.first_full.sd},
+           {"median", v.first_full.median}}},
+         {"greedy",
+          {{"learnt", v.greedy.learnt}, {"mean", v.greedy.mean}, {"sd", v.greedy.sd}, {"median", v.greedy.median}}}});
   }
   return table;
 }
@@ -112,7 +116,7 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   for (std::size_t i = 0; i < summary.size(); ++i) {
     const std::string& v = summary[i].value;
     labels.push_back(v.find('/') != std::string::npos || v.ends_with(".maze") ? std::filesystem::path(v).stem().string()
-                                                                                : v);
+                                                                              : v);
     xs.push_back(numeric ? v : std::to_string(i));
   }
   std::string data;
@@ -125,10 +129,16 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   const std::filesystem::path temp_png = app::temporary_beside(path).string() + ".png";
   std::string script =
       "set terminal pngcairo size 900,560 enhanced font 'DejaVu Sans,11'\n"
-      "set output " + single_quoted(temp_png.string()) + "\n"
-      "set title " + single_quoted("Trials to learn against " + param + " (mean +- sd over runs; capped at " +
-                                   std::to_string(cap) + ")") + "\n"
-      "set xlabel " + single_quoted(param) + "\nset ylabel 'training trials'\nset grid\n"
+      "set output " +
+      single_quoted(temp_png.string()) +
+      "\n"
+      "set title " +
+      single_quoted("Trials to learn against " + param + " (mean +- sd over runs; capped at " + std::to_string(cap) +
+                    ")") +
+      "\n"
+      "set xlabel " +
+      single_quoted(param) +
+      "\nset ylabel 'training trials'\nset grid\n"
       "set key outside top center horizontal\nset yrange [0:*]\nset xtics (";
   for (std::size_t i = 0; i < summary.size(); ++i) script += (i ? ", " : "") + double_quoted(labels[i]) + " " + xs[i];
   script += ")\n";

@@ -31,7 +31,8 @@ struct Field {
 };
 
 Field real(std::string key, double& v) {
-  return {std::move(key), [&v] { return exact(v); }, [&v](const std::string& t) {
+  return {std::move(key), [&v] { return exact(v); },
+          [&v](const std::string& t) {
             const auto x = app::parse_finite(t);
             if (x) v = *x;
             return x.has_value();
@@ -39,7 +40,8 @@ Field real(std::string key, double& v) {
 }
 
 Field integer(std::string key, int& v) {
-  return {std::move(key), [&v] { return std::to_string(v); }, [&v](const std::string& t) {
+  return {std::move(key), [&v] { return std::to_string(v); },
+          [&v](const std::string& t) {
             const auto x = app::parse_finite(t);
             if (!x || *x != static_cast<double>(static_cast<long long>(*x)) || *x < -1e9 || *x > 1e9) return false;
             v = static_cast<int>(*x);
@@ -48,7 +50,8 @@ Field integer(std::string key, int& v) {
 }
 
 Field count(std::string key, long long& v) {
-  return {std::move(key), [&v] { return std::to_string(v); }, [&v](const std::string& t) {
+  return {std::move(key), [&v] { return std::to_string(v); },
+          [&v](const std::string& t) {
             try {
               std::size_t used = 0;
               v = std::stoll(t, &used);
@@ -60,7 +63,8 @@ Field count(std::string key, long long& v) {
 }
 
 Field flag(std::string key, bool& v) {
-  return {std::move(key), [&v] { return std::string(v ? "on" : "off"); }, [&v](const std::string& t) {
+  return {std::move(key), [&v] { return std::string(v ? "on" : "off"); },
+          [&v](const std::string& t) {
             if (t != "on" && t != "off") return false;
             v = t == "on";
             return true;
@@ -68,7 +72,8 @@ Field flag(std::string key, bool& v) {
 }
 
 Field text(std::string key, std::string& v) {
-  return {std::move(key), [&v] { return v; }, [&v](const std::string& t) {
+  return {std::move(key), [&v] { return v; },
+          [&v](const std::string& t) {
             v = t;
             return true;
           }};
@@ -93,7 +98,8 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(text("brio.maze", s.maze));
   f.push_back(text("brio.maze.name", r.maze_name));
   f.push_back(text("brio.maze.hash", r.maze_hash));
-  f.push_back({"brio.seed", [&seed] { return std::to_string(seed); }, [&seed](const std::string& t) {
+  f.push_back({"brio.seed", [&seed] { return std::to_string(seed); },
+               [&seed](const std::string& t) {
                  try {
                    std::size_t used = 0;
                    if (t.empty() || t[0] == '-') return false;
@@ -197,7 +203,8 @@ qcon::AgentMetadata to_metadata(const TaskRecord& record) {
   Vec2 start = r.spec.task.start.value_or(Vec2(0.0, 0.0));
   std::string agent_text = agent_summary(r.spec.agent);
   qcon::AgentMetadata out;
-  for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text)) out.emplace_back(f.key, f.get());
+  for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text))
+    out.emplace_back(f.key, f.get());
   return out;
 }
 
@@ -233,8 +240,9 @@ void save_trained_agent(const std::filesystem::path& path, const qcon::QconAgent
 
 ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOverrides& overrides) {
   if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) {
-    throw UsageError(path.string() + ": a committee file; this plays single QCON agents (a whole-board committee "
-                                     "player is not built yet)");
+    throw UsageError(path.string() +
+                     ": a committee file; this plays single QCON agents (a whole-board committee "
+                     "player is not built yet)");
   }
   qcon::AgentFile file = qcon::load_agent_file(path);
   const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());

@@ -16,11 +16,11 @@ namespace brio::learning {
 
 // everything needed to replay an agent exactly
 struct TaskRecord {
-  RunSpec spec;               // maze source (a built-in name or an absolute path), task, agent, physics, steps, seed
-  std::string maze_name;      // the maze's own name
-  std::string maze_hash;      // maze_hash() of the maze it was trained on
-  BoardMechanism mechanism;   // the mechanism trained with (the servo rate applied)
-  std::string brio_version;   // the brio that trained it
+  RunSpec spec;              // maze source (a built-in name or an absolute path), task, agent, physics, steps, seed
+  std::string maze_name;     // the maze's own name
+  std::string maze_hash;     // maze_hash() of the maze it was trained on
+  BoardMechanism mechanism;  // the mechanism trained with (the servo rate applied)
+  std::string brio_version;  // the brio that trained it
 };
 
 // FNV-1a 64 of the maze's canonical text (format_maze), as 16 hex digits: equal mazes give equal hashes

@@ -21,7 +21,7 @@ struct TrialRow {
   TaskEnd end = TaskEnd::none;  // none when cut off at max_steps
   double total_reward = 0.0;
   double temperature = 0.0;
-  int evaluation = -1;          // greedy plays that lasted max_steps before the first that did not, -1 when none ran
+  int evaluation = -1;  // greedy plays that lasted max_steps before the first that did not, -1 when none ran
 };
 
 struct RunResult {

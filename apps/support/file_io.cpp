@@ -33,8 +33,8 @@ std::string read_text_file(const std::filesystem::path& path, std::size_t max_by
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
   const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   static std::atomic<unsigned> counter{0};
-  return folder / ("." + path.filename().string() + ".part." + std::to_string(::getpid()) + "." +
-                   std::to_string(counter++));
+  return folder /
+         ("." + path.filename().string() + ".part." + std::to_string(::getpid()) + "." + std::to_string(counter++));
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {

@@ -27,8 +27,8 @@ std::filesystem::path data_directory() {
   for (const char* dir : {detail::install_data_dir, detail::source_data_dir}) {
     if (has_data(dir)) return dir;
   }
-  throw Error(std::string("error: brio's data folder was not found (looked in ") + detail::install_data_dir +
-              " and " + detail::source_data_dir + "); set BRIO_DATA_DIR");
+  throw Error(std::string("error: brio's data folder was not found (looked in ") + detail::install_data_dir + " and " +
+              detail::source_data_dir + "); set BRIO_DATA_DIR");
 }
 
 const std::vector<std::string>& builtin_maze_names() {

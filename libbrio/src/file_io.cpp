@@ -27,8 +27,7 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
     in.read(buffer, sizeof buffer);
     const auto got = static_cast<std::size_t>(in.gcount());
     if (text.size() + got > max_bytes) {
-      throw Error(path.string() + ": error: file is larger than the limit of " + std::to_string(max_bytes) +
-                  " bytes");
+      throw Error(path.string() + ": error: file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
     }
     text.append(buffer, got);
   }

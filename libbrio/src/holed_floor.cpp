@@ -12,9 +12,7 @@ namespace {
 int floor_class = -1;
 constexpr double touch_tolerance = 1e-9;  // m
 
-const HoledFloorShape& shape_of(dGeomID g) {
-  return **static_cast<const HoledFloorShape**>(dGeomGetClassData(g));
-}
+const HoledFloorShape& shape_of(dGeomID g) { return **static_cast<const HoledFloorShape**>(dGeomGetClassData(g)); }
 
 // contact between the floor (o1) and a sphere (o2); the normal points from the sphere into the floor
 int collide_floor_sphere(dGeomID floor, dGeomID sphere, int flags, dContactGeom* contact, int) {

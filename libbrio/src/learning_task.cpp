@@ -61,12 +61,15 @@ LearningTask::LearningTask(const Maze& maze, const BoardMechanism& mechanism, co
     : LearningTask(make_model(maze, mechanism, physics), config) {}
 
 LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
-    : model_(require(std::move(model))), maze_(model_->maze()), mechanism_(model_->mechanism()),
-      physics_(model_->physics()), config_(config) {
+    : model_(require(std::move(model))),
+      maze_(model_->maze()),
+      mechanism_(model_->mechanism()),
+      physics_(model_->physics()),
+      config_(config) {
   config_.validate();
   if (config_.area >= static_cast<int>(maze_.areas().size())) {
-    throw Error("task: maze '" + maze_.name() + "' has " + std::to_string(maze_.areas().size()) +
-                " areas, no area " + std::to_string(config_.area));
+    throw Error("task: maze '" + maze_.name() + "' has " + std::to_string(maze_.areas().size()) + " areas, no area " +
+                std::to_string(config_.area));
   }
   if (config_.area < -1) throw Error("task: area must be an area index or -1 (the whole field)");
   if (config_.area >= 0) {
@@ -124,8 +127,8 @@ TaskState LearningTask::true_state() const {
   const Vec2 c = centre();
   const double k = config_.state_scale;
   const double deg = 180.0 / std::numbers::pi;
-  return {k * (b.position.x() - c.x()), k * (b.position.y() - c.y()), k * b.velocity.x(), k * b.velocity.y(),
-          sim_->state().pitch * deg, sim_->state().roll * deg};
+  return {k * (b.position.x() - c.x()), k * (b.position.y() - c.y()), k * b.velocity.x(),
+          k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
 }
 
 TaskState LearningTask::reset(std::uint64_t seed) {

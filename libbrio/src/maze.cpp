@@ -84,20 +84,20 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
   check_positive(out, MazeElement::frame, 0, "frame height", def.frame.height, 1.0);
 
   if (def.walls.size() > MazeLimits::max_walls) {
-    out.add(MazeElement::wall, MazeLimits::max_walls, "too many walls (limit " +
-                                                          std::to_string(MazeLimits::max_walls) + ")");
+    out.add(MazeElement::wall, MazeLimits::max_walls,
+            "too many walls (limit " + std::to_string(MazeLimits::max_walls) + ")");
   }
   if (def.holes.size() > MazeLimits::max_holes) {
-    out.add(MazeElement::hole, MazeLimits::max_holes, "too many holes (limit " +
-                                                          std::to_string(MazeLimits::max_holes) + ")");
+    out.add(MazeElement::hole, MazeLimits::max_holes,
+            "too many holes (limit " + std::to_string(MazeLimits::max_holes) + ")");
   }
   if (def.path.size() > MazeLimits::max_path) {
-    out.add(MazeElement::path, MazeLimits::max_path, "too many path waypoints (limit " +
-                                                         std::to_string(MazeLimits::max_path) + ")");
+    out.add(MazeElement::path, MazeLimits::max_path,
+            "too many path waypoints (limit " + std::to_string(MazeLimits::max_path) + ")");
   }
   if (def.areas.size() > MazeLimits::max_areas) {
-    out.add(MazeElement::area, MazeLimits::max_areas, "too many areas (limit " +
-                                                          std::to_string(MazeLimits::max_areas) + ")");
+    out.add(MazeElement::area, MazeLimits::max_areas,
+            "too many areas (limit " + std::to_string(MazeLimits::max_areas) + ")");
   }
 
   std::vector<bool> wall_ok(def.walls.size(), false);
@@ -118,8 +118,8 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
     if (field_ok) {
       for (const Vec2& c : wall_corners(w)) {
         if (!inside_field(c, field)) {
-          out.add(MazeElement::wall, i, "wall from " + str(w.a) + " to " + str(w.b) +
-                                            " reaches outside the playing field at " + str(c));
+          out.add(MazeElement::wall, i,
+                  "wall from " + str(w.a) + " to " + str(w.b) + " reaches outside the playing field at " + str(c));
           break;
         }
       }
@@ -137,9 +137,9 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
     check_positive(out, MazeElement::hole, i, "hole radius", h.radius, 0.5);
     if (out.problems.size() != before) continue;
     hole_ok[i] = true;
-    if (field_ok && (h.centre.x() - h.radius < -edge_slack || h.centre.y() - h.radius < -edge_slack ||
-                     h.centre.x() + h.radius > field.x() + edge_slack ||
-                     h.centre.y() + h.radius > field.y() + edge_slack)) {
+    if (field_ok &&
+        (h.centre.x() - h.radius < -edge_slack || h.centre.y() - h.radius < -edge_slack ||
+         h.centre.x() + h.radius > field.x() + edge_slack || h.centre.y() + h.radius > field.y() + edge_slack)) {
       out.add(MazeElement::hole, i, "hole at " + str(h.centre) + " reaches outside the playing field");
     }
     for (std::size_t j = 0; j < def.walls.size(); ++j) {
@@ -242,8 +242,8 @@ bool operator==(const MazeDef& l, const MazeDef& r) {
   auto same_areas = [](const Area& a, const Area& b) {
     return a.name == b.name && same(a.min, b.min) && same(a.max, b.max) && same(a.subgoal, b.subgoal);
   };
-  return l.name == r.name && l.source == r.source && same(l.field, r.field) &&
-         l.frame.thickness == r.frame.thickness && l.frame.height == r.frame.height &&
+  return l.name == r.name && l.source == r.source && same(l.field, r.field) && l.frame.thickness == r.frame.thickness &&
+         l.frame.height == r.frame.height &&
          std::equal(l.walls.begin(), l.walls.end(), r.walls.begin(), r.walls.end(), same_walls) &&
          std::equal(l.holes.begin(), l.holes.end(), r.holes.begin(), r.holes.end(), same_holes) &&
          same(l.start, r.start) && l.goal.has_value() == r.goal.has_value() &&

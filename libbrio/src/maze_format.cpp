@@ -144,9 +144,9 @@ private:
     std::vector<double> values;
     bool good = true;
     for (std::size_t i = 0; i < given; ++i) {
-      auto v = number(tokens[first + i], line, tokens[0].text == std::string_view("area")
-                                                    ? std::string(names[i])
-                                                    : std::string(tokens[0].text) + " " + names[i]);
+      auto v = number(tokens[first + i], line,
+                      tokens[0].text == std::string_view("area") ? std::string(names[i])
+                                                                 : std::string(tokens[0].text) + " " + names[i]);
       good = good && v.has_value();
       values.push_back(v.value_or(0.0));
     }
@@ -184,8 +184,9 @@ private:
     const int col = tokens[0].column;
     if (!seen_header_) {
       if (keyword != "brio-maze") {
-        error(line, col, "expected the header 'brio-maze " + std::to_string(maze_format_version) +
-                             "' before anything else, got '" + keyword + "'");
+        error(line, col,
+              "expected the header 'brio-maze " + std::to_string(maze_format_version) +
+                  "' before anything else, got '" + keyword + "'");
         seen_header_ = true;
         return;
       }
@@ -193,8 +194,9 @@ private:
       if (tokens.size() != 2) {
         error(line, col, "expected 'brio-maze " + std::to_string(maze_format_version) + "'");
       } else if (tokens[1].text != std::to_string(maze_format_version)) {
-        error(line, tokens[1].column, "unsupported format version '" + std::string(tokens[1].text) +
-                                          "', this library reads version " + std::to_string(maze_format_version));
+        error(line, tokens[1].column,
+              "unsupported format version '" + std::string(tokens[1].text) + "', this library reads version " +
+                  std::to_string(maze_format_version));
       }
       return;
     }
@@ -266,16 +268,16 @@ private:
         error(line, col, "expected 'area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y'");
         return;
       }
-      if (auto v = numbers(tokens, 2, line, {"area x0", "area y0", "area x1", "area y1", "subgoal x", "subgoal y"},
-                           {6}, "area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y")) {
-        def_.areas.push_back(
-            {std::string(tokens[1].text), {(*v)[0], (*v)[1]}, {(*v)[2], (*v)[3]}, {(*v)[4], (*v)[5]}});
+      if (auto v = numbers(tokens, 2, line, {"area x0", "area y0", "area x1", "area y1", "subgoal x", "subgoal y"}, {6},
+                           "area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y")) {
+        def_.areas.push_back({std::string(tokens[1].text), {(*v)[0], (*v)[1]}, {(*v)[2], (*v)[3]}, {(*v)[4], (*v)[5]}});
         area_lines_.push_back(line);
       }
     } else {
-      error(line, col, "unknown keyword '" + keyword +
-                           "'; expected one of name, source, field, frame, wall-size, hole-radius, start, goal, "
-                           "wall, hole, path, area");
+      error(line, col,
+            "unknown keyword '" + keyword +
+                "'; expected one of name, source, field, frame, wall-size, hole-radius, start, goal, "
+                "wall, hole, path, area");
     }
   }
 
@@ -364,9 +366,9 @@ Key most_common(const std::vector<T>& items, Key (*key)(const T&), Key fallback)
 
 Maze parse_maze(std::string_view text, const std::string& source) {
   if (text.size() > max_maze_file_bytes) {
-    throw ParseError(source + ":0:0: error: file is larger than the limit of " +
-                         std::to_string(max_maze_file_bytes) + " bytes",
-                     source, 0, 0);
+    throw ParseError(
+        source + ":0:0: error: file is larger than the limit of " + std::to_string(max_maze_file_bytes) + " bytes",
+        source, 0, 0);
   }
   return Parser(text, source).run();
 }
@@ -379,9 +381,13 @@ std::string format_maze(const Maze& maze) {
   const MazeDef& d = maze.def();
   using Size = std::pair<double, double>;
   const Size wall_size = most_common<Wall, Size>(
-      d.walls, [](const Wall& w) { return Size{w.thickness, w.height}; }, Size{Wall{}.thickness, Wall{}.height});
-  const double hole_radius =
-      most_common<Hole, double>(d.holes, [](const Hole& h) { return h.radius; }, Hole{}.radius);
+      d.walls,
+      [](const Wall& w) {
+        return Size{w.thickness, w.height};
+      },
+      Size{Wall{}.thickness, Wall{}.height});
+  const double hole_radius = most_common<Hole, double>(
+      d.holes, [](const Hole& h) { return h.radius; }, Hole{}.radius);
 
   std::ostringstream out;
   out << "brio-maze " << maze_format_version << "\n";
@@ -393,8 +399,7 @@ std::string format_maze(const Maze& maze) {
   out << "hole-radius " << num(hole_radius) << "\n";
   out << "start " << num(d.start.x()) << " " << num(d.start.y()) << "\n";
   if (d.goal) {
-    out << "goal " << num(d.goal->centre.x()) << " " << num(d.goal->centre.y()) << " " << num(d.goal->radius)
-        << "\n";
+    out << "goal " << num(d.goal->centre.x()) << " " << num(d.goal->centre.y()) << " " << num(d.goal->radius) << "\n";
   }
   if (!d.walls.empty()) out << "\n# walls: x0 y0 x1 y1 [thickness height]\n";
   for (const auto& w : d.walls) {

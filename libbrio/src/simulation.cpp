@@ -25,8 +25,8 @@ const char* to_string(Event event) noexcept {
 
 namespace {
 
-constexpr double grid_cell = 0.01;      // m
-constexpr double grid_margin = 0.002;   // m beyond the ball radius
+constexpr double grid_cell = 0.01;     // m
+constexpr double grid_margin = 0.002;  // m beyond the ball radius
 constexpr int max_contacts_per_pair = 4;
 
 void set_rotation(dBodyID body, const Eigen::Matrix3d& R) {
@@ -180,8 +180,7 @@ struct Simulation::Impl {
     const dQuaternion identity{1.0, 0.0, 0.0, 0.0};
     dBodySetQuaternion(ball, identity);
     dBodySetLinearVel(ball, s.ball_velocity.x(), s.ball_velocity.y(), s.ball_velocity.z());
-    dBodySetAngularVel(ball, s.ball_angular_velocity.x(), s.ball_angular_velocity.y(),
-                       s.ball_angular_velocity.z());
+    dBodySetAngularVel(ball, s.ball_angular_velocity.x(), s.ball_angular_velocity.y(), s.ball_angular_velocity.z());
   }
 
   void read_ball() {

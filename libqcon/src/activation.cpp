@@ -8,10 +8,10 @@ namespace qcon {
 namespace {
 
 constexpr std::array<std::pair<Activation, std::string_view>, 5> names{{{Activation::lin, "lin"},
-                                                                          {Activation::logistic, "logistic"},
-                                                                          {Activation::symmetric, "symmetric"},
-                                                                          {Activation::tanh, "tanh"},
-                                                                          {Activation::linear, "linear"}}};
+                                                                        {Activation::logistic, "logistic"},
+                                                                        {Activation::symmetric, "symmetric"},
+                                                                        {Activation::tanh, "tanh"},
+                                                                        {Activation::linear, "linear"}}};
 
 }  // namespace
 

@@ -71,8 +71,7 @@ void put_agent(std::ostringstream& out, const QconAgent& agent) {
 }
 
 bool key_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
-         c == '-';
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
 }
 
 // a value becomes one token: bytes that are blanks, controls, '%', '#' or not ASCII are written as %XX
@@ -100,7 +99,8 @@ int hex_digit(char c) {
 
 std::string header(const char* kind, const AgentMetadata& metadata) {
   validate_metadata(metadata);
-  std::string h = "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n";
+  std::string h =
+      "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n";
   h += "metadata " + std::to_string(metadata.size()) + "\n";
   for (const auto& [k, v] : metadata) h += "meta " + k + " " + encode_value(v) + "\n";
   return h;
@@ -111,8 +111,9 @@ Enum read_enum(TextReader& in, const char* keyword, std::optional<Enum> (*from)(
                const char* expected) {
   const Line& line = in.expect(keyword, 1);
   const auto v = from(line.tokens[1]);
-  if (!v) in.fail(line.number, std::string(keyword) + ": unknown value '" + std::string(line.tokens[1]) +
-                                   "'; expected " + expected);
+  if (!v)
+    in.fail(line.number,
+            std::string(keyword) + ": unknown value '" + std::string(line.tokens[1]) + "'; expected " + expected);
   return *v;
 }
 
@@ -186,9 +187,10 @@ QconAgent read_agent(TextReader& in) {
   c.init_range = in.number(in.expect("init-range", 1), 1, "init-range");
   c.learning_rate = in.number(in.expect("learning-rate", 1), 1, "learning-rate");
   c.discount = in.number(in.expect("discount", 1), 1, "discount");
-  c.architecture = read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action or single-net");
-  c.exploration = read_enum<Exploration>(in, "exploration", exploration_from_string,
-                                         "boltzmann, epsilon-greedy or greedy");
+  c.architecture =
+      read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action or single-net");
+  c.exploration =
+      read_enum<Exploration>(in, "exploration", exploration_from_string, "boltzmann, epsilon-greedy or greedy");
   c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
   {
     const Line& s = in.expect("schedule", 5);
@@ -205,7 +207,8 @@ QconAgent read_agent(TextReader& in) {
     c.replay.enabled = read_switch(in, r, 1, "replay");
     c.replay.lessons = static_cast<int>(in.integer(r, 2, "replay lessons", 1, 10000));
     c.replay.passes = static_cast<int>(in.integer(r, 3, "replay passes", 1, 100));
-    if (r.tokens[4] != "backwards" && r.tokens[4] != "forwards") in.fail(r.number, "replay: expected backwards or forwards");
+    if (r.tokens[4] != "backwards" && r.tokens[4] != "forwards")
+      in.fail(r.number, "replay: expected backwards or forwards");
     c.replay.backwards = r.tokens[4] == "backwards";
   }
   {
@@ -223,7 +226,8 @@ QconAgent read_agent(TextReader& in) {
   state.trial = in.integer(in.expect("trial", 1), 1, "trial", 0, std::numeric_limits<long long>::max());
   state.updates = in.integer(in.expect("updates", 1), 1, "updates", 0, std::numeric_limits<long long>::max());
   const NetShape shape = c.net_shape();
-  const std::size_t nets = c.architecture == Architecture::net_per_action ? static_cast<std::size_t>(c.action_count) : 1;
+  const std::size_t nets =
+      c.architecture == Architecture::net_per_action ? static_cast<std::size_t>(c.action_count) : 1;
   for (std::size_t n = 0; n < nets; ++n) state.nets.push_back(read_net(in, "net", n, shape));
   if (c.target.enabled) {
     for (std::size_t n = 0; n < nets; ++n) state.target_nets.push_back(read_net(in, "target-net", n, shape));
@@ -248,8 +252,8 @@ Header read_header(TextReader& in) {
   if (h.tokens[1] == "1") {
     out.version = 1;
   } else if (h.tokens[1] != std::to_string(agent_format_version)) {
-    in.fail(h.number, "unsupported agent format version '" + std::string(h.tokens[1]) + "'; this build reads versions 1 to " +
-                          std::to_string(agent_format_version));
+    in.fail(h.number, "unsupported agent format version '" + std::string(h.tokens[1]) +
+                          "'; this build reads versions 1 to " + std::to_string(agent_format_version));
   }
   const Line& k = in.expect("kind", 1);
   if (k.tokens[1] == "qcon") {

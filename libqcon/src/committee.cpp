@@ -83,7 +83,8 @@ Committee::Committee(std::vector<QconAgent> agents, std::vector<Region> regions,
   for (std::size_t i = 0; i < regions_.size(); ++i) {
     regions_[i].validate(agents_[0].state_size());
     for (std::size_t j = 0; j < i; ++j) {
-      if (regions_[j].name == regions_[i].name) throw Error("committee: region name '" + regions_[i].name + "' used twice");
+      if (regions_[j].name == regions_[i].name)
+        throw Error("committee: region name '" + regions_[i].name + "' used twice");
     }
   }
   if (fallback_ < -1 || fallback_ >= static_cast<int>(agents_.size())) {
@@ -96,7 +97,8 @@ std::optional<int> Committee::select(const Eigen::Ref<const Eigen::VectorXd>& st
   if (state.size() != state_size()) throw Error("committee: state has the wrong size");
   int best = -1;
   for (std::size_t i = 0; i < regions_.size(); ++i) {
-    if (regions_[i].contains(state) && (best < 0 || regions_[i].priority > regions_[static_cast<std::size_t>(best)].priority)) {
+    if (regions_[i].contains(state) &&
+        (best < 0 || regions_[i].priority > regions_[static_cast<std::size_t>(best)].priority)) {
       best = static_cast<int>(i);
     }
   }

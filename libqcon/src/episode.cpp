@@ -42,8 +42,7 @@ const StepResult& Episode::step(int action) {
   return last_;
 }
 
-TrialInfo play(Environment& env, const std::function<int(const Eigen::VectorXd&)>& policy, int max_steps,
-               Rng& starts) {
+TrialInfo play(Environment& env, const std::function<int(const Eigen::VectorXd&)>& policy, int max_steps, Rng& starts) {
   Episode e(env, max_steps);
   e.begin(starts);
   while (e.running()) e.step(policy(e.state()));
@@ -51,7 +50,8 @@ TrialInfo play(Environment& env, const std::function<int(const Eigen::VectorXd&)
 }
 
 TrialInfo play_greedy(Environment& env, Learner& learner, int max_steps, Rng& starts) {
-  return play(env, [&](const Eigen::VectorXd& s) { return learner.greedy(s); }, max_steps, starts);
+  return play(
+      env, [&](const Eigen::VectorXd& s) { return learner.greedy(s); }, max_steps, starts);
 }
 
 }  // namespace qcon

@@ -198,8 +198,8 @@ const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params,
   return scratch.outputs.back();
 }
 
-void backpropagate(const NetShape& shape, const NetParams& params, const Eigen::Ref<const Eigen::VectorXd>& output_error,
-                   NetScratch& scratch) {
+void backpropagate(const NetShape& shape, const NetParams& params,
+                   const Eigen::Ref<const Eigen::VectorXd>& output_error, NetScratch& scratch) {
   const std::size_t last = params.weights.size() - 1;
   double* __restrict top = scratch.deltas[last].data();
   for (Eigen::Index j = 0; j < output_error.size(); ++j) top[j] = output_error[j];

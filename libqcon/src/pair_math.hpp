@@ -50,7 +50,8 @@ inline Pair exp_pair(Pair x) {
   const Pair k = t - shifter;
   const Pair r = (x - k * (0.6931471803691238 / 128.0)) - k * (1.9082149292705877e-10 / 128.0);
   const Bits n = std::bit_cast<Bits>(t) - std::bit_cast<Bits>(shifter);
-  const Pair table = {exp2_table[static_cast<std::size_t>(n[0] & 127)], exp2_table[static_cast<std::size_t>(n[1] & 127)]};
+  const Pair table = {exp2_table[static_cast<std::size_t>(n[0] & 127)],
+                      exp2_table[static_cast<std::size_t>(n[1] & 127)]};
   // m << 52 for m = n >> 7, as the top twelve bits of n << 45: SSE2 has no 64-bit arithmetic shift
   const Bits top_bits = {static_cast<long long>(0xFFF0000000000000ull), static_cast<long long>(0xFFF0000000000000ull)};
   const Bits m_exponent = (n << 45) & top_bits;

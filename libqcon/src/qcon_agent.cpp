@@ -31,7 +31,8 @@ void QconConfig::validate() const {
   if (!std::isfinite(learning_rate) || learning_rate <= 0.0 || learning_rate > 100.0) {
     throw Error("qcon config: learning_rate must be in (0, 100]");
   }
-  if (!std::isfinite(discount) || discount < 0.0 || discount > 1.0) throw Error("qcon config: discount must be in [0, 1]");
+  if (!std::isfinite(discount) || discount < 0.0 || discount > 1.0)
+    throw Error("qcon config: discount must be in [0, 1]");
   if (!std::isfinite(epsilon) || epsilon < 0.0 || epsilon > 1.0) throw Error("qcon config: epsilon must be in [0, 1]");
   schedule.validate();
   replay.validate();
@@ -121,7 +122,8 @@ const Eigen::VectorXd& QconAgent::evaluate(const std::vector<NetParams>& nets,
                 std::to_string(s.size()));
   }
   if (config_.architecture == Architecture::net_per_action) {
-    for (std::size_t a = 0; a < nets.size(); ++a) out[static_cast<Eigen::Index>(a)] = forward(shape_, nets[a], s, scratch_)[0];
+    for (std::size_t a = 0; a < nets.size(); ++a)
+      out[static_cast<Eigen::Index>(a)] = forward(shape_, nets[a], s, scratch_)[0];
   } else {
     out = forward(shape_, nets[0], s, scratch_);
   }

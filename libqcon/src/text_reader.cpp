@@ -47,9 +47,7 @@ void TextReader::fail_here(const std::string& what) const {
   fail(at_end() ? total_lines_ : lines_[next_].number, what);
 }
 
-bool TextReader::next_is(std::string_view keyword) const {
-  return !at_end() && lines_[next_].tokens[0] == keyword;
-}
+bool TextReader::next_is(std::string_view keyword) const { return !at_end() && lines_[next_].tokens[0] == keyword; }
 
 const Line& TextReader::expect(std::string_view keyword, int count) {
   if (at_end()) {

@@ -18,9 +18,9 @@ struct TiltJoint {
 
 /// The board's gimbal: roll turns a ring about axis x of the base, pitch turns the board inside the ring.
 struct BoardMechanism {
-  TiltJoint roll{"roll", {1.0, 0.0, 0.0}};   ///< outer joint, about x by default
-  TiltJoint pitch{"pitch", {0.0, 1.0, 0.0}}; ///< inner joint, about y by default
-  Eigen::Vector3d pivot{0.0, 0.0, 0.0};      ///< rotation centre relative to the centre of the field surface (m)
+  TiltJoint roll{"roll", {1.0, 0.0, 0.0}};    ///< outer joint, about x by default
+  TiltJoint pitch{"pitch", {0.0, 1.0, 0.0}};  ///< inner joint, about y by default
+  Eigen::Vector3d pivot{0.0, 0.0, 0.0};       ///< rotation centre relative to the centre of the field surface (m)
 };
 
 /// Parses a URDF text holding revolute joints "roll" (base to gimbal) and "pitch" (gimbal to board); throws

@@ -38,10 +38,10 @@ const char* to_string(TaskEnd end) noexcept;
 /// Rewards of a step by how it ended (the thesis: two holes -1 in a hole, 0 otherwise; areas -0.5 in a hole, +1 at
 /// the subgoal, 0 otherwise).
 struct TaskRewards {
-  double hole = -1.0;       ///< falling into a hole
-  double subgoal = 1.0;     ///< reaching the subgoal
-  double left_area = 0.0;   ///< rolling out of the area
-  double step = 0.0;        ///< any other step
+  double hole = -1.0;      ///< falling into a hole
+  double subgoal = 1.0;    ///< reaching the subgoal
+  double left_area = 0.0;  ///< rolling out of the area
+  double step = 0.0;       ///< any other step
 };
 
 /// Optional realism for sim-to-real work; all off by default.
@@ -54,26 +54,26 @@ struct TaskRealism {
 
 /// How the task is set up.
 struct TaskConfig {
-  int area = -1;                  ///< index into the maze's areas; -1: the whole field, no subgoal (two holes)
-  double action_period = 0.05;    ///< seconds between actions (the thesis's "motor frequency"); physics steps between
-  double action_step_deg = 0.1;   ///< size of each motor offset (deg)
-  double state_scale = 10.0;      ///< position and velocity scale of the state (thesis: 10)
-  double subgoal_radius = 0.01;   ///< the subgoal is reached within this distance of its point (m)
-  bool random_start = false;      ///< start anywhere in the area (else at the fixed start)
-  double start_span = 1.0;        ///< random starts come from this central fraction of the area's extent (0, 1]
-  std::optional<Vec2> start;      ///< fixed start (m, board frame); default: the maze's start, else the area centre
-  TaskRewards rewards{};          ///< rewards by outcome
-  TaskRealism realism{};          ///< noise, delay, randomised physics (off)
+  int area = -1;                 ///< index into the maze's areas; -1: the whole field, no subgoal (two holes)
+  double action_period = 0.05;   ///< seconds between actions (the thesis's "motor frequency"); physics steps between
+  double action_step_deg = 0.1;  ///< size of each motor offset (deg)
+  double state_scale = 10.0;     ///< position and velocity scale of the state (thesis: 10)
+  double subgoal_radius = 0.01;  ///< the subgoal is reached within this distance of its point (m)
+  bool random_start = false;     ///< start anywhere in the area (else at the fixed start)
+  double start_span = 1.0;       ///< random starts come from this central fraction of the area's extent (0, 1]
+  std::optional<Vec2> start;     ///< fixed start (m, board frame); default: the maze's start, else the area centre
+  TaskRewards rewards{};         ///< rewards by outcome
+  TaskRealism realism{};         ///< noise, delay, randomised physics (off)
   /// Throws brio::Error naming the first invalid field.
   void validate() const;
 };
 
 /// One action's outcome.
 struct TaskStep {
-  TaskState state{};          ///< the observed next state
-  double reward = 0.0;        ///< reward of the step
+  TaskState state{};            ///< the observed next state
+  double reward = 0.0;          ///< reward of the step
   TaskEnd end = TaskEnd::none;  ///< why the trial ended, none while it runs
-  int hole = -1;              ///< the hole the ball fell into (0-based), else -1
+  int hole = -1;                ///< the hole the ball fell into (0-based), else -1
 };
 
 /// The learning problem over one area of a maze; owns its simulation, shares the immutable model.
@@ -127,7 +127,7 @@ private:
   int substeps_ = 1;
   std::unique_ptr<Simulation> sim_;
   std::uint64_t random_state_ = 0;
-  std::deque<int> pending_;  // actions chosen but not yet applied (realism.action_delay)
+  std::deque<int> pending_;                          // actions chosen but not yet applied (realism.action_delay)
   double pitch_command_ = 0.0, roll_command_ = 0.0;  // rad
 };
 

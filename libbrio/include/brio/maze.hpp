@@ -14,22 +14,22 @@ using Vec2 = Eigen::Vector2d;
 
 /// A straight wall: a box whose centreline runs from a to b on the floor (m, board frame), no end caps.
 struct Wall {
-  Vec2 a{0.0, 0.0};        ///< one end of the centreline (m)
-  Vec2 b{0.0, 0.0};        ///< the other end of the centreline (m)
+  Vec2 a{0.0, 0.0};          ///< one end of the centreline (m)
+  Vec2 b{0.0, 0.0};          ///< the other end of the centreline (m)
   double thickness = 0.005;  ///< full thickness across the centreline (m)
   double height = 0.012;     ///< height above the floor surface (m)
 };
 
 /// A round opening in the floor through which the ball drops.
 struct Hole {
-  Vec2 centre{0.0, 0.0};  ///< centre on the floor (m, board frame)
+  Vec2 centre{0.0, 0.0};   ///< centre on the floor (m, board frame)
   double radius = 0.0075;  ///< radius of the opening (m)
 };
 
 /// The finish: the ball has won when its centre is within radius of centre.
 struct Goal {
   Vec2 centre{0.0, 0.0};  ///< centre (m, board frame)
-  double radius = 0.01;    ///< capture radius (m)
+  double radius = 0.01;   ///< capture radius (m)
 };
 
 /// The outer frame: four walls just outside the playing field.
@@ -40,33 +40,33 @@ struct Frame {
 
 /// A learning area: an axis-aligned rectangle of the field with a subgoal the ball should reach.
 struct Area {
-  std::string name;             ///< unique short name, no spaces
-  Vec2 min{0.0, 0.0};           ///< lower-left corner (m, board frame)
-  Vec2 max{0.0, 0.0};           ///< upper-right corner (m, board frame)
-  Vec2 subgoal{0.0, 0.0};       ///< point to reach inside the rectangle (m, board frame)
+  std::string name;        ///< unique short name, no spaces
+  Vec2 min{0.0, 0.0};      ///< lower-left corner (m, board frame)
+  Vec2 max{0.0, 0.0};      ///< upper-right corner (m, board frame)
+  Vec2 subgoal{0.0, 0.0};  ///< point to reach inside the rectangle (m, board frame)
 };
 
 /// Plain, editable description of a maze; validate it by constructing a brio::Maze from it.
 struct MazeDef {
-  std::string name;                ///< short name, no spaces (e.g. "classic")
-  std::string source;              ///< free text: where the geometry comes from
-  Vec2 field{0.276, 0.231};        ///< playing field size along x and y (m)
-  Frame frame;                     ///< the outer frame
-  std::vector<Wall> walls;         ///< inner walls
-  std::vector<Hole> holes;         ///< holes in the floor
-  Vec2 start{0.0, 0.0};            ///< where the ball is placed (m, board frame)
-  std::optional<Goal> goal;        ///< the finish, if the maze has one (the two holes task has none)
-  std::vector<Vec2> path;          ///< the marked path, ordered waypoints from start to finish (m, board frame)
-  std::vector<Area> areas;         ///< optional learning areas
+  std::string name;          ///< short name, no spaces (e.g. "classic")
+  std::string source;        ///< free text: where the geometry comes from
+  Vec2 field{0.276, 0.231};  ///< playing field size along x and y (m)
+  Frame frame;               ///< the outer frame
+  std::vector<Wall> walls;   ///< inner walls
+  std::vector<Hole> holes;   ///< holes in the floor
+  Vec2 start{0.0, 0.0};      ///< where the ball is placed (m, board frame)
+  std::optional<Goal> goal;  ///< the finish, if the maze has one (the two holes task has none)
+  std::vector<Vec2> path;    ///< the marked path, ordered waypoints from start to finish (m, board frame)
+  std::vector<Area> areas;   ///< optional learning areas
 };
 
 /// Upper bounds on element counts that keep a hostile file from exhausting memory.
 struct MazeLimits {
-  static constexpr std::size_t max_walls = 4096;   ///< inner walls
-  static constexpr std::size_t max_holes = 1024;   ///< holes
-  static constexpr std::size_t max_path = 8192;    ///< path waypoints
-  static constexpr std::size_t max_areas = 256;    ///< areas
-  static constexpr double max_field = 10.0;        ///< largest field side (m)
+  static constexpr std::size_t max_walls = 4096;  ///< inner walls
+  static constexpr std::size_t max_holes = 1024;  ///< holes
+  static constexpr std::size_t max_path = 8192;   ///< path waypoints
+  static constexpr std::size_t max_areas = 256;   ///< areas
+  static constexpr double max_field = 10.0;       ///< largest field side (m)
 };
 
 /// Which part of a maze a validation problem concerns.
@@ -74,9 +74,9 @@ enum class MazeElement { name, field, frame, wall, hole, start, goal, path, area
 
 /// One reason a MazeDef is not a valid maze; index is the element's position in its list (0 for singletons).
 struct MazeProblem {
-  MazeElement element;   ///< the kind of element at fault
-  std::size_t index;     ///< its index within walls, holes, path or areas
-  std::string message;   ///< what is wrong, in words
+  MazeElement element;  ///< the kind of element at fault
+  std::size_t index;    ///< its index within walls, holes, path or areas
+  std::string message;  ///< what is wrong, in words
 };
 
 /// Every problem that keeps def from being a valid maze (empty when it is valid).

@@ -5,20 +5,20 @@ namespace brio {
 
 /// Physical and numerical parameters of a simulation; defaults are the documented physical values.
 struct PhysicsParams {
-  double gravity = 9.81;              ///< gravitational acceleration (m/s^2), the value behind DESIGN's 5/7 g sin(theta)
-  double time_step = 0.001;           ///< fixed physics step (s)
-  double ball_radius = 0.00635;       ///< steel ball radius (m): 12.7 mm (1/2 inch) diameter, as BRIO's ball
-  double ball_density = 7850.0;       ///< steel density (kg/m^3); gives 8.4 g for the default radius
-  double floor_friction = 0.4;        ///< Coulomb friction coefficient of steel on lacquered wood (-)
-  double wall_friction = 0.2;         ///< Coulomb friction coefficient between ball and wall sides (-)
-  double wall_restitution = 0.5;      ///< coefficient of restitution of a wall impact (-)
-  double bounce_threshold = 0.005;    ///< normal impact speed below which a wall contact does not bounce (m/s)
-  double rolling_resistance = 1e-4;   ///< rolling resistance coefficient c_rr (-): resisting torque c_rr * N * r
-  double floor_thickness = 0.006;     ///< board thickness, the depth of each hole's bore (m)
-  double contact_erp = 0.2;           ///< fraction of contact penetration corrected per step (-)
-  double contact_cfm = 1e-9;          ///< contact constraint force mixing (softness, m/N per step)
-  double surface_layer = 1e-5;        ///< penetration depth allowed without correction (m), stops resting jitter
-  double max_speed = 5.0;             ///< ball speeds above this (m/s) are reported as an unstable state
+  double gravity = 9.81;             ///< gravitational acceleration (m/s^2), the value behind DESIGN's 5/7 g sin(theta)
+  double time_step = 0.001;          ///< fixed physics step (s)
+  double ball_radius = 0.00635;      ///< steel ball radius (m): 12.7 mm (1/2 inch) diameter, as BRIO's ball
+  double ball_density = 7850.0;      ///< steel density (kg/m^3); gives 8.4 g for the default radius
+  double floor_friction = 0.4;       ///< Coulomb friction coefficient of steel on lacquered wood (-)
+  double wall_friction = 0.2;        ///< Coulomb friction coefficient between ball and wall sides (-)
+  double wall_restitution = 0.5;     ///< coefficient of restitution of a wall impact (-)
+  double bounce_threshold = 0.005;   ///< normal impact speed below which a wall contact does not bounce (m/s)
+  double rolling_resistance = 1e-4;  ///< rolling resistance coefficient c_rr (-): resisting torque c_rr * N * r
+  double floor_thickness = 0.006;    ///< board thickness, the depth of each hole's bore (m)
+  double contact_erp = 0.2;          ///< fraction of contact penetration corrected per step (-)
+  double contact_cfm = 1e-9;         ///< contact constraint force mixing (softness, m/N per step)
+  double surface_layer = 1e-5;       ///< penetration depth allowed without correction (m), stops resting jitter
+  double max_speed = 5.0;            ///< ball speeds above this (m/s) are reported as an unstable state
 
   /// Throws brio::Error naming the first field that is not finite or out of its physical range.
   void validate() const;

@@ -22,20 +22,20 @@ const char* to_string(Event event) noexcept;
 
 /// The complete mutable state of a simulation, world frame (the board frame when the board is level).
 struct SimState {
-  double time = 0.0;                                     ///< simulated time (s)
-  std::uint64_t steps = 0;                               ///< physics steps taken
-  Eigen::Vector3d ball_position{0.0, 0.0, 0.0};          ///< ball centre (m, world)
+  double time = 0.0;                                        ///< simulated time (s)
+  std::uint64_t steps = 0;                                  ///< physics steps taken
+  Eigen::Vector3d ball_position{0.0, 0.0, 0.0};             ///< ball centre (m, world)
   Eigen::Quaterniond ball_orientation{1.0, 0.0, 0.0, 0.0};  ///< ball orientation (unit quaternion, world)
-  Eigen::Vector3d ball_velocity{0.0, 0.0, 0.0};          ///< ball centre velocity (m/s, world)
-  Eigen::Vector3d ball_angular_velocity{0.0, 0.0, 0.0};  ///< ball angular velocity (rad/s, world)
-  double roll = 0.0;                                     ///< roll joint angle (rad)
-  double pitch = 0.0;                                    ///< pitch joint angle (rad)
-  double roll_command = 0.0;                             ///< commanded roll angle (rad), within the joint limits
-  double pitch_command = 0.0;                            ///< commanded pitch angle (rad), within the joint limits
-  double roll_rate = 0.0;                                ///< roll joint rate during the last step (rad/s)
-  double pitch_rate = 0.0;                               ///< pitch joint rate during the last step (rad/s)
-  Event event = Event::none;                             ///< the terminal event, none while running
-  int hole = -1;                                         ///< index of the hole the ball fell into, else -1
+  Eigen::Vector3d ball_velocity{0.0, 0.0, 0.0};             ///< ball centre velocity (m/s, world)
+  Eigen::Vector3d ball_angular_velocity{0.0, 0.0, 0.0};     ///< ball angular velocity (rad/s, world)
+  double roll = 0.0;                                        ///< roll joint angle (rad)
+  double pitch = 0.0;                                       ///< pitch joint angle (rad)
+  double roll_command = 0.0;                                ///< commanded roll angle (rad), within the joint limits
+  double pitch_command = 0.0;                               ///< commanded pitch angle (rad), within the joint limits
+  double roll_rate = 0.0;                                   ///< roll joint rate during the last step (rad/s)
+  double pitch_rate = 0.0;                                  ///< pitch joint rate during the last step (rad/s)
+  Event event = Event::none;                                ///< the terminal event, none while running
+  int hole = -1;                                            ///< index of the hole the ball fell into, else -1
 };
 
 /// The ball as seen on the board: centre position and velocity relative to the board, board frame.

@@ -9,11 +9,11 @@ namespace qcon {
 
 /// A unit's squashing function f(x).
 enum class Activation {
-  lin,            ///< Lin's f(x) = 1/(1+e^-x) - 0.5, range (-0.5, 0.5): the thesis's choice
-  logistic,       ///< f(x) = 1/(1+e^(-c x)) with slope c, range (0, 1)
-  symmetric,      ///< f(x) = (1-e^-x)/(1+e^-x), range (-1, 1)
-  tanh,           ///< f(x) = tanh(x), range (-1, 1)
-  linear          ///< f(x) = x (for output units)
+  lin,        ///< Lin's f(x) = 1/(1+e^-x) - 0.5, range (-0.5, 0.5): the thesis's choice
+  logistic,   ///< f(x) = 1/(1+e^(-c x)) with slope c, range (0, 1)
+  symmetric,  ///< f(x) = (1-e^-x)/(1+e^-x), range (-1, 1)
+  tanh,       ///< f(x) = tanh(x), range (-1, 1)
+  linear      ///< f(x) = x (for output units)
 };
 
 /// The file and CLI name of an activation: "lin", "logistic", "symmetric", "tanh", "linear".

@@ -30,15 +30,15 @@ void validate_metadata(const AgentMetadata& metadata);
 
 /// An agent file's content: the agent, its metadata and the format version it was read from.
 struct AgentFile {
-  QconAgent agent;         ///< the agent
-  AgentMetadata metadata;  ///< the metadata (empty for version 1 files)
+  QconAgent agent;                     ///< the agent
+  AgentMetadata metadata;              ///< the metadata (empty for version 1 files)
   int version = agent_format_version;  ///< the file's format version
 };
 
 /// A committee file's content.
 struct CommitteeFile {
-  Committee committee;     ///< the committee
-  AgentMetadata metadata;  ///< the metadata (empty for version 1 files)
+  Committee committee;                 ///< the committee
+  AgentMetadata metadata;              ///< the metadata (empty for version 1 files)
   int version = agent_format_version;  ///< the file's format version
 };
 
@@ -62,8 +62,7 @@ CommitteeFile parse_committee_file(std::string_view text, const std::string& sou
 /// Writes format_agent atomically (temporary file, then rename).
 void save_agent(const QconAgent& agent, const std::filesystem::path& path, const AgentMetadata& metadata = {});
 /// Writes format_committee atomically.
-void save_committee(const Committee& committee, const std::filesystem::path& path,
-                    const AgentMetadata& metadata = {});
+void save_committee(const Committee& committee, const std::filesystem::path& path, const AgentMetadata& metadata = {});
 /// Reads and parses a single-agent file.
 QconAgent load_agent(const std::filesystem::path& path);
 /// Reads and parses a committee file.

@@ -20,13 +20,13 @@ enum class RegionKind {
 
 /// A region of the state space over chosen dimensions, with a priority where regions overlap.
 struct Region {
-  std::string name;                      ///< one word, for files and logs
-  RegionKind kind = RegionKind::box;     ///< box or convex polygon
-  std::vector<int> dims;                 ///< state indices the region looks at (polygon: exactly two)
-  Eigen::VectorXd lo;                    ///< box: lower bounds, one per dim
-  Eigen::VectorXd hi;                    ///< box: upper bounds, one per dim
-  std::vector<Eigen::Vector2d> vertices; ///< polygon: at least three vertices in order (either orientation)
-  int priority = 0;                      ///< where regions overlap the highest priority wins (ties: lowest index)
+  std::string name;                       ///< one word, for files and logs
+  RegionKind kind = RegionKind::box;      ///< box or convex polygon
+  std::vector<int> dims;                  ///< state indices the region looks at (polygon: exactly two)
+  Eigen::VectorXd lo;                     ///< box: lower bounds, one per dim
+  Eigen::VectorXd hi;                     ///< box: upper bounds, one per dim
+  std::vector<Eigen::Vector2d> vertices;  ///< polygon: at least three vertices in order (either orientation)
+  int priority = 0;                       ///< where regions overlap the highest priority wins (ties: lowest index)
 
   /// Throws qcon::Error naming the region and what is wrong (dims outside state_size, lo > hi, not convex...).
   void validate(int state_size) const;

@@ -48,8 +48,7 @@ private:
 };
 
 /// Plays one episode of at most max_steps choosing actions with policy(state); the start is drawn from starts.
-TrialInfo play(Environment& env, const std::function<int(const Eigen::VectorXd&)>& policy, int max_steps,
-               Rng& starts);
+TrialInfo play(Environment& env, const std::function<int(const Eigen::VectorXd&)>& policy, int max_steps, Rng& starts);
 
 /// Plays one greedy episode of at most max_steps from a start drawn from starts; the learner is not changed.
 TrialInfo play_greedy(Environment& env, Learner& learner, int max_steps, Rng& starts);

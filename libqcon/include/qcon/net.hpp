@@ -57,13 +57,13 @@ NetParams random_params(const NetShape& shape, double range, Rng& rng);
 NetParams zero_params(const NetShape& shape);
 
 /// Forward pass; returns the output layer (a view into scratch, valid until the next call).
-const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params, const Eigen::Ref<const Eigen::VectorXd>& input,
-                               NetScratch& scratch);
+const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params,
+                               const Eigen::Ref<const Eigen::VectorXd>& input, NetScratch& scratch);
 
 /// Backward pass after forward: output_error is target - output per output unit (0 for units not trained);
 /// fills scratch.deltas with delta = f'(o) * error at the output and f'(o) * sum(w * delta) below.
-void backpropagate(const NetShape& shape, const NetParams& params, const Eigen::Ref<const Eigen::VectorXd>& output_error,
-                   NetScratch& scratch);
+void backpropagate(const NetShape& shape, const NetParams& params,
+                   const Eigen::Ref<const Eigen::VectorXd>& output_error, NetScratch& scratch);
 
 /// The update of Algorithm 1 after backpropagate: w <- w + eta * delta * o for every weight, b <- b + eta * delta.
 void apply_update(const NetShape& shape, NetParams& params, const NetScratch& scratch, double eta);

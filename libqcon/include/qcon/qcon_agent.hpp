@@ -33,22 +33,22 @@ struct TargetNetConfig {
 
 /// Everything that defines a QCON agent; defaults are the thesis's configuration.
 struct QconConfig {
-  int state_size = 6;                                ///< inputs of each net
-  int action_count = 4;                              ///< discrete actions
-  std::vector<int> hidden{10};                       ///< hidden layer sizes (the thesis: one layer of H = 10)
-  Activation hidden_activation = Activation::lin;    ///< Lin's f(x) = 1/(1+e^-x) - 0.5
-  Activation output_activation = Activation::linear; ///< linear output, so Q can reach the rewards +-1
-  double slope = 1.0;                                ///< logistic slope c (when an activation is logistic)
-  double init_range = 0.5;                           ///< initial weights uniform in [-init_range, init_range]
-  double learning_rate = 0.1;                        ///< backprop step eta
-  double discount = 0.9;                             ///< gamma in r + gamma max Q(s', a')
+  int state_size = 6;                                        ///< inputs of each net
+  int action_count = 4;                                      ///< discrete actions
+  std::vector<int> hidden{10};                               ///< hidden layer sizes (the thesis: one layer of H = 10)
+  Activation hidden_activation = Activation::lin;            ///< Lin's f(x) = 1/(1+e^-x) - 0.5
+  Activation output_activation = Activation::linear;         ///< linear output, so Q can reach the rewards +-1
+  double slope = 1.0;                                        ///< logistic slope c (when an activation is logistic)
+  double init_range = 0.5;                                   ///< initial weights uniform in [-init_range, init_range]
+  double learning_rate = 0.1;                                ///< backprop step eta
+  double discount = 0.9;                                     ///< gamma in r + gamma max Q(s', a')
   Architecture architecture = Architecture::net_per_action;  ///< one net per action (thesis) or one net
-  Exploration exploration = Exploration::boltzmann;  ///< action selection while learning
-  double epsilon = 0.1;                              ///< for epsilon-greedy
-  TemperatureSchedule schedule{};                    ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
-  ReplayConfig replay{};                             ///< Lin's experience replay (off)
-  TargetNetConfig target{};                          ///< target nets (off)
-  bool double_q = false;                             ///< Double Q-learning (van Hasselt et al. 2016); needs target
+  Exploration exploration = Exploration::boltzmann;          ///< action selection while learning
+  double epsilon = 0.1;                                      ///< for epsilon-greedy
+  TemperatureSchedule schedule{};  ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
+  ReplayConfig replay{};           ///< Lin's experience replay (off)
+  TargetNetConfig target{};        ///< target nets (off)
+  bool double_q = false;           ///< Double Q-learning (van Hasselt et al. 2016); needs target
 
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;

@@ -16,14 +16,14 @@ namespace qcon {
 
 /// How greedy evaluations run during training.
 struct EvaluationConfig {
-  int every = 10;                      ///< an evaluation after every K-th learning trial (the thesis: 10); 0: none
-  int starts = 1;                      ///< greedy plays per evaluation (>= 1)
-  std::optional<std::uint64_t> seed;   ///< seeds the plays' starts, the same at every evaluation; default: derived
-                                       ///< from the trainer's seed
-  bool stop_at_first_failure = false;  ///< end an evaluation at its first play that does not succeed
-  bool after_first_full_trial = false; ///< no evaluation until a learning trial has lasted max_steps
-  bool until_all_pass = false;         ///< no evaluation after the first one in which every play succeeded
-  bool stop_when_all_pass = false;     ///< end training after an evaluation in which every play succeeded
+  int every = 10;                       ///< an evaluation after every K-th learning trial (the thesis: 10); 0: none
+  int starts = 1;                       ///< greedy plays per evaluation (>= 1)
+  std::optional<std::uint64_t> seed;    ///< seeds the plays' starts, the same at every evaluation; default: derived
+                                        ///< from the trainer's seed
+  bool stop_at_first_failure = false;   ///< end an evaluation at its first play that does not succeed
+  bool after_first_full_trial = false;  ///< no evaluation until a learning trial has lasted max_steps
+  bool until_all_pass = false;          ///< no evaluation after the first one in which every play succeeded
+  bool stop_when_all_pass = false;      ///< end training after an evaluation in which every play succeeded
   /// Whether a play succeeded; default: it lasted max_steps without a terminal state.
   std::function<bool(const TrialInfo&)> success;
   /// Throws qcon::Error naming the first invalid field.
@@ -42,25 +42,25 @@ struct TrainerConfig {
 
 /// One learning step, as given to the step callback.
 struct StepInfo {
-  long long trial = 0;     ///< 0-based trial number
-  int step = 0;            ///< 0-based step within the trial
-  int action = 0;          ///< action taken
-  double reward = 0.0;     ///< reward received
-  double td_error = 0.0;   ///< target - Q(s, a) before the update
-  bool terminal = false;   ///< the step ended the trial
-  int reason = 0;          ///< the environment's terminal reason (0 while running)
+  long long trial = 0;    ///< 0-based trial number
+  int step = 0;           ///< 0-based step within the trial
+  int action = 0;         ///< action taken
+  double reward = 0.0;    ///< reward received
+  double td_error = 0.0;  ///< target - Q(s, a) before the update
+  bool terminal = false;  ///< the step ended the trial
+  int reason = 0;         ///< the environment's terminal reason (0 while running)
 };
 
 /// A greedy evaluation after some learning trials.
 struct EvaluationInfo {
-  long long after_trials = 0;          ///< learning trials done before it
-  int trials = 0;                      ///< greedy plays run (fewer than the starts when stopped at a failure)
-  int passed = 0;                      ///< plays that succeeded
-  double mean_steps = 0.0;             ///< mean steps per greedy play
-  double mean_reward = 0.0;            ///< mean total reward per greedy play
-  int cut_off = 0;                     ///< plays that reached max_steps without a terminal state
-  std::map<int, int> reasons;          ///< count of plays per terminal reason
-  std::vector<TrialInfo> plays;        ///< every play, in order
+  long long after_trials = 0;    ///< learning trials done before it
+  int trials = 0;                ///< greedy plays run (fewer than the starts when stopped at a failure)
+  int passed = 0;                ///< plays that succeeded
+  double mean_steps = 0.0;       ///< mean steps per greedy play
+  double mean_reward = 0.0;      ///< mean total reward per greedy play
+  int cut_off = 0;               ///< plays that reached max_steps without a terminal state
+  std::map<int, int> reasons;    ///< count of plays per terminal reason
+  std::vector<TrialInfo> plays;  ///< every play, in order
 };
 
 /// Optional per-step, per-trial and per-evaluation callbacks.
@@ -68,16 +68,16 @@ struct TrainerCallbacks {
   std::function<void(const StepInfo&)> on_step;              ///< after every learning step
   std::function<void(const TrialInfo&)> on_trial;            ///< after every learning trial, before its evaluation
   std::function<void(const EvaluationInfo&)> on_evaluation;  ///< after every evaluation
-  std::function<bool(const TrialInfo&)> stop;                 ///< after each trial and its evaluation: true ends training
+  std::function<bool(const TrialInfo&)> stop;  ///< after each trial and its evaluation: true ends training
 };
 
 /// What a training run did.
 struct TrainingSummary {
-  long long trials = 0;                      ///< learning trials run
-  long long steps = 0;                       ///< learning steps run
-  long long first_full_trial = -1;           ///< first learning trial (1-based) that lasted max_steps, -1 if none
-  long long all_passed_after = -1;           ///< learning trials before the first evaluation passing every play, -1
-  std::vector<EvaluationInfo> evaluations;   ///< every evaluation, in order
+  long long trials = 0;                     ///< learning trials run
+  long long steps = 0;                      ///< learning steps run
+  long long first_full_trial = -1;          ///< first learning trial (1-based) that lasted max_steps, -1 if none
+  long long all_passed_after = -1;          ///< learning trials before the first evaluation passing every play, -1
+  std::vector<EvaluationInfo> evaluations;  ///< every evaluation, in order
 };
 
 /// Runs greedy plays from starts drawn from rng as config says (its every, seed and stop flags are not used).

@@ -29,6 +29,7 @@ int main() {
   qcon::train(env, agent, t);
   const int choice = agent.greedy(Eigen::VectorXd::Constant(1, 0.5));
   std::printf("qcon %s: greedy arm %d, Q = (%.3f, %.3f)\n", qcon::version(), choice,
-              agent.q_values(Eigen::VectorXd::Constant(1, 0.5))[0], agent.q_values(Eigen::VectorXd::Constant(1, 0.5))[1]);
+              agent.q_values(Eigen::VectorXd::Constant(1, 0.5))[0],
+              agent.q_values(Eigen::VectorXd::Constant(1, 0.5))[1]);
   return choice == 1 ? 0 : 1;
 }
