@@ -22,7 +22,7 @@ struct SweepOptions {
   int runs = 20;
   int jobs = 0;
   std::uint64_t seed = 1;
-  std::string csv, summary, plot, urdf;
+  std::string csv, summary, plot, urdf, curves, measure = "first-pass";
   std::vector<std::string> settings;
   long long trials = 1000;
   int steps = 600;
@@ -50,10 +50,16 @@ int run(const SweepOptions& o) {
   base.max_trials = o.trials;
   base.max_steps = o.steps;
   learning::apply_settings(base, o.settings);
+  if (o.measure != "first-pass" && o.measure != "stable") {
+    throw UsageError("--measure: expected 'first-pass' or 'stable', got '" + o.measure + "'");
+  }
+  const bool stable = o.measure == "stable";
+  base.measure = stable ? learning::Measure::stable : learning::Measure::first_pass;
+  base.curve = !o.curves.empty();
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   const learning::SweepPlan plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
-  require_output_folders({o.csv, o.summary, o.plot});
+  require_output_folders({o.csv, o.summary, o.plot, o.curves});
 
   Progress progress("sweep", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
@@ -67,15 +73,19 @@ int run(const SweepOptions& o) {
   long long physics_steps = 0;
   for (const auto& c : cells) physics_steps += c.result.physics_steps;
   const std::vector<learning::ValueSummary> summary = learning::summarise(plan, cells, o.trials);
-  if (!o.csv.empty()) write_file_atomically(o.csv, learning::sweep_runs_csv(o.param, cells));
-  if (!o.summary.empty()) write_file_atomically(o.summary, learning::sweep_summary_csv(summary));
-  if (!o.plot.empty()) learning::write_sweep_plot(o.plot, o.param, summary, o.trials);
+  if (!o.csv.empty()) write_file_atomically(o.csv, learning::sweep_runs_csv(o.param, cells, stable));
+  if (!o.summary.empty()) write_file_atomically(o.summary, learning::sweep_summary_csv(summary, stable));
+  if (!o.curves.empty()) {
+    write_file_atomically(o.curves, learning::sweep_curves_csv(learning::summarise_curves(plan, cells)));
+  }
+  if (!o.plot.empty()) learning::write_sweep_plot(o.plot, o.param, summary, o.trials, stable);
   if (o.json) {
     nlohmann::json j;
     j["param"] = o.param;
     j["runs"] = o.runs;
     j["trial_cap"] = o.trials;
-    j["summary"] = learning::sweep_summary_json(summary);
+    j["measure"] = o.measure;
+    j["summary"] = learning::sweep_summary_json(summary, stable);
     j["wall_seconds"] = seconds;
     j["physics_steps"] = physics_steps;
     std::cout << j.dump(2) << "\n";
@@ -84,8 +94,10 @@ int run(const SweepOptions& o) {
                 o.param.c_str(), o.runs, o.trials);
     std::printf("%-24s %-28s %-28s\n", "value", "first full trial: mean+-sd", "greedy from all starts");
     for (const auto& v : summary) {
-      std::printf("%-24s %8.1f +- %-7.1f (%2d/%d)  %8.1f +- %-7.1f (%2d/%d)\n", v.value.c_str(), v.first_full.mean,
+      std::printf("%-24s %8.1f +- %-7.1f (%2d/%d)  %8.1f +- %-7.1f (%2d/%d)", v.value.c_str(), v.first_full.mean,
                   v.first_full.sd, v.first_full.learnt, o.runs, v.greedy.mean, v.greedy.sd, v.greedy.learnt, o.runs);
+      if (stable) std::printf("  stable %8.1f +- %-7.1f (%2d/%d)", v.stable.mean, v.stable.sd, v.stable.learnt, o.runs);
+      std::printf("\n");
     }
     std::printf("%zu runs in %.1f s on %u threads, %.0f physics steps/s\n", cells.size(), seconds,
                 learning::sweep_threads(static_cast<unsigned>(o.jobs), cells.size()),
@@ -110,6 +122,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--csv", o.csv, "write every run here (columns in docs/learning.md)");
   c->add_option("--summary", o.summary, "write the per-value summary CSV here");
   c->add_option("--plot", o.plot, "write a PNG of trials to learn against the parameter (needs gnuplot)");
+  c->add_option("--measure", o.measure, "first-pass (default) or stable: what learnt means (docs/learning.md)");
+  c->add_option("--curves", o.curves, "evaluate every 10th trial of every run and write the curves averaged per value");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->footer(learning::parameters_help());

@@ -23,7 +23,7 @@ struct TrainOptions {
   RunSpec spec = learning::default_run_spec();
   std::map<std::string, std::string> flags;  // --NAME VALUE for the table's parameters
   std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
-  std::string out, log, urdf;
+  std::string out, log, urdf, curve, measure = "first-pass";
   bool json = false;
   bool keep_going = false;
   bool random_start = false;
@@ -49,6 +49,11 @@ void apply_options(TrainOptions& o, bool& hole_reward_given) {
     throw UsageError("--random-policy: expected a number of trials >= 1");
   }
   s.stop_when_learned = !o.keep_going;
+  if (o.measure != "first-pass" && o.measure != "stable") {
+    throw UsageError("--measure: expected 'first-pass' or 'stable', got '" + o.measure + "'");
+  }
+  s.measure = o.measure == "stable" ? learning::Measure::stable : learning::Measure::first_pass;
+  s.curve = !o.curve.empty();
 }
 
 int run(TrainOptions& o) {
@@ -79,7 +84,7 @@ int run(TrainOptions& o) {
     return exit_ok;
   }
   // check the output folders before spending the time
-  require_output_folders({o.out, o.log});
+  require_output_folders({o.out, o.log, o.curve});
   const learning::TaskRecord record = learning::make_task_record(o.spec, maze, mechanism);
   Progress progress("train", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
@@ -89,6 +94,7 @@ int run(TrainOptions& o) {
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.log.empty()) write_file_atomically(o.log, learning::trial_log_csv(r));
+  if (!o.curve.empty()) write_file_atomically(o.curve, learning::curve_csv(r));
   if (!o.out.empty()) learning::save_trained_agent(o.out, *r.agent, record);
   if (o.json) {
     nlohmann::json j;
@@ -98,6 +104,8 @@ int run(TrainOptions& o) {
     j["trials"] = r.trials;
     j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
     j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
+    j["measure"] = o.measure;
+    j["stable_learned_trial"] = r.stable_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.stable_learned);
     nlohmann::json plays = nlohmann::json::array();
     for (const auto& p : r.last_evaluation) {
       plays.push_back({{"steps", p.steps},
@@ -121,12 +129,20 @@ int run(TrainOptions& o) {
     } else {
       std::printf("no trial lasted %d actions\n", o.spec.max_steps);
     }
+    const char* success = o.spec.task.area >= 0 ? "reaches the subgoal" : "lasts the trial";
     if (r.greedy_learned > 0) {
-      std::printf("greedy policy lasts %d actions from %d of %d starts after trial %lld\n", o.spec.max_steps,
-                  o.spec.evaluation_starts, o.spec.evaluation_starts, r.greedy_learned);
+      std::printf("greedy policy %s from %d of %d starts after trial %lld\n", success, o.spec.evaluation_starts,
+                  o.spec.evaluation_starts, r.greedy_learned);
     } else {
-      std::printf("the greedy policy did not last %d actions from all %d starts\n", o.spec.max_steps,
-                  o.spec.evaluation_starts);
+      std::printf("the greedy policy never %s from all %d starts\n", success, o.spec.evaluation_starts);
+    }
+    if (o.spec.measure == learning::Measure::stable) {
+      if (r.stable_learned > 0) {
+        std::printf("stable: learnt at trial %lld (every evaluation of the next %d trials passed %d of %d)\n",
+                    r.stable_learned, o.spec.stable_window, o.spec.stable_pass, o.spec.evaluation_starts);
+      } else {
+        std::printf("stable: not learnt within %lld trials\n", r.trials);
+      }
     }
     std::printf("%lld actions, %lld physics steps in %.2f s (%.0f steps/s)\n", r.actions, r.physics_steps, seconds,
                 static_cast<double>(r.physics_steps) / seconds);
@@ -154,6 +170,9 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--eval-starts", o.spec.evaluation_starts, "greedy evaluation starts (default 10)");
   c->add_flag("--random-start", o.random_start, "start training trials anywhere in the area (as --start random)");
   c->add_flag("--keep-going", o.keep_going, "train to the trial cap even after the greedy policy has learnt");
+  c->add_option("--measure", o.measure,
+                "what learnt means and where training stops: first-pass (default) or stable (docs/learning.md)");
+  c->add_option("--curve", o.curve, "evaluate every 10th trial for the whole run and write the learning curve here");
   c->add_option("--out", o.out, "write the trained agent and its task record here (docs/agent-format.md)");
   c->add_option("--log", o.log, "write the per-trial CSV here (columns in docs/learning.md)");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");

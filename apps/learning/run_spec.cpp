@@ -44,6 +44,8 @@ TaskConfig evaluation_task(const RunSpec& spec) {
   return t;
 }
 
+bool full_evaluations(const RunSpec& spec) { return spec.curve || spec.measure == Measure::stable; }
+
 std::uint64_t evaluation_seed(std::uint64_t seed) noexcept { return seed ^ 0xe7a1e7a1e7a1e7a1ull; }
 
 }  // namespace brio::learning

@@ -13,6 +13,12 @@
 
 namespace brio::learning {
 
+// what "learnt" means for a run, and so when training stops (docs/learning.md)
+enum class Measure {
+  first_pass,  // the first greedy evaluation in which every start succeeds (the older, looser measure)
+  stable,      // the first evaluation after which every evaluation of the next stable_window trials passes
+};
+
 struct RunSpec {
   std::string maze = "two-holes";  // file or built-in name
   TaskConfig task{};
@@ -25,8 +31,15 @@ struct RunSpec {
   int evaluation_starts = 10;        // greedy plays per evaluation, from random starts in the area
   double evaluation_span = 0.5;      // the evaluation starts come from this central fraction of the area
   std::uint64_t seed = 1;
-  bool stop_when_learned = true;  // stop once the greedy policy lasted from every start
+  bool stop_when_learned = true;  // stop once the run has learnt by its measure
+  Measure measure = Measure::first_pass;
+  int stable_pass = 9;            // stable: successes of evaluation_starts an evaluation needs
+  int stable_window = 200;        // stable: trials after the learnt one whose every evaluation must pass
+  bool curve = false;             // evaluate every evaluate_every trials for the whole run, every start played
 };
+
+// true when greedy evaluations run from the first trials, all starts played (a curve, or the stable measure)
+bool full_evaluations(const RunSpec& spec);
 
 // the thesis's defaults for the two holes problem (Table 4.3) and our documented choices (docs/learning.md)
 RunSpec default_run_spec();

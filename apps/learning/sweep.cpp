@@ -64,6 +64,7 @@ std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
         cells[k].result = run_training(plan.mazes.at(s.maze), plan.mechanism, s);
         cells[k].result.agent.reset();
         cells[k].result.rows.clear();
+        cells[k].result.last_evaluation.clear();
       } catch (const std::exception& e) {
         std::lock_guard lock(failure_mutex);
         if (failure.empty()) failure = e.what();

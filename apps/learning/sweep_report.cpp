@@ -63,33 +63,56 @@ bool numeric_axis(const std::vector<ValueSummary>& summary) {
 
 }  // namespace
 
-std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells) {
-  std::string csv = "param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps\n";
+std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable) {
+  std::string csv = std::string("param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps") +
+                    (stable ? ",stable_learned_trial\n" : "\n");
   for (const SweepCell& c : cells) {
     const RunResult& r = c.result;
     csv += param + "," + c.value + "," + std::to_string(c.run) + "," + std::to_string(c.seed) + "," +
            (r.first_full_trial > 0 ? std::to_string(r.first_full_trial) : "") + "," +
            (r.greedy_learned > 0 ? std::to_string(r.greedy_learned) : "") + "," + std::to_string(r.trials) + "," +
-           std::to_string(r.actions) + "," + std::to_string(r.physics_steps) + "\n";
+           std::to_string(r.actions) + "," + std::to_string(r.physics_steps) +
+           (stable ? "," + (r.stable_learned > 0 ? std::to_string(r.stable_learned) : std::string()) : std::string()) +
+           "\n";
   }
   return csv;
 }
 
-std::string sweep_summary_csv(const std::vector<ValueSummary>& summary) {
+std::string sweep_curves_csv(const std::vector<CurveSummary>& curves) {
   std::string out =
-      "value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
-      "greedy_sd,greedy_median\n";
+      "value,trial,runs,success_rate_mean,success_rate_sd,hole_runs,hole_steps_mean,hole_steps_sd,success_runs,"
+      "success_steps_mean,success_steps_sd\n";
+  for (const CurveSummary& c : curves) {
+    char line[400];
+    std::snprintf(line, sizeof line, "%s,%lld,%d,%.4f,%.4f,%d,%.2f,%.2f,%d,%.2f,%.2f\n", c.value.c_str(), c.trial,
+                  c.runs, c.success_rate, c.success_rate_sd, c.hole_runs, c.hole_steps, c.hole_steps_sd,
+                  c.success_runs, c.success_steps, c.success_steps_sd);
+    out += line;
+  }
+  return out;
+}
+
+std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool stable) {
+  std::string out =
+      std::string("value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
+      "greedy_sd,greedy_median") + (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median\n" : "\n");
   for (const ValueSummary& v : summary) {
     char line[400];
     std::snprintf(line, sizeof line, "%s,%d,%d,%.2f,%.2f,%.1f,%d,%.2f,%.2f,%.1f\n", v.value.c_str(), v.runs,
                   v.first_full.learnt, v.first_full.mean, v.first_full.sd, v.first_full.median, v.greedy.learnt,
                   v.greedy.mean, v.greedy.sd, v.greedy.median);
     out += line;
+    if (stable) {
+      out.pop_back();
+      std::snprintf(line, sizeof line, ",%d,%.2f,%.2f,%.1f\n", v.stable.learnt, v.stable.mean, v.stable.sd,
+                    v.stable.median);
+      out += line;
+    }
   }
   return out;
 }
 
-nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary) {
+nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool stable) {
   nlohmann::json table = nlohmann::json::array();
   for (const ValueSummary& v : summary) {
     table.push_back(
@@ -103,11 +126,17 @@ nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary) {
          {"greedy",
           {{"learnt", v.greedy.learnt}, {"mean", v.greedy.mean}, {"sd", v.greedy.sd}, {"median", v.greedy.median}}}});
   }
+  if (stable) {
+    for (std::size_t i = 0; i < summary.size(); ++i) {
+      const Stats& st = summary[i].stable;
+      table[i]["stable"] = {{"learnt", st.learnt}, {"mean", st.mean}, {"sd", st.sd}, {"median", st.median}};
+    }
+  }
   return table;
 }
 
 void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
-                      long long cap) {
+                      long long cap, bool stable) {
   const bool numeric = numeric_axis(summary);
   const auto dir = app::temporary_beside(std::filesystem::temp_directory_path() / "brio-plot");
   std::filesystem::create_directories(dir);
@@ -123,7 +152,10 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   for (std::size_t i = 0; i < summary.size(); ++i) {
     data += std::to_string(i) + " " + double_quoted(labels[i]) + " " + xs[i] + " " +
             std::to_string(summary[i].first_full.mean) + " " + std::to_string(summary[i].first_full.sd) + " " +
-            std::to_string(summary[i].greedy.mean) + " " + std::to_string(summary[i].greedy.sd) + "\n";
+            std::to_string(summary[i].greedy.mean) + " " + std::to_string(summary[i].greedy.sd) +
+            (stable ? " " + std::to_string(summary[i].stable.mean) + " " + std::to_string(summary[i].stable.sd)
+                    : std::string()) +
+            "\n";
   }
   app::write_file_atomically(dir / "data.txt", data);
   const std::filesystem::path temp_png = app::temporary_beside(path).string() + ".png";
@@ -155,7 +187,11 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   }
   script += "plot " + single_quoted((dir / "data.txt").string()) +
             " using 3:4:5 with yerrorlines lw 2 pt 7 lc rgb '#1f77b4' title 'first trial lasting the full trial', "
-            "'' using 3:6:7 with yerrorlines lw 2 pt 5 lc rgb '#d62728' title 'greedy policy from all starts'\n";
+            "'' using 3:6:7 with yerrorlines lw 2 pt 5 lc rgb '#d62728' title 'greedy policy from all starts'" +
+            std::string(stable ? ", '' using 3:8:9 with yerrorlines lw 2 pt 9 lc rgb '#2ca02c' title 'stable (learnt "
+                                 "and kept)'"
+                               : "") +
+            "\n";
   app::write_file_atomically(dir / "plot.gp", script);
   const int rc = run_gnuplot((dir / "plot.gp").string());
   std::error_code ec;

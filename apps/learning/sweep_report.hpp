@@ -8,15 +8,18 @@
 
 namespace brio::learning {
 
-// one row per run: param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps
-std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells);
-// one row per value with both measures' learnt count, mean, sd and median
-std::string sweep_summary_csv(const std::vector<ValueSummary>& summary);
+// one row per run: param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps, and
+// stable_learned_trial when the runs used the stable measure
+std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable);
+// one row per value with each measure's learnt count, mean, sd and median
+std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool stable);
 // the summary as a JSON array
-nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary);
+nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool stable);
+// the runs' learning curves averaged per value and evaluation trial (columns in docs/learning.md)
+std::string sweep_curves_csv(const std::vector<CurveSummary>& curves);
 // a PNG of both measures (mean +- sd) against the parameter, drawn by gnuplot and moved into place when complete;
 // throws UsageError when gnuplot fails
 void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
-                      long long cap);
+                      long long cap, bool stable);
 
 }  // namespace brio::learning

@@ -21,8 +21,23 @@ struct ValueSummary {
   int runs = 0;
   Stats first_full;
   Stats greedy;
+  Stats stable;  // the stable measure (meaningful when the runs used it)
 };
 
 std::vector<ValueSummary> summarise(const SweepPlan& plan, const std::vector<SweepCell>& cells, long long cap);
+
+// one value's learning curves averaged over its runs at one evaluation trial (runs that had stopped are left out)
+struct CurveSummary {
+  std::string value;
+  long long trial = 0;
+  int runs = 0;                              // runs that evaluated at this trial
+  double success_rate = 0, success_rate_sd = 0;
+  int hole_runs = 0;                         // runs with at least one hole-ended play here
+  double hole_steps = 0, hole_steps_sd = 0;  // over those runs: their mean steps of hole-ended plays
+  int success_runs = 0;
+  double success_steps = 0, success_steps_sd = 0;
+};
+
+std::vector<CurveSummary> summarise_curves(const SweepPlan& plan, const std::vector<SweepCell>& cells);
 
 }  // namespace brio::learning

@@ -115,6 +115,15 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(integer("brio.run.evaluation_starts", s.evaluation_starts));
   f.push_back(real("brio.run.evaluation_span", s.evaluation_span));
   f.push_back(flag("brio.run.stop_when_learned", s.stop_when_learned));
+  f.push_back({"brio.run.measure", [&s] { return std::string(s.measure == Measure::stable ? "stable" : "first-pass"); },
+               [&s](const std::string& t) {
+                 if (t != "stable" && t != "first-pass") return false;
+                 s.measure = t == "stable" ? Measure::stable : Measure::first_pass;
+                 return true;
+               }});
+  f.push_back(integer("brio.run.stable_pass", s.stable_pass));
+  f.push_back(integer("brio.run.stable_window", s.stable_window));
+  f.push_back(flag("brio.run.curve", s.curve));
   f.push_back(flag("brio.run.servo", has_servo));
   f.push_back(real("brio.run.servo_rate", servo));
   TaskConfig& t = s.task;

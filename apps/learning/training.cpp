@@ -22,17 +22,24 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   trainer.trials = spec.max_trials;
   trainer.max_steps = spec.max_steps;
   trainer.seed = spec.seed;
-  // greedy plays from the same starts at every evaluation, once a trial has lasted max_steps; learnt means all of
-  // them last, so an evaluation ends at its first failure, and none runs after the first that passed
+  // greedy plays from the same starts at every evaluation
   trainer.evaluation.every = spec.evaluate_every;
   trainer.evaluation.starts = spec.evaluation_starts;
   trainer.evaluation.seed = evaluation_seed(spec.seed);
-  trainer.evaluation.stop_at_first_failure = true;
-  trainer.evaluation.after_first_full_trial = true;
-  trainer.evaluation.until_all_pass = true;
-  trainer.evaluation.stop_when_all_pass = spec.stop_when_learned;
+  trainer.evaluation.success = [&spec](const qcon::TrialInfo& play) { return task_success(spec, play); };
+  const bool full = full_evaluations(spec);
+  if (!full) {
+    // the first-pass protocol: evaluations once a trial has succeeded; learnt means all plays succeed, so an
+    // evaluation ends at its first failure, and none runs after the first that passed
+    trainer.evaluation.stop_at_first_failure = true;
+    trainer.evaluation.after_first_success = true;
+    trainer.evaluation.until_all_pass = true;
+    trainer.evaluation.stop_when_all_pass = spec.stop_when_learned;
+  }
 
   RunResult result;
+  // the stable measure: the start of the current run of passing evaluations, and whether it is long enough
+  long long passing_since = -1;
   qcon::TrainerCallbacks callbacks;
   callbacks.on_trial = [&](const qcon::TrialInfo& info) {
     TrialRow row;
@@ -47,17 +54,62 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   callbacks.on_evaluation = [&](const qcon::EvaluationInfo& e) {
     result.rows.back().evaluation = e.passed;
     result.last_evaluation = e.plays;
+    CurvePoint c;
+    c.trial = e.after_trials;
+    c.starts = e.trials;
+    for (const qcon::TrialInfo& p : e.plays) {
+      const bool ok = task_success(spec, p);
+      const bool hole = p.terminal && static_cast<TaskEnd>(p.reason) == TaskEnd::hole;
+      int& n = ok ? c.success_plays : hole ? c.hole_plays : c.other_plays;
+      double& mean = ok ? c.success_mean_steps : hole ? c.hole_mean_steps : c.other_mean_steps;
+      ++n;
+      mean += (p.steps - mean) / n;
+    }
+    c.successes = c.success_plays;
+    result.curve.push_back(c);
+    if (full && result.greedy_learned < 0 && e.passed == spec.evaluation_starts) result.greedy_learned = e.after_trials;
+    if (spec.measure == Measure::stable && result.stable_learned < 0) {
+      if (e.passed < spec.stable_pass) {
+        passing_since = -1;
+      } else {
+        if (passing_since < 0) passing_since = e.after_trials;
+        if (e.after_trials - passing_since >= spec.stable_window) result.stable_learned = passing_since;
+      }
+    }
+  };
+  callbacks.stop = [&](const qcon::TrialInfo&) {
+    if (!spec.stop_when_learned || !full) return false;
+    return spec.measure == Measure::stable ? result.stable_learned >= 0 : result.greedy_learned >= 0;
   };
   const qcon::TrainingSummary summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
   result.trials = summary.trials;
-  result.first_full_trial = summary.first_full_trial;
-  result.greedy_learned = summary.all_passed_after;
+  result.first_full_trial = summary.first_success_trial;
+  if (!full) result.greedy_learned = summary.all_passed_after;
   result.actions = env.actions() + evaluation_env.actions();
   result.physics_steps = result.actions * env.task().steps_per_action();
   result.solver_warnings =
       env.task().simulation().solver_warnings() + evaluation_env.task().simulation().solver_warnings();
   result.agent.emplace(std::move(agent));
   return result;
+}
+
+bool task_success(const RunSpec& spec, const qcon::TrialInfo& play) {
+  if (spec.task.area >= 0) return play.terminal && static_cast<TaskEnd>(play.reason) == TaskEnd::subgoal;
+  return !play.terminal && play.steps >= spec.max_steps;
+}
+
+std::string curve_csv(const RunResult& result) {
+  std::string csv =
+      "trial,starts,successes,success_rate,hole_plays,hole_mean_steps,success_plays,success_mean_steps,other_plays,"
+      "other_mean_steps\n";
+  char row[300];
+  for (const CurvePoint& c : result.curve) {
+    std::snprintf(row, sizeof row, "%lld,%d,%d,%.4f,%d,%.2f,%d,%.2f,%d,%.2f\n", c.trial, c.starts, c.successes,
+                  c.starts > 0 ? static_cast<double>(c.successes) / c.starts : 0.0, c.hole_plays, c.hole_mean_steps,
+                  c.success_plays, c.success_mean_steps, c.other_plays, c.other_mean_steps);
+    csv += row;
+  }
+  return csv;
 }
 
 std::string trial_log_csv(const RunResult& result) {

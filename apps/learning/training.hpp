@@ -24,15 +24,30 @@ struct TrialRow {
   int evaluation = -1;  // greedy plays that lasted max_steps before the first that did not, -1 when none ran
 };
 
+// one greedy evaluation of a run: how its plays ended (success: lasted the trial, or reached the subgoal in an area)
+struct CurvePoint {
+  long long trial = 0;              // learning trials before it
+  int starts = 0;                   // plays
+  int successes = 0;                // plays that succeeded
+  int hole_plays = 0;               // plays that ended in a hole
+  double hole_mean_steps = 0.0;     // their mean steps (0 when none)
+  int success_plays = 0;            // plays that succeeded
+  double success_mean_steps = 0.0;  // their mean steps
+  int other_plays = 0;              // plays that ended otherwise (an area play cut off, left the area or the board)
+  double other_mean_steps = 0.0;    // their mean steps
+};
+
 struct RunResult {
-  long long first_full_trial = -1;         // the first trial that lasted max_steps (1-based), -1 if none
-  long long greedy_learned = -1;           // trials after which the greedy policy lasted max_steps from every start
+  long long first_full_trial = -1;         // the first training trial that succeeded (1-based), -1 if none
+  long long greedy_learned = -1;           // first pass: trials after which the greedy policy succeeded from every start
+  long long stable_learned = -1;           // stable: the learnt trial of docs/learning.md, -1 if not met
   long long trials = 0;                    // trials run
   long long actions = 0;                   // actions taken in training and evaluation
   long long physics_steps = 0;             // physics steps taken
   unsigned long long solver_warnings = 0;  // ODE solver messages during the run (it recovers from them)
   std::vector<TrialRow> rows;
   std::vector<qcon::TrialInfo> last_evaluation;  // the plays of the last greedy evaluation, in start order
+  std::vector<CurvePoint> curve;           // every greedy evaluation, in order
   std::optional<qcon::QconAgent> agent;
 };
 
@@ -40,8 +55,13 @@ struct RunResult {
 RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                        const std::function<void(long long)>& progress = {});
 
+// whether a play or trial of spec's task succeeded: it lasted max_steps (whole field) or reached the subgoal (area)
+bool task_success(const RunSpec& spec, const qcon::TrialInfo& play);
+
 // the per-trial CSV (columns in docs/learning.md)
 std::string trial_log_csv(const RunResult& result);
+// the learning curve CSV: one row per greedy evaluation (columns in docs/learning.md)
+std::string curve_csv(const RunResult& result);
 
 // a uniformly random policy on the task: how many of its trials last max_steps
 struct RandomPolicyResult {

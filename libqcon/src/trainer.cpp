@@ -111,10 +111,12 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
     }
     learner.end_trial();
     ++summary.trials;
-    if (summary.first_full_trial < 0 && lasted(info, config.max_steps)) summary.first_full_trial = trial + 1;
+    if (summary.first_success_trial < 0 && (ev.success ? ev.success(info) : lasted(info, config.max_steps))) {
+      summary.first_success_trial = trial + 1;
+    }
     if (callbacks.on_trial) callbacks.on_trial(info);
     const bool due = ev.every > 0 && (trial + 1) % ev.every == 0 &&
-                     (!ev.after_first_full_trial || summary.first_full_trial > 0) &&
+                     (!ev.after_first_success || summary.first_success_trial > 0) &&
                      !(ev.until_all_pass && summary.all_passed_after > 0);
     if (due) {
       // every evaluation starts from the same states, so successive ones are comparable

@@ -21,10 +21,10 @@ struct EvaluationConfig {
   std::optional<std::uint64_t> seed;    ///< seeds the plays' starts, the same at every evaluation; default: derived
                                         ///< from the trainer's seed
   bool stop_at_first_failure = false;   ///< end an evaluation at its first play that does not succeed
-  bool after_first_full_trial = false;  ///< no evaluation until a learning trial has lasted max_steps
+  bool after_first_success = false;     ///< no evaluation until a learning trial has succeeded
   bool until_all_pass = false;          ///< no evaluation after the first one in which every play succeeded
   bool stop_when_all_pass = false;      ///< end training after an evaluation in which every play succeeded
-  /// Whether a play succeeded; default: it lasted max_steps without a terminal state.
+  /// Whether a play (or a learning trial) succeeded; default: it lasted max_steps without a terminal state.
   std::function<bool(const TrialInfo&)> success;
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;
@@ -75,7 +75,7 @@ struct TrainerCallbacks {
 struct TrainingSummary {
   long long trials = 0;                     ///< learning trials run
   long long steps = 0;                      ///< learning steps run
-  long long first_full_trial = -1;          ///< first learning trial (1-based) that lasted max_steps, -1 if none
+  long long first_success_trial = -1;       ///< first learning trial (1-based) that succeeded, -1 if none
   long long all_passed_after = -1;          ///< learning trials before the first evaluation passing every play, -1
   std::vector<EvaluationInfo> evaluations;  ///< every evaluation, in order
 };
