@@ -3,7 +3,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 # what both programs share: usage errors and exit codes, number and list parsing, output-folder checks, file I/O
 add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp support/file_io.cpp
-                                    support/exit_codes.cpp)
+                                    support/exit_codes.cpp support/gnuplot.cpp)
 target_include_directories(brio_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(brio_app_support PUBLIC CLI11::CLI11)
 brio_enable_warnings(brio_app_support)
@@ -34,7 +34,8 @@ add_executable(brio_cli
   brio/sweep_command.cpp
   brio/train_command.cpp
   brio/eval_command.cpp
-  brio/parameters_command.cpp)
+  brio/parameters_command.cpp
+  brio/plot_command.cpp)
 set_target_properties(brio_cli PROPERTIES OUTPUT_NAME brio)
 target_link_libraries(brio_cli PRIVATE brio_learning CLI11::CLI11 nlohmann_json::nlohmann_json)
 brio_enable_warnings(brio_cli)

@@ -151,6 +151,33 @@ assert trainer == [(p["steps"], p["end"]) for p in e["plays"][:len(trainer)]], (
 assert e["task_recorded"] and e["success"] == "lasted" and e["successes"] >= len(trainer), e' "$work/out"   "$work/eval-a.json" || fail "brio eval does not replay the trainer's evaluation: $(head -c 300 "$work/eval-a.json")"
 expect 2 "--starts" -- "$brio" eval --agent "$work/agent2.qcon" --starts 0
 expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
+# area tasks: reaching the subgoal is a success in training, in evaluations and in brio eval
+areas="$(dirname "$0")/data/two-areas.maze"
+expect 0 "" -- "$brio" train --maze "$areas" --area 0 --seed 1 --trials 40 --measure stable --curve "$work/area-curve.csv" \
+  --log "$work/area-log.csv" --out "$work/area.qcon" --json
+python3 -c 'import json,sys,csv
+d = json.load(open(sys.argv[1]))
+log = list(csv.DictReader(open(sys.argv[2])))
+first = next((int(r["trial"]) for r in log if r["end"] == "subgoal"), None)
+assert first is not None, "no training trial reached the subgoal"
+assert d["first_full_trial"] == first, (d["first_full_trial"], first)
+curve = list(csv.DictReader(open(sys.argv[3])))
+assert [int(r["trial"]) for r in curve] == list(range(10, 41, 10)), curve
+for r in curve:
+    assert int(r["starts"]) == 10 and int(r["successes"]) == int(r["success_plays"]), r
+    assert int(r["hole_plays"]) + int(r["success_plays"]) + int(r["other_plays"]) == 10, r
+' "$work/out" "$work/area-log.csv" "$work/area-curve.csv" || fail "an area run does not count the subgoal as success"
+expect 0 "" -- "$brio" eval --agent "$work/area.qcon" --starts 10 --json
+python3 -c 'import json,sys
+e = json.load(open(sys.argv[1]))
+assert e["success"] == "subgoal" and e["area"] == 0, e
+assert e["successes"] == e["outcomes"]["subgoal"] and e["outcomes"]["lasted"] == 0, e' "$work/out" ||
+  fail "brio eval of an area agent does not count the subgoal: $(head -c 300 "$work/out")"
+expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
+[ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
+expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
+expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
+
 # an agent remembers its maze: a changed maze file is refused, --maze plays it anyway with a warning
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/mine.maze"
 expect 0 "" -- "$brio" train --maze "$work/mine.maze" --seed 1 --trials 3 --out "$work/mine.qcon"

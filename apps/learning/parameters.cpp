@@ -136,6 +136,13 @@ std::vector<Parameter> make_table() {
                  s.agent.exploration = *e;
                  if (*e == qcon::Exploration::epsilon_greedy) s.agent.epsilon = number("explore", parts[1]);
                }});
+  t.push_back({"architecture", "net-per-action | single-net", "-",
+               "one net per action (default, the thesis) or one net with an output per action", "single-net",
+               [](RunSpec& s, const std::string& v) {
+                 const auto a = qcon::architecture_from_string(v);
+                 if (!a) throw UsageError("architecture: expected 'net-per-action' or 'single-net', got '" + v + "'");
+                 s.agent.architecture = *a;
+               }});
   return t;
 }
 

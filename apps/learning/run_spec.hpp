@@ -33,9 +33,9 @@ struct RunSpec {
   std::uint64_t seed = 1;
   bool stop_when_learned = true;  // stop once the run has learnt by its measure
   Measure measure = Measure::first_pass;
-  int stable_pass = 9;            // stable: successes of evaluation_starts an evaluation needs
-  int stable_window = 200;        // stable: trials after the learnt one whose every evaluation must pass
-  bool curve = false;             // evaluate every evaluate_every trials for the whole run, every start played
+  int stable_pass = 9;      // stable: successes of evaluation_starts an evaluation needs
+  int stable_window = 200;  // stable: trials after the learnt one whose every evaluation must pass
+  bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
 };
 
 // true when greedy evaluations run from the first trials, all starts played (a curve, or the stable measure)

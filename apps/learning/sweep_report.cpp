@@ -1,47 +1,16 @@
 #include "sweep_report.hpp"
 
 #include "file_io.hpp"
+#include "gnuplot.hpp"
 #include "text_values.hpp"
 #include "usage_error.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace brio::learning {
 namespace {
-
-// gnuplot string literals: single-quoted ones double their quotes, double-quoted ones escape quotes and backslashes
-std::string single_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string double_quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-// runs gnuplot on a script file, without a shell; its exit status
-int run_gnuplot(const std::string& script) {
-  const pid_t pid = ::fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    const char* argv[] = {"gnuplot", script.c_str(), nullptr};
-    ::execvp("gnuplot", const_cast<char* const*>(argv));
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // a numeric axis unless the values are not numbers or crowd together on it (then evenly spaced labels)
 bool numeric_axis(const std::vector<ValueSummary>& summary) {
@@ -64,8 +33,9 @@ bool numeric_axis(const std::vector<ValueSummary>& summary) {
 }  // namespace
 
 std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable) {
-  std::string csv = std::string("param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps") +
-                    (stable ? ",stable_learned_trial\n" : "\n");
+  std::string csv =
+      std::string("param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps") +
+      (stable ? ",stable_learned_trial\n" : "\n");
   for (const SweepCell& c : cells) {
     const RunResult& r = c.result;
     csv += param + "," + c.value + "," + std::to_string(c.run) + "," + std::to_string(c.seed) + "," +
@@ -85,8 +55,8 @@ std::string sweep_curves_csv(const std::vector<CurveSummary>& curves) {
   for (const CurveSummary& c : curves) {
     char line[400];
     std::snprintf(line, sizeof line, "%s,%lld,%d,%.4f,%.4f,%d,%.2f,%.2f,%d,%.2f,%.2f\n", c.value.c_str(), c.trial,
-                  c.runs, c.success_rate, c.success_rate_sd, c.hole_runs, c.hole_steps, c.hole_steps_sd,
-                  c.success_runs, c.success_steps, c.success_steps_sd);
+                  c.runs, c.success_rate, c.success_rate_sd, c.hole_runs, c.hole_steps, c.hole_steps_sd, c.success_runs,
+                  c.success_steps, c.success_steps_sd);
     out += line;
   }
   return out;
@@ -94,8 +64,10 @@ std::string sweep_curves_csv(const std::vector<CurveSummary>& curves) {
 
 std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool stable) {
   std::string out =
-      std::string("value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
-      "greedy_sd,greedy_median") + (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median\n" : "\n");
+      std::string(
+          "value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
+          "greedy_sd,greedy_median") +
+      (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median\n" : "\n");
   for (const ValueSummary& v : summary) {
     char line[400];
     std::snprintf(line, sizeof line, "%s,%d,%d,%.2f,%.2f,%.1f,%d,%.2f,%.2f,%.1f\n", v.value.c_str(), v.runs,
@@ -150,7 +122,7 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   }
   std::string data;
   for (std::size_t i = 0; i < summary.size(); ++i) {
-    data += std::to_string(i) + " " + double_quoted(labels[i]) + " " + xs[i] + " " +
+    data += std::to_string(i) + " " + app::gnuplot_double_quoted(labels[i]) + " " + xs[i] + " " +
             std::to_string(summary[i].first_full.mean) + " " + std::to_string(summary[i].first_full.sd) + " " +
             std::to_string(summary[i].greedy.mean) + " " + std::to_string(summary[i].greedy.sd) +
             (stable ? " " + std::to_string(summary[i].stable.mean) + " " + std::to_string(summary[i].stable.sd)
@@ -162,17 +134,18 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   std::string script =
       "set terminal pngcairo size 900,560 enhanced font 'DejaVu Sans,11'\n"
       "set output " +
-      single_quoted(temp_png.string()) +
+      app::gnuplot_single_quoted(temp_png.string()) +
       "\n"
       "set title " +
-      single_quoted("Trials to learn against " + param + " (mean +- sd over runs; capped at " + std::to_string(cap) +
-                    ")") +
+      app::gnuplot_single_quoted("Trials to learn against " + param + " (mean +- sd over runs; capped at " +
+                                 std::to_string(cap) + ")") +
       "\n"
       "set xlabel " +
-      single_quoted(param) +
+      app::gnuplot_single_quoted(param) +
       "\nset ylabel 'training trials'\nset grid\n"
       "set key outside top center horizontal\nset yrange [0:*]\nset xtics (";
-  for (std::size_t i = 0; i < summary.size(); ++i) script += (i ? ", " : "") + double_quoted(labels[i]) + " " + xs[i];
+  for (std::size_t i = 0; i < summary.size(); ++i)
+    script += (i ? ", " : "") + app::gnuplot_double_quoted(labels[i]) + " " + xs[i];
   script += ")\n";
   // long labels (schedules) would run into each other: slant them
   std::size_t longest = 0;
@@ -185,7 +158,7 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
   } else {
     script += "set xrange [-0.5:" + std::to_string(static_cast<double>(summary.size()) - 0.5) + "]\n";
   }
-  script += "plot " + single_quoted((dir / "data.txt").string()) +
+  script += "plot " + app::gnuplot_single_quoted((dir / "data.txt").string()) +
             " using 3:4:5 with yerrorlines lw 2 pt 7 lc rgb '#1f77b4' title 'first trial lasting the full trial', "
             "'' using 3:6:7 with yerrorlines lw 2 pt 5 lc rgb '#d62728' title 'greedy policy from all starts'" +
             std::string(stable ? ", '' using 3:8:9 with yerrorlines lw 2 pt 9 lc rgb '#2ca02c' title 'stable (learnt "
@@ -193,19 +166,7 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
                                : "") +
             "\n";
   app::write_file_atomically(dir / "plot.gp", script);
-  const int rc = run_gnuplot((dir / "plot.gp").string());
-  std::error_code ec;
-  std::filesystem::remove_all(dir, ec);
-  if (rc != 0 || !std::filesystem::exists(temp_png)) {
-    std::filesystem::remove(temp_png, ec);
-    throw app::UsageError("--plot: gnuplot failed (is the Debian package gnuplot-nox installed?)");
-  }
-  std::filesystem::rename(temp_png, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(temp_png, ec);
-    throw app::UsageError(path + ": cannot replace the file: " + why);
-  }
+  app::finish_gnuplot_png(dir, temp_png, path, "--plot");
 }
 
 }  // namespace brio::learning

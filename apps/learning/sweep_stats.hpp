@@ -30,7 +30,7 @@ std::vector<ValueSummary> summarise(const SweepPlan& plan, const std::vector<Swe
 struct CurveSummary {
   std::string value;
   long long trial = 0;
-  int runs = 0;                              // runs that evaluated at this trial
+  int runs = 0;  // runs that evaluated at this trial
   double success_rate = 0, success_rate_sd = 0;
   int hole_runs = 0;                         // runs with at least one hole-ended play here
   double hole_steps = 0, hole_steps_sd = 0;  // over those runs: their mean steps of hole-ended plays

@@ -38,16 +38,16 @@ struct CurvePoint {
 };
 
 struct RunResult {
-  long long first_full_trial = -1;         // the first training trial that succeeded (1-based), -1 if none
-  long long greedy_learned = -1;           // first pass: trials after which the greedy policy succeeded from every start
-  long long stable_learned = -1;           // stable: the learnt trial of docs/learning.md, -1 if not met
-  long long trials = 0;                    // trials run
-  long long actions = 0;                   // actions taken in training and evaluation
-  long long physics_steps = 0;             // physics steps taken
+  long long first_full_trial = -1;  // the first training trial that succeeded (1-based), -1 if none
+  long long greedy_learned = -1;    // first pass: trials after which the greedy policy succeeded from every start
+  long long stable_learned = -1;    // stable: the learnt trial of docs/learning.md, -1 if not met
+  long long trials = 0;             // trials run
+  long long actions = 0;            // actions taken in training and evaluation
+  long long physics_steps = 0;      // physics steps taken
   unsigned long long solver_warnings = 0;  // ODE solver messages during the run (it recovers from them)
   std::vector<TrialRow> rows;
   std::vector<qcon::TrialInfo> last_evaluation;  // the plays of the last greedy evaluation, in start order
-  std::vector<CurvePoint> curve;           // every greedy evaluation, in order
+  std::vector<CurvePoint> curve;                 // every greedy evaluation, in order
   std::optional<qcon::QconAgent> agent;
 };
 

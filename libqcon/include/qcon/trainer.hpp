@@ -16,14 +16,14 @@ namespace qcon {
 
 /// How greedy evaluations run during training.
 struct EvaluationConfig {
-  int every = 10;                       ///< an evaluation after every K-th learning trial (the thesis: 10); 0: none
-  int starts = 1;                       ///< greedy plays per evaluation (>= 1)
-  std::optional<std::uint64_t> seed;    ///< seeds the plays' starts, the same at every evaluation; default: derived
-                                        ///< from the trainer's seed
-  bool stop_at_first_failure = false;   ///< end an evaluation at its first play that does not succeed
-  bool after_first_success = false;     ///< no evaluation until a learning trial has succeeded
-  bool until_all_pass = false;          ///< no evaluation after the first one in which every play succeeded
-  bool stop_when_all_pass = false;      ///< end training after an evaluation in which every play succeeded
+  int every = 10;                      ///< an evaluation after every K-th learning trial (the thesis: 10); 0: none
+  int starts = 1;                      ///< greedy plays per evaluation (>= 1)
+  std::optional<std::uint64_t> seed;   ///< seeds the plays' starts, the same at every evaluation; default: derived
+                                       ///< from the trainer's seed
+  bool stop_at_first_failure = false;  ///< end an evaluation at its first play that does not succeed
+  bool after_first_success = false;    ///< no evaluation until a learning trial has succeeded
+  bool until_all_pass = false;         ///< no evaluation after the first one in which every play succeeded
+  bool stop_when_all_pass = false;     ///< end training after an evaluation in which every play succeeded
   /// Whether a play (or a learning trial) succeeded; default: it lasted max_steps without a terminal state.
   std::function<bool(const TrialInfo&)> success;
   /// Throws qcon::Error naming the first invalid field.

@@ -1,0 +1,59 @@
+#include "gnuplot.hpp"
+
+#include "usage_error.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace brio::app {
+namespace {
+
+// runs gnuplot on a script file, without a shell; its exit status
+int run_gnuplot(const std::string& script) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const char* argv[] = {"gnuplot", script.c_str(), nullptr};
+    ::execvp("gnuplot", const_cast<char* const*>(argv));
+    ::_exit(127);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+std::string gnuplot_single_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string gnuplot_double_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void finish_gnuplot_png(const std::filesystem::path& dir, const std::filesystem::path& temp_png,
+                        const std::string& path, const std::string& option) {
+  const int rc = run_gnuplot((dir / "plot.gp").string());
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  if (rc != 0 || !std::filesystem::exists(temp_png)) {
+    std::filesystem::remove(temp_png, ec);
+    throw UsageError(option + ": gnuplot failed (is the Debian package gnuplot-nox installed?)");
+  }
+  std::filesystem::rename(temp_png, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(temp_png, ec);
+    throw UsageError(path + ": cannot replace the file: " + why);
+  }
+}
+
+}  // namespace brio::app
