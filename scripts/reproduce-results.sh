@@ -119,3 +119,35 @@ done
   --csv "$out/eps-alpha-runs.csv" --summary "$out/eps-alpha-summary.csv" --plot "$out/eps-alpha.png"
 "$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 --set explore=epsilon-greedy:0.1 \
   --csv "$out/eps-hidden-runs.csv" --summary "$out/eps-hidden-summary.csv" --plot "$out/eps-hidden.png"
+
+# section S: the stable measure (issue "learning that lasts"), seeds 1-10 or 1-5; nothing chosen yet
+st=docs/results/stable
+rel="--set explore=boltzmann-relative --set schedule=exponential:1:0.5:0.91 --set alpha=0.05"
+"$brio" sweep --param gamma --values 0.8,0.9,0.95,0.98 --runs 10 --trials 600 --measure stable \
+  --csv "$st/gamma-runs.csv" --curves "$st/gamma-curves.csv"
+"$brio" sweep --param alpha --values 0.02,0.05,0.1,0.2 --runs 5 --trials 400 --measure stable \
+  --csv "$st/a-runs.csv" --curves "$st/a-curves.csv"
+"$brio" sweep --param schedule --values exponential:1:0.0002:0.99,exponential:1:0.01:0.99,constant:0.02,exponential:1:0.1:0.91 \
+  --runs 5 --trials 400 --measure stable --csv "$st/s-runs.csv" --curves "$st/s-curves.csv"
+"$brio" sweep --param architecture --values single-net,net-per-action --runs 5 --trials 400 --measure stable \
+  --csv "$st/arch-runs.csv" --curves "$st/arch-curves.csv"
+"$brio" sweep --param architecture --values single-net --set gamma=0.95 --set alpha=0.05 --runs 5 --trials 400 \
+  --measure stable --csv "$st/arch2-runs.csv" --curves "$st/arch2-curves.csv"
+"$brio" sweep --param motor-scale --values 0.333 --runs 5 --trials 400 --measure stable \
+  --csv "$st/m-runs.csv" --curves "$st/m-curves.csv"
+"$brio" sweep --param schedule --values exponential:1:0.2:0.91,exponential:1:0.5:0.91 --set explore=boltzmann-relative \
+  --runs 5 --trials 400 --measure stable --csv "$st/rel-runs.csv" --curves "$st/rel-curves.csv"
+"$brio" sweep --param gamma --values 0.8,0.95 $rel --runs 5 --trials 1000 --measure stable \
+  --csv "$st/long-runs.csv" --summary "$st/long-sum.csv" --curves "$st/long-curves.csv" --plot "$st/long.png"
+"$brio" sweep --param hidden --values 40 $rel --runs 5 --trials 400 --measure stable \
+  --csv "$st/h40-runs.csv" --curves "$st/h40-curves.csv"
+"$brio" sweep --param start --values random $rel --runs 5 --trials 400 --measure stable \
+  --csv "$st/rs-runs.csv" --curves "$st/rs-curves.csv"
+"$brio" sweep --param action-step --values 0.3,0.5 $rel --runs 5 --trials 400 --measure stable \
+  --csv "$st/st-runs.csv" --curves "$st/st-curves.csv"
+"$brio" sweep --param action-step --values 0.3 --runs 5 --trials 400 --measure stable \
+  --csv "$st/st0-runs.csv" --curves "$st/st0-curves.csv"
+"$brio" plot --curves "$st/gamma-curves.csv" --value 0.8 --value 0.98 --png "$st/stable-gamma-curves.png" \
+  --title "Two holes, greedy plays every 10th trial from 10 starts, 10 runs (seeds 1-10): discount 0.8 and 0.98"
+"$brio" plot --curves "$st/long-curves.csv" --png "$st/long-curves.png" \
+  --title "Two holes, relative Boltzmann (T 1 to 0.5), alpha 0.05, 5 runs (seeds 1-5), cap 1000: discount 0.8 and 0.95"

@@ -260,9 +260,40 @@ void extensions_learn() {
 
 }  // namespace
 
+// relative Boltzmann: the distribution of exp((Q - max Q) / (T (max Q - min Q))), the same whatever the Q values'
+// scale and offset, uniform when they are all equal
+void relative_boltzmann_frequencies() {
+  Eigen::VectorXd q(4);
+  q << -0.20, 0.05, -0.90, -0.40;
+  const double T = 0.3, spread = 0.95;
+  Eigen::VectorXd p(4);
+  qcon::boltzmann_probabilities(q, T * spread, p);
+  const int draws = 100000;
+  auto frequencies = [&](const Eigen::VectorXd& values, std::uint64_t seed) {
+    qcon::Rng rng(seed);
+    Eigen::VectorXd counts = Eigen::VectorXd::Zero(4);
+    for (int k = 0; k < draws; ++k) counts[qcon::select_boltzmann_relative(values, T, rng)] += 1.0;
+    return Eigen::VectorXd(counts / draws);
+  };
+  const Eigen::VectorXd f = frequencies(q, 5);
+  // ten times larger Q values shifted by 3 are drawn from the same distribution
+  const Eigen::VectorXd scaled = frequencies((10.0 * q.array() + 3.0).matrix(), 5);
+  std::printf("relative boltzmann: p = [%.4f %.4f %.4f %.4f], frequencies = [%.4f %.4f %.4f %.4f]\n", p[0], p[1], p[2],
+              p[3], f[0], f[1], f[2], f[3]);
+  for (int i = 0; i < 4; ++i) {
+    CHECK(std::abs(f[i] - p[i]) < 0.01 * p[i] + 0.001);
+    CHECK(std::abs(scaled[i] - p[i]) < 0.01 * p[i] + 0.001);
+  }
+  const Eigen::VectorXd flat = frequencies(Eigen::VectorXd::Constant(4, -0.3), 6);
+  for (int i = 0; i < 4; ++i) CHECK(std::abs(flat[i] - 0.25) < 0.01);
+  qcon::Rng rng(1);
+  CHECK_THROWS(qcon::Error, qcon::select_boltzmann_relative(q, 0.0, rng));
+}
+
 int main() {
   small_maze_values();
   boltzmann_frequencies();
+  relative_boltzmann_frequencies();
   schedules();
   qcon_learns_a_continuous_task();
   trainer_is_deterministic_and_reports();

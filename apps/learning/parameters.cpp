@@ -124,18 +124,26 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
-  t.push_back({"explore", "boltzmann | greedy | epsilon-greedy:EPSILON", "-",
-               "action selection while learning (default boltzmann, with the schedule's temperature)",
+  t.push_back({"explore", "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON", "-",
+               "action selection while learning (default boltzmann, with the schedule's temperature; "
+               "boltzmann-relative scales it by each state's spread of Q values)",
                "epsilon-greedy:0.1", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  const auto e = qcon::exploration_from_string(parts[0]);
                  if (!e || (parts.size() != (*e == qcon::Exploration::epsilon_greedy ? 2u : 1u))) {
-                   throw UsageError("explore: expected 'boltzmann', 'greedy' or 'epsilon-greedy:EPSILON', got '" + v +
-                                    "'");
+                   throw UsageError(
+                       "explore: expected 'boltzmann', 'boltzmann-relative', 'greedy' or "
+                       "'epsilon-greedy:EPSILON', got '" +
+                       v + "'");
                  }
                  s.agent.exploration = *e;
                  if (*e == qcon::Exploration::epsilon_greedy) s.agent.epsilon = number("explore", parts[1]);
                }});
+  t.push_back({"action-step", "DEGREES", "deg", "how far each action turns each motor (default 0.1, the thesis)", "0.2",
+               [](RunSpec& s, const std::string& v) { s.task.action_step_deg = number("action-step", v); }});
+  t.push_back({"motor-scale", "NUMBER", "1/deg",
+               "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
+               [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});
   t.push_back({"architecture", "net-per-action | single-net", "-",
                "one net per action (default, the thesis) or one net with an output per action", "single-net",
                [](RunSpec& s, const std::string& v) {

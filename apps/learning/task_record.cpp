@@ -131,6 +131,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(real("brio.task.action_period", t.action_period));
   f.push_back(real("brio.task.action_step_deg", t.action_step_deg));
   f.push_back(real("brio.task.state_scale", t.state_scale));
+  f.push_back(real("brio.task.motor_scale", t.motor_scale));
   f.push_back(real("brio.task.subgoal_radius", t.subgoal_radius));
   f.push_back(flag("brio.task.random_start", t.random_start));
   f.push_back(real("brio.task.start_span", t.start_span));

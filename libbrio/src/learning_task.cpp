@@ -29,6 +29,9 @@ void TaskConfig::validate() const {
     throw Error("task: action_step_deg must be in (0, 10] deg");
   }
   if (!finite(state_scale) || state_scale <= 0.0) throw Error("task: state_scale must be > 0");
+  if (!finite(motor_scale) || motor_scale <= 0.0 || motor_scale > 100.0) {
+    throw Error("task: motor_scale must be in (0, 100]");
+  }
   if (!finite(subgoal_radius) || subgoal_radius <= 0.0) throw Error("task: subgoal_radius must be > 0");
   if (!finite(start_span) || start_span <= 0.0 || start_span > 1.0) throw Error("task: start_span must be in (0, 1]");
   if (start && !start->allFinite()) throw Error("task: start must be finite");
@@ -126,7 +129,7 @@ TaskState LearningTask::true_state() const {
   const BallOnBoard b = sim_->ball();
   const Vec2 c = centre();
   const double k = config_.state_scale;
-  const double deg = 180.0 / std::numbers::pi;
+  const double deg = 180.0 / std::numbers::pi * config_.motor_scale;
   return {k * (b.position.x() - c.x()), k * (b.position.y() - c.y()), k * b.velocity.x(),
           k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
 }

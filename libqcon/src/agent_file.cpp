@@ -190,7 +190,7 @@ QconAgent read_agent(TextReader& in) {
   c.architecture =
       read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action or single-net");
   c.exploration =
-      read_enum<Exploration>(in, "exploration", exploration_from_string, "boltzmann, epsilon-greedy or greedy");
+      read_enum<Exploration>(in, "exploration", exploration_from_string, "boltzmann, boltzmann-relative, epsilon-greedy or greedy");
   c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
   {
     const Line& s = in.expect("schedule", 5);

@@ -140,6 +140,7 @@ int QconAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng)
     case Exploration::boltzmann: return select_boltzmann(q, temperature(), rng);
     case Exploration::epsilon_greedy: return select_epsilon_greedy(q, config_.epsilon, rng);
     case Exploration::greedy: return select_greedy(q);
+    case Exploration::boltzmann_relative: return select_boltzmann_relative(q, temperature(), rng);
   }
   return select_greedy(q);
 }

@@ -11,6 +11,7 @@ std::string_view to_string(Exploration e) noexcept {
     case Exploration::boltzmann: return "boltzmann";
     case Exploration::epsilon_greedy: return "epsilon-greedy";
     case Exploration::greedy: return "greedy";
+    case Exploration::boltzmann_relative: return "boltzmann-relative";
   }
   return "unknown";
 }
@@ -19,6 +20,7 @@ std::optional<Exploration> exploration_from_string(std::string_view name) noexce
   if (name == "boltzmann") return Exploration::boltzmann;
   if (name == "epsilon-greedy") return Exploration::epsilon_greedy;
   if (name == "greedy") return Exploration::greedy;
+  if (name == "boltzmann-relative") return Exploration::boltzmann_relative;
   return std::nullopt;
 }
 
@@ -45,6 +47,14 @@ int select_boltzmann(const Eigen::Ref<const Eigen::VectorXd>& q, double temperat
     if (u < cumulative) return static_cast<int>(i);
   }
   return select_greedy(q);  // u landed on the rounding slack at the very top
+}
+
+int select_boltzmann_relative(const Eigen::Ref<const Eigen::VectorXd>& q, double temperature, Rng& rng) {
+  if (!(temperature > 0.0) || !std::isfinite(temperature)) throw Error("Boltzmann temperature must be > 0");
+  if (q.size() == 0 || !q.allFinite()) throw Error("Boltzmann: Q values must be finite and not empty");
+  const double spread = q.maxCoeff() - q.minCoeff();
+  if (!(spread > 0.0)) return static_cast<int>(rng.below(static_cast<std::uint64_t>(q.size())));
+  return select_boltzmann(q, temperature * spread, rng);
 }
 
 int select_greedy(const Eigen::Ref<const Eigen::VectorXd>& q) {

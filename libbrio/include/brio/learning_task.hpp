@@ -58,6 +58,7 @@ struct TaskConfig {
   double action_period = 0.05;   ///< seconds between actions (the thesis's "motor frequency"); physics steps between
   double action_step_deg = 0.1;  ///< size of each motor offset (deg)
   double state_scale = 10.0;     ///< position and velocity scale of the state (thesis: 10)
+  double motor_scale = 1.0;      ///< scale of the state's motor positions, which are in degrees times this (thesis: 1)
   double subgoal_radius = 0.01;  ///< the subgoal is reached within this distance of its point (m)
   bool random_start = false;     ///< start anywhere in the area (else at the fixed start)
   double start_span = 1.0;       ///< random starts come from this central fraction of the area's extent (0, 1]

@@ -11,12 +11,14 @@ namespace qcon {
 
 /// How an agent explores while it learns (evaluation is always greedy).
 enum class Exploration {
-  boltzmann,       ///< P(a) = exp(Q(a)/T) / sum_b exp(Q(b)/T) with the scheduled temperature T (the thesis)
-  epsilon_greedy,  ///< a uniformly random action with probability epsilon, else the greedy one
-  greedy           ///< always the greedy action (no exploration)
+  boltzmann,          ///< P(a) = exp(Q(a)/T) / sum_b exp(Q(b)/T) with the scheduled temperature T (the thesis)
+  epsilon_greedy,     ///< a uniformly random action with probability epsilon, else the greedy one
+  greedy,             ///< always the greedy action (no exploration)
+  boltzmann_relative  ///< Boltzmann at the temperature T * (max Q - min Q) of the state: the scheduled T sets how
+                      ///< much the spread of this state's Q values counts, whatever their scale
 };
 
-/// The file and CLI name: "boltzmann", "epsilon-greedy", "greedy".
+/// The file and CLI name: "boltzmann", "epsilon-greedy", "greedy", "boltzmann-relative".
 std::string_view to_string(Exploration e) noexcept;
 /// The exploration named name, or nullopt.
 std::optional<Exploration> exploration_from_string(std::string_view name) noexcept;
@@ -29,6 +31,8 @@ void boltzmann_probabilities(const Eigen::Ref<const Eigen::VectorXd>& q, double 
 /// Draws an action from the Boltzmann distribution of q at temperature T (one uniform draw).
 int select_boltzmann(const Eigen::Ref<const Eigen::VectorXd>& q, double temperature, Rng& rng);
 
+/// Draws from the Boltzmann distribution of q at temperature T * (max q - min q); uniform when all q are equal.
+int select_boltzmann_relative(const Eigen::Ref<const Eigen::VectorXd>& q, double temperature, Rng& rng);
 /// The action of highest Q; ties go to the lowest index.
 int select_greedy(const Eigen::Ref<const Eigen::VectorXd>& q);
 
