@@ -290,8 +290,32 @@ void relative_boltzmann_frequencies() {
   CHECK_THROWS(qcon::Error, qcon::select_boltzmann_relative(q, 0.0, rng));
 }
 
+// advantage learning's target is V(s) + (r + gamma V(s') - V(s)) / k (Baird 1995): the TD error learn() reports
+// matches it computed from the Q values before the update; k = 1 is the Q-learning target
+void advantage_learning_target() {
+  for (const double k : {1.0, 0.5, 0.1}) {
+    qcon::QconConfig c = plane_config();
+    c.advantage_scale = k;
+    qcon::QconAgent agent(c, 3);
+    Eigen::VectorXd s(2), next(2);
+    s << 0.3, -0.2;
+    next << 0.35, -0.1;
+    const Eigen::VectorXd q = agent.q_values(s);
+    const double future = agent.q_values(next).maxCoeff();
+    const double reward = -0.25;
+    const double td = agent.learn({s, 2, reward, next, false});
+    const double value = q.maxCoeff();
+    const double target = k == 1.0 ? reward + c.discount * future : value + (reward + c.discount * future - value) / k;
+    CHECK(std::abs(td - (target - q[2])) < 1e-12);
+  }
+  qcon::QconConfig bad = plane_config();
+  bad.advantage_scale = 0.0;
+  CHECK_THROWS(qcon::Error, bad.validate());
+}
+
 int main() {
   small_maze_values();
+  advantage_learning_target();
   boltzmann_frequencies();
   relative_boltzmann_frequencies();
   schedules();

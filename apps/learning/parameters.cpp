@@ -144,6 +144,9 @@ std::vector<Parameter> make_table() {
   t.push_back({"motor-scale", "NUMBER", "1/deg",
                "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});
+  t.push_back({"advantage", "K", "-",
+               "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
+               [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); }});
   t.push_back({"architecture", "net-per-action | single-net", "-",
                "one net per action (default, the thesis) or one net with an output per action", "single-net",
                [](RunSpec& s, const std::string& v) {

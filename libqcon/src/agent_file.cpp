@@ -63,6 +63,7 @@ void put_agent(std::ostringstream& out, const QconAgent& agent) {
       << (c.replay.backwards ? "backwards" : "forwards") << '\n';
   out << "target " << (c.target.enabled ? "on" : "off") << ' ' << c.target.sync_interval << '\n';
   out << "double-q " << (c.double_q ? "on" : "off") << '\n';
+  out << "advantage-scale " << exact(c.advantage_scale) << '\n';
   out << "trial " << agent.state().trial << '\n';
   out << "updates " << agent.state().updates << '\n';
   put_nets(out, "net", agent.state().nets);
@@ -189,8 +190,8 @@ QconAgent read_agent(TextReader& in) {
   c.discount = in.number(in.expect("discount", 1), 1, "discount");
   c.architecture =
       read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action or single-net");
-  c.exploration =
-      read_enum<Exploration>(in, "exploration", exploration_from_string, "boltzmann, boltzmann-relative, epsilon-greedy or greedy");
+  c.exploration = read_enum<Exploration>(in, "exploration", exploration_from_string,
+                                         "boltzmann, boltzmann-relative, epsilon-greedy or greedy");
   c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
   {
     const Line& s = in.expect("schedule", 5);
@@ -217,6 +218,9 @@ QconAgent read_agent(TextReader& in) {
     c.target.sync_interval = static_cast<int>(in.integer(t, 2, "target sync interval", 1, max_count));
   }
   c.double_q = read_switch(in, in.expect("double-q", 1), 1, "double-q");
+  // written since format 2; absent: Q-learning
+  if (in.next_is("advantage-scale"))
+    c.advantage_scale = in.number(in.expect("advantage-scale", 1), 1, "advantage-scale");
   try {
     c.validate();
   } catch (const Error& e) {

@@ -38,6 +38,9 @@ void QconConfig::validate() const {
   replay.validate();
   if (target.sync_interval < 1) throw Error("qcon config: target sync_interval must be >= 1");
   if (double_q && !target.enabled) throw Error("qcon config: double Q-learning needs target nets (target.enabled)");
+  if (!std::isfinite(advantage_scale) || advantage_scale <= 0.0 || advantage_scale > 1.0) {
+    throw Error("qcon config: advantage_scale must be in (0, 1]");
+  }
 }
 
 NetShape QconConfig::net_shape() const {
@@ -165,6 +168,11 @@ double QconAgent::learn_one(const Transition& t) {
       future = next.maxCoeff();
     }
     target += config_.discount * future;
+  }
+  if (config_.advantage_scale != 1.0) {
+    // advantage learning: the step from V(s) towards the Q-learning target, stretched by 1/k
+    const double value = evaluate(state_.nets, t.state, q_online_next_).maxCoeff();
+    target = value + (target - value) / config_.advantage_scale;
   }
   double before = 0.0;
   if (config_.architecture == Architecture::net_per_action) {
