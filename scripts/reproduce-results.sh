@@ -151,3 +151,9 @@ rel="--set explore=boltzmann-relative --set schedule=exponential:1:0.5:0.91 --se
   --title "Two holes, greedy plays every 10th trial from 10 starts, 10 runs (seeds 1-10): discount 0.8 and 0.98"
 "$brio" plot --curves "$st/long-curves.csv" --png "$st/long-curves.png" \
   --title "Two holes, relative Boltzmann (T 1 to 0.5), alpha 0.05, 5 runs (seeds 1-5), cap 1000: discount 0.8 and 0.95"
+"$brio" sweep --param advantage --values 0.3,0.1 --runs 5 --trials 400 --measure stable \
+  --csv "$st/adv-runs.csv" --curves "$st/adv-curves.csv"
+"$brio" sweep --param advantage --values 0.3,0.1 $rel --runs 5 --trials 400 --measure stable \
+  --csv "$st/advrel-runs.csv" --curves "$st/advrel-curves.csv"
+"$brio" sweep --param advantage --values 0.1 --runs 5 --trials 1000 --measure stable \
+  --csv "$st/advlong-runs.csv" --curves "$st/advlong-curves.csv"
