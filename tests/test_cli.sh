@@ -177,6 +177,10 @@ expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-cu
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
 expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
+# a learner that diverges is an unstable run (exit 1) that says so and names the learning rate, not bad input
+expect 1 "learning diverged" -- "$brio" train --alpha 100 --trials 50
+grep -q "alpha 100" "$work/err" || fail "the divergence message does not name the learning rate: $(cat "$work/err")"
+expect 1 "alpha=100, seed 1" -- "$brio" sweep --param alpha --values 100 --runs 1 --trials 50
 
 # an agent remembers its maze: a changed maze file is refused, --maze plays it anyway with a warning
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/mine.maze"

@@ -311,6 +311,16 @@ void advantage_learning_target() {
   qcon::QconConfig bad = plane_config();
   bad.advantage_scale = 0.0;
   CHECK_THROWS(qcon::Error, bad.validate());
+  // a learning rate far too high makes the nets' outputs overflow: reported as divergence, not as a bad argument
+  qcon::QconConfig wild = plane_config();
+  wild.learning_rate = 100.0;
+  qcon::QconAgent agent(wild, 1);
+  examples::PlaneEnvironment env;
+  qcon::TrainerConfig t;
+  t.trials = 2000;
+  t.max_steps = 50;
+  t.evaluation.every = 0;
+  CHECK_THROWS(qcon::Divergence, qcon::train(env, agent, t));
 }
 
 int main() {

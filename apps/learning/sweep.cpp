@@ -56,6 +56,7 @@ std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
   std::atomic<std::size_t> done{0};
   std::mutex failure_mutex;
   std::string failure;
+  bool unstable = false;  // the first failure was a run that diverged (exit 1), not bad input
   auto worker = [&] {
     for (std::size_t k = next++; k < cells.size(); k = next++) {
       try {
@@ -67,7 +68,10 @@ std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
         cells[k].result.last_evaluation.clear();
       } catch (const std::exception& e) {
         std::lock_guard lock(failure_mutex);
-        if (failure.empty()) failure = e.what();
+        if (failure.empty()) {
+          failure = plan.param + "=" + cells[k].value + ", seed " + std::to_string(cells[k].seed) + ": " + e.what();
+          unstable = dynamic_cast<const app::InstabilityError*>(&e) != nullptr;
+        }
       }
       ++done;
     }
@@ -79,6 +83,7 @@ std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   for (auto& t : threads) t.join();
+  if (!failure.empty() && unstable) throw app::InstabilityError("sweep: a run failed: " + failure);
   if (!failure.empty()) throw brio::Error("sweep: a run failed: " + failure);
   return cells;
 }

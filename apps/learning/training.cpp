@@ -2,6 +2,9 @@
 
 #include "labyrinth_environment.hpp"
 
+#include "usage_error.hpp"
+
+#include <qcon/error.hpp>
 #include <qcon/trainer.hpp>
 
 #include <cstdio>
@@ -81,7 +84,16 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     if (!spec.stop_when_learned || !full) return false;
     return spec.measure == Measure::stable ? result.stable_learned >= 0 : result.greedy_learned >= 0;
   };
-  const qcon::TrainingSummary summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
+  qcon::TrainingSummary summary;
+  try {
+    summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
+  } catch (const qcon::Divergence& e) {
+    char alpha[32];
+    std::snprintf(alpha, sizeof alpha, "%g", spec.agent.learning_rate);
+    throw app::InstabilityError(std::string(e.what()) + " in trial " + std::to_string(result.rows.size() + 1) +
+                                " of seed " + std::to_string(spec.seed) + " (learning rate alpha " + alpha +
+                                "; a lower --alpha, or advantage closer to 1, keeps it finite)");
+  }
   result.trials = summary.trials;
   result.first_full_trial = summary.first_success_trial;
   if (!full) result.greedy_learned = summary.all_passed_after;

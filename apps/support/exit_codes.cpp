@@ -24,6 +24,9 @@ int run_main(const std::string& program, CLI::App& app, const std::function<int(
   } catch (const UsageError& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const InstabilityError& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return exit_failure;
   } catch (const std::runtime_error& e) {
     // the libraries' errors (bad files, values, shapes): already located messages are printed as they are
     const std::string what = e.what();

@@ -14,4 +14,10 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// a run that became unstable (a simulation or a learner that diverged); main prints the message and exits with
+// exit_failure
+struct InstabilityError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace brio::app

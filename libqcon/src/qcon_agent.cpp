@@ -139,6 +139,10 @@ const Eigen::VectorXd& QconAgent::q_values(const Eigen::Ref<const Eigen::VectorX
 
 int QconAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng) {
   const Eigen::VectorXd& q = q_values(state);
+  if (!q.allFinite()) {
+    throw Divergence("qcon agent: the Q values are no longer finite after " + std::to_string(state_.updates) +
+                     " updates (learning diverged)");
+  }
   switch (config_.exploration) {
     case Exploration::boltzmann: return select_boltzmann(q, temperature(), rng);
     case Exploration::epsilon_greedy: return select_epsilon_greedy(q, config_.epsilon, rng);
@@ -173,6 +177,10 @@ double QconAgent::learn_one(const Transition& t) {
     // advantage learning: the step from V(s) towards the Q-learning target, stretched by 1/k
     const double value = evaluate(state_.nets, t.state, q_online_next_).maxCoeff();
     target = value + (target - value) / config_.advantage_scale;
+  }
+  if (!std::isfinite(target)) {
+    throw Divergence("qcon agent: a learning target is no longer finite after " + std::to_string(state_.updates) +
+                     " updates (learning diverged)");
   }
   double before = 0.0;
   if (config_.architecture == Architecture::net_per_action) {

@@ -13,4 +13,11 @@ public:
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// Learning diverged: a net's output or a learning target is no longer finite (a learning rate too high, say).
+class Divergence : public Error {
+public:
+  /// Wraps a complete, human-readable message.
+  using Error::Error;
+};
+
 }  // namespace qcon
