@@ -182,6 +182,28 @@ expect 1 "learning diverged" -- "$brio" train --alpha 100 --trials 50
 grep -q "alpha 100" "$work/err" || fail "the divergence message does not name the learning rate: $(cat "$work/err")"
 expect 1 "alpha=100, seed 1" -- "$brio" sweep --param alpha --values 100 --runs 1 --trials 50
 
+# an output that is an input, or another output, is refused before anything is written (compared by device and
+# inode, so a link or another spelling of the path is caught too), and the input is left as it was
+cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/in.maze"
+cp "$work/in.maze" "$work/in.orig"
+ln -s "$work/in.maze" "$work/link.csv"
+expect 2 "--trace $work/in.maze is the same file as --maze" -- "$brio" sim --maze "$work/in.maze" --tilt 0,1 --seconds 1 \
+  --trace "$work/in.maze"
+expect 2 "is the same file as --maze" -- "$brio" sim --maze "$work/in.maze" --tilt 0,1 --seconds 1 --trace "$work/link.csv"
+expect 2 "is the same file as --maze" -- "$brio" sim --maze "$work/in.maze" --tilt 0,1 --seconds 1 \
+  --trace "$work/../$(basename "$work")/in.maze"
+expect 2 "--out $work/in.maze is the same file as --maze" -- "$brio" train --maze "$work/in.maze" --trials 2 \
+  --out "$work/in.maze"
+expect 2 "--log $work/in.maze is the same file as --maze" -- "$brio" train --maze "$work/in.maze" --trials 2 \
+  --log "$work/in.maze"
+expect 2 "is the same file as --values" -- "$brio" sweep --param maze --values "$work/in.maze" --runs 1 --trials 2 \
+  --csv "$work/in.maze"
+expect 2 "name the same file" -- "$brio" train --trials 2 --out "$work/same" --log "$work/same"
+expect 2 "name the same file" -- "$brio" sweep --param alpha --values 0.2 --runs 1 --trials 2 --csv "$work/s.csv" \
+  --summary "$work/s.csv"
+cmp -s "$work/in.maze" "$work/in.orig" || fail "a refused command changed its input"
+[ ! -e "$work/same" ] && [ ! -e "$work/s.csv" ] || fail "a refused command wrote an output"
+
 # an agent remembers its maze: a changed maze file is refused, --maze plays it anyway with a warning
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/mine.maze"
 expect 0 "" -- "$brio" train --maze "$work/mine.maze" --seed 1 --trials 3 --out "$work/mine.qcon"

@@ -90,4 +90,12 @@ PY
 cmp -s "$work/other.csv" "$work/view.csv" && fail "an overridden period replayed the same episode"
 expect_error "--seed, --period, --max-actions, --set and --log go with --agent" --offscreen --png "$work/y.png" \
   --set period=0.04
+# an output that is an input is refused, and the input is left as it was
+cp "$work/tuned.qcon" "$work/keep.qcon"
+expect_error "--png $work/tuned.qcon is the same file as --agent" --offscreen --agent "$work/tuned.qcon" \
+  --png "$work/tuned.qcon"
+cmp -s "$work/tuned.qcon" "$work/keep.qcon" || fail "a refused render changed the agent file"
+expect_error "is the same file as --trace" --offscreen --trace "$work/trace.csv" --png "$work/trace.csv"
+cp "$(dirname "$0")/../libbrio/data/mazes/easy.maze" "$work/m.maze"
+expect_error "is the same file as --maze" --offscreen --maze "$work/m.maze" --png "$work/m.maze"
 echo "test_view_cli: all checks passed"

@@ -43,6 +43,9 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
 
   if (!o.log.empty() && o.agent.empty()) throw UsageError("--log needs --agent");
   brio::app::require_output_folders({o.log});
+  brio::app::require_distinct_files(
+      {{"--maze", session.maze_file.string()}, {"--agent", o.agent}, {"--trace", o.trace}, {"--urdf", o.urdf}},
+      {{"--png", o.png}, {"--video", o.video}, {"--frames", o.frames}, {"--log", o.log}});
   // the play log of the agent's episodes as rendered (the last rendering when there are several)
   std::string log;
   auto agent_source = [&] {

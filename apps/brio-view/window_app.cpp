@@ -8,6 +8,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include "file_io.hpp"
+#include "output_paths.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -321,6 +322,12 @@ void write_report(const App& a, const std::string& path) {
 }  // namespace
 
 int run_window(const ViewSession& session, const ViewOptions& options) {
+  // the editor saves onto the maze file by design; the report must not replace an input
+  brio::app::require_distinct_files({{"--maze", session.maze_file.string()},
+                                     {"--agent", options.agent},
+                                     {"--trace", options.trace},
+                                     {"--urdf", options.urdf}},
+                                    {{"--report", options.report}});
   App a(session, options);
   a.mode = options.play             ? Mode::play
            : options.edit           ? Mode::edit

@@ -20,6 +20,7 @@ using app::exit_ok;
 using app::parse_finite;
 using app::parse_pair;
 using app::read_text_file;
+using app::require_distinct_files;
 using app::require_output_folders;
 using app::split;
 using app::UsageError;

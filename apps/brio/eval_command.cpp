@@ -6,6 +6,8 @@
 #include "play_log.hpp"
 #include "task_record.hpp"
 
+#include <brio/data_files.hpp>
+
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -40,6 +42,9 @@ int run(const EvalOptions& o) {
   if (o.command->count("--seed")) a.spec.seed = o.seed;
   if (o.command->count("--steps")) a.spec.max_steps = o.steps;
   require_output_folders({o.log});
+  require_distinct_files(
+      {{"--agent", o.agent}, {"--maze", resolve_maze_path(a.spec.maze).string()}, {"--urdf", o.urdf}},
+      {{"--log", o.log}});
   const bool area_task = a.spec.task.area >= 0;
   learning::GreedyPlay play(a.model, a.spec, std::move(a.agent));
   std::map<std::string, int> outcomes{{"lasted", 0},  {"hole", 0},       {"subgoal", 0}, {"left_area", 0},

@@ -60,6 +60,7 @@ double number_in(const std::map<std::string, std::string>& row, const std::strin
 int run(const PlotOptions& o) {
   if (o.png.empty()) throw UsageError("--png: the picture to write is required");
   require_output_folders({o.png});
+  require_distinct_files({{"--curves", o.curves}}, {{"--png", o.png}});
   bool aggregated = false;
   const auto rows = read_rows(o.curves, aggregated);
   // one series per value (a single run's curve is one series)

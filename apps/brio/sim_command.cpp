@@ -55,6 +55,7 @@ int run(const SimOptions& o) {
     throw UsageError("--trace-interval: must be a positive number of seconds");
   }
   const auto maze_path = resolve_maze_path(o.maze);
+  require_distinct_files({{"--maze", maze_path.string()}, {"--urdf", o.urdf}}, {{"--trace", o.trace}});
   const Maze maze = load_maze(maze_path);
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));

@@ -60,6 +60,12 @@ int run(const SweepOptions& o) {
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   const learning::SweepPlan plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
   require_output_folders({o.csv, o.summary, o.plot, o.curves});
+  std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
+  for (const auto& [name, maze] : plan.mazes) {
+    inputs.push_back({o.param == "maze" ? "--values" : "--set maze", resolve_maze_path(name).string()});
+  }
+  require_distinct_files(inputs,
+                         {{"--csv", o.csv}, {"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}});
 
   Progress progress("sweep", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();

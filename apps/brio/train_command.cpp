@@ -85,6 +85,8 @@ int run(TrainOptions& o) {
   }
   // check the output folders before spending the time
   require_output_folders({o.out, o.log, o.curve});
+  require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}},
+                         {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}});
   const learning::TaskRecord record = learning::make_task_record(o.spec, maze, mechanism);
   Progress progress("train", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
