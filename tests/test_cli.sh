@@ -204,6 +204,11 @@ expect 2 "name the same file" -- "$brio" sweep --param alpha --values 0.2 --runs
 cmp -s "$work/in.maze" "$work/in.orig" || fail "a refused command changed its input"
 [ ! -e "$work/same" ] && [ ! -e "$work/s.csv" ] || fail "a refused command wrote an output"
 
+# a FIFO given as a maze is refused at once instead of blocking
+mkfifo "$work/f.maze"
+expect 2 "not a regular file" -- timeout 20 "$brio" maze check "$work/f.maze"
+expect 2 "not a regular file" -- timeout 20 "$brio" sim --maze "$work/f.maze" --tilt 0,1 --seconds 1
+
 # an agent remembers its maze: a changed maze file is refused, --maze plays it anyway with a warning
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/mine.maze"
 expect 0 "" -- "$brio" train --maze "$work/mine.maze" --seed 1 --trials 3 --out "$work/mine.qcon"

@@ -98,4 +98,6 @@ cmp -s "$work/tuned.qcon" "$work/keep.qcon" || fail "a refused render changed th
 expect_error "is the same file as --trace" --offscreen --trace "$work/trace.csv" --png "$work/trace.csv"
 cp "$(dirname "$0")/../libbrio/data/mazes/easy.maze" "$work/m.maze"
 expect_error "is the same file as --maze" --offscreen --maze "$work/m.maze" --png "$work/m.maze"
+mkfifo "$work/f.csv"
+expect_error "not a regular file" --offscreen --png "$work/z.png" --trace "$work/f.csv"
 echo "test_view_cli: all checks passed"

@@ -14,6 +14,11 @@ namespace brio::app {
 std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw UsageError(path.string() + ": is a directory, expected a file");
+  // a FIFO or a device would block or never end: only regular files (links followed) are read
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw UsageError(path.string() + ": not a regular file (a FIFO, socket or device), expected a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError(path.string() + ": cannot open: " + std::strerror(errno));
   std::string text;

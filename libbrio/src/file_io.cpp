@@ -17,6 +17,11 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
   if (std::filesystem::is_directory(path, ec)) {
     throw Error(path.string() + ": error: is a directory, expected a file");
   }
+  // a FIFO or a device would block or never end: only regular files (links followed) are read
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw Error(path.string() + ": error: not a regular file (a FIFO, socket or device), expected a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw Error(path.string() + ": error: cannot open: " + std::strerror(errno));
