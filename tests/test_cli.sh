@@ -40,6 +40,12 @@ expect 2 "nan.maze:3:" -- "$brio" maze info "$work/nan.maze"
 printf 'brio-maze 1\nname x\nfield 0.1 0.1\nstart 0.05 0.05\nwibble 3\n' >"$work/unknown.maze"
 expect 2 "unknown keyword 'wibble'" -- "$brio" sim --maze "$work/unknown.maze" --tilt 0,1 --seconds 1
 expect 2 "not a built-in maze" -- "$brio" maze check no-such-maze
+# the format is UTF-8: maze info --json and maze check refuse other bytes with file and line, and a byte-order mark
+printf 'brio-maze 1\nname caf\xe9\nfield 0.1 0.1\nstart 0.05 0.05\n' >"$work/latin1.maze"
+expect 2 "latin1.maze:2:9: error: byte 0xE9 is not valid UTF-8" -- "$brio" maze info "$work/latin1.maze" --json
+expect 2 "latin1.maze:2:" -- "$brio" maze check "$work/latin1.maze"
+printf '\xef\xbb\xbfbrio-maze 1\nname x\nfield 0.1 0.1\nstart 0.05 0.05\n' >"$work/bom.maze"
+expect 2 "byte-order mark" -- "$brio" maze check "$work/bom.maze"
 
 # bad options
 expect 2 "pitch limits" -- "$brio" sim --maze classic --tilt 0,5 --seconds 1

@@ -76,6 +76,17 @@ void save_and_load_a_file() {
 }
 
 void bad_inputs_are_located() {
+  // the format is UTF-8: a byte-order mark is named, a byte that is not UTF-8 is located; UTF-8 in a comment is fine
+  expect_error(
+      "\xEF\xBB\xBF"
+      "brio-maze 1\n",
+      1, "byte-order mark");
+  expect_error("brio-maze 1\nname caf\xE9\n", 2, "byte 0xE9 is not valid UTF-8");
+  expect_error("brio-maze 1\n# ok \xC3\xA9\nname \xC0\xAF\n", 3, "byte 0xC0 is not valid UTF-8");
+  expect_error("brio-maze 1\nname \xED\xA0\x80\n", 2, "not valid UTF-8");
+  const brio::Maze named = brio::parse_maze(
+      brio::format_maze(brio::load_maze_by_name("easy")) + "# caf\xC3\xA9 \xF0\x9F\x8E\xB2\n", "ok.maze");
+  CHECK(named.name() == "easy");
   // syntax and structure
   expect_error("", 1, "empty");
   expect_error("brio-maze 2\n", 1, "unsupported format version");

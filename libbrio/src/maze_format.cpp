@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -364,12 +365,57 @@ Key most_common(const std::vector<T>& items, Key (*key)(const T&), Key fallback)
 
 }  // namespace
 
+namespace {
+
+// the format is UTF-8: the first byte that does not continue a valid sequence is reported with its line and column;
+// a byte-order mark is named as such
+void check_utf8(std::string_view text, const std::string& source) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    throw ParseError(source + ":1:1: error: the file starts with a UTF-8 byte-order mark; save it without one", source,
+                     1, 1);
+  }
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool ok = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    // overlong forms and code points beyond U+10FFFF or in the surrogate range are not UTF-8 either
+    if (ok && length == 2) ok = c >= 0xC2;
+    if (ok && length == 3) {
+      const auto d = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xE0 && d < 0xA0) && !(c == 0xED && d >= 0xA0);
+    }
+    if (ok && length == 4) {
+      const auto d = static_cast<unsigned char>(text[i + 1]);
+      ok = c <= 0xF4 && !(c == 0xF0 && d < 0x90) && !(c == 0xF4 && d >= 0x90);
+    }
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw ParseError(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: byte " + hex +
+                           " is not valid UTF-8 (the format is UTF-8 text)",
+                       source, line, column);
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
+}  // namespace
+
 Maze parse_maze(std::string_view text, const std::string& source) {
   if (text.size() > max_maze_file_bytes) {
     throw ParseError(
         source + ":0:0: error: file is larger than the limit of " + std::to_string(max_maze_file_bytes) + " bytes",
         source, 0, 0);
   }
+  check_utf8(text, source);
   return Parser(text, source).run();
 }
 
