@@ -183,6 +183,13 @@ expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-cu
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
 expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
+# seeds are whole numbers from 0 to 2^64 - 1: no wrap of -1, no clamp of 2^64
+expect 2 "expected a whole number from 0 to 18446744073709551615, got '-1'" -- "$brio" train --seed -1 --trials 1
+expect 2 "got '18446744073709551616'" -- "$brio" train --seed 18446744073709551616 --trials 1
+expect 2 "--seed" -- "$brio" sweep --param alpha --values 0.2 --runs 1 --trials 1 --seed 1.5
+expect 0 "" -- "$brio" train --seed 18446744073709551615 --trials 1 --json
+python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["seed"] == 18446744073709551615' "$work/out" ||
+  fail "the largest seed did not arrive intact"
 # a learner that diverges is an unstable run (exit 1) that says so and names the learning rate, not bad input
 expect 1 "learning diverged" -- "$brio" train --alpha 100 --trials 50
 grep -q "alpha 100" "$work/err" || fail "the divergence message does not name the learning rate: $(cat "$work/err")"

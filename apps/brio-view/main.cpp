@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--seed", o.seed,
                  "seed of the agent's episode starts (default: the agent's recorded seed, so its "
-                 "episodes are those of brio eval)");
+                 "episodes are those of brio eval)")
+      ->check(brio::app::seed_validator());
   app.add_option("--area", o.area,
                  "the area shown; with --agent, play this area instead of the recorded one "
                  "(0-based)")

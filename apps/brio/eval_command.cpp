@@ -113,7 +113,8 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   c->add_option("--starts", o.starts, "greedy plays, from the evaluation's starts in order (default 50)");
   c->add_option("--seed", o.seed,
                 "seed of the starts (default: the agent's training seed, so the first plays are "
-                "those of its training evaluations)");
+                "those of its training evaluations)")
+      ->check(brio::app::seed_validator());
   c->add_option("--steps", o.steps, "actions per play before it is cut off (default: the recorded, 600)");
   c->add_option("--set", o.settings, "NAME=VALUE to override a recorded setting (repeatable)");
   c->add_option("--urdf", o.urdf, "board mechanism URDF instead of the recorded mechanism");

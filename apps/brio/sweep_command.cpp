@@ -121,7 +121,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--values", o.values, "comma-separated values, e.g. 0.01,0.1,0.2")->required();
   c->add_option("--runs", o.runs, "runs per value (default 20, as the thesis)");
   c->add_option("--jobs", o.jobs, "threads (default 0: all cores); results do not depend on it");
-  c->add_option("--seed", o.seed, "seed of run 0; run r uses seed + r, the same for every value (default 1)");
+  c->add_option("--seed", o.seed, "seed of run 0; run r uses seed + r, the same for every value (default 1)")
+      ->check(app::seed_validator());
   c->add_option("--trials", o.trials, "trial cap per run (default 1000)");
   c->add_option("--steps", o.steps, "actions per trial before it is cut off (default 600)");
   c->add_option("--set", o.settings, "NAME=VALUE for the other parameters (repeatable)");

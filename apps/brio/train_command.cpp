@@ -160,7 +160,8 @@ void add_train_command(CLI::App& app, int& exit_code) {
   o.command = c;
   c->add_option("--maze", o.spec.maze, learning::find_parameter("maze")->help);
   c->add_option("--area", o.spec.task.area, "area index to train on (default: the whole field, no subgoal)");
-  c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)");
+  c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
+      ->check(app::seed_validator());
   for (const learning::Parameter& p : learning::parameters()) {
     if (p.name == "maze") continue;
     c->add_option("--" + p.name, o.flags[p.name], p.help + (p.unit == "-" ? "" : " [" + p.unit + "]"))

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 namespace brio::app {
 
@@ -12,6 +13,19 @@ std::optional<double> parse_finite(const std::string& text) {
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string expected = "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return expected;
+        std::uint64_t v = 0;
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || ptr != text.data() + text.size()) return expected;
+        return {};
+      },
+      "SEED");
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {

@@ -1,6 +1,7 @@
 #pragma once
 // numbers and lists from command-line text, with errors that name the option
 
+#include <CLI/CLI.hpp>
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -20,5 +21,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 
 // parses "A,B" into two finite numbers; option names the flag in the error
 std::array<double, 2> parse_pair(const std::string& text, const std::string& option);
+
+// checks a seed's text before CLI11 converts it: a whole number from 0 to 2^64 - 1, no sign, no wrap, no clamp
+CLI::Validator seed_validator();
 
 }  // namespace brio::app
