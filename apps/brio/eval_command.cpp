@@ -5,6 +5,7 @@
 #include "parameters.hpp"
 #include "play_log.hpp"
 #include "task_record.hpp"
+#include "training.hpp"
 
 #include <brio/data_files.hpp>
 
@@ -63,7 +64,7 @@ int run(const EvalOptions& o) {
     const std::string outcome =
         play.end() != TaskEnd::none ? to_string(play.end()) : (area_task ? "timeout" : "lasted");
     ++outcomes[outcome];
-    const bool success = area_task ? play.end() == TaskEnd::subgoal : outcome == "lasted";
+    const bool success = learning::task_success(a.spec, play.info());
     successes += success ? 1 : 0;
     plays.push_back({{"steps", play.actions()},
                      {"end", play.end() != TaskEnd::none ? to_string(play.end()) : "cut_off"},

@@ -50,11 +50,8 @@ int run(const SweepOptions& o) {
   base.max_trials = o.trials;
   base.max_steps = o.steps;
   learning::apply_settings(base, o.settings);
-  if (o.measure != "first-pass" && o.measure != "stable") {
-    throw UsageError("--measure: expected 'first-pass' or 'stable', got '" + o.measure + "'");
-  }
-  const bool stable = o.measure == "stable";
-  base.measure = stable ? learning::Measure::stable : learning::Measure::first_pass;
+  base.measure = learning::measure_from_string(o.measure);
+  const bool stable = base.measure == learning::Measure::stable;
   base.curve = !o.curves.empty();
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));

@@ -49,10 +49,7 @@ void apply_options(TrainOptions& o, bool& hole_reward_given) {
     throw UsageError("--random-policy: expected a number of trials >= 1");
   }
   s.stop_when_learned = !o.keep_going;
-  if (o.measure != "first-pass" && o.measure != "stable") {
-    throw UsageError("--measure: expected 'first-pass' or 'stable', got '" + o.measure + "'");
-  }
-  s.measure = o.measure == "stable" ? learning::Measure::stable : learning::Measure::first_pass;
+  s.measure = learning::measure_from_string(o.measure);
   s.curve = !o.curve.empty();
 }
 

@@ -1,5 +1,7 @@
 #include "run_spec.hpp"
 
+#include "usage_error.hpp"
+
 namespace brio::learning {
 
 RunSpec default_run_spec() {
@@ -42,6 +44,14 @@ TaskConfig evaluation_task(const RunSpec& spec) {
   t.random_start = true;
   t.start_span = spec.evaluation_span;
   return t;
+}
+
+const char* to_string(Measure measure) noexcept { return measure == Measure::stable ? "stable" : "first-pass"; }
+
+Measure measure_from_string(const std::string& name) {
+  if (name == "stable") return Measure::stable;
+  if (name == "first-pass") return Measure::first_pass;
+  throw app::UsageError("--measure: expected 'first-pass' or 'stable', got '" + name + "'");
 }
 
 bool full_evaluations(const RunSpec& spec) { return spec.curve || spec.measure == Measure::stable; }

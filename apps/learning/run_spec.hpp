@@ -38,6 +38,11 @@ struct RunSpec {
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
 };
 
+// "first-pass" or "stable" (the CLI's --measure and the task record)
+const char* to_string(Measure measure) noexcept;
+// the measure named name; throws UsageError naming --measure otherwise
+Measure measure_from_string(const std::string& name);
+
 // true when greedy evaluations run from the first trials, all starts played (a curve, or the stable measure)
 bool full_evaluations(const RunSpec& spec);
 

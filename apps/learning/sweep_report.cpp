@@ -30,6 +30,13 @@ bool numeric_axis(const std::vector<ValueSummary>& summary) {
   return numeric;
 }
 
+// ",LEARNT,MEAN,SD,MEDIAN" of one measure, as the summary CSV writes it
+std::string stats_cells(const Stats& st) {
+  char cells[120];
+  std::snprintf(cells, sizeof cells, ",%d,%.2f,%.2f,%.1f", st.learnt, st.mean, st.sd, st.median);
+  return cells;
+}
+
 }  // namespace
 
 std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable) {
@@ -69,17 +76,8 @@ std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool sta
           "greedy_sd,greedy_median") +
       (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median\n" : "\n");
   for (const ValueSummary& v : summary) {
-    char line[400];
-    std::snprintf(line, sizeof line, "%s,%d,%d,%.2f,%.2f,%.1f,%d,%.2f,%.2f,%.1f\n", v.value.c_str(), v.runs,
-                  v.first_full.learnt, v.first_full.mean, v.first_full.sd, v.first_full.median, v.greedy.learnt,
-                  v.greedy.mean, v.greedy.sd, v.greedy.median);
-    out += line;
-    if (stable) {
-      out.pop_back();
-      std::snprintf(line, sizeof line, ",%d,%.2f,%.2f,%.1f\n", v.stable.learnt, v.stable.mean, v.stable.sd,
-                    v.stable.median);
-      out += line;
-    }
+    out += v.value + "," + std::to_string(v.runs) + stats_cells(v.first_full) + stats_cells(v.greedy) +
+           (stable ? stats_cells(v.stable) : std::string()) + "\n";
   }
   return out;
 }

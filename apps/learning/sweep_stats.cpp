@@ -66,7 +66,7 @@ std::vector<CurveSummary> summarise_curves(const SweepPlan& plan, const std::vec
     for (const auto& [trial, points] : at) {
       std::vector<double> rate, hole, success;
       for (const CurvePoint* p : points) {
-        rate.push_back(p->starts > 0 ? static_cast<double>(p->successes) / p->starts : 0.0);
+        rate.push_back(p->starts > 0 ? static_cast<double>(p->success_plays) / p->starts : 0.0);
         if (p->hole_plays > 0) hole.push_back(p->hole_mean_steps);
         if (p->success_plays > 0) success.push_back(p->success_mean_steps);
       }

@@ -8,6 +8,7 @@
 #include <brio/maze_format.hpp>
 #include <brio/version.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -39,26 +40,16 @@ Field real(std::string key, double& v) {
           }};
 }
 
-Field integer(std::string key, int& v) {
+// a whole number of type T: digits with an optional minus sign for signed types, nothing else
+template <class T>
+Field whole(std::string key, T& v) {
   return {std::move(key), [&v] { return std::to_string(v); },
           [&v](const std::string& t) {
-            const auto x = app::parse_finite(t);
-            if (!x || *x != static_cast<double>(static_cast<long long>(*x)) || *x < -1e9 || *x > 1e9) return false;
-            v = static_cast<int>(*x);
+            T x{};
+            const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+            if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) return false;
+            v = x;
             return true;
-          }};
-}
-
-Field count(std::string key, long long& v) {
-  return {std::move(key), [&v] { return std::to_string(v); },
-          [&v](const std::string& t) {
-            try {
-              std::size_t used = 0;
-              v = std::stoll(t, &used);
-              return used == t.size();
-            } catch (const std::exception&) {
-              return false;
-            }
           }};
 }
 
@@ -98,36 +89,26 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(text("brio.maze", s.maze));
   f.push_back(text("brio.maze.name", r.maze_name));
   f.push_back(text("brio.maze.hash", r.maze_hash));
-  f.push_back({"brio.seed", [&seed] { return std::to_string(seed); },
-               [&seed](const std::string& t) {
-                 try {
-                   std::size_t used = 0;
-                   if (t.empty() || t[0] == '-') return false;
-                   seed = std::stoull(t, &used);
-                   return used == t.size();
-                 } catch (const std::exception&) {
-                   return false;
-                 }
-               }});
-  f.push_back(count("brio.run.max_trials", s.max_trials));
-  f.push_back(integer("brio.run.max_steps", s.max_steps));
-  f.push_back(integer("brio.run.evaluate_every", s.evaluate_every));
-  f.push_back(integer("brio.run.evaluation_starts", s.evaluation_starts));
+  f.push_back(whole("brio.seed", seed));
+  f.push_back(whole("brio.run.max_trials", s.max_trials));
+  f.push_back(whole("brio.run.max_steps", s.max_steps));
+  f.push_back(whole("brio.run.evaluate_every", s.evaluate_every));
+  f.push_back(whole("brio.run.evaluation_starts", s.evaluation_starts));
   f.push_back(real("brio.run.evaluation_span", s.evaluation_span));
   f.push_back(flag("brio.run.stop_when_learned", s.stop_when_learned));
-  f.push_back({"brio.run.measure", [&s] { return std::string(s.measure == Measure::stable ? "stable" : "first-pass"); },
+  f.push_back({"brio.run.measure", [&s] { return std::string(to_string(s.measure)); },
                [&s](const std::string& t) {
-                 if (t != "stable" && t != "first-pass") return false;
-                 s.measure = t == "stable" ? Measure::stable : Measure::first_pass;
+                 if (t != to_string(Measure::stable) && t != to_string(Measure::first_pass)) return false;
+                 s.measure = measure_from_string(t);
                  return true;
                }});
-  f.push_back(integer("brio.run.stable_pass", s.stable_pass));
-  f.push_back(integer("brio.run.stable_window", s.stable_window));
+  f.push_back(whole("brio.run.stable_pass", s.stable_pass));
+  f.push_back(whole("brio.run.stable_window", s.stable_window));
   f.push_back(flag("brio.run.curve", s.curve));
   f.push_back(flag("brio.run.servo", has_servo));
   f.push_back(real("brio.run.servo_rate", servo));
   TaskConfig& t = s.task;
-  f.push_back(integer("brio.task.area", t.area));
+  f.push_back(whole("brio.task.area", t.area));
   f.push_back(real("brio.task.action_period", t.action_period));
   f.push_back(real("brio.task.action_step_deg", t.action_step_deg));
   f.push_back(real("brio.task.state_scale", t.state_scale));
@@ -143,7 +124,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(real("brio.task.rewards.left_area", t.rewards.left_area));
   f.push_back(real("brio.task.rewards.step", t.rewards.step));
   f.push_back(real("brio.task.realism.observation_noise", t.realism.observation_noise));
-  f.push_back(integer("brio.task.realism.action_delay", t.realism.action_delay));
+  f.push_back(whole("brio.task.realism.action_delay", t.realism.action_delay));
   f.push_back(real("brio.task.realism.friction_spread", t.realism.friction_spread));
   f.push_back(real("brio.task.realism.mass_spread", t.realism.mass_spread));
   PhysicsParams& p = s.physics;

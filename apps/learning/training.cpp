@@ -37,8 +37,9 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     trainer.evaluation.stop_at_first_failure = true;
     trainer.evaluation.after_first_success = true;
     trainer.evaluation.until_all_pass = true;
-    trainer.evaluation.stop_when_all_pass = spec.stop_when_learned;
   }
+  // the trainer finds the first pass itself (the first evaluation in which every play succeeded)
+  trainer.evaluation.stop_when_all_pass = spec.stop_when_learned && spec.measure == Measure::first_pass;
 
   RunResult result;
   // the stable measure: the start of the current run of passing evaluations, and whether it is long enough
@@ -68,9 +69,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
       ++n;
       mean += (p.steps - mean) / n;
     }
-    c.successes = c.success_plays;
     result.curve.push_back(c);
-    if (full && result.greedy_learned < 0 && e.passed == spec.evaluation_starts) result.greedy_learned = e.after_trials;
     if (spec.measure == Measure::stable && result.stable_learned < 0) {
       if (e.passed < spec.stable_pass) {
         passing_since = -1;
@@ -81,8 +80,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     }
   };
   callbacks.stop = [&](const qcon::TrialInfo&) {
-    if (!spec.stop_when_learned || !full) return false;
-    return spec.measure == Measure::stable ? result.stable_learned >= 0 : result.greedy_learned >= 0;
+    return spec.stop_when_learned && spec.measure == Measure::stable && result.stable_learned >= 0;
   };
   qcon::TrainingSummary summary;
   try {
@@ -96,7 +94,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   result.trials = summary.trials;
   result.first_full_trial = summary.first_success_trial;
-  if (!full) result.greedy_learned = summary.all_passed_after;
+  result.greedy_learned = summary.all_passed_after;
   result.actions = env.actions() + evaluation_env.actions();
   result.physics_steps = result.actions * env.task().steps_per_action();
   result.solver_warnings =
@@ -116,8 +114,8 @@ std::string curve_csv(const RunResult& result) {
       "other_mean_steps\n";
   char row[300];
   for (const CurvePoint& c : result.curve) {
-    std::snprintf(row, sizeof row, "%lld,%d,%d,%.4f,%d,%.2f,%d,%.2f,%d,%.2f\n", c.trial, c.starts, c.successes,
-                  c.starts > 0 ? static_cast<double>(c.successes) / c.starts : 0.0, c.hole_plays, c.hole_mean_steps,
+    std::snprintf(row, sizeof row, "%lld,%d,%d,%.4f,%d,%.2f,%d,%.2f,%d,%.2f\n", c.trial, c.starts, c.success_plays,
+                  c.starts > 0 ? static_cast<double>(c.success_plays) / c.starts : 0.0, c.hole_plays, c.hole_mean_steps,
                   c.success_plays, c.success_mean_steps, c.other_plays, c.other_mean_steps);
     csv += row;
   }

@@ -28,7 +28,6 @@ struct TrialRow {
 struct CurvePoint {
   long long trial = 0;              // learning trials before it
   int starts = 0;                   // plays
-  int successes = 0;                // plays that succeeded
   int hole_plays = 0;               // plays that ended in a hole
   double hole_mean_steps = 0.0;     // their mean steps (0 when none)
   int success_plays = 0;            // plays that succeeded
