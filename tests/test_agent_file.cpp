@@ -86,6 +86,18 @@ std::vector<qcon::QconConfig> configs() {
   c.hidden.clear();  // no hidden layer: a linear Q function
   c.learning_rate = 0.3333333333333333;
   out.push_back(c);
+  // one net valuing afterstates, with uniform replay
+  qcon::QconConfig d;
+  d.state_size = 3;
+  d.action_count = 2;
+  d.architecture = qcon::Architecture::afterstate;
+  d.afterstate.offsets = {{0.0, 0.1, -0.3}, {0.0, -0.1, 1.0 / 3.0}};
+  d.afterstate.ranges = {{2, -1.5, 2.5}, {1, -3.0, 3.0}};
+  d.replay.enabled = true;
+  d.replay.kind = qcon::ReplayKind::uniform;
+  d.replay.capacity = 77;
+  d.replay.updates = 3;
+  out.push_back(d);
   return out;
 }
 
@@ -98,6 +110,14 @@ void agents_round_trip() {
     CHECK(qcon::format_agent(loaded) == text);
     CHECK(loaded.config().hidden == c.hidden && loaded.config().architecture == c.architecture &&
           loaded.config().double_q == c.double_q && loaded.config().slope == c.slope);
+    CHECK(loaded.config().afterstate.offsets == c.afterstate.offsets &&
+          loaded.config().afterstate.ranges.size() == c.afterstate.ranges.size());
+    for (std::size_t i = 0; i < c.afterstate.ranges.size(); ++i) {
+      const qcon::InputRange &a = loaded.config().afterstate.ranges[i], &b = c.afterstate.ranges[i];
+      CHECK(a.input == b.input && a.lower == b.lower && a.upper == b.upper);
+    }
+    CHECK(loaded.config().replay.kind == c.replay.kind && loaded.config().replay.capacity == c.replay.capacity &&
+          loaded.config().replay.updates == c.replay.updates);
     CHECK(acts_identically(agent, loaded));
   }
   // files on disk
@@ -171,6 +191,13 @@ std::string replace_line(const std::string& text, const std::string& start, cons
 void bad_files_are_refused() {
   const std::string good = qcon::format_agent(trained_agent(configs()[0], 2));
   expect_error("", "ends early");
+  const std::string after = qcon::format_agent(trained_agent(configs()[3], 2));
+  expect_error(replace_line("\n" + after, "afterstate-range 2", "afterstate-range 2 3 1").substr(1), "lower <= upper");
+  expect_error(replace_line("\n" + after, "afterstate-range 1", "afterstate-range 2 0 1").substr(1), "given twice");
+  expect_error(replace_line("\n" + after, "afterstate-offset 1", "afterstate-offset 0 0 0 0").substr(1),
+               "expected action 1");
+  expect_error(replace_line("\n" + after, "replay-kind", "replay-kind random 10 1").substr(1),
+               "expected lessons or uniform");
   expect_error("hello\n", "expected a 'qcon-agent' line");
   expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 3").substr(1), "unsupported agent format version");
   // truncated anywhere: never accepted, never a crash

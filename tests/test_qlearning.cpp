@@ -5,6 +5,7 @@
 
 #include <qcon/qcon.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -145,6 +146,16 @@ void schedules() {
 
 qcon::QconConfig plane_config() { return examples::plane_qcon_config(); }
 
+// the plane's moves as afterstates: each action moves the state (2p - 1) by 0.3 along one axis, inside [-1, 1]
+// (the slip is the unknown part)
+qcon::QconConfig plane_afterstate_config() {
+  qcon::QconConfig c = plane_config();
+  c.architecture = qcon::Architecture::afterstate;
+  c.afterstate.offsets = {{-0.3, 0.0}, {0.3, 0.0}, {0.0, -0.3}, {0.0, 0.3}};
+  c.afterstate.ranges = {{0, -1.0, 1.0}, {1, -1.0, 1.0}};
+  return c;
+}
+
 double goal_fraction(const qcon::EvaluationInfo& e) {
   const auto it = e.reasons.find(examples::PlaneEnvironment::reason_goal);
   return it == e.reasons.end() ? 0.0 : static_cast<double>(it->second) / e.trials;
@@ -234,6 +245,13 @@ void extensions_learn() {
   replay.replay.enabled = true;
   replay.replay.lessons = 5;
   variants.push_back({"lesson replay", replay});
+  qcon::QconConfig uniform = plane_config();
+  uniform.replay.enabled = true;
+  uniform.replay.kind = qcon::ReplayKind::uniform;
+  uniform.replay.capacity = 5000;
+  uniform.replay.updates = 2;
+  variants.push_back({"uniform replay", uniform});
+  variants.push_back({"afterstates", plane_afterstate_config()});
   qcon::QconConfig target = plane_config();
   target.target.enabled = true;
   target.target.sync_interval = 200;
@@ -255,6 +273,69 @@ void extensions_learn() {
   }
   qcon::QconConfig bad = plane_config();
   bad.double_q = true;
+  CHECK_THROWS(qcon::Error, bad.validate());
+}
+
+// the afterstate architecture: Q(s, a) is the one net's value of clamp(s + offset[a]), learn() moves that value
+// towards r + gamma max_a' Q(s', a'); uniform replay adds its updates, draws them from the agent's seed, and
+// refuses bad settings
+void afterstates_and_uniform_replay() {
+  qcon::QconConfig c = plane_afterstate_config();
+  qcon::QconAgent agent(c, 4);
+  Eigen::VectorXd s(2), next(2);
+  s << 0.9, -0.2;
+  next << 0.95, -0.1;
+  const qcon::NetShape shape = c.net_shape();
+  CHECK(agent.state().nets.size() == 1 && shape.sizes.back() == 1);
+  qcon::NetScratch scratch(shape);
+  const Eigen::VectorXd q = agent.q_values(s);
+  for (int a = 0; a < 4; ++a) {
+    Eigen::VectorXd after = s;
+    after[0] = std::clamp(after[0] + c.afterstate.offsets[static_cast<std::size_t>(a)][0], -1.0, 1.0);
+    after[1] = std::clamp(after[1] + c.afterstate.offsets[static_cast<std::size_t>(a)][1], -1.0, 1.0);
+    CHECK(std::abs(q[a] - qcon::forward(shape, agent.state().nets[0], after, scratch)[0]) < 1e-15);
+  }
+  // right from x = 0.9 stops at the square's side: the same afterstate as a move by 0.1
+  Eigen::VectorXd edge(2);
+  edge << 1.0, -0.2;
+  CHECK(std::abs(q[1] - qcon::forward(shape, agent.state().nets[0], edge, scratch)[0]) < 1e-15);
+  const double future = agent.q_values(next).maxCoeff();
+  const double td = agent.learn({s, 2, -0.25, next, false});
+  CHECK(std::abs(td - (-0.25 + c.discount * future - q[2])) < 1e-12);
+  // only the one net moved, and every action's value with it
+  const Eigen::VectorXd after_learning = agent.q_values(s);
+  for (int a = 0; a < 4; ++a) CHECK(after_learning[a] != q[a]);
+
+  qcon::QconConfig u = plane_config();
+  u.replay.enabled = true;
+  u.replay.kind = qcon::ReplayKind::uniform;
+  u.replay.capacity = 3;
+  u.replay.updates = 5;
+  qcon::QconAgent first(u, 8), second(u, 8);
+  for (int k = 0; k < 10; ++k) {
+    Eigen::VectorXd a(2), b(2);
+    a << 0.1 * k - 0.5, 0.2;
+    b << 0.1 * k - 0.4, 0.2;
+    const qcon::Transition t{a, k % 4, k == 9 ? 1.0 : 0.0, b, k == 9};
+    first.learn(t);
+    second.learn(t);
+  }
+  CHECK(first.state().updates == 10 * (1 + 5));
+  CHECK(first.state().nets == second.state().nets);
+  qcon::QconConfig bad = plane_config();
+  bad.replay.capacity = 0;
+  CHECK_THROWS(qcon::Error, bad.validate());
+  bad = plane_config();
+  bad.replay.updates = 65;
+  CHECK_THROWS(qcon::Error, bad.validate());
+  bad = plane_afterstate_config();
+  bad.afterstate.offsets.pop_back();
+  CHECK_THROWS(qcon::Error, bad.validate());
+  bad = plane_afterstate_config();
+  bad.afterstate.ranges[1].input = 2;
+  CHECK_THROWS(qcon::Error, bad.validate());
+  bad = plane_config();
+  bad.afterstate.offsets = plane_afterstate_config().afterstate.offsets;
   CHECK_THROWS(qcon::Error, bad.validate());
 }
 
@@ -332,5 +413,6 @@ int main() {
   qcon_learns_a_continuous_task();
   trainer_is_deterministic_and_reports();
   extensions_learn();
+  afterstates_and_uniform_replay();
   return test::finish("test_qlearning");
 }

@@ -98,12 +98,25 @@ std::vector<Parameter> make_table() {
                  if (v.empty()) throw UsageError("maze: expected a file or a built-in name, got ''");
                  s.maze = v;
                }});
-  t.push_back({"replay", "off | LESSONS", "lessons", "Lin's experience replay of the last LESSONS trials (default off)",
-               "20", [](RunSpec& s, const std::string& v) {
-                 const auto n = off_or_count("replay", v);
-                 s.agent.replay.enabled = n.has_value();
-                 if (n) s.agent.replay.lessons = *n;
-               }});
+  t.push_back(
+      {"replay", "off | LESSONS | uniform:CAPACITY:UPDATES", "-",
+       "Lin's experience replay of the last LESSONS trials after each trial, or UPDATES updates after each step "
+       "on transitions drawn uniformly from the last CAPACITY (default off)",
+       "uniform:100000:4", [](RunSpec& s, const std::string& v) {
+         const auto parts = app::split(v, ':');
+         if (parts[0] == "uniform") {
+           if (parts.size() != 3) throw UsageError("replay: expected 'uniform:CAPACITY:UPDATES', got '" + v + "'");
+           s.agent.replay.enabled = true;
+           s.agent.replay.kind = qcon::ReplayKind::uniform;
+           s.agent.replay.capacity = whole("replay", parts[1]);
+           s.agent.replay.updates = whole("replay", parts[2]);
+           return;
+         }
+         const auto n = off_or_count("replay", v);
+         s.agent.replay.enabled = n.has_value();
+         s.agent.replay.kind = qcon::ReplayKind::lessons;
+         if (n) s.agent.replay.lessons = *n;
+       }});
   t.push_back({"target", "off | UPDATES", "updates", "target nets copied every UPDATES updates (default off)", "100",
                [](RunSpec& s, const std::string& v) {
                  const auto n = off_or_count("target", v);
@@ -147,11 +160,15 @@ std::vector<Parameter> make_table() {
   t.push_back({"advantage", "K", "-",
                "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
                [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); }});
-  t.push_back({"architecture", "net-per-action | single-net", "-",
-               "one net per action (default, the thesis) or one net with an output per action", "single-net",
-               [](RunSpec& s, const std::string& v) {
+  t.push_back({"architecture", "net-per-action | single-net | afterstate", "-",
+               "one net per action (default, the thesis), one net with an output per action, or one net valuing the "
+               "state each action commands (the motor positions it sets)",
+               "afterstate", [](RunSpec& s, const std::string& v) {
                  const auto a = qcon::architecture_from_string(v);
-                 if (!a) throw UsageError("architecture: expected 'net-per-action' or 'single-net', got '" + v + "'");
+                 if (!a) {
+                   throw UsageError("architecture: expected 'net-per-action', 'single-net' or 'afterstate', got '" + v +
+                                    "'");
+                 }
                  s.agent.architecture = *a;
                }});
   return t;
@@ -178,7 +195,8 @@ std::string parameter_names() {
 }
 
 void validate_spec(const RunSpec& spec) {
-  spec.agent.validate();
+  // the afterstate model comes from the run's mechanism; the default one stands in for it here
+  run_agent_config(spec, BoardMechanism{}).validate();
   spec.task.validate();
   spec.physics.validate();
   if (spec.servo_rate) validate_mechanism(with_servo_rate(BoardMechanism{}, spec.servo_rate));

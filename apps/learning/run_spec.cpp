@@ -2,6 +2,9 @@
 
 #include "usage_error.hpp"
 
+#include <numbers>
+#include <vector>
+
 namespace brio::learning {
 
 RunSpec default_run_spec() {
@@ -37,6 +40,30 @@ BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> r
 
 ModelPtr make_run_model(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec) {
   return make_model(maze, with_servo_rate(urdf_mechanism, spec.servo_rate), spec.physics);
+}
+
+qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const TaskConfig& task) {
+  constexpr double deg = 180.0 / std::numbers::pi;
+  qcon::AfterstateConfig a;
+  for (const auto& offset : LearningTask::actions) {
+    std::vector<double> row(LearningTask::state_size, 0.0);
+    row[4] = offset[0] * task.action_step_deg * task.motor_scale;
+    row[5] = offset[1] * task.action_step_deg * task.motor_scale;
+    a.offsets.push_back(std::move(row));
+  }
+  a.ranges.push_back(
+      {4, mechanism.pitch.lower * deg * task.motor_scale, mechanism.pitch.upper * deg * task.motor_scale});
+  a.ranges.push_back({5, mechanism.roll.lower * deg * task.motor_scale, mechanism.roll.upper * deg * task.motor_scale});
+  return a;
+}
+
+qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run_mechanism) {
+  qcon::QconConfig c = spec.agent;
+  c.state_size = LearningTask::state_size;
+  c.action_count = static_cast<int>(LearningTask::actions.size());
+  c.afterstate = {};
+  if (c.architecture == qcon::Architecture::afterstate) c.afterstate = motor_afterstates(run_mechanism, spec.task);
+  return c;
 }
 
 TaskConfig evaluation_task(const RunSpec& spec) {

@@ -58,6 +58,14 @@ BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> r
 // the shared model a run of spec uses: the maze, the mechanism at the spec's servo rate, the spec's physics
 ModelPtr make_run_model(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec);
 
+// the afterstate model of the task's actions: each adds its motor offsets (action_step_deg times motor_scale) to
+// the state's motor positions, clamped to the mechanism's joint limits, and leaves the ball's values alone
+qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const TaskConfig& task);
+
+// the agent configuration a run of spec trains: its state and action counts, and for the afterstate
+// architecture the model of its actions on the run's mechanism
+qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run_mechanism);
+
 // the task greedy evaluations play: random starts from the central evaluation_span of the area
 TaskConfig evaluation_task(const RunSpec& spec);
 

@@ -16,10 +16,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
   LabyrinthEnvironment env(model, spec.task);
   LabyrinthEnvironment evaluation_env(model, evaluation_task(spec));
-  qcon::QconConfig agent_config = spec.agent;
-  agent_config.state_size = LearningTask::state_size;
-  agent_config.action_count = static_cast<int>(LearningTask::actions.size());
-  qcon::QconAgent agent(agent_config, spec.seed);
+  qcon::QconAgent agent(run_agent_config(spec, model->mechanism()), spec.seed);
 
   qcon::TrainerConfig trainer;
   trainer.trials = spec.max_trials;

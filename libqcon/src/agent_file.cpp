@@ -55,12 +55,23 @@ void put_agent(std::ostringstream& out, const QconAgent& agent) {
   out << "learning-rate " << exact(c.learning_rate) << '\n';
   out << "discount " << exact(c.discount) << '\n';
   out << "architecture " << to_string(c.architecture) << '\n';
+  if (c.architecture == Architecture::afterstate) {
+    for (std::size_t a = 0; a < c.afterstate.offsets.size(); ++a) {
+      out << "afterstate-offset " << a;
+      for (double v : c.afterstate.offsets[a]) out << ' ' << exact(v);
+      out << '\n';
+    }
+    out << "afterstate-ranges " << c.afterstate.ranges.size() << '\n';
+    for (const InputRange& r : c.afterstate.ranges)
+      out << "afterstate-range " << r.input << ' ' << exact(r.lower) << ' ' << exact(r.upper) << '\n';
+  }
   out << "exploration " << to_string(c.exploration) << '\n';
   out << "epsilon " << exact(c.epsilon) << '\n';
   out << "schedule " << to_string(c.schedule.kind) << ' ' << exact(c.schedule.start) << ' ' << exact(c.schedule.end)
       << ' ' << exact(c.schedule.step) << ' ' << exact(c.schedule.factor) << '\n';
   out << "replay " << (c.replay.enabled ? "on" : "off") << ' ' << c.replay.lessons << ' ' << c.replay.passes << ' '
       << (c.replay.backwards ? "backwards" : "forwards") << '\n';
+  out << "replay-kind " << to_string(c.replay.kind) << ' ' << c.replay.capacity << ' ' << c.replay.updates << '\n';
   out << "target " << (c.target.enabled ? "on" : "off") << ' ' << c.target.sync_interval << '\n';
   out << "double-q " << (c.double_q ? "on" : "off") << '\n';
   out << "advantage-scale " << exact(c.advantage_scale) << '\n';
@@ -189,7 +200,28 @@ QconAgent read_agent(TextReader& in) {
   c.learning_rate = in.number(in.expect("learning-rate", 1), 1, "learning-rate");
   c.discount = in.number(in.expect("discount", 1), 1, "discount");
   c.architecture =
-      read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action or single-net");
+      read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action, single-net or afterstate");
+  if (c.architecture == Architecture::afterstate) {
+    for (int a = 0; a < c.action_count; ++a) {
+      const Line& o = in.expect("afterstate-offset", static_cast<std::size_t>(c.state_size) + 1);
+      if (in.integer(o, 1, "afterstate-offset action", 0, c.action_count - 1) != a) {
+        in.fail(o.number, "afterstate-offset: expected action " + std::to_string(a));
+      }
+      std::vector<double> row;
+      for (int i = 0; i < c.state_size; ++i)
+        row.push_back(in.number(o, static_cast<std::size_t>(i) + 2, "afterstate offset"));
+      c.afterstate.offsets.push_back(std::move(row));
+    }
+    const long long ranges = in.integer(in.expect("afterstate-ranges", 1), 1, "afterstate-ranges", 0, c.state_size);
+    for (long long k = 0; k < ranges; ++k) {
+      const Line& r = in.expect("afterstate-range", 3);
+      InputRange range;
+      range.input = static_cast<int>(in.integer(r, 1, "afterstate-range input", 0, c.state_size - 1));
+      range.lower = in.number(r, 2, "afterstate-range lower");
+      range.upper = in.number(r, 3, "afterstate-range upper");
+      c.afterstate.ranges.push_back(range);
+    }
+  }
   c.exploration = read_enum<Exploration>(in, "exploration", exploration_from_string,
                                          "boltzmann, boltzmann-relative, epsilon-greedy or greedy");
   c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
@@ -212,6 +244,15 @@ QconAgent read_agent(TextReader& in) {
       in.fail(r.number, "replay: expected backwards or forwards");
     c.replay.backwards = r.tokens[4] == "backwards";
   }
+  // written since uniform replay was added; absent: Lin's lessons
+  if (in.next_is("replay-kind")) {
+    const Line& k = in.expect("replay-kind", 3);
+    const auto kind = replay_kind_from_string(k.tokens[1]);
+    if (!kind) in.fail(k.number, "replay-kind: expected lessons or uniform, got '" + std::string(k.tokens[1]) + "'");
+    c.replay.kind = *kind;
+    c.replay.capacity = static_cast<int>(in.integer(k, 2, "replay capacity", 1, 10000000));
+    c.replay.updates = static_cast<int>(in.integer(k, 3, "replay updates", 1, 64));
+  }
   {
     const Line& t = in.expect("target", 2);
     c.target.enabled = read_switch(in, t, 1, "target");
@@ -230,8 +271,7 @@ QconAgent read_agent(TextReader& in) {
   state.trial = in.integer(in.expect("trial", 1), 1, "trial", 0, std::numeric_limits<long long>::max());
   state.updates = in.integer(in.expect("updates", 1), 1, "updates", 0, std::numeric_limits<long long>::max());
   const NetShape shape = c.net_shape();
-  const std::size_t nets =
-      c.architecture == Architecture::net_per_action ? static_cast<std::size_t>(c.action_count) : 1;
+  const std::size_t nets = c.net_count();
   for (std::size_t n = 0; n < nets; ++n) state.nets.push_back(read_net(in, "net", n, shape));
   if (c.target.enabled) {
     for (std::size_t n = 0; n < nets; ++n) state.target_nets.push_back(read_net(in, "target-net", n, shape));

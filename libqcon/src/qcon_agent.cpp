@@ -2,18 +2,25 @@
 
 #include "qcon/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace qcon {
 
 std::string_view to_string(Architecture a) noexcept {
-  return a == Architecture::net_per_action ? "net-per-action" : "single-net";
+  switch (a) {
+    case Architecture::net_per_action: return "net-per-action";
+    case Architecture::single_net: return "single-net";
+    case Architecture::afterstate: return "afterstate";
+  }
+  return "net-per-action";
 }
 
 std::optional<Architecture> architecture_from_string(std::string_view name) noexcept {
   if (name == "net-per-action") return Architecture::net_per_action;
   if (name == "single-net") return Architecture::single_net;
+  if (name == "afterstate") return Architecture::afterstate;
   return std::nullopt;
 }
 
@@ -41,6 +48,45 @@ void QconConfig::validate() const {
   if (!std::isfinite(advantage_scale) || advantage_scale <= 0.0 || advantage_scale > 1.0) {
     throw Error("qcon config: advantage_scale must be in (0, 1]");
   }
+  if (architecture != Architecture::afterstate) {
+    if (!afterstate.offsets.empty() || !afterstate.ranges.empty()) {
+      throw Error("qcon config: afterstate offsets and ranges are only for the afterstate architecture");
+    }
+    return;
+  }
+  if (afterstate.offsets.size() != static_cast<std::size_t>(action_count)) {
+    throw Error("qcon config: afterstate offsets must have one row per action (" + std::to_string(action_count) +
+                "), got " + std::to_string(afterstate.offsets.size()));
+  }
+  for (std::size_t a = 0; a < afterstate.offsets.size(); ++a) {
+    const auto& row = afterstate.offsets[a];
+    if (row.size() != static_cast<std::size_t>(state_size)) {
+      throw Error("qcon config: afterstate offsets of action " + std::to_string(a) + " must have " +
+                  std::to_string(state_size) + " values, got " + std::to_string(row.size()));
+    }
+    for (double v : row) {
+      if (!std::isfinite(v))
+        throw Error("qcon config: afterstate offsets of action " + std::to_string(a) + " must be finite");
+    }
+  }
+  std::vector<bool> seen(static_cast<std::size_t>(state_size), false);
+  for (const InputRange& r : afterstate.ranges) {
+    if (r.input < 0 || r.input >= state_size) {
+      throw Error("qcon config: afterstate range input " + std::to_string(r.input) + " is not a state index");
+    }
+    if (seen[static_cast<std::size_t>(r.input)]) {
+      throw Error("qcon config: afterstate range of input " + std::to_string(r.input) + " given twice");
+    }
+    seen[static_cast<std::size_t>(r.input)] = true;
+    if (!std::isfinite(r.lower) || !std::isfinite(r.upper) || r.lower > r.upper) {
+      throw Error("qcon config: afterstate range of input " + std::to_string(r.input) +
+                  " must be finite with lower <= upper");
+    }
+  }
+}
+
+std::size_t QconConfig::net_count() const noexcept {
+  return architecture == Architecture::net_per_action ? static_cast<std::size_t>(action_count) : 1;
 }
 
 NetShape QconConfig::net_shape() const {
@@ -48,7 +94,7 @@ NetShape QconConfig::net_shape() const {
   s.sizes.clear();
   s.sizes.push_back(state_size);
   for (int h : hidden) s.sizes.push_back(h);
-  s.sizes.push_back(architecture == Architecture::net_per_action ? 1 : action_count);
+  s.sizes.push_back(architecture == Architecture::single_net ? action_count : 1);
   s.hidden = hidden_activation;
   s.output = output_activation;
   s.slope = slope;
@@ -60,10 +106,6 @@ namespace {
 const QconConfig& validated(const QconConfig& c) {
   c.validate();
   return c;
-}
-
-std::size_t net_count(const QconConfig& c) {
-  return c.architecture == Architecture::net_per_action ? static_cast<std::size_t>(c.action_count) : 1;
 }
 
 void check_shape(const NetShape& shape, const NetParams& p, const std::string& what) {
@@ -85,9 +127,12 @@ QconAgent::QconAgent(const QconConfig& config, std::uint64_t seed)
       q_(config_.action_count),
       q_next_(config_.action_count),
       q_online_next_(config_.action_count),
-      memory_(config_.replay.lessons) {
+      after_(config_.state_size),
+      memory_(config_.replay.lessons),
+      transitions_(config_.replay.capacity),
+      replay_rng_(seed ^ 0x5eed5eed5eed5eedull) {
   Rng rng(seed);
-  for (std::size_t i = 0; i < net_count(config_); ++i) {
+  for (std::size_t i = 0; i < config_.net_count(); ++i) {
     state_.nets.push_back(random_params(shape_, config_.init_range, rng));
   }
   if (config_.target.enabled) state_.target_nets = state_.nets;
@@ -101,9 +146,13 @@ QconAgent::QconAgent(const QconConfig& config, QconState state)
       q_(config_.action_count),
       q_next_(config_.action_count),
       q_online_next_(config_.action_count),
-      memory_(config_.replay.lessons) {
-  if (state_.nets.size() != net_count(config_)) {
-    throw Error("qcon agent: expected " + std::to_string(net_count(config_)) + " nets, got " +
+      after_(config_.state_size),
+      memory_(config_.replay.lessons),
+      transitions_(config_.replay.capacity),
+      // a loaded agent's replay draws continue from its update count (its memory starts empty)
+      replay_rng_(static_cast<std::uint64_t>(state_.updates) ^ 0x5eed5eed5eed5eedull) {
+  if (state_.nets.size() != config_.net_count()) {
+    throw Error("qcon agent: expected " + std::to_string(config_.net_count()) + " nets, got " +
                 std::to_string(state_.nets.size()));
   }
   for (std::size_t i = 0; i < state_.nets.size(); ++i) check_shape(shape_, state_.nets[i], "net " + std::to_string(i));
@@ -124,13 +173,25 @@ const Eigen::VectorXd& QconAgent::evaluate(const std::vector<NetParams>& nets,
     throw Error("qcon agent: expected a state of " + std::to_string(config_.state_size) + " values, got " +
                 std::to_string(s.size()));
   }
-  if (config_.architecture == Architecture::net_per_action) {
-    for (std::size_t a = 0; a < nets.size(); ++a)
-      out[static_cast<Eigen::Index>(a)] = forward(shape_, nets[a], s, scratch_)[0];
-  } else {
-    out = forward(shape_, nets[0], s, scratch_);
+  switch (config_.architecture) {
+    case Architecture::net_per_action:
+      for (std::size_t a = 0; a < nets.size(); ++a)
+        out[static_cast<Eigen::Index>(a)] = forward(shape_, nets[a], s, scratch_)[0];
+      break;
+    case Architecture::single_net: out = forward(shape_, nets[0], s, scratch_); break;
+    case Architecture::afterstate:
+      for (int a = 0; a < config_.action_count; ++a)
+        out[a] = forward(shape_, nets[0], afterstate_input(s, a), scratch_)[0];
+      break;
   }
   return out;
+}
+
+const Eigen::VectorXd& QconAgent::afterstate_input(const Eigen::Ref<const Eigen::VectorXd>& s, int a) {
+  const auto& offset = config_.afterstate.offsets[static_cast<std::size_t>(a)];
+  for (Eigen::Index i = 0; i < s.size(); ++i) after_[i] = s[i] + offset[static_cast<std::size_t>(i)];
+  for (const InputRange& r : config_.afterstate.ranges) after_[r.input] = std::clamp(after_[r.input], r.lower, r.upper);
+  return after_;
 }
 
 const Eigen::VectorXd& QconAgent::q_values(const Eigen::Ref<const Eigen::VectorXd>& state) {
@@ -183,11 +244,18 @@ double QconAgent::learn_one(const Transition& t) {
                      " updates (learning diverged)");
   }
   double before = 0.0;
-  if (config_.architecture == Architecture::net_per_action) {
-    before = train_sample(shape_, state_.nets[static_cast<std::size_t>(t.action)], t.state, 0, target,
-                          config_.learning_rate, scratch_);
-  } else {
-    before = train_sample(shape_, state_.nets[0], t.state, t.action, target, config_.learning_rate, scratch_);
+  switch (config_.architecture) {
+    case Architecture::net_per_action:
+      before = train_sample(shape_, state_.nets[static_cast<std::size_t>(t.action)], t.state, 0, target,
+                            config_.learning_rate, scratch_);
+      break;
+    case Architecture::single_net:
+      before = train_sample(shape_, state_.nets[0], t.state, t.action, target, config_.learning_rate, scratch_);
+      break;
+    case Architecture::afterstate:
+      before = train_sample(shape_, state_.nets[0], afterstate_input(t.state, t.action), 0, target,
+                            config_.learning_rate, scratch_);
+      break;
   }
   ++state_.updates;
   // equal shapes: the copy reuses the target nets' storage
@@ -197,13 +265,19 @@ double QconAgent::learn_one(const Transition& t) {
 
 double QconAgent::learn(const Transition& transition) {
   const double td = learn_one(transition);
-  if (config_.replay.enabled) memory_.record(transition);
+  if (!config_.replay.enabled) return td;
+  if (config_.replay.kind == ReplayKind::lessons) {
+    memory_.record(transition);
+    return td;
+  }
+  transitions_.record(transition);
+  for (int k = 0; k < config_.replay.updates; ++k) learn_one(transitions_[replay_rng_.below(transitions_.size())]);
   return td;
 }
 
 void QconAgent::end_trial() {
   ++state_.trial;
-  if (!config_.replay.enabled) return;
+  if (!config_.replay.enabled || config_.replay.kind != ReplayKind::lessons) return;
   memory_.close_lesson();
   for (int pass = 0; pass < config_.replay.passes; ++pass) {
     // newest lesson first; within a lesson from its last step back to its first (Lin 1992)

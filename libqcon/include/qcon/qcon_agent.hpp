@@ -3,10 +3,12 @@
 
 #include <qcon/learner.hpp>
 #include <qcon/net.hpp>
+#include <qcon/random.hpp>
 #include <qcon/replay.hpp>
 #include <qcon/schedule.hpp>
 #include <qcon/selection.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -17,13 +19,28 @@ namespace qcon {
 /// How Q values are represented.
 enum class Architecture {
   net_per_action,  ///< one net per action, each with one output (the thesis's QCON); only the executed one learns
-  single_net       ///< one net with one output per action; only the executed action's output gets an error
+  single_net,      ///< one net with one output per action; only the executed action's output gets an error
+  afterstate       ///< one net with one output valuing the state the action commands: Q(s, a) = V(after(s, a))
 };
 
-/// The file and CLI name: "net-per-action", "single-net".
+/// The file and CLI name: "net-per-action", "single-net", "afterstate".
 std::string_view to_string(Architecture a) noexcept;
 /// The architecture named name, or nullopt.
 std::optional<Architecture> architecture_from_string(std::string_view name) noexcept;
+
+/// One state input's range in afterstates: after(s, a) is clamped to [lower, upper] there.
+struct InputRange {
+  int input = 0;       ///< index into the state, 0-based
+  double lower = 0.0;  ///< lowest value (state units)
+  double upper = 0.0;  ///< highest value (state units), >= lower
+};
+
+/// What each action does to the state the moment it is taken, for the afterstate architecture: after(s, a) =
+/// clamp(s + offsets[a]) (the known part of a relative action, e.g. a motor command that moves by a fixed step).
+struct AfterstateConfig {
+  std::vector<std::vector<double>> offsets;  ///< action_count rows of state_size finite offsets (state units)
+  std::vector<InputRange> ranges;            ///< clamps of some inputs (distinct, in range); the others are free
+};
 
 /// A periodically synchronised copy of the nets for the bootstrap target (Mnih et al., Nature 2015); off by default.
 struct TargetNetConfig {
@@ -42,13 +59,14 @@ struct QconConfig {
   double init_range = 0.5;                                   ///< initial weights uniform in [-init_range, init_range]
   double learning_rate = 0.1;                                ///< backprop step eta
   double discount = 0.9;                                     ///< gamma in r + gamma max Q(s', a')
-  Architecture architecture = Architecture::net_per_action;  ///< one net per action (thesis) or one net
-  Exploration exploration = Exploration::boltzmann;          ///< action selection while learning
-  double epsilon = 0.1;                                      ///< for epsilon-greedy
-  TemperatureSchedule schedule{};  ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
-  ReplayConfig replay{};           ///< Lin's experience replay (off)
-  TargetNetConfig target{};        ///< target nets (off)
-  bool double_q = false;           ///< Double Q-learning (van Hasselt et al. 2016); needs target
+  Architecture architecture = Architecture::net_per_action;  ///< one net per action (thesis), one net, or afterstates
+  AfterstateConfig afterstate{};  ///< the actions' known effect on the state (afterstate architecture only)
+  Exploration exploration = Exploration::boltzmann;  ///< action selection while learning
+  double epsilon = 0.1;                              ///< for epsilon-greedy
+  TemperatureSchedule schedule{};                    ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
+  ReplayConfig replay{};                             ///< Lin's experience replay (off)
+  TargetNetConfig target{};                          ///< target nets (off)
+  bool double_q = false;                             ///< Double Q-learning (van Hasselt et al. 2016); needs target
   /// Advantage learning (Baird 1995) when below 1: the target of Q(s, a) is V(s) + (r + gamma V(s') - V(s)) / k with
   /// V = max_a Q, which widens the gaps between actions by 1/k; 1 is Q-learning (the thesis). In (0, 1].
   double advantage_scale = 1.0;
@@ -57,6 +75,8 @@ struct QconConfig {
   void validate() const;
   /// The shape of each net this configuration makes.
   NetShape net_shape() const;
+  /// Nets this configuration makes: action_count for net_per_action, else 1.
+  std::size_t net_count() const noexcept;
 };
 
 /// The learnt state of a QCON agent: what an agent file stores besides the config.
@@ -94,6 +114,8 @@ private:
   const Eigen::VectorXd& evaluate(const std::vector<NetParams>& nets, const Eigen::Ref<const Eigen::VectorXd>& s,
                                   Eigen::VectorXd& out);
   double learn_one(const Transition& t);
+  // the afterstate net's input for action a in state s (scratch, valid until the next call)
+  const Eigen::VectorXd& afterstate_input(const Eigen::Ref<const Eigen::VectorXd>& s, int a);
 
   QconConfig config_;
   NetShape shape_;
@@ -102,7 +124,10 @@ private:
   Eigen::VectorXd q_;
   Eigen::VectorXd q_next_;
   Eigen::VectorXd q_online_next_;
+  Eigen::VectorXd after_;
   LessonMemory memory_;
+  TransitionMemory transitions_;
+  Rng replay_rng_;
 };
 
 }  // namespace qcon

@@ -8,16 +8,32 @@
 
 #include <cstddef>
 #include <deque>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace qcon {
 
+/// What is kept and how it is replayed.
+enum class ReplayKind {
+  lessons,  ///< Lin's: the most recent lessons (trials), replayed after each trial, each from its last step back
+  uniform   ///< a ring of the most recent transitions; after each online update, `updates` drawn uniformly from it
+};
+
+/// The file and CLI name: "lessons", "uniform".
+std::string_view to_string(ReplayKind k) noexcept;
+/// The kind named name, or nullopt.
+std::optional<ReplayKind> replay_kind_from_string(std::string_view name) noexcept;
+
 /// Replay settings; off by default so the thesis's online learning stays the default.
 struct ReplayConfig {
-  bool enabled = false;   ///< keep and replay lessons
-  int lessons = 10;       ///< most recent lessons kept (1 to 10000)
-  int passes = 1;         ///< replays of the kept lessons after each trial (1 to 100)
-  bool backwards = true;  ///< replay each lesson from its last step to its first (Lin); else in order
+  bool enabled = false;                   ///< keep and replay lessons or transitions
+  ReplayKind kind = ReplayKind::lessons;  ///< Lin's lessons or uniform draws from recent transitions
+  int lessons = 10;                       ///< most recent lessons kept (1 to 10000)
+  int passes = 1;                         ///< replays of the kept lessons after each trial (1 to 100)
+  bool backwards = true;                  ///< replay each lesson from its last step to its first (Lin); else in order
+  int capacity = 100000;                  ///< uniform: most recent transitions kept (1 to 10^7)
+  int updates = 4;                        ///< uniform: updates on drawn transitions after each online update (1 to 64)
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;
 };
@@ -40,6 +56,24 @@ private:
   std::size_t limit_;
   std::vector<Transition> current_;
   std::deque<std::vector<Transition>> lessons_;
+};
+
+/// A ring of the most recent transitions, for uniform replay.
+class TransitionMemory {
+public:
+  /// Keeps at most capacity transitions (at least 1).
+  explicit TransitionMemory(int capacity = 1);
+  /// Adds t, overwriting the oldest once full.
+  void record(const Transition& t);
+  /// Number kept.
+  std::size_t size() const noexcept { return items_.size(); }
+  /// The i-th kept transition (0 <= i < size(), in no particular order).
+  const Transition& operator[](std::size_t i) const { return items_[i]; }
+
+private:
+  std::size_t capacity_;
+  std::size_t next_ = 0;
+  std::vector<Transition> items_;
 };
 
 }  // namespace qcon
