@@ -4,7 +4,11 @@
 
 #include <brio/brio.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 namespace {
 
@@ -178,8 +182,53 @@ void bad_configs() {
 
 }  // namespace
 
+// the two holes task is controllable with a margin: moving each motor one step towards a target tilt of
+// -3 (x + Vx) for pitch and +3 (y + Vy) for roll (state units: the ball is pushed back towards the centre, its
+// velocity damped) lasts the 600 actions from 20 random starts in the central half; it still does with 30 % of the
+// actions replaced by random ones; the same rule with the pitch's sign flipped falls into a hole from every start
+int controlled_plays(double pitch_sign, int random_percent) {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  brio::TaskConfig config;
+  config.random_start = true;
+  config.start_span = 0.5;
+  brio::LearningTask task(maze, mechanism, physics, config);
+  std::mt19937_64 noise(7);
+  int lasted = 0;
+  for (int start = 0; start < 20; ++start) {
+    brio::TaskState s = task.reset(1000 + static_cast<std::uint64_t>(start));
+    bool fell = false;
+    for (int k = 0; k < 600 && !fell; ++k) {
+      const double pitch = std::clamp(pitch_sign * 3.0 * (s[0] + s[2]), -3.0, 3.0);
+      const double roll = std::clamp(3.0 * (s[1] + s[3]), -3.0, 3.0);
+      const int dp = pitch > s[4] ? 1 : -1, dr = roll > s[5] ? 1 : -1;
+      int action = 0;
+      for (int a = 0; a < 4; ++a) {
+        if (brio::LearningTask::actions[static_cast<std::size_t>(a)] == std::array<int, 2>{dp, dr}) action = a;
+      }
+      if (static_cast<int>(noise() % 100) < random_percent) action = static_cast<int>(noise() % 4);
+      const brio::TaskStep st = task.step(action);
+      s = st.state;
+      fell = st.end != brio::TaskEnd::none;
+    }
+    lasted += fell ? 0 : 1;
+  }
+  return lasted;
+}
+
+void the_task_is_controllable() {
+  const int steered = controlled_plays(-1.0, 0), noisy = controlled_plays(-1.0, 30), wrong = controlled_plays(1.0, 0);
+  std::printf(
+      "two holes, steering the tilt: %d of 20 starts last 600 actions, %d with 30 %% random actions, %d with "
+      "the pitch's sign flipped\n",
+      steered, noisy, wrong);
+  CHECK(steered == 20);
+  CHECK(noisy == 20);
+  CHECK(wrong == 0);
+}
+
 int main() {
   state_and_actions();
+  the_task_is_controllable();
   holes_end_the_trial();
   areas_and_subgoals();
   random_starts();
