@@ -157,3 +157,15 @@ rel="--set explore=boltzmann-relative --set schedule=exponential:1:0.5:0.91 --se
   --csv "$st/advrel-runs.csv" --curves "$st/advrel-curves.csv"
 "$brio" sweep --param advantage --values 0.1 --runs 5 --trials 1000 --measure stable \
   --csv "$st/advlong-runs.csv" --curves "$st/advlong-curves.csv"
+# section S, afterstates: one net valuing the commanded motor positions, uniform replay (10 runs, seeds 1-10)
+dqn=(--set replay=uniform:100000:4 --set target=1000 --set gamma=0.95 --set alpha=0.02)
+"$brio" sweep --param architecture --values net-per-action,afterstate "${dqn[@]}" --runs 10 --trials 400 \
+  --measure stable --csv "$st/as-runs.csv" --curves "$st/as-curves.csv"
+"$brio" sweep --param architecture --values afterstate --runs 10 --trials 400 --measure stable \
+  --csv "$st/asd-runs.csv" --curves "$st/asd-curves.csv"
+"$brio" sweep --param activation --values tanh --set architecture=afterstate "${dqn[@]}" --runs 10 --trials 400 \
+  --measure stable --csv "$st/ast-runs.csv" --curves "$st/ast-curves.csv"
+"$brio" sweep --param activation --values tanh --set architecture=afterstate --runs 10 --trials 400 \
+  --measure stable --csv "$st/asdt-runs.csv" --curves "$st/asdt-curves.csv"
+"$brio" plot --curves "$st/as-curves.csv" --value net-per-action --value afterstate --png "$st/afterstate-curves.png" \
+  --title "greedy plays every 10th trial, uniform replay, target nets, gamma 0.95, alpha 0.02 (seeds 1-10)"
