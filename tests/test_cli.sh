@@ -161,6 +161,7 @@ expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
 areas="$(dirname "$0")/data/two-areas.maze"
 expect 0 "" -- "$brio" train --maze "$areas" --area 0 --seed 1 --trials 40 --measure stable --curve "$work/area-curve.csv" \
   --log "$work/area-log.csv" --out "$work/area.qcon" --json
+cp "$work/out" "$work/area-train.json"
 python3 -c 'import json,sys,csv
 d = json.load(open(sys.argv[1]))
 log = list(csv.DictReader(open(sys.argv[2])))
@@ -173,6 +174,15 @@ for r in curve:
     assert int(r["starts"]) == 10 and int(r["successes"]) == int(r["success_plays"]), r
     assert int(r["hole_plays"]) + int(r["success_plays"]) + int(r["other_plays"]) == 10, r
 ' "$work/out" "$work/area-log.csv" "$work/area-curve.csv" || fail "an area run does not count the subgoal as success"
+# brio sweep trains the same area task: run 0 (seed 1) reaches the subgoal first at the same trial as brio train
+expect 0 "" -- "$brio" sweep --param alpha --values 0.2 --area 0 --set maze="$areas" --runs 1 --trials 40 \
+  --measure stable --csv "$work/area-sweep.csv" --json
+python3 -c 'import json,sys,csv
+d = json.load(open(sys.argv[1]))
+row = next(csv.DictReader(open(sys.argv[2])))
+assert row["first_full_trial"] != "" and int(row["first_full_trial"]) == d["first_full_trial"], (row, d)
+' "$work/area-train.json" "$work/area-sweep.csv" || fail "brio sweep --area does not train the area task as brio train does"
+expect 2 "--area: maze" -- "$brio" sweep --param alpha --values 0.2 --area 2 --set maze="$areas" --runs 1 --trials 1
 expect 0 "" -- "$brio" eval --agent "$work/area.qcon" --starts 10 --json
 python3 -c 'import json,sys
 e = json.load(open(sys.argv[1]))

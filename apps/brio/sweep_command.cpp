@@ -26,6 +26,7 @@ struct SweepOptions {
   std::vector<std::string> settings;
   long long trials = 1000;
   int steps = 600;
+  int area = -1;
   bool json = false;
 };
 
@@ -49,12 +50,24 @@ int run(const SweepOptions& o) {
   learning::RunSpec base = learning::default_run_spec();
   base.max_trials = o.trials;
   base.max_steps = o.steps;
+  base.task.area = o.area;
   learning::apply_settings(base, o.settings);
+  bool hole_reward_given = o.param == "reward";
+  for (const std::string& kv : o.settings) hole_reward_given = hole_reward_given || kv.rfind("reward=", 0) == 0;
+  // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
+  learning::use_area_defaults(base, hole_reward_given);
   base.measure = learning::measure_from_string(o.measure);
   const bool stable = base.measure == learning::Measure::stable;
   base.curve = !o.curves.empty();
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  if (o.area < -1) throw UsageError("--area: expected an area index >= 0");
+  for (const std::string& name : o.param == "maze" ? values : std::vector<std::string>{base.maze}) {
+    const Maze maze = load_maze_by_name(name);
+    if (o.area >= static_cast<int>(maze.areas().size())) {
+      throw UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
+    }
+  }
   const learning::SweepPlan plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
   require_output_folders({o.csv, o.summary, o.plot, o.curves});
   std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
@@ -121,6 +134,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--seed", o.seed, "seed of run 0; run r uses seed + r, the same for every value (default 1)")
       ->check(app::seed_validator());
   c->add_option("--trials", o.trials, "trial cap per run (default 1000)");
+  c->add_option("--area", o.area, "area index of the maze to train on (default: the whole field, no subgoal)");
   c->add_option("--steps", o.steps, "actions per trial before it is cut off (default 600)");
   c->add_option("--set", o.settings, "NAME=VALUE for the other parameters (repeatable)");
   c->add_option("--csv", o.csv, "write every run here (columns in docs/learning.md)");
