@@ -169,3 +169,37 @@ dqn=(--set replay=uniform:100000:4 --set target=1000 --set gamma=0.95 --set alph
   --measure stable --csv "$st/asdt-runs.csv" --curves "$st/asdt-curves.csv"
 "$brio" plot --curves "$st/as-curves.csv" --value net-per-action --value afterstate --png "$st/afterstate-curves.png" \
   --title "greedy plays every 10th trial, uniform replay, target nets, gamma 0.95, alpha 0.02 (seeds 1-10)"
+# section S3, the candidate for learning that lasts, chosen on seeds 1-5, reported on seeds 11-30
+"$brio" sweep --param architecture --values afterstate "${dqn[@]}" --set explore=boltzmann-relative \
+  --set temperature=1:0.5 --set start=random --runs 10 --trials 400 --measure stable \
+  --csv "$st/asr-runs.csv" --curves "$st/asr-curves.csv"
+cand=(--set architecture=afterstate --set replay=uniform:100000:4 --set target=1000 --set gamma=0.95
+  --set alpha=0.01 --set activation=tanh --set hidden=40)
+one() { "$brio" sweep --runs 5 --jobs 1 --measure stable "$@"; }
+one --param activation --values tanh "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 400 \
+  --csv "$st/cand-e1-runs.csv" --curves "$st/cand-e1-curves.csv"
+one --param activation --values lin "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 400 \
+  --csv "$st/cand-e2-runs.csv" --curves "$st/cand-e2-curves.csv"
+one --param hidden --values 40 "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 800 \
+  --csv "$st/cand-f1-runs.csv" --curves "$st/cand-f1-curves.csv"
+one --param hidden --values 64 "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 400 \
+  --csv "$st/cand-f2-runs.csv" --curves "$st/cand-f2-curves.csv"
+one --param gamma --values 0.98 "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 400 \
+  --csv "$st/cand-v1-runs.csv" --curves "$st/cand-v1-curves.csv"
+one --param alpha --values 0.005 "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 400 \
+  --csv "$st/cand-v2-runs.csv" --curves "$st/cand-v2-curves.csv"
+one --param target --values 5000 "${cand[@]}" --set explore=epsilon-greedy:0.1 --trials 400 \
+  --csv "$st/cand-w1-runs.csv" --curves "$st/cand-w1-curves.csv"
+one --param explore --values epsilon-greedy:0.05 "${cand[@]}" --trials 400 \
+  --csv "$st/cand-w2-runs.csv" --curves "$st/cand-w2-curves.csv"
+one --param gamma --values 0.95 "${cand[@]}" --set explore=epsilon-greedy:0.1 --area 0 \
+  --set maze=tests/data/two-areas.maze --trials 300 --csv "$st/cand-area0-runs.csv" --curves "$st/cand-area0-curves.csv"
+"$brio" sweep --param explore --values epsilon-greedy:0.05 "${cand[@]}" --runs 20 --seed 11 --trials 800 \
+  --measure stable --csv "$st/cand-val-runs.csv" --summary "$st/cand-val-summary.csv" --curves "$st/cand-val-curves.csv"
+# does it last? each stable run of the validation trained to its learnt trial + 100, then 50 fresh starts
+while IFS=, read -r seed learnt _; do
+  "$brio" train --seed "$seed" "${cand[@]}" --set explore=epsilon-greedy:0.05 --measure stable \
+    --trials $((learnt + 100)) --keep-going --out "$st/last-$seed.qcon" --json > /dev/null
+  "$brio" eval --agent "$st/last-$seed.qcon" --starts 50 --seed 1000 --json > "$st/last-$seed.json"
+  rm -f "$st/last-$seed.qcon"
+done < <(awk -F, 'NR > 1 && $10 != "" {print $4 "," $10}' "$st/cand-val-runs.csv")

@@ -192,6 +192,21 @@ assert e["successes"] == e["outcomes"]["subgoal"] and e["outcomes"]["lasted"] ==
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
+# learning that lasts: with afterstates, uniform replay and target nets (docs/results.md §S3, with ε 0.1) seed 2 reaches the
+# stable measure, and 50 trials after it was cut off its agent lasts from at least 45 of 50 fresh starts
+lasting=(--set architecture=afterstate --set replay=uniform:100000:4 --set target=1000 --set gamma=0.95
+  --set alpha=0.01 --set activation=tanh --set explore=epsilon-greedy:0.1 --set hidden=40)
+expect 0 "" -- "$brio" train --seed 2 "${lasting[@]}" --measure stable --trials 300 --keep-going \
+  --out "$work/lasting.qcon" --json
+python3 -c 'import json,sys
+d = json.load(open(sys.argv[1]))
+assert d["stable_learned_trial"] is not None and d["stable_learned_trial"] + 200 + 50 <= d["trials"], d["stable_learned_trial"]
+' "$work/out" || fail "the seeded run did not reach the stable measure 250 trials before its end"
+expect 0 "" -- "$brio" eval --agent "$work/lasting.qcon" --starts 50 --seed 99 --json
+python3 -c 'import json,sys
+e = json.load(open(sys.argv[1]))
+assert e["successes"] >= 45, e["outcomes"]' "$work/out" ||
+  fail "the stable agent lasts from fewer than 45 of 50 fresh starts"
 expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
 # seeds are whole numbers from 0 to 2^64 - 1: no wrap of -1, no clamp of 2^64
 expect 2 "expected a whole number from 0 to 18446744073709551615, got '-1'" -- "$brio" train --seed -1 --trials 1
