@@ -203,3 +203,8 @@ while IFS=, read -r seed learnt _; do
   "$brio" eval --agent "$st/last-$seed.qcon" --starts 50 --seed 1000 --json > "$st/last-$seed.json"
   rm -f "$st/last-$seed.qcon"
 done < <(awk -F, 'NR > 1 && $10 != "" {print $4 "," $10}' "$st/cand-val-runs.csv")
+# seeds 6-10: the candidate, and 8 replay draws per step
+for draws in 4 8; do
+  "$brio" sweep --param replay --values uniform:100000:$draws "${cand[@]}" --set explore=epsilon-greedy:0.05 --runs 5 \
+    --seed 6 --trials 800 --measure stable --csv "$st/cand-h$((draws / 4))-runs.csv" --curves "$st/cand-h$((draws / 4))-curves.csv"
+done
