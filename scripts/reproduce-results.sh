@@ -208,3 +208,5 @@ for draws in 4 8; do
   "$brio" sweep --param replay --values uniform:100000:$draws "${cand[@]}" --set explore=epsilon-greedy:0.05 --runs 5 \
     --seed 6 --trials 800 --measure stable --csv "$st/cand-h$((draws / 4))-runs.csv" --curves "$st/cand-h$((draws / 4))-curves.csv"
 done
+"$brio" sweep --param schedule --values exponential:0.1:0.02:0.99 "${cand[@]}" --set explore=epsilon-annealed --runs 5 \
+  --seed 6 --trials 800 --measure stable --csv "$st/cand-h3-runs.csv" --curves "$st/cand-h3-curves.csv"

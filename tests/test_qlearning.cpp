@@ -339,6 +339,37 @@ void afterstates_and_uniform_replay() {
   CHECK_THROWS(qcon::Error, bad.validate());
 }
 
+// epsilon-annealed: epsilon-greedy whose epsilon is the schedule's value of the trial (0.5 at trial 0, 0.1 from
+// trial 40 with a step of 0.01): the share of non-greedy picks is 3/4 of it; a schedule above 1 is refused
+void epsilon_annealed_frequencies() {
+  qcon::QconConfig c = plane_config();
+  c.exploration = qcon::Exploration::epsilon_annealed;
+  c.schedule.kind = qcon::ScheduleKind::linear;
+  c.schedule.start = 0.5;
+  c.schedule.end = 0.1;
+  c.schedule.step = 0.01;
+  qcon::QconAgent agent(c, 2);
+  Eigen::VectorXd s(2);
+  s << 0.2, -0.4;
+  const int best = agent.greedy(s);
+  qcon::Rng rng(11);
+  auto off_greedy = [&] {
+    int n = 0;
+    for (int k = 0; k < 40000; ++k) n += agent.explore(s, rng) != best ? 1 : 0;
+    return n / 40000.0;
+  };
+  const double early = off_greedy();
+  for (int k = 0; k < 40; ++k) agent.end_trial();
+  const double late = off_greedy();
+  std::printf("epsilon-annealed: %.4f off-greedy at epsilon 0.5 (expected 0.375), %.4f at 0.1 (expected 0.075)\n",
+              early, late);
+  CHECK(std::abs(early - 0.375) < 0.01);
+  CHECK(std::abs(late - 0.075) < 0.005);
+  qcon::QconConfig bad = c;
+  bad.schedule.start = 1.5;
+  CHECK_THROWS(qcon::Error, bad.validate());
+}
+
 }  // namespace
 
 // relative Boltzmann: the distribution of exp((Q - max Q) / (T (max Q - min Q))), the same whatever the Q values'
@@ -414,5 +445,6 @@ int main() {
   trainer_is_deterministic_and_reports();
   extensions_learn();
   afterstates_and_uniform_replay();
+  epsilon_annealed_frequencies();
   return test::finish("test_qlearning");
 }

@@ -137,16 +137,17 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
-  t.push_back({"explore", "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON", "-",
+  t.push_back({"explore", "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed", "-",
                "action selection while learning (default boltzmann, with the schedule's temperature; "
-               "boltzmann-relative scales it by each state's spread of Q values)",
+               "boltzmann-relative scales it by each state's spread of Q values; epsilon-annealed takes epsilon "
+               "from the schedule)",
                "epsilon-greedy:0.1", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  const auto e = qcon::exploration_from_string(parts[0]);
                  if (!e || (parts.size() != (*e == qcon::Exploration::epsilon_greedy ? 2u : 1u))) {
                    throw UsageError(
-                       "explore: expected 'boltzmann', 'boltzmann-relative', 'greedy' or "
-                       "'epsilon-greedy:EPSILON', got '" +
+                       "explore: expected 'boltzmann', 'boltzmann-relative', 'greedy', 'epsilon-greedy:EPSILON' or "
+                       "'epsilon-annealed', got '" +
                        v + "'");
                  }
                  s.agent.exploration = *e;

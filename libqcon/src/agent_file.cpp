@@ -223,7 +223,7 @@ QconAgent read_agent(TextReader& in) {
     }
   }
   c.exploration = read_enum<Exploration>(in, "exploration", exploration_from_string,
-                                         "boltzmann, boltzmann-relative, epsilon-greedy or greedy");
+                                         "boltzmann, boltzmann-relative, epsilon-greedy, epsilon-annealed or greedy");
   c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
   {
     const Line& s = in.expect("schedule", 5);

@@ -42,6 +42,9 @@ void QconConfig::validate() const {
     throw Error("qcon config: discount must be in [0, 1]");
   if (!std::isfinite(epsilon) || epsilon < 0.0 || epsilon > 1.0) throw Error("qcon config: epsilon must be in [0, 1]");
   schedule.validate();
+  if (exploration == Exploration::epsilon_annealed && (schedule.start > 1.0 || schedule.end > 1.0)) {
+    throw Error("qcon config: epsilon-annealed needs a schedule from at most 1 down to at most 1 (it gives epsilon)");
+  }
   replay.validate();
   if (target.sync_interval < 1) throw Error("qcon config: target sync_interval must be >= 1");
   if (double_q && !target.enabled) throw Error("qcon config: double Q-learning needs target nets (target.enabled)");
@@ -207,6 +210,7 @@ int QconAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng)
   switch (config_.exploration) {
     case Exploration::boltzmann: return select_boltzmann(q, temperature(), rng);
     case Exploration::epsilon_greedy: return select_epsilon_greedy(q, config_.epsilon, rng);
+    case Exploration::epsilon_annealed: return select_epsilon_greedy(q, temperature(), rng);
     case Exploration::greedy: return select_greedy(q);
     case Exploration::boltzmann_relative: return select_boltzmann_relative(q, temperature(), rng);
   }

@@ -10,6 +10,7 @@ std::string_view to_string(Exploration e) noexcept {
   switch (e) {
     case Exploration::boltzmann: return "boltzmann";
     case Exploration::epsilon_greedy: return "epsilon-greedy";
+    case Exploration::epsilon_annealed: return "epsilon-annealed";
     case Exploration::greedy: return "greedy";
     case Exploration::boltzmann_relative: return "boltzmann-relative";
   }
@@ -19,6 +20,7 @@ std::string_view to_string(Exploration e) noexcept {
 std::optional<Exploration> exploration_from_string(std::string_view name) noexcept {
   if (name == "boltzmann") return Exploration::boltzmann;
   if (name == "epsilon-greedy") return Exploration::epsilon_greedy;
+  if (name == "epsilon-annealed") return Exploration::epsilon_annealed;
   if (name == "greedy") return Exploration::greedy;
   if (name == "boltzmann-relative") return Exploration::boltzmann_relative;
   return std::nullopt;

@@ -13,12 +13,13 @@ namespace qcon {
 enum class Exploration {
   boltzmann,          ///< P(a) = exp(Q(a)/T) / sum_b exp(Q(b)/T) with the scheduled temperature T (the thesis)
   epsilon_greedy,     ///< a uniformly random action with probability epsilon, else the greedy one
+  epsilon_annealed,   ///< epsilon-greedy with epsilon = the schedule's value for the trial (start and end <= 1)
   greedy,             ///< always the greedy action (no exploration)
   boltzmann_relative  ///< Boltzmann at the temperature T * (max Q - min Q) of the state: the scheduled T sets how
                       ///< much the spread of this state's Q values counts, whatever their scale
 };
 
-/// The file and CLI name: "boltzmann", "epsilon-greedy", "greedy", "boltzmann-relative".
+/// The file and CLI name: "boltzmann", "epsilon-greedy", "epsilon-annealed", "greedy", "boltzmann-relative".
 std::string_view to_string(Exploration e) noexcept;
 /// The exploration named name, or nullopt.
 std::optional<Exploration> exploration_from_string(std::string_view name) noexcept;
