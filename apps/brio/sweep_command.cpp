@@ -52,8 +52,7 @@ int run(const SweepOptions& o) {
   base.max_steps = o.steps;
   base.task.area = o.area;
   learning::apply_settings(base, o.settings);
-  bool hole_reward_given = o.param == "reward";
-  for (const std::string& kv : o.settings) hole_reward_given = hole_reward_given || kv.rfind("reward=", 0) == 0;
+  const bool hole_reward_given = o.param == "reward" || learning::sets_parameter(o.settings, "reward");
   // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
   learning::use_area_defaults(base, hole_reward_given);
   base.measure = learning::measure_from_string(o.measure);
@@ -62,12 +61,6 @@ int run(const SweepOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   if (o.area < -1) throw UsageError("--area: expected an area index >= 0");
-  for (const std::string& name : o.param == "maze" ? values : std::vector<std::string>{base.maze}) {
-    const Maze maze = load_maze_by_name(name);
-    if (o.area >= static_cast<int>(maze.areas().size())) {
-      throw UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
-    }
-  }
   const learning::SweepPlan plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
   require_output_folders({o.csv, o.summary, o.plot, o.curves});
   std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};

@@ -40,7 +40,7 @@ void apply_options(TrainOptions& o, bool& hole_reward_given) {
     hole_reward_given = hole_reward_given || p.name == "reward";
   }
   if (o.random_start) s.task.random_start = true;
-  for (const std::string& kv : o.settings) hole_reward_given = hole_reward_given || kv.rfind("reward=", 0) == 0;
+  hole_reward_given = hole_reward_given || learning::sets_parameter(o.settings, "reward");
   learning::apply_settings(s, o.settings);
   if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
@@ -59,9 +59,7 @@ int run(TrainOptions& o) {
   const Maze maze = load_maze_by_name(o.spec.maze);
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
-  if (o.spec.task.area >= static_cast<int>(maze.areas().size())) {
-    throw UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
-  }
+  learning::require_area(maze, o.spec.task.area);
   learning::use_area_defaults(o.spec, hole_reward_given);
   if (o.random_trials > 0) {
     // the baseline: a uniformly random policy, no learning

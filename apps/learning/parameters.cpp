@@ -6,6 +6,7 @@
 #include <brio/error.hpp>
 #include <qcon/error.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -224,6 +225,11 @@ void apply_settings(RunSpec& spec, const std::vector<std::string>& settings) {
     if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
     apply_parameter(spec, kv.substr(0, eq), kv.substr(eq + 1));
   }
+}
+
+bool sets_parameter(const std::vector<std::string>& settings, const std::string& name) {
+  return std::any_of(settings.begin(), settings.end(),
+                     [&](const std::string& kv) { return kv.rfind(name + "=", 0) == 0; });
 }
 
 std::string parameter_examples() {

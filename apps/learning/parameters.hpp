@@ -32,6 +32,8 @@ std::string parameter_names();
 void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value);
 // applies NAME=VALUE pairs (the --set options) in order
 void apply_settings(RunSpec& spec, const std::vector<std::string>& settings);
+// true when one of the NAME=VALUE pairs sets the parameter called name
+bool sets_parameter(const std::vector<std::string>& settings, const std::string& name);
 // the libraries' checks of a spec's agent, task, physics and servo rate; throws their brio::Error or qcon::Error
 void validate_spec(const RunSpec& spec);
 

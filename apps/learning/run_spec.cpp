@@ -3,6 +3,7 @@
 #include "usage_error.hpp"
 
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace brio::learning {
@@ -25,6 +26,12 @@ RunSpec default_run_spec() {
   spec.task.rewards.hole = -1.0;
   spec.task.rewards.step = 0.0;
   return spec;
+}
+
+void require_area(const Maze& maze, int area) {
+  if (area >= static_cast<int>(maze.areas().size())) {
+    throw app::UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
+  }
 }
 
 void use_area_defaults(RunSpec& spec, bool hole_reward_given) {

@@ -49,6 +49,9 @@ bool full_evaluations(const RunSpec& spec);
 // the thesis's defaults for the two holes problem (Table 4.3) and our documented choices (docs/learning.md)
 RunSpec default_run_spec();
 
+// throws UsageError naming --area when the maze has no area with index area (-1, the whole field, always exists)
+void require_area(const Maze& maze, int area);
+
 // the thesis's area rewards and random starts when the spec trains an area (hole -0.5 unless the user set one)
 void use_area_defaults(RunSpec& spec, bool hole_reward_given);
 

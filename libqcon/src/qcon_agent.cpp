@@ -106,6 +106,9 @@ NetShape QconConfig::net_shape() const {
 
 namespace {
 
+// mixed into the seed of the agent's replay draws, so they do not repeat its weights' stream
+constexpr std::uint64_t replay_stream = 0x5eed5eed5eed5eedull;
+
 const QconConfig& validated(const QconConfig& c) {
   c.validate();
   return c;
@@ -133,7 +136,7 @@ QconAgent::QconAgent(const QconConfig& config, std::uint64_t seed)
       after_(config_.state_size),
       memory_(config_.replay.lessons),
       transitions_(config_.replay.capacity),
-      replay_rng_(seed ^ 0x5eed5eed5eed5eedull) {
+      replay_rng_(seed ^ replay_stream) {
   Rng rng(seed);
   for (std::size_t i = 0; i < config_.net_count(); ++i) {
     state_.nets.push_back(random_params(shape_, config_.init_range, rng));
@@ -153,7 +156,7 @@ QconAgent::QconAgent(const QconConfig& config, QconState state)
       memory_(config_.replay.lessons),
       transitions_(config_.replay.capacity),
       // a loaded agent's replay draws continue from its update count (its memory starts empty)
-      replay_rng_(static_cast<std::uint64_t>(state_.updates) ^ 0x5eed5eed5eed5eedull) {
+      replay_rng_(static_cast<std::uint64_t>(state_.updates) ^ replay_stream) {
   if (state_.nets.size() != config_.net_count()) {
     throw Error("qcon agent: expected " + std::to_string(config_.net_count()) + " nets, got " +
                 std::to_string(state_.nets.size()));
