@@ -2,7 +2,21 @@
 # regenerates every table and figure of docs/results.md (about two hours on 2 cores); run from the repository
 # root after building the default preset. Results are bit-identical from run to run.
 set -euo pipefail
-brio=./build/default/apps/brio
+bin=./build/default/apps/brio
+# every study here ran before the lasting learner and the stable measure became the defaults: train and sweep start
+# from the thesis learner (which the S2/S3 settings then change) and judge by the first pass unless they name --measure
+brio_run() {
+  local command=$1 measure=(--measure first-pass)
+  shift
+  case "$command" in
+  train | sweep)
+    for a in "$@"; do [ "$a" = --measure ] && measure=(); done
+    "$bin" "$command" --learner thesis "${measure[@]}" "$@"
+    ;;
+  *) "$bin" "$command" "$@" ;;
+  esac
+}
+brio=brio_run
 out=docs/results
 mkdir -p "$out" "$out/mazes"
 # sections 1 to 7 of docs/results.md ran with the thesis's temperature floor (0.0002), the default before section 0

@@ -80,13 +80,14 @@ expect 0 "" -- "$brio" sim --maze two-holes --tilt 0,-1 --seconds 5 --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["event"]=="hole" and d["hole"]==1, d' \
   "$work/out" || fail "two-holes pitch -1 deg did not end in hole 1: $(cat "$work/out")"
 
-# training: a few seeded two holes runs learn; the same seed writes the same trial log. docs/results.md: with the
-# defaults all 20 runs met the strict measure, in 221.5 +- 220.1 trials, and a random policy's first full trial
-# would come after ~26 trials on average. Asked here: every one of seeds 1 to 3 lasts a full trial within 100
-# trials, and at least two of them meet the strict measure within 250.
+# training: a few seeded two holes runs of the thesis's learner learn; the same seed writes the same trial log.
+# docs/results.md section 0: with that learner all 20 runs met the first-pass measure, in 221.5 +- 220.1 trials, and
+# a random policy's first full trial would come after ~26 trials on average. Asked here: every one of seeds 1 to 3
+# lasts a full trial within 100 trials, and at least two of them pass once within 250.
+thesis=(--learner thesis --measure first-pass)
 learnt=0
 for seed in 1 2 3; do
-  expect 0 "" -- "$brio" train --seed "$seed" --trials 250 --log "$work/log$seed.csv" --out "$work/agent$seed.qcon" --json
+  expect 0 "" -- "$brio" train "${thesis[@]}" --seed "$seed" --trials 250 --log "$work/log$seed.csv" --out "$work/agent$seed.qcon" --json
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["first_full_trial"] is not None and d["first_full_trial"] <= 100, d' \
     "$work/out" || fail "train --seed $seed had no full trial within 100 trials: $(cat "$work/out")"
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["greedy_learned_trial"] is not None else 1)' \
@@ -96,7 +97,7 @@ done
 head -1 "$work/log1.csv" | grep -qx "trial,steps,end,total_reward,temperature,greedy_full_of_starts" ||
   fail "trial log header: $(head -1 "$work/log1.csv")"
 head -2 "$work/agent1.qcon" | grep -q "qcon-agent 2" || fail "train --out did not write an agent file"
-expect 0 "" -- "$brio" train --seed 2 --trials 250 --log "$work/again2.csv"
+expect 0 "" -- "$brio" train "${thesis[@]}" --seed 2 --trials 250 --log "$work/again2.csv"
 cmp -s "$work/log2.csv" "$work/again2.csv" || fail "the same seed gave a different trial log"
 expect 0 "" -- "$brio" train --random-policy 20
 grep -q "random policy on two-holes" "$work/out" || fail "train --random-policy printed: $(cat "$work/out")"
@@ -107,8 +108,8 @@ expect 2 "" -- "$brio" train --trials 0
 expect 2 "does not exist" -- "$brio" train --trials 5 --log "$work/none/log.csv"
 
 # sweeps: the same CSV whatever --jobs is
-expect 0 "" -- "$brio" sweep --param alpha --values 0.2,0.5 --runs 2 --trials 60 --jobs 1 --csv "$work/s1.csv"
-expect 0 "" -- "$brio" sweep --param alpha --values 0.2,0.5 --runs 2 --trials 60 --jobs 2 --csv "$work/s2.csv" \
+expect 0 "" -- "$brio" sweep --param alpha --values 0.01,0.02 --runs 2 --trials 40 --jobs 1 --csv "$work/s1.csv"
+expect 0 "" -- "$brio" sweep --param alpha --values 0.01,0.02 --runs 2 --trials 40 --jobs 2 --csv "$work/s2.csv" \
   --summary "$work/summary.csv" --json
 cmp -s "$work/s1.csv" "$work/s2.csv" || fail "sweep CSVs differ between --jobs 1 and --jobs 2"
 [ "$(wc -l <"$work/s1.csv")" -eq 5 ] || fail "sweep CSV should hold a header and 4 runs"
@@ -148,7 +149,7 @@ expect 0 "" -- "$brio" eval --agent "$work/agent2.qcon" --starts 12 --json
 cp "$work/out" "$work/eval-a.json"
 expect 0 "" -- "$brio" eval --agent "$work/agent2.qcon" --starts 12 --json
 cmp -s "$work/eval-a.json" "$work/out" || fail "brio eval of the same agent and seed printed different output"
-expect 0 "" -- "$brio" train --seed 2 --trials 250 --json
+expect 0 "" -- "$brio" train "${thesis[@]}" --seed 2 --trials 250 --json
 python3 -c 'import json,sys
 t, e = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 assert t["greedy_learned_trial"] is not None, t
@@ -175,7 +176,7 @@ for r in curve:
     assert int(r["hole_plays"]) + int(r["success_plays"]) + int(r["other_plays"]) == 10, r
 ' "$work/out" "$work/area-log.csv" "$work/area-curve.csv" || fail "an area run does not count the subgoal as success"
 # brio sweep trains the same area task: run 0 (seed 1) reaches the subgoal first at the same trial as brio train
-expect 0 "" -- "$brio" sweep --param alpha --values 0.2 --area 0 --set maze="$areas" --runs 1 --trials 40 \
+expect 0 "" -- "$brio" sweep --param alpha --values 0.01 --area 0 --set maze="$areas" --runs 1 --trials 40 \
   --measure stable --csv "$work/area-sweep.csv" --json
 python3 -c 'import json,sys,csv
 d = json.load(open(sys.argv[1]))
@@ -192,14 +193,13 @@ assert e["successes"] == e["outcomes"]["subgoal"] and e["outcomes"]["lasted"] ==
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
-# learning that lasts: with afterstates, uniform replay and target nets (docs/results.md §S3, with ε 0.1) seed 2 reaches the
-# stable measure, and 50 trials after it was cut off its agent lasts from at least 45 of 50 fresh starts
-lasting=(--set architecture=afterstate --set replay=uniform:100000:4 --set target=1000 --set gamma=0.95
-  --set alpha=0.01 --set activation=tanh --set explore=epsilon-greedy:0.1 --set hidden=40)
-expect 0 "" -- "$brio" train --seed 2 "${lasting[@]}" --measure stable --trials 300 --keep-going \
-  --out "$work/lasting.qcon" --json
+# learning that lasts: with the default learner (afterstates, uniform replay, target nets; docs/results.md §S3)
+# seed 2 reaches the stable measure, and 50 trials after it was cut off its agent lasts from at least 45 of 50 fresh
+# starts
+expect 0 "" -- "$brio" train --seed 2 --trials 400 --keep-going --out "$work/lasting.qcon" --json
 python3 -c 'import json,sys
 d = json.load(open(sys.argv[1]))
+assert d["measure"] == "stable" and d["learner"] == "lasting", d
 assert d["stable_learned_trial"] is not None and d["stable_learned_trial"] + 200 + 50 <= d["trials"], d["stable_learned_trial"]
 ' "$work/out" || fail "the seeded run did not reach the stable measure 250 trials before its end"
 expect 0 "" -- "$brio" eval --agent "$work/lasting.qcon" --starts 50 --seed 99 --json
@@ -208,6 +208,8 @@ e = json.load(open(sys.argv[1]))
 assert e["successes"] >= 45, e["outcomes"]' "$work/out" ||
   fail "the stable agent lasts from fewer than 45 of 50 fresh starts"
 expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
+expect 2 "--learner: expected 'lasting' or 'thesis', got 'mine'" -- "$brio" train --learner mine --trials 1
+expect 2 "--learner" -- "$brio" sweep --param alpha --values 0.2 --runs 1 --trials 1 --learner mine
 # seeds are whole numbers from 0 to 2^64 - 1: no wrap of -1, no clamp of 2^64
 expect 2 "expected a whole number from 0 to 18446744073709551615, got '-1'" -- "$brio" train --seed -1 --trials 1
 expect 2 "got '18446744073709551616'" -- "$brio" train --seed 18446744073709551616 --trials 1

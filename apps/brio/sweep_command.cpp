@@ -22,7 +22,7 @@ struct SweepOptions {
   int runs = 20;
   int jobs = 0;
   std::uint64_t seed = 1;
-  std::string csv, summary, plot, urdf, curves, measure = "first-pass";
+  std::string csv, summary, plot, urdf, curves, measure = "stable", learner = "lasting";
   std::vector<std::string> settings;
   long long trials = 1000;
   int steps = 600;
@@ -48,6 +48,7 @@ int run(const SweepOptions& o) {
   }
   const std::vector<std::string> values = split_values(o.values);
   learning::RunSpec base = learning::default_run_spec();
+  learning::use_learner(base, learning::learner_from_string(o.learner));
   base.max_trials = o.trials;
   base.max_steps = o.steps;
   base.task.area = o.area;
@@ -94,6 +95,7 @@ int run(const SweepOptions& o) {
     j["runs"] = o.runs;
     j["trial_cap"] = o.trials;
     j["measure"] = o.measure;
+    j["learner"] = o.learner;
     j["summary"] = learning::sweep_summary_json(summary, stable);
     j["wall_seconds"] = seconds;
     j["physics_steps"] = physics_steps;
@@ -133,7 +135,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--csv", o.csv, "write every run here (columns in docs/learning.md)");
   c->add_option("--summary", o.summary, "write the per-value summary CSV here");
   c->add_option("--plot", o.plot, "write a PNG of trials to learn against the parameter (needs gnuplot)");
-  c->add_option("--measure", o.measure, "first-pass (default) or stable: what learnt means (docs/learning.md)");
+  c->add_option("--measure", o.measure, "stable (default) or first-pass: what learnt means (docs/learning.md)");
+  c->add_option("--learner", o.learner,
+                "lasting (default) or thesis: the learning settings --set and --param start from (docs/learning.md)");
   c->add_option("--curves", o.curves, "evaluate every 10th trial of every run and write the curves averaged per value");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");

@@ -23,7 +23,7 @@ struct TrainOptions {
   RunSpec spec = learning::default_run_spec();
   std::map<std::string, std::string> flags;  // --NAME VALUE for the table's parameters
   std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
-  std::string out, log, urdf, curve, measure = "first-pass";
+  std::string out, log, urdf, curve, measure = "stable", learner = "lasting";
   bool json = false;
   bool keep_going = false;
   bool random_start = false;
@@ -34,6 +34,7 @@ struct TrainOptions {
 void apply_options(TrainOptions& o, bool& hole_reward_given) {
   RunSpec& s = o.spec;
   hole_reward_given = false;
+  learning::use_learner(s, learning::learner_from_string(o.learner));
   for (const learning::Parameter& p : learning::parameters()) {
     if (p.name == "maze" || o.command->count("--" + p.name) == 0) continue;
     learning::apply_parameter(s, p.name, o.flags[p.name]);
@@ -102,6 +103,7 @@ int run(TrainOptions& o) {
     j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
     j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
     j["measure"] = o.measure;
+    j["learner"] = o.learner;
     j["stable_learned_trial"] = r.stable_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.stable_learned);
     nlohmann::json plays = nlohmann::json::array();
     for (const auto& p : r.last_evaluation) {
@@ -169,7 +171,10 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_flag("--random-start", o.random_start, "start training trials anywhere in the area (as --start random)");
   c->add_flag("--keep-going", o.keep_going, "train to the trial cap even after the greedy policy has learnt");
   c->add_option("--measure", o.measure,
-                "what learnt means and where training stops: first-pass (default) or stable (docs/learning.md)");
+                "what learnt means and where training stops: stable (default) or first-pass (docs/learning.md)");
+  c->add_option("--learner", o.learner,
+                "lasting (default) or thesis: the learning settings the parameters below start from "
+                "(docs/learning.md)");
   c->add_option("--curve", o.curve, "evaluate every 10th trial for the whole run and write the learning curve here");
   c->add_option("--out", o.out, "write the trained agent and its task record here (docs/agent-format.md)");
   c->add_option("--log", o.log, "write the per-trial CSV here (columns in docs/learning.md)");

@@ -61,14 +61,15 @@ std::optional<int> off_or_count(const std::string& name, const std::string& text
 
 std::vector<Parameter> make_table() {
   std::vector<Parameter> t;
-  t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.2, thesis Table 4.3)", "0.5",
-               [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
-  t.push_back({"hidden", "COUNT", "units", "hidden units of each action's net (default 10)", "4",
+  t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.01; the thesis learner 0.2, Table 4.3)",
+               "0.5", [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
+  t.push_back({"hidden", "COUNT", "units", "hidden units of each net (default 40; the thesis learner 10)", "4",
                [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; }});
-  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.8)", "0.9",
+  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.95; the thesis learner 0.8)", "0.9",
                [](RunSpec& s, const std::string& v) { s.agent.discount = number("gamma", v); }});
   t.push_back({"schedule", "linear:START:END:STEP | exponential:START:END:FACTOR | constant:T", "-",
-               "temperature per trial (default exponential:1:0.1:0.91; the thesis's floor is 0.0002)",
+               "Boltzmann temperature, or epsilon-annealed's epsilon, per trial (default exponential:1:0.1:0.91; the "
+               "thesis's floor is 0.0002)",
                "linear:1:0.01:0.01", [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule(v); }});
   t.push_back({"temperature", "START:END", "-", "the schedule's first and last temperature, keeping its kind and rate",
                "2:0.05", [](RunSpec& s, const std::string& v) {
@@ -86,8 +87,9 @@ std::vector<Parameter> make_table() {
                  s.task.rewards.hole = number("reward", parts[0]);
                  s.task.rewards.step = number("reward", parts[1]);
                }});
-  t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-", "hidden unit function (default lin)",
-               "tanh", [](RunSpec& s, const std::string& v) {
+  t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-",
+               "hidden unit function (default tanh; the thesis learner lin)", "lin",
+               [](RunSpec& s, const std::string& v) {
                  const auto a = qcon::activation_from_string(v);
                  if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
                  s.agent.hidden_activation = *a;
@@ -102,8 +104,8 @@ std::vector<Parameter> make_table() {
   t.push_back(
       {"replay", "off | LESSONS | uniform:CAPACITY:UPDATES", "-",
        "Lin's experience replay of the last LESSONS trials after each trial, or UPDATES updates after each step "
-       "on transitions drawn uniformly from the last CAPACITY (default off)",
-       "uniform:100000:4", [](RunSpec& s, const std::string& v) {
+       "on transitions drawn uniformly from the last CAPACITY (default uniform:100000:4; the thesis learner off)",
+       "5", [](RunSpec& s, const std::string& v) {
          const auto parts = app::split(v, ':');
          if (parts[0] == "uniform") {
            if (parts.size() != 3) throw UsageError("replay: expected 'uniform:CAPACITY:UPDATES', got '" + v + "'");
@@ -118,7 +120,8 @@ std::vector<Parameter> make_table() {
          s.agent.replay.kind = qcon::ReplayKind::lessons;
          if (n) s.agent.replay.lessons = *n;
        }});
-  t.push_back({"target", "off | UPDATES", "updates", "target nets copied every UPDATES updates (default off)", "100",
+  t.push_back({"target", "off | UPDATES", "updates",
+               "target nets copied every UPDATES updates (default 1000; the thesis learner off)", "100",
                [](RunSpec& s, const std::string& v) {
                  const auto n = off_or_count("target", v);
                  s.agent.target.enabled = n.has_value();
@@ -139,7 +142,8 @@ std::vector<Parameter> make_table() {
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
   t.push_back({"explore", "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed", "-",
-               "action selection while learning (default boltzmann, with the schedule's temperature; "
+               "action selection while learning (default epsilon-greedy:0.05; the thesis learner boltzmann, with the "
+               "schedule's temperature; "
                "boltzmann-relative scales it by each state's spread of Q values; epsilon-annealed takes epsilon "
                "from the schedule)",
                "epsilon-greedy:0.1", [](RunSpec& s, const std::string& v) {
@@ -163,9 +167,9 @@ std::vector<Parameter> make_table() {
                "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
                [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); }});
   t.push_back({"architecture", "net-per-action | single-net | afterstate", "-",
-               "one net per action (default, the thesis), one net with an output per action, or one net valuing the "
-               "state each action commands (the motor positions it sets)",
-               "afterstate", [](RunSpec& s, const std::string& v) {
+               "one net per action (the thesis learner), one net with an output per action, or one net valuing the "
+               "state each action commands, the motor positions it sets (default afterstate)",
+               "net-per-action", [](RunSpec& s, const std::string& v) {
                  const auto a = qcon::architecture_from_string(v);
                  if (!a) {
                    throw UsageError("architecture: expected 'net-per-action', 'single-net' or 'afterstate', got '" + v +

@@ -8,19 +8,54 @@
 
 namespace brio::learning {
 
+const char* to_string(Learner learner) noexcept { return learner == Learner::thesis ? "thesis" : "lasting"; }
+
+Learner learner_from_string(const std::string& name) {
+  if (name == "lasting") return Learner::lasting;
+  if (name == "thesis") return Learner::thesis;
+  throw app::UsageError("--learner: expected 'lasting' or 'thesis', got '" + name + "'");
+}
+
+void use_learner(RunSpec& spec, Learner learner) {
+  qcon::QconConfig& a = spec.agent;
+  a.output_activation = qcon::Activation::linear;
+  a.schedule.kind = qcon::ScheduleKind::exponential;  // "a factor 0.09": read as T <- 0.91 T per trial
+  a.schedule.start = 1.0;
+  // the thesis's floor is 0.0002; at it most runs lock onto one action for good, at 0.1 all of them pass once
+  // (docs/results.md, "the temperature's floor")
+  a.schedule.end = 0.1;
+  a.schedule.factor = 0.91;
+  a.advantage_scale = 1.0;
+  a.replay = {};
+  a.target = {};
+  if (learner == Learner::thesis) {
+    a.learning_rate = 0.2;  // thesis Table 4.3
+    a.hidden = {10};
+    a.discount = 0.8;
+    a.hidden_activation = qcon::Activation::lin;
+    a.exploration = qcon::Exploration::boltzmann;
+    a.architecture = qcon::Architecture::net_per_action;
+    return;
+  }
+  // chosen on seeds 1-5 and reported on seeds 11-30 (docs/results.md, section S3)
+  a.learning_rate = 0.01;
+  a.hidden = {40};
+  a.discount = 0.95;
+  a.hidden_activation = qcon::Activation::tanh;
+  a.exploration = qcon::Exploration::epsilon_greedy;
+  a.epsilon = 0.05;
+  a.architecture = qcon::Architecture::afterstate;
+  a.replay.enabled = true;
+  a.replay.kind = qcon::ReplayKind::uniform;
+  a.replay.capacity = 100000;
+  a.replay.updates = 4;
+  a.target.enabled = true;
+  a.target.sync_interval = 1000;
+}
+
 RunSpec default_run_spec() {
   RunSpec spec;
-  spec.agent.learning_rate = 0.2;  // thesis Table 4.3
-  spec.agent.hidden = {10};
-  spec.agent.discount = 0.8;
-  spec.agent.hidden_activation = qcon::Activation::lin;
-  spec.agent.output_activation = qcon::Activation::linear;
-  spec.agent.schedule.kind = qcon::ScheduleKind::exponential;  // "a factor 0.09": read as T <- 0.91 T per trial
-  spec.agent.schedule.start = 1.0;
-  // the thesis's floor is 0.0002; at it most runs lock onto one action for good, at 0.1 all of them learn
-  // (docs/results.md, "the temperature's floor")
-  spec.agent.schedule.end = 0.1;
-  spec.agent.schedule.factor = 0.91;
+  use_learner(spec, Learner::lasting);
   spec.agent.state_size = LearningTask::state_size;
   spec.agent.action_count = static_cast<int>(LearningTask::actions.size());
   spec.task.rewards.hole = -1.0;

@@ -32,7 +32,7 @@ struct RunSpec {
   double evaluation_span = 0.5;      // the evaluation starts come from this central fraction of the area
   std::uint64_t seed = 1;
   bool stop_when_learned = true;  // stop once the run has learnt by its measure
-  Measure measure = Measure::first_pass;
+  Measure measure = Measure::stable;
   int stable_pass = 9;      // stable: successes of evaluation_starts an evaluation needs
   int stable_window = 200;  // stable: trials after the learnt one whose every evaluation must pass
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
@@ -46,7 +46,22 @@ Measure measure_from_string(const std::string& name);
 // true when greedy evaluations run from the first trials, all starts played (a curve, or the stable measure)
 bool full_evaluations(const RunSpec& spec);
 
-// the thesis's defaults for the two holes problem (Table 4.3) and our documented choices (docs/learning.md)
+// the learner settings a run starts from (brio train --learner; docs/learning.md, "the two learners")
+enum class Learner {
+  lasting,  // the default: one net valuing afterstates, tanh units, uniform replay, target nets, epsilon-greedy
+  thesis,   // the thesis's Table 4.3: one net per action, Lin's units, online updates, annealed Boltzmann
+};
+
+// "lasting" or "thesis"
+const char* to_string(Learner learner) noexcept;
+// the learner named name; throws UsageError naming --learner otherwise
+Learner learner_from_string(const std::string& name);
+
+// sets the agent's learning settings (rate, units, discount, exploration, architecture, replay, target nets) to
+// the learner's, leaving every other field of spec alone
+void use_learner(RunSpec& spec, Learner learner);
+
+// the project's defaults: the lasting learner on the thesis's two holes task (docs/learning.md)
 RunSpec default_run_spec();
 
 // throws UsageError naming --area when the maze has no area with index area (-1, the whole field, always exists)
