@@ -70,8 +70,9 @@ std::vector<qcon::QconConfig> configs() {
   b.hidden_activation = qcon::Activation::logistic;
   b.slope = 1.3;
   b.output_activation = qcon::Activation::symmetric;
-  b.exploration = qcon::Exploration::epsilon_greedy;
+  b.exploration = qcon::Exploration::epsilon_persistent;
   b.epsilon = 0.07;
+  b.persistence = 37;
   b.schedule.kind = qcon::ScheduleKind::exponential;
   b.schedule.factor = 0.995;
   b.target.enabled = true;
@@ -116,6 +117,7 @@ void agents_round_trip() {
       const qcon::InputRange &a = loaded.config().afterstate.ranges[i], &b = c.afterstate.ranges[i];
       CHECK(a.input == b.input && a.lower == b.lower && a.upper == b.upper);
     }
+    CHECK(loaded.config().exploration == c.exploration && loaded.config().persistence == c.persistence);
     CHECK(loaded.config().replay.kind == c.replay.kind && loaded.config().replay.capacity == c.replay.capacity &&
           loaded.config().replay.updates == c.replay.updates);
     CHECK(acts_identically(agent, loaded));
@@ -198,6 +200,9 @@ void bad_files_are_refused() {
                "expected action 1");
   expect_error(replace_line("\n" + after, "replay-kind", "replay-kind random 10 1").substr(1),
                "expected lessons or uniform");
+  expect_error(replace_line("\n" + good, "persistence", "persistence 0").substr(1), "persistence");
+  const std::string persistent = qcon::format_agent(trained_agent(configs()[1], 2));
+  expect_error(replace_line("\n" + persistent, "persistence", "").substr(1), "persistence");
   expect_error("hello\n", "expected a 'qcon-agent' line");
   expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 3").substr(1), "unsupported agent format version");
   // truncated anywhere: never accepted, never a crash

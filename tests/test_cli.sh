@@ -267,6 +267,9 @@ expect 2 "step=0.003: task: action_period" -- "$brio" sweep --param step --value
 expect 2 "step=0.05: physics parameter time_step" -- "$brio" sweep --param step --values 0.001,0.05 --runs 1
 expect 2 "explore: expected 'boltzmann'" -- "$brio" sweep --param explore --values boltzmann,epsilon-greedy --runs 1
 expect 2 "explore=epsilon-greedy:1.5: qcon config: epsilon must be in [0, 1]" -- "$brio" train --set explore=epsilon-greedy:1.5 --trials 1
+expect 2 "epsilon-persistent:EPSILON:LONGEST', got 'epsilon-persistent:0.1'" -- "$brio" train --set explore=epsilon-persistent:0.1 --trials 1
+expect 2 "persistence must be in 1..10000" -- "$brio" train --set explore=epsilon-persistent:0.1:0 --trials 1
+expect 0 "" -- "$brio" train --set explore=epsilon-persistent:0.1:50 --trials 2 --steps 20
 
 if [ "$failures" -ne 0 ]; then
   echo "test_cli: $failures failure(s)"

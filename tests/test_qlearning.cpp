@@ -339,6 +339,61 @@ void afterstates_and_uniform_replay() {
   CHECK_THROWS(qcon::Error, bad.validate());
 }
 
+// epsilon-persistent: run lengths follow P(n) = (1/n^2) / sum_{k <= L} 1/k^2; steps alternate a geometric number of
+// greedy steps (mean (1 - eps) / eps) with one run, so a share E[n] / (E[n] + (1 - eps) / eps) of steps is random,
+// 3/4 of them off the greedy action (four actions); a persistence of 0 is refused
+void epsilon_persistent_runs() {
+  const int longest = 20;
+  double norm = 0.0, mean = 0.0;
+  for (int n = 1; n <= longest; ++n) {
+    norm += 1.0 / (n * n);
+    mean += 1.0 / n;
+  }
+  mean /= norm;
+  qcon::Rng draws(5);
+  int ones = 0, too_long = 0;
+  double total = 0.0;
+  const int count = 200000;
+  for (int k = 0; k < count; ++k) {
+    const int n = qcon::draw_run_length(longest, draws);
+    ones += n == 1 ? 1 : 0;
+    too_long += (n < 1 || n > longest) ? 1 : 0;
+    total += n;
+  }
+  std::printf("run lengths: P(1) %.4f (expected %.4f), mean %.4f (expected %.4f)\n", double(ones) / count, 1.0 / norm,
+              total / count, mean);
+  CHECK(too_long == 0);
+  CHECK(std::abs(double(ones) / count - 1.0 / norm) < 0.005);
+  CHECK(std::abs(total / count - mean) < 0.03);
+  CHECK_THROWS(qcon::Error, qcon::draw_run_length(0, draws));
+
+  qcon::QconConfig c = plane_config();
+  c.exploration = qcon::Exploration::epsilon_persistent;
+  c.epsilon = 0.2;
+  c.persistence = longest;
+  qcon::QconAgent agent(c, 2);
+  Eigen::VectorXd s(2);
+  s << 0.2, -0.4;
+  const int best = agent.greedy(s);
+  qcon::Rng rng(11);
+  int off = 0, repeats = 0, previous = -1;
+  const int steps = 1000000;
+  for (int k = 0; k < steps; ++k) {
+    const int a = agent.explore(s, rng);
+    off += a != best ? 1 : 0;
+    repeats += (a != best && a == previous) ? 1 : 0;
+    previous = a;
+  }
+  const double expected = 0.75 * mean / (mean + (1.0 - c.epsilon) / c.epsilon);
+  std::printf("epsilon-persistent: %.4f off-greedy (expected %.4f), %d repeated off-greedy picks\n",
+              double(off) / steps, expected, repeats);
+  CHECK(std::abs(double(off) / steps - expected) < 0.006);
+  CHECK(repeats > off / 4);
+  qcon::QconConfig bad = c;
+  bad.persistence = 0;
+  CHECK_THROWS(qcon::Error, bad.validate());
+}
+
 // epsilon-annealed: epsilon-greedy whose epsilon is the schedule's value of the trial (0.5 at trial 0, 0.1 from
 // trial 40 with a step of 0.01): the share of non-greedy picks is 3/4 of it; a schedule above 1 is refused
 void epsilon_annealed_frequencies() {
@@ -446,5 +501,6 @@ int main() {
   extensions_learn();
   afterstates_and_uniform_replay();
   epsilon_annealed_frequencies();
+  epsilon_persistent_runs();
   return test::finish("test_qlearning");
 }

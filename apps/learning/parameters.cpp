@@ -141,22 +141,30 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
-  t.push_back({"explore", "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed", "-",
+  t.push_back({"explore",
+               "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed | "
+               "epsilon-persistent:EPSILON:LONGEST",
+               "-",
                "action selection while learning (default epsilon-greedy:0.05; the thesis learner boltzmann, with the "
-               "schedule's temperature; "
-               "boltzmann-relative scales it by each state's spread of Q values; epsilon-annealed takes epsilon "
-               "from the schedule)",
+               "schedule's temperature; boltzmann-relative scales it by each state's spread of Q values; "
+               "epsilon-annealed takes epsilon from the schedule; epsilon-persistent repeats each random action for "
+               "a run of 1 to LONGEST actions, P(n) ~ 1/n^2)",
                "epsilon-greedy:0.1", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  const auto e = qcon::exploration_from_string(parts[0]);
-                 if (!e || (parts.size() != (*e == qcon::Exploration::epsilon_greedy ? 2u : 1u))) {
+                 const std::size_t fields = !e                                            ? 0u
+                                            : *e == qcon::Exploration::epsilon_greedy     ? 2u
+                                            : *e == qcon::Exploration::epsilon_persistent ? 3u
+                                                                                          : 1u;
+                 if (!e || parts.size() != fields) {
                    throw UsageError(
-                       "explore: expected 'boltzmann', 'boltzmann-relative', 'greedy', 'epsilon-greedy:EPSILON' or "
-                       "'epsilon-annealed', got '" +
+                       "explore: expected 'boltzmann', 'boltzmann-relative', 'greedy', 'epsilon-greedy:EPSILON', "
+                       "'epsilon-annealed' or 'epsilon-persistent:EPSILON:LONGEST', got '" +
                        v + "'");
                  }
                  s.agent.exploration = *e;
-                 if (*e == qcon::Exploration::epsilon_greedy) s.agent.epsilon = number("explore", parts[1]);
+                 if (fields >= 2) s.agent.epsilon = number("explore", parts[1]);
+                 if (fields == 3) s.agent.persistence = whole("explore", parts[2]);
                }});
   t.push_back({"action-step", "DEGREES", "deg", "how far each action turns each motor (default 0.1, the thesis)", "0.2",
                [](RunSpec& s, const std::string& v) { s.task.action_step_deg = number("action-step", v); }});

@@ -67,6 +67,7 @@ void put_agent(std::ostringstream& out, const QconAgent& agent) {
   }
   out << "exploration " << to_string(c.exploration) << '\n';
   out << "epsilon " << exact(c.epsilon) << '\n';
+  out << "persistence " << c.persistence << '\n';
   out << "schedule " << to_string(c.schedule.kind) << ' ' << exact(c.schedule.start) << ' ' << exact(c.schedule.end)
       << ' ' << exact(c.schedule.step) << ' ' << exact(c.schedule.factor) << '\n';
   out << "replay " << (c.replay.enabled ? "on" : "off") << ' ' << c.replay.lessons << ' ' << c.replay.passes << ' '
@@ -223,8 +224,12 @@ QconAgent read_agent(TextReader& in) {
     }
   }
   c.exploration = read_enum<Exploration>(in, "exploration", exploration_from_string,
-                                         "boltzmann, boltzmann-relative, epsilon-greedy, epsilon-annealed or greedy");
+                                         "boltzmann, boltzmann-relative, epsilon-greedy, epsilon-annealed, "
+                                         "epsilon-persistent or greedy");
   c.epsilon = in.number(in.expect("epsilon", 1), 1, "epsilon");
+  // written since epsilon-persistent was added; older files cannot use it, so only they may lack the line
+  if (in.next_is("persistence") || c.exploration == Exploration::epsilon_persistent)
+    c.persistence = static_cast<int>(in.integer(in.expect("persistence", 1), 1, "persistence", 1, 10000));
   {
     const Line& s = in.expect("schedule", 5);
     const auto kind = schedule_from_string(s.tokens[1]);

@@ -42,6 +42,7 @@ void QconConfig::validate() const {
     throw Error("qcon config: discount must be in [0, 1]");
   if (!std::isfinite(epsilon) || epsilon < 0.0 || epsilon > 1.0) throw Error("qcon config: epsilon must be in [0, 1]");
   schedule.validate();
+  if (persistence < 1 || persistence > 10000) throw Error("qcon config: persistence must be in 1..10000");
   if (exploration == Exploration::epsilon_annealed && (schedule.start > 1.0 || schedule.end > 1.0)) {
     throw Error("qcon config: epsilon-annealed needs a schedule from at most 1 down to at most 1 (it gives epsilon)");
   }
@@ -216,6 +217,17 @@ int QconAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng)
     case Exploration::epsilon_annealed: return select_epsilon_greedy(q, temperature(), rng);
     case Exploration::greedy: return select_greedy(q);
     case Exploration::boltzmann_relative: return select_boltzmann_relative(q, temperature(), rng);
+    case Exploration::epsilon_persistent:
+      if (run_left_ > 0) {
+        --run_left_;
+        return run_action_;
+      }
+      if (rng.uniform() < config_.epsilon) {
+        run_action_ = static_cast<int>(rng.below(static_cast<std::uint64_t>(q.size())));
+        run_left_ = draw_run_length(config_.persistence, rng) - 1;
+        return run_action_;
+      }
+      return select_greedy(q);
   }
   return select_greedy(q);
 }
@@ -284,6 +296,7 @@ double QconAgent::learn(const Transition& transition) {
 
 void QconAgent::end_trial() {
   ++state_.trial;
+  run_left_ = 0;
   if (!config_.replay.enabled || config_.replay.kind != ReplayKind::lessons) return;
   memory_.close_lesson();
   for (int pass = 0; pass < config_.replay.passes; ++pass) {

@@ -13,6 +13,7 @@ std::string_view to_string(Exploration e) noexcept {
     case Exploration::epsilon_annealed: return "epsilon-annealed";
     case Exploration::greedy: return "greedy";
     case Exploration::boltzmann_relative: return "boltzmann-relative";
+    case Exploration::epsilon_persistent: return "epsilon-persistent";
   }
   return "unknown";
 }
@@ -23,6 +24,7 @@ std::optional<Exploration> exploration_from_string(std::string_view name) noexce
   if (name == "epsilon-annealed") return Exploration::epsilon_annealed;
   if (name == "greedy") return Exploration::greedy;
   if (name == "boltzmann-relative") return Exploration::boltzmann_relative;
+  if (name == "epsilon-persistent") return Exploration::epsilon_persistent;
   return std::nullopt;
 }
 
@@ -72,6 +74,19 @@ int select_epsilon_greedy(const Eigen::Ref<const Eigen::VectorXd>& q, double eps
   if (!(epsilon >= 0.0 && epsilon <= 1.0)) throw Error("epsilon must be in [0, 1]");
   if (rng.uniform() < epsilon) return static_cast<int>(rng.below(static_cast<std::uint64_t>(q.size())));
   return select_greedy(q);
+}
+
+int draw_run_length(int longest, Rng& rng) {
+  if (longest < 1) throw Error("run length: the longest run must be >= 1");
+  double total = 0.0;
+  for (int n = 1; n <= longest; ++n) total += 1.0 / (static_cast<double>(n) * n);
+  const double u = rng.uniform() * total;
+  double cumulative = 0.0;
+  for (int n = 1; n <= longest; ++n) {
+    cumulative += 1.0 / (static_cast<double>(n) * n);
+    if (u < cumulative) return n;
+  }
+  return longest;  // u landed on the rounding slack at the very top
 }
 
 }  // namespace qcon

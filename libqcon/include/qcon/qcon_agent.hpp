@@ -62,11 +62,12 @@ struct QconConfig {
   Architecture architecture = Architecture::net_per_action;  ///< one net per action (thesis), one net, or afterstates
   AfterstateConfig afterstate{};  ///< the actions' known effect on the state (afterstate architecture only)
   Exploration exploration = Exploration::boltzmann;  ///< action selection while learning
-  double epsilon = 0.1;                              ///< for epsilon-greedy
-  TemperatureSchedule schedule{};                    ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
-  ReplayConfig replay{};                             ///< Lin's experience replay (off)
-  TargetNetConfig target{};                          ///< target nets (off)
-  bool double_q = false;                             ///< Double Q-learning (van Hasselt et al. 2016); needs target
+  double epsilon = 0.1;                              ///< for epsilon-greedy and epsilon-persistent
+  int persistence = 100;           ///< epsilon-persistent: the longest run of one random action (actions, 1 to 10000)
+  TemperatureSchedule schedule{};  ///< Boltzmann temperature per trial (thesis: linear 1 -> 0.0002)
+  ReplayConfig replay{};           ///< Lin's experience replay (off)
+  TargetNetConfig target{};        ///< target nets (off)
+  bool double_q = false;           ///< Double Q-learning (van Hasselt et al. 2016); needs target
   /// Advantage learning (Baird 1995) when below 1: the target of Q(s, a) is V(s) + (r + gamma V(s') - V(s)) / k with
   /// V = max_a Q, which widens the gaps between actions by 1/k; 1 is Q-learning (the thesis). In (0, 1].
   double advantage_scale = 1.0;
@@ -128,6 +129,8 @@ private:
   LessonMemory memory_;
   TransitionMemory transitions_;
   Rng replay_rng_;
+  int run_action_ = 0;  // epsilon-persistent: the random action being repeated, and how many repeats are left
+  int run_left_ = 0;
 };
 
 }  // namespace qcon
