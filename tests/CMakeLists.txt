@@ -13,6 +13,7 @@ brio_add_test(test_physics)
 brio_add_test(test_maze_format)
 brio_add_test(test_board_mechanism)
 brio_add_test(test_learning_task)
+target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
