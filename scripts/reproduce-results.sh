@@ -224,3 +224,15 @@ for draws in 4 8; do
 done
 "$brio" sweep --param schedule --values exponential:0.1:0.02:0.99 "${cand[@]}" --set explore=epsilon-annealed --runs 5 \
   --seed 6 --trials 800 --measure stable --csv "$st/cand-h3-runs.csv" --curves "$st/cand-h3-curves.csv"
+# section S4, the format example's area 0 with the default learner (seeds 1-5, cap 300)
+ar=docs/results/areas
+mkdir -p "$ar"
+area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
+"$bin" sweep --param gamma --values 0.95,0.98,0.99 "${area[@]}" --csv "$ar/gamma-runs.csv" --curves "$ar/gamma-curves.csv"
+"$bin" sweep --param explore --values epsilon-greedy:0.2,epsilon-annealed,boltzmann-relative \
+  --set schedule=exponential:0.5:0.05:0.99 "${area[@]}" --csv "$ar/explore-runs.csv" --curves "$ar/explore-curves.csv"
+"$bin" sweep --param explore --values epsilon-persistent:0.02:100,epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 \
+  "${area[@]}" --csv "$ar/persistent-runs.csv" --curves "$ar/persistent-curves.csv"
+"$bin" sweep --param period --values 0.025,0.1 "${area[@]}" --csv "$ar/period-runs.csv" --curves "$ar/period-curves.csv"
+"$bin" plot --curves "$ar/gamma-curves.csv" --value 0.95 --png "$ar/area0-curves.png" \
+  --title "format example, area 0: greedy plays every 10th trial, the default learner (seeds 1-5)"
