@@ -5,7 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp support/file_io.cpp
                                     support/exit_codes.cpp support/gnuplot.cpp)
 target_include_directories(brio_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(brio_app_support PUBLIC CLI11::CLI11)
+target_link_libraries(brio_app_support PUBLIC CLI11::CLI11 brio::brio)
 brio_enable_warnings(brio_app_support)
 
 # the learning layer, the one place where libbrio and libqcon meet: the labyrinth environment, training, greedy

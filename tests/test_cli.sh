@@ -60,6 +60,10 @@ expect 2 "" -- "$brio" frobnicate
 # a trace into a folder that does not exist fails and writes nothing
 expect 2 "" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/none/trace.csv"
 [ ! -e "$work/none" ] || fail "a failed trace left files behind"
+# a trace onto a folder fails with the reason and leaves no temporary file beside it
+mkdir -p "$work/dirs/taken"
+expect 2 "cannot replace the file: Is a directory" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/dirs/taken"
+[ -z "$(find "$work/dirs" -name '.*part*')" ] || fail "a failed trace left a temporary file: $(ls -a "$work/dirs")"
 
 # simulations: same inputs, identical outputs; documented trace columns
 expect 0 "" -- "$brio" sim --maze classic --tilt 1,-2 --seconds 3 --trace "$work/a.csv" --json

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace brio::app {
@@ -40,33 +41,6 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
   static std::atomic<unsigned> counter{0};
   return folder /
          ("." + path.filename().string() + ".part." + std::to_string(::getpid()) + "." + std::to_string(counter++));
-}
-
-void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
-  const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    throw UsageError(path.string() + ": folder " + folder.string() + " does not exist");
-  }
-  const auto temp = temporary_beside(path);
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw UsageError(path.string() + ": cannot write " + temp.string() + ": " + std::strerror(errno));
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(temp, ec);
-      throw UsageError(path.string() + ": cannot write " + temp.string());
-    }
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    // the reason is read before remove() overwrites the error code
-    const std::string why = ec.message();
-    std::filesystem::remove(temp, ec);
-    throw UsageError(path.string() + ": cannot replace the file: " + why);
-  }
 }
 
 }  // namespace brio::app

@@ -1,12 +1,14 @@
 #include "file_io.hpp"
 
 #include "brio/error.hpp"
+#include "brio/file_output.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <atomic>
 #include <fstream>
+#include <fcntl.h>
 #include <unistd.h>
 #include <system_error>
 
@@ -42,6 +44,48 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
   return text;
 }
 
+}  // namespace brio::detail
+
+namespace brio {
+namespace {
+
+// writes text into a new file at temp and flushes it to the disk; false with errno set when any call fails
+bool write_durably(const std::filesystem::path& temp, std::string_view text) {
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return false;
+  const char* at = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, at, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int why = n < 0 ? errno : EIO;
+      ::close(fd);
+      errno = why;
+      return false;
+    }
+    at += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int why = errno;
+    ::close(fd);
+    errno = why;
+    return false;
+  }
+  return ::close(fd) == 0;
+}
+
+// flushes a folder's entries (the rename into it) to the disk; file systems that cannot are left as they are
+void sync_folder(const std::filesystem::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
   const auto folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::error_code ec;
@@ -57,18 +101,10 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   temp_name += '.';
   temp_name += std::to_string(counter++);
   const auto temp = folder / temp_name;
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw Error(path.string() + ": error: cannot write " + temp.string() + ": " + std::strerror(errno));
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(temp, ec);
-      throw Error(path.string() + ": error: cannot write " + temp.string());
-    }
+  if (!write_durably(temp, text)) {
+    const std::string why = std::strerror(errno);
+    std::filesystem::remove(temp, ec);
+    throw Error(path.string() + ": error: cannot write " + temp.string() + ": " + why);
   }
   std::filesystem::rename(temp, path, ec);
   if (ec) {
@@ -77,6 +113,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     std::filesystem::remove(temp, ec);
     throw Error(path.string() + ": error: cannot replace the file: " + why);
   }
+  sync_folder(folder);
 }
 
-}  // namespace brio::detail
+}  // namespace brio

@@ -1,5 +1,5 @@
 #pragma once
-// libbrio's private bounded file reading and atomic file writing (temporary file beside the target, then rename)
+// libbrio's private bounded file reading (its atomic writing is public: brio/file_output.hpp)
 
 #include <cstddef>
 #include <filesystem>
@@ -10,8 +10,5 @@ namespace brio::detail {
 
 // Reads a whole file, refusing files larger than max_bytes; throws brio::Error naming the path.
 std::string read_file(const std::filesystem::path& path, std::size_t max_bytes);
-
-// Writes text to path through a temporary file in the same folder and a rename, so readers never see half a file.
-void write_file_atomically(const std::filesystem::path& path, std::string_view text);
 
 }  // namespace brio::detail

@@ -1,6 +1,7 @@
 #include "brio/maze_format.hpp"
 
 #include "brio/error.hpp"
+#include "brio/file_output.hpp"
 #include "file_io.hpp"
 
 #include <array>
@@ -472,7 +473,7 @@ std::string format_maze(const Maze& maze) {
 }
 
 void save_maze(const Maze& maze, const std::filesystem::path& path) {
-  detail::write_file_atomically(path, format_maze(maze));
+  write_file_atomically(path, format_maze(maze));
 }
 
 }  // namespace brio

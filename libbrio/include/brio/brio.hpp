@@ -4,6 +4,7 @@
 #include <brio/board_mechanism.hpp>
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
+#include <brio/file_output.hpp>
 #include <brio/learning_task.hpp>
 #include <brio/maze.hpp>
 #include <brio/maze_format.hpp>
