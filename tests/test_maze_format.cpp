@@ -84,6 +84,9 @@ void bad_inputs_are_located() {
   expect_error("brio-maze 1\nname caf\xE9\n", 2, "byte 0xE9 is not valid UTF-8");
   expect_error("brio-maze 1\n# ok \xC3\xA9\nname \xC0\xAF\n", 3, "byte 0xC0 is not valid UTF-8");
   expect_error("brio-maze 1\nname \xED\xA0\x80\n", 2, "not valid UTF-8");
+  // a terminal escape in a name is refused, not echoed raw by whatever prints the name; tabs and CRLF stay fine
+  expect_error("brio-maze 1\nname evil\x1b[31mred\n", 2, "control character 0x1B");
+  expect_error("brio-maze 1\nsource a\x7f\n", 2, "control character 0x7F");
   const brio::Maze named = brio::parse_maze(
       brio::format_maze(brio::load_maze_by_name("easy")) + "# caf\xC3\xA9 \xF0\x9F\x8E\xB2\n", "ok.maze");
   CHECK(named.name() == "easy");
@@ -128,7 +131,7 @@ void bad_inputs_are_located() {
   } catch (const brio::ParseError& e) {
     CHECK(std::string(e.what()).find("too many holes") != std::string::npos);
   }
-  expect_error(std::string("brio-maze 1\nname t\0x\n", 21), 1, "NUL");
+  expect_error(std::string("brio-maze 1\nname t\0x\n", 21), 2, "NUL");
 }
 
 void model_validation() {

@@ -44,10 +44,6 @@ public:
   Parser(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
 
   Maze run() {
-    if (text_.find('\0') != std::string_view::npos) {
-      error(1, 1, "file contains a NUL byte; a maze file is plain text");
-      fail();
-    }
     std::size_t pos = 0;
     int line = 0;
     while (pos <= text_.size() && diagnostics_.size() < max_reported) {
@@ -368,8 +364,8 @@ Key most_common(const std::vector<T>& items, Key (*key)(const T&), Key fallback)
 
 namespace {
 
-// the format is UTF-8: the first byte that does not continue a valid sequence is reported with its line and column;
-// a byte-order mark is named as such
+// the format is printable UTF-8: the first byte that does not continue a valid sequence, or a control character
+// other than a tab or a line end, is reported with its line and column; a byte-order mark is named as such
 void check_utf8(std::string_view text, const std::string& source) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") {
     throw ParseError(source + ":1:1: error: the file starts with a UTF-8 byte-order mark; save it without one", source,
@@ -396,6 +392,16 @@ void check_utf8(std::string_view text, const std::string& source) {
       std::snprintf(hex, sizeof hex, "0x%02X", c);
       throw ParseError(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: byte " + hex +
                            " is not valid UTF-8 (the format is UTF-8 text)",
+                       source, line, column);
+    }
+    // control characters (a terminal escape in a name, say) would be echoed raw by every tool that prints the name
+    if (length == 1 && ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7F)) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw ParseError(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " +
+                           (c == 0 ? std::string("a NUL byte; a maze file is plain text")
+                                   : "control character " + std::string(hex) +
+                                         " (the format allows printable text, tabs and line ends only)"),
                        source, line, column);
     }
     if (c == '\n') {
@@ -472,8 +478,6 @@ std::string format_maze(const Maze& maze) {
   return out.str();
 }
 
-void save_maze(const Maze& maze, const std::filesystem::path& path) {
-  write_file_atomically(path, format_maze(maze));
-}
+void save_maze(const Maze& maze, const std::filesystem::path& path) { write_file_atomically(path, format_maze(maze)); }
 
 }  // namespace brio
