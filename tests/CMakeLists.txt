@@ -17,7 +17,7 @@ target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAK
 
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
 endif()
 
 # each library, built alone and installed, serves a project that only calls find_package

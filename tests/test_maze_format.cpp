@@ -90,6 +90,12 @@ void bad_inputs_are_located() {
   const brio::Maze named = brio::parse_maze(
       brio::format_maze(brio::load_maze_by_name("easy")) + "# caf\xC3\xA9 \xF0\x9F\x8E\xB2\n", "ok.maze");
   CHECK(named.name() == "easy");
+  // whatever the simulation refuses, the maze check refuses first: a start with no room for BRIO's 6.35 mm ball
+  // beside the frame or a wall (the simulation's ball radius), and a field smaller than the ball
+  expect_error("brio-maze 1\nname t\nfield 0.2 0.1\nstart 0.003 0.05\n", 4, "leaves no room for the ball");
+  expect_error(header + "wall 0.105 0.0 0.105 0.1\n", 4, "it overlaps wall 1");
+  expect_error("brio-maze 1\nname t\nfield 0.002 0.002\nstart 0.001 0.001\n", 4, "overlaps the frame");
+  CHECK(brio::parse_maze(header + "wall 0.11 0.0 0.11 0.1\n", "ok.maze").walls().size() == 1);
   // syntax and structure
   expect_error("", 1, "empty");
   expect_error("brio-maze 2\n", 1, "unsupported format version");

@@ -387,6 +387,14 @@ void failures_are_reported() {
   CHECK_THROWS(brio::Error, brio::Simulation(maze, brio::BoardMechanism{}, bad));
   brio::Simulation ok(maze, brio::BoardMechanism{}, physics);
   CHECK_THROWS(brio::Error, ok.reset({{0.001, 0.1}, {0, 0}}));  // overlaps the frame
+  {
+    brio::MazeDef holed = open_board();
+    holed.holes.push_back({{0.05, 0.05}, 0.0075});
+    const brio::Maze holed_maze(holed);
+    brio::Simulation in_hole(holed_maze, brio::BoardMechanism{}, physics);
+    CHECK_THROWS(brio::Error, in_hole.reset({{0.052, 0.05}, {0, 0}}));  // inside hole 1
+    in_hole.reset({{0.05, 0.0576}, {0, 0}});                            // beside it
+  }
   CHECK_THROWS(brio::Error, ok.command(std::nan(""), 0.0));
 
   // goal

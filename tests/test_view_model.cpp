@@ -52,7 +52,7 @@ void editor_session(const std::filesystem::path& expected, const std::filesystem
   const auto [sc, sr] = e.cell_at(e.maze().start);
   CHECK(contains(e.toggle_hole_cell(sc, sr), "start"));
   CHECK(contains(e.set_goal({0.2, 0.05}), "outside the playing field"));
-  CHECK(contains(e.add_wall({0.0, 0.03625}, {0.05, 0.03625}), "the ball at the start would overlap wall 2"));
+  CHECK(contains(e.add_wall({0.0, 0.03625}, {0.05, 0.03625}), "leaves no room for the ball"));
   CHECK(e.maze() == before);
 
   CHECK(!e.set_goal({0.140625, 0.0625}, 0.01));

@@ -1,6 +1,7 @@
 #include "brio/maze.hpp"
 
 #include "brio/error.hpp"
+#include "brio/physics_params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -180,6 +181,26 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
     }
   };
   check_free_point(MazeElement::start, 0, "start", def.start);
+  // the ball is placed at the start: it must fit there (BRIO's ball, PhysicsParams' default radius), as the
+  // simulation demands
+  const double ball = PhysicsParams{}.ball_radius;
+  if (finite(def.start) && field_ok && inside_field(def.start, field)) {
+    const Vec2& s = def.start;
+    if (s.x() < ball || s.y() < ball || s.x() > field.x() - ball || s.y() > field.y() - ball) {
+      out.add(MazeElement::start, 0,
+              "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) +
+                  " m): it overlaps the frame of the playing field");
+    } else {
+      for (std::size_t j = 0; j < def.walls.size(); ++j) {
+        if (wall_ok[j] && distance_to_wall(def.walls[j], s) > 0.0 && distance_to_wall(def.walls[j], s) < ball) {
+          out.add(MazeElement::start, 0,
+                  "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) +
+                      " m): it overlaps wall " + std::to_string(j + 1));
+          break;
+        }
+      }
+    }
+  }
   if (def.goal) {
     check_free_point(MazeElement::goal, 0, "goal", def.goal->centre);
     check_positive(out, MazeElement::goal, 0, "goal radius", def.goal->radius, 1.0);

@@ -240,6 +240,12 @@ struct Simulation::Impl {
                     ") overlaps wall " + std::to_string(i + 1));
       }
     }
+    for (std::size_t i = 0; i < maze.holes().size(); ++i) {
+      if ((start.position - maze.holes()[i].centre).norm() <= maze.holes()[i].radius) {
+        throw Error("a ball at (" + std::to_string(start.position.x()) + ", " + std::to_string(start.position.y()) +
+                    ") lies inside hole " + std::to_string(i + 1));
+      }
+    }
     const Vec2 f = maze.field();
     const double r = params.ball_radius;
     if (start.position.x() < r || start.position.y() < r || start.position.x() > f.x() - r ||
