@@ -36,22 +36,23 @@ def main():
                 v = float(r["value"])
                 t = thesis.get(v, (float("nan"), None))
                 f.write(f'{i} "{r["value"]}" {r["stable_mean"]} {r["stable_sd"]} {r["greedy_mean"]} '
-                        f'{r["greedy_sd"]} {t[0]} {t[1] if t[1] is not None else 0} {r["stable_learnt"]}\n')
+                        f'{r["greedy_sd"]} {t[0]} {t[1] if t[1] is not None else 0} "{r["stable_learnt"]}/{r["runs"]}"\n')
         png = os.path.join(tmp, "out.png")
         parameter = "learning rate alpha" if table == "4.1" else "hidden units H"
         script = f"""
-set terminal pngcairo size 960,560 font 'DejaVu Sans,11'
+set terminal pngcairo size 960,640 font 'DejaVu Sans,11'
 set output '{png}'
 set title '{title}'
 set xlabel '{parameter}'
 set ylabel 'trials to learn'
-set key top left box opaque
+set key below vertical maxrows 3 box
 set grid ytics
 set offsets 0.5, 0.5, 0, 0
 set yrange [0:*]
-plot '{data}' using ($1-0.15):3:4:xtic(2) with yerrorbars pt 7 ps 1.3 lc rgb '#1f6fb4' title 'ours, stable (mean +- sd, cap counted)', \\
-     '' using ($1-0.15):3:9 with labels offset 2.2,0.6 tc rgb '#1f6fb4' notitle, \\
-     '' using 1:5:6 with yerrorbars pt 5 ps 1.1 lc rgb '#7a9a3a' title 'ours, first pass (mean +- sd)', \\
+set key spacing 1.2
+plot '{data}' using ($1-0.15):3:4:xtic(2) with yerrorbars pt 7 ps 1.3 lc rgb '#1f6fb4' title 'ours, stable: learnt trial (mean +- sd, the cap counted; label: runs that learnt)', \\
+     '' using ($1-0.15):3:9 with labels offset 0,1.1 tc rgb '#1f6fb4' notitle, \\
+     '' using 1:5:6 with yerrorbars pt 5 ps 1.1 lc rgb '#7a9a3a' title 'ours, first pass (mean +- sd, the cap counted)', \\
      '' using ($1+0.15):7:8 with yerrorbars pt 9 ps 1.5 lc rgb '#c0392b' title 'thesis Table {table} (mean +- sd where given)'
 """
         subprocess.run(["gnuplot"], input=script, text=True, check=True)

@@ -147,7 +147,10 @@ python3 -c 'import sys; sys.exit(0 if open(sys.argv[1]).read() in open(sys.argv[
 # a library's refusal names the parameter and the value
 expect 2 "rolling=0.5: physics parameter rolling_resistance" -- "$brio" train --set rolling=0.5 --trials 1
 expect 2 "servo=0: mechanism" -- "$brio" train --set servo=0 --trials 1
-expect 2 "alpha: '' is not a finite number" -- "$brio" train --alpha '' --trials 1
+expect 2 "--alpha: expected a value, got ''" -- "$brio" train --alpha '' --trials 1
+expect 2 "--trace: expected a value, got ''" -- "$brio" sim --maze classic --tilt 0,1 --seconds 0.1 --trace ''
+expect 2 "--out: expected a value, got ''" -- "$brio" train --trials 1 --out=
+expect 2 "argument 3 is empty" -- "$brio" maze check ""
 
 # brio eval: the saved agent under its recorded task; the same seed gives the same output; the first plays are the
 # trainer's last evaluation (train stopped there, so they all lasted)

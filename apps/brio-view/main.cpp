@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   return brio::app::run_main(
       "brio-view", app,
       [&] {
+        brio::app::refuse_empty_arguments(argc, argv);
         app.parse(argc, argv);
         o.seed_given = app.count("--seed") > 0;
         o.area_given = app.count("--area") > 0;

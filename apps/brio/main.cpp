@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   return brio::app::run_main(
       "brio", app,
       [&] {
+        brio::app::refuse_empty_arguments(argc, argv);
         app.parse(argc, argv);
         return exit_code;
       },

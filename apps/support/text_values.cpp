@@ -28,6 +28,20 @@ CLI::Validator seed_validator() {
       "SEED");
 }
 
+void refuse_empty_arguments(int argc, const char* const* argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const std::string previous = i > 1 ? argv[i - 1] : "";
+    if (arg.empty() && previous.rfind("-", 0) == 0) {
+      throw UsageError(previous + ": expected a value, got ''");
+    }
+    if (arg.empty()) throw UsageError("argument " + std::to_string(i) + " is empty");
+    if (arg.rfind("--", 0) == 0 && arg.back() == '=') {
+      throw UsageError(arg.substr(0, arg.size() - 1) + ": expected a value, got ''");
+    }
+  }
+}
+
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> out;
   std::size_t start = 0;

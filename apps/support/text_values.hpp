@@ -25,4 +25,8 @@ std::array<double, 2> parse_pair(const std::string& text, const std::string& opt
 // checks a seed's text before CLI11 converts it: a whole number from 0 to 2^64 - 1, no sign, no wrap, no clamp
 CLI::Validator seed_validator();
 
+// refuses an empty command-line argument ('' or --NAME=), which would otherwise stand for a default or for nothing;
+// throws UsageError naming the option it was the value of
+void refuse_empty_arguments(int argc, const char* const* argv);
+
 }  // namespace brio::app
