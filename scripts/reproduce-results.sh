@@ -236,3 +236,12 @@ area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
 "$bin" sweep --param period --values 0.025,0.1 "${area[@]}" --csv "$ar/period-runs.csv" --curves "$ar/period-curves.csv"
 "$bin" plot --curves "$ar/gamma-curves.csv" --value 0.95 --png "$ar/area0-curves.png" \
   --title "format example, area 0: greedy plays every 10th trial, the default learner (seeds 1-5)"
+# section S5, Tables 4.1 and 4.2 on the stable measure with the thesis learner (20 runs, cap 400)
+"$bin" sweep --learner thesis --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 400 \
+  --csv "$st/table41-runs.csv" --summary "$st/table41-summary.csv"
+python3 scripts/plot-thesis-table.py "$st/table41-summary.csv" 4.1 "$st/table41.png" \
+  "Table 4.1 on the stable measure: the thesis learner, 20 runs per value, cap 400"
+"$bin" sweep --learner thesis --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 400 \
+  --csv "$st/table42-runs.csv" --summary "$st/table42-summary.csv"
+python3 scripts/plot-thesis-table.py "$st/table42-summary.csv" 4.2 "$st/table42.png" \
+  "Table 4.2 on the stable measure: the thesis learner, 20 runs per value, cap 400"
