@@ -60,6 +60,10 @@ expect 2 "" -- "$brio" frobnicate
 # a trace into a folder that does not exist fails and writes nothing
 expect 2 "" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/none/trace.csv"
 [ ! -e "$work/none" ] || fail "a failed trace left files behind"
+# a symbolic link loop is named as such, not "no such file"
+ln -s "$work/loop-b.maze" "$work/loop-a.maze"
+ln -s "$work/loop-a.maze" "$work/loop-b.maze"
+expect 2 "a symbolic link that cannot be followed: Too many levels of symbolic links" -- "$brio" maze check "$work/loop-a.maze"
 # a start inside a hole is refused, naming the hole (classic's hole 1 is at 0.011, 0.216)
 expect 2 "lies inside hole 1" -- "$brio" sim --maze classic --tilt 0,0 --seconds 0.1 --start 0.011,0.216
 # a trace onto a folder fails with the reason and leaves no temporary file beside it

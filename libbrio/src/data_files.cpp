@@ -39,6 +39,12 @@ const std::vector<std::string>& builtin_maze_names() {
 std::filesystem::path resolve_maze_path(const std::string& path_or_name) {
   std::error_code ec;
   if (std::filesystem::exists(path_or_name, ec)) return path_or_name;
+  // a link that leads nowhere (a loop, a dangling target) exists as a link: say so, not "no such file"
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(path_or_name, ec))) {
+    [[maybe_unused]] const auto target = std::filesystem::status(path_or_name, ec);
+    throw Error(path_or_name + ": error: a symbolic link that cannot be followed: " +
+                (ec ? ec.message() : std::string("its target does not exist")));
+  }
   const auto& names = builtin_maze_names();
   if (std::find(names.begin(), names.end(), path_or_name) != names.end()) {
     return data_directory() / "mazes" / (path_or_name + ".maze");
