@@ -245,3 +245,6 @@ python3 scripts/plot-thesis-table.py "$st/table41-summary.csv" 4.1 "$st/table41.
   --csv "$st/table42-runs.csv" --summary "$st/table42-summary.csv"
 python3 scripts/plot-thesis-table.py "$st/table42-summary.csv" 4.2 "$st/table42.png" \
   "Table 4.2 on the stable measure: the thesis learner, 20 runs per value, cap 400"
+# section S3's last paragraph: the default and persistent epsilon-greedy on seeds 1-10, cap 800
+"$bin" sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.05:100 --runs 10 --trials 800 \
+  --csv "$st/persistent-runs.csv" --summary "$st/persistent-summary.csv" --curves "$st/persistent-curves.csv"
