@@ -8,8 +8,6 @@
 
 namespace brio::learning {
 
-const char* to_string(Learner learner) noexcept { return learner == Learner::thesis ? "thesis" : "lasting"; }
-
 Learner learner_from_string(const std::string& name) {
   if (name == "lasting") return Learner::lasting;
   if (name == "thesis") return Learner::thesis;

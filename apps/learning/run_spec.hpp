@@ -52,9 +52,7 @@ enum class Learner {
   thesis,   // the thesis's Table 4.3: one net per action, Lin's units, online updates, annealed Boltzmann
 };
 
-// "lasting" or "thesis"
-const char* to_string(Learner learner) noexcept;
-// the learner named name; throws UsageError naming --learner otherwise
+// the learner named name ("lasting" or "thesis"); throws UsageError naming --learner otherwise
 Learner learner_from_string(const std::string& name);
 
 // sets the agent's learning settings (rate, units, discount, exploration, architecture, replay, target nets) to

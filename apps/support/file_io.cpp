@@ -7,7 +7,6 @@
 #include <cstring>
 #include <fstream>
 #include <system_error>
-#include <fcntl.h>
 #include <unistd.h>
 
 namespace brio::app {

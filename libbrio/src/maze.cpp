@@ -192,7 +192,9 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
                   " m): it overlaps the frame of the playing field");
     } else {
       for (std::size_t j = 0; j < def.walls.size(); ++j) {
-        if (wall_ok[j] && distance_to_wall(def.walls[j], s) > 0.0 && distance_to_wall(def.walls[j], s) < ball) {
+        if (!wall_ok[j]) continue;
+        const double gap = distance_to_wall(def.walls[j], s);  // 0 inside the wall: check_free_point says so
+        if (gap > 0.0 && gap < ball) {
           out.add(MazeElement::start, 0,
                   "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) +
                       " m): it overlaps wall " + std::to_string(j + 1));
