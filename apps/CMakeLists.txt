@@ -19,8 +19,25 @@ add_library(brio_learning STATIC
   learning/play_log.cpp
   learning/sweep.cpp
   learning/sweep_stats.cpp
-  learning/sweep_report.cpp)
+  learning/sweep_report.cpp
+  learning/sweep_records.cpp)
 target_include_directories(brio_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/learning)
+
+# sweeps over the ranks of an MPI job where MPI is found (docs/cluster.md); the libraries never depend on it
+option(BRIO_WITH_MPI "Build brio sweep for MPI jobs (mpirun) when MPI is found" ON)
+if(BRIO_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(BRIO_WITH_MPI AND MPI_CXX_FOUND)
+  message(STATUS "brio sweep: MPI ${MPI_CXX_VERSION} found, built for mpirun")
+  target_sources(brio_learning PRIVATE learning/sweep_ranks_mpi.cpp)
+  target_link_libraries(brio_learning PRIVATE MPI::MPI_CXX)
+  set(BRIO_MPI_BUILT ON PARENT_SCOPE)
+else()
+  message(STATUS "brio sweep: built without MPI (install libopenmpi-dev for mpirun sweeps)")
+  target_sources(brio_learning PRIVATE learning/sweep_ranks_single.cpp)
+  set(BRIO_MPI_BUILT OFF PARENT_SCOPE)
+endif()
 target_link_libraries(brio_learning PUBLIC brio_app_support brio::brio qcon::qcon nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(brio_learning PRIVATE Threads::Threads)

@@ -1,17 +1,24 @@
-// brio sweep: R seeded training runs for each value of one learning parameter, over all cores; a CSV of every
-// run, a summary per value, and a plot of trials to learn against the parameter.
+// brio sweep: R seeded training runs for each value of one learning parameter, over all cores (and over the ranks of
+// an MPI job); a CSV of every run, a summary per value, and a plot of trials to learn against the parameter; shards
+// for batch schedulers, a journal to resume from, and the merge of shards (docs/cluster.md)
 #include "cli_support.hpp"
 
 #include "parameters.hpp"
 #include "sweep.hpp"
+#include "sweep_ranks.hpp"
+#include "sweep_records.hpp"
 #include "sweep_report.hpp"
+#include "task_record.hpp"
 
 #include <brio/data_files.hpp>
+#include <brio/version.hpp>
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace brio::cli {
 namespace {
@@ -22,29 +29,119 @@ struct SweepOptions {
   int runs = 20;
   int jobs = 0;
   std::uint64_t seed = 1;
-  std::string csv, summary, plot, urdf, curves, measure = "stable", learner = "lasting";
+  std::string csv, summary, plot, urdf, curves, measure = "stable", learner = "lasting", shard, journal;
   std::vector<std::string> settings;
   long long trials = 1000;
   int steps = 600;
   int area = -1;
+  bool record_curves = false;
+  bool json = false;
+};
+
+struct MergeOptions {
+  std::vector<std::string> parts;
+  std::string csv, summary, plot, curves;
   bool json = false;
 };
 
 std::vector<std::string> split_values(const std::string& text) {
   const std::vector<std::string> out = split(text, ',');
+  std::set<std::string> seen;
   for (const auto& v : out) {
     if (v.empty()) throw UsageError("--values: empty value in '" + text + "'");
+    if (!seen.insert(v).second) throw UsageError("--values: '" + v + "' is given twice");
   }
   return out;
 }
 
-int run(const SweepOptions& o) {
+// what the outputs of a sweep (whole or merged) need: its plan's values and runs, and every run's result
+struct SweepResults {
+  learning::SweepIdentity id;
+  learning::SweepPlan plan;  // param, values, runs and seed only, for the summaries
+  std::vector<learning::SweepCell> cells;
+};
+
+learning::SweepPlan summary_plan(const learning::SweepIdentity& id) {
+  learning::SweepPlan plan;
+  plan.param = id.param();
+  plan.values = id.values();
+  plan.runs = id.runs();
+  plan.seed = id.seed();
+  return plan;
+}
+
+// writes the runs CSV, the summary, the curves and the plot that were asked for; returns the per-value summary
+std::vector<learning::ValueSummary> write_outputs(const SweepResults& r, const std::string& csv,
+                                                  const std::string& summary_path, const std::string& curves,
+                                                  const std::string& plot) {
+  const bool stable = r.id.stable();
+  const std::vector<learning::ValueSummary> summary = learning::summarise(r.plan, r.cells, r.id.trials());
+  if (!csv.empty()) write_file_atomically(csv, learning::sweep_runs_csv(r.id.param(), r.cells, stable));
+  if (!summary_path.empty()) write_file_atomically(summary_path, learning::sweep_summary_csv(summary, stable));
+  if (!curves.empty()) {
+    write_file_atomically(curves, learning::sweep_curves_csv(learning::summarise_curves(r.plan, r.cells)));
+  }
+  if (!plot.empty()) learning::write_sweep_plot(plot, r.id.param(), summary, r.id.trials(), stable);
+  return summary;
+}
+
+void print_summary_table(const SweepResults& r, const std::vector<learning::ValueSummary>& summary) {
+  const bool stable = r.id.stable();
+  std::printf("%s sweep, %d runs per value, trial cap %lld (runs that never learnt count as the cap)\n",
+              r.id.param().c_str(), r.id.runs(), r.id.trials());
+  std::printf("%-24s %-28s %-28s\n", "value", "first full trial: mean+-sd", "greedy from all starts");
+  for (const auto& v : summary) {
+    std::printf("%-24s %8.1f +- %-7.1f (%2d/%d)  %8.1f +- %-7.1f (%2d/%d)", v.value.c_str(), v.first_full.mean,
+                v.first_full.sd, v.first_full.learnt, v.runs, v.greedy.mean, v.greedy.sd, v.greedy.learnt, v.runs);
+    if (stable) std::printf("  stable %8.1f +- %-7.1f (%2d/%d)", v.stable.mean, v.stable.sd, v.stable.learnt, v.runs);
+    std::printf("\n");
+  }
+}
+
+nlohmann::json summary_json(const SweepResults& r, const std::vector<learning::ValueSummary>& summary) {
+  nlohmann::json j;
+  j["param"] = r.id.param();
+  j["runs"] = r.id.runs();
+  j["trial_cap"] = r.id.trials();
+  j["measure"] = r.id.plan.at("measure");
+  j["learner"] = r.id.plan.at("learner");
+  j["summary"] = learning::sweep_summary_json(summary, r.id.stable());
+  return j;
+}
+
+// a sweep made ready to run: its plan, what identifies it, which of its runs this process must still run
+struct PreparedSweep {
+  learning::SweepPlan plan;
+  learning::SweepIdentity id;
+  learning::Shard shard;
+  std::vector<learning::SweepCell> cells;
+  std::vector<std::size_t> todo;  // cells of the shard that no journal holds yet
+  std::size_t resumed = 0;        // cells of the shard read back from the journal
+  bool journal_exists = false;
+  std::size_t journal_bytes = 0;
+};
+
+PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
+  if (o.param.empty()) throw UsageError("--param is required (or run 'brio sweep merge')");
+  if (o.values.empty()) throw UsageError("--values is required");
   if (o.runs < 1 || o.runs > 10000) throw UsageError("--runs: expected 1 to 10000");
   if (o.jobs < 0 || o.jobs > 1024) throw UsageError("--jobs: expected 0 (all cores) to 1024");
   if (o.trials < 1 || o.trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (o.steps < 1 || o.steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
   if (!learning::find_parameter(o.param)) {
     throw UsageError("unknown parameter '" + o.param + "' (known: " + learning::parameter_names() + ")");
+  }
+  PreparedSweep p;
+  if (!o.shard.empty()) {
+    p.shard = learning::parse_shard(o.shard);
+    if (o.csv.empty()) throw UsageError("--shard: give --csv PART to write the shard's runs to");
+    for (const auto& [option, path] : {std::pair{"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}}) {
+      if (!path.empty()) {
+        throw UsageError("--shard: " + std::string(option) +
+                         " would cover one shard only; give it to 'brio sweep merge' (with --record-curves on the "
+                         "shards for --curves)");
+      }
+    }
   }
   const std::vector<std::string> values = split_values(o.values);
   learning::RunSpec base = learning::default_run_spec();
@@ -57,62 +154,258 @@ int run(const SweepOptions& o) {
   // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
   learning::use_area_defaults(base, hole_reward_given);
   base.measure = learning::measure_from_string(o.measure);
-  const bool stable = base.measure == learning::Measure::stable;
-  base.curve = !o.curves.empty();
-  const BoardMechanism mechanism =
-      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  base.curve = !o.curves.empty() || o.record_curves;
+  const std::filesystem::path urdf = o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf);
+  const BoardMechanism mechanism = load_board_mechanism(urdf);
   if (o.area < -1) throw UsageError("--area: expected an area index >= 0");
-  const learning::SweepPlan plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
-  require_output_folders({o.csv, o.summary, o.plot, o.curves});
-  std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
-  for (const auto& [name, maze] : plan.mazes) {
-    inputs.push_back({o.param == "maze" ? "--values" : "--set maze", resolve_maze_path(name).string()});
-  }
-  require_distinct_files(inputs,
-                         {{"--csv", o.csv}, {"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}});
+  p.plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
 
-  Progress progress("sweep", show_progress(o.json));
+  nlohmann::json id;
+  id["brio"] = brio::version();
+  id["param"] = o.param;
+  id["values"] = values;
+  id["runs"] = o.runs;
+  id["seed"] = o.seed;
+  id["trials"] = o.trials;
+  id["steps"] = o.steps;
+  id["area"] = o.area;
+  id["settings"] = o.settings;
+  id["measure"] = o.measure;
+  id["learner"] = o.learner;
+  id["curves"] = base.curve;
+  for (const auto& [name, maze] : p.plan.mazes) id["mazes"][name] = learning::maze_hash(maze);
+  id["urdf"] = learning::file_hash(urdf);
+  p.id.plan = id;
+
+  p.cells = learning::plan_cells(p.plan);
+  if (writes_outputs) {
+    require_output_folders({o.csv, o.summary, o.plot, o.curves, o.journal});
+    std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
+    for (const auto& [name, maze] : p.plan.mazes) {
+      inputs.push_back({o.param == "maze" ? "--values" : "--set maze", resolve_maze_path(name).string()});
+    }
+    require_distinct_files(inputs, {{"--csv", o.csv},
+                                    {"--summary", o.summary},
+                                    {"--plot", o.plot},
+                                    {"--curves", o.curves},
+                                    {"--journal", o.journal}});
+  }
+  std::vector<bool> have(p.cells.size(), false);
+  if (writes_outputs && !o.journal.empty() && std::filesystem::exists(o.journal)) {
+    const learning::RecordsFile journal = learning::read_records(o.journal, true);
+    if (const std::string d = learning::plan_difference(journal.id.plan, p.id.plan); !d.empty()) {
+      throw UsageError("--journal " + o.journal + ": it records another sweep (" + d +
+                       "); give a new file, or the command that started it");
+    }
+    if (journal.shard.index != p.shard.index || journal.shard.count != p.shard.count) {
+      throw UsageError("--journal " + o.journal + ": it records shard " + std::to_string(journal.shard.index) + "/" +
+                       std::to_string(journal.shard.count) + ", not " + std::to_string(p.shard.index) + "/" +
+                       std::to_string(p.shard.count));
+    }
+    for (const learning::RecordedRun& r : journal.runs) {
+      p.cells[r.cell].result = r.result.result;
+      have[r.cell] = true;
+      ++p.resumed;
+    }
+    p.journal_exists = true;
+    p.journal_bytes = journal.complete_bytes;
+  }
+  for (std::size_t k = 0; k < p.cells.size(); ++k) {
+    if (p.shard.holds(k) && !have[k]) p.todo.push_back(k);
+  }
+  return p;
+}
+
+int run(const SweepOptions& o) {
+  learning::SweepRanks ranks;
+  // every rank checks the sweep; a rank that fails alone says why, a failure of every rank is said once by rank 0
+  std::optional<PreparedSweep> prepared;
+  std::exception_ptr failure;
+  try {
+    prepared = prepare(o, ranks.root());
+  } catch (...) {
+    if (ranks.size() == 1) throw;
+    failure = std::current_exception();
+  }
+  const bool root_ok = ranks.broadcast(failure ? 0 : 1) != 0;
+  if (!ranks.all(!failure)) {
+    if (failure && (ranks.root() || root_ok)) std::rethrow_exception(failure);
+    return exit_bad_input;
+  }
+  PreparedSweep& p = *prepared;
+  if (ranks.broadcast(p.id.plan.dump()) != p.id.plan.dump()) {
+    std::cerr << "brio: error: rank " << ranks.rank() << ": the sweep differs from rank 0's (other files or "
+              << "options on this machine)\n";
+    ranks.abort(exit_bad_input);
+  }
+  if (!ranks.all(true)) return exit_bad_input;
+
+  std::optional<learning::RecordsJournal> journal;
+  if (ranks.root() && !o.journal.empty()) {
+    journal.emplace(o.journal, p.id, p.shard, p.journal_bytes, p.journal_exists);
+    if (p.resumed > 0 && !o.json) {
+      std::fprintf(stderr, "sweep: resuming from %s: %zu runs already done, %zu to run\n", o.journal.c_str(), p.resumed,
+                   p.todo.size());
+    }
+  }
+  Progress progress("sweep", ranks.root() && show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<learning::SweepCell> cells =
-      learning::run_sweep(plan, static_cast<unsigned>(o.jobs), [&](std::size_t done, std::size_t total) {
-        progress.update(static_cast<double>(done) / static_cast<double>(total));
-      });
+  std::optional<learning::RunFailure> run_failure;
+  try {
+    run_failure = ranks.run_cells(
+        p.plan, p.cells, p.todo, static_cast<unsigned>(o.jobs),
+        [&](std::size_t k) {
+          if (journal) journal->append(learning::record_row(p.id, p.cells[k]));
+        },
+        [&](std::size_t done, std::size_t total) {
+          progress.update(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total, 1)));
+        });
+  } catch (const std::exception& e) {
+    if (ranks.size() == 1) throw;
+    std::cerr << "brio: error: rank " << ranks.rank() << ": " << e.what() << "\n";
+    ranks.abort(exit_failure);
+  }
   progress.finish();
+  // every rank ends with rank 0's verdict on the runs
+  const int verdict = ranks.broadcast(run_failure ? (run_failure->unstable ? exit_failure : exit_bad_input) : 0);
+  if (!ranks.root()) return verdict;
+  if (run_failure) learning::throw_run_failure(*run_failure);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  // the rate counts the runs this command ran, not those read back from the journal
   long long physics_steps = 0;
-  for (const auto& c : cells) physics_steps += c.result.physics_steps;
-  const std::vector<learning::ValueSummary> summary = learning::summarise(plan, cells, o.trials);
-  if (!o.csv.empty()) write_file_atomically(o.csv, learning::sweep_runs_csv(o.param, cells, stable));
-  if (!o.summary.empty()) write_file_atomically(o.summary, learning::sweep_summary_csv(summary, stable));
-  if (!o.curves.empty()) {
-    write_file_atomically(o.curves, learning::sweep_curves_csv(learning::summarise_curves(plan, cells)));
+  for (std::size_t k : p.todo) physics_steps += p.cells[k].result.physics_steps;
+  std::size_t shard_runs = 0;
+  for (std::size_t k = 0; k < p.cells.size(); ++k) shard_runs += p.shard.holds(k) ? 1 : 0;
+  const unsigned threads =
+      learning::sweep_threads(static_cast<unsigned>(o.jobs), std::max<std::size_t>(p.todo.size(), 1));
+  if (!o.shard.empty()) {
+    std::string part = learning::records_header(p.id, p.shard);
+    for (std::size_t k = 0; k < p.cells.size(); ++k) {
+      if (p.shard.holds(k)) part += learning::record_row(p.id, p.cells[k]);
+    }
+    write_file_atomically(o.csv, part);
+    if (o.json) {
+      nlohmann::json j;
+      j["param"] = o.param;
+      j["shard"] = o.shard;
+      j["runs_in_shard"] = shard_runs;
+      j["runs_resumed"] = p.resumed;
+      j["part"] = o.csv;
+      j["wall_seconds"] = seconds;
+      j["physics_steps"] = physics_steps;
+      j["ranks"] = ranks.size();
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("shard %s: %zu of %zu runs written to %s (merge the parts with 'brio sweep merge')\n",
+                  o.shard.c_str(), shard_runs, p.cells.size(), o.csv.c_str());
+      std::printf("%zu runs in %.1f s on %d rank%s x %u threads, %.0f physics steps/s\n", p.todo.size(), seconds,
+                  ranks.size(), ranks.size() > 1 ? "s" : "", threads,
+                  static_cast<double>(physics_steps) / std::max(seconds, 1e-9));
+    }
+    return exit_ok;
   }
-  if (!o.plot.empty()) learning::write_sweep_plot(o.plot, o.param, summary, o.trials, stable);
+  SweepResults results{p.id, summary_plan(p.id), p.cells};
+  const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot);
   if (o.json) {
-    nlohmann::json j;
-    j["param"] = o.param;
-    j["runs"] = o.runs;
-    j["trial_cap"] = o.trials;
-    j["measure"] = o.measure;
-    j["learner"] = o.learner;
-    j["summary"] = learning::sweep_summary_json(summary, stable);
+    nlohmann::json j = summary_json(results, summary);
     j["wall_seconds"] = seconds;
     j["physics_steps"] = physics_steps;
+    j["ranks"] = ranks.size();
+    j["runs_resumed"] = p.resumed;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("%s sweep, %d runs per value, trial cap %lld (runs that never learnt count as the cap)\n",
-                o.param.c_str(), o.runs, o.trials);
-    std::printf("%-24s %-28s %-28s\n", "value", "first full trial: mean+-sd", "greedy from all starts");
-    for (const auto& v : summary) {
-      std::printf("%-24s %8.1f +- %-7.1f (%2d/%d)  %8.1f +- %-7.1f (%2d/%d)", v.value.c_str(), v.first_full.mean,
-                  v.first_full.sd, v.first_full.learnt, o.runs, v.greedy.mean, v.greedy.sd, v.greedy.learnt, o.runs);
-      if (stable) std::printf("  stable %8.1f +- %-7.1f (%2d/%d)", v.stable.mean, v.stable.sd, v.stable.learnt, o.runs);
-      std::printf("\n");
+    print_summary_table(results, summary);
+    std::printf("%zu runs in %.1f s on %d rank%s x %u threads, %.0f physics steps/s\n", p.todo.size(), seconds,
+                ranks.size(), ranks.size() > 1 ? "s" : "", threads,
+                static_cast<double>(physics_steps) / std::max(seconds, 1e-9));
+  }
+  return exit_ok;
+}
+
+// the run names of missing cells, for the merge's message: "alpha=0.1 run 3 (seed 4)", the first few and a count
+std::string missing_runs(const learning::SweepIdentity& id, const std::vector<bool>& have) {
+  std::string text;
+  std::size_t missing = 0;
+  const auto values = id.values();
+  const std::size_t runs = static_cast<std::size_t>(id.runs());
+  for (std::size_t k = 0; k < have.size(); ++k) {
+    if (have[k]) continue;
+    if (++missing <= 8) {
+      text += (text.empty() ? "" : ", ") + id.param() + "=" + values[k / runs] + " run " + std::to_string(k % runs) +
+              " (seed " + std::to_string(id.seed() + k % runs) + ")";
     }
-    std::printf("%zu runs in %.1f s on %u threads, %.0f physics steps/s\n", cells.size(), seconds,
-                learning::sweep_threads(static_cast<unsigned>(o.jobs), cells.size()),
-                static_cast<double>(physics_steps) / seconds);
+  }
+  if (missing > 8) text += " and " + std::to_string(missing - 8) + " more";
+  return std::to_string(missing) + " of " + std::to_string(have.size()) + " runs are missing: " + text;
+}
+
+// which shards gave no part at all, when every part is a shard of the same N; else the likely causes
+std::string missing_shards(const std::vector<learning::RecordsFile>& files) {
+  const int n = files.front().shard.count;
+  std::vector<bool> given(static_cast<std::size_t>(n) + 1, false);
+  for (const auto& f : files) {
+    if (f.shard.count != n) return " (a shard not given, or not finished)";
+    given[static_cast<std::size_t>(f.shard.index)] = true;
+  }
+  std::string absent;
+  for (int k = 1; k <= n; ++k) {
+    if (!given[static_cast<std::size_t>(k)])
+      absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (absent.empty()) return " (a journal of a sweep that has not finished)";
+  return " (no part of shard " + absent + " was given)";
+}
+
+int merge(const MergeOptions& o) {
+  if (o.parts.empty()) throw UsageError("merge: give the part files of the shards");
+  if (o.csv.empty() && o.summary.empty() && o.plot.empty() && o.curves.empty() && !o.json) {
+    throw UsageError("merge: nothing to write: give --csv, --summary, --curves, --plot or --json");
+  }
+  require_output_folders({o.csv, o.summary, o.plot, o.curves});
+  std::vector<app::NamedPath> inputs;
+  for (const auto& part : o.parts) inputs.push_back({"a part", part});
+  require_distinct_files(inputs,
+                         {{"--csv", o.csv}, {"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}});
+  std::vector<learning::RecordsFile> files;
+  for (const auto& part : o.parts) files.push_back(learning::read_records(part, false));
+  const learning::SweepIdentity& id = files.front().id;
+  for (std::size_t i = 1; i < files.size(); ++i) {
+    if (const std::string d = learning::plan_difference(files.front().id.plan, files[i].id.plan); !d.empty()) {
+      throw UsageError(o.parts[i] + ": a shard of another sweep than " + o.parts.front() + " (" + d + ")");
+    }
+  }
+  if (!o.curves.empty() && !id.curves()) {
+    throw UsageError("--curves: the shards kept no curves (run them with --record-curves)");
+  }
+  SweepResults results{id, summary_plan(id), {}};
+  results.cells = learning::plan_cells(results.plan);
+  std::vector<bool> have(results.cells.size(), false);
+  std::vector<std::pair<std::size_t, int>> where(results.cells.size());  // file index and line of each run
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    for (const learning::RecordedRun& r : files[i].runs) {
+      if (have[r.cell]) {
+        const auto [file, line] = where[r.cell];
+        throw UsageError(o.parts[i] + ":" + std::to_string(r.line) + ": run " + std::to_string(r.result.run) + " of " +
+                         id.param() + "=" + r.result.value + " is also in " + o.parts[file] + ":" +
+                         std::to_string(line) + " (overlapping shards)");
+      }
+      have[r.cell] = true;
+      where[r.cell] = {i, r.line};
+      results.cells[r.cell].result = r.result.result;
+    }
+  }
+  if (std::find(have.begin(), have.end(), false) != have.end()) {
+    throw UsageError("merge: " + missing_runs(id, have) + missing_shards(files));
+  }
+  const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot);
+  if (o.json) {
+    nlohmann::json j = summary_json(results, summary);
+    j["parts"] = o.parts.size();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_summary_table(results, summary);
+    std::printf("%zu runs merged from %zu parts\n", results.cells.size(), o.parts.size());
   }
   return exit_ok;
 }
@@ -121,28 +414,49 @@ int run(const SweepOptions& o) {
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
   static SweepOptions o;
+  static MergeOptions m;
   auto* c = app.add_subcommand("sweep", "Seeded training runs for each value of one learning parameter");
-  c->add_option("--param", o.param, "one of " + learning::parameter_names() + " (listed below)")->required();
-  c->add_option("--values", o.values, "comma-separated values, e.g. 0.01,0.1,0.2")->required();
+  c->add_option("--param", o.param, "one of " + learning::parameter_names() + " (listed below); required");
+  c->add_option("--values", o.values, "comma-separated values, e.g. 0.01,0.1,0.2; required");
   c->add_option("--runs", o.runs, "runs per value (default 20, as the thesis)");
-  c->add_option("--jobs", o.jobs, "threads (default 0: all cores); results do not depend on it");
+  c->add_option("--jobs", o.jobs, "threads (of each MPI rank; default 0: all cores); results do not depend on it");
   c->add_option("--seed", o.seed, "seed of run 0; run r uses seed + r, the same for every value (default 1)")
       ->check(app::seed_validator());
   c->add_option("--trials", o.trials, "trial cap per run (default 1000)");
   c->add_option("--area", o.area, "area index of the maze to train on (default: the whole field, no subgoal)");
   c->add_option("--steps", o.steps, "actions per trial before it is cut off (default 600)");
   c->add_option("--set", o.settings, "NAME=VALUE for the other parameters (repeatable)");
-  c->add_option("--csv", o.csv, "write every run here (columns in docs/learning.md)");
+  c->add_option("--csv", o.csv, "write every run here (columns in docs/learning.md); with --shard, the part file");
   c->add_option("--summary", o.summary, "write the per-value summary CSV here");
   c->add_option("--plot", o.plot, "write a PNG of trials to learn against the parameter (needs gnuplot)");
   c->add_option("--measure", o.measure, "stable (default) or first-pass: what learnt means (docs/learning.md)");
   c->add_option("--learner", o.learner,
                 "lasting (default) or thesis: the learning settings --set and --param start from (docs/learning.md)");
   c->add_option("--curves", o.curves, "evaluate every 10th trial of every run and write the curves averaged per value");
+  c->add_flag("--record-curves", o.record_curves,
+              "evaluate every 10th trial of every run and keep each run's curve in --journal and shard parts");
+  c->add_option("--shard", o.shard,
+                "K/N: run only the cells k with k % N == K - 1 and write them to --csv as a part "
+                "for 'brio sweep merge' (docs/cluster.md)");
+  c->add_option("--journal", o.journal,
+                "record every finished run here as it ends, and resume from it when it "
+                "exists (same command: only the missing runs run)");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->footer(learning::parameters_help());
-  c->callback([&exit_code] { exit_code = run(o); });
+
+  auto* mc = c->add_subcommand("merge", "Merge the parts of a sharded sweep into the outputs of one sweep");
+  mc->add_option("parts", m.parts, "the part files (--shard K/N --csv PART), or journals, in any order")->required();
+  mc->add_option("--csv", m.csv, "write every run here, as one sweep's --csv");
+  mc->add_option("--summary", m.summary, "write the per-value summary CSV here");
+  mc->add_option("--curves", m.curves, "write the curves averaged per value (the shards ran with --record-curves)");
+  mc->add_option("--plot", m.plot, "write a PNG of trials to learn against the parameter (needs gnuplot)");
+  mc->add_flag("--json", m.json, "print one JSON object instead of text");
+  mc->callback([&exit_code] { exit_code = merge(m); });
+  c->callback([&exit_code, c, mc] {
+    if (c->got_subcommand(mc)) return;
+    exit_code = run(o);
+  });
 }
 
 }  // namespace brio::cli

@@ -46,46 +46,90 @@ unsigned sweep_threads(unsigned jobs, std::size_t cells) {
   return static_cast<unsigned>(std::min<std::size_t>(n, cells));
 }
 
-std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
-                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<SweepCell> plan_cells(const SweepPlan& plan) {
   std::vector<SweepCell> cells;
   for (std::size_t i = 0; i < plan.values.size(); ++i) {
     for (int r = 0; r < plan.runs; ++r)
       cells.push_back({plan.values[i], r, plan.seed + static_cast<std::uint64_t>(r), {}});
   }
+  return cells;
+}
+
+RunResult run_cell(const SweepPlan& plan, std::size_t k) {
+  RunSpec s = plan.specs[k / static_cast<std::size_t>(plan.runs)];
+  s.seed = plan.seed + k % static_cast<std::size_t>(plan.runs);
+  RunResult result = run_training(plan.mazes.at(s.maze), plan.mechanism, s);
+  result.agent.reset();
+  result.rows.clear();
+  result.last_evaluation.clear();
+  return result;
+}
+
+void throw_run_failure(const RunFailure& failure) {
+  if (failure.unstable) throw app::InstabilityError("sweep: a run failed: " + failure.message);
+  throw brio::Error("sweep: a run failed: " + failure.message);
+}
+
+std::optional<RunFailure> run_cells(const SweepPlan& plan, std::vector<SweepCell>& cells,
+                                    const std::vector<std::size_t>& todo, unsigned jobs, const CellDone& done,
+                                    const SweepProgress& progress) {
   std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::mutex failure_mutex;
-  std::string failure;
-  bool unstable = false;  // the first failure was a run that diverged (exit 1), not bad input
+  std::mutex mutex;  // guards finished and failure
+  std::vector<std::size_t> finished;
+  std::size_t finished_count = 0;
+  std::optional<RunFailure> failure;
+  std::atomic<bool> stop{false};
   auto worker = [&] {
-    for (std::size_t k = next++; k < cells.size(); k = next++) {
+    for (std::size_t i = next++; i < todo.size() && !stop; i = next++) {
+      const std::size_t k = todo[i];
+      std::optional<RunFailure> failed;
       try {
-        RunSpec s = plan.specs[k / static_cast<std::size_t>(plan.runs)];
-        s.seed = cells[k].seed;
-        cells[k].result = run_training(plan.mazes.at(s.maze), plan.mechanism, s);
-        cells[k].result.agent.reset();
-        cells[k].result.rows.clear();
-        cells[k].result.last_evaluation.clear();
+        cells[k].result = run_cell(plan, k);
       } catch (const std::exception& e) {
-        std::lock_guard lock(failure_mutex);
-        if (failure.empty()) {
-          failure = plan.param + "=" + cells[k].value + ", seed " + std::to_string(cells[k].seed) + ": " + e.what();
-          unstable = dynamic_cast<const app::InstabilityError*>(&e) != nullptr;
-        }
+        failed =
+            RunFailure{plan.param + "=" + cells[k].value + ", seed " + std::to_string(cells[k].seed) + ": " + e.what(),
+                       dynamic_cast<const app::InstabilityError*>(&e) != nullptr};
       }
-      ++done;
+      std::lock_guard lock(mutex);
+      if (failed && !failure) failure = failed;
+      if (failed) stop = true;
+      if (!failed) finished.push_back(k);
     }
   };
+  const unsigned n = sweep_threads(jobs, todo.size());
   std::vector<std::thread> threads;
-  for (unsigned t = 0; t < sweep_threads(jobs, cells.size()); ++t) threads.emplace_back(worker);
-  while (done.load() < cells.size()) {
-    if (progress) progress(done.load(), cells.size());
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::atomic<unsigned> running{n};
+  for (unsigned t = 0; t < n; ++t) {
+    threads.emplace_back([&] {
+      worker();
+      --running;
+    });
+  }
+  // the calling thread reports finished runs and progress until every worker has stopped
+  for (;;) {
+    const bool last = running.load() == 0;
+    std::vector<std::size_t> ready;
+    {
+      std::lock_guard lock(mutex);
+      ready.swap(finished);
+    }
+    for (std::size_t k : ready) {
+      ++finished_count;
+      if (done) done(k);
+    }
+    if (progress) progress(finished_count, todo.size());
+    if (last) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(ready.empty() ? 100 : 1));
   }
   for (auto& t : threads) t.join();
-  if (!failure.empty() && unstable) throw app::InstabilityError("sweep: a run failed: " + failure);
-  if (!failure.empty()) throw brio::Error("sweep: a run failed: " + failure);
+  return failure;
+}
+
+std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs, const SweepProgress& progress) {
+  std::vector<SweepCell> cells = plan_cells(plan);
+  std::vector<std::size_t> todo(cells.size());
+  for (std::size_t k = 0; k < todo.size(); ++k) todo[k] = k;
+  if (const auto failure = run_cells(plan, cells, todo, jobs, {}, progress)) throw_run_failure(*failure);
   return cells;
 }
 

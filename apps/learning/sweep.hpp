@@ -1,12 +1,13 @@
 #pragma once
 // the sweep engine: seeded training runs for each value of one parameter, spread over threads; every run is a fixed
-// (value, seed) pair, so results do not depend on the threads or their timing
+// (value, seed) pair, so results do not depend on the threads, the ranks or their timing
 
 #include "training.hpp"
 
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,37 @@ struct SweepCell {
 SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& values, int runs, std::uint64_t seed,
                      const RunSpec& base, const BoardMechanism& mechanism);
 
-// runs every cell of the plan on jobs threads (0: all cores), in value-major order; progress(done, total) is called
-// from the calling thread about ten times a second; throws brio::Error when a run failed
-std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs,
-                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
+// the plan's cells in value-major order (cell k is value k / runs, run k % runs), their results still empty
+std::vector<SweepCell> plan_cells(const SweepPlan& plan);
 
-// the number of threads run_sweep uses for jobs (0: all cores) and cells
+// runs cell k of the plan (its agent, trial rows and last evaluation dropped); throws what the training throws
+RunResult run_cell(const SweepPlan& plan, std::size_t k);
+
+// the first run that failed, as the sweep reports it
+struct RunFailure {
+  std::string message;    // PARAM=VALUE, seed S: what went wrong
+  bool unstable = false;  // a run that diverged (exit 1), not bad input
+};
+
+// throws the failure as InstabilityError or brio::Error, "sweep: a run failed: ..."
+[[noreturn]] void throw_run_failure(const RunFailure& failure);
+
+// called on the calling thread once cell k holds its result, in the order runs finish
+using CellDone = std::function<void(std::size_t k)>;
+// called on the calling thread about ten times a second with the runs of todo done and todo's size
+using SweepProgress = std::function<void(std::size_t, std::size_t)>;
+
+// runs the cells listed in todo on jobs threads (0: all cores), storing each result in cells; once a run fails no
+// further run starts; returns the first failure, if any
+std::optional<RunFailure> run_cells(const SweepPlan& plan, std::vector<SweepCell>& cells,
+                                    const std::vector<std::size_t>& todo, unsigned jobs, const CellDone& done = {},
+                                    const SweepProgress& progress = {});
+
+// runs every cell of the plan on jobs threads; throws brio::Error (InstabilityError for a divergent run) when a run
+// failed
+std::vector<SweepCell> run_sweep(const SweepPlan& plan, unsigned jobs, const SweepProgress& progress = {});
+
+// the number of threads run_cells uses for jobs (0: all cores) and cells
 unsigned sweep_threads(unsigned jobs, std::size_t cells);
 
 }  // namespace brio::learning

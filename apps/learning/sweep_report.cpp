@@ -39,19 +39,23 @@ std::string stats_cells(const Stats& st) {
 
 }  // namespace
 
+std::string sweep_runs_columns(bool stable) {
+  return std::string("param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps") +
+         (stable ? ",stable_learned_trial" : "");
+}
+
+std::string sweep_run_row(const std::string& param, const SweepCell& c, bool stable) {
+  const RunResult& r = c.result;
+  return param + "," + c.value + "," + std::to_string(c.run) + "," + std::to_string(c.seed) + "," +
+         (r.first_full_trial > 0 ? std::to_string(r.first_full_trial) : "") + "," +
+         (r.greedy_learned > 0 ? std::to_string(r.greedy_learned) : "") + "," + std::to_string(r.trials) + "," +
+         std::to_string(r.actions) + "," + std::to_string(r.physics_steps) +
+         (stable ? "," + (r.stable_learned > 0 ? std::to_string(r.stable_learned) : std::string()) : std::string());
+}
+
 std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable) {
-  std::string csv =
-      std::string("param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps") +
-      (stable ? ",stable_learned_trial\n" : "\n");
-  for (const SweepCell& c : cells) {
-    const RunResult& r = c.result;
-    csv += param + "," + c.value + "," + std::to_string(c.run) + "," + std::to_string(c.seed) + "," +
-           (r.first_full_trial > 0 ? std::to_string(r.first_full_trial) : "") + "," +
-           (r.greedy_learned > 0 ? std::to_string(r.greedy_learned) : "") + "," + std::to_string(r.trials) + "," +
-           std::to_string(r.actions) + "," + std::to_string(r.physics_steps) +
-           (stable ? "," + (r.stable_learned > 0 ? std::to_string(r.stable_learned) : std::string()) : std::string()) +
-           "\n";
-  }
+  std::string csv = sweep_runs_columns(stable) + "\n";
+  for (const SweepCell& c : cells) csv += sweep_run_row(param, c, stable) + "\n";
   return csv;
 }
 

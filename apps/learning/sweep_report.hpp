@@ -8,6 +8,10 @@
 
 namespace brio::learning {
 
+// the runs CSV's column line (no newline)
+std::string sweep_runs_columns(bool stable);
+// one run's row of the runs CSV (no newline)
+std::string sweep_run_row(const std::string& param, const SweepCell& cell, bool stable);
 // one row per run: param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps, and
 // stable_learned_trial when the runs used the stable measure
 std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable);

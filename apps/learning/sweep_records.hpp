@@ -1,0 +1,91 @@
+#pragma once
+// a sweep's records file: what a shard writes for `brio sweep merge` and what a journal keeps for resuming: a
+// header naming the sweep's plan, then the runs CSV's rows (docs/cluster.md)
+
+#include "sweep.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace brio::learning {
+
+// which runs a records file may hold: cell k belongs to shard K of N when k % N == K - 1
+struct Shard {
+  int index = 1;  // K, 1-based
+  int count = 1;  // N
+  bool holds(std::size_t cell) const { return static_cast<int>(cell % static_cast<std::size_t>(count)) == index - 1; }
+};
+
+// parses "K/N" (1 <= K <= N <= 100000); throws UsageError naming --shard
+Shard parse_shard(const std::string& text);
+
+// what a sweep's results depend on: param, values, runs, seed, trials, steps, area, settings, measure, learner,
+// curves, the mazes' and the URDF's hashes and brio's version
+struct SweepIdentity {
+  nlohmann::json plan;
+  std::string param() const { return plan.at("param").get<std::string>(); }
+  std::vector<std::string> values() const { return plan.at("values").get<std::vector<std::string>>(); }
+  int runs() const { return plan.at("runs").get<int>(); }
+  std::uint64_t seed() const { return plan.at("seed").get<std::uint64_t>(); }
+  long long trials() const { return plan.at("trials").get<long long>(); }
+  bool stable() const { return plan.at("measure").get<std::string>() == "stable"; }
+  bool curves() const { return plan.at("curves").get<bool>(); }
+};
+
+// FNV-1a 64 of a file's bytes as 16 hex digits; throws UsageError naming the path when it cannot be read
+std::string file_hash(const std::filesystem::path& path);
+
+// the first field in which two plans differ, described for a message ("values: [..] against [..]"); empty if equal
+std::string plan_difference(const nlohmann::json& a, const nlohmann::json& b);
+
+// the records header: three comment lines (format, plan, shard) and the CSV column line
+std::string records_header(const SweepIdentity& id, const Shard& shard);
+// one run as a records row: the runs CSV's row, then its learning curve when the plan has curves
+std::string record_row(const SweepIdentity& id, const SweepCell& cell);
+
+// one run read back from a records file
+struct RecordedRun {
+  std::size_t cell = 0;  // its index in the plan (value-major)
+  int line = 0;          // 1-based line in its file
+  SweepCell result;
+};
+
+// one records row (no newline) checked against the plan; throws UsageError naming path, line and field
+RecordedRun parse_record_row(const SweepIdentity& id, const std::string& row, const std::filesystem::path& path,
+                             int line);
+
+struct RecordsFile {
+  SweepIdentity id;
+  Shard shard;
+  std::vector<RecordedRun> runs;   // in file order
+  std::size_t complete_bytes = 0;  // bytes up to the last complete line (a killed writer may leave a torn one)
+};
+
+// reads a records file, checking every row against the plan it names; a last line without its newline is dropped
+// when torn_tail_allowed (a journal whose writer was killed) and refused otherwise; throws UsageError naming the
+// file, line and field
+RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allowed);
+
+// an append-only journal of finished runs: every row reaches the disk (fsync) before append returns
+class RecordsJournal {
+public:
+  RecordsJournal() = default;
+  // creates path with the header (atomically), or reopens it to append after its complete_bytes
+  RecordsJournal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard,
+                 std::size_t resume_at_bytes, bool exists);
+  RecordsJournal(const RecordsJournal&) = delete;
+  RecordsJournal& operator=(const RecordsJournal&) = delete;
+  ~RecordsJournal();
+  bool open() const { return fd_ >= 0; }
+  // appends one row and flushes it to the disk; throws brio::Error naming the file
+  void append(const std::string& row);
+
+private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
+}  // namespace brio::learning
