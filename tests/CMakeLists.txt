@@ -18,6 +18,24 @@ target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAK
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
+  # sweeps past one process: shards and journals always, MPI ranks where mpirun and an MPI build are present
+  # every reader of user files under seeded mutations: only the project's own errors, never a crash
+  add_executable(test_fuzz_parsers test_fuzz_parsers.cpp)
+  target_link_libraries(test_fuzz_parsers PRIVATE brio_learning)
+  target_compile_definitions(test_fuzz_parsers PRIVATE BRIO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(TARGET brio_view_core)
+    target_link_libraries(test_fuzz_parsers PRIVATE brio_view_core)
+    target_compile_definitions(test_fuzz_parsers PRIVATE BRIO_FUZZ_TRACES)
+  endif()
+  brio_enable_warnings(test_fuzz_parsers)
+  add_test(NAME test_fuzz_parsers COMMAND test_fuzz_parsers)
+  set_tests_properties(test_fuzz_parsers PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  foreach(mode shards mpi)
+    add_test(NAME test_sweep_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cluster.sh $<TARGET_FILE:brio_cli> ${mode}
+                     ${BRIO_MPI_BUILT})
+    set_tests_properties(test_sweep_${mode} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
 
 # each library, built alone and installed, serves a project that only calls find_package

@@ -2,22 +2,9 @@
 # the brio command line: help everywhere, exit 2 with a located message on bad input, deterministic traces.
 set -uo pipefail
 brio="$1"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "test_cli: FAIL: $*" >&2; failures=$((failures + 1)); }
-
-# expect CODE PHRASE -- command...: exit status CODE and PHRASE on stderr (PHRASE may be empty)
-expect() {
-  local code="$1" phrase="$2"
-  shift 3
-  "$@" >"$work/out" 2>"$work/err"
-  local rc=$?
-  [ "$rc" -eq "$code" ] || fail "'$*' exited $rc, expected $code; stderr: $(head -c 300 "$work/err")"
-  if [ -n "$phrase" ] && ! grep -qF -- "$phrase" "$work/err"; then
-    fail "'$*': stderr lacks '$phrase': $(head -c 300 "$work/err")"
-  fi
-}
+test_name=test_cli
+# shellcheck source=cli_expect.sh
+source "$(dirname "$0")/cli_expect.sh"
 
 for sub in "" "maze" "maze check" "maze info" "sim" "train" "sweep"; do
   # shellcheck disable=SC2086
@@ -106,7 +93,7 @@ done
 [ "$learnt" -ge 2 ] || fail "only $learnt of seeds 1 to 3 met the strict measure within 250 trials"
 head -1 "$work/log1.csv" | grep -qx "trial,steps,end,total_reward,temperature,greedy_full_of_starts" ||
   fail "trial log header: $(head -1 "$work/log1.csv")"
-head -2 "$work/agent1.qcon" | grep -q "qcon-agent 2" || fail "train --out did not write an agent file"
+head -2 "$work/agent1.qcon" | grep -q "qcon-agent 3" || fail "train --out did not write an agent file"
 expect 0 "" -- "$brio" train "${thesis[@]}" --seed 2 --trials 250 --log "$work/again2.csv"
 cmp -s "$work/log2.csv" "$work/again2.csv" || fail "the same seed gave a different trial log"
 expect 0 "" -- "$brio" train --random-policy 20
@@ -269,8 +256,14 @@ sed -i 's/^name .*/name changed/' "$work/mine.maze"
 expect 2 "is not the one the agent was trained on" -- "$brio" eval --agent "$work/mine.qcon" --starts 1
 expect 0 "playing on it as asked" -- "$brio" eval --agent "$work/mine.qcon" --maze "$work/mine.maze" --starts 1
 # an agent file of format 1 has no task record: it still plays, with a warning
-sed -e 's/^qcon-agent 2$/qcon-agent 1/' -e '/^metadata /d' -e '/^meta /d' "$work/agent1.qcon" >"$work/old.qcon"
+sed -e 's/^qcon-agent 3$/qcon-agent 1/' -e '/^metadata /d' -e '/^meta /d' -e '/^checksum /d' "$work/agent1.qcon" >"$work/old.qcon"
 expect 0 "its task is unknown" -- "$brio" eval --agent "$work/old.qcon" --starts 1
+# a digit changed in a saved agent: refused by its checksum, with file and line
+awk '/^net 0 layer 0 weights/ && !done {
+  c = substr($0, length($0), 1); $0 = substr($0, 1, length($0) - 1) (c == "9" ? "8" : c + 1); done = 1 } { print }' \
+  "$work/agent1.qcon" >"$work/flipped.qcon"
+cmp -s "$work/agent1.qcon" "$work/flipped.qcon" && fail "the flipped agent is the same as the saved one"
+expect 2 "flipped.qcon:$(wc -l <"$work/agent1.qcon"): error: checksum" -- "$brio" eval --agent "$work/flipped.qcon" --starts 1
 expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
 expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 # a value that clashes with the rest of the task is refused before any run, and nothing is written

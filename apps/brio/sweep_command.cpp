@@ -229,8 +229,10 @@ int run(const SweepOptions& o) {
   }
   const bool root_ok = ranks.broadcast(failure ? 0 : 1) != 0;
   if (!ranks.all(!failure)) {
-    if (failure && (ranks.root() || root_ok)) std::rethrow_exception(failure);
-    return exit_bad_input;
+    // mpirun ends the job when a rank exits with an error: every rank waits until the message is out
+    const int code = failure && (ranks.root() || root_ok) ? app::report_error("brio", failure) : exit_bad_input;
+    ranks.barrier();
+    return code;
   }
   PreparedSweep& p = *prepared;
   if (ranks.broadcast(p.id.plan.dump()) != p.id.plan.dump()) {
@@ -268,8 +270,22 @@ int run(const SweepOptions& o) {
   progress.finish();
   // every rank ends with rank 0's verdict on the runs
   const int verdict = ranks.broadcast(run_failure ? (run_failure->unstable ? exit_failure : exit_bad_input) : 0);
-  if (!ranks.root()) return verdict;
-  if (run_failure) learning::throw_run_failure(*run_failure);
+  if (!ranks.root()) {
+    ranks.barrier();
+    return verdict;
+  }
+  if (run_failure && ranks.size() == 1) learning::throw_run_failure(*run_failure);
+  if (run_failure) {
+    int code = exit_failure;
+    try {
+      learning::throw_run_failure(*run_failure);
+    } catch (...) {
+      code = app::report_error("brio", std::current_exception());
+    }
+    ranks.barrier();
+    return code;
+  }
+  ranks.barrier();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // the rate counts the runs this command ran, not those read back from the journal

@@ -53,6 +53,8 @@ public:
                                       const std::vector<std::size_t>& todo, unsigned jobs, const CellDone& done,
                                       const SweepProgress& progress) const;
 
+  // waits until every rank has come here (a collective)
+  void barrier() const;
   // ends every rank of the job with code (after a failure that leaves others waiting)
   [[noreturn]] void abort(int code) const;
 

@@ -84,6 +84,14 @@ public:
     out.swap(outbox_);
     return out;
   }
+  // blocks until at least one run has finished, then takes them all
+  std::vector<Finished> wait_and_take() {
+    std::unique_lock lock(mutex_);
+    finished_.wait(lock, [this] { return !outbox_.empty(); });
+    std::vector<Finished> out;
+    out.swap(outbox_);
+    return out;
+  }
 
 private:
   void work() {
@@ -106,35 +114,48 @@ private:
                          ": " + e.what(),
                      dynamic_cast<const app::InstabilityError*>(&e) != nullptr};
       }
-      std::lock_guard lock(mutex_);
-      outbox_.push_back(std::move(f));
+      {
+        std::lock_guard lock(mutex_);
+        outbox_.push_back(std::move(f));
+      }
+      finished_.notify_one();
     }
   }
 
   const SweepPlan& plan_;
   std::mutex mutex_;
-  std::condition_variable wake_;
+  std::condition_variable wake_, finished_;
   std::deque<std::size_t> inbox_;
   std::vector<Finished> outbox_;
   bool closed_ = false;
   std::vector<std::thread> threads_;
 };
 
-void pause_briefly() { std::this_thread::sleep_for(std::chrono::milliseconds(1)); }
+// rank 0's wait between looks at its threads and its messages: short against any run (seconds)
+void pause_briefly() { std::this_thread::sleep_for(std::chrono::milliseconds(2)); }
 
-// a rank other than 0: asks for runs for its threads, runs them, sends each result back, until told "no more"
+// a rank other than 0: asks for runs for its threads, runs them, sends each result back, until told "no more"; it
+// sleeps while its threads run (no polling), and rank 0 answers each request at once
 void serve_as_worker(const SweepPlan& plan, unsigned jobs) {
   const SweepIdentity id = transfer_identity(plan);
   const unsigned threads = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
   LocalPool pool(plan, threads);
   const int hello = static_cast<int>(threads);
   MPI_Send(&hello, 1, MPI_INT, 0, tag_hello, MPI_COMM_WORLD);
-  unsigned stops = 0;
+  unsigned running = 0;  // each thread's request is answered by a run or "no more": running ends at 0
+  const auto receive_assignment = [&] {
+    long long k = -1;
+    MPI_Recv(&k, 1, MPI_LONG_LONG, 0, tag_assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (k >= 0) {
+      ++running;
+      pool.give(static_cast<std::size_t>(k));
+    }
+  };
+  for (unsigned t = 0; t < threads; ++t) receive_assignment();
   std::vector<SweepCell> scratch = plan_cells(plan);
-  while (stops < threads) {
-    bool idle = true;
-    for (LocalPool::Finished& f : pool.take()) {
-      idle = false;
+  while (running > 0) {
+    for (LocalPool::Finished& f : pool.wait_and_take()) {
+      --running;
       std::string message;
       if (f.result) {
         scratch[f.cell].result = std::move(*f.result);
@@ -144,21 +165,8 @@ void serve_as_worker(const SweepPlan& plan, unsigned jobs) {
         message = "fail " + std::to_string(f.cell) + " " + (f.failure.unstable ? "1" : "0") + "\n" + f.failure.message;
       }
       send_text(message, 0, tag_result);
+      receive_assignment();
     }
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(0, tag_assign, MPI_COMM_WORLD, &flag, &status);
-    if (flag) {
-      idle = false;
-      long long k = -1;
-      MPI_Recv(&k, 1, MPI_LONG_LONG, 0, tag_assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (k < 0) {
-        ++stops;
-      } else {
-        pool.give(static_cast<std::size_t>(k));
-      }
-    }
-    if (idle) pause_briefly();
   }
 }
 
@@ -290,6 +298,10 @@ std::optional<RunFailure> SweepRanks::run_cells(const SweepPlan& plan, std::vect
     return std::nullopt;
   }
   return serve_as_root(plan, cells, todo, jobs, size_, done, progress);
+}
+
+void SweepRanks::barrier() const {
+  if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
 }
 
 void SweepRanks::abort(int code) const {

@@ -31,6 +31,8 @@ std::optional<RunFailure> SweepRanks::run_cells(const SweepPlan& plan, std::vect
   return learning::run_cells(plan, cells, todo, jobs, done, progress);
 }
 
+void SweepRanks::barrier() const {}
+
 void SweepRanks::abort(int code) const { std::exit(code); }
 
 }  // namespace brio::learning

@@ -8,19 +8,9 @@
 
 namespace brio::app {
 
-int run_main(const std::string& program, CLI::App& app, const std::function<int()>& body,
-             const std::string& usage_hint) {
+int report_error(const std::string& program, std::exception_ptr error) {
   try {
-    return body();
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n" << usage_hint << "\n";
-    return exit_bad_input;
+    std::rethrow_exception(error);
   } catch (const UsageError& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return exit_bad_input;
@@ -35,6 +25,24 @@ int run_main(const std::string& program, CLI::App& app, const std::function<int(
   } catch (const std::exception& e) {
     std::cerr << program << ": internal error: " << e.what() << "\n";
     return exit_failure;
+  }
+}
+
+int run_main(const std::string& program, CLI::App& app, const std::function<int()>& body,
+             const std::string& usage_hint) {
+  try {
+    return body();
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << program << ": error: " << e.what() << "\n" << usage_hint << "\n";
+    return exit_bad_input;
+  } catch (...) {
+    return report_error(program, std::current_exception());
   }
 }
 

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# sweeps past one process: shards merged, a killed sweep resumed from its journal, and (mode mpi) mpirun ranks give
+# the same outputs as one threaded sweep; usage: test_sweep_cluster.sh BRIO shards|mpi MPI_BUILT(ON|OFF)
+set -uo pipefail
+brio="$1"
+mode="$2"
+mpi_built="$3"
+test_name=test_sweep_cluster
+# shellcheck source=cli_expect.sh
+source "$(dirname "$0")/cli_expect.sh"
+same() { cmp -s "$1" "$2" || fail "$3: $(diff "$1" "$2" | head -5)"; }
+
+# a 2 x 2 sweep, short trials: the reference every other way of running it must reproduce
+sweep=(sweep --param alpha --values 0.01,0.02 --runs 2 --trials 20 --steps 100)
+expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --csv "$work/ref.csv" --summary "$work/ref-summary.csv"
+[ "$(wc -l <"$work/ref.csv")" -eq 5 ] || fail "the reference sweep CSV should hold a header and 4 runs"
+
+if [ "$mode" = shards ]; then
+  for k in 1 2 3; do
+    expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --shard "$k/3" --csv "$work/part-$k.csv"
+  done
+  expect 0 "" -- "$brio" sweep merge "$work/part-3.csv" "$work/part-1.csv" "$work/part-2.csv" --csv "$work/merged.csv" \
+    --summary "$work/merged-summary.csv"
+  same "$work/ref.csv" "$work/merged.csv" "three shards merged differ from one sweep's CSV"
+  same "$work/ref-summary.csv" "$work/merged-summary.csv" "three shards merged differ from one sweep's summary"
+  # each part holds every third run, in order: cells 0 and 3 in part 1
+  [ "$(grep -c '^alpha,' "$work/part-1.csv")" -eq 2 ] || fail "shard 1/3 of 4 runs should hold runs 0 and 3"
+
+  # a missing shard is named, and nothing is written
+  expect 2 "1 of 4 runs are missing: alpha=0.01 run 1 (seed 2) (no part of shard 2/3 was given)" -- \
+    "$brio" sweep merge "$work/part-1.csv" "$work/part-3.csv" --csv "$work/never.csv"
+  [ ! -e "$work/never.csv" ] || fail "a refused merge wrote its CSV"
+  # overlapping parts, a part of another sweep, a part cut short, a tampered row
+  expect 2 "(overlapping shards)" -- "$brio" sweep merge "$work/part-1.csv" "$work/part-2.csv" "$work/part-3.csv" \
+    "$work/part-1.csv" --csv "$work/never.csv"
+  expect 0 "" -- "$brio" sweep --param alpha --values 0.01,0.03 --runs 2 --trials 20 --steps 100 --jobs 1 \
+    --shard 2/3 --csv "$work/other-2.csv"
+  expect 2 "a shard of another sweep than" -- "$brio" sweep merge "$work/part-1.csv" "$work/other-2.csv" \
+    "$work/part-3.csv" --csv "$work/never.csv"
+  grep -q 'values: \["0.01","0.02"\] against \["0.01","0.03"\]' "$work/err" || fail "the plan difference is not named"
+  head -c -1 "$work/part-2.csv" >"$work/cut-2.csv"
+  expect 2 "cut-2.csv:5: the last line has no newline" -- "$brio" sweep merge "$work/part-1.csv" "$work/cut-2.csv" \
+    "$work/part-3.csv" --csv "$work/never.csv"
+  sed 's/^alpha,0.01,1,2,/alpha,0.01,1,7,/' "$work/part-2.csv" >"$work/bad-seed-2.csv"
+  expect 2 "bad-seed-2.csv:5: field 'seed': run 1 has seed 2" -- "$brio" sweep merge "$work/part-1.csv" \
+    "$work/bad-seed-2.csv" "$work/part-3.csv" --csv "$work/never.csv"
+  expect 2 "not a brio sweep records file" -- "$brio" sweep merge "$work/ref.csv" --csv "$work/never.csv"
+  expect 2 "merge: nothing to write" -- "$brio" sweep merge "$work/part-1.csv"
+  # a shard refuses what would describe only itself, and bad shard texts
+  expect 2 "--shard: --summary would cover one shard only" -- "$brio" "${sweep[@]}" --shard 1/2 --csv "$work/x.csv" \
+    --summary "$work/y.csv"
+  expect 2 "--shard: give --csv PART" -- "$brio" "${sweep[@]}" --shard 1/2
+  for bad in 0/2 3/2 1/0 a/2 1/2/3 -1/2; do
+    expect 2 "--shard: expected K/N" -- "$brio" "${sweep[@]}" --shard "$bad" --csv "$work/x.csv"
+  done
+  expect 2 "--values: '0.01' is given twice" -- "$brio" sweep --param alpha --values 0.01,0.01 --runs 1 --trials 1
+
+  # curves kept in the parts merge into the curves of one sweep
+  expect 0 "" -- "$brio" "${sweep[@]}" --jobs 2 --curves "$work/ref-curves.csv"
+  for k in 1 2; do
+    expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --shard "$k/2" --record-curves --csv "$work/cpart-$k.csv"
+  done
+  expect 0 "" -- "$brio" sweep merge "$work/cpart-1.csv" "$work/cpart-2.csv" --curves "$work/merged-curves.csv"
+  same "$work/ref-curves.csv" "$work/merged-curves.csv" "curves merged from shards differ from one sweep's"
+  expect 2 "the shards kept no curves" -- "$brio" sweep merge "$work/part-1.csv" "$work/part-2.csv" \
+    "$work/part-3.csv" --curves "$work/never.csv"
+
+  # a sweep killed with SIGKILL resumes from its journal and ends with the outputs of an uninterrupted one
+  long=(sweep --param alpha --values 0.01,0.02 --runs 4 --trials 40 --steps 300 --jobs 1)
+  expect 0 "" -- "$brio" "${long[@]}" --csv "$work/long-ref.csv"
+  "$brio" "${long[@]}" --journal "$work/journal.csv" --csv "$work/long.csv" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 1 600); do
+    [ "$(grep -c '^alpha,' "$work/journal.csv" 2>/dev/null)" -ge 2 ] && break
+    sleep 0.05
+  done
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  done_before=$(grep -c '^alpha,' "$work/journal.csv")
+  { [ "$done_before" -ge 2 ] && [ "$done_before" -lt 8 ]; } || fail "the kill came at $done_before of 8 runs"
+  [ ! -e "$work/long.csv" ] || fail "a killed sweep left its CSV"
+  printf 'alpha,0.02,3,4,1' >>"$work/journal.csv"  # a row torn by the kill
+  expect 0 "resuming from" -- "$brio" "${long[@]}" --journal "$work/journal.csv" --csv "$work/long.csv"
+  same "$work/long-ref.csv" "$work/long.csv" "a resumed sweep's CSV differs from an uninterrupted one's"
+  [ "$(grep -c '^alpha,' "$work/journal.csv")" -eq 8 ] || fail "the journal should end with all 8 runs"
+  expect 2 "it records another sweep (runs: 4 against 3)" -- "$brio" sweep --param alpha --values 0.01,0.02 --runs 3 \
+    --trials 40 --steps 300 --journal "$work/journal.csv"
+  expect 2 "name the same file" -- "$brio" "${long[@]}" --journal "$work/j2.csv" --csv "$work/j2.csv"
+  # a journal is a records file: merging it alone gives the sweep
+  expect 0 "" -- "$brio" sweep merge "$work/journal.csv" --csv "$work/from-journal.csv"
+  same "$work/long-ref.csv" "$work/from-journal.csv" "a finished journal merged differs from the sweep's CSV"
+fi
+
+if [ "$mode" = mpi ]; then
+  if ! command -v mpirun >/dev/null; then
+    echo "test_sweep_cluster: SKIPPED: mpirun is not installed (scripts/setup-debian.sh installs openmpi-bin)"
+    exit 77
+  fi
+  mpirun=(mpirun --oversubscribe)
+  [ "$(id -u)" -ne 0 ] || mpirun+=(--allow-run-as-root)
+  # Open MPI in a container: shared memory and loopback only
+  export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_plm_rsh_agent=false
+  if [ "$mpi_built" != ON ]; then
+    expect 2 "this brio was built without MPI" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --csv "$work/x.csv"
+    echo "test_sweep_cluster: SKIPPED: brio was built without MPI (install libopenmpi-dev and reconfigure)"
+    [ "$failures" -eq 0 ] || exit 1
+    exit 77
+  fi
+  expect 0 "" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --jobs 1 --csv "$work/mpi.csv" \
+    --summary "$work/mpi-summary.csv" --curves "$work/mpi-curves.csv" --json
+  same "$work/ref.csv" "$work/mpi.csv" "2 ranks x 1 thread differ from --jobs 1"
+  same "$work/ref-summary.csv" "$work/mpi-summary.csv" "2 ranks' summary differs from --jobs 1's"
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["ranks"] == 2' "$work/out" ||
+    fail "the JSON of a 2-rank sweep does not say ranks 2"
+  expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --curves "$work/ref-curves.csv"
+  same "$work/ref-curves.csv" "$work/mpi-curves.csv" "2 ranks' curves differ from --jobs 1's"
+  expect 0 "" -- "${mpirun[@]}" -np 3 "$brio" "${sweep[@]}" --jobs 2 --csv "$work/mpi3.csv"
+  same "$work/ref.csv" "$work/mpi3.csv" "3 ranks x 2 threads differ from --jobs 1"
+  # ranks and shards together, then merged
+  for k in 1 2; do
+    expect 0 "" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --jobs 1 --shard "$k/2" --csv "$work/mpart-$k.csv"
+  done
+  expect 0 "" -- "$brio" sweep merge "$work/mpart-1.csv" "$work/mpart-2.csv" --csv "$work/mpi-merged.csv"
+  same "$work/ref.csv" "$work/mpi-merged.csv" "shards run on 2 ranks, merged, differ from --jobs 1"
+  # bad input is said once (by rank 0) and every rank exits 2; a divergent run ends every rank with exit 1
+  expect 2 "alpha=-1" -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 0.2,-1 --runs 1
+  [ "$(grep -c 'alpha=-1' "$work/err")" -eq 1 ] || fail "a usage error under mpirun should be printed once"
+  expect 1 "alpha=100, seed " -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 100 --runs 2 --trials 50
+  # a resumed sweep on ranks: the journal is rank 0's
+  "$brio" "${sweep[@]}" --jobs 1 --shard 1/2 --csv "$work/half.csv" >/dev/null 2>&1
+  { head -4 "$work/half.csv" | sed 's/^# shard 1\/2$/# shard 1\/1/'; grep '^alpha,' "$work/half.csv"; } >"$work/mjournal.csv"
+  expect 0 "resuming from" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --jobs 1 --journal "$work/mjournal.csv" \
+    --csv "$work/mpi-resumed.csv"
+  same "$work/ref.csv" "$work/mpi-resumed.csv" "a sweep resumed on 2 ranks differs from --jobs 1"
+fi
+
+if [ "$failures" -gt 0 ]; then
+  echo "test_sweep_cluster ($mode): $failures failures" >&2
+  exit 1
+fi
+echo "test_sweep_cluster ($mode): all passed"
