@@ -4,8 +4,10 @@
 
 #include <qcon/qcon.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 namespace {
@@ -204,7 +206,7 @@ void bad_files_are_refused() {
   const std::string persistent = qcon::format_agent(trained_agent(configs()[1], 2));
   expect_error(replace_line("\n" + persistent, "persistence", "").substr(1), "persistence");
   expect_error("hello\n", "expected a 'qcon-agent' line");
-  expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 3").substr(1), "unsupported agent format version");
+  expect_error(replace_line("\n" + good, "qcon-agent", "qcon-agent 4").substr(1), "unsupported agent format version");
   // truncated anywhere: never accepted, never a crash
   int refused = 0, cuts = 0;
   for (std::size_t cut = 0; cut + 1 < good.size(); cut += 97) {
@@ -216,7 +218,8 @@ void bad_files_are_refused() {
     }
   }
   CHECK(refused == cuts);
-  expect_error(good.substr(0, good.size() - 4), "ends early");
+  expect_error(good.substr(0, good.size() - 4), "checksum: expected 16 hex digits, got '");
+  expect_error(good.substr(0, good.find("checksum ")), "ends early");
   // a weight line cut short inside the file
   const auto weights = good.find("net 1 layer 0 weights");
   const auto weights_end = good.find('\n', weights);
@@ -253,11 +256,12 @@ void metadata_round_trips_and_old_files_load() {
   const std::string text = qcon::format_agent(agent, meta);
   const qcon::AgentFile back = qcon::parse_agent_file(text, "memory");
   CHECK(back.metadata == meta);
-  CHECK(back.version == 2);
+  CHECK(back.version == 3);
   CHECK(qcon::format_agent(back.agent, back.metadata) == text);
   // the same agent written by version 1: no metadata block
   std::string old = text;
-  old.replace(old.find("qcon-agent 2"), 12, "qcon-agent 1");
+  old.replace(old.find("qcon-agent 3"), 12, "qcon-agent 1");
+  old.erase(old.find("checksum "));
   const auto from = old.find("metadata ");
   old.erase(from, old.find("agent\n", from) - from);
   const qcon::AgentFile v1 = qcon::parse_agent_file(old, "old.qcon");
@@ -279,10 +283,61 @@ void metadata_round_trips_and_old_files_load() {
   CHECK(c.metadata == meta);
 }
 
+// a changed byte anywhere is caught by the checksum, weights beyond the bound are refused on reading and writing,
+// and version 2 files (no checksum) still load
+void checksums_and_weight_bounds() {
+  const qcon::QconAgent agent = trained_agent(configs()[0], 4);
+  const std::string good = qcon::format_agent(agent, {{"k", "v"}});
+  const std::size_t checksum_line = static_cast<std::size_t>(std::count(good.begin(), good.end(), '\n'));
+  // flip one digit of a weight: still a valid number, so only the checksum can tell
+  std::string flipped = good;
+  const auto at = flipped.find_first_of("123456789", flipped.find("net 1 layer 0 weights") + 30);
+  flipped[at] = flipped[at] == '9' ? '8' : static_cast<char>(flipped[at] + 1);
+  expect_error(flipped, ":" + std::to_string(checksum_line) + ": error: checksum: the content hashes to");
+  std::string meta_changed = good;
+  meta_changed.replace(meta_changed.find("meta k v"), 8, "meta k w");
+  expect_error(meta_changed, "the file was changed or damaged");
+  expect_error(good.substr(0, good.find("checksum ")), "expected a 'checksum' line");
+  expect_error(replace_line("\n" + good, "checksum", "checksum md5 0123456789abcdef").substr(1), "expected 'fnv1a-64'");
+  expect_error(good + "extra\n", "unexpected text after 'end' and its checksum");
+  // version 2: no checksum line; loads as it did
+  std::string v2 = good.substr(0, good.find("checksum "));
+  v2.replace(v2.find("qcon-agent 3"), 12, "qcon-agent 2");
+  const qcon::AgentFile old = qcon::parse_agent_file(v2, "v2.qcon");
+  CHECK(old.version == 2);
+  CHECK(same_state(old.agent, agent));
+  // absurd weights and biases: refused with file and line, whatever the checksum says
+  std::string huge = good;
+  const auto w = huge.find("net 0 layer 0 weights");
+  const auto first = huge.find(' ', huge.find(' ', huge.find("weights", w) + 8) + 1) + 1;  // after ROWS COLS
+  huge.replace(first, huge.find(' ', first) - first, "1e300");
+  expect_error(huge, "net 0 layer 0: weight 1e300 is beyond +-1000000");
+  std::string big_bias = good;
+  const auto b = big_bias.find(' ', big_bias.find(' ', big_bias.find("net 0 layer 0 biases") + 21) + 1) + 1;
+  big_bias.replace(b, big_bias.find_first_of(" \n", b) - b, "-2e6");
+  expect_error(big_bias, "net 0 layer 0: bias -2e6 is beyond +-1000000");
+  // an agent with such a weight cannot be written, so no file is left that cannot be read back
+  qcon::QconState state = agent.state();
+  state.nets[0].weights[0](0, 0) = 1e7;
+  CHECK_THROWS(qcon::Error, qcon::format_agent(qcon::QconAgent(agent.config(), state)));
+  state.nets[0].weights[0](0, 0) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS(qcon::Error, qcon::format_agent(qcon::QconAgent(agent.config(), state)));
+  // committees carry the checksum too
+  qcon::Region all;
+  all.name = "all";
+  all.dims = {0};
+  all.lo = Eigen::VectorXd::Constant(1, -10.0);
+  all.hi = Eigen::VectorXd::Constant(1, 10.0);
+  std::string committee = qcon::format_committee(qcon::Committee({agent}, {all}, -1));
+  committee.replace(committee.find("lo -10"), 6, "lo -11");
+  CHECK_THROWS(qcon::Error, qcon::parse_committee(committee, "memory"));
+}
+
 int main() {
   agents_round_trip();
   committees_round_trip();
   bad_files_are_refused();
   metadata_round_trips_and_old_files_load();
+  checksums_and_weight_bounds();
   return test::finish("test_agent_file");
 }

@@ -30,7 +30,11 @@ expect_error "--frames and --video need an --agent or a --trace" --offscreen --f
 touch "$work/a-file"
 expect_error "exists and is not a folder" --offscreen --frames "$work/a-file" --trace "$work/none.csv"
 printf 'time_s,x_m,y_m\n0,0.1,0.1\n' >"$work/short.csv"
-expect_error "lacks one of time_s" --offscreen --png "$work/x.png" --trace "$work/short.csv"
+expect_error "the header must be" --offscreen --png "$work/x.png" --trace "$work/short.csv"
+# a trace no simulation of this board could write: a 90 degree roll
+printf 'time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event\n0,0.1,0.1,0.00635,0,0,0,90,0,none\n' >"$work/roll90.csv"
+expect_error "roll90.csv:2:8: error: column 'roll_deg': 90 is outside the roll joint's limits" --offscreen \
+  --png "$work/x.png" --trace "$work/roll90.csv"
 printf 'qcon-agent 1\nkind qcon\nagent\nstate-size 6\n' >"$work/broken.qcon"
 expect_error "broken.qcon" --offscreen --png "$work/x.png" --agent "$work/broken.qcon"
 [ ! -e "$work/x.png" ] || fail "a failed run left x.png behind"

@@ -128,12 +128,43 @@ void camera() {
   CHECK(up.y() < 300.0 - 1.0 && std::abs(up.x() - 400.0) < 1e-6);
 }
 
+// a trace is read against the limits of the simulation that wrote it: field 0.3 x 0.2 m, frame 0.01 m, speed limit
+// 5 m/s, joints of +-3 deg
+brio::view::TraceBounds test_bounds() {
+  brio::view::TraceBounds b;
+  b.field_x = 0.3;
+  b.field_y = 0.2;
+  b.frame = 0.01;
+  b.max_speed = 5.0;
+  return b;
+}
+
+const char* trace_header = "time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event\n";
+
+// the trace of header and rows is refused at line:column with the phrase in its message
+void expect_bad_trace(const std::filesystem::path& dir, const std::string& rows, int line, int column,
+                      const std::string& phrase) {
+  const auto file = dir / "bad-trace.csv";
+  std::ofstream(file) << trace_header << rows;
+  try {
+    const brio::view::TraceReplay r(file, test_bounds());
+    test::fail(__FILE__, __LINE__, "accepted a bad trace, expected '" + phrase + "'");
+  } catch (const brio::ParseError& e) {
+    const std::string what = e.what();
+    if (e.line() != line || e.column() != column || what.find(phrase) == std::string::npos) {
+      test::fail(__FILE__, __LINE__,
+                 "expected line " + std::to_string(line) + " column " + std::to_string(column) + " and '" + phrase +
+                     "', got: " + what);
+    }
+  }
+}
+
 void traces(const std::filesystem::path& dir) {
   const auto good = dir / "good.csv";
-  std::ofstream(good) << "time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event\n"
-                         "0,0.1,0.05,0.00635,0,0,0,0,0,none\n"
+  std::ofstream(good) << trace_header
+                      << "0,0.1,0.05,0.00635,0,0,0,0,0,none\n"
                          "1,0.2,0.05,0.00635,0,0,0,0,2,hole\n";
-  const brio::view::TraceReplay t(good);
+  const brio::view::TraceReplay t(good, test_bounds());
   CHECK(t.rows() == 2);
   CHECK_NEAR(t.duration(), 1.0, 0.0);
   const auto v = t.view_at(0.25, 0.00635);
@@ -141,19 +172,26 @@ void traces(const std::filesystem::path& dir) {
   CHECK_NEAR(v.pitch, 0.5 * 3.141592653589793 / 180.0, 1e-12);
   CHECK(t.hud_at(1.0).banner == "hole");
 
-  const auto bad = dir / "bad.csv";
-  std::ofstream(bad) << "time_s,x_m,y_m,z_m,roll_deg,pitch_deg\n0,0.1,0.05,0.00635,0,0\n0.1,0.1,abc,0.00635,0,0\n";
-  try {
-    const brio::view::TraceReplay r(bad);
-    test::fail(__FILE__, __LINE__, "a trace with a bad number was accepted");
-  } catch (const brio::ParseError& e) {
-    const std::string what = e.what();
-    CHECK(e.line() == 3 && e.column() == 3);
-    CHECK(what.find("y_m") != std::string::npos && what.find("abc") != std::string::npos);
-  }
+  const std::string ok = "0,0.1,0.05,0.00635,0,0,0,0,0,none\n";
+  expect_bad_trace(dir, ok + "0.1,0.1,abc,0.00635,0,0,0,0,0,none\n", 3, 3, "'abc' is not a finite number");
+  expect_bad_trace(dir, "0,0.1,0.05,0.00635,0,0,0,90,0,none\n", 2, 8, "outside the roll joint's limits");
+  expect_bad_trace(dir, "0,0.1,0.05,0.00635,0,0,0,0,-3.5,none\n", 2, 9, "outside the pitch joint's limits");
+  expect_bad_trace(dir, "0,1e308,0.05,0.00635,0,0,0,0,0,none\n", 2, 2, "outside the field and its frame");
+  expect_bad_trace(dir, "0,0.1,0.05,-0.002,0,0,0,0,0,none\n", 2, 4, "the running ball's height");
+  expect_bad_trace(dir, "0,0.1,0.05,0.00635,6,0,0,0,0,none\n", 2, 5, "above the simulation's limit");
+  expect_bad_trace(dir, "-1,0.1,0.05,0.00635,0,0,0,0,0,none\n", 2, 1, "is negative");
+  expect_bad_trace(dir, ok + ok, 3, 1, "does not come after the previous row's time");
+  expect_bad_trace(dir, "0,0.1,0.05,0.00635,0,0,0,0,0,exploded\n", 2, 10, "'exploded' is not one of");
+  expect_bad_trace(dir, "0,0.1,0.05,0.00635,0,0,0,0,0,none,7\n", 2, 1, "expected 10 columns, got 11");
+  expect_bad_trace(dir, "0,0.1,0.05,0.00635,0,0,0,0,0,hole\n0.1,0.1,0.05,0.00635,0,0,0,0,0,none\n", 3, 1,
+                   "after the row of the event");
+  expect_bad_trace(dir, "0,0.1,0.05,-1,0,0,0,0,0,hole\n", 2, 4, "the heights a run can end at");
+  const auto extra = dir / "extra-column.csv";
+  std::ofstream(extra) << "time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event,mine\n" << ok;
+  CHECK_THROWS(brio::ParseError, brio::view::TraceReplay(extra, test_bounds()));
   const auto headless = dir / "headless.csv";
   std::ofstream(headless) << "a,b\n1,2\n";
-  CHECK_THROWS(brio::ParseError, brio::view::TraceReplay{headless});
+  CHECK_THROWS(brio::ParseError, brio::view::TraceReplay(headless, test_bounds()));
 }
 
 }  // namespace

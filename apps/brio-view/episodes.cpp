@@ -94,60 +94,80 @@ HudInfo AgentEpisode::hud() const {
   return h;
 }
 
-TraceReplay::TraceReplay(const std::filesystem::path& file) : name_(file.filename().string()) {
+TraceReplay::TraceReplay(const std::filesystem::path& file, const TraceBounds& bounds)
+    : name_(file.filename().string()) {
   const std::string text = brio::app::read_text_file(file, 256u << 20);
   std::istringstream in(text);
   std::string line;
   int number = 0;
-  std::vector<std::string> header;
   auto fail = [&](int col, const std::string& what) {
     throw brio::ParseError(
         file.string() + ":" + std::to_string(number) + ":" + std::to_string(col) + ": error: " + what, file.string(),
         number, col);
   };
-  int c_time = -1, c_x = -1, c_y = -1, c_z = -1, c_roll = -1, c_pitch = -1, c_event = -1;
+  static const std::vector<std::string> columns{"time_s", "x_m",    "y_m",      "z_m",       "vx_m_s",
+                                                "vy_m_s", "vz_m_s", "roll_deg", "pitch_deg", "event"};
+  static const std::vector<std::string> events{"none", "hole", "goal", "left_board", "unstable"};
+  bool header = false;
+  bool ended = false;  // a row with an event was read: it must be the last
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::vector<std::string> cells = brio::app::split(line, ',');
-    if (header.empty()) {
-      header = cells;
-      for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
-        const std::string& n = cells[static_cast<std::size_t>(k)];
-        if (n == "time_s") c_time = k;
-        if (n == "x_m") c_x = k;
-        if (n == "y_m") c_y = k;
-        if (n == "z_m") c_z = k;
-        if (n == "roll_deg") c_roll = k;
-        if (n == "pitch_deg") c_pitch = k;
-        if (n == "event") c_event = k;
+    if (!header) {
+      if (cells != columns) {
+        std::string expected;
+        for (const auto& c : columns) expected += (expected.empty() ? "" : ",") + c;
+        fail(1, "the header must be '" + expected + "' (a brio sim --trace file, docs/cli.md)");
       }
-      if (c_time < 0 || c_x < 0 || c_y < 0 || c_z < 0 || c_roll < 0 || c_pitch < 0) {
-        fail(1, "the header lacks one of time_s, x_m, y_m, z_m, roll_deg, pitch_deg (a brio sim --trace file)");
-      }
+      header = true;
       continue;
     }
-    if (cells.size() < header.size())
-      fail(static_cast<int>(line.size()),
-           "expected " + std::to_string(header.size()) + " columns, got " + std::to_string(cells.size()));
-    auto number_at = [&](int col) {
-      const std::string& t = cells[static_cast<std::size_t>(col)];
-      const std::optional<double> v = brio::app::parse_finite(t);
-      if (!v)
-        fail(col + 1, "column '" + header[static_cast<std::size_t>(col)] + "': '" + t + "' is not a finite number");
-      return *v;
+    if (cells.size() != columns.size())
+      fail(1, "expected " + std::to_string(columns.size()) + " columns, got " + std::to_string(cells.size()));
+    if (ended) fail(1, "a row after the row of the event that ended the run");
+    std::vector<double> v(9);
+    for (std::size_t k = 0; k < 9; ++k) {
+      const std::optional<double> x = brio::app::parse_finite(cells[k]);
+      if (!x) fail(static_cast<int>(k) + 1, "column '" + columns[k] + "': '" + cells[k] + "' is not a finite number");
+      v[k] = *x;
+    }
+    const std::string& event = cells[9];
+    if (std::find(events.begin(), events.end(), event) == events.end())
+      fail(10, "column 'event': '" + event + "' is not one of none, hole, goal, left_board, unstable");
+    ended = event != "none";
+    const auto beyond = [&](std::size_t k, double lo, double hi, const std::string& what) {
+      constexpr double printed = 1e-6;  // the trace's 9 significant digits
+      if (v[k] < lo - printed * std::max(1.0, std::abs(lo)) || v[k] > hi + printed * std::max(1.0, std::abs(hi))) {
+        fail(static_cast<int>(k) + 1, "column '" + columns[k] + "': " + cells[k] + " is outside " + what);
+      }
     };
-    Row r{number_at(c_time),
-          number_at(c_x),
-          number_at(c_y),
-          number_at(c_z),
-          number_at(c_roll) / deg,
-          number_at(c_pitch) / deg,
-          c_event >= 0 ? cells[static_cast<std::size_t>(c_event)] : std::string()};
-    if (!rows_.empty() && r.time < rows_.back().time) fail(c_time + 1, "time goes backwards");
-    rows_.push_back(std::move(r));
+    if (v[0] < 0.0) fail(1, "column 'time_s': " + cells[0] + " is negative");
+    if (!rows_.empty() && v[0] <= rows_.back().time)
+      fail(1, "column 'time_s': " + cells[0] + " does not come after the previous row's time");
+    beyond(7, bounds.roll.lower * deg, bounds.roll.upper * deg, "the roll joint's limits");
+    beyond(8, bounds.pitch.lower * deg, bounds.pitch.upper * deg, "the pitch joint's limits");
+    if (event == "none" || event == "goal") {
+      // a running ball: on the board within its frame, above the floor, slower than the simulation's limit
+      beyond(1, -bounds.frame, bounds.field_x + bounds.frame, "the field and its frame");
+      beyond(2, -bounds.frame, bounds.field_y + bounds.frame, "the field and its frame");
+      beyond(3, 0.0, 0.1, "the running ball's height (0 to 0.1 m above the floor)");
+      const double speed = std::hypot(v[4], v[5], v[6]);
+      if (speed > bounds.max_speed * (1 + 1e-6)) {
+        fail(5, "the ball's speed " + std::to_string(speed) + " m/s is above the simulation's limit of " +
+                    std::to_string(bounds.max_speed) + " m/s");
+      }
+    } else {
+      // the row of the event: at most one step beyond the running region
+      const double margin = 0.01;
+      beyond(1, -bounds.frame - margin, bounds.field_x + bounds.frame + margin, "the field, frame and one step");
+      beyond(2, -bounds.frame - margin, bounds.field_y + bounds.frame + margin, "the field, frame and one step");
+      beyond(3, -0.05 - margin, 0.1 + margin, "the heights a run can end at");
+    }
+    rows_.push_back({v[0], v[1], v[2], v[3], v[7] / deg, v[8] / deg, event == "none" ? std::string() : event});
   }
+  if (!header) throw brio::ParseError(file.string() + ": error: the trace is empty", file.string(), 0, 0);
   if (rows_.empty()) throw brio::ParseError(file.string() + ": error: the trace has no rows", file.string(), 0, 0);
 }
 

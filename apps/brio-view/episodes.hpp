@@ -49,11 +49,21 @@ private:
   std::string* log_ = nullptr;
 };
 
-// a trace CSV of brio sim (or any file with its columns), replayed against time
+// what a trace of brio sim can hold on a board: the limits of the simulation that would have written it
+struct TraceBounds {
+  double field_x = 0, field_y = 0;  // the maze's field (m)
+  double frame = 0;                 // the frame's thickness (m): a running ball stays within the field plus it
+  double max_speed = 0;             // the simulation's speed limit (m/s)
+  TiltJoint roll, pitch;            // the joints' limits (rad)
+};
+
+// a trace CSV of brio sim (its columns exactly, docs/cli.md), replayed against time
 class TraceReplay {
 public:
-  // reads the file; throws brio::Error naming the file, line and column on a bad row
-  explicit TraceReplay(const std::filesystem::path& file);
+  // reads the file and checks every row against the bounds: the ball inside the running region (on the board,
+  // above the floor, below the speed limit) until the last row, which may hold the event that ended the run, joint
+  // angles within their limits, times from 0 and increasing; throws brio::ParseError naming file, line and column
+  TraceReplay(const std::filesystem::path& file, const TraceBounds& bounds);
   // the state at time t (s), between the recorded rows
   ViewState view_at(double t, double ball_radius) const;
   HudInfo hud_at(double t) const;

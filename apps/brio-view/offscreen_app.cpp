@@ -66,7 +66,7 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
   if (!o.agent.empty()) {
     source = agent_source();
   } else if (!o.trace.empty()) {
-    source = trace_frames(std::make_shared<TraceReplay>(o.trace), session.physics.ball_radius);
+    source = trace_frames(std::make_shared<TraceReplay>(o.trace, trace_bounds(session)), session.physics.ball_radius);
   }
 
   const FontAtlas font = load_font_atlas(default_font_path(), 18);
@@ -96,7 +96,8 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
     if (o.frames.empty() && o.video.empty()) return finish();
     // the episode starts again from its beginning for the frames or the video
     if (!o.agent.empty()) source = agent_source();
-    if (!o.trace.empty()) source = trace_frames(std::make_shared<TraceReplay>(o.trace), session.physics.ball_radius);
+    if (!o.trace.empty())
+      source = trace_frames(std::make_shared<TraceReplay>(o.trace, trace_bounds(session)), session.physics.ball_radius);
   }
   if (o.frames.empty() && o.video.empty()) return 0;
   if (!source) throw UsageError("--frames and --video need an --agent or a --trace to animate");

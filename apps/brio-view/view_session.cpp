@@ -79,4 +79,15 @@ ViewState still_view(const ViewSession& session, const ViewOptions& options) {
   return v;
 }
 
+TraceBounds trace_bounds(const ViewSession& session) {
+  TraceBounds b;
+  b.field_x = session.maze->field().x();
+  b.field_y = session.maze->field().y();
+  b.frame = session.maze->frame().thickness;
+  b.max_speed = session.physics.max_speed;
+  b.roll = session.mechanism.roll;
+  b.pitch = session.mechanism.pitch;
+  return b;
+}
+
 }  // namespace brio::view

@@ -36,6 +36,8 @@ ViewSession load_session(const ViewOptions& options);
 std::unique_ptr<AgentEpisode> make_agent_episode(const ViewSession& session);
 // the initial camera: --camera, --top, else one that frames the board
 OrbitCamera initial_camera(const ViewSession& session, const ViewOptions& options);
+// what a trace replayed on this session's board may hold (its field, frame, speed limit and joints)
+TraceBounds trace_bounds(const ViewSession& session);
 // a still frame from --tilt and --ball (the maze's start by default)
 ViewState still_view(const ViewSession& session, const ViewOptions& options);
 

@@ -340,7 +340,7 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
     a.source = agent_frames(a.agent, 0);
   }
   if (a.mode == Mode::trace) {
-    a.trace = std::make_shared<TraceReplay>(options.trace);
+    a.trace = std::make_shared<TraceReplay>(options.trace, trace_bounds(session));
     a.source = trace_frames(a.trace, session.physics.ball_radius);
   }
   if (a.mode == Mode::play) a.game.emplace(session.model);

@@ -4,6 +4,9 @@
 #include "text_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -16,7 +19,38 @@ using detail::TextReader;
 
 constexpr long long max_count = std::numeric_limits<int>::max();
 
+// FNV-1a 64 of text, as 16 lower-case hex digits
+std::string fnv1a64(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = hex[h & 15];
+  return out;
+}
+
+// the bound on weights as a plain number
+std::string bound_text() {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f", max_abs_weight);
+  return b;
+}
+
+// the text with its checksum line: FNV-1a 64 of every byte before it
+std::string with_checksum(std::string text) { return text + "checksum fnv1a-64 " + fnv1a64(text) + "\n"; }
+
+void require_writable(const Eigen::MatrixXd& m, const std::string& where) {
+  if (!m.allFinite() || m.cwiseAbs().maxCoeff() > max_abs_weight) {
+    throw Error("agent file: " + where + " holds a value that is not finite or beyond +-" + bound_text() +
+                ": such a net cannot be saved (did learning diverge?)");
+  }
+}
+
 void put_matrix(std::ostringstream& out, const std::string& prefix, const Eigen::MatrixXd& m) {
+  require_writable(m, prefix);
   out << prefix << " weights " << m.rows() << ' ' << m.cols();
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) out << ' ' << exact(m(r, c));
@@ -25,6 +59,7 @@ void put_matrix(std::ostringstream& out, const std::string& prefix, const Eigen:
 }
 
 void put_vector(std::ostringstream& out, const std::string& prefix, const Eigen::VectorXd& v) {
+  require_writable(v, prefix);
   out << prefix << " biases " << v.size();
   for (Eigen::Index i = 0; i < v.size(); ++i) out << ' ' << exact(v[i]);
   out << '\n';
@@ -137,6 +172,16 @@ bool read_switch(TextReader& in, const Line& line, std::size_t index, const char
   in.fail(line.number, std::string(what) + ": expected 'on' or 'off', got '" + std::string(t) + "'");
 }
 
+// a weight or bias, finite and within +-max_abs_weight
+double weight(const TextReader& in, const Line& line, std::size_t index, const std::string& where, const char* what) {
+  const double v = in.number(line, index, std::string("a ") + what);
+  if (std::abs(v) > max_abs_weight) {
+    in.fail(line.number, where + ": " + what + " " + std::string(line.tokens[index]) + " is beyond +-" + bound_text() +
+                             ", which no trained net comes near (a corrupt or hand-made file)");
+  }
+  return v;
+}
+
 NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const NetShape& shape) {
   NetParams p;
   for (int l = 0; l < shape.layers(); ++l) {
@@ -161,7 +206,7 @@ NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const
     Eigen::MatrixXd m(rows, cols);
     for (Eigen::Index i = 0; i < rows; ++i) {
       for (Eigen::Index j = 0; j < cols; ++j) {
-        m(i, j) = in.number(w, static_cast<std::size_t>(7 + i * cols + j), "a weight");
+        m(i, j) = weight(in, w, static_cast<std::size_t>(7 + i * cols + j), where, "weight");
       }
     }
     const Line& b = in.expect(keyword);
@@ -174,7 +219,7 @@ NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const
       in.fail(b.number, where + ": expected " + std::to_string(rows) + " biases (wrong shape, truncated or corrupt)");
     }
     Eigen::VectorXd v(rows);
-    for (Eigen::Index i = 0; i < rows; ++i) v[i] = in.number(b, static_cast<std::size_t>(6 + i), "a bias");
+    for (Eigen::Index i = 0; i < rows; ++i) v[i] = weight(in, b, static_cast<std::size_t>(6 + i), where, "bias");
     p.weights.push_back(std::move(m));
     p.biases.push_back(std::move(v));
   }
@@ -300,6 +345,8 @@ Header read_header(TextReader& in) {
   const Line& h = in.expect("qcon-agent", 1);
   if (h.tokens[1] == "1") {
     out.version = 1;
+  } else if (h.tokens[1] == "2") {
+    out.version = 2;
   } else if (h.tokens[1] != std::to_string(agent_format_version)) {
     in.fail(h.number, "unsupported agent format version '" + std::string(h.tokens[1]) +
                           "'; this build reads versions 1 to " + std::to_string(agent_format_version));
@@ -340,9 +387,27 @@ Header read_header(TextReader& in) {
   return out;
 }
 
-void expect_end(TextReader& in) {
+// "end", then (since version 3) the checksum of every byte before the checksum line
+void expect_end(TextReader& in, std::string_view text, int version) {
   in.expect("end", 0);
-  if (!in.at_end()) in.fail_here("unexpected text after 'end'");
+  if (version >= 3) {
+    const Line& c = in.expect("checksum", 2);
+    if (c.tokens[1] != "fnv1a-64") {
+      in.fail(c.number, "checksum: expected 'fnv1a-64', got '" + std::string(c.tokens[1]) + "'");
+    }
+    if (c.tokens[2].size() != 16 || c.tokens[2].find_first_not_of("0123456789abcdef") != std::string_view::npos) {
+      in.fail(c.number,
+              "checksum: expected 16 hex digits, got '" + std::string(c.tokens[2]) + "' (truncated or corrupt)");
+    }
+    const auto at = static_cast<std::size_t>(c.tokens[0].data() - text.data());
+    const std::string actual = fnv1a64(text.substr(0, at));
+    if (c.tokens[2] != actual) {
+      in.fail(c.number, "checksum: the content hashes to " + actual + ", not " + std::string(c.tokens[2]) +
+                            ": the file was changed or damaged after it was written");
+    }
+  }
+  if (!in.at_end())
+    in.fail_here(version >= 3 ? "unexpected text after 'end' and its checksum" : "unexpected text after 'end'");
 }
 
 Eigen::VectorXd read_values(TextReader& in, const char* keyword, std::size_t count) {
@@ -369,7 +434,7 @@ std::string format_agent(const QconAgent& agent, const AgentMetadata& metadata) 
   out << header("qcon", metadata);
   put_agent(out, agent);
   out << "end\n";
-  return out.str();
+  return with_checksum(out.str());
 }
 
 std::string format_committee(const Committee& committee, const AgentMetadata& metadata) {
@@ -396,7 +461,7 @@ std::string format_committee(const Committee& committee, const AgentMetadata& me
   }
   for (const QconAgent& a : committee.agents()) put_agent(out, a);
   out << "end\n";
-  return out.str();
+  return with_checksum(out.str());
 }
 
 AgentFileKind agent_file_kind(std::string_view text, const std::string& source) {
@@ -409,7 +474,7 @@ AgentFile parse_agent_file(std::string_view text, const std::string& source) {
   Header h = read_header(in);
   if (h.kind != AgentFileKind::qcon) in.fail(in.last().number, "the file holds a committee, not one agent");
   QconAgent agent = read_agent(in);
-  expect_end(in);
+  expect_end(in, text, h.version);
   return {std::move(agent), std::move(h.metadata), h.version};
 }
 
@@ -464,7 +529,7 @@ CommitteeFile parse_committee_file(std::string_view text, const std::string& sou
   }
   std::vector<QconAgent> agents;
   for (long long i = 0; i < count; ++i) agents.push_back(read_agent(in));
-  expect_end(in);
+  expect_end(in, text, h.version);
   try {
     return {Committee(std::move(agents), std::move(regions), fallback), std::move(h.metadata), h.version};
   } catch (const Error& e) {

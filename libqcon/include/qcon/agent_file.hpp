@@ -13,8 +13,12 @@
 
 namespace qcon {
 
-/// The agent file format version written ("qcon-agent 2"); version 1 files (no metadata) still load.
-inline constexpr int agent_format_version = 2;
+/// The agent file format version written ("qcon-agent 3": a checksum line after "end"); versions 1 (no metadata)
+/// and 2 (no checksum) still load.
+inline constexpr int agent_format_version = 3;
+/// Largest magnitude of a weight or bias an agent file may hold, written or read: trained nets stay orders of
+/// magnitude below it (docs/agent-format.md), so a larger one is a corrupt or hand-made file.
+inline constexpr double max_abs_weight = 1e6;
 /// Largest agent file accepted (bytes).
 inline constexpr std::size_t max_agent_file_bytes = std::size_t{256} << 20;
 
