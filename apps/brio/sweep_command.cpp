@@ -468,6 +468,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   mc->add_option("--curves", m.curves, "write the curves averaged per value (the shards ran with --record-curves)");
   mc->add_option("--plot", m.plot, "write a PNG of trials to learn against the parameter (needs gnuplot)");
   mc->add_flag("--json", m.json, "print one JSON object instead of text");
+  mc->footer("The parts' format and the checks made on them: docs/cluster.md");
   mc->callback([&exit_code] { exit_code = merge(m); });
   c->callback([&exit_code, c, mc] {
     if (c->got_subcommand(mc)) return;
