@@ -23,6 +23,7 @@ add_library(brio
   src/file_io.cpp
   src/holed_floor.cpp
   src/learning_task.cpp
+  src/path_follower.cpp
   src/maze.cpp
   src/maze_format.cpp
   src/model.cpp

@@ -234,6 +234,18 @@ area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
 "$bin" sweep --param explore --values epsilon-persistent:0.02:100,epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 \
   "${area[@]}" --csv "$ar/persistent-runs.csv" --curves "$ar/persistent-curves.csv"
 "$bin" sweep --param period --values 0.025,0.1 "${area[@]}" --csv "$ar/period-runs.csv" --curves "$ar/period-curves.csv"
+# section S4's addendum: larger motor steps, settings on top of 0.3 deg, and lessons from the path-following rule
+s4b() { local name=$1; shift; "$bin" sweep "$@" "${area[@]}" --csv "$ar/s4b-$name-runs.csv" --curves "$ar/s4b-$name-curves.csv"; }
+s4b step --param action-step --values 0.3,1
+s4b step-b --param action-step --values 0.2,0.5
+s4b pers --param explore --values epsilon-persistent:0.05:100 --set action-step=0.3
+s4b gamma --param gamma --values 0.98,0.9 --set action-step=0.3
+s4b period --param period --values 0.1 --set action-step=0.3
+s4b arch --param architecture --values net-per-action,single-net --set action-step=0.3
+s4b thesis --param action-step --values 0.1,0.3 --learner thesis
+s4b hidden --param hidden --values 80 --set action-step=0.3
+s4b teach --param teacher --values 2,5
+s4b teach3 --param teacher --values 2,5 --set action-step=0.3
 "$bin" plot --curves "$ar/gamma-curves.csv" --value 0.95 --png "$ar/area0-curves.png" \
   --title "format example, area 0: greedy plays every 10th trial, the default learner (seeds 1-5)"
 # section S5, Tables 4.1 and 4.2 on the stable measure with the thesis learner (20 runs, cap 400)

@@ -227,36 +227,11 @@ void the_task_is_controllable() {
   CHECK(wrong == 0);
 }
 
-// the nearest point of a polyline to p, moved ahead along it by lookahead (m), stopping at its last point
-brio::Vec2 ahead_on_path(const std::vector<brio::Vec2>& path, const brio::Vec2& p, double lookahead) {
-  std::size_t best_segment = 0;
-  double best_t = 0.0, best_d = 1e9;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const brio::Vec2 d = path[i + 1] - path[i];
-    const double t = std::clamp((p - path[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    const double dist = (path[i] + t * d - p).norm();
-    if (dist < best_d) {
-      best_d = dist;
-      best_segment = i;
-      best_t = t;
-    }
-  }
-  double left = lookahead;
-  brio::Vec2 at = path[best_segment] + best_t * (path[best_segment + 1] - path[best_segment]);
-  for (std::size_t i = best_segment; i + 1 < path.size(); ++i) {
-    const double room = (path[i + 1] - at).norm();
-    if (room >= left) return at + (path[i + 1] - at) * (left / room);
-    left -= room;
-    at = path[i + 1];
-  }
-  return at;
-}
-
 // the format example's areas are controllable too: steering the tilt (at most 1.5 deg) towards a point 2 cm ahead on
 // the maze's marked path, the ball's velocity damped, reaches the subgoal from at least 17 of 20 evaluation starts in
 // both areas (measured 18 and 20); the same rule aimed straight at area 0's subgoal reaches it from at most 12
 // (measured 9: the hole lies between the area's centre and its subgoal), as the learnt agents do (docs/results.md)
-int path_following_plays(int area, bool follow_path, int starts) {
+int path_following_plays(int area, bool along_path, int starts) {
   const brio::Maze maze = brio::load_maze(BRIO_TEST_DATA_DIR "/two-areas.maze");
   brio::TaskConfig config;
   config.area = area;
@@ -268,17 +243,7 @@ int path_following_plays(int area, bool follow_path, int starts) {
   for (int start = 0; start < starts; ++start) {
     brio::TaskState s = task.reset(2000 + static_cast<std::uint64_t>(start));
     for (int k = 0; k < 600; ++k) {
-      const brio::Vec2 ball(task.simulation().ball().position.x(), task.simulation().ball().position.y());
-      const brio::Vec2 aim = follow_path ? ahead_on_path(maze.path(), ball, 0.02) : subgoal;
-      // the push wanted, in state units: towards the aim point, less the velocity
-      const double dx = 10.0 * (aim.x() - ball.x()) - s[2], dy = 10.0 * (aim.y() - ball.y()) - s[3];
-      // positive pitch sends the ball to +x, positive roll to -y
-      const double pitch = std::clamp(3.0 * dx, -1.5, 1.5), roll = std::clamp(-3.0 * dy, -1.5, 1.5);
-      const int dp = pitch > s[4] ? 1 : -1, dr = roll > s[5] ? 1 : -1;
-      int action = 0;
-      for (int a = 0; a < 4; ++a) {
-        if (brio::LearningTask::actions[static_cast<std::size_t>(a)] == std::array<int, 2>{dp, dr}) action = a;
-      }
+      const int action = along_path ? brio::follow_path(task, maze, s) : brio::steer_towards(task, s, subgoal);
       const brio::TaskStep st = task.step(action);
       s = st.state;
       if (st.end != brio::TaskEnd::none) {

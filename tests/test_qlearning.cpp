@@ -490,7 +490,43 @@ void advantage_learning_target() {
   CHECK_THROWS(qcon::Divergence, qcon::train(env, agent, t));
 }
 
+// a teacher's actions replace the learner's choices in the trials it takes: a teacher that plays action 2 in even
+// trials is seen in every step of those, the odd trials are the learner's own choices, and an action out of range
+// is refused
+void teacher_lessons() {
+  examples::PlaneEnvironment env;
+  qcon::QconAgent agent(plane_config(), 3);
+  qcon::TrainerConfig t;
+  t.trials = 40;
+  t.max_steps = 20;
+  t.evaluation.every = 0;
+  t.teacher = [](long long trial, const Eigen::VectorXd&) -> std::optional<int> {
+    if (trial % 2 == 0) return 2;
+    return std::nullopt;
+  };
+  int taught_steps = 0, other_steps = 0, others_choosing_2 = 0;
+  qcon::TrainerCallbacks cb;
+  cb.on_step = [&](const qcon::StepInfo& s) {
+    if (s.trial % 2 == 0) {
+      taught_steps += 1;
+      CHECK(s.action == 2);
+    } else {
+      other_steps += 1;
+      others_choosing_2 += s.action == 2 ? 1 : 0;
+    }
+  };
+  qcon::train(env, agent, t, cb);
+  std::printf("teacher: %d taught steps, %d of the learner's own %d steps chose the teacher's action\n", taught_steps,
+              others_choosing_2, other_steps);
+  CHECK(taught_steps > 0 && other_steps > 0);
+  CHECK(others_choosing_2 < other_steps);  // the learner's own trials are its own choices
+  qcon::TrainerConfig bad = t;
+  bad.teacher = [](long long, const Eigen::VectorXd&) -> std::optional<int> { return 9; };
+  CHECK_THROWS(qcon::Error, qcon::train(env, agent, bad));
+}
+
 int main() {
+  teacher_lessons();
   small_maze_values();
   advantage_learning_target();
   boltzmann_frequencies();

@@ -168,6 +168,14 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"action-step", "DEGREES", "deg", "how far each action turns each motor (default 0.1, the thesis)", "0.2",
                [](RunSpec& s, const std::string& v) { s.task.action_step_deg = number("action-step", v); }});
+  t.push_back({"teacher", "K", "trials",
+               "every K-th training trial (the 1st, the K+1-th, ...) is played by the path-following rule and learnt "
+               "from, as Lin's lessons from a teacher (default 0: none)",
+               "3", [](RunSpec& s, const std::string& v) {
+                 const int k = whole("teacher", v);
+                 if (k < 0 || k > 1000000) throw UsageError("teacher: expected 0 (none) to 1000000, got '" + v + "'");
+                 s.teacher_every = k;
+               }});
   t.push_back({"motor-scale", "NUMBER", "1/deg",
                "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});

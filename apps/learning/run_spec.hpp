@@ -36,6 +36,7 @@ struct RunSpec {
   int stable_pass = 9;      // stable: successes of evaluation_starts an evaluation needs
   int stable_window = 200;  // stable: trials after the learnt one whose every evaluation must pass
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
+  int teacher_every = 0;    // every K-th training trial (1st, K+1-th, ...) is played by brio::follow_path; 0: none
 };
 
 // "first-pass" or "stable" (the CLI's --measure and the task record)

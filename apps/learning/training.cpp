@@ -4,6 +4,7 @@
 
 #include "usage_error.hpp"
 
+#include <brio/path_follower.hpp>
 #include <qcon/error.hpp>
 #include <qcon/trainer.hpp>
 
@@ -37,6 +38,16 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   // the trainer finds the first pass itself (the first evaluation in which every play succeeded)
   trainer.evaluation.stop_when_all_pass = spec.stop_when_learned && spec.measure == Measure::first_pass;
+
+  // Lin's lessons from a teacher: the path-following rule plays every K-th trial, and the agent learns from it
+  if (spec.teacher_every > 0) {
+    trainer.teacher = [&spec, &env, &maze](long long trial, const Eigen::VectorXd& state) -> std::optional<int> {
+      if (trial % spec.teacher_every != 0) return std::nullopt;
+      TaskState s{};
+      for (std::size_t k = 0; k < s.size(); ++k) s[k] = state[static_cast<Eigen::Index>(k)];
+      return follow_path(env.task(), maze, s);
+    };
+  }
 
   RunResult result;
   // the stable measure: the start of the current run of passing evaluations, and whether it is long enough

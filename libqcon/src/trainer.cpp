@@ -91,7 +91,12 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
     t.state = env.reset(rng);
     check_state(env, t.state);
     for (int k = 0; k < config.max_steps; ++k) {
-      t.action = learner.explore(t.state, rng);
+      const std::optional<int> taught = config.teacher ? config.teacher(trial, t.state) : std::nullopt;
+      if (taught && (*taught < 0 || *taught >= learner.action_count())) {
+        throw Error("train: the teacher chose action " + std::to_string(*taught) + " of " +
+                    std::to_string(learner.action_count()));
+      }
+      t.action = taught ? *taught : learner.explore(t.state, rng);
       StepResult r = env.step(t.action);
       if (!r.terminal) check_state(env, r.state);
       t.reward = r.reward;

@@ -36,6 +36,10 @@ struct TrainerConfig {
   int max_steps = 1000;           ///< steps per trial before it is cut off (not terminal: s' keeps its value)
   std::uint64_t seed = 1;         ///< seeds every draw: starts and exploration (evaluations use their own stream)
   EvaluationConfig evaluation{};  ///< the greedy evaluations
+  /// A teacher (Lin's lessons): called before each learning step with the 0-based trial and the state; an action
+  /// it returns is taken instead of the learner's own choice and learnt from like any other step. Unset or
+  /// returning nullopt: the learner explores.
+  std::function<std::optional<int>(long long trial, const Eigen::VectorXd& state)> teacher;
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;
 };
