@@ -242,9 +242,9 @@ int run(const SweepOptions& o) {
   }
   if (!ranks.all(true)) return exit_bad_input;
 
-  std::optional<learning::RecordsJournal> journal;
-  if (ranks.root() && !o.journal.empty()) {
-    journal.emplace(o.journal, p.id, p.shard, p.journal_bytes, p.journal_exists);
+  const bool journal = ranks.root() && !o.journal.empty();
+  if (journal) {
+    learning::start_journal(o.journal, p.id, p.shard, p.journal_exists, p.journal_bytes);
     if (p.resumed > 0 && !o.json) {
       std::fprintf(stderr, "sweep: resuming from %s: %zu runs already done, %zu to run\n", o.journal.c_str(), p.resumed,
                    p.todo.size());
@@ -257,7 +257,7 @@ int run(const SweepOptions& o) {
     run_failure = ranks.run_cells(
         p.plan, p.cells, p.todo, static_cast<unsigned>(o.jobs),
         [&](std::size_t k) {
-          if (journal) journal->append(learning::record_row(p.id, p.cells[k]));
+          if (journal) append_file_durably(o.journal, learning::record_row(p.id, p.cells[k]));
         },
         [&](std::size_t done, std::size_t total) {
           progress.update(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total, 1)));

@@ -46,12 +46,15 @@ unsigned sweep_threads(unsigned jobs, std::size_t cells) {
   return static_cast<unsigned>(std::min<std::size_t>(n, cells));
 }
 
+SweepCell plan_cell(const SweepPlan& plan, std::size_t k) {
+  const std::size_t runs = static_cast<std::size_t>(plan.runs);
+  return {plan.values[k / runs], static_cast<int>(k % runs), plan.seed + k % runs, {}};
+}
+
 std::vector<SweepCell> plan_cells(const SweepPlan& plan) {
   std::vector<SweepCell> cells;
-  for (std::size_t i = 0; i < plan.values.size(); ++i) {
-    for (int r = 0; r < plan.runs; ++r)
-      cells.push_back({plan.values[i], r, plan.seed + static_cast<std::uint64_t>(r), {}});
-  }
+  for (std::size_t k = 0; k < plan.values.size() * static_cast<std::size_t>(plan.runs); ++k)
+    cells.push_back(plan_cell(plan, k));
   return cells;
 }
 
@@ -63,6 +66,12 @@ RunResult run_cell(const SweepPlan& plan, std::size_t k) {
   result.rows.clear();
   result.last_evaluation.clear();
   return result;
+}
+
+RunFailure run_failure(const SweepPlan& plan, std::size_t k, const std::exception& e) {
+  const SweepCell cell = plan_cell(plan, k);
+  return {plan.param + "=" + cell.value + ", seed " + std::to_string(cell.seed) + ": " + e.what(),
+          dynamic_cast<const app::InstabilityError*>(&e) != nullptr};
 }
 
 void throw_run_failure(const RunFailure& failure) {
@@ -86,9 +95,7 @@ std::optional<RunFailure> run_cells(const SweepPlan& plan, std::vector<SweepCell
       try {
         cells[k].result = run_cell(plan, k);
       } catch (const std::exception& e) {
-        failed =
-            RunFailure{plan.param + "=" + cells[k].value + ", seed " + std::to_string(cells[k].seed) + ": " + e.what(),
-                       dynamic_cast<const app::InstabilityError*>(&e) != nullptr};
+        failed = run_failure(plan, k, e);
       }
       std::lock_guard lock(mutex);
       if (failed && !failure) failure = failed;

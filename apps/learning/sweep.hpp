@@ -36,6 +36,9 @@ struct SweepCell {
 SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& values, int runs, std::uint64_t seed,
                      const RunSpec& base, const BoardMechanism& mechanism);
 
+// cell k of the plan (value k / runs, run k % runs, its seed), its result still empty
+SweepCell plan_cell(const SweepPlan& plan, std::size_t k);
+
 // the plan's cells in value-major order (cell k is value k / runs, run k % runs), their results still empty
 std::vector<SweepCell> plan_cells(const SweepPlan& plan);
 
@@ -47,6 +50,9 @@ struct RunFailure {
   std::string message;    // PARAM=VALUE, seed S: what went wrong
   bool unstable = false;  // a run that diverged (exit 1), not bad input
 };
+
+// the failure of cell k's run by e: PARAM=VALUE, seed S: what e says, unstable when e is an InstabilityError
+RunFailure run_failure(const SweepPlan& plan, std::size_t k, const std::exception& e);
 
 // throws the failure as InstabilityError or brio::Error, "sweep: a run failed: ..."
 [[noreturn]] void throw_run_failure(const RunFailure& failure);

@@ -3,7 +3,6 @@
 #include "sweep_ranks.hpp"
 
 #include "sweep_records.hpp"
-#include "usage_error.hpp"
 
 #include <brio/error.hpp>
 
@@ -109,10 +108,7 @@ private:
       try {
         f.result = run_cell(plan_, k);
       } catch (const std::exception& e) {
-        const std::size_t runs = static_cast<std::size_t>(plan_.runs);
-        f.failure = {plan_.param + "=" + plan_.values[k / runs] + ", seed " + std::to_string(plan_.seed + k % runs) +
-                         ": " + e.what(),
-                     dynamic_cast<const app::InstabilityError*>(&e) != nullptr};
+        f.failure = run_failure(plan_, k, e);
       }
       {
         std::lock_guard lock(mutex_);
@@ -152,15 +148,14 @@ void serve_as_worker(const SweepPlan& plan, unsigned jobs) {
     }
   };
   for (unsigned t = 0; t < threads; ++t) receive_assignment();
-  std::vector<SweepCell> scratch = plan_cells(plan);
   while (running > 0) {
     for (LocalPool::Finished& f : pool.wait_and_take()) {
       --running;
       std::string message;
       if (f.result) {
-        scratch[f.cell].result = std::move(*f.result);
-        message = "ok " + std::to_string(f.cell) + "\n" + record_row(id, scratch[f.cell]);
-        scratch[f.cell].result = {};
+        SweepCell cell = plan_cell(plan, f.cell);
+        cell.result = std::move(*f.result);
+        message = "ok " + std::to_string(f.cell) + "\n" + record_row(id, cell);
       } else {
         message = "fail " + std::to_string(f.cell) + " " + (f.failure.unstable ? "1" : "0") + "\n" + f.failure.message;
       }

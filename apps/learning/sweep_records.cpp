@@ -2,20 +2,17 @@
 
 #include "file_io.hpp"
 #include "sweep_report.hpp"
+#include "task_record.hpp"
 #include "text_values.hpp"
 #include "usage_error.hpp"
 
 #include <brio/error.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fcntl.h>
 #include <map>
-#include <unistd.h>
 
 namespace brio::learning {
 namespace {
@@ -119,15 +116,7 @@ Shard parse_shard(const std::string& text) {
 }
 
 std::string file_hash(const std::filesystem::path& path) {
-  const std::string bytes = app::read_text_file(path, std::size_t{1} << 26);
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
+  return fnv1a64_hex(app::read_text_file(path, std::size_t{1} << 26));
 }
 
 std::string plan_difference(const nlohmann::json& a, const nlohmann::json& b) {
@@ -272,36 +261,15 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
   return file;
 }
 
-RecordsJournal::RecordsJournal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard,
-                               std::size_t resume_at_bytes, bool exists)
-    : path_(path) {
-  if (!exists) write_file_atomically(path, records_header(id, shard));
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd_ < 0) throw brio::Error("--journal " + path.string() + ": cannot open: " + std::strerror(errno));
-  // a row torn by a killed writer is cut off before the next is appended
-  if (exists && (::ftruncate(fd_, static_cast<off_t>(resume_at_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0 ||
-                 ::fsync(fd_) != 0)) {
-    const int err = errno;
-    ::close(fd_);
-    fd_ = -1;
-    throw brio::Error("--journal " + path.string() + ": cannot reopen for appending: " + std::strerror(err));
+void start_journal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard, bool exists,
+                   std::size_t complete_bytes) {
+  if (!exists) {
+    write_file_atomically(path, records_header(id, shard));
+    return;
   }
-  if (!exists) ::lseek(fd_, 0, SEEK_END);
-}
-
-RecordsJournal::~RecordsJournal() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
-void RecordsJournal::append(const std::string& row) {
-  std::size_t written = 0;
-  while (written < row.size()) {
-    const ssize_t n = ::write(fd_, row.data() + written, row.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw brio::Error("--journal " + path_.string() + ": cannot append: " + std::strerror(errno));
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd_) != 0) throw brio::Error("--journal " + path_.string() + ": cannot flush: " + std::strerror(errno));
+  std::error_code ec;
+  std::filesystem::resize_file(path, complete_bytes, ec);
+  if (ec) throw brio::Error("--journal " + path.string() + ": cannot cut off its torn last row: " + ec.message());
 }
 
 }  // namespace brio::learning

@@ -69,23 +69,10 @@ struct RecordsFile {
 // file, line and field
 RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allowed);
 
-// an append-only journal of finished runs: every row reaches the disk (fsync) before append returns
-class RecordsJournal {
-public:
-  RecordsJournal() = default;
-  // creates path with the header (atomically), or reopens it to append after its complete_bytes
-  RecordsJournal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard,
-                 std::size_t resume_at_bytes, bool exists);
-  RecordsJournal(const RecordsJournal&) = delete;
-  RecordsJournal& operator=(const RecordsJournal&) = delete;
-  ~RecordsJournal();
-  bool open() const { return fd_ >= 0; }
-  // appends one row and flushes it to the disk; throws brio::Error naming the file
-  void append(const std::string& row);
-
-private:
-  std::filesystem::path path_;
-  int fd_ = -1;
-};
+// makes path ready for appending finished runs (brio::append_file_durably, one records row each): a new journal is
+// created with the header (atomically); an existing one is cut to its complete_bytes, dropping a row torn by a
+// killed writer; throws brio::Error naming the file
+void start_journal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard, bool exists,
+                   std::size_t complete_bytes);
 
 }  // namespace brio::learning

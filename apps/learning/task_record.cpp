@@ -161,9 +161,9 @@ std::string agent_summary(const qcon::QconConfig& a) {
 
 }  // namespace
 
-std::string maze_hash(const Maze& maze) {
+std::string fnv1a64_hex(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : format_maze(maze)) {
+  for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ull;
   }
@@ -171,6 +171,8 @@ std::string maze_hash(const Maze& maze) {
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
   return b;
 }
+
+std::string maze_hash(const Maze& maze) { return fnv1a64_hex(format_maze(maze)); }
 
 TaskRecord make_task_record(const RunSpec& spec, const Maze& maze, const BoardMechanism& urdf_mechanism) {
   TaskRecord r;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace brio::learning {
@@ -23,6 +24,8 @@ struct TaskRecord {
   std::string brio_version;  // the brio that trained it
 };
 
+// FNV-1a 64 of bytes, as 16 lower-case hex digits
+std::string fnv1a64_hex(std::string_view bytes);
 // FNV-1a 64 of the maze's canonical text (format_maze), as 16 hex digits: equal mazes give equal hashes
 std::string maze_hash(const Maze& maze);
 

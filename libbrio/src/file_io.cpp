@@ -49,31 +49,38 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
 namespace brio {
 namespace {
 
-// writes text into a new file at temp and flushes it to the disk; false with errno set when any call fails
-bool write_durably(const std::filesystem::path& temp, std::string_view text) {
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) return false;
+// writes all of text to fd; false with errno set when a call fails
+bool write_all(int fd, std::string_view text) {
   const char* at = text.data();
   std::size_t left = text.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, at, left);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const int why = n < 0 ? errno : EIO;
-      ::close(fd);
-      errno = why;
+      if (n == 0) errno = EIO;
       return false;
     }
     at += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) {
+  return true;
+}
+
+// writes text to the open fd, flushes it to the disk and closes fd; false with errno set when any call fails
+bool write_and_close(int fd, std::string_view text) {
+  if (!write_all(fd, text) || ::fsync(fd) != 0) {
     const int why = errno;
     ::close(fd);
     errno = why;
     return false;
   }
   return ::close(fd) == 0;
+}
+
+// writes text into a new file at temp and flushes it to the disk; false with errno set when any call fails
+bool write_durably(const std::filesystem::path& temp, std::string_view text) {
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  return fd >= 0 && write_and_close(fd, text);
 }
 
 // flushes a folder's entries (the rename into it) to the disk; file systems that cannot are left as they are
@@ -114,6 +121,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     throw Error(path.string() + ": error: cannot replace the file: " + why);
   }
   sync_folder(folder);
+}
+
+void append_file_durably(const std::filesystem::path& path, std::string_view text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0 || !write_and_close(fd, text)) {
+    throw Error(path.string() + ": error: cannot append: " + std::strerror(errno));
+  }
 }
 
 }  // namespace brio
