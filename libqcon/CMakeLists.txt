@@ -14,6 +14,7 @@ configure_file(include/qcon/version.hpp.in "${QCON_GENERATED_INCLUDE}/qcon/versi
 add_library(qcon
   src/activation.cpp
   src/agent_file.cpp
+  src/checkpoint_file.cpp
   src/committee.cpp
   src/episode.cpp
   src/net.cpp

@@ -525,8 +525,79 @@ void teacher_lessons() {
   CHECK_THROWS(qcon::Error, qcon::train(env, agent, bad));
 }
 
+// a run killed after a checkpoint and resumed from its text ends bit for bit where the run without the kill ends:
+// uniform replay with target nets and epsilon-greedy, and Lin's lessons with persistent exploration
+void checkpoints_resume_bit_for_bit() {
+  qcon::QconConfig uniform = plane_afterstate_config();
+  uniform.replay.enabled = true;
+  uniform.replay.kind = qcon::ReplayKind::uniform;
+  uniform.replay.capacity = 500;
+  uniform.replay.updates = 2;
+  uniform.target.enabled = true;
+  uniform.target.sync_interval = 97;
+  uniform.exploration = qcon::Exploration::epsilon_greedy;
+  qcon::QconConfig lessons = plane_config();
+  lessons.replay.enabled = true;
+  lessons.replay.lessons = 3;
+  lessons.exploration = qcon::Exploration::epsilon_persistent;
+  lessons.persistence = 5;
+  for (const qcon::QconConfig& config : {uniform, lessons}) {
+    qcon::TrainerConfig t;
+    t.trials = 120;
+    t.max_steps = 50;
+    t.seed = 11;
+    t.evaluation.every = 10;
+    t.evaluation.starts = 3;
+    t.checkpoint_every = 25;
+    examples::PlaneEnvironment env;
+    qcon::QconAgent whole(config, 3);
+    const qcon::TrainingSummary all = qcon::train(env, whole, t);
+    // the killed run: checkpoints at 25 and 50, dies in trial 61
+    std::string saved;
+    qcon::QconAgent killed(config, 3);
+    qcon::TrainerCallbacks cb;
+    cb.on_checkpoint = [&](const qcon::TrainerProgress& p) {
+      saved = qcon::format_checkpoint(p, killed, {{"run", "plane"}}, {{"rows", "a b"}, {}});
+    };
+    cb.stop = [](const qcon::TrialInfo& i) { return i.trial == 60; };
+    CHECK(qcon::train(env, killed, t, cb).trials == 61);
+    qcon::TrainingCheckpoint c = qcon::parse_checkpoint(saved, "run.ckpt");
+    CHECK(c.progress.trials == 50 && c.agent.state().trial == 50);
+    CHECK(c.metadata.size() == 1 && c.metadata[0].second == "plane");
+    CHECK(c.payload.size() == 2 && c.payload[0].size() == 2 && c.payload[0][1] == "a b" && c.payload[1].empty());
+    CHECK(qcon::format_checkpoint(c.progress, c.agent, c.metadata, c.payload) == saved);  // exact round trip
+    t.resume = c.progress;
+    examples::PlaneEnvironment fresh;
+    const qcon::TrainingSummary rest = qcon::train(fresh, c.agent, t);
+    CHECK(qcon::format_agent(c.agent) == qcon::format_agent(whole));
+    CHECK(rest.steps == all.steps && rest.trials == all.trials);
+    CHECK(rest.first_success_trial == all.first_success_trial && rest.all_passed_after == all.all_passed_after);
+    CHECK(rest.evaluations.size() == 7);  // those after trial 50
+    // resuming without the memories diverges: the check above can fail
+    t.resume = qcon::parse_checkpoint(saved, "run.ckpt").progress;
+    qcon::QconAgent from_saved = qcon::parse_checkpoint(saved, "run.ckpt").agent;
+    qcon::QconAgent without(config, from_saved.state());
+    qcon::train(fresh, without, t);
+    CHECK(qcon::format_agent(without) != qcon::format_agent(whole));
+  }
+  // a checkpoint of two moments, a resume point past the cap, and damage are refused
+  qcon::QconAgent agent(plane_config(), 1);
+  CHECK_THROWS(qcon::Error, qcon::format_checkpoint({3, 0, -1, -1, {1, 2, 3, 4}}, agent, {}, {}));
+  qcon::TrainerConfig past;
+  past.trials = 10;
+  past.resume = qcon::TrainerProgress{10, 0, -1, -1, {1, 2, 3, 4}};
+  examples::PlaneEnvironment env;
+  CHECK_THROWS(qcon::Error, qcon::train(env, agent, past));
+  const std::string text = qcon::format_checkpoint({0, 0, -1, -1, {1, 2, 3, 4}}, agent, {}, {});
+  std::string flipped = text;
+  flipped[flipped.find("trainer 0") + 8] = '1';
+  CHECK_THROWS(qcon::Error, qcon::parse_checkpoint(flipped, "x"));
+  CHECK_THROWS(qcon::Error, qcon::parse_checkpoint(text.substr(0, text.size() / 2), "x"));
+}
+
 int main() {
   teacher_lessons();
+  checkpoints_resume_bit_for_bit();
   small_maze_values();
   advantage_learning_target();
   boltzmann_frequencies();

@@ -1,6 +1,7 @@
 #include "qcon/agent_file.hpp"
 
 #include "qcon/error.hpp"
+#include "agent_text.hpp"
 #include "text_reader.hpp"
 
 #include <algorithm>
@@ -19,8 +20,10 @@ using detail::TextReader;
 
 constexpr long long max_count = std::numeric_limits<int>::max();
 
+}  // namespace
+
 // FNV-1a 64 of text, as 16 lower-case hex digits
-std::string fnv1a64(std::string_view text) {
+std::string detail::fnv1a64(std::string_view text) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   for (const char c : text) {
     h ^= static_cast<unsigned char>(c);
@@ -32,15 +35,16 @@ std::string fnv1a64(std::string_view text) {
   return out;
 }
 
+namespace {
+
+using detail::fnv1a64;
+
 // the bound on weights as a plain number
 std::string bound_text() {
   char b[32];
   std::snprintf(b, sizeof b, "%.0f", max_abs_weight);
   return b;
 }
-
-// the text with its checksum line: FNV-1a 64 of every byte before it
-std::string with_checksum(std::string text) { return text + "checksum fnv1a-64 " + fnv1a64(text) + "\n"; }
 
 void require_writable(const Eigen::MatrixXd& m, const std::string& where) {
   if (!m.allFinite() || m.cwiseAbs().maxCoeff() > max_abs_weight) {
@@ -75,7 +79,9 @@ void put_nets(std::ostringstream& out, const char* keyword, const std::vector<Ne
   }
 }
 
-void put_agent(std::ostringstream& out, const QconAgent& agent) {
+}  // namespace
+
+void detail::put_agent(std::ostringstream& out, const QconAgent& agent) {
   const QconConfig& c = agent.config();
   out << "agent\n";
   out << "state-size " << c.state_size << '\n';
@@ -118,12 +124,15 @@ void put_agent(std::ostringstream& out, const QconAgent& agent) {
   out << "end-agent\n";
 }
 
+namespace {
+
 bool key_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
 }
 
-// a value becomes one token: bytes that are blanks, controls, '%', '#' or not ASCII are written as %XX
-std::string encode_value(const std::string& v) {
+}  // namespace
+
+std::string detail::encode_token(const std::string& v) {
   static const char* hex = "0123456789ABCDEF";
   std::string out = v.empty() ? "%" : "";
   for (const char ch : v) {
@@ -139,6 +148,10 @@ std::string encode_value(const std::string& v) {
   return out;
 }
 
+namespace {
+
+using detail::encode_token;
+
 int hex_digit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'A' && c <= 'F') return c - 'A' + 10;
@@ -146,12 +159,8 @@ int hex_digit(char c) {
 }
 
 std::string header(const char* kind, const AgentMetadata& metadata) {
-  validate_metadata(metadata);
-  std::string h =
-      "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n";
-  h += "metadata " + std::to_string(metadata.size()) + "\n";
-  for (const auto& [k, v] : metadata) h += "meta " + k + " " + encode_value(v) + "\n";
-  return h;
+  return "qcon-agent " + std::to_string(agent_format_version) + "\n# docs/agent-format.md\nkind " + kind + "\n" +
+         detail::metadata_lines(metadata);
 }
 
 template <class Enum>
@@ -226,7 +235,9 @@ NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const
   return p;
 }
 
-QconAgent read_agent(TextReader& in) {
+}  // namespace
+
+QconAgent detail::read_agent(TextReader& in) {
   const Line& start = in.expect("agent", 0);
   QconConfig c;
   c.state_size = static_cast<int>(in.integer(in.expect("state-size", 1), 1, "state-size", 1, 4096));
@@ -334,6 +345,70 @@ QconAgent read_agent(TextReader& in) {
   }
 }
 
+std::string detail::decode_token(const TextReader& in, const Line& line, std::size_t index, const std::string& what) {
+  const std::string_view enc = line.tokens[index];
+  std::string value;
+  if (enc == "%") return value;
+  for (std::size_t i = 0; i < enc.size(); ++i) {
+    if (enc[i] != '%') {
+      value += enc[i];
+      continue;
+    }
+    if (i + 2 >= enc.size()) in.fail(line.number, what + ": '%' must be followed by two hex digits");
+    const int a = hex_digit(enc[i + 1]), b = hex_digit(enc[i + 2]);
+    if (a < 0 || b < 0) in.fail(line.number, what + ": '%' must be followed by two hex digits");
+    value += static_cast<char>(a * 16 + b);
+    i += 2;
+  }
+  return value;
+}
+
+std::string detail::metadata_lines(const AgentMetadata& metadata) {
+  validate_metadata(metadata);
+  std::string h = "metadata " + std::to_string(metadata.size()) + "\n";
+  for (const auto& [k, v] : metadata) h += "meta " + k + " " + encode_token(v) + "\n";
+  return h;
+}
+
+AgentMetadata detail::read_metadata(TextReader& in) {
+  AgentMetadata metadata;
+  const long long count = in.integer(in.expect("metadata", 1), 1, "metadata count", 0, 10000);
+  for (long long i = 0; i < count; ++i) {
+    const Line& m = in.expect("meta", 2);
+    const std::string key(m.tokens[1]);
+    if (key.size() > 64 || !std::all_of(key.begin(), key.end(), key_char)) {
+      in.fail(m.number, "meta: key '" + key + "' must be 1 to 64 characters of A-Z a-z 0-9 . _ -");
+    }
+    metadata.emplace_back(key, detail::decode_token(in, m, 2, "meta " + key));
+  }
+  return metadata;
+}
+
+std::string detail::with_checksum(std::string text) { return text + "checksum fnv1a-64 " + fnv1a64(text) + "\n"; }
+
+void detail::expect_checksum(TextReader& in, std::string_view text) {
+  const Line& c = in.expect("checksum", 2);
+  if (c.tokens[1] != "fnv1a-64") {
+    in.fail(c.number, "checksum: expected 'fnv1a-64', got '" + std::string(c.tokens[1]) + "'");
+  }
+  if (c.tokens[2].size() != 16 || c.tokens[2].find_first_not_of("0123456789abcdef") != std::string_view::npos) {
+    in.fail(c.number,
+            "checksum: expected 16 hex digits, got '" + std::string(c.tokens[2]) + "' (truncated or corrupt)");
+  }
+  const auto at = static_cast<std::size_t>(c.tokens[0].data() - text.data());
+  const std::string actual = fnv1a64(text.substr(0, at));
+  if (c.tokens[2] != actual) {
+    in.fail(c.number, "checksum: the content hashes to " + actual + ", not " + std::string(c.tokens[2]) +
+                          ": the file was changed or damaged after it was written");
+  }
+  if (!in.at_end()) in.fail_here("unexpected text after 'end' and its checksum");
+}
+
+namespace {
+
+using detail::read_agent;
+using detail::with_checksum;
+
 struct Header {
   AgentFileKind kind = AgentFileKind::qcon;
   int version = agent_format_version;
@@ -360,30 +435,7 @@ Header read_header(TextReader& in) {
     in.fail(k.number, "kind: expected 'qcon' or 'committee', got '" + std::string(k.tokens[1]) + "'");
   }
   if (out.version == 1) return out;
-  const long long count = in.integer(in.expect("metadata", 1), 1, "metadata count", 0, 10000);
-  for (long long i = 0; i < count; ++i) {
-    const Line& m = in.expect("meta", 2);
-    const std::string key(m.tokens[1]);
-    if (key.size() > 64 || !std::all_of(key.begin(), key.end(), key_char)) {
-      in.fail(m.number, "meta: key '" + key + "' must be 1 to 64 characters of A-Z a-z 0-9 . _ -");
-    }
-    const std::string_view enc = m.tokens[2];
-    std::string value;
-    if (enc != "%") {
-      for (std::size_t i2 = 0; i2 < enc.size(); ++i2) {
-        if (enc[i2] != '%') {
-          value += enc[i2];
-          continue;
-        }
-        if (i2 + 2 >= enc.size()) in.fail(m.number, "meta " + key + ": '%' must be followed by two hex digits");
-        const int a = hex_digit(enc[i2 + 1]), b = hex_digit(enc[i2 + 2]);
-        if (a < 0 || b < 0) in.fail(m.number, "meta " + key + ": '%' must be followed by two hex digits");
-        value += static_cast<char>(a * 16 + b);
-        i2 += 2;
-      }
-    }
-    out.metadata.emplace_back(key, std::move(value));
-  }
+  out.metadata = detail::read_metadata(in);
   return out;
 }
 
@@ -391,23 +443,10 @@ Header read_header(TextReader& in) {
 void expect_end(TextReader& in, std::string_view text, int version) {
   in.expect("end", 0);
   if (version >= 3) {
-    const Line& c = in.expect("checksum", 2);
-    if (c.tokens[1] != "fnv1a-64") {
-      in.fail(c.number, "checksum: expected 'fnv1a-64', got '" + std::string(c.tokens[1]) + "'");
-    }
-    if (c.tokens[2].size() != 16 || c.tokens[2].find_first_not_of("0123456789abcdef") != std::string_view::npos) {
-      in.fail(c.number,
-              "checksum: expected 16 hex digits, got '" + std::string(c.tokens[2]) + "' (truncated or corrupt)");
-    }
-    const auto at = static_cast<std::size_t>(c.tokens[0].data() - text.data());
-    const std::string actual = fnv1a64(text.substr(0, at));
-    if (c.tokens[2] != actual) {
-      in.fail(c.number, "checksum: the content hashes to " + actual + ", not " + std::string(c.tokens[2]) +
-                            ": the file was changed or damaged after it was written");
-    }
+    detail::expect_checksum(in, text);
+  } else if (!in.at_end()) {
+    in.fail_here("unexpected text after 'end'");
   }
-  if (!in.at_end())
-    in.fail_here(version >= 3 ? "unexpected text after 'end' and its checksum" : "unexpected text after 'end'");
 }
 
 Eigen::VectorXd read_values(TextReader& in, const char* keyword, std::size_t count) {
@@ -432,7 +471,7 @@ void validate_metadata(const AgentMetadata& metadata) {
 std::string format_agent(const QconAgent& agent, const AgentMetadata& metadata) {
   std::ostringstream out;
   out << header("qcon", metadata);
-  put_agent(out, agent);
+  detail::put_agent(out, agent);
   out << "end\n";
   return with_checksum(out.str());
 }
@@ -459,7 +498,7 @@ std::string format_committee(const Committee& committee, const AgentMetadata& me
       out << '\n';
     }
   }
-  for (const QconAgent& a : committee.agents()) put_agent(out, a);
+  for (const QconAgent& a : committee.agents()) detail::put_agent(out, a);
   out << "end\n";
   return with_checksum(out.str());
 }

@@ -312,4 +312,41 @@ void QconAgent::end_trial() {
   }
 }
 
+QconMemory QconAgent::memory() const {
+  if (memory_.in_progress()) throw Error("qcon agent: the memory can only be taken between trials");
+  QconMemory m;
+  m.lessons.assign(memory_.lessons().begin(), memory_.lessons().end());
+  m.transitions.reserve(transitions_.size());
+  for (std::size_t i = 0; i < transitions_.size(); ++i) m.transitions.push_back(transitions_[i]);
+  m.transitions_next = transitions_.next_slot();
+  m.replay_rng = replay_rng_.state();
+  return m;
+}
+
+void QconAgent::restore_memory(QconMemory memory) {
+  const auto fits = [this](const Transition& t) {
+    return t.state.size() == config_.state_size && t.next_state.size() == config_.state_size && t.action >= 0 &&
+           t.action < config_.action_count && t.state.allFinite() && t.next_state.allFinite() &&
+           std::isfinite(t.reward);
+  };
+  for (const auto& lesson : memory.lessons) {
+    for (const Transition& t : lesson) {
+      if (!fits(t)) throw Error("qcon agent: a remembered lesson step does not fit the agent's state or actions");
+    }
+  }
+  for (const Transition& t : memory.transitions) {
+    if (!fits(t)) throw Error("qcon agent: a remembered transition does not fit the agent's state or actions");
+  }
+  LessonMemory lessons(config_.replay.lessons);
+  lessons.restore({memory.lessons.begin(), memory.lessons.end()});
+  TransitionMemory transitions(config_.replay.capacity);
+  transitions.restore(std::move(memory.transitions), memory.transitions_next);
+  Rng rng;
+  rng.set_state(memory.replay_rng);
+  memory_ = std::move(lessons);
+  transitions_ = std::move(transitions);
+  replay_rng_ = rng;
+  run_left_ = 0;
+}
+
 }  // namespace qcon

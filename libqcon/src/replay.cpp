@@ -2,6 +2,8 @@
 
 #include "qcon/error.hpp"
 
+#include <string>
+
 namespace qcon {
 
 std::string_view to_string(ReplayKind k) noexcept { return k == ReplayKind::uniform ? "uniform" : "lessons"; }
@@ -30,6 +32,16 @@ void TransitionMemory::record(const Transition& t) {
   next_ = (next_ + 1) % capacity_;
 }
 
+void TransitionMemory::restore(std::vector<Transition> items, std::size_t next_slot) {
+  const bool full = items.size() == capacity_;
+  if (items.size() > capacity_ || (full ? next_slot >= capacity_ : next_slot != items.size())) {
+    throw Error("replay: " + std::to_string(items.size()) + " transitions with next slot " + std::to_string(next_slot) +
+                " cannot be the content of a memory of " + std::to_string(capacity_));
+  }
+  items_ = std::move(items);
+  next_ = next_slot % capacity_;
+}
+
 LessonMemory::LessonMemory(int lessons) : limit_(static_cast<std::size_t>(lessons < 1 ? 1 : lessons)) {}
 
 void LessonMemory::record(const Transition& t) { current_.push_back(t); }
@@ -38,6 +50,18 @@ void LessonMemory::close_lesson() {
   if (!current_.empty()) lessons_.push_back(std::move(current_));
   current_.clear();
   while (lessons_.size() > limit_) lessons_.pop_front();
+}
+
+void LessonMemory::restore(std::deque<std::vector<Transition>> lessons) {
+  if (lessons.size() > limit_) {
+    throw Error("replay: " + std::to_string(lessons.size()) + " lessons, more than the " + std::to_string(limit_) +
+                " kept");
+  }
+  for (const auto& l : lessons) {
+    if (l.empty()) throw Error("replay: a kept lesson cannot be empty");
+  }
+  lessons_ = std::move(lessons);
+  current_.clear();
 }
 
 }  // namespace qcon

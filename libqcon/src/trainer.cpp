@@ -14,6 +14,10 @@ void EvaluationConfig::validate() const {
 void TrainerConfig::validate() const {
   if (trials < 1) throw Error("trainer: trials must be >= 1");
   if (max_steps < 1) throw Error("trainer: max_steps must be >= 1");
+  if (checkpoint_every < 0) throw Error("trainer: checkpoint_every must be >= 0");
+  if (resume && (resume->trials < 0 || resume->trials >= trials || resume->steps < 0)) {
+    throw Error("trainer: the resume point's trials must be 0 to " + std::to_string(trials - 1));
+  }
   evaluation.validate();
 }
 
@@ -83,8 +87,17 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
   const std::uint64_t evaluation_seed = ev.seed.value_or(default_evaluation_seed(config.seed));
   Rng rng(config.seed);
   TrainingSummary summary;
+  long long first_trial = 0;
+  if (config.resume) {
+    const TrainerProgress& p = *config.resume;
+    rng.set_state(p.rng);
+    first_trial = summary.trials = p.trials;
+    summary.steps = p.steps;
+    summary.first_success_trial = p.first_success_trial;
+    summary.all_passed_after = p.all_passed_after;
+  }
   Transition t;
-  for (long long trial = 0; trial < config.trials; ++trial) {
+  for (long long trial = first_trial; trial < config.trials; ++trial) {
     TrialInfo info;
     info.trial = trial;
     info.temperature = learner.temperature();
@@ -134,6 +147,10 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
     }
     if (ev.stop_when_all_pass && summary.all_passed_after > 0) break;
     if (callbacks.stop && callbacks.stop(info)) break;
+    if (config.checkpoint_every > 0 && (trial + 1) % config.checkpoint_every == 0 && callbacks.on_checkpoint) {
+      callbacks.on_checkpoint(
+          {summary.trials, summary.steps, summary.first_success_trial, summary.all_passed_after, rng.state()});
+    }
   }
   return summary;
 }

@@ -3,6 +3,7 @@
 
 #include <qcon/activation.hpp>
 #include <qcon/agent_file.hpp>
+#include <qcon/checkpoint_file.hpp>
 #include <qcon/committee.hpp>
 #include <qcon/environment.hpp>
 #include <qcon/episode.hpp>

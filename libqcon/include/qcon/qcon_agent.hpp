@@ -8,6 +8,7 @@
 #include <qcon/schedule.hpp>
 #include <qcon/selection.hpp>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -88,6 +89,15 @@ struct QconState {
   long long updates = 0;               ///< learn() calls so far, replays included
 };
 
+/// What a QCON agent holds besides its QconState while it learns, taken between trials: with the state, enough
+/// to continue learning bit for bit (a training checkpoint).
+struct QconMemory {
+  std::vector<std::vector<Transition>> lessons;  ///< Lin's replay: the kept lessons, oldest first
+  std::vector<Transition> transitions;           ///< uniform replay: the ring's transitions, in storage order
+  std::size_t transitions_next = 0;              ///< the ring slot written next
+  std::array<std::uint64_t, 4> replay_rng{};     ///< the state of the generator of uniform replay's draws
+};
+
 /// A QCON agent: owns its nets and scratch; no allocation per act or learn call (replay aside).
 class QconAgent : public Learner {
 public:
@@ -110,6 +120,11 @@ public:
   const QconConfig& config() const noexcept { return config_; }
   /// Nets, schedule position and update count.
   const QconState& state() const noexcept { return state_; }
+  /// The replay memories and generator, between trials; throws qcon::Error during a trial (a lesson in progress).
+  QconMemory memory() const;
+  /// Restores what memory() gave (for the same config), e.g. with the QconState of the same moment; throws
+  /// qcon::Error when it does not fit the config (sizes of states, actions, memory limits).
+  void restore_memory(QconMemory memory);
 
 private:
   const Eigen::VectorXd& evaluate(const std::vector<NetParams>& nets, const Eigen::Ref<const Eigen::VectorXd>& s,

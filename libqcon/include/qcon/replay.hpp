@@ -51,6 +51,11 @@ public:
   const std::deque<std::vector<Transition>>& lessons() const noexcept { return lessons_; }
   /// Number of kept lessons.
   std::size_t size() const noexcept { return lessons_.size(); }
+  /// True while a lesson is being recorded (between a trial's first step and its end).
+  bool in_progress() const noexcept { return !current_.empty(); }
+  /// Replaces the kept lessons (oldest first; at most the limit, none empty) and drops the lesson in progress;
+  /// throws qcon::Error otherwise.
+  void restore(std::deque<std::vector<Transition>> lessons);
 
 private:
   std::size_t limit_;
@@ -69,6 +74,11 @@ public:
   std::size_t size() const noexcept { return items_.size(); }
   /// The i-th kept transition (0 <= i < size(), in no particular order).
   const Transition& operator[](std::size_t i) const { return items_[i]; }
+  /// The slot the next record() overwrites once full (the oldest kept transition then).
+  std::size_t next_slot() const noexcept { return next_; }
+  /// Replaces the content with items in storage order and the next slot, as size(), operator[] and next_slot()
+  /// gave them; throws qcon::Error when they cannot come from a ring of this capacity.
+  void restore(std::vector<Transition> items, std::size_t next_slot);
 
 private:
   std::size_t capacity_;

@@ -6,6 +6,7 @@
 #include <qcon/episode.hpp>
 #include <qcon/learner.hpp>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -30,6 +31,16 @@ struct EvaluationConfig {
   void validate() const;
 };
 
+/// Where a training run stands between two trials: with the learner's own state (QconState and QconMemory), what
+/// train() needs to continue it bit for bit.
+struct TrainerProgress {
+  long long trials = 0;                ///< learning trials done
+  long long steps = 0;                 ///< learning steps done
+  long long first_success_trial = -1;  ///< as TrainingSummary's, -1 if none yet
+  long long all_passed_after = -1;     ///< as TrainingSummary's, -1 if none yet
+  std::array<std::uint64_t, 4> rng{};  ///< the state of the generator of starts and exploration
+};
+
 /// How long and how to train.
 struct TrainerConfig {
   long long trials = 1000;        ///< learning trials (>= 1)
@@ -40,6 +51,11 @@ struct TrainerConfig {
   /// it returns is taken instead of the learner's own choice and learnt from like any other step. Unset or
   /// returning nullopt: the learner explores.
   std::function<std::optional<int>(long long trial, const Eigen::VectorXd& state)> teacher;
+  /// Call the checkpoint callback after every K-th trial (after its evaluation, unless training stops there); 0: never.
+  int checkpoint_every = 0;
+  /// Continue a run from this point instead of starting one (the learner restored to the same moment); its trials
+  /// must be below `trials`.
+  std::optional<TrainerProgress> resume;
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;
 };
@@ -73,6 +89,7 @@ struct TrainerCallbacks {
   std::function<void(const TrialInfo&)> on_trial;            ///< after every learning trial, before its evaluation
   std::function<void(const EvaluationInfo&)> on_evaluation;  ///< after every evaluation
   std::function<bool(const TrialInfo&)> stop;  ///< after each trial and its evaluation: true ends training
+  std::function<void(const TrainerProgress&)> on_checkpoint;  ///< every checkpoint_every trials: save it all here
 };
 
 /// What a training run did.
@@ -81,7 +98,7 @@ struct TrainingSummary {
   long long steps = 0;                      ///< learning steps run
   long long first_success_trial = -1;       ///< first learning trial (1-based) that succeeded, -1 if none
   long long all_passed_after = -1;          ///< learning trials before the first evaluation passing every play, -1
-  std::vector<EvaluationInfo> evaluations;  ///< every evaluation, in order
+  std::vector<EvaluationInfo> evaluations;  ///< every evaluation of this call (since the resume point), in order
 };
 
 /// Runs greedy plays from starts drawn from rng as config says (its every, seed and stop flags are not used).

@@ -1,0 +1,166 @@
+#include "qcon/checkpoint_file.hpp"
+
+#include "agent_text.hpp"
+#include "qcon/error.hpp"
+#include "text_reader.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace qcon {
+namespace {
+
+using detail::exact;
+using detail::Line;
+using detail::TextReader;
+
+constexpr long long max_ll = std::numeric_limits<long long>::max();
+
+void put_words(std::ostringstream& out, const char* keyword, const std::array<std::uint64_t, 4>& words) {
+  out << keyword;
+  char hex[20];
+  for (const std::uint64_t w : words) {
+    std::snprintf(hex, sizeof hex, " %016llx", static_cast<unsigned long long>(w));
+    out << hex;
+  }
+  out << '\n';
+}
+
+std::array<std::uint64_t, 4> read_words(TextReader& in, const char* keyword) {
+  const Line& line = in.expect(keyword, 4);
+  std::array<std::uint64_t, 4> words{};
+  bool zero = true;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string_view t = line.tokens[i + 1];
+    if (t.size() != 16 || t.find_first_not_of("0123456789abcdef") != std::string_view::npos) {
+      in.fail(line.number,
+              std::string(keyword) + ": expected four words of 16 hex digits, got '" + std::string(t) + "'");
+    }
+    words[i] = std::stoull(std::string(t), nullptr, 16);
+    zero = zero && words[i] == 0;
+  }
+  if (zero) in.fail(line.number, std::string(keyword) + ": an all-zero generator state is not one a generator reaches");
+  return words;
+}
+
+void put_step(std::ostringstream& out, const Transition& t) {
+  out << "step " << t.action << ' ' << exact(t.reward) << ' ' << (t.terminal ? 1 : 0);
+  for (Eigen::Index i = 0; i < t.state.size(); ++i) out << ' ' << exact(t.state[i]);
+  for (Eigen::Index i = 0; i < t.next_state.size(); ++i) out << ' ' << exact(t.next_state[i]);
+  out << '\n';
+}
+
+Transition read_step(TextReader& in, int state_size, int actions) {
+  const Line& line = in.expect("step", 3 + 2 * state_size);
+  Transition t;
+  t.action = static_cast<int>(in.integer(line, 1, "step action", 0, actions - 1));
+  t.reward = in.number(line, 2, "step reward");
+  t.terminal = in.integer(line, 3, "step terminal (0 or 1)", 0, 1) == 1;
+  t.state.resize(state_size);
+  t.next_state.resize(state_size);
+  for (int i = 0; i < state_size; ++i) {
+    t.state[i] = in.number(line, static_cast<std::size_t>(4 + i), "step state value");
+    t.next_state[i] = in.number(line, static_cast<std::size_t>(4 + state_size + i), "step next state value");
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string format_checkpoint(const TrainerProgress& p, const QconAgent& agent, const AgentMetadata& metadata,
+                              const CheckpointPayload& payload) {
+  if (p.trials != agent.state().trial) {
+    throw Error("checkpoint: the trainer has done " + std::to_string(p.trials) + " trials but the agent " +
+                std::to_string(agent.state().trial));
+  }
+  const QconMemory memory = agent.memory();
+  std::ostringstream out;
+  out << "qcon-checkpoint " << checkpoint_format_version << "\n# docs/agent-format.md\n";
+  out << detail::metadata_lines(metadata);
+  out << "trainer " << p.trials << ' ' << p.steps << ' ' << p.first_success_trial << ' ' << p.all_passed_after << '\n';
+  put_words(out, "trainer-rng", p.rng);
+  detail::put_agent(out, agent);
+  put_words(out, "replay-rng", memory.replay_rng);
+  out << "lessons " << memory.lessons.size() << '\n';
+  for (const auto& lesson : memory.lessons) {
+    out << "lesson " << lesson.size() << '\n';
+    for (const Transition& t : lesson) put_step(out, t);
+  }
+  out << "transitions " << memory.transitions.size() << ' ' << memory.transitions_next << '\n';
+  for (const Transition& t : memory.transitions) put_step(out, t);
+  out << "payload " << payload.size() << '\n';
+  for (const auto& row : payload) {
+    out << "row";
+    for (const std::string& token : row) out << ' ' << detail::encode_token(token);
+    out << '\n';
+  }
+  out << "end\n";
+  return detail::with_checksum(out.str());
+}
+
+TrainingCheckpoint parse_checkpoint(std::string_view text, const std::string& source) {
+  TextReader in(text, source);
+  const Line& h = in.expect("qcon-checkpoint", 1);
+  if (h.tokens[1] != std::to_string(checkpoint_format_version)) {
+    in.fail(h.number, "unsupported checkpoint format version '" + std::string(h.tokens[1]) + "'; this build reads " +
+                          std::to_string(checkpoint_format_version));
+  }
+  AgentMetadata metadata = detail::read_metadata(in);
+  TrainerProgress p;
+  const Line& t = in.expect("trainer", 4);
+  p.trials = in.integer(t, 1, "trainer trials", 0, max_ll);
+  p.steps = in.integer(t, 2, "trainer steps", 0, max_ll);
+  p.first_success_trial = in.integer(t, 3, "trainer first success trial", -1, p.trials);
+  p.all_passed_after = in.integer(t, 4, "trainer all passed after", -1, p.trials);
+  p.rng = read_words(in, "trainer-rng");
+  const int agent_line = in.last().number + 1;
+  QconAgent agent = detail::read_agent(in);
+  if (agent.state().trial != p.trials) {
+    in.fail(agent_line, "the agent has ended " + std::to_string(agent.state().trial) + " trials, the trainer " +
+                            std::to_string(p.trials) + " (a checkpoint of two moments)");
+  }
+  const QconConfig& c = agent.config();
+  QconMemory m;
+  m.replay_rng = read_words(in, "replay-rng");
+  const long long lessons = in.integer(in.expect("lessons", 1), 1, "lessons", 0, c.replay.lessons);
+  for (long long k = 0; k < lessons; ++k) {
+    const long long steps = in.integer(in.expect("lesson", 1), 1, "lesson steps", 1, 100000000);
+    std::vector<Transition> lesson;
+    for (long long i = 0; i < steps; ++i) lesson.push_back(read_step(in, c.state_size, c.action_count));
+    m.lessons.push_back(std::move(lesson));
+  }
+  const Line& tr = in.expect("transitions", 2);
+  const long long kept = in.integer(tr, 1, "transitions", 0, c.replay.capacity);
+  m.transitions_next = static_cast<std::size_t>(in.integer(tr, 2, "transitions next slot", 0, c.replay.capacity - 1));
+  m.transitions.reserve(static_cast<std::size_t>(kept));
+  for (long long i = 0; i < kept; ++i) m.transitions.push_back(read_step(in, c.state_size, c.action_count));
+  try {
+    agent.restore_memory(std::move(m));
+  } catch (const Error& e) {
+    in.fail(tr.number, e.what());
+  }
+  const long long rows = in.integer(in.expect("payload", 1), 1, "payload rows", 0, max_ll);
+  CheckpointPayload payload;
+  for (long long r = 0; r < rows; ++r) {
+    const Line& row = in.expect("row");
+    std::vector<std::string> tokens;
+    for (std::size_t i = 1; i < row.tokens.size(); ++i) tokens.push_back(detail::decode_token(in, row, i, "row"));
+    payload.push_back(std::move(tokens));
+  }
+  in.expect("end", 0);
+  detail::expect_checksum(in, text);
+  return {p, std::move(agent), std::move(metadata), std::move(payload)};
+}
+
+void save_checkpoint(const std::filesystem::path& path, const TrainerProgress& progress, const QconAgent& agent,
+                     const AgentMetadata& metadata, const CheckpointPayload& payload) {
+  detail::write_atomically(path, format_checkpoint(progress, agent, metadata, payload));
+}
+
+TrainingCheckpoint load_checkpoint(const std::filesystem::path& path) {
+  return parse_checkpoint(detail::read_bounded(path, max_checkpoint_file_bytes), path.string());
+}
+
+}  // namespace qcon
