@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 # what both programs share: usage errors and exit codes, number and list parsing, output-folder checks, file I/O
-add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp support/file_io.cpp
+add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp support/file_io.cpp support/run_folder.cpp
                                     support/exit_codes.cpp support/gnuplot.cpp)
 target_include_directories(brio_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(brio_app_support PUBLIC CLI11::CLI11 brio::brio)
@@ -14,6 +14,7 @@ add_library(brio_learning STATIC
   learning/run_spec.cpp
   learning/parameters.cpp
   learning/training.cpp
+  learning/run_checkpoint.cpp
   learning/task_record.cpp
   learning/greedy_play.cpp
   learning/play_log.cpp

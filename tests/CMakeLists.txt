@@ -30,6 +30,9 @@ if(BRIO_BUILD_APPS)
   brio_enable_warnings(test_fuzz_parsers)
   add_test(NAME test_fuzz_parsers COMMAND test_fuzz_parsers)
   set_tests_properties(test_fuzz_parsers PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  # a training run killed with SIGKILL and resumed from its checkpoint ends byte for byte as one never killed
+  add_test(NAME test_train_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_train_resume.sh $<TARGET_FILE:brio_cli>)
+  set_tests_properties(test_train_resume PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   foreach(mode shards mpi)
     add_test(NAME test_sweep_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cluster.sh $<TARGET_FILE:brio_cli> ${mode}

@@ -13,6 +13,7 @@
 #include <qcon/qcon.hpp>
 
 #include "sweep_records.hpp"
+#include "task_record.hpp"
 #include "usage_error.hpp"
 #ifdef BRIO_FUZZ_TRACES
 #include "episodes.hpp"
@@ -42,9 +43,10 @@ struct Rng {
   std::size_t below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(next() % n); }
 };
 
-const std::vector<std::string> tokens{"0",     "-0",    "nan",  "inf",        "-inf", "1e308", "-1e308", "1e-320",
-                                      "1e999", "99999999999999999999", "-1", "0x10", "",  " ",     "\t",    "\n",
-                                      "#",     ",",     "%",    "%zz",        "\xff", "\xc3",  "\r\n",   "\0"};
+const std::vector<std::string> tokens{
+    "0",    "-0",   "nan",  "inf", "-inf", "1e308", "-1e308", "1e-320", "1e999", "99999999999999999999",
+    "-1",   "0x10", "",     " ",   "\t",   "\n",    "#",      ",",      "%",     "%zz",
+    "\xff", "\xc3", "\r\n", "\0"};
 
 std::string mutate(std::string text, Rng& rng) {
   const std::size_t count = 1 + rng.below(4);
@@ -123,12 +125,12 @@ void fuzz(const std::string& name, const std::vector<std::string>& seeds, int ro
       const auto saved = std::filesystem::temp_directory_path() /
                          ("brio-fuzz-" + name + "-" + std::to_string(failures_saved++) + ".input");
       std::ofstream(saved, std::ios::binary) << input;
-      test::fail(__FILE__, __LINE__, name + " round " + std::to_string(i) + ": " + unexpected + " (input saved to " +
-                                         saved.string() + ")");
+      test::fail(__FILE__, __LINE__,
+                 name + " round " + std::to_string(i) + ": " + unexpected + " (input saved to " + saved.string() + ")");
     }
   }
-  std::printf("%-10s %6d inputs: %6d accepted, %6d refused with the project's error\n", name.c_str(), rounds,
-              accepted, refused);
+  std::printf("%-10s %6d inputs: %6d accepted, %6d refused with the project's error\n", name.c_str(), rounds, accepted,
+              refused);
   // the mutations must reach past the first line: some inputs are accepted, most are refused
   CHECK(refused > rounds / 4);
 }
@@ -155,7 +157,8 @@ int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 4000;
   const auto data = brio::data_directory();
   std::vector<std::string> mazes;
-  for (const char* m : {"two-holes", "easy", "classic"}) mazes.push_back(file_text(data / "mazes" / (std::string(m) + ".maze")));
+  for (const char* m : {"two-holes", "easy", "classic"})
+    mazes.push_back(file_text(data / "mazes" / (std::string(m) + ".maze")));
   mazes.push_back(file_text(std::filesystem::path(BRIO_TEST_DATA_DIR) / "two-areas.maze"));
   fuzz("maze", mazes, rounds, [](const std::string& t) { (void)brio::parse_maze(t, "fuzz.maze"); });
 
@@ -181,6 +184,34 @@ int main(int argc, char** argv) {
   fuzz("agent", agents, rounds, [](const std::string& t) { (void)qcon::parse_agent_file(t, "fuzz.qcon"); });
   fuzz("committee", {qcon::format_committee(qcon::Committee({a}, {all}, -1))}, rounds / 2,
        [](const std::string& t) { (void)qcon::parse_committee_file(t, "fuzz.qcon"); });
+
+  // checkpoints: the checksum is checked first, so half the mutations get a fresh checksum to reach the content
+  std::vector<std::string> checkpoints;
+  for (const qcon::ReplayKind kind : {qcon::ReplayKind::uniform, qcon::ReplayKind::lessons}) {
+    qcon::QconConfig r = c;
+    r.replay.enabled = true;
+    r.replay.kind = kind;
+    r.replay.capacity = 4;
+    r.replay.lessons = 2;
+    qcon::QconAgent learner(r, 3);
+    qcon::Transition t{Eigen::Vector3d(0.1, -0.2, 0.3), 1, -0.5, Eigen::Vector3d(0.2, -0.1, 0.25), false};
+    for (int i = 0; i < 6; ++i) {
+      t.terminal = i == 5;
+      learner.learn(t);
+      if (i % 3 == 2) learner.end_trial();
+    }
+    checkpoints.push_back(qcon::format_checkpoint({2, 6, 1, -1, {1, 2, 3, 4}}, learner, {{"brio.seed", "3"}},
+                                                  {{"counters", "1", "2"}, {"trial", "1", "600", "0"}}));
+  }
+  fuzz("checkpoint", checkpoints, rounds, [](const std::string& t) {
+    std::string input = t;
+    const auto last = input.rfind("checksum fnv1a-64 ");
+    if ((t.size() & 1) != 0 && last != std::string::npos) {
+      input = input.substr(0, last);
+      input += "checksum fnv1a-64 " + brio::learning::fnv1a64_hex(input) + "\n";
+    }
+    (void)qcon::parse_checkpoint(input, "fuzz.ckpt");
+  });
 
   const std::string records =
       "# brio sweep records 1\n"

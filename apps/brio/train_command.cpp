@@ -2,6 +2,8 @@
 #include "cli_support.hpp"
 
 #include "parameters.hpp"
+#include "run_checkpoint.hpp"
+#include "run_folder.hpp"
 #include "task_record.hpp"
 #include "training.hpp"
 
@@ -23,7 +25,8 @@ struct TrainOptions {
   RunSpec spec = learning::default_run_spec();
   std::map<std::string, std::string> flags;  // --NAME VALUE for the table's parameters
   std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
-  std::string out, log, urdf, curve, measure = "stable", learner = "lasting";
+  std::string out, log, urdf, curve, measure = "stable", learner = "lasting", checkpoint, resume, run_dir;
+  int checkpoint_every = 50;
   bool json = false;
   bool keep_going = false;
   bool random_start = false;
@@ -46,12 +49,27 @@ void apply_options(TrainOptions& o, bool& hole_reward_given) {
   if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
   if (s.evaluation_starts < 1 || s.evaluation_starts > 1000) throw UsageError("--eval-starts: expected 1 to 1000");
+  if (o.checkpoint_every < 1 || o.checkpoint_every > 1000000) {
+    throw UsageError("--checkpoint-every: expected 1 to 1000000 trials");
+  }
+  if (o.command->count("--checkpoint-every") > 0 && o.checkpoint.empty() && o.resume.empty()) {
+    throw UsageError("--checkpoint-every: needs --checkpoint F (or --resume F) to write to");
+  }
+  if (o.random_trials > 0 && (!o.checkpoint.empty() || !o.resume.empty())) {
+    throw UsageError("--random-policy: learns nothing, so it takes no --checkpoint or --resume");
+  }
   if (o.command->count("--random-policy") > 0 && o.random_trials < 1) {
     throw UsageError("--random-policy: expected a number of trials >= 1");
   }
   s.stop_when_learned = !o.keep_going;
   s.measure = learning::measure_from_string(o.measure);
   s.curve = !o.curve.empty();
+}
+
+// a checkpoint file: a regular file, bounded, parsed with file and line in every error
+qcon::TrainingCheckpoint load_checkpoint_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw UsageError("--resume " + path + ": no such checkpoint file");
+  return qcon::parse_checkpoint(app::read_text_file(path, qcon::max_checkpoint_file_bytes), path);
 }
 
 int run(TrainOptions& o) {
@@ -79,45 +97,74 @@ int run(TrainOptions& o) {
     }
     return exit_ok;
   }
+  if (!o.run_dir.empty()) {
+    app::require_replaceable_folder("--run-dir", o.run_dir, {"agent.qcon", "log.csv", "curve.csv", "result.json"});
+  }
+  // --resume F keeps checkpointing into F unless --checkpoint names another file
+  const std::string checkpoint = o.checkpoint.empty() ? o.resume : o.checkpoint;
   // check the output folders before spending the time
-  require_output_folders({o.out, o.log, o.curve});
+  require_output_folders({o.out, o.log, o.curve, checkpoint});
   require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}},
-                         {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}});
+                         {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", o.checkpoint}});
+  require_distinct_files({{"--resume", o.resume}}, {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}});
   const learning::TaskRecord record = learning::make_task_record(o.spec, maze, mechanism);
+  learning::RunCheckpoints checkpoints;
+  checkpoints.path = checkpoint;
+  checkpoints.every = o.checkpoint_every;
+  checkpoints.identity = learning::checkpoint_identity(record, learning::run_agent_config(o.spec, record.mechanism));
+  std::optional<qcon::TrainingCheckpoint> resumed;
+  if (!o.resume.empty()) {
+    resumed.emplace(load_checkpoint_file(o.resume));
+    learning::require_same_run(resumed->metadata, checkpoints.identity, o.resume, resumed->progress.trials,
+                               o.spec.max_trials);
+    learning::require_same_run(learning::checkpoint_identity(record, resumed->agent.config()), checkpoints.identity,
+                               o.resume, resumed->progress.trials, o.spec.max_trials);
+    checkpoints.resume = &*resumed;
+    checkpoints.resume_path = o.resume;
+  }
   Progress progress("train", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
-  const learning::RunResult r = learning::run_training(maze, mechanism, o.spec, [&](long long trial) {
-    progress.update(static_cast<double>(trial) / static_cast<double>(o.spec.max_trials));
-  });
+  const learning::RunResult r = learning::run_training(
+      maze, mechanism, o.spec,
+      [&](long long trial) { progress.update(static_cast<double>(trial) / static_cast<double>(o.spec.max_trials)); },
+      checkpoints);
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json j;
+  j["maze"] = maze.name();
+  j["area"] = o.spec.task.area;
+  j["seed"] = o.spec.seed;
+  j["trials"] = r.trials;
+  j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
+  j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
+  j["measure"] = o.measure;
+  j["learner"] = o.learner;
+  j["stable_learned_trial"] = r.stable_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.stable_learned);
+  nlohmann::json plays = nlohmann::json::array();
+  for (const auto& p : r.last_evaluation) {
+    plays.push_back({{"steps", p.steps},
+                     {"end", p.terminal ? to_string(static_cast<TaskEnd>(p.reason)) : "cut_off"},
+                     {"reward", p.total_reward}});
+  }
+  j["last_evaluation"] = plays;
+  j["actions"] = r.actions;
+  j["physics_steps"] = r.physics_steps;
+  j["solver_warnings"] = r.solver_warnings;
+  j["wall_seconds"] = seconds;
+  if (!o.out.empty()) j["agent"] = o.out;
+  if (!o.log.empty()) j["log"] = o.log;
+  if (!o.run_dir.empty()) j["run_dir"] = o.run_dir;
   if (!o.log.empty()) write_file_atomically(o.log, learning::trial_log_csv(r));
   if (!o.curve.empty()) write_file_atomically(o.curve, learning::curve_csv(r));
   if (!o.out.empty()) learning::save_trained_agent(o.out, *r.agent, record);
+  if (!o.run_dir.empty()) {
+    app::write_folder_atomically(o.run_dir,
+                                 {{"agent.qcon", qcon::format_agent(*r.agent, learning::to_metadata(record))},
+                                  {"log.csv", learning::trial_log_csv(r)},
+                                  {"curve.csv", learning::curve_csv(r)},
+                                  {"result.json", j.dump(2) + "\n"}});
+  }
   if (o.json) {
-    nlohmann::json j;
-    j["maze"] = maze.name();
-    j["area"] = o.spec.task.area;
-    j["seed"] = o.spec.seed;
-    j["trials"] = r.trials;
-    j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
-    j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
-    j["measure"] = o.measure;
-    j["learner"] = o.learner;
-    j["stable_learned_trial"] = r.stable_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.stable_learned);
-    nlohmann::json plays = nlohmann::json::array();
-    for (const auto& p : r.last_evaluation) {
-      plays.push_back({{"steps", p.steps},
-                       {"end", p.terminal ? to_string(static_cast<TaskEnd>(p.reason)) : "cut_off"},
-                       {"reward", p.total_reward}});
-    }
-    j["last_evaluation"] = plays;
-    j["actions"] = r.actions;
-    j["physics_steps"] = r.physics_steps;
-    j["solver_warnings"] = r.solver_warnings;
-    j["wall_seconds"] = seconds;
-    if (!o.out.empty()) j["agent"] = o.out;
-    if (!o.log.empty()) j["log"] = o.log;
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("maze %s%s, seed %llu: %lld trials\n", maze.name().c_str(),
@@ -178,6 +225,15 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--curve", o.curve, "evaluate every 10th trial for the whole run and write the learning curve here");
   c->add_option("--out", o.out, "write the trained agent and its task record here (docs/agent-format.md)");
   c->add_option("--log", o.log, "write the per-trial CSV here (columns in docs/learning.md)");
+  c->add_option("--run-dir", o.run_dir,
+                "write agent.qcon, log.csv, curve.csv and result.json into this folder, all or none (it replaces a "
+                "folder an earlier --run-dir wrote, and nothing else)");
+  c->add_option("--checkpoint", o.checkpoint,
+                "save the run's complete state here every --checkpoint-every trials, to continue it with --resume");
+  c->add_option("--checkpoint-every", o.checkpoint_every, "trials between checkpoints (default 50)");
+  c->add_option("--resume", o.resume,
+                "continue the run saved in this checkpoint (the same options; --trials may be larger); it goes on "
+                "checkpointing there unless --checkpoint names another file");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
   c->add_option("--random-policy", o.random_trials,
                 "run this many trials of a uniformly random policy instead of learning (the task's baseline)");

@@ -1,6 +1,7 @@
 #include "training.hpp"
 
 #include "labyrinth_environment.hpp"
+#include "run_checkpoint.hpp"
 
 #include "usage_error.hpp"
 
@@ -13,11 +14,12 @@
 namespace brio::learning {
 
 RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                       const std::function<void(long long)>& progress) {
+                       const std::function<void(long long)>& progress, const RunCheckpoints& checkpoints) {
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
   LabyrinthEnvironment env(model, spec.task);
   LabyrinthEnvironment evaluation_env(model, evaluation_task(spec));
-  qcon::QconAgent agent(run_agent_config(spec, model->mechanism()), spec.seed);
+  qcon::QconAgent agent = checkpoints.resume ? checkpoints.resume->agent
+                                             : qcon::QconAgent(run_agent_config(spec, model->mechanism()), spec.seed);
 
   qcon::TrainerConfig trainer;
   trainer.trials = spec.max_trials;
@@ -50,8 +52,14 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
 
   RunResult result;
+  // what the run had done before the checkpoint it continues: its log, curve, measures and counters
+  RunCounters before;
+  if (checkpoints.resume) {
+    restore_progress(checkpoints.resume->payload, checkpoints.resume_path, result, before);
+    trainer.resume = checkpoints.resume->progress;
+  }
   // the stable measure: the start of the current run of passing evaluations, and whether it is long enough
-  long long passing_since = -1;
+  long long passing_since = before.passing_since;
   qcon::TrainerCallbacks callbacks;
   callbacks.on_trial = [&](const qcon::TrialInfo& info) {
     TrialRow row;
@@ -90,6 +98,18 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   callbacks.stop = [&](const qcon::TrialInfo&) {
     return spec.stop_when_learned && spec.measure == Measure::stable && result.stable_learned >= 0;
   };
+  const auto counters = [&] {
+    return RunCounters{before.training_actions + env.actions(), before.evaluation_actions + evaluation_env.actions(),
+                       before.solver_warnings + env.task().simulation().solver_warnings() +
+                           evaluation_env.task().simulation().solver_warnings(),
+                       passing_since};
+  };
+  if (!checkpoints.path.empty()) {
+    trainer.checkpoint_every = checkpoints.every;
+    callbacks.on_checkpoint = [&](const qcon::TrainerProgress& p) {
+      qcon::save_checkpoint(checkpoints.path, p, agent, checkpoints.identity, progress_payload(result, counters()));
+    };
+  }
   qcon::TrainingSummary summary;
   try {
     summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
@@ -103,10 +123,10 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   result.trials = summary.trials;
   result.first_full_trial = summary.first_success_trial;
   result.greedy_learned = summary.all_passed_after;
-  result.actions = env.actions() + evaluation_env.actions();
+  const RunCounters done = counters();
+  result.actions = done.training_actions + done.evaluation_actions;
   result.physics_steps = result.actions * env.task().steps_per_action();
-  result.solver_warnings =
-      env.task().simulation().solver_warnings() + evaluation_env.task().simulation().solver_warnings();
+  result.solver_warnings = done.solver_warnings;
   result.agent.emplace(std::move(agent));
   return result;
 }

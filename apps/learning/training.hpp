@@ -5,6 +5,7 @@
 #include "run_spec.hpp"
 
 #include <brio/maze.hpp>
+#include <qcon/checkpoint_file.hpp>
 #include <qcon/episode.hpp>
 
 #include <functional>
@@ -50,9 +51,18 @@ struct RunResult {
   std::optional<qcon::QconAgent> agent;
 };
 
+// where a run saves its complete state, how often, and the checkpoint it continues from
+struct RunCheckpoints {
+  std::string path;                                  // empty: no checkpoints
+  int every = 50;                                    // trials between checkpoints
+  qcon::AgentMetadata identity;                      // checkpoint_identity of the run, stored with each
+  const qcon::TrainingCheckpoint* resume = nullptr;  // continue this checkpoint (its identity checked by the caller)
+  std::string resume_path;                           // the file resume came from (for messages)
+};
+
 // runs one training; progress(trial) is called after every trial
 RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                       const std::function<void(long long)>& progress = {});
+                       const std::function<void(long long)>& progress = {}, const RunCheckpoints& checkpoints = {});
 
 // whether a play or trial of spec's task succeeded: it lasted max_steps (whole field) or reached the subgoal (area)
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play);

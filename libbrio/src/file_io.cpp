@@ -4,6 +4,8 @@
 #include "brio/file_output.hpp"
 
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <atomic>
@@ -91,6 +93,23 @@ void sync_folder(const std::filesystem::path& folder) {
   ::close(fd);
 }
 
+// removes the temporary files a killed writer of name left in folder (".NAME.part.PID.N" of a process that is gone)
+void remove_stale_temporaries(const std::filesystem::path& folder, const std::string& name) {
+  const std::string prefix = "." + name + ".part.";
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string entry = it->path().filename().string();
+    if (entry.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = entry.substr(prefix.size());
+    const auto dot = rest.find('.');
+    if (dot == 0 || dot == std::string::npos || rest.find_first_not_of("0123456789") != dot) continue;
+    const long pid = std::strtol(rest.substr(0, dot).c_str(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    std::filesystem::remove(it->path(), ignored);
+  }
+}
+
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
@@ -121,6 +140,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     throw Error(path.string() + ": error: cannot replace the file: " + why);
   }
   sync_folder(folder);
+  remove_stale_temporaries(folder, path.filename().string());
 }
 
 void append_file_durably(const std::filesystem::path& path, std::string_view text) {

@@ -4,6 +4,7 @@
 #include "qcon/error.hpp"
 #include "text_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -67,6 +68,27 @@ Transition read_step(TextReader& in, int state_size, int actions) {
   return t;
 }
 
+// a checkpoint is large: its checksum is checked first, so that damage or a cut is named as such, not as the
+// first line it happens to break
+void check_whole(std::string_view text, const std::string& source) {
+  const auto last = text.size() >= 2 ? text.rfind('\n', text.size() - 2) : std::string_view::npos;
+  const std::string_view line = last == std::string_view::npos ? text : text.substr(last + 1);
+  const auto number =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.size() - line.size()), '\n');
+  const std::string_view prefix = "checksum fnv1a-64 ";
+  if (text.empty() || text.back() != '\n' || line.size() != prefix.size() + 17 ||
+      line.substr(0, prefix.size()) != prefix) {
+    throw Error(source + ":" + std::to_string(number) +
+                ": error: the checkpoint does not end with its checksum line: it was cut short or damaged");
+  }
+  const std::string actual = detail::fnv1a64(text.substr(0, text.size() - line.size()));
+  if (line.substr(prefix.size(), 16) != actual) {
+    throw Error(source + ":" + std::to_string(number) + ": error: checksum: the content hashes to " + actual +
+                ", not " + std::string(line.substr(prefix.size(), 16)) +
+                ": the file was changed or damaged after it was written");
+  }
+}
+
 }  // namespace
 
 std::string format_checkpoint(const TrainerProgress& p, const QconAgent& agent, const AgentMetadata& metadata,
@@ -101,6 +123,7 @@ std::string format_checkpoint(const TrainerProgress& p, const QconAgent& agent, 
 }
 
 TrainingCheckpoint parse_checkpoint(std::string_view text, const std::string& source) {
+  check_whole(text, source);
   TextReader in(text, source);
   const Line& h = in.expect("qcon-checkpoint", 1);
   if (h.tokens[1] != std::to_string(checkpoint_format_version)) {

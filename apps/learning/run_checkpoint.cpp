@@ -1,0 +1,165 @@
+#include "run_checkpoint.hpp"
+
+#include "usage_error.hpp"
+
+#include <qcon/agent_file.hpp>
+
+#include <charconv>
+#include <map>
+
+namespace brio::learning {
+namespace {
+
+using app::UsageError;
+
+// the configuration part of an agent's text (everything before its schedule position and nets)
+std::string config_text(const qcon::QconConfig& config) {
+  const std::string text = qcon::format_agent(qcon::QconAgent(config, 1));
+  const auto from = text.find("\nagent\n");
+  const auto to = text.find("\ntrial ");
+  return text.substr(from + 1, to - from);
+}
+
+std::string real(double v) {
+  char b[40];
+  const auto [end, ec] = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, ec == std::errc() ? end : b);
+}
+
+// reads the token at index of a row as T (a whole number or a double), naming the row otherwise
+class RowReader {
+public:
+  RowReader(const std::vector<std::string>& row, std::size_t index, const std::string& source)
+      : row_(row), index_(index), source_(source) {}
+  template <class T>
+  T get(std::size_t at) const {
+    if (at >= row_.size()) fail("has " + std::to_string(row_.size()) + " values, expected more");
+    T v{};
+    const std::string& t = row_[at];
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || ec != std::errc() || end != t.data() + t.size()) fail("value '" + t + "' is not a number");
+    return v;
+  }
+  void expect_size(std::size_t n) const {
+    if (row_.size() != n) fail("has " + std::to_string(row_.size()) + " values, expected " + std::to_string(n));
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw UsageError(source_ + ": checkpoint payload row " + std::to_string(index_ + 1) + " (" +
+                     (row_.empty() ? std::string("empty") : row_[0]) + ") " + what);
+  }
+
+private:
+  const std::vector<std::string>& row_;
+  std::size_t index_;
+  const std::string& source_;
+};
+
+}  // namespace
+
+qcon::AgentMetadata checkpoint_identity(const TaskRecord& record, const qcon::QconConfig& agent_config) {
+  qcon::AgentMetadata m = to_metadata(record);
+  m.emplace_back("brio.run.teacher_every", std::to_string(record.spec.teacher_every));
+  m.emplace_back("brio.checkpoint.agent_config", config_text(agent_config));
+  return m;
+}
+
+void require_same_run(const qcon::AgentMetadata& saved, const qcon::AgentMetadata& now, const std::string& source,
+                      long long trials_done, long long max_trials) {
+  std::map<std::string, std::string> there(saved.begin(), saved.end());
+  for (const auto& [key, value] : now) {
+    if (key == "brio.run.max_trials") continue;
+    const auto it = there.find(key);
+    if (it == there.end()) {
+      throw UsageError("--resume " + source + ": the checkpoint does not record '" + key +
+                       "' (not a brio train checkpoint?)");
+    }
+    if (it->second != value) {
+      const bool long_text = value.find('\n') != std::string::npos;
+      throw UsageError("--resume " + source + ": the checkpoint is of another run: " + key +
+                       (long_text ? " differs" : " is '" + it->second + "' there and '" + value + "' here") +
+                       "; resume with the options the run was started with");
+    }
+  }
+  if (trials_done >= max_trials) {
+    throw UsageError("--resume " + source + ": the checkpoint has done " + std::to_string(trials_done) +
+                     " trials, so --trials " + std::to_string(max_trials) + " leaves none to run");
+  }
+}
+
+qcon::CheckpointPayload progress_payload(const RunResult& r, const RunCounters& c) {
+  qcon::CheckpointPayload p;
+  p.push_back({"counters", std::to_string(c.training_actions), std::to_string(c.evaluation_actions),
+               std::to_string(c.solver_warnings), std::to_string(c.passing_since), std::to_string(r.stable_learned)});
+  for (const TrialRow& row : r.rows) {
+    p.push_back({"trial", std::to_string(row.trial), std::to_string(row.steps),
+                 std::to_string(static_cast<int>(row.end)), real(row.total_reward), real(row.temperature),
+                 std::to_string(row.evaluation)});
+  }
+  for (const CurvePoint& k : r.curve) {
+    p.push_back({"curve", std::to_string(k.trial), std::to_string(k.starts), std::to_string(k.hole_plays),
+                 real(k.hole_mean_steps), std::to_string(k.success_plays), real(k.success_mean_steps),
+                 std::to_string(k.other_plays), real(k.other_mean_steps)});
+  }
+  for (const qcon::TrialInfo& play : r.last_evaluation) {
+    p.push_back({"play", std::to_string(play.trial), std::to_string(play.steps), real(play.total_reward),
+                 play.terminal ? "1" : "0", std::to_string(play.reason)});
+  }
+  return p;
+}
+
+void restore_progress(const qcon::CheckpointPayload& payload, const std::string& source, RunResult& r, RunCounters& c) {
+  bool counted = false;
+  for (std::size_t i = 0; i < payload.size(); ++i) {
+    const auto& row = payload[i];
+    const RowReader in(row, i, source);
+    const std::string kind = row.empty() ? "" : row[0];
+    if (kind == "counters") {
+      in.expect_size(6);
+      c.training_actions = in.get<long long>(1);
+      c.evaluation_actions = in.get<long long>(2);
+      c.solver_warnings = in.get<unsigned long long>(3);
+      c.passing_since = in.get<long long>(4);
+      r.stable_learned = in.get<long long>(5);
+      counted = true;
+    } else if (kind == "trial") {
+      in.expect_size(7);
+      TrialRow t;
+      t.trial = in.get<long long>(1);
+      t.steps = in.get<int>(2);
+      const int end = in.get<int>(3);
+      if (end < 0 || end > static_cast<int>(TaskEnd::unstable)) in.fail("holds an unknown end " + row[3]);
+      t.end = static_cast<TaskEnd>(end);
+      t.total_reward = in.get<double>(4);
+      t.temperature = in.get<double>(5);
+      t.evaluation = in.get<int>(6);
+      if (t.trial != static_cast<long long>(r.rows.size()) + 1) in.fail("is out of order");
+      r.rows.push_back(t);
+    } else if (kind == "curve") {
+      in.expect_size(9);
+      CurvePoint k;
+      k.trial = in.get<long long>(1);
+      k.starts = in.get<int>(2);
+      k.hole_plays = in.get<int>(3);
+      k.hole_mean_steps = in.get<double>(4);
+      k.success_plays = in.get<int>(5);
+      k.success_mean_steps = in.get<double>(6);
+      k.other_plays = in.get<int>(7);
+      k.other_mean_steps = in.get<double>(8);
+      r.curve.push_back(k);
+    } else if (kind == "play") {
+      in.expect_size(6);
+      qcon::TrialInfo play;
+      play.trial = in.get<long long>(1);
+      play.steps = in.get<int>(2);
+      play.total_reward = in.get<double>(3);
+      play.terminal = in.get<int>(4) != 0;
+      play.reason = in.get<int>(5);
+      r.last_evaluation.push_back(play);
+    } else {
+      in.fail("is of an unknown kind");
+    }
+  }
+  if (!counted) throw UsageError(source + ": the checkpoint holds no brio run progress (not a brio train checkpoint?)");
+}
+
+}  // namespace brio::learning

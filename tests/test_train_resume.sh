@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# a brio train run killed with SIGKILL at random moments and resumed from its checkpoint ends with the agent, log
+# and curve of the run that was never killed, byte for byte; and resuming refuses what it cannot continue
+# usage: test_train_resume.sh BRIO
+set -uo pipefail
+brio="$1"
+test_name=test_train_resume
+# shellcheck source=cli_expect.sh
+source "$(dirname "$0")/cli_expect.sh"
+same() { cmp -s "$1" "$2" || fail "$3"; }
+
+run=(train --seed 2 --trials 40 --steps 200 --keep-going)
+expect 0 "" -- "$brio" "${run[@]}" --out "$work/ref.qcon" --log "$work/ref.csv" --curve "$work/ref-curve.csv" --json
+grep -E '"(actions|physics_steps|trials)"' "$work/out" >"$work/ref-counts"
+
+# kills at random moments (printed, to replay a failure): the first run once its first checkpoint exists, the
+# second (resumed) run at any moment, then a resume to the end
+k="$work/k.ckpt"
+"$brio" "${run[@]}" --checkpoint "$k" --checkpoint-every 4 --curve "$work/a-curve.csv" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ -f "$k" ] && break; sleep 0.05; done
+[ -f "$k" ] || fail "no checkpoint was written within 30 s"
+d1="0.$((RANDOM % 10))$((RANDOM % 10))"
+sleep "$d1"
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+first=$(sed -n 's/^trainer \([0-9]*\) .*/\1/p' "$k")
+"$brio" "${run[@]}" --resume "$k" --checkpoint-every 4 --curve "$work/a-curve.csv" >/dev/null 2>&1 &
+pid=$!
+d2="0.$((RANDOM % 10))$((RANDOM % 10))"
+sleep "$d2"
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+second=$(sed -n 's/^trainer \([0-9]*\) .*/\1/p' "$k")
+echo "$test_name: killed after ${d1} s past the first checkpoint (resumed at trial $first), then after ${d2} s" \
+  "(resumed at trial $second)"
+expect 0 "" -- "$brio" "${run[@]}" --resume "$k" --checkpoint-every 4 --out "$work/a.qcon" --log "$work/a.csv" \
+  --curve "$work/a-curve.csv" --json
+grep -E '"(actions|physics_steps|trials)"' "$work/out" >"$work/a-counts"
+same "$work/ref.qcon" "$work/a.qcon" "the resumed run's agent differs from the uninterrupted run's"
+same "$work/ref.csv" "$work/a.csv" "the resumed run's log differs: $(diff "$work/ref.csv" "$work/a.csv" | head -4)"
+same "$work/ref-curve.csv" "$work/a-curve.csv" "the resumed run's curve differs"
+same "$work/ref-counts" "$work/a-counts" "the resumed run counts other actions: $(cat "$work/a-counts")"
+# a kill while a checkpoint was being written leaves a temporary file; the next write removes it
+ls -A "$work" | grep -q '\.part\.' && fail "temporary files left behind: $(ls -A "$work" | grep '\.part\.')"
+
+# what cannot be resumed is refused, naming the option, and nothing is written
+expect 2 "the checkpoint is of another run: brio.run.curve is 'on' there and 'off' here" -- "$brio" "${run[@]}" \
+  --resume "$k" --out "$work/never.qcon"
+expect 2 "the checkpoint is of another run: brio.agent" -- "$brio" "${run[@]}" --curve "$work/c.csv" --alpha 0.02 \
+  --resume "$k" --out "$work/never.qcon"
+expect 2 "brio.seed is '2' there and '3' here" -- "$brio" train --seed 3 --trials 40 --steps 200 --keep-going \
+  --curve "$work/c.csv" --resume "$k" --out "$work/never.qcon"
+expect 2 "trials, so --trials 8 leaves none to run" -- "$brio" train --seed 2 --trials 8 --steps 200 --keep-going \
+  --curve "$work/c.csv" --resume "$k"
+expect 2 "--checkpoint-every: needs --checkpoint F" -- "$brio" "${run[@]}" --checkpoint-every 3
+expect 2 "--checkpoint-every: expected 1 to 1000000 trials" -- "$brio" "${run[@]}" --checkpoint "$work/c" \
+  --checkpoint-every 0
+expect 2 "no such checkpoint file" -- "$brio" "${run[@]}" --resume "$work/none.ckpt"
+expect 2 "is the same file as --resume" -- "$brio" "${run[@]}" --resume "$k" --out "$k"
+mkfifo "$work/fifo"
+expect 2 "not a regular file" -- timeout 20 "$brio" "${run[@]}" --resume "$work/fifo"
+sed 's/^trainer \([0-9]*\) /trainer 1\1 /' "$k" >"$work/damaged.ckpt"
+expect 2 "damaged.ckpt:" -- "$brio" "${run[@]}" --resume "$work/damaged.ckpt"
+grep -q "checksum" "$work/err" || fail "a changed checkpoint is not refused by its checksum: $(cat "$work/err")"
+head -c 20000 "$k" >"$work/cut.ckpt"
+expect 2 "cut short" -- "$brio" "${run[@]}" --resume "$work/cut.ckpt"
+[ ! -e "$work/never.qcon" ] || fail "a refused resume wrote its agent"
+
+# a run folder: the agent, log, curve and result of one run, replaced whole by the next run, never a folder
+# holding anything else
+rd="$work/run"
+expect 0 "" -- "$brio" "${run[@]}" --curve "$work/c.csv" --run-dir "$rd"
+same "$work/ref.qcon" "$rd/agent.qcon" "the run folder's agent differs from --out's"
+same "$work/ref.csv" "$rd/log.csv" "the run folder's log differs from --log's"
+same "$work/ref-curve.csv" "$rd/curve.csv" "the run folder's curve differs from --curve's"
+grep -q '"seed": 2' "$rd/result.json" || fail "the run folder's result.json does not name seed 2"
+expect 0 "" -- "$brio" train --seed 3 --trials 10 --steps 100 --run-dir "$rd"
+grep -q '"seed": 3' "$rd/result.json" || fail "the second run did not replace the run folder's result"
+grep -q "meta brio.seed 3" "$rd/agent.qcon" || fail "the second run did not replace the run folder's agent"
+[ "$(ls -A "$rd" | wc -l)" -eq 4 ] || fail "the run folder holds $(ls -A "$rd")"
+ls -A "$work" | grep -q '^\.run\.' && fail "temporary folders left behind: $(ls -A "$work")"
+echo mine >"$rd/notes.txt"
+expect 2 "--run-dir $rd: exists and holds 'notes.txt', which this command does not write" -- "$brio" train --seed 4 \
+  --trials 10 --steps 100 --run-dir "$rd"
+[ -f "$rd/notes.txt" ] && grep -q '"seed": 3' "$rd/result.json" || fail "a refused run folder was changed"
+expect 2 "exists and is not a folder" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$work/ref.qcon"
+expect 2 "does not exist" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$work/no/such/run"
+
+[ "$failures" -eq 0 ] || exit 1
+echo "$test_name: all checks passed"
