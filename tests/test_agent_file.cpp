@@ -100,6 +100,7 @@ std::vector<qcon::QconConfig> configs() {
   d.replay.kind = qcon::ReplayKind::uniform;
   d.replay.capacity = 77;
   d.replay.updates = 3;
+  d.learning_rate_schedule = qcon::TemperatureSchedule{qcon::ScheduleKind::exponential, 0.05, 0.01, 0.0, 0.9};
   out.push_back(d);
   return out;
 }
@@ -122,6 +123,8 @@ void agents_round_trip() {
     CHECK(loaded.config().exploration == c.exploration && loaded.config().persistence == c.persistence);
     CHECK(loaded.config().replay.kind == c.replay.kind && loaded.config().replay.capacity == c.replay.capacity &&
           loaded.config().replay.updates == c.replay.updates);
+    CHECK(loaded.config().learning_rate_schedule.has_value() == c.learning_rate_schedule.has_value());
+    CHECK(loaded.learning_rate() == agent.learning_rate());
     CHECK(acts_identically(agent, loaded));
   }
   // files on disk

@@ -525,6 +525,33 @@ void teacher_lessons() {
   CHECK_THROWS(qcon::Error, qcon::train(env, agent, bad));
 }
 
+// a learning-rate schedule sets each trial's backprop step: trial k learns at max(end, start factor^k), and an
+// update's size follows it (the same transition moves Q by less at a smaller rate)
+void learning_rate_schedules() {
+  qcon::QconConfig c = plane_config();
+  c.learning_rate_schedule = qcon::TemperatureSchedule{qcon::ScheduleKind::exponential, 0.2, 0.05, 0.0, 0.5};
+  qcon::QconAgent agent(c, 2);
+  const double expected[] = {0.2, 0.1, 0.05, 0.05};
+  for (double rate : expected) {
+    CHECK(agent.learning_rate() == rate);
+    agent.end_trial();
+  }
+  qcon::Transition t{Eigen::Vector2d(0.3, 0.4), 1, 1.0, Eigen::Vector2d(0.3, 0.5), true};
+  const auto moved = [&](const qcon::QconConfig& config) {
+    qcon::QconAgent a(config, 7);
+    for (int k = 0; k < 3; ++k) a.end_trial();
+    const double before = a.q_values(t.state)[1];
+    a.learn(t);
+    return std::abs(a.q_values(t.state)[1] - before);
+  };
+  qcon::QconConfig fixed = plane_config();
+  fixed.learning_rate = 0.2;
+  CHECK(moved(c) < 0.5 * moved(fixed));
+  qcon::QconConfig bad = c;
+  bad.learning_rate_schedule->end = 0.3;  // above its start
+  CHECK_THROWS(qcon::Error, qcon::QconAgent(bad, 1));
+}
+
 // a run killed after a checkpoint and resumed from its text ends bit for bit where the run without the kill ends:
 // uniform replay with target nets and epsilon-greedy, and Lin's lessons with persistent exploration
 void checkpoints_resume_bit_for_bit() {
@@ -598,6 +625,7 @@ void checkpoints_resume_bit_for_bit() {
 int main() {
   teacher_lessons();
   checkpoints_resume_bit_for_bit();
+  learning_rate_schedules();
   small_maze_values();
   advantage_learning_target();
   boltzmann_frequencies();

@@ -27,24 +27,23 @@ int whole(const std::string& name, const std::string& text) {
   return static_cast<int>(v);
 }
 
-qcon::TemperatureSchedule parse_schedule(const std::string& text) {
+qcon::TemperatureSchedule parse_schedule(const std::string& name, const std::string& text) {
   const auto parts = app::split(text, ':');
   qcon::TemperatureSchedule s;
   const auto kind = qcon::schedule_from_string(parts[0]);
-  if (!kind) throw UsageError("schedule: unknown kind '" + parts[0] + "' (linear, exponential or constant)");
+  if (!kind) throw UsageError(name + ": unknown kind '" + parts[0] + "' (linear, exponential or constant)");
   s.kind = *kind;
   if (s.kind == qcon::ScheduleKind::constant) {
-    if (parts.size() != 2) throw UsageError("schedule: expected 'constant:T', got '" + text + "'");
-    s.start = s.end = number("schedule", parts[1]);
+    if (parts.size() != 2) throw UsageError(name + ": expected 'constant:T', got '" + text + "'");
+    s.start = s.end = number(name, parts[1]);
     return s;
   }
   if (parts.size() != 4) {
-    throw UsageError("schedule: expected 'linear:START:END:STEP' or 'exponential:START:END:FACTOR', got '" + text +
-                     "'");
+    throw UsageError(name + ": expected 'linear:START:END:STEP' or 'exponential:START:END:FACTOR', got '" + text + "'");
   }
-  s.start = number("schedule", parts[1]);
-  s.end = number("schedule", parts[2]);
-  const double rate = number("schedule", parts[3]);
+  s.start = number(name, parts[1]);
+  s.end = number(name, parts[2]);
+  const double rate = number(name, parts[3]);
   if (s.kind == qcon::ScheduleKind::linear) {
     s.step = rate;
   } else {
@@ -63,6 +62,15 @@ std::vector<Parameter> make_table() {
   std::vector<Parameter> t;
   t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.01; the thesis learner 0.2, Table 4.3)",
                "0.5", [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
+  t.push_back({"alpha-schedule", "off | linear:START:END:STEP | exponential:START:END:FACTOR", "-",
+               "the learning rate per trial instead of alpha, falling from START to END (default off)",
+               "exponential:0.01:0.002:0.995", [](RunSpec& s, const std::string& v) {
+                 if (v == "off") {
+                   s.agent.learning_rate_schedule.reset();
+                 } else {
+                   s.agent.learning_rate_schedule = parse_schedule("alpha-schedule", v);
+                 }
+               }});
   t.push_back({"hidden", "COUNT", "units", "hidden units of each net (default 40; the thesis learner 10)", "4",
                [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; }});
   t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.95; the thesis learner 0.8)", "0.9",
@@ -70,7 +78,8 @@ std::vector<Parameter> make_table() {
   t.push_back({"schedule", "linear:START:END:STEP | exponential:START:END:FACTOR | constant:T", "-",
                "Boltzmann temperature, or epsilon-annealed's epsilon, per trial (default exponential:1:0.1:0.91; the "
                "thesis's floor is 0.0002)",
-               "linear:1:0.01:0.01", [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule(v); }});
+               "linear:1:0.01:0.01",
+               [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule("schedule", v); }});
   t.push_back({"temperature", "START:END", "-", "the schedule's first and last temperature, keeping its kind and rate",
                "2:0.05", [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');

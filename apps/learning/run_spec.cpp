@@ -25,6 +25,7 @@ void use_learner(RunSpec& spec, Learner learner) {
   a.schedule.factor = 0.91;
   a.advantage_scale = 1.0;
   a.replay = {};
+  a.learning_rate_schedule.reset();
   a.target = {};
   if (learner == Learner::thesis) {
     a.learning_rate = 0.2;  // thesis Table 4.3

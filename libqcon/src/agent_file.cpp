@@ -94,6 +94,11 @@ void detail::put_agent(std::ostringstream& out, const QconAgent& agent) {
   out << "slope " << exact(c.slope) << '\n';
   out << "init-range " << exact(c.init_range) << '\n';
   out << "learning-rate " << exact(c.learning_rate) << '\n';
+  if (c.learning_rate_schedule) {
+    const TemperatureSchedule& a = *c.learning_rate_schedule;
+    out << "learning-rate-schedule " << to_string(a.kind) << ' ' << exact(a.start) << ' ' << exact(a.end) << ' '
+        << exact(a.step) << ' ' << exact(a.factor) << '\n';
+  }
   out << "discount " << exact(c.discount) << '\n';
   out << "architecture " << to_string(c.architecture) << '\n';
   if (c.architecture == Architecture::afterstate) {
@@ -191,6 +196,21 @@ double weight(const TextReader& in, const Line& line, std::size_t index, const s
   return v;
 }
 
+// a schedule line: KEYWORD KIND START END STEP FACTOR
+TemperatureSchedule read_schedule(TextReader& in, const char* keyword) {
+  const Line& s = in.expect(keyword, 5);
+  const std::string k(keyword);
+  const auto kind = schedule_from_string(s.tokens[1]);
+  if (!kind) in.fail(s.number, k + ": unknown kind '" + std::string(s.tokens[1]) + "'");
+  TemperatureSchedule out;
+  out.kind = *kind;
+  out.start = in.number(s, 2, k + " start");
+  out.end = in.number(s, 3, k + " end");
+  out.step = in.number(s, 4, k + " step");
+  out.factor = in.number(s, 5, k + " factor");
+  return out;
+}
+
 NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const NetShape& shape) {
   NetParams p;
   for (int l = 0; l < shape.layers(); ++l) {
@@ -255,6 +275,8 @@ QconAgent detail::read_agent(TextReader& in) {
   c.slope = in.number(in.expect("slope", 1), 1, "slope");
   c.init_range = in.number(in.expect("init-range", 1), 1, "init-range");
   c.learning_rate = in.number(in.expect("learning-rate", 1), 1, "learning-rate");
+  // written only when the learning rate decays
+  if (in.next_is("learning-rate-schedule")) c.learning_rate_schedule = read_schedule(in, "learning-rate-schedule");
   c.discount = in.number(in.expect("discount", 1), 1, "discount");
   c.architecture =
       read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action, single-net or afterstate");
@@ -286,16 +308,7 @@ QconAgent detail::read_agent(TextReader& in) {
   // written since epsilon-persistent was added; older files cannot use it, so only they may lack the line
   if (in.next_is("persistence") || c.exploration == Exploration::epsilon_persistent)
     c.persistence = static_cast<int>(in.integer(in.expect("persistence", 1), 1, "persistence", 1, 10000));
-  {
-    const Line& s = in.expect("schedule", 5);
-    const auto kind = schedule_from_string(s.tokens[1]);
-    if (!kind) in.fail(s.number, "schedule: unknown kind '" + std::string(s.tokens[1]) + "'");
-    c.schedule.kind = *kind;
-    c.schedule.start = in.number(s, 2, "schedule start");
-    c.schedule.end = in.number(s, 3, "schedule end");
-    c.schedule.step = in.number(s, 4, "schedule step");
-    c.schedule.factor = in.number(s, 5, "schedule factor");
-  }
+  c.schedule = read_schedule(in, "schedule");
   {
     const Line& r = in.expect("replay", 4);
     c.replay.enabled = read_switch(in, r, 1, "replay");

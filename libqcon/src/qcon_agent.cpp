@@ -42,6 +42,11 @@ void QconConfig::validate() const {
     throw Error("qcon config: discount must be in [0, 1]");
   if (!std::isfinite(epsilon) || epsilon < 0.0 || epsilon > 1.0) throw Error("qcon config: epsilon must be in [0, 1]");
   schedule.validate();
+  if (learning_rate_schedule) {
+    learning_rate_schedule->validate();
+    if (learning_rate_schedule->start > 100.0)
+      throw Error("qcon config: the learning-rate schedule must start at most at 100");
+  }
   if (persistence < 1 || persistence > 10000) throw Error("qcon config: persistence must be in 1..10000");
   if (exploration == Exploration::epsilon_annealed && (schedule.start > 1.0 || schedule.end > 1.0)) {
     throw Error("qcon config: epsilon-annealed needs a schedule from at most 1 down to at most 1 (it gives epsilon)");
@@ -266,14 +271,14 @@ double QconAgent::learn_one(const Transition& t) {
   switch (config_.architecture) {
     case Architecture::net_per_action:
       before = train_sample(shape_, state_.nets[static_cast<std::size_t>(t.action)], t.state, 0, target,
-                            config_.learning_rate, scratch_);
+                            learning_rate(), scratch_);
       break;
     case Architecture::single_net:
-      before = train_sample(shape_, state_.nets[0], t.state, t.action, target, config_.learning_rate, scratch_);
+      before = train_sample(shape_, state_.nets[0], t.state, t.action, target, learning_rate(), scratch_);
       break;
     case Architecture::afterstate:
-      before = train_sample(shape_, state_.nets[0], afterstate_input(t.state, t.action), 0, target,
-                            config_.learning_rate, scratch_);
+      before = train_sample(shape_, state_.nets[0], afterstate_input(t.state, t.action), 0, target, learning_rate(),
+                            scratch_);
       break;
   }
   ++state_.updates;

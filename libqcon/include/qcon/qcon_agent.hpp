@@ -51,14 +51,17 @@ struct TargetNetConfig {
 
 /// Everything that defines a QCON agent; defaults are the thesis's configuration.
 struct QconConfig {
-  int state_size = 6;                                        ///< inputs of each net
-  int action_count = 4;                                      ///< discrete actions
-  std::vector<int> hidden{10};                               ///< hidden layer sizes (the thesis: one layer of H = 10)
-  Activation hidden_activation = Activation::lin;            ///< Lin's f(x) = 1/(1+e^-x) - 0.5
-  Activation output_activation = Activation::linear;         ///< linear output, so Q can reach the rewards +-1
-  double slope = 1.0;                                        ///< logistic slope c (when an activation is logistic)
-  double init_range = 0.5;                                   ///< initial weights uniform in [-init_range, init_range]
-  double learning_rate = 0.1;                                ///< backprop step eta
+  int state_size = 6;                                 ///< inputs of each net
+  int action_count = 4;                               ///< discrete actions
+  std::vector<int> hidden{10};                        ///< hidden layer sizes (the thesis: one layer of H = 10)
+  Activation hidden_activation = Activation::lin;     ///< Lin's f(x) = 1/(1+e^-x) - 0.5
+  Activation output_activation = Activation::linear;  ///< linear output, so Q can reach the rewards +-1
+  double slope = 1.0;                                 ///< logistic slope c (when an activation is logistic)
+  double init_range = 0.5;                            ///< initial weights uniform in [-init_range, init_range]
+  double learning_rate = 0.1;                         ///< backprop step eta
+  /// The backprop step per trial instead of learning_rate (a decay, so that later updates settle what was learnt);
+  /// unset: learning_rate throughout.
+  std::optional<TemperatureSchedule> learning_rate_schedule;
   double discount = 0.9;                                     ///< gamma in r + gamma max Q(s', a')
   Architecture architecture = Architecture::net_per_action;  ///< one net per action (thesis), one net, or afterstates
   AfterstateConfig afterstate{};  ///< the actions' known effect on the state (afterstate architecture only)
@@ -113,6 +116,11 @@ public:
   double learn(const Transition& transition) override;
   void end_trial() override;
   double temperature() const override { return config_.schedule.temperature(state_.trial); }
+  /// The backprop step of the current trial (learning_rate, or the learning-rate schedule's value).
+  double learning_rate() const {
+    return config_.learning_rate_schedule ? config_.learning_rate_schedule->temperature(state_.trial)
+                                          : config_.learning_rate;
+  }
 
   /// Q(state, a) for every action (a view valid until the next call on this agent).
   const Eigen::VectorXd& q_values(const Eigen::Ref<const Eigen::VectorXd>& state);

@@ -1,0 +1,16 @@
+# libFuzzer targets of the readers of user input (docs/reliability.md); clang only: the preset fuzz builds the
+# libraries with -fsanitize=fuzzer-no-link,address,undefined and these with the fuzzer's main
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "BRIO_BUILD_FUZZERS needs clang (libFuzzer): use the preset fuzz")
+endif()
+function(brio_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+endfunction()
+brio_add_fuzzer(fuzz_maze brio::brio)
+brio_add_fuzzer(fuzz_agent qcon::qcon)
+brio_add_fuzzer(fuzz_parameters brio_learning)
+if(TARGET brio_view_core)
+  brio_add_fuzzer(fuzz_trace brio_view_core)
+endif()

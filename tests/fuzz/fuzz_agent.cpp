@@ -1,0 +1,48 @@
+// libFuzzer target: qcon's readers of agent, committee and checkpoint files accept an input or refuse it with
+// qcon::Error; the first byte picks the reader, and for checkpoints a fresh checksum lets mutations reach the content
+#include <qcon/agent_file.hpp>
+#include <qcon/checkpoint_file.hpp>
+#include <qcon/error.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace {
+
+std::string fnv1a64(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = hex[h & 15];
+  return out;
+}
+
+// the text with its last checksum line replaced by the right one
+std::string rechecksummed(std::string text) {
+  const auto at = text.rfind("checksum fnv1a-64 ");
+  if (at == std::string::npos) return text;
+  text.resize(at);
+  return text + "checksum fnv1a-64 " + fnv1a64(text) + "\n";
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  try {
+    switch (data[0] % 4) {
+      case 0: (void)qcon::parse_agent_file(text, "fuzz.qcon"); break;
+      case 1: (void)qcon::parse_committee_file(text, "fuzz.qcon"); break;
+      case 2: (void)qcon::parse_agent_file(rechecksummed(text), "fuzz.qcon"); break;
+      default: (void)qcon::parse_checkpoint(rechecksummed(text), "fuzz.ckpt"); break;
+    }
+  } catch (const qcon::Error&) {
+  }
+  return 0;
+}
