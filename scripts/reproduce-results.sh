@@ -260,3 +260,14 @@ python3 scripts/plot-thesis-table.py "$st/table42-summary.csv" 4.2 "$st/table42.
 # section S3's last paragraph: the default and persistent epsilon-greedy on seeds 1-10, cap 800
 "$bin" sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.05:100 --runs 10 --trials 800 \
   --csv "$st/persistent-runs.csv" --summary "$st/persistent-summary.csv" --curves "$st/persistent-curves.csv"
+# section S3, the defaults at the default cap (1000) on seeds 11-30, and three tries on seeds 1-10 (cap 800) against
+# the forgetting that is left (the first two were stopped after 5 and 4 runs: their journals are kept)
+"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --csv "$st/def-val-runs.csv" \
+  --summary "$st/def-val-summary.csv" --curves "$st/def-val-curves.csv"
+"$bin" train --seed 22 --trials 770 --keep-going --out "$st/last-22.qcon" --json >/dev/null
+"$bin" eval --agent "$st/last-22.qcon" --starts 50 --seed 1000 --json >"$st/last-22.json"
+rm -f "$st/last-22.qcon"
+"$bin" sweep --param replay --values uniform:1000000:4 --runs 10 --trials 800 --journal "$st/cap1m-partial-records.csv"
+"$bin" sweep --param alpha-schedule --values exponential:0.01:0.002:0.995,exponential:0.01:0.002:0.998 --runs 10 \
+  --trials 800 --journal "$st/adecay-partial-records.csv"
+"$bin" sweep --param target --values 3000 --runs 10 --trials 800 --csv "$st/t3k-runs.csv" --curves "$st/t3k-curves.csv"

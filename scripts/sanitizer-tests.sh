@@ -20,7 +20,10 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 if has asan; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j2
-  ctest --preset asan -j2
+  # drivers and plugins stay loaded (dlclose does nothing), so that leaks inside them can be named by library
+  cc -shared -fPIC -O2 tests/keep_libraries_loaded.c -o build/asan/keep_libraries_loaded.so
+  LD_PRELOAD="$root/build/asan/keep_libraries_loaded.so" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0" \
+    ctest --preset asan -j2
 fi
 
 if has tsan; then

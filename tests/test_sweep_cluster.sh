@@ -96,6 +96,10 @@ if [ "$mode" = mpi ]; then
     echo "test_sweep_cluster: SKIPPED: mpirun is not installed (scripts/setup-debian.sh installs openmpi-bin)"
     exit 77
   fi
+  # under LeakSanitizer (scripts/sanitizer-tests.sh): Open MPI's own leaks are suppressed by library name
+  # (tests/lsan.supp); its plugins stay loaded and the slow unwinder walks its frames, so each stack names them
+  export OMPI_MCA_mca_base_component_disable_dlclose=1
+  [ -z "${ASAN_OPTIONS:-}" ] || export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"
   mpirun=(mpirun --oversubscribe)
   [ "$(id -u)" -ne 0 ] || mpirun+=(--allow-run-as-root)
   # Open MPI in a container: shared memory and loopback only
