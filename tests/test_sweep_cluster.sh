@@ -46,6 +46,20 @@ if [ "$mode" = shards ]; then
     "$work/bad-seed-2.csv" "$work/part-3.csv" --csv "$work/never.csv"
   expect 2 "not a brio sweep records file" -- "$brio" sweep merge "$work/ref.csv" --csv "$work/never.csv"
   expect 2 "merge: nothing to write" -- "$brio" sweep merge "$work/part-1.csv"
+  # run folders: one sweep's runs and summary as one folder, the same from the merged parts; nothing the sweep reads
+  # or writes elsewhere may lie inside it
+  expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --run-dir "$work/ref-run"
+  same "$work/ref.csv" "$work/ref-run/runs.csv" "the run folder's runs differ from --csv's"
+  same "$work/ref-summary.csv" "$work/ref-run/summary.csv" "the run folder's summary differs from --summary's"
+  [ "$(ls -A "$work/ref-run" | tr '\n' ' ')" = "result.json runs.csv summary.csv " ] ||
+    fail "the run folder holds $(ls -A "$work/ref-run")"
+  expect 0 "" -- "$brio" sweep merge "$work/part-1.csv" "$work/part-2.csv" "$work/part-3.csv" --run-dir "$work/merged-run"
+  same "$work/ref.csv" "$work/merged-run/runs.csv" "the merged run folder's runs differ from one sweep's"
+  same "$work/ref-run/result.json" "$work/merged-run/result.json" "the merged run folder's result differs"
+  expect 2 "--journal $work/ref-run/j.csv lies inside it" -- "$brio" "${sweep[@]}" --run-dir "$work/ref-run" \
+    --journal "$work/ref-run/j.csv"
+  expect 2 "--shard: --run-dir would cover one shard only" -- "$brio" "${sweep[@]}" --shard 1/2 --csv "$work/x.csv" \
+    --run-dir "$work/x-run"
   # a shard refuses what would describe only itself, and bad shard texts
   expect 2 "--shard: --summary would cover one shard only" -- "$brio" "${sweep[@]}" --shard 1/2 --csv "$work/x.csv" \
     --summary "$work/y.csv"

@@ -86,6 +86,8 @@ expect 2 "--run-dir $rd: exists and holds 'notes.txt', which this command does n
 [ -f "$rd/notes.txt" ] && grep -q '"seed": 3' "$rd/result.json" || fail "a refused run folder was changed"
 expect 2 "exists and is not a folder" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$work/ref.qcon"
 expect 2 "does not exist" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$work/no/such/run"
+expect 2 "--checkpoint $rd/c.ckpt lies inside it" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$rd" \
+  --checkpoint "$rd/c.ckpt"
 
 [ "$failures" -eq 0 ] || exit 1
 echo "$test_name: all checks passed"

@@ -2,6 +2,7 @@
 // an MPI job); a CSV of every run, a summary per value, and a plot of trials to learn against the parameter; shards
 // for batch schedulers, a journal to resume from, and the merge of shards (docs/cluster.md)
 #include "cli_support.hpp"
+#include "run_folder.hpp"
 
 #include "parameters.hpp"
 #include "sweep.hpp"
@@ -29,7 +30,7 @@ struct SweepOptions {
   int runs = 20;
   int jobs = 0;
   std::uint64_t seed = 1;
-  std::string csv, summary, plot, urdf, curves, measure = "stable", learner = "lasting", shard, journal;
+  std::string csv, summary, plot, urdf, curves, measure = "stable", learner = "lasting", shard, journal, run_dir;
   std::vector<std::string> settings;
   long long trials = 1000;
   int steps = 600;
@@ -40,7 +41,7 @@ struct SweepOptions {
 
 struct MergeOptions {
   std::vector<std::string> parts;
-  std::string csv, summary, plot, curves;
+  std::string csv, summary, plot, curves, run_dir;
   bool json = false;
 };
 
@@ -70,12 +71,37 @@ learning::SweepPlan summary_plan(const learning::SweepIdentity& id) {
   return plan;
 }
 
-// writes the runs CSV, the summary, the curves and the plot that were asked for; returns the per-value summary
+nlohmann::json summary_json(const SweepResults& r, const std::vector<learning::ValueSummary>& summary) {
+  nlohmann::json j;
+  j["param"] = r.id.param();
+  j["runs"] = r.id.runs();
+  j["trial_cap"] = r.id.trials();
+  j["measure"] = r.id.plan.at("measure");
+  j["learner"] = r.id.plan.at("learner");
+  j["summary"] = learning::sweep_summary_json(summary, r.id.stable());
+  return j;
+}
+
+// the files of a sweep's run folder (--run-dir)
+const std::vector<std::string> run_folder_files{"runs.csv", "summary.csv", "curves.csv", "result.json"};
+
+// writes the runs CSV, the summary, the curves, the plot and the run folder that were asked for; returns the
+// per-value summary
 std::vector<learning::ValueSummary> write_outputs(const SweepResults& r, const std::string& csv,
                                                   const std::string& summary_path, const std::string& curves,
-                                                  const std::string& plot) {
+                                                  const std::string& plot, const std::string& run_dir) {
   const bool stable = r.id.stable();
   const std::vector<learning::ValueSummary> summary = learning::summarise(r.plan, r.cells, r.id.trials());
+  if (!run_dir.empty()) {
+    // the runs, their summary and the curves (when the runs were evaluated for them) as one folder
+    std::vector<app::FolderFile> files{{"runs.csv", learning::sweep_runs_csv(r.id.param(), r.cells, stable)},
+                                       {"summary.csv", learning::sweep_summary_csv(summary, stable)},
+                                       {"result.json", summary_json(r, summary).dump(2) + "\n"}};
+    if (r.id.plan.value("curves", false)) {
+      files.push_back({"curves.csv", learning::sweep_curves_csv(learning::summarise_curves(r.plan, r.cells))});
+    }
+    app::write_folder_atomically(run_dir, files);
+  }
   if (!csv.empty()) write_file_atomically(csv, learning::sweep_runs_csv(r.id.param(), r.cells, stable));
   if (!summary_path.empty()) write_file_atomically(summary_path, learning::sweep_summary_csv(summary, stable));
   if (!curves.empty()) {
@@ -96,17 +122,6 @@ void print_summary_table(const SweepResults& r, const std::vector<learning::Valu
     if (stable) std::printf("  stable %8.1f +- %-7.1f (%2d/%d)", v.stable.mean, v.stable.sd, v.stable.learnt, v.runs);
     std::printf("\n");
   }
-}
-
-nlohmann::json summary_json(const SweepResults& r, const std::vector<learning::ValueSummary>& summary) {
-  nlohmann::json j;
-  j["param"] = r.id.param();
-  j["runs"] = r.id.runs();
-  j["trial_cap"] = r.id.trials();
-  j["measure"] = r.id.plan.at("measure");
-  j["learner"] = r.id.plan.at("learner");
-  j["summary"] = learning::sweep_summary_json(summary, r.id.stable());
-  return j;
 }
 
 // a sweep made ready to run: its plan, what identifies it, which of its runs this process must still run
@@ -135,7 +150,8 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   if (!o.shard.empty()) {
     p.shard = learning::parse_shard(o.shard);
     if (o.csv.empty()) throw UsageError("--shard: give --csv PART to write the shard's runs to");
-    for (const auto& [option, path] : {std::pair{"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}}) {
+    for (const auto& [option, path] :
+         {std::pair{"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}, {"--run-dir", o.run_dir}}) {
       if (!path.empty()) {
         throw UsageError("--shard: " + std::string(option) +
                          " would cover one shard only; give it to 'brio sweep merge' (with --record-curves on the "
@@ -183,6 +199,17 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
     std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
     for (const auto& [name, maze] : p.plan.mazes) {
       inputs.push_back({o.param == "maze" ? "--values" : "--set maze", resolve_maze_path(name).string()});
+    }
+    if (!o.run_dir.empty()) {
+      std::vector<app::NamedPath> keep = inputs;
+      for (const app::NamedPath& k : std::vector<app::NamedPath>{{"--csv", o.csv},
+                                                                 {"--summary", o.summary},
+                                                                 {"--plot", o.plot},
+                                                                 {"--curves", o.curves},
+                                                                 {"--journal", o.journal}}) {
+        keep.push_back(k);
+      }
+      app::require_replaceable_folder("--run-dir", o.run_dir, run_folder_files, keep);
     }
     require_distinct_files(inputs, {{"--csv", o.csv},
                                     {"--summary", o.summary},
@@ -322,7 +349,7 @@ int run(const SweepOptions& o) {
     return exit_ok;
   }
   SweepResults results{p.id, summary_plan(p.id), p.cells};
-  const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot);
+  const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot, o.run_dir);
   if (o.json) {
     nlohmann::json j = summary_json(results, summary);
     j["wall_seconds"] = seconds;
@@ -375,12 +402,20 @@ std::string missing_shards(const std::vector<learning::RecordsFile>& files) {
 
 int merge(const MergeOptions& o) {
   if (o.parts.empty()) throw UsageError("merge: give the part files of the shards");
-  if (o.csv.empty() && o.summary.empty() && o.plot.empty() && o.curves.empty() && !o.json) {
-    throw UsageError("merge: nothing to write: give --csv, --summary, --curves, --plot or --json");
+  if (o.csv.empty() && o.summary.empty() && o.plot.empty() && o.curves.empty() && o.run_dir.empty() && !o.json) {
+    throw UsageError("merge: nothing to write: give --csv, --summary, --curves, --plot, --run-dir or --json");
   }
   require_output_folders({o.csv, o.summary, o.plot, o.curves});
   std::vector<app::NamedPath> inputs;
   for (const auto& part : o.parts) inputs.push_back({"a part", part});
+  if (!o.run_dir.empty()) {
+    std::vector<app::NamedPath> keep = inputs;
+    for (const app::NamedPath& k : std::vector<app::NamedPath>{
+             {"--csv", o.csv}, {"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}}) {
+      keep.push_back(k);
+    }
+    app::require_replaceable_folder("--run-dir", o.run_dir, run_folder_files, keep);
+  }
   require_distinct_files(inputs,
                          {{"--csv", o.csv}, {"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}});
   std::vector<learning::RecordsFile> files;
@@ -414,7 +449,7 @@ int merge(const MergeOptions& o) {
   if (std::find(have.begin(), have.end(), false) != have.end()) {
     throw UsageError("merge: " + missing_runs(id, have) + missing_shards(files));
   }
-  const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot);
+  const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot, o.run_dir);
   if (o.json) {
     nlohmann::json j = summary_json(results, summary);
     j["parts"] = o.parts.size();
@@ -457,6 +492,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--journal", o.journal,
                 "record every finished run here as it ends, and resume from it when it "
                 "exists (same command: only the missing runs run)");
+  c->add_option("--run-dir", o.run_dir,
+                "write runs.csv, summary.csv, result.json (and curves.csv with --curves) into this folder, all or "
+                "none (it replaces a folder an earlier --run-dir wrote, and nothing else)");
   c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->footer(learning::parameters_help());
@@ -467,6 +505,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   mc->add_option("--summary", m.summary, "write the per-value summary CSV here");
   mc->add_option("--curves", m.curves, "write the curves averaged per value (the shards ran with --record-curves)");
   mc->add_option("--plot", m.plot, "write a PNG of trials to learn against the parameter (needs gnuplot)");
+  mc->add_option("--run-dir", m.run_dir, "write the merged sweep's run folder here, as one sweep's --run-dir");
   mc->add_flag("--json", m.json, "print one JSON object instead of text");
   mc->footer("The parts' format and the checks made on them: docs/cluster.md");
   mc->callback([&exit_code] { exit_code = merge(m); });

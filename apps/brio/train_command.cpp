@@ -98,7 +98,14 @@ int run(TrainOptions& o) {
     return exit_ok;
   }
   if (!o.run_dir.empty()) {
-    app::require_replaceable_folder("--run-dir", o.run_dir, {"agent.qcon", "log.csv", "curve.csv", "result.json"});
+    app::require_replaceable_folder("--run-dir", o.run_dir, {"agent.qcon", "log.csv", "curve.csv", "result.json"},
+                                    {{"--maze", resolve_maze_path(o.spec.maze).string()},
+                                     {"--urdf", o.urdf},
+                                     {"--resume", o.resume},
+                                     {"--checkpoint", o.checkpoint},
+                                     {"--out", o.out},
+                                     {"--log", o.log},
+                                     {"--curve", o.curve}});
   }
   // --resume F keeps checkpointing into F unless --checkpoint names another file
   const std::string checkpoint = o.checkpoint.empty() ? o.resume : o.checkpoint;

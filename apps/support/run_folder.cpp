@@ -35,11 +35,21 @@ void sync_path(const fs::path& path) {
 }  // namespace
 
 void require_replaceable_folder(const std::string& option, const std::string& folder,
-                                const std::vector<std::string>& names) {
+                                const std::vector<std::string>& names, const std::vector<NamedPath>& keep) {
   std::error_code ec;
   const fs::path parent = parent_of(folder);
   if (!fs::is_directory(parent, ec))
     throw UsageError(option + " " + folder + ": folder " + parent.string() + " does not exist");
+  // the folder is replaced whole: nothing the command reads or writes elsewhere may live in it
+  const fs::path whole = fs::weakly_canonical(fs::absolute(folder), ec);
+  for (const NamedPath& k : keep) {
+    if (k.path.empty()) continue;
+    const fs::path where = fs::weakly_canonical(fs::absolute(k.path), ec).parent_path();
+    if (where == whole) {
+      throw UsageError(option + " " + folder + ": " + k.option + " " + k.path +
+                       " lies inside it, and the folder is replaced whole; give a folder of its own");
+    }
+  }
   const auto status = fs::symlink_status(folder, ec);
   if (ec || !fs::exists(status)) return;
   if (!fs::is_directory(status)) {
