@@ -1,5 +1,7 @@
 // libFuzzer target: qcon's readers of agent, committee and checkpoint files accept an input or refuse it with
 // qcon::Error; the first byte picks the reader, and for checkpoints a fresh checksum lets mutations reach the content
+#include "task_record.hpp"
+
 #include <qcon/agent_file.hpp>
 #include <qcon/checkpoint_file.hpp>
 #include <qcon/error.hpp>
@@ -10,24 +12,12 @@
 
 namespace {
 
-std::string fnv1a64(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  static const char* hex = "0123456789abcdef";
-  std::string out(16, '0');
-  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = hex[h & 15];
-  return out;
-}
-
 // the text with its last checksum line replaced by the right one
 std::string rechecksummed(std::string text) {
   const auto at = text.rfind("checksum fnv1a-64 ");
   if (at == std::string::npos) return text;
   text.resize(at);
-  return text + "checksum fnv1a-64 " + fnv1a64(text) + "\n";
+  return text + "checksum fnv1a-64 " + brio::learning::fnv1a64_hex(text) + "\n";
 }
 
 }  // namespace
