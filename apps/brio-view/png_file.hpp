@@ -13,7 +13,9 @@ struct RgbImage {
   std::vector<std::uint8_t> pixels;  // width * height * 3
 
   // the pixel at (x, y), x right, y down
-  const std::uint8_t* at(int x, int y) const { return &pixels[(static_cast<std::size_t>(y) * width + x) * 3]; }
+  const std::uint8_t* at(int x, int y) const {
+    return &pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3];
+  }
 };
 
 // writes image to path; throws std::runtime_error naming the file on failure (nothing is left behind)

@@ -24,7 +24,7 @@ void ensure_ode_ready() {
   });
   thread_local bool thread_ready = false;
   if (!thread_ready) {
-    dAllocateODEDataForThread(dAllocateMaskAll);
+    dAllocateODEDataForThread(static_cast<unsigned>(dAllocateMaskAll));
     thread_ready = true;
   }
 }

@@ -282,7 +282,7 @@ QconAgent detail::read_agent(TextReader& in) {
       read_enum<Architecture>(in, "architecture", architecture_from_string, "net-per-action, single-net or afterstate");
   if (c.architecture == Architecture::afterstate) {
     for (int a = 0; a < c.action_count; ++a) {
-      const Line& o = in.expect("afterstate-offset", static_cast<std::size_t>(c.state_size) + 1);
+      const Line& o = in.expect("afterstate-offset", c.state_size + 1);
       if (in.integer(o, 1, "afterstate-offset action", 0, c.action_count - 1) != a) {
         in.fail(o.number, "afterstate-offset: expected action " + std::to_string(a));
       }
