@@ -33,6 +33,7 @@ add_executable(brio_cli
   brio/main.cpp
   brio/cli_support.cpp
   brio/maze_command.cpp
+  brio/maze_regions_command.cpp
   brio/sim_command.cpp
   brio/sweep_command.cpp
   brio/train_command.cpp

@@ -23,6 +23,8 @@ add_library(brio
   src/file_io.cpp
   src/holed_floor.cpp
   src/learning_task.cpp
+  src/maze_areas.cpp
+  src/maze_path.cpp
   src/path_follower.cpp
   src/maze.cpp
   src/maze_format.cpp

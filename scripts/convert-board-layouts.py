@@ -5,6 +5,8 @@ usage: scripts/convert-board-layouts.py LAYOUTS.json OUTDIR
 Writes OUTDIR/classic.maze (40 holes), medium.maze (16) and easy.maze (8). The start is the first waypoint of the
 marked path and the goal its last, with a 10 mm capture radius. Walls keep the measured 5 mm thickness; their
 height (12 mm) and the frame (10 mm thick, 12 mm high) are our estimates, not measurements.
+The shipped files then get their learning areas from the project's own subdivision, appended in place:
+  brio maze regions OUTDIR/NAME.maze --out NAME.maze && mv NAME.maze OUTDIR/NAME.maze
 """
 import json
 import os

@@ -13,6 +13,7 @@ brio_add_test(test_physics)
 brio_add_test(test_maze_format)
 brio_add_test(test_board_mechanism)
 brio_add_test(test_learning_task)
+brio_add_test(test_maze_areas)
 target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 if(BRIO_BUILD_APPS)

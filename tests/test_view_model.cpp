@@ -1,11 +1,10 @@
 // The viewer's model layer without GL: a scripted editor session saved to a file identical to one written by
-// hand from the maze format, refused edits, undo and redo; path progress; camera projection; trace parsing.
+// hand from the maze format, refused edits, undo and redo; camera projection; trace parsing.
 #include "check.hpp"
 
 #include "camera.hpp"
 #include "episodes.hpp"
 #include "maze_editor.hpp"
-#include "path_progress.hpp"
 
 #include <brio/brio.hpp>
 
@@ -85,28 +84,6 @@ void editor_session(const std::filesystem::path& expected, const std::filesystem
     test::fail(__FILE__, __LINE__, "saved maze differs from the expected file:\n" + written);
   // and brio's own reader accepts it
   CHECK(brio::load_maze(out).def() == e.maze());
-}
-
-void path_progress() {
-  using brio::Vec2;
-  // a U-shaped path: along y = 0, up, and back along y = 0.02 (0.22 m)
-  brio::view::PathProgress p({{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.02}, {0.0, 0.02}});
-  CHECK_NEAR(p.length(), 0.22, 1e-12);
-  p.update({0.0, 0.0});
-  // next to the path's far end but at its start: no jump across to the last stretch
-  CHECK(p.update({0.01, 0.019}) < 0.1);
-  p.reset();
-  double last = 0.0;
-  bool monotone = true;
-  for (int k = 0; k <= 220; ++k) {
-    const double s = k * 0.001;
-    const Vec2 ball = s <= 0.1 ? Vec2(s, 0.002) : s <= 0.12 ? Vec2(0.098, s - 0.1) : Vec2(0.22 - s, 0.018);
-    const double f = p.update(ball);
-    monotone = monotone && f >= last;
-    last = f;
-  }
-  CHECK(monotone);
-  CHECK(last > 0.97);
 }
 
 void camera() {
@@ -204,7 +181,6 @@ int main(int argc, char** argv) {
   const auto dir = std::filesystem::temp_directory_path() / ("brio_view_model_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   editor_session(argv[1], dir / "edited.maze");
-  path_progress();
   camera();
   traces(dir);
   std::filesystem::remove_all(dir);

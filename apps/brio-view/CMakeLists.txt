@@ -17,7 +17,6 @@ add_library(brio_view_core STATIC
   offscreen_context.cpp
   png_file.cpp
   episodes.cpp
-  path_progress.cpp
   frame_sources.cpp
   view_session.cpp
   video_writer.cpp

@@ -199,7 +199,7 @@ HudInfo TraceReplay::hud_at(double t) const {
   return h;
 }
 
-HumanGame::HumanGame(ModelPtr model) : sim_(std::move(model)), progress_(sim_.maze().path()) { restart(); }
+HumanGame::HumanGame(ModelPtr model) : sim_(std::move(model)), progress_(MazePath(sim_.maze().path())) { restart(); }
 
 void HumanGame::restart() {
   sim_.reset(BallStart{sim_.maze().start(), {0.0, 0.0}}, 0.0, 0.0);

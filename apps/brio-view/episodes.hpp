@@ -2,7 +2,7 @@
 // the three things the viewer can show moving: a trained agent playing, a recorded trace, and a person playing
 // with the arrow keys or the mouse; each gives the frame's ViewState and HUD
 
-#include "path_progress.hpp"
+#include <brio/maze_path.hpp>
 #include "view_state.hpp"
 
 #include "greedy_play.hpp"

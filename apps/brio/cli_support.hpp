@@ -43,6 +43,7 @@ private:
 };
 
 void add_maze_commands(CLI::App& app, int& exit_code);
+void add_maze_regions_command(CLI::App& maze, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 void add_train_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);

@@ -48,6 +48,7 @@ nlohmann::json describe(const Maze& maze, const std::string& file) {
 void add_maze_commands(CLI::App& app, int& exit_code) {
   auto* maze = app.add_subcommand("maze", "Check and describe maze files");
   maze->require_subcommand(1);
+  add_maze_regions_command(*maze, exit_code);
 
   static std::string check_target;
   auto* check = maze->add_subcommand("check", "Validate a maze file or built-in maze; exit 2 on any problem");

@@ -225,8 +225,8 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
     } else if (!area_names.insert(a.name).second) {
       out.add(MazeElement::area, i, "area name '" + a.name + "' is used twice");
     }
-    if (!finite(a.min) || !finite(a.max) || !finite(a.subgoal)) {
-      out.add(MazeElement::area, i, "area corners and subgoal must be finite numbers");
+    if (!finite(a.min) || !finite(a.max) || !finite(a.subgoal) || (a.entry && !finite(*a.entry))) {
+      out.add(MazeElement::area, i, "area corners, subgoal and entry must be finite numbers");
       continue;
     }
     if (!(a.min.x() < a.max.x() && a.min.y() < a.max.y())) {
@@ -239,6 +239,10 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
     if (a.subgoal.x() < a.min.x() || a.subgoal.x() > a.max.x() || a.subgoal.y() < a.min.y() ||
         a.subgoal.y() > a.max.y()) {
       out.add(MazeElement::area, i, "subgoal " + str(a.subgoal) + " lies outside area '" + a.name + "'");
+    }
+    if (a.entry && (a.entry->x() < a.min.x() || a.entry->x() > a.max.x() || a.entry->y() < a.min.y() ||
+                    a.entry->y() > a.max.y())) {
+      out.add(MazeElement::area, i, "entry " + str(*a.entry) + " lies outside area '" + a.name + "'");
     }
   }
   return std::move(out.problems);
@@ -263,7 +267,8 @@ bool operator==(const MazeDef& l, const MazeDef& r) {
   };
   auto same_holes = [](const Hole& a, const Hole& b) { return same(a.centre, b.centre) && a.radius == b.radius; };
   auto same_areas = [](const Area& a, const Area& b) {
-    return a.name == b.name && same(a.min, b.min) && same(a.max, b.max) && same(a.subgoal, b.subgoal);
+    return a.name == b.name && same(a.min, b.min) && same(a.max, b.max) && same(a.subgoal, b.subgoal) &&
+           a.entry.has_value() == b.entry.has_value() && (!a.entry || same(*a.entry, *b.entry));
   };
   return l.name == r.name && l.source == r.source && same(l.field, r.field) && l.frame.thickness == r.frame.thickness &&
          l.frame.height == r.frame.height &&

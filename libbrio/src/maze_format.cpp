@@ -263,12 +263,15 @@ private:
     } else if (keyword == "area") {
       if (!room(def_.areas.size(), MazeLimits::max_areas, line, "areas")) return;
       if (tokens.size() < 2) {
-        error(line, col, "expected 'area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y'");
+        error(line, col, "expected 'area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y [ENTRY_X ENTRY_Y]'");
         return;
       }
-      if (auto v = numbers(tokens, 2, line, {"area x0", "area y0", "area x1", "area y1", "subgoal x", "subgoal y"}, {6},
-                           "area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y")) {
-        def_.areas.push_back({std::string(tokens[1].text), {(*v)[0], (*v)[1]}, {(*v)[2], (*v)[3]}, {(*v)[4], (*v)[5]}});
+      if (auto v = numbers(tokens, 2, line,
+                           {"area x0", "area y0", "area x1", "area y1", "subgoal x", "subgoal y", "entry x", "entry y"},
+                           {6, 8}, "area NAME X0 Y0 X1 Y1 SUBGOAL_X SUBGOAL_Y [ENTRY_X ENTRY_Y]")) {
+        Area a{std::string(tokens[1].text), {(*v)[0], (*v)[1]}, {(*v)[2], (*v)[3]}, {(*v)[4], (*v)[5]}, std::nullopt};
+        if (v->size() == 8) a.entry = Vec2((*v)[6], (*v)[7]);
+        def_.areas.push_back(std::move(a));
         area_lines_.push_back(line);
       }
     } else {
@@ -470,10 +473,12 @@ std::string format_maze(const Maze& maze) {
   }
   if (!d.path.empty()) out << "\n# the marked path, start to finish\n";
   for (const auto& p : d.path) out << "path " << num(p.x()) << " " << num(p.y()) << "\n";
-  if (!d.areas.empty()) out << "\n# areas: name x0 y0 x1 y1 subgoal_x subgoal_y\n";
+  if (!d.areas.empty()) out << "\n# areas: name x0 y0 x1 y1 subgoal_x subgoal_y [entry_x entry_y]\n";
   for (const auto& a : d.areas) {
     out << "area " << a.name << " " << num(a.min.x()) << " " << num(a.min.y()) << " " << num(a.max.x()) << " "
-        << num(a.max.y()) << " " << num(a.subgoal.x()) << " " << num(a.subgoal.y()) << "\n";
+        << num(a.max.y()) << " " << num(a.subgoal.x()) << " " << num(a.subgoal.y());
+    if (a.entry) out << " " << num(a.entry->x()) << " " << num(a.entry->y());
+    out << "\n";
   }
   return out.str();
 }

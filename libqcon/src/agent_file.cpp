@@ -510,6 +510,11 @@ std::string format_committee(const Committee& committee, const AgentMetadata& me
       for (const auto& v : r.vertices) out << ' ' << exact(v.x()) << ' ' << exact(v.y());
       out << '\n';
     }
+    if (r.origin.size() != 0) {
+      out << "origin";
+      for (Eigen::Index i = 0; i < r.origin.size(); ++i) out << ' ' << exact(r.origin[i]);
+      out << '\n';
+    }
   }
   for (const QconAgent& a : committee.agents()) detail::put_agent(out, a);
   out << "end\n";
@@ -575,6 +580,15 @@ CommitteeFile parse_committee_file(std::string_view text, const std::string& sou
       for (long long k = 0; k < n; ++k) {
         const auto at = static_cast<std::size_t>(2 + 2 * k);
         r.vertices.emplace_back(in.number(v, at, "a vertex x"), in.number(v, at + 1, "a vertex y"));
+      }
+    }
+    // the agent's own frame, optional
+    if (in.next_is("origin")) {
+      const Line& o = in.expect("origin");
+      if (o.tokens.size() < 2 || o.tokens.size() > 4097) in.fail(o.number, "origin: expected 1 to 4096 values");
+      r.origin.resize(static_cast<Eigen::Index>(o.tokens.size() - 1));
+      for (std::size_t k = 1; k < o.tokens.size(); ++k) {
+        r.origin[static_cast<Eigen::Index>(k - 1)] = in.number(o, k, "an origin value");
       }
     }
     regions.push_back(std::move(r));

@@ -23,6 +23,12 @@ void Region::validate(int state_size) const {
                   std::to_string(state_size) + ")");
     }
   }
+  if (origin.size() != 0) {
+    if (origin.size() != state_size) {
+      throw Error(where + ": the origin needs one value per state input (" + std::to_string(state_size) + ")");
+    }
+    if (!origin.allFinite()) throw Error(where + ": the origin must be finite");
+  }
   if (kind == RegionKind::box) {
     if (lo.size() != static_cast<Eigen::Index>(dims.size()) || hi.size() != lo.size()) {
       throw Error(where + ": a box needs one lower and one upper bound per dimension");
@@ -107,6 +113,36 @@ std::optional<int> Committee::select(const Eigen::Ref<const Eigen::VectorXd>& st
   return std::nullopt;
 }
 
+std::optional<int> Committee::select_from(const Eigen::Ref<const Eigen::VectorXd>& state, int current) const {
+  if (state.size() != state_size()) throw Error("committee: state has the wrong size");
+  const int n = static_cast<int>(regions_.size());
+  if (current >= 0 && current < n && regions_[static_cast<std::size_t>(current)].contains(state)) return current;
+  int best = -1;
+  for (int i = 0; i < n; ++i) {
+    if (!regions_[static_cast<std::size_t>(i)].contains(state)) continue;
+    if (best < 0 || std::abs(i - current) <= std::abs(best - current)) best = i;
+  }
+  if (best >= 0) return best;
+  return select(state);
+}
+
+Eigen::VectorXd Committee::local_state(int i, const Eigen::Ref<const Eigen::VectorXd>& state) const {
+  if (i < 0 || i >= static_cast<int>(agents_.size())) throw Error("committee: no agent " + std::to_string(i));
+  if (state.size() != state_size()) throw Error("committee: state has the wrong size");
+  const Eigen::VectorXd& origin = regions_[static_cast<std::size_t>(i)].origin;
+  if (origin.size() == 0) return state;
+  return state - origin;
+}
+
+int Committee::greedy_by(int i, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  last_ = i;
+  return agent(i).greedy(local_state(i, state));
+}
+
+Eigen::VectorXd Committee::q_values_by(int i, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  return agent(i).q_values(local_state(i, state));
+}
+
 int Committee::active(const Eigen::Ref<const Eigen::VectorXd>& state) const {
   const auto i = select(state);
   if (!i) throw Error("committee: no region holds the state and there is no fallback agent");
@@ -118,18 +154,18 @@ int Committee::action_count() const { return agents_[0].action_count(); }
 
 int Committee::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng) {
   last_ = active(state);
-  return agents_[static_cast<std::size_t>(last_)].explore(state, rng);
+  return agents_[static_cast<std::size_t>(last_)].explore(local_state(last_, state), rng);
 }
 
-int Committee::greedy(const Eigen::Ref<const Eigen::VectorXd>& state) {
-  last_ = active(state);
-  return agents_[static_cast<std::size_t>(last_)].greedy(state);
-}
+int Committee::greedy(const Eigen::Ref<const Eigen::VectorXd>& state) { return greedy_by(active(state), state); }
 
 double Committee::learn(const Transition& transition) {
-  const auto i = static_cast<std::size_t>(active(transition.state));
-  learnt_this_trial_[i] = true;
-  return agents_[i].learn(transition);
+  const int i = active(transition.state);
+  learnt_this_trial_[static_cast<std::size_t>(i)] = true;
+  Transition local = transition;
+  local.state = local_state(i, transition.state);
+  local.next_state = local_state(i, transition.next_state);
+  return agents_[static_cast<std::size_t>(i)].learn(local);
 }
 
 void Committee::end_trial() {

@@ -44,6 +44,9 @@ struct Area {
   Vec2 min{0.0, 0.0};      ///< lower-left corner (m, board frame)
   Vec2 max{0.0, 0.0};      ///< upper-right corner (m, board frame)
   Vec2 subgoal{0.0, 0.0};  ///< point to reach inside the rectangle (m, board frame)
+  /// Where the ball comes in (m, board frame): the previous area's subgoal or the maze's start; when given and the
+  /// maze has a path, the area's stretch of path runs from here to the subgoal.
+  std::optional<Vec2> entry;
 };
 
 /// Plain, editable description of a maze; validate it by constructing a brio::Maze from it.

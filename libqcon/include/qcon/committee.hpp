@@ -27,6 +27,9 @@ struct Region {
   Eigen::VectorXd hi;                     ///< box: upper bounds, one per dim
   std::vector<Eigen::Vector2d> vertices;  ///< polygon: at least three vertices in order (either orientation)
   int priority = 0;                       ///< where regions overlap the highest priority wins (ties: lowest index)
+  /// The origin of the owning agent's own frame: it sees the state less this (one value per state input), empty
+  /// when it sees the state unchanged.
+  Eigen::VectorXd origin;
 
   /// Throws qcon::Error naming the region and what is wrong (dims outside state_size, lo > hi, not convex...).
   void validate(int state_size) const;
@@ -44,6 +47,15 @@ public:
 
   /// The index of the agent in charge of state, or nullopt when no region holds it and there is no fallback.
   std::optional<int> select(const Eigen::Ref<const Eigen::VectorXd>& state) const;
+  /// Selection that hands over along the agents' order: current while its region holds state, else the agent
+  /// whose region holds it nearest to current in index (ties: the later one), else select(state).
+  std::optional<int> select_from(const Eigen::Ref<const Eigen::VectorXd>& state, int current) const;
+  /// The state as agent i sees it, in its own frame (state less its region's origin).
+  Eigen::VectorXd local_state(int i, const Eigen::Ref<const Eigen::VectorXd>& state) const;
+  /// Agent i's greedy action for state (given in the committee's frame).
+  int greedy_by(int i, const Eigen::Ref<const Eigen::VectorXd>& state);
+  /// Agent i's Q values for state (given in the committee's frame).
+  Eigen::VectorXd q_values_by(int i, const Eigen::Ref<const Eigen::VectorXd>& state);
   /// The agent in charge of state; throws qcon::Error when there is none.
   int active(const Eigen::Ref<const Eigen::VectorXd>& state) const;
 

@@ -1,0 +1,61 @@
+#pragma once
+/// @file maze_path.hpp  A maze's marked path as a polyline measured by arc length, and the ball's progress along
+/// it (the game's own score: how far along the path the ball has come).
+
+#include <brio/maze.hpp>
+
+#include <vector>
+
+namespace brio {
+
+/// A polyline of waypoints (m, board frame) measured by arc length from its first point.
+class MazePath {
+public:
+  /// Takes the waypoints; fewer than two make an empty path of length 0.
+  explicit MazePath(std::vector<Vec2> points);
+  /// The waypoints (m, board frame).
+  const std::vector<Vec2>& points() const noexcept { return points_; }
+  /// Total length (m).
+  double length() const noexcept { return length_; }
+  /// The point at arc length s (m), s clamped to [0, length].
+  Vec2 point_at(double s) const;
+  /// The unit direction of travel at arc length s (zero for an empty path).
+  Vec2 tangent_at(double s) const;
+  /// The arc length (m) of the path point nearest p, searched only within [from, to] (m).
+  double nearest(const Vec2& p, double from, double to) const;
+  /// The arc length (m) of the path point nearest p over the whole path.
+  double nearest(const Vec2& p) const { return nearest(p, 0.0, length_); }
+
+private:
+  std::vector<Vec2> points_;
+  std::vector<double> along_;  // arc length at each waypoint (m)
+  double length_ = 0.0;
+};
+
+/// How far along a path the ball has come, followed continuously from the start so that the nearest path point
+/// cannot jump across a wall to a later stretch.
+class PathProgress {
+public:
+  /// For this path; window (m) is how far the nearest point may move in one update.
+  explicit PathProgress(MazePath path, double window = 0.03);
+  /// Back to the start of the path.
+  void reset() noexcept { current_ = best_ = 0.0; }
+  /// Takes the ball's position (m, board frame); returns the best progress so far as a fraction 0..1.
+  double update(const Vec2& ball);
+  /// The arc length (m) of the ball's nearest path point at the last update.
+  double current() const noexcept { return current_; }
+  /// The best fraction so far (0 for an empty path).
+  double best() const noexcept { return path_.length() > 0.0 ? best_ / path_.length() : 0.0; }
+  /// The path's length (m).
+  double length() const noexcept { return path_.length(); }
+  /// The path.
+  const MazePath& path() const noexcept { return path_; }
+
+private:
+  MazePath path_;
+  double window_;
+  double current_ = 0.0;
+  double best_ = 0.0;
+};
+
+}  // namespace brio
