@@ -14,6 +14,8 @@ add_library(brio_learning STATIC
   learning/run_spec.cpp
   learning/parameters.cpp
   learning/training.cpp
+  learning/committee_training.cpp
+  learning/board_play.cpp
   learning/run_checkpoint.cpp
   learning/task_record.cpp
   learning/greedy_play.cpp
@@ -34,6 +36,7 @@ add_executable(brio_cli
   brio/cli_support.cpp
   brio/maze_command.cpp
   brio/maze_regions_command.cpp
+  brio/play_command.cpp
   brio/sim_command.cpp
   brio/sweep_command.cpp
   brio/train_command.cpp

@@ -157,12 +157,23 @@ void committees_round_trip() {
   p.dims = {1, 2};
   p.vertices = {{0.0, 0.0}, {0.3, 0.0}, {0.1, 0.7}};
   p.priority = 3;
+  // the box's agent sees the state in its own frame (an origin 0.1 to the right of it, not a round number)
+  b.origin = Eigen::Vector3d(-0.5, 1.0 / 3.0, 0.0);
   qcon::Committee committee(agents, {b, p}, 1);
   const std::string text = qcon::format_committee(committee);
   qcon::Committee loaded = qcon::parse_committee(text, "memory");
   CHECK(qcon::format_committee(loaded) == text);
   CHECK(loaded.fallback() == 1);
   CHECK(loaded.regions()[1].priority == 3 && loaded.regions()[1].vertices.size() == 3);
+  CHECK(loaded.regions()[0].origin == b.origin && loaded.regions()[1].origin.size() == 0);
+  // a damaged origin line is refused
+  std::string short_origin = text;
+  const auto at = short_origin.find("origin -0.5 ");
+  CHECK(at != std::string::npos);
+  if (at != std::string::npos) {
+    short_origin.replace(at, std::string("origin -0.5 ").size(), "origin ");
+    CHECK_THROWS(qcon::Error, qcon::parse_committee(short_origin, "memory"));
+  }
   for (int i = 0; i < 2; ++i)
     CHECK(same_state(committee.agents()[static_cast<std::size_t>(i)], loaded.agents()[static_cast<std::size_t>(i)]));
   qcon::Rng states(4);

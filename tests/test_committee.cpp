@@ -109,10 +109,55 @@ void selector_uses_priority_and_fallback() {
   CHECK_THROWS(qcon::Error, qcon::Committee(std::move(one), {}, -1));
 }
 
+void own_frames_and_hand_over() {
+  // three boxes along x overlapping by 0.5: [0, 2], [1.5, 4], [3.5, 6]; each agent sees x less its box's centre
+  std::vector<qcon::QconAgent> agents;
+  for (int i = 0; i < 3; ++i) agents.emplace_back(config(), static_cast<std::uint64_t>(i + 1));
+  std::vector<qcon::Region> regions{box("a", {0}, {0.0}, {2.0}), box("b", {0}, {1.5}, {4.0}),
+                                    box("c", {0}, {3.5}, {6.0})};
+  const double centres[3] = {1.0, 2.75, 4.75};
+  for (int i = 0; i < 3; ++i) {
+    regions[static_cast<std::size_t>(i)].origin = Eigen::Vector3d(centres[i], 0.0, 0.0);
+  }
+  const std::vector<qcon::QconAgent> copies = agents;
+  qcon::Committee committee(std::move(agents), regions);
+  const Eigen::Vector3d s(1.8, 0.3, -0.2);
+  CHECK((committee.local_state(1, s) - Eigen::Vector3d(1.8 - 2.75, 0.3, -0.2)).norm() < 1e-15);
+  // an agent's greedy choice and Q values through the committee are its own of the state in its frame
+  qcon::QconAgent alone = copies[1];
+  CHECK(committee.q_values_by(1, s).isApprox(alone.q_values(Eigen::Vector3d(1.8 - 2.75, 0.3, -0.2))));
+  CHECK(committee.greedy_by(1, s) == alone.greedy(Eigen::Vector3d(1.8 - 2.75, 0.3, -0.2)));
+  // hand-over: the current agent keeps the state while its box holds it, even where a later box overlaps
+  CHECK(committee.select_from(Eigen::Vector3d(1.8, 0, 0), 0) == 0);
+  CHECK(committee.select_from(Eigen::Vector3d(1.8, 0, 0), 1) == 1);
+  // out of the current box: the holder nearest in order
+  CHECK(committee.select_from(Eigen::Vector3d(3.0, 0, 0), 0) == 1);
+  CHECK(committee.select_from(Eigen::Vector3d(5.0, 0, 0), 0) == 2);
+  CHECK(committee.select_from(Eigen::Vector3d(0.5, 0, 0), 2) == 0);
+  CHECK(!committee.select_from(Eigen::Vector3d(9.0, 0, 0), 1).has_value());
+  // learning through the committee trains the agent on both states in its own frame
+  qcon::Transition t;
+  t.state = Eigen::Vector3d(5.0, 0.0, 0.0);
+  t.next_state = Eigen::Vector3d(5.1, 0.0, 0.0);
+  t.reward = 1.0;
+  qcon::Transition local = t;
+  local.state = Eigen::Vector3d(5.0 - 4.75, 0.0, 0.0);
+  local.next_state = Eigen::Vector3d(5.1 - 4.75, 0.0, 0.0);
+  qcon::QconAgent direct = copies[2];
+  direct.learn(local);
+  committee.learn(t);
+  CHECK(committee.agents()[2].state().nets[0] == direct.state().nets[0]);
+  // an origin of the wrong size is refused
+  qcon::Region bad = box("bad", {0}, {0.0}, {1.0});
+  bad.origin = Eigen::Vector2d(1.0, 2.0);
+  CHECK_THROWS(qcon::Error, bad.validate(3));
+}
+
 }  // namespace
 
 int main() {
   regions_contain_what_they_should();
   selector_uses_priority_and_fallback();
+  own_frames_and_hand_over();
   return test::finish("test_committee");
 }

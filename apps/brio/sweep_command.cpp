@@ -166,9 +166,10 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   base.max_steps = o.steps;
   base.task.area = o.area;
   learning::apply_settings(base, o.settings);
-  const bool hole_reward_given = o.param == "reward" || learning::sets_parameter(o.settings, "reward");
   // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
-  learning::use_area_defaults(base, hole_reward_given);
+  learning::use_area_defaults(base, [&o](const std::string& name) {
+    return o.param == name || learning::sets_parameter(o.settings, name);
+  });
   base.measure = learning::measure_from_string(o.measure);
   base.curve = !o.curves.empty() || o.record_curves;
   const std::filesystem::path urdf = o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf);

@@ -1,6 +1,7 @@
 // brio train: train one QCON on the two holes problem or one area of a maze.
 #include "cli_support.hpp"
 
+#include "committee_training.hpp"
 #include "parameters.hpp"
 #include "run_checkpoint.hpp"
 #include "run_folder.hpp"
@@ -14,6 +15,8 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <set>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 namespace brio::cli {
@@ -31,20 +34,23 @@ struct TrainOptions {
   bool keep_going = false;
   bool random_start = false;
   int random_trials = 0;
+  bool all_areas = false;
+  int jobs = 0;
   CLI::App* command = nullptr;
 };
 
-void apply_options(TrainOptions& o, bool& hole_reward_given) {
+void apply_options(TrainOptions& o, std::set<std::string>& given) {
   RunSpec& s = o.spec;
-  hole_reward_given = false;
   learning::use_learner(s, learning::learner_from_string(o.learner));
   for (const learning::Parameter& p : learning::parameters()) {
     if (p.name == "maze" || o.command->count("--" + p.name) == 0) continue;
     learning::apply_parameter(s, p.name, o.flags[p.name]);
-    hole_reward_given = hole_reward_given || p.name == "reward";
+    given.insert(p.name);
   }
   if (o.random_start) s.task.random_start = true;
-  hole_reward_given = hole_reward_given || learning::sets_parameter(o.settings, "reward");
+  for (const learning::Parameter& p : learning::parameters()) {
+    if (learning::sets_parameter(o.settings, p.name)) given.insert(p.name);
+  }
   learning::apply_settings(s, o.settings);
   if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
@@ -72,14 +78,96 @@ qcon::TrainingCheckpoint load_checkpoint_file(const std::string& path) {
   return qcon::parse_checkpoint(app::read_text_file(path, qcon::max_checkpoint_file_bytes), path);
 }
 
+// brio train --all-areas: one QCON per area of the maze, in parallel, saved as one committee file
+int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) {
+  for (const auto& [option, given] :
+       std::vector<std::pair<std::string, bool>>{{"--area", o.command->count("--area") > 0},
+                                                 {"--log", !o.log.empty()},
+                                                 {"--curve", !o.curve.empty()},
+                                                 {"--run-dir", !o.run_dir.empty()},
+                                                 {"--checkpoint", !o.checkpoint.empty()},
+                                                 {"--resume", !o.resume.empty()},
+                                                 {"--random-policy", o.random_trials > 0}}) {
+    if (given) throw UsageError(option + ": not with --all-areas, which trains every area and writes one committee");
+  }
+  if (o.out.empty()) throw UsageError("--all-areas: --out names the committee file to write");
+  if (maze.areas().empty()) {
+    throw UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions M --out M2 adds them)");
+  }
+  require_output_folders({o.out});
+  require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}}, {{"--out", o.out}});
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  Progress progress("train " + std::to_string(maze.areas().size()) + " areas", show_progress(o.json));
+  const auto start = std::chrono::steady_clock::now();
+  learning::CommitteeRun run =
+      learning::train_committee(maze, mechanism, o.spec, jobs, [&](long long done, long long total) {
+        progress.update(static_cast<double>(done) / static_cast<double>(total));
+      });
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  learning::RunSpec whole = o.spec;
+  whole.task.area = -1;
+  learning::save_trained_committee(o.out, run.committee, learning::make_task_record(whole, maze, mechanism));
+  nlohmann::json areas = nlohmann::json::array();
+  long long actions = 0, steps = 0;
+  for (std::size_t k = 0; k < run.areas.size(); ++k) {
+    const learning::RunResult& r = run.areas[k];
+    learning::RunSpec s = o.spec;
+    s.task.area = static_cast<int>(k);
+    int successes = 0;
+    for (const auto& p : r.last_evaluation) successes += learning::task_success(s, p) ? 1 : 0;
+    actions += r.actions;
+    steps += r.physics_steps;
+    auto trial = [](long long t) { return t < 0 ? nlohmann::json(nullptr) : nlohmann::json(t); };
+    areas.push_back({{"area", k},
+                     {"name", maze.areas()[k].name},
+                     {"seed", learning::area_seed(o.spec.seed, static_cast<int>(k))},
+                     {"trials", r.trials},
+                     {"first_full_trial", trial(r.first_full_trial)},
+                     {"greedy_learned_trial", trial(r.greedy_learned)},
+                     {"stable_learned_trial", trial(r.stable_learned)},
+                     {"last_evaluation_successes", successes},
+                     {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())}});
+  }
+  nlohmann::json j;
+  j["maze"] = maze.name();
+  j["seed"] = o.spec.seed;
+  j["committee"] = o.out;
+  j["areas"] = areas;
+  j["actions"] = actions;
+  j["physics_steps"] = steps;
+  j["jobs"] = jobs;
+  j["wall_seconds"] = seconds;
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return exit_ok;
+  }
+  std::printf("maze %s, seed %llu: %zu areas trained (%d at a time), committee written to %s\n", maze.name().c_str(),
+              static_cast<unsigned long long>(o.spec.seed), run.areas.size(), jobs, o.out.c_str());
+  std::printf("%-5s %-8s %7s %11s %7s %s\n", "area", "name", "trials", "first pass", "stable", "last evaluation");
+  for (const auto& a : areas) {
+    auto show = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("-") : std::to_string(v.get<long long>());
+    };
+    std::printf("%-5d %-8s %7lld %11s %7s %d of %d reach the subgoal\n", a["area"].get<int>(),
+                a["name"].get<std::string>().c_str(), a["trials"].get<long long>(),
+                show(a["greedy_learned_trial"]).c_str(), show(a["stable_learned_trial"]).c_str(),
+                a["last_evaluation_successes"].get<int>(), a["last_evaluation_starts"].get<int>());
+  }
+  std::printf("%lld actions, %lld physics steps in %.1f s\n", actions, steps, seconds);
+  return exit_ok;
+}
+
 int run(TrainOptions& o) {
-  bool hole_reward_given = false;
-  apply_options(o, hole_reward_given);
+  std::set<std::string> given;
+  apply_options(o, given);
   const Maze maze = load_maze_by_name(o.spec.maze);
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  learning::use_area_defaults(o.spec, hole_reward_given);
+  if (o.all_areas) o.spec.task.area = 0;
+  learning::use_area_defaults(o.spec, [&given](const std::string& name) { return given.count(name) > 0; });
+  if (o.all_areas) return run_all_areas(o, maze, mechanism);
   if (o.random_trials > 0) {
     // the baseline: a uniformly random policy, no learning
     const learning::RandomPolicyResult b = learning::random_policy(maze, mechanism, o.spec, o.random_trials);
@@ -211,6 +299,11 @@ void add_train_command(CLI::App& app, int& exit_code) {
   o.command = c;
   c->add_option("--maze", o.spec.maze, learning::find_parameter("maze")->help);
   c->add_option("--area", o.spec.task.area, "area index to train on (default: the whole field, no subgoal)");
+  c->add_flag("--all-areas", o.all_areas,
+              "train one QCON per area of the maze, in parallel, and write them as one committee file (--out) that "
+              "brio play plays from start to goal");
+  c->add_option("--jobs", o.jobs, "with --all-areas: areas trained at once (default: every core)")
+      ->check(CLI::Range(1, 1024));
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
       ->check(app::seed_validator());
   for (const learning::Parameter& p : learning::parameters()) {

@@ -96,6 +96,12 @@ std::vector<Parameter> make_table() {
                  s.task.rewards.hole = number("reward", parts[0]);
                  s.task.rewards.step = number("reward", parts[1]);
                }});
+  t.push_back({"progress-reward", "NUMBER", "-",
+               "on an area's stretch of path, the reward for coming its whole length forward, paid as the ball goes "
+               "(default 0)",
+               "0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.progress = number("progress-reward", v); }});
+  t.push_back({"leave-reward", "NUMBER", "-", "reward for rolling out of an area (default 0; areas -0.5, as a hole)",
+               "-0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.left_area = number("leave-reward", v); }});
   t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-",
                "hidden unit function (default tanh; the thesis learner lin)", "lin",
                [](RunSpec& s, const std::string& v) {
@@ -148,6 +154,17 @@ std::vector<Parameter> make_table() {
                    throw UsageError("start: expected 'fixed' or 'random', got '" + v + "'");
                  s.task.random_start = v == "random";
                }});
+  t.push_back({"start-speed", "M_PER_S", "m/s",
+               "random starts on an area's stretch of path roll along it at a speed uniform in [0, this] (default 0; "
+               "areas 0.1)",
+               "0.1", [](RunSpec& s, const std::string& v) { s.task.start_speed = number("start-speed", v); }});
+  t.push_back({"start-tilt", "DEG", "deg",
+               "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 1)", "1",
+               [](RunSpec& s, const std::string& v) { s.task.start_tilt_deg = number("start-tilt", v); }});
+  t.push_back({"start-offset", "METRES", "m",
+               "random starts on an area's stretch of path lie up to this far to either side of it (default 0.004)",
+               "0.002",
+               [](RunSpec& s, const std::string& v) { s.task.path_start_offset = number("start-offset", v); }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
   t.push_back({"explore",

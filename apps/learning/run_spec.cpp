@@ -68,9 +68,11 @@ void require_area(const Maze& maze, int area) {
   }
 }
 
-void use_area_defaults(RunSpec& spec, bool hole_reward_given) {
+void use_area_defaults(RunSpec& spec, const std::function<bool(const std::string&)>& given) {
   if (spec.task.area < 0) return;
-  if (!hole_reward_given) spec.task.rewards.hole = -0.5;
+  if (!given("reward")) spec.task.rewards.hole = -0.5;
+  if (!given("start-speed")) spec.task.start_speed = area_start_speed;
+  if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;
   spec.task.random_start = true;
 }
 

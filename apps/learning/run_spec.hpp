@@ -8,6 +8,7 @@
 #include <qcon/qcon_agent.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -67,7 +68,7 @@ RunSpec default_run_spec();
 void require_area(const Maze& maze, int area);
 
 // the thesis's area rewards and random starts when the spec trains an area (hole -0.5 unless the user set one)
-void use_area_defaults(RunSpec& spec, bool hole_reward_given);
+void use_area_defaults(RunSpec& spec, const std::function<bool(const std::string&)>& given);
 
 // the mechanism with both servos at rate (rad/s; unset keeps the URDF's limits)
 BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> rate);
@@ -82,6 +83,11 @@ qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const 
 // the agent configuration a run of spec trains: its state and action counts, and for the afterstate
 // architecture the model of its actions on the run's mechanism
 qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run_mechanism);
+
+// an area task's random starts (use_area_defaults): how fast they roll along the path (m/s) and how far each motor
+// is tilted (deg) at most, like the ball and board the area's agent meets when the previous area hands over
+inline constexpr double area_start_speed = 0.1;
+inline constexpr double area_start_tilt_deg = 1.0;
 
 // the task greedy evaluations play: random starts from the central evaluation_span of the area
 TaskConfig evaluation_task(const RunSpec& spec);

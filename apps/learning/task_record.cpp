@@ -29,7 +29,13 @@ struct Field {
   std::string key;
   std::function<std::string()> get;
   std::function<bool(const std::string&)> set;  // false: the text is not a valid value
+  bool added_later = false;                     // records of older versions lack it: its default is what they did
 };
+
+Field later(Field f) {
+  f.added_later = true;
+  return f;
+}
 
 Field real(std::string key, double& v) {
   return {std::move(key), [&v] { return exact(v); },
@@ -116,6 +122,9 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(real("brio.task.subgoal_radius", t.subgoal_radius));
   f.push_back(flag("brio.task.random_start", t.random_start));
   f.push_back(real("brio.task.start_span", t.start_span));
+  f.push_back(later(real("brio.task.start_speed", t.start_speed)));
+  f.push_back(later(real("brio.task.start_tilt_deg", t.start_tilt_deg)));
+  f.push_back(later(real("brio.task.path_start_offset", t.path_start_offset)));
   f.push_back(flag("brio.task.fixed_start", has_start));
   f.push_back(real("brio.task.start.x", start.x()));
   f.push_back(real("brio.task.start.y", start.y()));
@@ -123,6 +132,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(real("brio.task.rewards.subgoal", t.rewards.subgoal));
   f.push_back(real("brio.task.rewards.left_area", t.rewards.left_area));
   f.push_back(real("brio.task.rewards.step", t.rewards.step));
+  f.push_back(later(real("brio.task.rewards.progress", t.rewards.progress)));
   f.push_back(real("brio.task.realism.observation_noise", t.realism.observation_noise));
   f.push_back(whole("brio.task.realism.action_delay", t.realism.action_delay));
   f.push_back(real("brio.task.realism.friction_spread", t.realism.friction_spread));
@@ -216,6 +226,7 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   std::string agent_text;
   for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text)) {
     const auto it = values.find(f.key);
+    if (it == values.end() && f.added_later) continue;
     if (it == values.end()) throw UsageError(source + ": the task record lacks '" + f.key + "' (damaged file?)");
     if (!f.set(it->second)) {
       throw UsageError(source + ": the task record's '" + f.key + "' has the invalid value '" + it->second + "'");

@@ -34,8 +34,17 @@ void TaskConfig::validate() const {
   }
   if (!finite(subgoal_radius) || subgoal_radius <= 0.0) throw Error("task: subgoal_radius must be > 0");
   if (!finite(start_span) || start_span <= 0.0 || start_span > 1.0) throw Error("task: start_span must be in (0, 1]");
+  if (!finite(start_speed) || start_speed < 0.0 || start_speed > 10.0) {
+    throw Error("task: start_speed must be in [0, 10] m/s");
+  }
+  if (!finite(start_tilt_deg) || start_tilt_deg < 0.0 || start_tilt_deg > 90.0) {
+    throw Error("task: start_tilt_deg must be in [0, 90] deg");
+  }
+  if (!finite(path_start_offset) || path_start_offset < 0.0 || path_start_offset > 1.0) {
+    throw Error("task: path_start_offset must be in [0, 1] m");
+  }
   if (start && !start->allFinite()) throw Error("task: start must be finite");
-  for (double r : {rewards.hole, rewards.subgoal, rewards.left_area, rewards.step}) {
+  for (double r : {rewards.hole, rewards.subgoal, rewards.left_area, rewards.step, rewards.progress}) {
     if (!finite(r)) throw Error("task: rewards must be finite");
   }
   if (!finite(realism.observation_noise) || realism.observation_noise < 0.0) {
@@ -51,6 +60,11 @@ void TaskConfig::validate() const {
 }
 
 namespace {
+
+// how far (m) the ball's nearest point of a stretch of path may move in one physics step (the ball moves far less)
+constexpr double path_window = 0.005;
+// the end of a stretch reaches the subgoal only this near it (m): not from across a wall
+constexpr double subgoal_line_reach = 0.03;
 
 ModelPtr require(ModelPtr model) {
   if (!model) throw Error("task: no model");
@@ -68,7 +82,8 @@ LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
       maze_(model_->maze()),
       mechanism_(model_->mechanism()),
       physics_(model_->physics()),
-      config_(config) {
+      config_(config),
+      path_(model_->maze().path()) {
   config_.validate();
   if (config_.area >= static_cast<int>(maze_.areas().size())) {
     throw Error("task: maze '" + maze_.name() + "' has " + std::to_string(maze_.areas().size()) + " areas, no area " +
@@ -80,6 +95,10 @@ LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
     lo_ = a.min;
     hi_ = a.max;
     subgoal_ = a.subgoal;
+    if (a.entry && path_.length() > 0.0) {
+      const double from = path_.nearest(*a.entry);
+      stretch_ = std::make_pair(from, path_.nearest(a.subgoal, from, path_.length()));
+    }
   } else {
     lo_ = Vec2(0.0, 0.0);
     hi_ = maze_.field();
@@ -125,6 +144,29 @@ Vec2 LearningTask::random_start() {
   throw Error("task: found no free start in the area after 10000 tries");
 }
 
+Vec2 LearningTask::random_path_start() {
+  const double r = physics_.ball_radius;
+  const auto [from, to] = *stretch_;
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    // along the first start_span of the stretch, to either side of the path, moving along it
+    const double s = from + (to - from) * config_.start_span * uniform();
+    const Vec2 along = path_.tangent_at(s);
+    const Vec2 p =
+        path_.point_at(s) + Vec2(-along.y(), along.x()) * (config_.path_start_offset * (2.0 * uniform() - 1.0));
+    const double speed = config_.start_speed * uniform();
+    bool free = p.x() >= std::max(lo_.x(), r) && p.y() >= std::max(lo_.y(), r) &&
+                p.x() <= std::min(hi_.x(), maze_.field().x() - r) && p.y() <= std::min(hi_.y(), maze_.field().y() - r);
+    for (const Hole& h : maze_.holes()) free = free && (p - h.centre).norm() > h.radius + r;
+    for (const Wall& w : maze_.walls()) free = free && distance_to_wall(w, p) >= r;
+    free = free && (p - *subgoal_).norm() > config_.subgoal_radius;
+    if (free) {
+      start_velocity_ = along * speed;
+      return p;
+    }
+  }
+  throw Error("task: found no free start on the area's stretch of path after 10000 tries");
+}
+
 TaskState LearningTask::true_state() const {
   const BallOnBoard b = sim_->ball();
   const Vec2 c = centre();
@@ -144,7 +186,10 @@ TaskState LearningTask::reset(std::uint64_t seed) {
     sim_->set_variation(v);
   }
   Vec2 start;
-  if (config_.random_start) {
+  start_velocity_ = Vec2::Zero();
+  if (config_.random_start && stretch_) {
+    start = random_path_start();
+  } else if (config_.random_start) {
     start = random_start();
   } else if (config_.start) {
     start = *config_.start;
@@ -153,8 +198,14 @@ TaskState LearningTask::reset(std::uint64_t seed) {
   } else {
     start = centre();
   }
-  sim_->reset({start, {0.0, 0.0}}, 0.0, 0.0);
   pitch_command_ = roll_command_ = 0.0;
+  if (config_.random_start && config_.start_tilt_deg > 0.0) {
+    const double t = config_.start_tilt_deg * std::numbers::pi / 180.0;
+    pitch_command_ = clamp_to_limits(mechanism_.pitch, t * (2.0 * uniform() - 1.0));
+    roll_command_ = clamp_to_limits(mechanism_.roll, t * (2.0 * uniform() - 1.0));
+  }
+  sim_->reset({start, start_velocity_}, roll_command_, pitch_command_);
+  if (stretch_) along_ = path_.nearest(start, stretch_->first, stretch_->second);
   pending_.clear();
   TaskState s = true_state();
   if (real.observation_noise > 0.0) {
@@ -177,6 +228,7 @@ TaskStep LearningTask::step(int action) {
   TaskStep out;
   Event event = Event::none;
   bool left_area = false, at_subgoal = false;
+  double step_progress = 0.0;  // metres along the stretch of path this action
   // the whole field (two holes) has neither a subgoal nor an area edge to watch between physics steps
   const bool watch_area = subgoal_.has_value() || config_.area >= 0;
   for (int i = 0; i < substeps_; ++i) {
@@ -185,7 +237,16 @@ TaskStep LearningTask::step(int action) {
     if (!watch_area) continue;
     const BallOnBoard b = sim_->ball();
     const Vec2 p(b.position.x(), b.position.y());
-    if (subgoal_ && (p - *subgoal_).norm() <= config_.subgoal_radius) {
+    // on a stretch of path, the ball's nearest point of it, followed within a window so that it cannot jump across
+    // a wall; coming to the stretch's end (crossing the line through the subgoal across the path) reaches it
+    const double was = along_;
+    if (stretch_) {
+      along_ = path_.nearest(p, std::max(stretch_->first, along_ - path_window),
+                             std::min(stretch_->second, along_ + path_window));
+      step_progress += along_ - was;
+    }
+    if (subgoal_ && ((p - *subgoal_).norm() <= config_.subgoal_radius ||
+                     (stretch_ && along_ >= stretch_->second && (p - *subgoal_).norm() <= subgoal_line_reach))) {
       at_subgoal = true;
       break;
     }
@@ -207,6 +268,10 @@ TaskStep LearningTask::step(int action) {
     case TaskEnd::subgoal: out.reward = config_.rewards.subgoal; break;
     case TaskEnd::left_area: out.reward = config_.rewards.left_area; break;
     default: out.reward = config_.rewards.step; break;
+  }
+  if (stretch_ && config_.rewards.progress != 0.0) {
+    const double length = stretch_->second - stretch_->first;
+    if (length > 0.0) out.reward += config_.rewards.progress * step_progress / length;
   }
   out.state = true_state();
   if (config_.realism.observation_noise > 0.0) {

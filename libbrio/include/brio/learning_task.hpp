@@ -4,6 +4,7 @@
 
 #include <brio/board_mechanism.hpp>
 #include <brio/maze.hpp>
+#include <brio/maze_path.hpp>
 #include <brio/model.hpp>
 #include <brio/physics_params.hpp>
 #include <brio/simulation.hpp>
@@ -42,6 +43,9 @@ struct TaskRewards {
   double subgoal = 1.0;    ///< reaching the subgoal
   double left_area = 0.0;  ///< rolling out of the area
   double step = 0.0;       ///< any other step
+  /// On an area's stretch of path: added each step, this times the fraction of the stretch the ball came forward
+  /// along it (negative going back), so that the whole stretch is worth this much on the way to the subgoal.
+  double progress = 0.0;
 };
 
 /// Optional realism for sim-to-real work; all off by default.
@@ -59,12 +63,17 @@ struct TaskConfig {
   double action_step_deg = 0.1;  ///< size of each motor offset (deg)
   double state_scale = 10.0;     ///< position and velocity scale of the state (thesis: 10)
   double motor_scale = 1.0;      ///< scale of the state's motor positions, which are in degrees times this (thesis: 1)
-  double subgoal_radius = 0.01;  ///< the subgoal is reached within this distance of its point (m)
+  double subgoal_radius = 0.01;  ///< the subgoal is reached within this distance of its point (m), or on an area's
+                                 ///< stretch of path by coming to its end (within 3 cm of the subgoal)
   bool random_start = false;     ///< start anywhere in the area (else at the fixed start)
-  double start_span = 1.0;       ///< random starts come from this central fraction of the area's extent (0, 1]
-  std::optional<Vec2> start;     ///< fixed start (m, board frame); default: the maze's start, else the area centre
-  TaskRewards rewards{};         ///< rewards by outcome
-  TaskRealism realism{};         ///< noise, delay, randomised physics (off)
+  double start_span = 1.0;       ///< random starts come from this central fraction of the area's extent (0, 1];
+                                 ///< on an area's stretch of path, from this first fraction of the stretch
+  double start_speed = 0.0;      ///< random starts on a stretch of path roll along it at U(0, start_speed) (m/s)
+  double start_tilt_deg = 0.0;   ///< random starts begin with each motor at U(-t, t) degrees (within its limits)
+  double path_start_offset = 0.004;  ///< random starts on a stretch of path lie up to this far to either side (m)
+  std::optional<Vec2> start;         ///< fixed start (m, board frame); default: the maze's start, else the area centre
+  TaskRewards rewards{};             ///< rewards by outcome
+  TaskRealism realism{};             ///< noise, delay, randomised physics (off)
   /// Throws brio::Error naming the first invalid field.
   void validate() const;
 };
@@ -100,6 +109,8 @@ public:
   std::pair<Vec2, Vec2> bounds() const noexcept { return {lo_, hi_}; }
   /// The area's centre (m, board frame), the origin of the state's positions.
   Vec2 centre() const noexcept { return (lo_ + hi_) / 2.0; }
+  /// The area's stretch of path as arc lengths (m) along the maze's path, when random starts run along it.
+  const std::optional<std::pair<double, double>>& stretch() const noexcept { return stretch_; }
   /// The subgoal (m, board frame), if the task has one.
   const std::optional<Vec2>& subgoal() const noexcept { return subgoal_; }
   /// The shared model.
@@ -115,6 +126,7 @@ public:
 
 private:
   Vec2 random_start();
+  Vec2 random_path_start();
   double uniform();
   double gaussian();
 
@@ -125,6 +137,10 @@ private:
   TaskConfig config_;
   Vec2 lo_, hi_;
   std::optional<Vec2> subgoal_;
+  MazePath path_;
+  std::optional<std::pair<double, double>> stretch_;  // arc lengths (m) of the area's entry and subgoal
+  Vec2 start_velocity_{0.0, 0.0};                     // of the trial being set up (m/s)
+  double along_ = 0.0;                                // arc length (m) of the ball's nearest point of the stretch
   int substeps_ = 1;
   std::unique_ptr<Simulation> sim_;
   std::uint64_t random_state_ = 0;

@@ -1,0 +1,186 @@
+// brio play: a whole board from its start to its goal, by a committee of area QCONs (brio train --all-areas) or by
+// the path-following rule; per episode how it ended and how far along the path it came, over episodes the success
+// rate, the times to the goal, the holes that catch the ball and each area's record.
+#include "board_play.hpp"
+#include "cli_support.hpp"
+#include "committee_training.hpp"
+#include "parameters.hpp"
+
+#include <brio/data_files.hpp>
+#include <brio/maze_format.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace brio::cli {
+namespace {
+
+struct PlayOptions {
+  std::string agent;
+  std::string maze;
+  bool follow_path = false;
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  double start_noise = 0.001;
+  int max_actions = 1200;
+  std::vector<std::string> settings;
+  std::string trace;
+  bool json = false;
+  CLI::App* command = nullptr;
+};
+
+const char* end_name(const learning::BoardEpisode& e) {
+  switch (e.end) {
+    case TaskEnd::subgoal: return "goal";
+    case TaskEnd::hole: return "hole";
+    case TaskEnd::none: return "timeout";
+    default: return to_string(e.end);
+  }
+}
+
+int run(const PlayOptions& o) {
+  if (o.agent.empty() == !o.follow_path) {
+    throw UsageError("--agent: give a committee file (brio train --all-areas) or --follow-path, one of the two");
+  }
+  require_output_folders({o.trace});
+  if (!o.agent.empty()) require_distinct_files({{"--agent", o.agent}}, {{"--trace", o.trace}});
+  learning::RunSpec spec;
+  ModelPtr model;
+  std::optional<qcon::Committee> committee;
+  std::vector<std::string> warnings;
+  if (!o.agent.empty()) {
+    learning::ReplayOverrides overrides;
+    if (!o.maze.empty()) overrides.maze = o.maze;
+    overrides.settings = o.settings;
+    learning::ReplayCommittee c = learning::load_replay_committee(o.agent, overrides);
+    spec = c.spec;
+    model = c.model;
+    committee = std::move(c.committee);
+    warnings = c.warnings;
+  } else {
+    spec = learning::default_run_spec();
+    spec.maze = o.maze.empty() ? "classic" : o.maze;
+    learning::apply_settings(spec, o.settings);
+    const Maze maze = load_maze_by_name(spec.maze);
+    model = learning::make_run_model(maze, load_board_mechanism(default_board_urdf_path()), spec);
+  }
+  if (!o.maze.empty()) require_distinct_files({{"--maze", resolve_maze_path(o.maze).string()}}, {{"--trace", o.trace}});
+  for (const auto& w : warnings) std::fprintf(stderr, "brio: warning: %s\n", w.c_str());
+  if (model->maze().path().size() < 2 || !model->maze().goal()) {
+    throw UsageError("--maze: maze '" + model->maze().name() + "' has no marked path and goal to play to");
+  }
+  learning::BoardPlayConfig config;
+  config.seed = o.seed;
+  config.start_noise = o.start_noise;
+  config.max_actions = o.max_actions;
+  learning::BoardPlay play(model, spec, committee, config);
+  Progress progress("play", show_progress(o.json));
+  std::vector<learning::BoardEpisode> episodes;
+  std::string trace = "episode,action,time_s,x_m,y_m,vx_m_s,vy_m_s,pitch_deg,roll_deg,area,chosen,progress\n";
+  char row[400];
+  for (int e = 0; e < o.episodes; ++e) {
+    play.begin();
+    bool going = true;
+    while (going) {
+      going = play.step();
+      if (!o.trace.empty()) {
+        const auto b = play.task().simulation().ball();
+        const auto& st = play.task().simulation().state();
+        std::snprintf(row, sizeof row, "%d,%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%d,%.5f\n", play.episode_number(),
+                      play.episode().actions, play.episode().time_s, b.position.x(), b.position.y(), b.velocity.x(),
+                      b.velocity.y(), st.pitch * 180.0 / 3.141592653589793, st.roll * 180.0 / 3.141592653589793,
+                      play.active_area(), play.chosen_action(), play.episode().progress);
+        trace += row;
+      }
+    }
+    episodes.push_back(play.episode());
+    progress.update(static_cast<double>(e + 1) / o.episodes);
+  }
+  progress.finish();
+  const int areas = committee ? static_cast<int>(model->maze().areas().size()) : 0;
+  const learning::BoardSummary s = learning::summarise(episodes, areas);
+  if (!o.trace.empty()) write_file_atomically(o.trace, trace);
+  nlohmann::json j;
+  j["maze"] = model->maze().name();
+  j["player"] = committee ? "committee" : "follow-path";
+  if (!o.agent.empty()) j["agent"] = o.agent;
+  j["seed"] = o.seed;
+  j["episodes"] = s.episodes;
+  j["goals"] = s.goals;
+  j["success_rate"] = s.success_rate;
+  j["mean_goal_time_s"] = s.goals ? nlohmann::json(s.mean_goal_time_s) : nlohmann::json(nullptr);
+  j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
+  j["mean_progress"] = s.mean_progress;
+  j["timeouts"] = s.timeouts;
+  j["other_ends"] = s.other_ends;
+  nlohmann::json holes = nlohmann::json::array();
+  for (const auto& [hole, count] : s.holes) holes.push_back({{"hole", hole + 1}, {"episodes", count}});
+  j["holes"] = holes;
+  nlohmann::json per_area = nlohmann::json::array();
+  for (int a = 0; a < areas; ++a) {
+    const auto k = static_cast<std::size_t>(a);
+    per_area.push_back(
+        {{"area", a},
+         {"name", model->maze().areas()[k].name},
+         {"entered", s.area_entered[k]},
+         {"passed", s.area_passed[k]},
+         {"pass_rate", s.area_entered[k] ? nlohmann::json(static_cast<double>(s.area_passed[k]) / s.area_entered[k])
+                                         : nlohmann::json(nullptr)}});
+  }
+  j["areas"] = per_area;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& e : episodes) {
+    list.push_back({{"end", end_name(e)},
+                    {"hole", e.hole >= 0 ? nlohmann::json(e.hole + 1) : nlohmann::json(nullptr)},
+                    {"time_s", e.time_s},
+                    {"progress", e.progress}});
+  }
+  j["episode_list"] = list;
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return exit_ok;
+  }
+  std::printf("%s on %s: %d of %d episodes reached the goal (%.1f %%)", committee ? "committee" : "path following",
+              model->maze().name().c_str(), s.goals, s.episodes, 100.0 * s.success_rate);
+  if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
+  std::printf("\nmean progress along the path %.1f %%; %d cut off after %d actions, %d off the board or unstable\n",
+              100.0 * s.mean_progress, s.timeouts, o.max_actions, s.other_ends);
+  if (!s.holes.empty()) {
+    std::printf("holes that caught the ball:");
+    for (std::size_t k = 0; k < s.holes.size() && k < 8; ++k) {
+      std::printf(" %d (%d)", s.holes[k].first + 1, s.holes[k].second);
+    }
+    std::printf("\n");
+  }
+  for (int a = 0; a < areas; ++a) {
+    const auto k = static_cast<std::size_t>(a);
+    if (s.area_entered[k] == 0) continue;
+    std::printf("  area %-3d %-6s passed %3d of %3d (%.0f %%)\n", a, model->maze().areas()[k].name.c_str(),
+                s.area_passed[k], s.area_entered[k], 100.0 * s.area_passed[k] / s.area_entered[k]);
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_play_command(CLI::App& app, int& exit_code) {
+  static PlayOptions o;
+  auto* c = app.add_subcommand("play", "Play a whole board from start to goal with a committee of area QCONs");
+  o.command = c;
+  c->add_option("--agent", o.agent, "committee file written by brio train --all-areas");
+  c->add_flag("--follow-path", o.follow_path, "play with the path-following rule instead (a baseline)");
+  c->add_option("--maze", o.maze, "maze file or built-in name (default: the committee's; classic with --follow-path)");
+  c->add_option("--episodes", o.episodes, "episodes to play (default 100)")->check(CLI::Range(1, 100000));
+  c->add_option("--seed", o.seed, "seed of the start noise (default 1)")->check(app::seed_validator());
+  c->add_option("--start-noise", o.start_noise, "standard deviation of the start along each axis (m, default 0.001)")
+      ->check(CLI::Range(0.0, 0.1));
+  c->add_option("--max-actions", o.max_actions, "actions before an episode is cut off (default 1200: 60 s)")
+      ->check(CLI::Range(1, 1000000));
+  c->add_option("--set", o.settings, "NAME=VALUE overriding a recorded setting (brio parameters)");
+  c->add_option("--trace", o.trace, "write every action of every episode here (CSV, columns in docs/cli.md)");
+  c->add_flag("--json", o.json, "print one JSON object instead of text");
+  c->callback([&exit_code] { exit_code = run(o); });
+}
+
+}  // namespace brio::cli

@@ -1,0 +1,184 @@
+#include "board_play.hpp"
+
+#include <brio/error.hpp>
+#include <brio/path_follower.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace brio::learning {
+
+BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Committee> committee,
+                     const BoardPlayConfig& config)
+    : model_(std::move(model)),
+      spec_(spec),
+      committee_(std::move(committee)),
+      config_(config),
+      noise_(config.seed),
+      progress_(MazePath(model_->maze().path())) {
+  spec_.task.area = -1;
+  spec_.task.random_start = false;
+  if (config_.max_actions < 1) throw Error("play: max_actions must be >= 1");
+  if (!std::isfinite(config_.start_noise) || config_.start_noise < 0.0 || config_.start_noise > 0.1) {
+    throw Error("play: start_noise must be in [0, 0.1] m");
+  }
+  const MazePath path(model_->maze().path());
+  for (const Area& a : model_->maze().areas()) {
+    subgoal_along_.push_back(path.nearest(a.subgoal, a.entry ? path.nearest(*a.entry) : 0.0, path.length()));
+  }
+  if (committee_) {
+    if (committee_->state_size() != LearningTask::state_size ||
+        committee_->action_count() != static_cast<int>(LearningTask::actions.size())) {
+      throw Error("play: the committee's agents take " + std::to_string(committee_->state_size()) + " inputs and " +
+                  std::to_string(committee_->action_count()) + " actions; the labyrinth task has 6 and 4");
+    }
+    if (committee_->regions().size() != model_->maze().areas().size()) {
+      throw Error("play: the committee has " + std::to_string(committee_->regions().size()) + " areas, the maze '" +
+                  model_->maze().name() + "' " + std::to_string(model_->maze().areas().size()));
+    }
+  }
+}
+
+void BoardPlay::begin() {
+  ++episode_number_;
+  // the start: the maze's, moved by Gaussian noise (Box-Muller from the episodes' generator), kept free
+  const Maze& maze = model_->maze();
+  Vec2 start = maze.start();
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const double u = 1.0 - noise_.uniform(), v = noise_.uniform();
+    const double r = std::sqrt(-2.0 * std::log(u)) * config_.start_noise;
+    const Vec2 p = maze.start() + r * Vec2(std::cos(2.0 * std::numbers::pi * v), std::sin(2.0 * std::numbers::pi * v));
+    bool free = true;
+    const double ball = spec_.physics.ball_radius;
+    for (const Wall& w : maze.walls()) free = free && distance_to_wall(w, p) >= ball;
+    for (const Hole& h : maze.holes()) free = free && (p - h.centre).norm() > h.radius + ball;
+    free =
+        free && p.x() >= ball && p.y() >= ball && p.x() <= maze.field().x() - ball && p.y() <= maze.field().y() - ball;
+    if (free) {
+      start = p;
+      break;
+    }
+  }
+  TaskConfig t = spec_.task;
+  t.start = start;
+  task_ = std::make_unique<LearningTask>(model_, t);
+  state_ = task_->reset(noise_.next());
+  progress_.reset();
+  progress_.update(start);
+  episode_ = BoardEpisode{};
+  ended_ = false;
+  area_ = committee_ ? 0 : -1;
+  if (committee_) episode_.areas.push_back(0);
+  chosen_ = -1;
+  q_ = {};
+}
+
+void BoardPlay::choose_area() {
+  const Maze& maze = model_->maze();
+  const int n = static_cast<int>(maze.areas().size());
+  const auto p = task_->simulation().ball().position;
+  const Vec2 ball(p.x(), p.y());
+  const Eigen::Map<const Eigen::VectorXd> s(state_.data(), LearningTask::state_size);
+  int next = area_;
+  // at its subgoal (within its radius, or past it along the path, as the area's task counts it) an area hands over
+  // to the next; elsewhere the area the ball is in, nearest in order
+  const Vec2& subgoal = maze.areas()[static_cast<std::size_t>(area_)].subgoal;
+  const bool at_subgoal =
+      (ball - subgoal).norm() <= spec_.task.subgoal_radius ||
+      (progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)] && (ball - subgoal).norm() <= 0.03);
+  if (area_ + 1 < n && at_subgoal) {
+    episode_.passed.push_back(area_);
+    next = area_ + 1;
+  } else {
+    next = committee_->select_from(s, area_).value_or(area_);
+  }
+  if (next != area_) episode_.areas.push_back(next);
+  area_ = next;
+}
+
+bool BoardPlay::step() {
+  if (ended_) return false;
+  const Eigen::Map<const Eigen::VectorXd> s(state_.data(), LearningTask::state_size);
+  if (committee_) {
+    choose_area();
+    const Eigen::VectorXd q = committee_->q_values_by(area_, s);
+    for (std::size_t a = 0; a < q_.size(); ++a) q_[a] = q[static_cast<Eigen::Index>(a)];
+    chosen_ = committee_->greedy_by(area_, s);
+  } else {
+    chosen_ = follow_path(*task_, model_->maze(), state_);
+  }
+  const TaskStep st = task_->step(chosen_);
+  state_ = st.state;
+  ++episode_.actions;
+  const auto p = task_->simulation().ball().position;
+  episode_.progress = progress_.update({p.x(), p.y()});
+  episode_.time_s = episode_.actions * spec_.task.action_period;
+  if (st.end != TaskEnd::none || episode_.actions >= config_.max_actions) {
+    episode_.end = st.end;
+    episode_.hole = st.hole;
+    if (st.end == TaskEnd::subgoal) {
+      episode_.progress = 1.0;
+      if (committee_) episode_.passed.push_back(area_);
+    }
+    ended_ = true;
+  }
+  return !ended_;
+}
+
+std::vector<BoardEpisode> play_board(ModelPtr model, const RunSpec& spec, std::optional<qcon::Committee> committee,
+                                     const BoardPlayConfig& config, int episodes) {
+  BoardPlay play(std::move(model), spec, std::move(committee), config);
+  std::vector<BoardEpisode> out;
+  for (int e = 0; e < episodes; ++e) {
+    play.begin();
+    while (play.step()) {}
+    out.push_back(play.episode());
+  }
+  return out;
+}
+
+BoardSummary summarise(const std::vector<BoardEpisode>& episodes, int areas) {
+  BoardSummary s;
+  s.episodes = static_cast<int>(episodes.size());
+  s.area_entered.assign(static_cast<std::size_t>(std::max(areas, 0)), 0);
+  s.area_passed.assign(s.area_entered.size(), 0);
+  std::map<int, int> holes;
+  double time_sum = 0.0, progress_sum = 0.0;
+  for (const BoardEpisode& e : episodes) {
+    progress_sum += e.progress;
+    if (e.end == TaskEnd::subgoal) {
+      ++s.goals;
+      time_sum += e.time_s;
+      s.best_goal_time_s = s.goals == 1 ? e.time_s : std::min(s.best_goal_time_s, e.time_s);
+    } else if (e.end == TaskEnd::hole) {
+      ++holes[e.hole];
+    } else if (e.end == TaskEnd::none) {
+      ++s.timeouts;
+    } else {
+      ++s.other_ends;
+    }
+    std::vector<bool> entered(s.area_entered.size(), false), passed(s.area_entered.size(), false);
+    for (int a : e.areas) {
+      if (a >= 0 && a < areas) entered[static_cast<std::size_t>(a)] = true;
+    }
+    for (int a : e.passed) {
+      if (a >= 0 && a < areas) passed[static_cast<std::size_t>(a)] = true;
+    }
+    for (std::size_t a = 0; a < entered.size(); ++a) {
+      s.area_entered[a] += entered[a] ? 1 : 0;
+      s.area_passed[a] += passed[a] ? 1 : 0;
+    }
+  }
+  if (s.episodes > 0) {
+    s.success_rate = static_cast<double>(s.goals) / s.episodes;
+    s.mean_progress = progress_sum / s.episodes;
+  }
+  if (s.goals > 0) s.mean_goal_time_s = time_sum / s.goals;
+  for (const auto& [hole, count] : holes) s.holes.emplace_back(hole, count);
+  std::stable_sort(s.holes.begin(), s.holes.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return s;
+}
+
+}  // namespace brio::learning

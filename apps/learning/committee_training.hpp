@@ -1,0 +1,53 @@
+#pragma once
+// the whole labyrinth as the thesis split it: one QCON per area of the maze, each trained on its own (in parallel),
+// put together as a qcon::Committee whose regions are the areas and whose members each see the state in their own
+// area's frame; saved as one committee file with its task record, and loaded back for play
+
+#include "run_spec.hpp"
+#include "task_record.hpp"
+#include "training.hpp"
+
+#include <brio/maze.hpp>
+#include <qcon/committee.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+namespace brio::learning {
+
+// the seed area k's QCON trains with, from the run's seed
+std::uint64_t area_seed(std::uint64_t seed, int area) noexcept;
+
+// the committee's regions for maze's areas: boxes over the state's position (dims 0 and 1) in the frame of the
+// whole field (task.area = -1), each with the origin that turns that state into the area's own
+std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task);
+
+// every area trained: the runs in area order and the committee of their agents
+struct CommitteeRun {
+  std::vector<RunResult> areas;
+  qcon::Committee committee;
+};
+
+// trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time; progress(done, total)
+// is called with the trials done over all areas. The result does not depend on jobs.
+CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec, int jobs,
+                             const std::function<void(long long, long long)>& progress = {});
+
+// writes the committee with the task record of the whole board (task.area = -1) atomically
+void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,
+                            const TaskRecord& record);
+
+// a committee ready to play the whole board: the committee, the spec (task over the whole field), the model
+struct ReplayCommittee {
+  qcon::Committee committee;
+  RunSpec spec;
+  ModelPtr model;
+  std::vector<std::string> warnings;
+};
+
+// loads a committee file written by save_trained_committee; refuses (UsageError) a single agent, a file without a
+// task record, and a maze that is not the recorded one (unless overrides.maze asks for it)
+ReplayCommittee load_replay_committee(const std::filesystem::path& path, const ReplayOverrides& overrides);
+
+}  // namespace brio::learning
