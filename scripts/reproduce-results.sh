@@ -271,3 +271,12 @@ rm -f "$st/last-22.qcon"
 "$bin" sweep --param alpha-schedule --values exponential:0.01:0.002:0.995,exponential:0.01:0.002:0.998 --runs 10 \
   --trials 800 --journal "$st/adecay-partial-records.csv"
 "$bin" sweep --param target --values 3000 --runs 10 --trials 800 --csv "$st/t3k-runs.csv" --curves "$st/t3k-curves.csv"
+
+# S6. the whole labyrinth: areas, committees, start-to-goal play (2026-12-15)
+ar=docs/results/areas
+mkdir -p "$ar"
+"$bin" play --follow-path --maze classic --episodes 100 --max-actions 6000 >"$ar/classic-follow.txt"
+for m in easy classic; do
+  "$bin" train --maze "$m" --all-areas --trials 300 --seed 1 --out "$ar/$m.committee" >"$ar/$m-train.txt"
+  "$bin" play --agent "$ar/$m.committee" --episodes 100 >"$ar/$m-play.txt"
+done

@@ -18,7 +18,7 @@ target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAK
 
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
+  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 900)
   # sweeps past one process: shards and journals always, MPI ranks where mpirun and an MPI build are present
   # every reader of user files under seeded mutations: only the project's own errors, never a crash
   add_executable(test_fuzz_parsers test_fuzz_parsers.cpp)

@@ -98,7 +98,7 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"progress-reward", "NUMBER", "-",
                "on an area's stretch of path, the reward for coming its whole length forward, paid as the ball goes "
-               "(default 0)",
+               "(default 0; areas 1)",
                "0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.progress = number("progress-reward", v); }});
   t.push_back({"leave-reward", "NUMBER", "-", "reward for rolling out of an area (default 0; areas -0.5, as a hole)",
                "-0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.left_area = number("leave-reward", v); }});
@@ -156,10 +156,10 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"start-speed", "M_PER_S", "m/s",
                "random starts on an area's stretch of path roll along it at a speed uniform in [0, this] (default 0; "
-               "areas 0.1)",
+               "areas 0.05)",
                "0.1", [](RunSpec& s, const std::string& v) { s.task.start_speed = number("start-speed", v); }});
   t.push_back({"start-tilt", "DEG", "deg",
-               "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 1)", "1",
+               "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 0.5)", "1",
                [](RunSpec& s, const std::string& v) { s.task.start_tilt_deg = number("start-tilt", v); }});
   t.push_back({"start-offset", "METRES", "m",
                "random starts on an area's stretch of path lie up to this far to either side of it (default 0.004)",

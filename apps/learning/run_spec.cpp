@@ -71,6 +71,8 @@ void require_area(const Maze& maze, int area) {
 void use_area_defaults(RunSpec& spec, const std::function<bool(const std::string&)>& given) {
   if (spec.task.area < 0) return;
   if (!given("reward")) spec.task.rewards.hole = -0.5;
+  if (!given("leave-reward")) spec.task.rewards.left_area = area_leave_reward;
+  if (!given("progress-reward")) spec.task.rewards.progress = area_progress_reward;
   if (!given("start-speed")) spec.task.start_speed = area_start_speed;
   if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;
   spec.task.random_start = true;

@@ -85,9 +85,14 @@ qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const 
 qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run_mechanism);
 
 // an area task's random starts (use_area_defaults): how fast they roll along the path (m/s) and how far each motor
-// is tilted (deg) at most, like the ball and board the area's agent meets when the previous area hands over
-inline constexpr double area_start_speed = 0.1;
-inline constexpr double area_start_tilt_deg = 1.0;
+// is tilted (deg) at most. The path-following rule hands over at 0.016 to 0.020 m/s with the motors within 0.5 deg
+// (classic, 3 plays, 78 hand-overs: docs/results.md); a learnt area rolls faster, so the speed has room above it
+inline constexpr double area_start_speed = 0.05;
+inline constexpr double area_start_tilt_deg = 0.5;
+// an area task's rewards besides the thesis's (-0.5 in a hole, +1 at the subgoal): rolling out of the area is as bad
+// as a hole, and the whole stretch of path is worth 1 on the way (docs/learning.md, "Areas")
+inline constexpr double area_leave_reward = -0.5;
+inline constexpr double area_progress_reward = 1.0;
 
 // the task greedy evaluations play: random starts from the central evaluation_span of the area
 TaskConfig evaluation_task(const RunSpec& spec);
