@@ -56,18 +56,57 @@ ViewState blend(const ViewState& a, const ViewState& b, double t) {
 
 AgentEpisode::AgentEpisode(std::unique_ptr<learning::GreedyPlay> play) : play_(std::move(play)) {}
 
-void AgentEpisode::reset() { play_->begin(); }
+AgentEpisode::AgentEpisode(std::unique_ptr<learning::BoardPlay> board) : board_(std::move(board)) {}
+
+void AgentEpisode::reset() {
+  if (board_) {
+    board_->begin();
+  } else {
+    play_->begin();
+  }
+}
 
 bool AgentEpisode::step() {
+  if (board_) return board_->step();
   if (play_->ended()) return false;
   const bool running = play_->step();
   if (log_) *log_ += learning::play_log_row(*play_);
   return running;
 }
 
-ViewState AgentEpisode::view() const { return view_of(play_->task().simulation(), play_->task().config().area); }
+ViewState AgentEpisode::view() const {
+  if (board_) return view_of(board_->task().simulation(), board_->active_area());
+  return view_of(play_->task().simulation(), play_->task().config().area);
+}
+
+HudInfo AgentEpisode::board_hud() const {
+  HudInfo h;
+  const Maze& maze = board_->task().model()->maze();
+  const SimState& s = board_->task().simulation().state();
+  const learning::BoardEpisode& e = board_->episode();
+  const int area = board_->active_area();
+  h.lines.push_back("committee on " + maze.name() + ", area " +
+                    (area >= 0 ? maze.areas()[static_cast<std::size_t>(area)].name + " (" + std::to_string(area + 1) +
+                                     " of " + std::to_string(maze.areas().size()) + ")"
+                               : std::string("-")));
+  h.lines.push_back("episode " + std::to_string(board_->episode_number()) + "   action " + std::to_string(e.actions) +
+                    " / " + std::to_string(board_->config().max_actions));
+  h.lines.push_back(format("time %6.2f s   path %5.1f %%", s.time, 100.0 * e.progress));
+  h.lines.push_back(format("motors  P1 %+5.2f deg  P2 %+5.2f deg", s.pitch * deg, s.roll * deg));
+  h.q_values = board_->q_values();
+  h.chosen_action = board_->chosen_action();
+  if (e.end == TaskEnd::hole) {
+    h.banner = "hole " + std::to_string(e.hole + 1);
+  } else if (e.end == TaskEnd::subgoal) {
+    h.banner = format("goal! %.2f s", e.time_s);
+  } else if (board_->ended()) {
+    h.banner = "time is up";
+  }
+  return h;
+}
 
 HudInfo AgentEpisode::hud() const {
+  if (board_) return board_hud();
   HudInfo h;
   const LearningTask& task = play_->task();
   const Maze& maze = task.model()->maze();

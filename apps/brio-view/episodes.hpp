@@ -5,6 +5,7 @@
 #include <brio/maze_path.hpp>
 #include "view_state.hpp"
 
+#include "board_play.hpp"
 #include "greedy_play.hpp"
 
 #include <brio/learning_task.hpp>
@@ -24,28 +25,37 @@ ViewState view_of(const Simulation& sim, int active_area);
 // a state between two (t in [0, 1]): angles and position linear, orientation spherical
 ViewState blend(const ViewState& a, const ViewState& b, double t);
 
-// a trained agent playing its task greedily (learning::GreedyPlay: the starts and choices of brio eval), one action
-// per action period; each new episode starts from the next evaluation start
+// a trained agent playing its task greedily (learning::GreedyPlay: the starts and choices of brio eval), or a
+// committee playing the whole board from start to goal (learning::BoardPlay: the episodes of brio play), one action
+// per action period; each new episode starts from the next start
 class AgentEpisode {
 public:
   explicit AgentEpisode(std::unique_ptr<learning::GreedyPlay> play);
+  explicit AgentEpisode(std::unique_ptr<learning::BoardPlay> board);
   // starts the next episode
   void reset();
   // takes one greedy action; false once the episode has ended (hole, subgoal, left the area or max_actions)
   bool step();
-  bool ended() const noexcept { return play_->ended(); }
+  bool ended() const noexcept { return board_ ? board_->ended() : play_->ended(); }
   ViewState view() const;
   HudInfo hud() const;
   // seconds between actions
-  double action_period() const noexcept { return play_->task().config().action_period; }
-  int actions() const noexcept { return play_->actions(); }
-  int episode() const noexcept { return play_->episode(); }
-  TaskEnd end() const noexcept { return play_->end(); }
-  // appends a play-log row (learning/play_log.hpp) to log after every action from now on (null: stop)
+  double action_period() const noexcept { return task().config().action_period; }
+  int actions() const noexcept { return board_ ? board_->episode().actions : play_->actions(); }
+  int episode() const noexcept { return board_ ? board_->episode_number() : play_->episode(); }
+  TaskEnd end() const noexcept { return board_ ? board_->episode().end : play_->end(); }
+  // true for a committee playing the whole board
+  bool whole_board() const noexcept { return board_ != nullptr; }
+  // appends a play-log row (learning/play_log.hpp) to log after every action from now on (null: stop); single
+  // agents only (brio play --trace logs a committee's episodes)
   void record_to(std::string* log) noexcept { log_ = log; }
 
 private:
+  const LearningTask& task() const { return board_ ? board_->task() : play_->task(); }
+  HudInfo board_hud() const;
+
   std::unique_ptr<learning::GreedyPlay> play_;
+  std::unique_ptr<learning::BoardPlay> board_;
   std::string* log_ = nullptr;
 };
 

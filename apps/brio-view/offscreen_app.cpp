@@ -50,6 +50,9 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
   std::string log;
   auto agent_source = [&] {
     auto episode = std::shared_ptr<AgentEpisode>(make_agent_episode(session));
+    if (!o.log.empty() && episode->whole_board()) {
+      throw UsageError("--log: the play log is for one agent; brio play --trace logs a committee's episodes");
+    }
     if (!o.log.empty()) {
       log = learning::play_log_header();
       episode->record_to(&log);

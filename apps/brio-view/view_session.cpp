@@ -2,6 +2,7 @@
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
+#include <qcon/agent_file.hpp>
 
 #include <iostream>
 
@@ -11,6 +12,26 @@ namespace brio::view {
 
 ViewSession load_session(const ViewOptions& options) {
   ViewSession s;
+  if (!options.agent.empty() && qcon::load_agent_file_kind(options.agent) == qcon::AgentFileKind::committee) {
+    // a committee plays the whole board of its record from its start, as brio play does
+    if (options.area_given) throw UsageError("--area: a committee plays the whole board, every area");
+    learning::ReplayOverrides overrides;
+    if (!options.maze.empty()) overrides.maze = options.maze;
+    overrides.urdf = options.urdf;
+    overrides.settings = options.settings;
+    auto committee =
+        std::make_shared<learning::ReplayCommittee>(learning::load_replay_committee(options.agent, overrides));
+    for (const std::string& w : committee->warnings) std::cerr << "brio-view: warning: " << w << "\n";
+    if (options.seed_given) s.board.seed = options.seed;
+    if (options.max_actions_given) s.board.max_actions = options.max_actions;
+    s.model = committee->model;
+    s.maze_file = resolve_maze_path(committee->spec.maze);
+    s.maze = std::make_unique<Maze>(s.model->maze());
+    s.mechanism = s.model->mechanism();
+    s.physics = s.model->physics();
+    s.committee = std::move(committee);
+    return s;
+  }
   if (!options.agent.empty()) {
     // the agent's recorded maze, task, physics and mechanism, unless an option names another
     learning::ReplayOverrides overrides;
@@ -45,6 +66,10 @@ ViewSession load_session(const ViewOptions& options) {
 }
 
 std::unique_ptr<AgentEpisode> make_agent_episode(const ViewSession& session) {
+  if (session.committee) {
+    return std::make_unique<AgentEpisode>(std::make_unique<learning::BoardPlay>(
+        session.committee->model, session.committee->spec, session.committee->committee, session.board));
+  }
   if (!session.replay) throw UsageError("no --agent was given");
   return std::make_unique<AgentEpisode>(
       std::make_unique<learning::GreedyPlay>(session.replay->model, session.replay->spec, session.replay->agent));

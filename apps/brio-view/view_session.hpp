@@ -3,6 +3,7 @@
 
 #include "camera.hpp"
 #include "episodes.hpp"
+#include "committee_training.hpp"
 #include "task_record.hpp"
 #include "usage_error.hpp"
 #include "view_options.hpp"
@@ -27,6 +28,9 @@ struct ViewSession {
   ModelPtr model;  // maze, mechanism and physics together, for simulations
   // with --agent: the agent and the task it replays (its record, with the options given as overrides)
   std::shared_ptr<const learning::ReplayAgent> replay;
+  // with --agent naming a committee (brio train --all-areas): it plays the whole board from start to goal
+  std::shared_ptr<const learning::ReplayCommittee> committee;
+  learning::BoardPlayConfig board;  // its episodes' seed and length
 };
 
 // loads the maze and board, and with --agent the agent and its recorded task (warnings go to stderr); throws

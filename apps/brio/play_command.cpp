@@ -80,7 +80,7 @@ int run(const PlayOptions& o) {
   std::string trace = "episode,action,time_s,x_m,y_m,vx_m_s,vy_m_s,pitch_deg,roll_deg,area,chosen,progress\n";
   char row[400];
   for (int e = 0; e < o.episodes; ++e) {
-    play.begin();
+    if (e > 0) play.begin();
     bool going = true;
     while (going) {
       going = play.step();

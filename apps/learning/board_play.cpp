@@ -39,6 +39,7 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
                   model_->maze().name() + "' " + std::to_string(model_->maze().areas().size()));
     }
   }
+  begin();
 }
 
 void BoardPlay::begin() {
@@ -132,7 +133,7 @@ std::vector<BoardEpisode> play_board(ModelPtr model, const RunSpec& spec, std::o
   BoardPlay play(std::move(model), spec, std::move(committee), config);
   std::vector<BoardEpisode> out;
   for (int e = 0; e < episodes; ++e) {
-    play.begin();
+    if (e > 0) play.begin();
     while (play.step()) {}
     out.push_back(play.episode());
   }

@@ -40,7 +40,7 @@ struct BoardEpisode {
 class BoardPlay {
 public:
   // plays model's board under spec's task (the whole field) with committee, or with the path-following rule when
-  // committee is empty; throws brio::Error when the committee does not fit the labyrinth task
+  // committee is empty, its first episode begun; throws brio::Error when the committee does not fit the task
   BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Committee> committee,
             const BoardPlayConfig& config);
   // starts the next episode from the maze's start, moved by the start noise

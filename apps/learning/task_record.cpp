@@ -246,7 +246,7 @@ ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOve
   if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) {
     throw UsageError(path.string() +
                      ": a committee file; this plays single QCON agents (brio play plays a committee from start to "
-                     "goal; brio-view does not play committees yet)");
+                     "goal)");
   }
   qcon::AgentFile file = qcon::load_agent_file(path);
   const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());
