@@ -10,6 +10,17 @@
 
 namespace brio::view {
 
+namespace {
+// the session's board is the one a replayed agent or committee plays on
+void use_model(ViewSession& s, ModelPtr model, const std::string& maze) {
+  s.model = std::move(model);
+  s.maze_file = resolve_maze_path(maze);
+  s.maze = std::make_unique<Maze>(s.model->maze());
+  s.mechanism = s.model->mechanism();
+  s.physics = s.model->physics();
+}
+}  // namespace
+
 ViewSession load_session(const ViewOptions& options) {
   ViewSession s;
   if (!options.agent.empty() && qcon::load_agent_file_kind(options.agent) == qcon::AgentFileKind::committee) {
@@ -24,11 +35,7 @@ ViewSession load_session(const ViewOptions& options) {
     for (const std::string& w : committee->warnings) std::cerr << "brio-view: warning: " << w << "\n";
     if (options.seed_given) s.board.seed = options.seed;
     if (options.max_actions_given) s.board.max_actions = options.max_actions;
-    s.model = committee->model;
-    s.maze_file = resolve_maze_path(committee->spec.maze);
-    s.maze = std::make_unique<Maze>(s.model->maze());
-    s.mechanism = s.model->mechanism();
-    s.physics = s.model->physics();
+    use_model(s, committee->model, committee->spec.maze);
     s.committee = std::move(committee);
     return s;
   }
@@ -43,11 +50,7 @@ ViewSession load_session(const ViewOptions& options) {
     for (const std::string& w : replay->warnings) std::cerr << "brio-view: warning: " << w << "\n";
     if (options.seed_given) replay->spec.seed = options.seed;
     if (options.max_actions_given) replay->spec.max_steps = options.max_actions;
-    s.model = replay->model;
-    s.maze_file = resolve_maze_path(replay->spec.maze);
-    s.maze = std::make_unique<Maze>(s.model->maze());
-    s.mechanism = s.model->mechanism();
-    s.physics = s.model->physics();
+    use_model(s, replay->model, replay->spec.maze);
     s.replay = std::move(replay);
     return s;
   }

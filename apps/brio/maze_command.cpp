@@ -3,18 +3,13 @@
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
+#include <brio/maze_path.hpp>
 
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 namespace brio::cli {
 namespace {
-
-double path_length(const Maze& maze) {
-  double total = 0.0;
-  for (std::size_t i = 1; i < maze.path().size(); ++i) total += (maze.path()[i] - maze.path()[i - 1]).norm();
-  return total;
-}
 
 nlohmann::json describe(const Maze& maze, const std::string& file) {
   auto point = [](const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); };
@@ -33,7 +28,7 @@ nlohmann::json describe(const Maze& maze, const std::string& file) {
     j["goal"] = nullptr;
   }
   j["path_waypoints"] = maze.path().size();
-  j["path_length_m"] = path_length(maze);
+  j["path_length_m"] = MazePath(maze.path()).length();
   nlohmann::json areas = nlohmann::json::array();
   for (const auto& a : maze.areas()) {
     areas.push_back(
@@ -86,7 +81,7 @@ void add_maze_commands(CLI::App& app, int& exit_code) {
       } else {
         std::cout << "goal        none\n";
       }
-      std::cout << "path        " << m.path().size() << " waypoints, " << path_length(m) << " m long\n";
+      std::cout << "path        " << m.path().size() << " waypoints, " << MazePath(m.path()).length() << " m long\n";
       std::cout << "areas       " << m.areas().size() << "\n";
     }
     exit_code = exit_ok;

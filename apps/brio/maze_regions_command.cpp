@@ -10,6 +10,7 @@
 #include <brio/maze_path.hpp>
 
 #include <cstdio>
+#include <tuple>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -38,10 +39,7 @@ std::vector<AreaReport> report(const Maze& maze, const std::vector<Area>& areas,
   for (std::size_t k = 0; k < areas.size(); ++k) {
     const Area& a = areas[k];
     AreaReport r{a, 0.0, 0.0, holes[k]};
-    if (a.entry && path.length() > 0.0) {
-      r.from_m = path.nearest(*a.entry);
-      r.to_m = path.nearest(a.subgoal, r.from_m, path.length());
-    }
+    if (const auto along = area_stretch(path, a)) std::tie(r.from_m, r.to_m) = *along;
     out.push_back(std::move(r));
   }
   return out;

@@ -26,7 +26,8 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
   }
   const MazePath path(model_->maze().path());
   for (const Area& a : model_->maze().areas()) {
-    subgoal_along_.push_back(path.nearest(a.subgoal, a.entry ? path.nearest(*a.entry) : 0.0, path.length()));
+    const auto along = area_stretch(path, a);
+    subgoal_along_.push_back(along ? along->second : path.nearest(a.subgoal));
   }
   if (committee_) {
     if (committee_->state_size() != LearningTask::state_size ||
@@ -86,9 +87,9 @@ void BoardPlay::choose_area() {
   // at its subgoal (within its radius, or past it along the path, as the area's task counts it) an area hands over
   // to the next; elsewhere the area the ball is in, nearest in order
   const Vec2& subgoal = maze.areas()[static_cast<std::size_t>(area_)].subgoal;
-  const bool at_subgoal =
-      (ball - subgoal).norm() <= spec_.task.subgoal_radius ||
-      (progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)] && (ball - subgoal).norm() <= 0.03);
+  const bool at_subgoal = (ball - subgoal).norm() <= spec_.task.subgoal_radius ||
+                          (progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)] &&
+                           (ball - subgoal).norm() <= subgoal_line_reach);
   if (area_ + 1 < n && at_subgoal) {
     episode_.passed.push_back(area_);
     next = area_ + 1;

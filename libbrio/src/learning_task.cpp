@@ -63,8 +63,6 @@ namespace {
 
 // how far (m) the ball's nearest point of a stretch of path may move in one physics step (the ball moves far less)
 constexpr double path_window = 0.005;
-// the end of a stretch reaches the subgoal only this near it (m): not from across a wall
-constexpr double subgoal_line_reach = 0.03;
 
 ModelPtr require(ModelPtr model) {
   if (!model) throw Error("task: no model");
@@ -95,10 +93,7 @@ LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
     lo_ = a.min;
     hi_ = a.max;
     subgoal_ = a.subgoal;
-    if (a.entry && path_.length() > 0.0) {
-      const double from = path_.nearest(*a.entry);
-      stretch_ = std::make_pair(from, path_.nearest(a.subgoal, from, path_.length()));
-    }
+    stretch_ = area_stretch(path_, a);
   } else {
     lo_ = Vec2(0.0, 0.0);
     hi_ = maze_.field();

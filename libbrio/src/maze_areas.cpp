@@ -154,10 +154,8 @@ std::vector<std::vector<int>> reachable_holes(const Maze& maze, const std::vecto
   std::vector<std::vector<int>> out;
   for (const Area& area : areas) {
     std::vector<Vec2> seeds;
-    if (area.entry && path.length() > 0.0) {
-      const double s0 = path.nearest(*area.entry);
-      const double s1 = path.nearest(area.subgoal, s0, path.length());
-      seeds = stretch(path, s0, s1, options.resolution);
+    if (const auto along = area_stretch(path, area)) {
+      seeds = stretch(path, along->first, along->second, options.resolution);
     } else {
       seeds = {area.entry.value_or(area.subgoal), area.subgoal};
     }

@@ -65,6 +65,12 @@ double MazePath::nearest(const Vec2& p, double from, double to) const {
   return at;
 }
 
+std::optional<std::pair<double, double>> area_stretch(const MazePath& path, const Area& area) {
+  if (!area.entry || path.length() <= 0.0) return std::nullopt;
+  const double from = path.nearest(*area.entry);
+  return std::make_pair(from, path.nearest(area.subgoal, from, path.length()));
+}
+
 PathProgress::PathProgress(MazePath path, double window) : path_(std::move(path)), window_(window) {}
 
 double PathProgress::update(const Vec2& ball) {

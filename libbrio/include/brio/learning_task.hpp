@@ -56,6 +56,9 @@ struct TaskRealism {
   double mass_spread = 0.0;        ///< per trial, ball density scaled by 1 + U(-m, m)
 };
 
+/// On an area's stretch of path, coming to its end reaches the subgoal only this near it (m): not from across a wall.
+inline constexpr double subgoal_line_reach = 0.03;
+
 /// How the task is set up.
 struct TaskConfig {
   int area = -1;                 ///< index into the maze's areas; -1: the whole field, no subgoal (two holes)

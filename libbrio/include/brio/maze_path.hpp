@@ -4,6 +4,8 @@
 
 #include <brio/maze.hpp>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace brio {
@@ -31,6 +33,10 @@ private:
   std::vector<double> along_;  // arc length at each waypoint (m)
   double length_ = 0.0;
 };
+
+/// An area's stretch of path as the arc lengths (m) of its entry and of its subgoal after it, when the area has an
+/// entry and the path a length.
+std::optional<std::pair<double, double>> area_stretch(const MazePath& path, const Area& area);
 
 /// How far along a path the ball has come, followed continuously from the start so that the nearest path point
 /// cannot jump across a wall to a later stretch.
