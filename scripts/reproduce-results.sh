@@ -104,6 +104,10 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
   --set schedule=exponential:1:0.1:0.91 \
   --csv "$out/floor-alpha-runs.csv" --summary "$out/floor-alpha-summary.csv" --plot "$out/floor-alpha.png"
+# section 0b': the same sweep with adaptive steps of up to 10 ms (2026-12-15)
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+  --set schedule=exponential:1:0.1:0.91 --set max-step=0.01 \
+  --csv "$out/adaptive-alpha-runs.csv" --summary "$out/adaptive-alpha-summary.csv"
 
 # section 0: the default (floor 0.1), cap 1000
 "$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 \
@@ -279,4 +283,20 @@ mkdir -p "$ar"
 for m in easy classic; do
   "$bin" train --maze "$m" --all-areas --trials 300 --seed 1 --out "$ar/$m.committee" >"$ar/$m-train.txt"
   "$bin" play --agent "$ar/$m.committee" --episodes 100 >"$ar/$m-play.txt"
+done
+# S6, the thesis's Figures 4.7 and 4.8 on classic's first two areas: 10 runs of 300 trials each, every run to the cap
+for k in 0 1; do
+  name=$([ "$k" = 0 ] && echo fig47-a1 || echo fig48-a2)
+  "$bin" sweep --param maze --values classic --area "$k" --runs 10 --trials 300 --keep-going \
+    --csv "$ar/$name-runs.csv" --summary "$ar/$name-summary.csv" --curves "$ar/$name-curves.csv" >/dev/null
+done
+"$bin" plot --curves "$ar/fig47-a1-curves.csv" --png "$ar/fig47-a1-curves.png" \
+  --title "classic area a1: 10 runs of 300 trials (thesis Figure 4.7)"
+"$bin" plot --curves "$ar/fig48-a2-curves.csv" --png "$ar/fig48-a2-curves.png" \
+  --title "classic area a2: 10 runs of 300 trials (thesis Figure 4.8)"
+# the same with 0.3 deg action steps
+for k in 0 1; do
+  name=$([ "$k" = 0 ] && echo step03-a1 || echo step03-a2)
+  "$bin" sweep --param action-step --values 0.3 --set maze=classic --area "$k" --runs 10 --trials 300 --keep-going \
+    --csv "$ar/$name-runs.csv" --summary "$ar/$name-summary.csv" --curves "$ar/$name-curves.csv" >/dev/null
 done

@@ -3,9 +3,11 @@
 
 #include <brio/brio.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <numbers>
 #include <vector>
 
@@ -17,8 +19,13 @@ brio::PhysicsParams physics{};
 const double g = physics.gravity;
 const double r = physics.ball_radius;
 
-// the number of physics steps that make up the given simulated time (s)
-int steps_for(double seconds) { return static_cast<int>(std::lround(seconds / physics.time_step)); }
+// the number of time steps that make up the given simulated time (s)
+std::uint64_t steps_for(double seconds) {
+  return static_cast<std::uint64_t>(std::llround(seconds / physics.time_step));
+}
+
+// one step of the scheme under test (fixed, or adaptive when main() sets a longest step), never past time step end
+brio::Event advance(brio::Simulation& sim, std::uint64_t end) { return sim.step_at_most(end - sim.state().steps); }
 
 brio::MazeDef open_board() {
   brio::MazeDef d;
@@ -56,8 +63,8 @@ void rolling_law() {
       const brio::Vec2 start = axis == 0 ? brio::Vec2(0.02, 0.1155) : brio::Vec2(0.138, 0.21);
       sim.reset({start, {0, 0}}, axis == 0 ? 0.0 : angle_deg * deg, axis == 0 ? angle_deg * deg : 0.0);
       std::vector<double> t, x;
-      for (int i = 0, n = steps_for(0.7); i < n; ++i) {
-        sim.step();
+      for (const auto end = steps_for(0.7); sim.state().steps < end;) {
+        advance(sim, end);
         const auto b = sim.ball();
         t.push_back(sim.state().time);
         x.push_back(axis == 0 ? b.position.x() : -b.position.y());
@@ -78,8 +85,8 @@ void rest_on_level_board() {
   brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   const auto before = sim.ball().position;
   double worst = 0.0;
-  for (int i = 0, n = steps_for(10.0); i < n; ++i) {
-    sim.step();
+  for (const auto end = steps_for(10.0); sim.state().steps < end;) {
+    advance(sim, end);
     worst = std::max(worst, (sim.ball().position - before).norm());
   }
   std::printf("rest: largest displacement over 10 s = %.3g m\n", worst);
@@ -96,7 +103,7 @@ void no_bumps_at_seams() {
   sim.reset({{0.015, 0.1155}, {0.5, 0.0}});
   double worst_vz = 0.0, worst_dz = 0.0;
   while (sim.ball().position.x() < 0.26 && sim.state().time < 1.0) {
-    CHECK(sim.step() == brio::Event::none);
+    CHECK(advance(sim, steps_for(1.0)) == brio::Event::none);
     const auto b = sim.ball();
     worst_vz = std::max(worst_vz, std::abs(b.velocity.z()));
     worst_dz = std::max(worst_dz, std::abs(b.position.z() - r));
@@ -136,7 +143,7 @@ void holes_catch_slow_balls_only() {
   for (double v : {1.25 * crosses_above, 2.0 * crosses_above}) {
     brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, 0.0), {v, 0.0}});
-    while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {}
+    while (sim.ball().position.x() < hole.x() + 0.03 && advance(sim, steps_for(5.0)) == brio::Event::none) {}
     std::printf("holes: %.3f m/s on the centre line -> %s, x = %.4f\n", v, brio::to_string(sim.state().event),
                 sim.ball().position.x());
     CHECK(sim.state().event == brio::Event::none);
@@ -155,7 +162,7 @@ void holes_catch_slow_balls_only() {
   {
     brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
     sim.reset({hole - brio::Vec2(0.03, offset), {v_skim, 0.0}});
-    while (sim.ball().position.x() < hole.x() + 0.03 && sim.step() == brio::Event::none) {}
+    while (sim.ball().position.x() < hole.x() + 0.03 && advance(sim, steps_for(5.0)) == brio::Event::none) {}
     std::printf("holes: skimming at %.2f m/s -> %s\n", v_skim, brio::to_string(sim.state().event));
     CHECK(sim.state().event == brio::Event::none);
   }
@@ -191,8 +198,8 @@ void walls_hold_and_bounce() {
       double rebound = 0.0;
       double closest = 1.0;
       bool touched = false;
-      for (int i = 0, n = steps_for(0.4); i < n; ++i) {
-        if (sim.step() != brio::Event::none) break;
+      for (const auto end = steps_for(0.4); sim.state().steps < end;) {
+        if (advance(sim, end) != brio::Event::none) break;
         const auto b = sim.ball();
         closest = std::min(closest, 0.2 - 0.0025 - b.position.x());
         if (b.position.x() > 0.2 - 0.0025 - r - 1e-4) touched = true;
@@ -231,8 +238,8 @@ void energy_never_grows() {
   double worst_rise = 0.0;
   double highest = initial;
   double deepest = 0.0;  // m below the resting height z = r
-  for (int i = 0, n = steps_for(100.0); i < n; ++i) {
-    if (sim.step() != brio::Event::none) break;
+  for (const auto end = steps_for(100.0); sim.state().steps < end;) {
+    if (advance(sim, end) != brio::Event::none) break;
     const double e = sim.ball_energy();
     worst_rise = std::max(worst_rise, e - running_min);
     running_min = std::min(running_min, e);
@@ -280,11 +287,15 @@ std::uint64_t hash_state(const brio::SimState& s) {
 }
 
 // a scripted knob sequence on the classic board
-std::uint64_t scripted_run(const brio::Maze& maze, int steps) {
+std::uint64_t scripted_run(const brio::Maze& maze, std::uint64_t steps) {
   brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
-  for (int i = 0; i < steps; ++i) {
-    if (i % 250 == 0) sim.command(2.0 * deg * std::sin(i * 0.01), 2.0 * deg * std::cos(i * 0.007));
-    if (sim.step() != brio::Event::none) break;
+  while (sim.state().steps < steps) {
+    const std::uint64_t i = sim.state().steps;
+    if (i % 250 == 0) {
+      const double k = static_cast<double>(i);
+      sim.command(2.0 * deg * std::sin(k * 0.01), 2.0 * deg * std::cos(k * 0.007));
+    }
+    if (advance(sim, std::min(steps, i - i % 250 + 250)) != brio::Event::none) break;
   }
   return hash_state(sim.state());
 }
@@ -359,8 +370,8 @@ void servo_is_rate_limited() {
   sim.command(10.0 * deg, -3.0 * deg);                                    // beyond the limit: clamped to +3 deg
   const double expected_time = mech.roll.upper / mech.roll.max_velocity;  // 3 deg at 60 deg/s = 0.05 s
   double reached = -1.0;
-  for (int i = 0, n = steps_for(0.2); i < n; ++i) {
-    sim.step();
+  for (const auto end = steps_for(0.2); sim.state().steps < end;) {
+    advance(sim, end);
     if (reached < 0 && sim.state().roll >= mech.roll.upper) reached = sim.state().time;
     CHECK(sim.state().roll <= mech.roll.upper);
   }
@@ -396,6 +407,12 @@ void failures_are_reported() {
     in_hole.reset({{0.05, 0.0576}, {0, 0}});                            // beside it
   }
   CHECK_THROWS(brio::Error, ok.command(std::nan(""), 0.0));
+  CHECK_THROWS(brio::Error, ok.step_at_most(0));
+  {
+    brio::PhysicsParams odd = physics;
+    odd.max_time_step = 1.5 * physics.time_step;  // not a whole number of time steps
+    CHECK_THROWS(brio::Error, brio::Simulation(maze, brio::BoardMechanism{}, odd));
+  }
 
   // goal
   d.goal = brio::Goal{{0.2, 0.1155}, 0.01};
@@ -405,19 +422,98 @@ void failures_are_reported() {
   CHECK(to_goal.run_for(2.0) == brio::Event::goal);
 }
 
+// under the adaptive scheme: 1000 short rolls on classic from random places, speeds and tilts end as they do at
+// the fixed step (the same hole, goal or none, and a wall touched or not) in at least 99 % of them
+void adaptive_matches_fixed() {
+  if (physics.max_steps_per_step() <= 1) return;
+  const brio::Maze maze = brio::load_maze_by_name("classic");
+  brio::PhysicsParams fixed = physics;
+  fixed.max_time_step = 0.0;
+  std::uint64_t seed = 20261215;
+  auto uniform = [&seed] {  // splitmix64
+    std::uint64_t z = (seed += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const brio::Vec2 field = maze.field();
+  // the ball's least distance to a wall or the frame (m, surface to surface)
+  auto wall_gap = [&](const brio::Vec2& p) {
+    double gap = std::min({p.x(), p.y(), field.x() - p.x(), field.y() - p.y()}) - r;
+    for (const brio::Wall& w : maze.walls()) gap = std::min(gap, brio::distance_to_wall(w, p) - r);
+    return gap;
+  };
+  struct Outcome {
+    brio::Event event;
+    int hole;
+    bool touched;
+    std::uint64_t solver_steps;
+  };
+  auto roll = [&](const brio::PhysicsParams& p, const brio::BallStart& start, double roll_cmd, double pitch_cmd) {
+    brio::Simulation sim(maze, brio::BoardMechanism{}, p);
+    sim.reset(start);
+    sim.command(roll_cmd, pitch_cmd);
+    bool touched = false;
+    for (const auto end = steps_for(1.0); sim.state().steps < end;) {
+      if (sim.step_at_most(end - sim.state().steps) != brio::Event::none) break;
+      const auto b = sim.ball();
+      touched = touched || wall_gap({b.position.x(), b.position.y()}) < 1e-4;
+    }
+    return Outcome{sim.state().event, sim.state().hole, touched, sim.solver_steps()};
+  };
+  int rolls = 0, same = 0, touching = 0, holes = 0;
+  std::uint64_t fixed_steps = 0, adaptive_steps = 0;
+  while (rolls < 1000) {
+    const brio::Vec2 at(r + uniform() * (field.x() - 2 * r), r + uniform() * (field.y() - 2 * r));
+    bool free = wall_gap(at) > 0.0005;
+    for (const brio::Hole& h : maze.holes()) free = free && (at - h.centre).norm() > h.radius + 0.001;
+    if (maze.goal()) free = free && (at - maze.goal()->centre).norm() > maze.goal()->radius;
+    if (!free) continue;
+    const double speed = 0.3 * uniform(), angle = 2.0 * std::numbers::pi * uniform();
+    const brio::BallStart start{at, {speed * std::cos(angle), speed * std::sin(angle)}};
+    const double roll_cmd = (4.0 * uniform() - 2.0) * deg, pitch_cmd = (4.0 * uniform() - 2.0) * deg;
+    const Outcome a = roll(fixed, start, roll_cmd, pitch_cmd);
+    const Outcome b = roll(physics, start, roll_cmd, pitch_cmd);
+    ++rolls;
+    same += a.event == b.event && a.hole == b.hole && a.touched == b.touched;
+    touching += a.touched;
+    holes += a.event == brio::Event::hole;
+    fixed_steps += a.solver_steps;
+    adaptive_steps += b.solver_steps;
+  }
+  std::printf(
+      "adaptive against fixed: %d of %d rolls end alike (%d fall into a hole, %d touch a wall at the fixed step); "
+      "%.2f solver steps per 50 ms action against %.2f\n",
+      same, rolls, holes, touching, 50.0 * static_cast<double>(adaptive_steps) / static_cast<double>(fixed_steps),
+      50.0);
+  CHECK(same >= 990);
+  CHECK(adaptive_steps < fixed_steps);
+}
+
 }  // namespace
 
-// usage: test_physics [TIME_STEP_S]; without an argument the default step (1 ms)
+// usage: test_physics [TIME_STEP_S [MAX_STEP_S]]; without arguments the default fixed step (1 ms); with a longest
+// step, every test runs under the adaptive scheme and the adaptive scheme is checked against the fixed one
 int main(int argc, char** argv) {
-  if (argc > 1) {
+  for (int i = 1; i < std::min(argc, 3); ++i) {
     char* end = nullptr;
-    physics.time_step = std::strtod(argv[1], &end);
-    if (end == argv[1] || *end != '\0' || !(physics.time_step > 0.0 && physics.time_step <= 0.02)) {
-      std::fprintf(stderr, "test_physics: the time step must be in (0, 0.02] s, got '%s'\n", argv[1]);
+    const double v = std::strtod(argv[i], &end);
+    (i == 1 ? physics.time_step : physics.max_time_step) = v;
+    if (end == argv[i] || *end != '\0' || !(v > 0.0 && v <= 0.02)) {
+      std::fprintf(stderr, "test_physics: a time step must be in (0, 0.02] s, got '%s'\n", argv[i]);
       return 2;
     }
   }
-  std::printf("test_physics: time step %g s\n", physics.time_step);
+  try {
+    physics.validate();
+  } catch (const brio::Error& e) {
+    std::fprintf(stderr, "test_physics: %s\n", e.what());
+    return 2;
+  }
+  std::printf("test_physics: time step %g s, %s\n", physics.time_step,
+              physics.max_steps_per_step() > 1
+                  ? ("adaptive up to " + std::to_string(physics.max_time_step) + " s").c_str()
+                  : "fixed");
   rolling_law();
   rest_on_level_board();
   no_bumps_at_seams();
@@ -428,5 +524,6 @@ int main(int argc, char** argv) {
   variation_is_physics();
   servo_is_rate_limited();
   failures_are_reported();
+  adaptive_matches_fixed();
   return test::finish("test_physics");
 }

@@ -36,6 +36,7 @@ struct SweepOptions {
   int steps = 600;
   int area = -1;
   bool record_curves = false;
+  bool keep_going = false;
   bool json = false;
 };
 
@@ -167,10 +168,10 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   base.task.area = o.area;
   learning::apply_settings(base, o.settings);
   // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
-  learning::use_area_defaults(base, [&o](const std::string& name) {
-    return o.param == name || learning::sets_parameter(o.settings, name);
-  });
+  learning::use_area_defaults(
+      base, [&o](const std::string& name) { return o.param == name || learning::sets_parameter(o.settings, name); });
   base.measure = learning::measure_from_string(o.measure);
+  base.stop_when_learned = !o.keep_going;
   base.curve = !o.curves.empty() || o.record_curves;
   const std::filesystem::path urdf = o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf);
   const BoardMechanism mechanism = load_board_mechanism(urdf);
@@ -190,6 +191,8 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   id["measure"] = o.measure;
   id["learner"] = o.learner;
   id["curves"] = base.curve;
+  // only when set, so that journals and shards of earlier sweeps keep their identity
+  if (o.keep_going) id["keep_going"] = true;
   for (const auto& [name, maze] : p.plan.mazes) id["mazes"][name] = learning::maze_hash(maze);
   id["urdf"] = learning::file_hash(urdf);
   p.id.plan = id;
@@ -484,6 +487,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--measure", o.measure, "stable (default) or first-pass: what learnt means (docs/learning.md)");
   c->add_option("--learner", o.learner,
                 "lasting (default) or thesis: the learning settings --set and --param start from (docs/learning.md)");
+  c->add_flag("--keep-going", o.keep_going,
+              "train every run to the trial cap even after it has learnt (curves over the whole budget, as the "
+              "thesis's Figures 4.7 and 4.8)");
   c->add_option("--curves", o.curves, "evaluate every 10th trial of every run and write the curves averaged per value");
   c->add_flag("--record-curves", o.record_curves,
               "evaluate every 10th trial of every run and keep each run's curve in --journal and shard parts");

@@ -99,7 +99,8 @@ std::vector<Parameter> make_table() {
   t.push_back({"progress-reward", "NUMBER", "-",
                "on an area's stretch of path, the reward for coming its whole length forward, paid as the ball goes "
                "(default 0; areas 1)",
-               "0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.progress = number("progress-reward", v); }});
+               "0.5",
+               [](RunSpec& s, const std::string& v) { s.task.rewards.progress = number("progress-reward", v); }});
   t.push_back({"leave-reward", "NUMBER", "-", "reward for rolling out of an area (default 0; areas -0.5, as a hole)",
                "-0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.left_area = number("leave-reward", v); }});
   t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-",
@@ -167,6 +168,10 @@ std::vector<Parameter> make_table() {
                [](RunSpec& s, const std::string& v) { s.task.path_start_offset = number("start-offset", v); }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
+  t.push_back({"max-step", "SECONDS", "s",
+               "longest adaptive physics step, a whole number of steps; each step as long as the ball's speed and "
+               "its distance to walls, hole rims and the goal allow (docs/physics.md; default 0: fixed steps)",
+               "0.005", [](RunSpec& s, const std::string& v) { s.physics.max_time_step = number("max-step", v); }});
   t.push_back({"explore",
                "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed | "
                "epsilon-persistent:EPSILON:LONGEST",

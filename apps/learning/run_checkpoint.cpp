@@ -89,7 +89,8 @@ void require_same_run(const qcon::AgentMetadata& saved, const qcon::AgentMetadat
 qcon::CheckpointPayload progress_payload(const RunResult& r, const RunCounters& c) {
   qcon::CheckpointPayload p;
   p.push_back({"counters", std::to_string(c.training_actions), std::to_string(c.evaluation_actions),
-               std::to_string(c.solver_warnings), std::to_string(c.passing_since), std::to_string(r.stable_learned)});
+               std::to_string(c.solver_warnings), std::to_string(c.passing_since), std::to_string(r.stable_learned),
+               std::to_string(c.physics_steps)});
   for (const TrialRow& row : r.rows) {
     p.push_back({"trial", std::to_string(row.trial), std::to_string(row.steps),
                  std::to_string(static_cast<int>(row.end)), real(row.total_reward), real(row.temperature),
@@ -114,7 +115,9 @@ void restore_progress(const qcon::CheckpointPayload& payload, const std::string&
     const RowReader in(row, i, source);
     const std::string kind = row.empty() ? "" : row[0];
     if (kind == "counters") {
-      in.expect_size(6);
+      // the seventh field, the solver steps, came with the adaptive scheme; older checkpoints have six
+      if (row.size() != 7) in.expect_size(6);
+      c.physics_steps = row.size() == 7 ? in.get<long long>(6) : -1;
       c.training_actions = in.get<long long>(1);
       c.evaluation_actions = in.get<long long>(2);
       c.solver_warnings = in.get<unsigned long long>(3);

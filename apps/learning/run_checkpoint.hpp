@@ -25,6 +25,7 @@ struct RunCounters {
   long long training_actions = 0;
   long long evaluation_actions = 0;
   unsigned long long solver_warnings = 0;
+  long long physics_steps = 0;   // solver steps; -1 from a checkpoint of a version that did not count them
   long long passing_since = -1;  // the stable measure: the first evaluation of the current passing run, -1 if none
 };
 

@@ -140,6 +140,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   PhysicsParams& p = s.physics;
   f.push_back(real("brio.physics.gravity", p.gravity));
   f.push_back(real("brio.physics.time_step", p.time_step));
+  f.push_back(later(real("brio.physics.max_time_step", p.max_time_step)));
   f.push_back(real("brio.physics.ball_radius", p.ball_radius));
   f.push_back(real("brio.physics.ball_density", p.ball_density));
   f.push_back(real("brio.physics.floor_friction", p.floor_friction));
@@ -219,6 +220,8 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   if (values.empty()) return std::nullopt;
   TaskRecord r;
   r.spec = default_run_spec();
+  // records from before adaptive steps lack the field: they ran fixed steps, whatever the default is now
+  r.spec.physics.max_time_step = 0.0;
   std::uint64_t seed = 0;
   double servo = 0.0;
   bool has_servo = false, has_start = false;

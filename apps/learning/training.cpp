@@ -56,6 +56,9 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   RunCounters before;
   if (checkpoints.resume) {
     restore_progress(checkpoints.resume->payload, checkpoints.resume_path, result, before);
+    if (before.physics_steps < 0) {
+      before.physics_steps = (before.training_actions + before.evaluation_actions) * env.task().steps_per_action();
+    }
     trainer.resume = checkpoints.resume->progress;
   }
   // the stable measure: the start of the current run of passing evaluations, and whether it is long enough
@@ -102,6 +105,8 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     return RunCounters{before.training_actions + env.actions(), before.evaluation_actions + evaluation_env.actions(),
                        before.solver_warnings + env.task().simulation().solver_warnings() +
                            evaluation_env.task().simulation().solver_warnings(),
+                       before.physics_steps + static_cast<long long>(env.task().simulation().solver_steps() +
+                                                                     evaluation_env.task().simulation().solver_steps()),
                        passing_since};
   };
   if (!checkpoints.path.empty()) {
@@ -125,7 +130,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   result.greedy_learned = summary.all_passed_after;
   const RunCounters done = counters();
   result.actions = done.training_actions + done.evaluation_actions;
-  result.physics_steps = result.actions * env.task().steps_per_action();
+  result.physics_steps = done.physics_steps;
   result.solver_warnings = done.solver_warnings;
   result.agent.emplace(std::move(agent));
   return result;

@@ -226,8 +226,10 @@ TaskStep LearningTask::step(int action) {
   double step_progress = 0.0;  // metres along the stretch of path this action
   // the whole field (two holes) has neither a subgoal nor an area edge to watch between physics steps
   const bool watch_area = subgoal_.has_value() || config_.area >= 0;
-  for (int i = 0; i < substeps_; ++i) {
-    event = sim_->step();
+  // the action's time steps, in solver steps of one or more of them (the adaptive scheme), ending exactly on time
+  const std::uint64_t action_end = sim_->state().steps + static_cast<std::uint64_t>(substeps_);
+  while (sim_->state().steps < action_end) {
+    event = sim_->step_at_most(action_end - sim_->state().steps);
     if (event != Event::none) break;
     if (!watch_area) continue;
     const BallOnBoard b = sim_->ball();

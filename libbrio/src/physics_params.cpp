@@ -2,6 +2,7 @@
 
 #include "brio/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -22,6 +23,12 @@ void require(const char* field, double value, double lo, double hi, bool lo_open
 void PhysicsParams::validate() const {
   require("gravity", gravity, 0.0, 100.0, true);
   require("time_step", time_step, 0.0, 0.02, true);
+  if (max_time_step != 0.0) require("max_time_step", max_time_step, time_step, 0.02, false);
+  const double ratio = max_time_step / time_step;
+  if (max_time_step != 0.0 && std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
+    throw Error("physics parameter max_time_step = " + std::to_string(max_time_step) +
+                " is not a whole number of steps of time_step = " + std::to_string(time_step));
+  }
   require("ball_radius", ball_radius, 0.0, 0.05, true);
   require("ball_density", ball_density, 0.0, 30000.0, true);
   require("floor_friction", floor_friction, 0.0, 10.0, false);
@@ -34,6 +41,11 @@ void PhysicsParams::validate() const {
   require("contact_cfm", contact_cfm, 0.0, 1.0, false);
   require("surface_layer", surface_layer, 0.0, 0.001, false);
   require("max_speed", max_speed, 0.0, 100.0, true);
+}
+
+int PhysicsParams::max_steps_per_step() const noexcept {
+  if (!(max_time_step > time_step)) return 1;
+  return static_cast<int>(std::lround(max_time_step / time_step));
 }
 
 double PhysicsParams::ball_mass() const noexcept {

@@ -29,6 +29,29 @@ constexpr double grid_cell = 0.01;     // m
 constexpr double grid_margin = 0.002;  // m beyond the ball radius
 constexpr int max_contacts_per_pair = 4;
 
+// the adaptive scheme (docs/physics.md): how far a step may carry the ball, and where only the finest step will do
+constexpr double adaptive_horizon = 0.01;       // m: walls, hole rims and the goal farther than this are not watched
+constexpr double adaptive_fraction = 0.25;      // of the distance to a watched one, the most one step may close it
+constexpr double adaptive_travel = 0.001;       // m: the most one step may carry the ball anywhere
+constexpr double touching = 1e-4;               // m: a wall this close is in contact
+constexpr double resting_contact_speed = 0.01;  // m/s: in contact with a wall, long steps only below this speed
+constexpr double resting_depth = 1e-4;          // m: on the floor means sunk into it by at most this (not above it),
+constexpr double resting_speed = 5e-3;          // m/s: and |vz| below this (a wall contact this slow does not bounce)
+
+// from the nearest point of a wall's box footprint to p (board frame, m)
+Vec2 offset_from_wall(const Wall& wall, const Vec2& p) {
+  const Vec2 along = wall.b - wall.a;
+  const double length = along.norm();
+  const Vec2 unit = length > 0.0 ? Vec2(along / length) : Vec2(1.0, 0.0);
+  const Vec2 normal(-unit.y(), unit.x());
+  const Vec2 d = p - wall.a;
+  const double u = d.dot(unit), v = d.dot(normal);
+  const double du = u < 0.0 ? u : u > length ? u - length : 0.0;
+  const double half = wall.thickness / 2.0;
+  const double dv = v > half ? v - half : v < -half ? v + half : 0.0;
+  return du * unit + dv * normal;
+}
+
 void set_rotation(dBodyID body, const Eigen::Matrix3d& R) {
   dMatrix3 m;
   for (int i = 0; i < 3; ++i) {
@@ -60,7 +83,13 @@ struct Simulation::Impl {
   detail::HoledFloorShape floor_shape;
   detail::GeomHandle floor_geom;
   std::vector<detail::GeomHandle> wall_geoms;  // inner walls, then the four frame sides
+  std::vector<Wall> wall_shapes;               // the same boxes as walls of the maze, for distances
   detail::NearbyIndex wall_index;
+  // walls and holes within the adaptive horizon of a ball centred in each cell
+  detail::NearbyIndex reach_walls, reach_holes;
+  double plane_acceleration = 0.0;  // m/s^2: twice the most gravity gives a ball rolling on the steepest board
+  int softness_steps = 0;           // the step (in time steps) the contact softness was set for; 0: not set
+  std::uint64_t solver_steps = 0;
   Eigen::Vector3d pivot;  // rotation centre in board (= world) coordinates
   dSurfaceParameters floor_surface{};
   dSurfaceParameters wall_surface{};
@@ -105,9 +134,16 @@ struct Simulation::Impl {
       floor_shape.index.insert(static_cast<int>(i), h.centre - extent, h.centre + extent);
     }
     floor_geom.reset(detail::create_holed_floor(&floor_shape));
+    reach_holes = detail::NearbyIndex(lo, hi, grid_cell);
+    for (std::size_t i = 0; i < floor_shape.holes.size(); ++i) {
+      const Hole& h = floor_shape.holes[i];
+      const Vec2 extent(h.radius + adaptive_horizon, h.radius + adaptive_horizon);
+      reach_holes.insert(static_cast<int>(i), h.centre - extent, h.centre + extent);
+    }
 
     // walls and frame sides as boxes; the grid lists those within reach of a ball centred in each cell
     wall_index = detail::NearbyIndex(lo, hi, grid_cell);
+    reach_walls = detail::NearbyIndex(lo, hi, grid_cell);
     auto add_box = [&](const Vec2& a, const Vec2& b, double thickness, double height) {
       const Vec2 along = b - a;
       const double length = along.norm();
@@ -125,7 +161,10 @@ struct Simulation::Impl {
       }
       const Vec2 reach(params.ball_radius + grid_margin, params.ball_radius + grid_margin);
       wall_index.insert(static_cast<int>(wall_geoms.size()), box_lo - reach, box_hi + reach);
+      const Vec2 horizon(params.ball_radius + adaptive_horizon, params.ball_radius + adaptive_horizon);
+      reach_walls.insert(static_cast<int>(wall_geoms.size()), box_lo - horizon, box_hi + horizon);
       wall_geoms.emplace_back(g);
+      wall_shapes.push_back(Wall{a, b, thickness, height});
     };
     for (const Wall& w : maze.walls()) add_box(w.a, w.b, w.thickness, w.height);
     const double t = frame, fh = maze.frame().height, W = field.x(), D = field.y();
@@ -142,6 +181,10 @@ struct Simulation::Impl {
     wall_surface.bounce_vel = params.bounce_threshold;
     wall_surface.soft_erp = params.contact_erp;
     wall_surface.soft_cfm = params.contact_cfm;
+
+    const double steepest = std::acos(std::cos(std::max(-mechanism.roll.lower, mechanism.roll.upper)) *
+                                      std::cos(std::max(-mechanism.pitch.lower, mechanism.pitch.upper)));
+    plane_acceleration = 2.0 * params.gravity * std::sin(steepest);
 
     reset({maze.start(), {0.0, 0.0}}, 0.0, 0.0);
   }
@@ -212,6 +255,92 @@ struct Simulation::Impl {
     }
     floor_surface.soft_erp = params.contact_erp;
     floor_surface.soft_cfm = params.contact_cfm;
+    softness_steps = 0;
+  }
+
+  // contact ERP and CFM for a step of n time steps: the spring and damper that ERP and CFM make at one time step,
+  // kept whatever the step (ODE's ERP = h kp / (h kp + kd), CFM = 1 / (h kp + kd)), so a resting ball does not
+  // jitter when the step changes
+  void set_contact_softness(int n) {
+    double erp = params.contact_erp, cfm = params.contact_cfm;
+    if (n > 1 && cfm > 0.0) {
+      const double kp = erp / (params.time_step * cfm), kd = (1.0 - erp) / cfm;
+      const double h = n * params.time_step;
+      erp = h * kp / (h * kp + kd);
+      cfm = 1.0 / (h * kp + kd);
+    }
+    floor_surface.soft_erp = wall_surface.soft_erp = erp;
+    floor_surface.soft_cfm = wall_surface.soft_cfm = cfm;
+    dWorldSetERP(world.get(), erp);
+    dWorldSetCFM(world.get(), cfm);
+    softness_steps = n;
+  }
+
+  // the next step's length in time steps, at most limit: 1 under the fixed scheme, while a servo moves, while the
+  // ball lands or leaves the floor, is over a hole or the goal, or touches a wall faster than resting_contact_speed
+  // or pressing into it faster than a contact that does not bounce; else the longest step that closes no watched
+  // gap (wall, hole rim, goal, the floor below a hop) by more than adaptive_fraction of it and carries the ball no
+  // farther than adaptive_travel, at its velocity plus twice the steepest board's acceleration
+  int choose_steps(std::uint64_t limit) const {
+    const int most = params.max_steps_per_step();
+    if (most <= 1 || limit <= 1) return 1;
+    if (state.roll != state.roll_command || state.pitch != state.pitch_command) return 1;
+    const BallOnBoard b = ball_on_board();
+    const double r = params.ball_radius;
+    // on the floor (sunk into it by at most resting_depth: a resting ball sits up to the surface layer deep, and
+    // barely moving up or down), or in a hop's free flight above it, whose landing is watched as a gap below
+    const double dz = b.position.z() - r, vz = b.velocity.z();
+    const bool on_floor = dz <= 0.0 && dz >= -resting_depth && std::abs(vz) <= resting_speed;
+    const bool flying = dz > 0.0 && dz < adaptive_horizon;
+    if (!on_floor && !flying) return 1;
+    const Vec2 p(b.position.x(), b.position.y()), v(b.velocity.x(), b.velocity.y());
+    // each watched gap (m) with the ball's speed towards it (m/s)
+    std::array<std::pair<double, double>, 16> gaps;
+    std::size_t n_gaps = 0;
+    auto watch = [&](double gap, const Vec2& away) {  // false when there are more than it can watch
+      if (n_gaps == gaps.size()) return false;
+      const double norm = away.norm();
+      gaps[n_gaps++] = {gap, norm > 0.0 ? std::max(0.0, -v.dot(away) / norm) : v.norm()};
+      return true;
+    };
+    for (int id : reach_walls.near(p)) {
+      const Vec2 off = offset_from_wall(wall_shapes[static_cast<std::size_t>(id)], p);
+      const double gap = off.norm() - r;
+      if (gap > adaptive_horizon) continue;
+      if (gap <= touching) {
+        // in contact: a resting or sliding contact may take long steps, an impact may not
+        const double norm = off.norm();
+        const double into = norm > 0.0 ? -v.dot(off) / norm : v.norm();
+        if (into > params.bounce_threshold || v.norm() > resting_contact_speed) return 1;
+        continue;
+      }
+      if (!watch(gap, off)) return 1;
+    }
+    for (int id : reach_holes.near(p)) {
+      const Hole& h = floor_shape.holes[static_cast<std::size_t>(id)];
+      const double gap = (p - h.centre).norm() - h.radius;
+      if (gap <= touching) return 1;
+      if (gap <= adaptive_horizon && !watch(gap, p - h.centre)) return 1;
+    }
+    if (maze.goal()) {
+      const double gap = (p - maze.goal()->centre).norm() - maze.goal()->radius;
+      if (gap <= touching) return 1;
+      if (gap <= adaptive_horizon && !watch(gap, p - maze.goal()->centre)) return 1;
+    }
+    const double speed = v.norm();
+    int n = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(most), limit));
+    for (; n > 1; --n) {
+      const double h = n * params.time_step;
+      const double drift = 0.5 * plane_acceleration * h * h;
+      bool ok = speed * h + drift <= adaptive_travel;
+      // falling at most adaptive_fraction of the height (free flight: the fall under g from the height now)
+      if (flying) ok = ok && 0.5 * params.gravity * h * h - vz * h <= adaptive_fraction * dz;
+      for (std::size_t i = 0; ok && i < n_gaps; ++i) {
+        ok = gaps[i].second * h + drift <= adaptive_fraction * gaps[i].first;
+      }
+      if (ok) break;
+    }
+    return n;
   }
 
   void set_variation(const PhysicsVariation& v) {
@@ -265,8 +394,9 @@ struct Simulation::Impl {
     place_board();
   }
 
-  // contacts of the probe (at the ball's place in the board frame) with one board geom, joined in the world frame
-  void collide_ball_with(dGeomID geom, const dSurfaceParameters& surface, const Eigen::Matrix3d& R) {
+  // contacts of the probe (at the ball's place in the board frame) with one board geom, joined in the world frame;
+  // returns how many
+  int collide_ball_with(dGeomID geom, const dSurfaceParameters& surface, const Eigen::Matrix3d& R) {
     std::array<dContactGeom, max_contacts_per_pair> found;
     const int n = dCollide(geom, ball_probe.get(), max_contacts_per_pair, found.data(), sizeof(dContactGeom));
     for (int i = 0; i < n; ++i) {
@@ -282,6 +412,7 @@ struct Simulation::Impl {
       dJointID j = dJointCreateContact(world.get(), contacts.get(), &contact);
       dJointAttach(j, board, ball);
     }
+    return n;
   }
 
   BallOnBoard ball_on_board() const {
@@ -319,10 +450,12 @@ struct Simulation::Impl {
     if (maze.goal() && (xy - maze.goal()->centre).norm() <= maze.goal()->radius) state.event = Event::goal;
   }
 
-  Event step() {
+  // one solver step of n time steps
+  Event step(int n) {
     if (state.event != Event::none) return state.event;
     const SimState before = state;
-    const double dt = params.time_step;
+    const double dt = n * params.time_step;
+    if (n != softness_steps) set_contact_softness(n);
     const double roll_next = servo_advance(mechanism.roll, state.roll, state.roll_command, dt);
     const double pitch_next = servo_advance(mechanism.pitch, state.pitch, state.pitch_command, dt);
     state.roll_rate = (roll_next - state.roll) / dt;
@@ -334,18 +467,29 @@ struct Simulation::Impl {
     const Eigen::Vector3d local = pivot + R.transpose() * (state.ball_position - pivot);
     dGeomSetPosition(ball_probe.get(), local.x(), local.y(), local.z());
     collide_ball_with(floor_geom.get(), floor_surface, R);
+    int wall_contacts = 0;
     for (int id : wall_index.near({local.x(), local.y()})) {
-      collide_ball_with(wall_geoms[static_cast<std::size_t>(id)].get(), wall_surface, R);
+      wall_contacts += collide_ball_with(wall_geoms[static_cast<std::size_t>(id)].get(), wall_surface, R);
     }
     const std::uint64_t messages_before = detail::ode_message_count();
     dWorldStep(world.get(), dt);
+    ++solver_steps;
     solver_warnings += detail::ode_message_count() - messages_before;
     dJointGroupEmpty(contacts.get());
 
+    if (n > 1 && wall_contacts == 0) {
+      // ODE moves the body by h times its new velocity; under the steady acceleration of a long step, n steps of
+      // one time step would have moved it (h - time step) / 2 times the change of velocity less: take that back,
+      // so that a long step lands where the fixed steps would (a wall's push is no steady acceleration)
+      const dReal* v = dBodyGetLinearVel(ball);
+      const dReal* x = dBodyGetPosition(ball);
+      const Eigen::Vector3d back = 0.5 * (dt - params.time_step) * (vec(v) - before.ball_velocity);
+      dBodySetPosition(ball, x[0] - back.x(), x[1] - back.y(), x[2] - back.z());
+    }
     state.roll = roll_next;
     state.pitch = pitch_next;
-    state.time = static_cast<double>(before.steps + 1) * dt;
-    state.steps = before.steps + 1;
+    state.steps = before.steps + static_cast<std::uint64_t>(n);
+    state.time = static_cast<double>(state.steps) * params.time_step;
     read_ball();
     detect_event();
     if (state.event == Event::unstable) {
@@ -384,12 +528,18 @@ void Simulation::command(double roll, double pitch) {
   impl_->state.pitch_command = clamp_to_limits(impl_->mechanism.pitch, pitch);
 }
 
-Event Simulation::step() { return impl_->step(); }
+Event Simulation::step() { return impl_->step(1); }
+
+Event Simulation::step_at_most(std::uint64_t steps) {
+  if (steps < 1) throw Error("step_at_most: at least one time step, got 0");
+  return impl_->step(impl_->choose_steps(steps));
+}
 
 Event Simulation::run_for(double seconds) {
   const auto steps = static_cast<std::uint64_t>(std::llround(seconds / impl_->params.time_step));
-  for (std::uint64_t i = 0; i < steps; ++i) {
-    if (impl_->step() != Event::none) break;
+  const std::uint64_t end = impl_->state.steps + steps;
+  while (impl_->state.steps < end) {
+    if (step_at_most(end - impl_->state.steps) != Event::none) break;
   }
   return impl_->state.event;
 }
@@ -414,6 +564,7 @@ double Simulation::ball_energy() const {
 }
 
 std::uint64_t Simulation::solver_warnings() const noexcept { return impl_->solver_warnings; }
+std::uint64_t Simulation::solver_steps() const noexcept { return impl_->solver_steps; }
 
 void Simulation::set_variation(const PhysicsVariation& variation) { impl_->set_variation(variation); }
 const PhysicsVariation& Simulation::variation() const noexcept { return impl_->variation; }

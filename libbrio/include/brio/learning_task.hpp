@@ -120,7 +120,7 @@ public:
   const ModelPtr& model() const noexcept { return model_; }
   /// The simulation (its state, the ball).
   const Simulation& simulation() const noexcept { return *sim_; }
-  /// Physics steps per action.
+  /// Time steps of PhysicsParams::time_step per action (fewer solver steps under adaptive steps).
   int steps_per_action() const noexcept { return substeps_; }
   /// The configuration.
   const TaskConfig& config() const noexcept { return config_; }

@@ -6,7 +6,8 @@ namespace brio {
 /// Physical and numerical parameters of a simulation; defaults are the documented physical values.
 struct PhysicsParams {
   double gravity = 9.81;             ///< gravitational acceleration (m/s^2), the value behind DESIGN's 5/7 g sin(theta)
-  double time_step = 0.001;          ///< fixed physics step (s)
+  double time_step = 0.001;          ///< physics step (s): every step under the fixed scheme, the finest one else
+  double max_time_step = 0.0;        ///< longest adaptive step (s), a whole multiple of time_step; 0: fixed steps
   double ball_radius = 0.00635;      ///< steel ball radius (m): 12.7 mm (1/2 inch) diameter, as BRIO's ball
   double ball_density = 7850.0;      ///< steel density (kg/m^3); gives 8.4 g for the default radius
   double floor_friction = 0.4;       ///< Coulomb friction coefficient of steel on lacquered wood (-)
@@ -22,6 +23,8 @@ struct PhysicsParams {
 
   /// Throws brio::Error naming the first field that is not finite or out of its physical range.
   void validate() const;
+  /// How many steps of time_step the longest adaptive step spans (1: the fixed scheme).
+  int max_steps_per_step() const noexcept;
   /// Ball mass (kg) from radius and density.
   double ball_mass() const noexcept;
 };

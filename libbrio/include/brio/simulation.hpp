@@ -23,7 +23,7 @@ const char* to_string(Event event) noexcept;
 /// The complete mutable state of a simulation, world frame (the board frame when the board is level).
 struct SimState {
   double time = 0.0;                                        ///< simulated time (s)
-  std::uint64_t steps = 0;                                  ///< physics steps taken
+  std::uint64_t steps = 0;                                  ///< time steps elapsed: time = steps * time_step
   Eigen::Vector3d ball_position{0.0, 0.0, 0.0};             ///< ball centre (m, world)
   Eigen::Quaterniond ball_orientation{1.0, 0.0, 0.0, 0.0};  ///< ball orientation (unit quaternion, world)
   Eigen::Vector3d ball_velocity{0.0, 0.0, 0.0};             ///< ball centre velocity (m/s, world)
@@ -82,7 +82,12 @@ public:
   /// event the state is frozen and step() returns the same event.
   Event step();
 
-  /// Steps until seconds have passed or an event happens; returns the event.
+  /// Advances one solver step spanning 1 to steps time steps (at least 1): exactly one under the fixed scheme
+  /// (PhysicsParams::max_time_step 0), else as many as the ball's speed and its distance to the nearest wall,
+  /// hole rim and goal allow (docs/physics.md, "adaptive steps"); returns the event. Throws brio::Error on 0.
+  Event step_at_most(std::uint64_t steps);
+
+  /// Steps until seconds have passed (adaptively under an adaptive scheme) or an event happens; returns the event.
   Event run_for(double seconds);
 
   /// The complete state.
@@ -108,6 +113,9 @@ public:
   /// Messages ODE's solver raised during this simulation's steps (such as a degenerate contact LCP, from which it
   /// recovers); counted instead of printed.
   std::uint64_t solver_warnings() const noexcept;
+  /// Solver steps taken during this simulation's life, over all resets (fewer than the time steps under the
+  /// adaptive scheme).
+  std::uint64_t solver_steps() const noexcept;
 
   /// The shared model.
   const ModelPtr& model() const noexcept;
