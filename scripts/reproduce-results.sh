@@ -268,6 +268,17 @@ python3 scripts/plot-thesis-table.py "$st/table42-summary.csv" 4.2 "$st/table42.
 # the forgetting that is left (the first two were stopped after 5 and 4 runs: their journals are kept)
 "$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --csv "$st/def-val-runs.csv" \
   --summary "$st/def-val-summary.csv" --curves "$st/def-val-curves.csv"
+"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --set max-step=0.01 \
+  --csv "$st/adaptive-def-val-runs.csv" --summary "$st/adaptive-def-val-summary.csv" --curves "$st/adaptive-def-val-curves.csv"
+# ... and its stable agents 100 trials after their learnt trial, from 50 fresh starts
+echo "seed,learnt_trial,trained_to,eval_starts,eval_successes,eval_holes" >"$st/adaptive-lasting.csv"
+tail -n +2 "$st/adaptive-def-val-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
+  "$bin" train --seed "$seed" --trials $((learnt + 100)) --keep-going --set max-step=0.01 --out "$st/a.qcon" >/dev/null
+  "$bin" eval --agent "$st/a.qcon" --starts 50 --seed 1000 --json |
+    python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']},{e['outcomes']['hole']}\")" \
+      >>"$st/adaptive-lasting.csv"
+done
+rm -f "$st/a.qcon"
 "$bin" train --seed 22 --trials 770 --keep-going --out "$st/last-22.qcon" --json >/dev/null
 "$bin" eval --agent "$st/last-22.qcon" --starts 50 --seed 1000 --json >"$st/last-22.json"
 rm -f "$st/last-22.qcon"
