@@ -2,6 +2,7 @@
 
 #include "brio/error.hpp"
 #include "brio/physics_params.hpp"
+#include "wall_offset.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,17 +57,7 @@ std::vector<Vec2> wall_corners(const Wall& wall) {
   return {wall.a - across, wall.b - across, wall.b + across, wall.a + across};
 }
 
-double distance_to_wall(const Wall& wall, const Vec2& p) {
-  const Vec2 along = wall.b - wall.a;
-  const double length = along.norm();
-  const Vec2 unit = length > 0.0 ? Vec2(along / length) : Vec2(1.0, 0.0);
-  const Vec2 d = p - wall.a;
-  const double u = d.dot(unit);
-  const double v = d.x() * -unit.y() + d.y() * unit.x();
-  const double du = std::max({0.0, -u, u - length});
-  const double dv = std::max(0.0, std::abs(v) - wall.thickness / 2.0);
-  return std::hypot(du, dv);
-}
+double distance_to_wall(const Wall& wall, const Vec2& p) { return detail::wall_offset(wall, p).distance(); }
 
 std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
   ProblemList out;

@@ -5,6 +5,7 @@
 #include "nearby_index.hpp"
 #include "ode_handles.hpp"
 #include "ode_runtime.hpp"
+#include "wall_offset.hpp"
 
 #include <array>
 #include <cmath>
@@ -37,20 +38,6 @@ constexpr double touching = 1e-4;               // m: a wall this close is in co
 constexpr double resting_contact_speed = 0.01;  // m/s: in contact with a wall, long steps only below this speed
 constexpr double resting_depth = 1e-4;          // m: on the floor means sunk into it by at most this (not above it),
 constexpr double resting_speed = 5e-3;          // m/s: and |vz| below this (a wall contact this slow does not bounce)
-
-// from the nearest point of a wall's box footprint to p (board frame, m)
-Vec2 offset_from_wall(const Wall& wall, const Vec2& p) {
-  const Vec2 along = wall.b - wall.a;
-  const double length = along.norm();
-  const Vec2 unit = length > 0.0 ? Vec2(along / length) : Vec2(1.0, 0.0);
-  const Vec2 normal(-unit.y(), unit.x());
-  const Vec2 d = p - wall.a;
-  const double u = d.dot(unit), v = d.dot(normal);
-  const double du = u < 0.0 ? u : u > length ? u - length : 0.0;
-  const double half = wall.thickness / 2.0;
-  const double dv = v > half ? v - half : v < -half ? v + half : 0.0;
-  return du * unit + dv * normal;
-}
 
 void set_rotation(dBodyID body, const Eigen::Matrix3d& R) {
   dMatrix3 m;
@@ -304,13 +291,13 @@ struct Simulation::Impl {
       return true;
     };
     for (int id : reach_walls.near(p)) {
-      const Vec2 off = offset_from_wall(wall_shapes[static_cast<std::size_t>(id)], p);
-      const double gap = off.norm() - r;
+      const detail::WallOffset o = detail::wall_offset(wall_shapes[static_cast<std::size_t>(id)], p);
+      const Vec2 off = o.vector();
+      const double distance = off.norm(), gap = distance - r;
       if (gap > adaptive_horizon) continue;
       if (gap <= touching) {
         // in contact: a resting or sliding contact may take long steps, an impact may not
-        const double norm = off.norm();
-        const double into = norm > 0.0 ? -v.dot(off) / norm : v.norm();
+        const double into = distance > 0.0 ? -v.dot(off) / distance : v.norm();
         if (into > params.bounce_threshold || v.norm() > resting_contact_speed) return 1;
         continue;
       }
