@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     const brio::Maze maze = brio::load_maze_by_name("two-holes");
     const brio::BoardMechanism mechanism = brio::load_board_mechanism(brio::default_board_urdf_path());
     brio::PhysicsParams fixed, adaptive;
+    fixed.max_time_step = 0.0;
     adaptive.max_time_step = 0.01;
     std::vector<double> rf, ra, lf, la, rf_steps, ra_steps, lf_steps, la_steps;
     for (int k = 0; k < repeats; ++k) {

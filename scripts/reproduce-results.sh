@@ -3,6 +3,16 @@
 # root after building the default preset. Results are bit-identical from run to run.
 set -euo pipefail
 bin=./build/default/apps/brio
+# every study here that does not name max-step ran at the fixed 1 ms physics step, the default before adaptive
+# steps became it (2026-12-15): fixed runs them so (a later --set max-step=... overrides it)
+fixed() {
+  local command=$1
+  shift
+  case "$command" in
+  train | sweep | play) "$bin" "$command" --set max-step=0 "$@" ;;
+  *) "$bin" "$command" "$@" ;;
+  esac
+}
 # every study here ran before the lasting learner and the stable measure became the defaults: train and sweep start
 # from the thesis learner (which the S2/S3 settings then change) and judge by the first pass unless they name --measure
 brio_run() {
@@ -11,9 +21,9 @@ brio_run() {
   case "$command" in
   train | sweep)
     for a in "$@"; do [ "$a" = --measure ] && measure=(); done
-    "$bin" "$command" --learner thesis "${measure[@]}" "$@"
+    fixed "$command" --learner thesis "${measure[@]}" "$@"
     ;;
-  *) "$bin" "$command" "$@" ;;
+  *) fixed "$command" "$@" ;;
   esac
 }
 brio=brio_run
@@ -232,14 +242,14 @@ done
 ar=docs/results/areas
 mkdir -p "$ar"
 area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
-"$bin" sweep --param gamma --values 0.95,0.98,0.99 "${area[@]}" --csv "$ar/gamma-runs.csv" --curves "$ar/gamma-curves.csv"
-"$bin" sweep --param explore --values epsilon-greedy:0.2,epsilon-annealed,boltzmann-relative \
+fixed sweep --param gamma --values 0.95,0.98,0.99 "${area[@]}" --csv "$ar/gamma-runs.csv" --curves "$ar/gamma-curves.csv"
+fixed sweep --param explore --values epsilon-greedy:0.2,epsilon-annealed,boltzmann-relative \
   --set schedule=exponential:0.5:0.05:0.99 "${area[@]}" --csv "$ar/explore-runs.csv" --curves "$ar/explore-curves.csv"
-"$bin" sweep --param explore --values epsilon-persistent:0.02:100,epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 \
+fixed sweep --param explore --values epsilon-persistent:0.02:100,epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 \
   "${area[@]}" --csv "$ar/persistent-runs.csv" --curves "$ar/persistent-curves.csv"
-"$bin" sweep --param period --values 0.025,0.1 "${area[@]}" --csv "$ar/period-runs.csv" --curves "$ar/period-curves.csv"
+fixed sweep --param period --values 0.025,0.1 "${area[@]}" --csv "$ar/period-runs.csv" --curves "$ar/period-curves.csv"
 # section S4's addendum: larger motor steps, settings on top of 0.3 deg, and lessons from the path-following rule
-s4b() { local name=$1; shift; "$bin" sweep "$@" "${area[@]}" --csv "$ar/s4b-$name-runs.csv" --curves "$ar/s4b-$name-curves.csv"; }
+s4b() { local name=$1; shift; fixed sweep "$@" "${area[@]}" --csv "$ar/s4b-$name-runs.csv" --curves "$ar/s4b-$name-curves.csv"; }
 s4b step --param action-step --values 0.3,1
 s4b step-b --param action-step --values 0.2,0.5
 s4b pers --param explore --values epsilon-persistent:0.05:100 --set action-step=0.3
@@ -253,52 +263,52 @@ s4b teach3 --param teacher --values 2,5 --set action-step=0.3
 "$bin" plot --curves "$ar/gamma-curves.csv" --value 0.95 --png "$ar/area0-curves.png" \
   --title "format example, area 0: greedy plays every 10th trial, the default learner (seeds 1-5)"
 # section S5, Tables 4.1 and 4.2 on the stable measure with the thesis learner (20 runs, cap 400)
-"$bin" sweep --learner thesis --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 400 \
+fixed sweep --learner thesis --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 400 \
   --csv "$st/table41-runs.csv" --summary "$st/table41-summary.csv"
 python3 scripts/plot-thesis-table.py "$st/table41-summary.csv" 4.1 "$st/table41.png" \
   "Table 4.1 on the stable measure: the thesis learner, 20 runs per value, cap 400"
-"$bin" sweep --learner thesis --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 400 \
+fixed sweep --learner thesis --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 400 \
   --csv "$st/table42-runs.csv" --summary "$st/table42-summary.csv"
 python3 scripts/plot-thesis-table.py "$st/table42-summary.csv" 4.2 "$st/table42.png" \
   "Table 4.2 on the stable measure: the thesis learner, 20 runs per value, cap 400"
 # section S3's last paragraph: the default and persistent epsilon-greedy on seeds 1-10, cap 800
-"$bin" sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.05:100 --runs 10 --trials 800 \
+fixed sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.05:100 --runs 10 --trials 800 \
   --csv "$st/persistent-runs.csv" --summary "$st/persistent-summary.csv" --curves "$st/persistent-curves.csv"
 # section S3, the defaults at the default cap (1000) on seeds 11-30, and three tries on seeds 1-10 (cap 800) against
 # the forgetting that is left (the first two were stopped after 5 and 4 runs: their journals are kept)
-"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --csv "$st/def-val-runs.csv" \
+fixed sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --csv "$st/def-val-runs.csv" \
   --summary "$st/def-val-summary.csv" --curves "$st/def-val-curves.csv"
-"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --set max-step=0.01 \
+fixed sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --set max-step=0.01 \
   --csv "$st/adaptive-def-val-runs.csv" --summary "$st/adaptive-def-val-summary.csv" --curves "$st/adaptive-def-val-curves.csv"
 # ... and its stable agents 100 trials after their learnt trial, from 50 fresh starts
 echo "seed,learnt_trial,trained_to,eval_starts,eval_successes,eval_holes" >"$st/adaptive-lasting.csv"
 tail -n +2 "$st/adaptive-def-val-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
-  "$bin" train --seed "$seed" --trials $((learnt + 100)) --keep-going --set max-step=0.01 --out "$st/a.qcon" >/dev/null
+  fixed train --seed "$seed" --trials $((learnt + 100)) --keep-going --set max-step=0.01 --out "$st/a.qcon" >/dev/null
   "$bin" eval --agent "$st/a.qcon" --starts 50 --seed 1000 --json |
     python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']},{e['outcomes']['hole']}\")" \
       >>"$st/adaptive-lasting.csv"
 done
 rm -f "$st/a.qcon"
-"$bin" train --seed 22 --trials 770 --keep-going --out "$st/last-22.qcon" --json >/dev/null
+fixed train --seed 22 --trials 770 --keep-going --out "$st/last-22.qcon" --json >/dev/null
 "$bin" eval --agent "$st/last-22.qcon" --starts 50 --seed 1000 --json >"$st/last-22.json"
 rm -f "$st/last-22.qcon"
-"$bin" sweep --param replay --values uniform:1000000:4 --runs 10 --trials 800 --journal "$st/cap1m-partial-records.csv"
-"$bin" sweep --param alpha-schedule --values exponential:0.01:0.002:0.995,exponential:0.01:0.002:0.998 --runs 10 \
+fixed sweep --param replay --values uniform:1000000:4 --runs 10 --trials 800 --journal "$st/cap1m-partial-records.csv"
+fixed sweep --param alpha-schedule --values exponential:0.01:0.002:0.995,exponential:0.01:0.002:0.998 --runs 10 \
   --trials 800 --journal "$st/adecay-partial-records.csv"
-"$bin" sweep --param target --values 3000 --runs 10 --trials 800 --csv "$st/t3k-runs.csv" --curves "$st/t3k-curves.csv"
+fixed sweep --param target --values 3000 --runs 10 --trials 800 --csv "$st/t3k-runs.csv" --curves "$st/t3k-curves.csv"
 
 # S6. the whole labyrinth: areas, committees, start-to-goal play (2026-12-15)
 ar=docs/results/areas
 mkdir -p "$ar"
-"$bin" play --follow-path --maze classic --episodes 100 --max-actions 6000 >"$ar/classic-follow.txt"
+fixed play --follow-path --maze classic --episodes 100 --max-actions 6000 >"$ar/classic-follow.txt"
 for m in easy classic; do
-  "$bin" train --maze "$m" --all-areas --trials 300 --seed 1 --out "$ar/$m.committee" >"$ar/$m-train.txt"
-  "$bin" play --agent "$ar/$m.committee" --episodes 100 >"$ar/$m-play.txt"
+  fixed train --maze "$m" --all-areas --trials 300 --seed 1 --out "$ar/$m.committee" >"$ar/$m-train.txt"
+  fixed play --agent "$ar/$m.committee" --episodes 100 >"$ar/$m-play.txt"
 done
 # S6, the thesis's Figures 4.7 and 4.8 on classic's first two areas: 10 runs of 300 trials each, every run to the cap
 for k in 0 1; do
   name=$([ "$k" = 0 ] && echo fig47-a1 || echo fig48-a2)
-  "$bin" sweep --param maze --values classic --area "$k" --runs 10 --trials 300 --keep-going \
+  fixed sweep --param maze --values classic --area "$k" --runs 10 --trials 300 --keep-going \
     --csv "$ar/$name-runs.csv" --summary "$ar/$name-summary.csv" --curves "$ar/$name-curves.csv" >/dev/null
 done
 "$bin" plot --curves "$ar/fig47-a1-curves.csv" --png "$ar/fig47-a1-curves.png" \
@@ -308,6 +318,6 @@ done
 # the same with 0.3 deg action steps
 for k in 0 1; do
   name=$([ "$k" = 0 ] && echo step03-a1 || echo step03-a2)
-  "$bin" sweep --param action-step --values 0.3 --set maze=classic --area "$k" --runs 10 --trials 300 --keep-going \
+  fixed sweep --param action-step --values 0.3 --set maze=classic --area "$k" --runs 10 --trials 300 --keep-going \
     --csv "$ar/$name-runs.csv" --summary "$ar/$name-summary.csv" --curves "$ar/$name-curves.csv" >/dev/null
 done

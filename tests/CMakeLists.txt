@@ -10,9 +10,9 @@ function(brio_add_test name)
 endfunction()
 
 brio_add_test(test_physics)
-# the same tests under the adaptive scheme (steps of 1 to 10 ms), and that scheme against the fixed step
-add_test(NAME test_physics_adaptive COMMAND test_physics 0.001 0.01)
-set_tests_properties(test_physics_adaptive PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+# the same tests under the fixed 1 ms step (the default is the adaptive scheme, checked against this one)
+add_test(NAME test_physics_fixed COMMAND test_physics 0.001 0)
+set_tests_properties(test_physics_fixed PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
 brio_add_test(test_maze_format)
 brio_add_test(test_board_mechanism)
 brio_add_test(test_learning_task)

@@ -268,7 +268,11 @@ expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
 expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 # a value that clashes with the rest of the task is refused before any run, and nothing is written
 expect 2 "step=0.003: task: action_period" -- "$brio" sweep --param step --values 0.001,0.003 --runs 1 --trials 2 \
-  --csv "$work/clash.csv"
+  --set max-step=0 --csv "$work/clash.csv"
+[ ! -e "$work/clash.csv" ] || fail "a refused sweep wrote its CSV"
+# ... and so is a step that the default longest adaptive step (10 ms) is no whole multiple of
+expect 2 "step=0.003: physics parameter max_time_step" -- "$brio" sweep --param step --values 0.001,0.003 --runs 1 \
+  --trials 2 --csv "$work/clash.csv"
 [ ! -e "$work/clash.csv" ] || fail "a refused sweep wrote its CSV"
 expect 2 "step=0.05: physics parameter time_step" -- "$brio" sweep --param step --values 0.001,0.05 --runs 1
 expect 2 "explore: expected 'boltzmann'" -- "$brio" sweep --param explore --values boltzmann,epsilon-greedy --runs 1

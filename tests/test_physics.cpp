@@ -492,15 +492,18 @@ void adaptive_matches_fixed() {
 
 }  // namespace
 
-// usage: test_physics [TIME_STEP_S [MAX_STEP_S]]; without arguments the default fixed step (1 ms); with a longest
-// step, every test runs under the adaptive scheme and the adaptive scheme is checked against the fixed one
+// usage: test_physics [TIME_STEP_S [MAX_STEP_S]]; without arguments the defaults (adaptive steps of 1 to 10 ms); a
+// longest step of 0 runs every test under the fixed step; under the adaptive scheme it is also checked against the
+// fixed one
 int main(int argc, char** argv) {
   for (int i = 1; i < std::min(argc, 3); ++i) {
     char* end = nullptr;
     const double v = std::strtod(argv[i], &end);
     (i == 1 ? physics.time_step : physics.max_time_step) = v;
-    if (end == argv[i] || *end != '\0' || !(v > 0.0 && v <= 0.02)) {
-      std::fprintf(stderr, "test_physics: a time step must be in (0, 0.02] s, got '%s'\n", argv[i]);
+    const bool fixed_steps = i == 2 && v == 0.0;
+    if (end == argv[i] || *end != '\0' || !(fixed_steps || (v > 0.0 && v <= 0.02))) {
+      std::fprintf(stderr, "test_physics: a time step must be in (0, 0.02] s (a longest step 0: fixed), got '%s'\n",
+                   argv[i]);
       return 2;
     }
   }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# a brio train run killed with SIGKILL at random moments and resumed from its checkpoint ends with the agent, log
-# and curve of the run that was never killed, byte for byte; and resuming refuses what it cannot continue
+# a brio train run (about 3.5 s) killed with SIGKILL at random moments (each within 1 s) and resumed from its
+# checkpoint ends with the agent, log and curve of the run that was never killed, byte for byte; and resuming
+# refuses what it cannot continue
 # usage: test_train_resume.sh BRIO
 set -uo pipefail
 brio="$1"
@@ -9,7 +10,7 @@ test_name=test_train_resume
 source "$(dirname "$0")/cli_expect.sh"
 same() { cmp -s "$1" "$2" || fail "$3"; }
 
-run=(train --seed 2 --trials 40 --steps 200 --keep-going)
+run=(train --seed 2 --trials 120 --steps 200 --keep-going)
 expect 0 "" -- "$brio" "${run[@]}" --out "$work/ref.qcon" --log "$work/ref.csv" --curve "$work/ref-curve.csv" --json
 grep -E '"(actions|physics_steps|trials)"' "$work/out" >"$work/ref-counts"
 
@@ -49,7 +50,7 @@ expect 2 "the checkpoint is of another run: brio.run.curve is 'on' there and 'of
   --resume "$k" --out "$work/never.qcon"
 expect 2 "the checkpoint is of another run: brio.agent" -- "$brio" "${run[@]}" --curve "$work/c.csv" --alpha 0.02 \
   --resume "$k" --out "$work/never.qcon"
-expect 2 "brio.seed is '2' there and '3' here" -- "$brio" train --seed 3 --trials 40 --steps 200 --keep-going \
+expect 2 "brio.seed is '2' there and '3' here" -- "$brio" train --seed 3 --trials 120 --steps 200 --keep-going \
   --curve "$work/c.csv" --resume "$k" --out "$work/never.qcon"
 expect 2 "trials, so --trials 8 leaves none to run" -- "$brio" train --seed 2 --trials 8 --steps 200 --keep-going \
   --curve "$work/c.csv" --resume "$k"

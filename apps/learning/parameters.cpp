@@ -170,7 +170,7 @@ std::vector<Parameter> make_table() {
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
   t.push_back({"max-step", "SECONDS", "s",
                "longest adaptive physics step, a whole number of steps; each step as long as the ball's speed and "
-               "its distance to walls, hole rims and the goal allow (docs/physics.md; default 0: fixed steps)",
+               "its distance to walls, hole rims and the goal allow (docs/physics.md; default 0.01; 0: fixed steps)",
                "0.005", [](RunSpec& s, const std::string& v) { s.physics.max_time_step = number("max-step", v); }});
   t.push_back({"explore",
                "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed | "

@@ -23,11 +23,12 @@ void require(const char* field, double value, double lo, double hi, bool lo_open
 void PhysicsParams::validate() const {
   require("gravity", gravity, 0.0, 100.0, true);
   require("time_step", time_step, 0.0, 0.02, true);
-  if (max_time_step != 0.0) require("max_time_step", max_time_step, time_step, 0.02, false);
   const double ratio = max_time_step / time_step;
-  if (max_time_step != 0.0 && std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
+  if (max_time_step != 0.0 &&
+      (!(max_time_step >= time_step && max_time_step <= 0.02) || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)) {
     throw Error("physics parameter max_time_step = " + std::to_string(max_time_step) +
-                " is not a whole number of steps of time_step = " + std::to_string(time_step));
+                " is not a whole number of steps of time_step = " + std::to_string(time_step) +
+                " up to 0.02 s (0 selects fixed steps)");
   }
   require("ball_radius", ball_radius, 0.0, 0.05, true);
   require("ball_density", ball_density, 0.0, 30000.0, true);

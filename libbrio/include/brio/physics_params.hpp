@@ -7,7 +7,7 @@ namespace brio {
 struct PhysicsParams {
   double gravity = 9.81;             ///< gravitational acceleration (m/s^2), the value behind DESIGN's 5/7 g sin(theta)
   double time_step = 0.001;          ///< physics step (s): every step under the fixed scheme, the finest one else
-  double max_time_step = 0.0;        ///< longest adaptive step (s), a whole multiple of time_step; 0: fixed steps
+  double max_time_step = 0.01;       ///< longest adaptive step (s), a whole multiple of time_step; 0: fixed steps
   double ball_radius = 0.00635;      ///< steel ball radius (m): 12.7 mm (1/2 inch) diameter, as BRIO's ball
   double ball_density = 7850.0;      ///< steel density (kg/m^3); gives 8.4 g for the default radius
   double floor_friction = 0.4;       ///< Coulomb friction coefficient of steel on lacquered wood (-)
