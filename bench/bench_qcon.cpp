@@ -1,5 +1,7 @@
-// Learning speed: one forward + backward + update of a 6-10-1 net per sample, and a full QCON step of the
-// thesis's agent (4 nets of 6-10-1: Q(s', .) for the target, one net trained, then Boltzmann over Q(s, .)).
+// Learning speed: one forward + backward + update of a 6-10-1 net per sample, beside a plain fixed-size Eigen net
+// of the same arithmetic (measured alternately, the ratio printed), the default learner's 6-40-1 tanh net, and a
+// full QCON step of the thesis's agent (4 nets of 6-10-1: Q(s', .) for the target, one net trained, then Boltzmann
+// over Q(s, .)).
 #include <qcon/qcon.hpp>
 
 #include <algorithm>
@@ -28,8 +30,7 @@ std::vector<Eigen::VectorXd> random_states(int count, qcon::Rng& rng) {
   return out;
 }
 
-double ns_per_net_update(const std::vector<Eigen::VectorXd>& states, int samples) {
-  qcon::NetShape shape;  // 6-10-1, Lin's hidden units, linear output
+double ns_per_net_update(const std::vector<Eigen::VectorXd>& states, int samples, const qcon::NetShape& shape) {
   qcon::Rng rng(1);
   qcon::NetParams p = qcon::random_params(shape, 0.5, rng);
   qcon::NetScratch scratch(shape);
@@ -41,6 +42,50 @@ double ns_per_net_update(const std::vector<Eigen::VectorXd>& states, int samples
     const auto& s = states[next];
     next = (next + 1) & (states.size() - 1);
     sink += qcon::train_sample(shape, p, s, 0, 0.25 * s[0], 0.05, scratch);
+  }
+  const double ns = std::chrono::duration<double, std::nano>(clock_type::now() - start).count() / samples;
+  if (sink == 12345.678) std::printf(" ");
+  return ns;
+}
+
+// the peer: the same 6-10-1 net (Lin's units f(x) = 1/(1+e^-x) - 0.5, a linear output, one SGD step per sample)
+// written the plain way with Eigen's fixed-size matrices and its vectorised exp
+struct EigenNet {
+  Eigen::Matrix<double, 10, 6> w1;
+  Eigen::Matrix<double, 10, 1> b1;
+  Eigen::Matrix<double, 1, 10> w2;
+  double b2 = 0.0;
+
+  double train(const Eigen::Matrix<double, 6, 1>& x, double target, double eta) {
+    const Eigen::Array<double, 10, 1> h = (1.0 + (-(w1 * x + b1)).array().exp()).inverse() - 0.5;
+    const double y = w2 * h.matrix() + b2;
+    const double e = target - y;
+    const Eigen::Matrix<double, 10, 1> dh = (w2.transpose().array() * e * (0.5 + h) * (0.5 - h)).matrix();
+    w2 += (eta * e) * h.matrix().transpose();
+    b2 += eta * e;
+    w1 += (eta * dh) * x.transpose();
+    b1 += eta * dh;
+    return y;
+  }
+};
+
+double ns_per_eigen_update(const std::vector<Eigen::VectorXd>& states, int samples) {
+  qcon::Rng rng(1);
+  EigenNet net;
+  for (Eigen::Index r = 0; r < 10; ++r) {
+    for (Eigen::Index c = 0; c < 6; ++c) net.w1(r, c) = rng.uniform(-0.5, 0.5);
+  }
+  for (Eigen::Index r = 0; r < 10; ++r) net.b1[r] = rng.uniform(-0.5, 0.5);
+  for (Eigen::Index c = 0; c < 10; ++c) net.w2[c] = rng.uniform(-0.5, 0.5);
+  net.b2 = rng.uniform(-0.5, 0.5);
+  std::vector<Eigen::Matrix<double, 6, 1>> fixed(states.begin(), states.end());
+  double sink = 0.0;
+  std::size_t next = 0;
+  const auto start = clock_type::now();
+  for (int i = 0; i < samples; ++i) {
+    const auto& s = fixed[next];
+    next = (next + 1) & (fixed.size() - 1);
+    sink += net.train(s, 0.25 * s[0], 0.05);
   }
   const double ns = std::chrono::duration<double, std::nano>(clock_type::now() - start).count() / samples;
   if (sink == 12345.678) std::printf(" ");
@@ -79,14 +124,28 @@ int main(int argc, char** argv) {
   }
   qcon::Rng rng(3);
   const auto states = random_states(1024, rng);  // a power of two (see the rings above)
-  std::vector<double> net, step;
+  qcon::NetShape thesis_net;                     // 6-10-1, Lin's hidden units, linear output
+  qcon::NetShape default_net;                    // the default learner's: 6-40-1, tanh hidden units, linear output
+  default_net.sizes = {6, 40, 1};
+  default_net.hidden = qcon::Activation::tanh;
+  std::vector<double> net, eigen, ratio, wide, step;
   for (int r = 0; r < repeats; ++r) {
-    net.push_back(ns_per_net_update(states, samples));
+    // ours and the peer alternately, so both see the same machine load; the ratio is taken per repeat
+    net.push_back(ns_per_net_update(states, samples, thesis_net));
+    eigen.push_back(ns_per_eigen_update(states, samples));
+    ratio.push_back(net.back() / eigen.back());
+    wide.push_back(ns_per_net_update(states, samples / 4, default_net));
     step.push_back(ns_per_qcon_step(states, samples / 4));
   }
   std::printf("6-10-1 net, forward + backward + update: median %.1f ns per sample (min %.1f, max %.1f) over %d runs\n",
               median(net), *std::min_element(net.begin(), net.end()), *std::max_element(net.begin(), net.end()),
               repeats);
+  std::printf("the same net in plain fixed-size Eigen:  median %.1f ns per sample (min %.1f, max %.1f)\n",
+              median(eigen), *std::min_element(eigen.begin(), eigen.end()),
+              *std::max_element(eigen.begin(), eigen.end()));
+  std::printf("ours / Eigen: median %.3f (min %.3f, max %.3f; below 1: ours is faster)\n", median(ratio),
+              *std::min_element(ratio.begin(), ratio.end()), *std::max_element(ratio.begin(), ratio.end()));
+  std::printf("6-40-1 tanh net (the default learner's): median %.1f ns per sample\n", median(wide));
   std::printf("QCON step (4 nets forward on s', 1 trained, 4 forward + Boltzmann on s): median %.1f ns\n",
               median(step));
   return 0;

@@ -138,6 +138,28 @@ void activations_are_the_formulas() {
         std::isnan(qcon::forward(shape, p, x, pair_scratch)[1]));
   std::printf("activations: largest difference from the std::exp formulas over [-1500, 1500]: %.2g\n", worst);
   CHECK(worst <= 2.0 * std::numeric_limits<double>::epsilon());  // two units in the last place of 1
+  // the tanh units (pairs, and an odd third unit) against std::tanh, tiny inputs and both infinities included
+  shape.sizes = {1, 3};
+  p = qcon::zero_params(shape);
+  p.weights[0] << 1.0, -1.0, 0.5;
+  qcon::NetScratch odd_scratch(shape);
+  double worst_tanh = 0.0;
+  for (Activation a : {Activation::symmetric, Activation::tanh}) {
+    shape.output = a;
+    const double c = a == Activation::symmetric ? 0.5 : 1.0;
+    std::vector<double> inputs = {0.0, -0.0, 1e-300, -1e-300, 1e-12, -3e-9, HUGE_VAL, -HUGE_VAL};
+    for (double v = -50.0; v <= 50.0; v += 0.00731) inputs.insert(inputs.end(), {v, v * 30.0, v * 1e-4});
+    for (double input : inputs) {
+      x << input;
+      const Eigen::VectorXd net = qcon::forward(shape, p, x, odd_scratch);
+      const double want[] = {std::tanh(c * input), std::tanh(-c * input), std::tanh(0.5 * c * input)};
+      for (int k = 0; k < 3; ++k) worst_tanh = std::max(worst_tanh, std::abs(net[k] - want[k]));
+    }
+    x << std::nan("");
+    CHECK(qcon::forward(shape, p, x, odd_scratch).array().isNaN().all());
+  }
+  std::printf("activations: largest difference of the tanh units from std::tanh: %.2g\n", worst_tanh);
+  CHECK(worst_tanh <= 4.0 * std::numeric_limits<double>::epsilon());
 }
 
 // online backprop (Algorithm 1) learns XOR with Lin's units

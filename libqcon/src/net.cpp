@@ -71,6 +71,7 @@ NetParams random_params(const NetShape& shape, double range, Rng& rng) {
 
 namespace {
 
+using detail::Bits;
 using detail::exp_pair;
 using detail::load_pair;
 using detail::Pair;
@@ -84,18 +85,31 @@ void logistic_in_place(double* x, Eigen::Index n, double c, double offset) {
   if (i < n) x[i] = 1.0 / (1.0 + std::exp(-c * x[i])) - offset;
 }
 
+// tanh(c x) of two doubles as sign(x) (1 - e) / (1 + e) with e = e^(-2 c |x|): within 4e-16 of std::tanh, and
+// several times faster than libm's tanh, which the default learner's hidden units spent most of their time in
+Pair tanh_pair(Pair x, double c) {
+  const Bits sign = {static_cast<long long>(0x8000000000000000ull), static_cast<long long>(0x8000000000000000ull)};
+  const Pair one = {1.0, 1.0}, minus_2c = {-2.0 * c, -2.0 * c};
+  const Bits bits = std::bit_cast<Bits>(x);
+  const Pair e = exp_pair(std::bit_cast<Pair>(bits & ~sign) * minus_2c);
+  return std::bit_cast<Pair>(std::bit_cast<Bits>((one - e) / (one + e)) | (bits & sign));
+}
+
+// x <- tanh(c x), two at a time; an odd last unit goes through the same pair arithmetic
+void tanh_in_place(double* x, Eigen::Index n, double c) {
+  Eigen::Index i = 0;
+  for (; i + 2 <= n; i += 2) store_pair(x + i, tanh_pair(load_pair(x + i), c));
+  if (i < n) x[i] = tanh_pair(Pair{x[i], 0.0}, c)[0];
+}
+
 void squash(Activation a, double slope, Eigen::VectorXd& v) {
   double* x = v.data();
   const Eigen::Index n = v.size();
   switch (a) {
     case Activation::lin: logistic_in_place(x, n, 1.0, 0.5); break;
     case Activation::logistic: logistic_in_place(x, n, slope, 0.0); break;
-    case Activation::symmetric:
-      for (Eigen::Index i = 0; i < n; ++i) x[i] = std::tanh(0.5 * x[i]);
-      break;
-    case Activation::tanh:
-      for (Eigen::Index i = 0; i < n; ++i) x[i] = std::tanh(x[i]);
-      break;
+    case Activation::symmetric: tanh_in_place(x, n, 0.5); break;
+    case Activation::tanh: tanh_in_place(x, n, 1.0); break;
     case Activation::linear: break;
   }
 }
@@ -129,6 +143,80 @@ void times_derivative(Activation a, double slope, const Eigen::VectorXd& y, Eige
   }
 }
 
+// out = W in + b for a column-major W of rows x cols; R and C fix the sizes at compile time (0: the run-time
+// ones), so the common layers get fully unrolled loops, with the same operations in the same order either way
+template <Eigen::Index R, Eigen::Index C>
+void affine(const double* __restrict w, const double* __restrict b, const double* __restrict in, double* __restrict out,
+            Eigen::Index rows_at_run_time, Eigen::Index cols_at_run_time) {
+  const Eigen::Index rows = R > 0 ? R : rows_at_run_time, cols = C > 0 ? C : cols_at_run_time;
+  // eight, four or two units at a time in register accumulators: independent chains, one broadcast of each input
+  // per block, and no store per multiply-add
+  Eigen::Index j = 0;
+  for (; j + 8 <= rows; j += 8) {
+    Pair a0 = load_pair(b + j), a1 = load_pair(b + j + 2), a2 = load_pair(b + j + 4), a3 = load_pair(b + j + 6);
+    for (Eigen::Index i = 0; i < cols; ++i) {
+      const Pair x = {in[i], in[i]};
+      const double* c = w + i * rows + j;
+      a0 += load_pair(c) * x;
+      a1 += load_pair(c + 2) * x;
+      a2 += load_pair(c + 4) * x;
+      a3 += load_pair(c + 6) * x;
+    }
+    store_pair(out + j, a0);
+    store_pair(out + j + 2, a1);
+    store_pair(out + j + 4, a2);
+    store_pair(out + j + 6, a3);
+  }
+  for (; j + 4 <= rows; j += 4) {
+    Pair low = load_pair(b + j), high = load_pair(b + j + 2);
+    for (Eigen::Index i = 0; i < cols; ++i) {
+      const Pair x = {in[i], in[i]};
+      const double* c = w + i * rows + j;
+      low += load_pair(c) * x;
+      high += load_pair(c + 2) * x;
+    }
+    store_pair(out + j, low);
+    store_pair(out + j + 2, high);
+  }
+  for (; j + 2 <= rows; j += 2) {
+    Pair sum = load_pair(b + j);
+    for (Eigen::Index i = 0; i < cols; ++i) sum += load_pair(w + i * rows + j) * Pair{in[i], in[i]};
+    store_pair(out + j, sum);
+  }
+  for (; j < rows; ++j) {
+    // a lone unit (an output): two partial sums halve its dependency chain
+    double even = b[j], odd = 0.0;
+    Eigen::Index i = 0;
+    for (; i + 2 <= cols; i += 2) {
+      even += w[i * rows + j] * in[i];
+      odd += w[(i + 1) * rows + j] * in[i + 1];
+    }
+    if (i < cols) even += w[i * rows + j] * in[i];
+    out[j] = even + odd;
+  }
+}
+
+template <Eigen::Index R, Eigen::Index C>
+struct Affine {
+  static void run(Eigen::Index rows, Eigen::Index cols, const double* w, const double* b, const double* in,
+                  double* out) {
+    affine<R, C>(w, b, in, out, rows, cols);
+  }
+};
+
+// calls Kernel<R, C>::run for the layer sizes of the nets this project trains (6 inputs; 10, 20 or 40 hidden
+// units; one output), Kernel<0, 0>::run, the run-time sizes, for any other
+template <template <Eigen::Index, Eigen::Index> class Kernel, class... Args>
+void dispatch(Eigen::Index rows, Eigen::Index cols, Args&&... args) {
+  if (cols == 6 && rows == 10) return Kernel<10, 6>::run(rows, cols, args...);
+  if (cols == 6 && rows == 20) return Kernel<20, 6>::run(rows, cols, args...);
+  if (cols == 6 && rows == 40) return Kernel<40, 6>::run(rows, cols, args...);
+  if (rows == 1 && cols == 10) return Kernel<1, 10>::run(rows, cols, args...);
+  if (rows == 1 && cols == 20) return Kernel<1, 20>::run(rows, cols, args...);
+  if (rows == 1 && cols == 40) return Kernel<1, 40>::run(rows, cols, args...);
+  Kernel<0, 0>::run(rows, cols, args...);
+}
+
 }  // namespace
 
 // the layers are small (tens of units): plain loops over the column-major storage beat Eigen's general
@@ -143,56 +231,8 @@ const Eigen::VectorXd& forward(const NetShape& shape, const NetParams& params,
   for (Eigen::Index i = 0; i < input.size(); ++i) first[i] = input[i];
   for (std::size_t l = 0; l < params.weights.size(); ++l) {
     const Eigen::MatrixXd& W = params.weights[l];
-    const Eigen::Index rows = W.rows(), cols = W.cols();
-    const double* __restrict in = scratch.outputs[l].data();
-    double* __restrict out = scratch.outputs[l + 1].data();
-    const double* __restrict b = params.biases[l].data();
-    const double* __restrict w = W.data();
-    // eight, four or two units at a time in register accumulators: independent chains, one broadcast of each
-    // input per block, and no store per multiply-add
-    Eigen::Index j = 0;
-    for (; j + 8 <= rows; j += 8) {
-      Pair a0 = load_pair(b + j), a1 = load_pair(b + j + 2), a2 = load_pair(b + j + 4), a3 = load_pair(b + j + 6);
-      for (Eigen::Index i = 0; i < cols; ++i) {
-        const Pair x = {in[i], in[i]};
-        const double* c = w + i * rows + j;
-        a0 += load_pair(c) * x;
-        a1 += load_pair(c + 2) * x;
-        a2 += load_pair(c + 4) * x;
-        a3 += load_pair(c + 6) * x;
-      }
-      store_pair(out + j, a0);
-      store_pair(out + j + 2, a1);
-      store_pair(out + j + 4, a2);
-      store_pair(out + j + 6, a3);
-    }
-    for (; j + 4 <= rows; j += 4) {
-      Pair low = load_pair(b + j), high = load_pair(b + j + 2);
-      for (Eigen::Index i = 0; i < cols; ++i) {
-        const Pair x = {in[i], in[i]};
-        const double* c = w + i * rows + j;
-        low += load_pair(c) * x;
-        high += load_pair(c + 2) * x;
-      }
-      store_pair(out + j, low);
-      store_pair(out + j + 2, high);
-    }
-    for (; j + 2 <= rows; j += 2) {
-      Pair sum = load_pair(b + j);
-      for (Eigen::Index i = 0; i < cols; ++i) sum += load_pair(w + i * rows + j) * Pair{in[i], in[i]};
-      store_pair(out + j, sum);
-    }
-    for (; j < rows; ++j) {
-      // a lone unit (an output): two partial sums halve its dependency chain
-      double even = b[j], odd = 0.0;
-      Eigen::Index i = 0;
-      for (; i + 2 <= cols; i += 2) {
-        even += w[i * rows + j] * in[i];
-        odd += w[(i + 1) * rows + j] * in[i + 1];
-      }
-      if (i < cols) even += w[i * rows + j] * in[i];
-      out[j] = even + odd;
-    }
+    dispatch<Affine>(W.rows(), W.cols(), W.data(), params.biases[l].data(), scratch.outputs[l].data(),
+                     scratch.outputs[l + 1].data());
     squash(shape.activation_of(static_cast<int>(l)), shape.slope, scratch.outputs[l + 1]);
   }
   return scratch.outputs.back();
@@ -231,21 +271,19 @@ void backpropagate(const NetShape& shape, const NetParams& params,
 
 namespace {
 
-// w_ji += scale * delta_j * o_i for every weight and b_j += scale * delta_j, column by column
-void add_outer(Eigen::MatrixXd& W, Eigen::VectorXd& bias, const Eigen::VectorXd& delta, const Eigen::VectorXd& o,
-               double scale) {
-  const Eigen::Index rows = W.rows(), cols = W.cols();
-  const double* __restrict d = delta.data();
+// w_ji += scale * delta_j * o_i for every weight and b_j += scale * delta_j, column by column; R and C as in affine
+template <Eigen::Index R, Eigen::Index C>
+void add_outer(double* __restrict w, double* __restrict b, const double* __restrict d, const double* __restrict o,
+               double scale, Eigen::Index rows_at_run_time, Eigen::Index cols_at_run_time) {
+  const Eigen::Index rows = R > 0 ? R : rows_at_run_time, cols = C > 0 ? C : cols_at_run_time;
   if (rows == 1) {
     // a single unit's weights are one contiguous row
     const double f = scale * d[0];
     const Pair ff = {f, f};
-    double* __restrict w = W.data();
-    const double* __restrict x = o.data();
     Eigen::Index i = 0;
-    for (; i + 2 <= cols; i += 2) store_pair(w + i, load_pair(w + i) + ff * load_pair(x + i));
-    for (; i < cols; ++i) w[i] += f * x[i];
-    bias[0] += f;
+    for (; i + 2 <= cols; i += 2) store_pair(w + i, load_pair(w + i) + ff * load_pair(o + i));
+    for (; i < cols; ++i) w[i] += f * o[i];
+    b[0] += f;
     return;
   }
   // two columns at a time share each load of the deltas
@@ -253,7 +291,7 @@ void add_outer(Eigen::MatrixXd& W, Eigen::VectorXd& bias, const Eigen::VectorXd&
   for (; i + 2 <= cols; i += 2) {
     const double f0 = scale * o[i], f1 = scale * o[i + 1];
     const Pair g0 = {f0, f0}, g1 = {f1, f1};
-    double* __restrict c0 = W.data() + i * rows;
+    double* __restrict c0 = w + i * rows;
     double* __restrict c1 = c0 + rows;
     Eigen::Index j = 0;
     for (; j + 2 <= rows; j += 2) {
@@ -269,16 +307,28 @@ void add_outer(Eigen::MatrixXd& W, Eigen::VectorXd& bias, const Eigen::VectorXd&
   for (; i < cols; ++i) {
     const double f = scale * o[i];
     const Pair ff = {f, f};
-    double* __restrict column = W.data() + i * rows;
+    double* __restrict column = w + i * rows;
     Eigen::Index j = 0;
     for (; j + 2 <= rows; j += 2) store_pair(column + j, load_pair(column + j) + ff * load_pair(d + j));
     for (; j < rows; ++j) column[j] += f * d[j];
   }
-  double* b = bias.data();
   const Pair ss = {scale, scale};
   Eigen::Index j = 0;
   for (; j + 2 <= rows; j += 2) store_pair(b + j, load_pair(b + j) + ss * load_pair(d + j));
   for (; j < rows; ++j) b[j] += scale * d[j];
+}
+
+template <Eigen::Index R, Eigen::Index C>
+struct AddOuter {
+  static void run(Eigen::Index rows, Eigen::Index cols, double* w, double* b, const double* d, const double* o,
+                  double scale) {
+    add_outer<R, C>(w, b, d, o, scale, rows, cols);
+  }
+};
+
+void add_outer(Eigen::MatrixXd& W, Eigen::VectorXd& bias, const Eigen::VectorXd& delta, const Eigen::VectorXd& o,
+               double scale) {
+  dispatch<AddOuter>(W.rows(), W.cols(), W.data(), bias.data(), delta.data(), o.data(), scale);
 }
 
 }  // namespace
