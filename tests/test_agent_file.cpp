@@ -35,12 +35,17 @@ qcon::QconAgent trained_agent(qcon::QconConfig c, std::uint64_t seed) {
 bool same_state(const qcon::QconAgent& a, const qcon::QconAgent& b) {
   const auto& x = a.state();
   const auto& y = b.state();
-  if (x.nets.size() != y.nets.size() || x.target_nets.size() != y.target_nets.size()) return false;
+  if (x.nets.size() != y.nets.size() || x.target_nets.size() != y.target_nets.size() ||
+      x.averaged_nets.size() != y.averaged_nets.size())
+    return false;
   for (std::size_t i = 0; i < x.nets.size(); ++i) {
     if (!(x.nets[i] == y.nets[i])) return false;
   }
   for (std::size_t i = 0; i < x.target_nets.size(); ++i) {
     if (!(x.target_nets[i] == y.target_nets[i])) return false;
+  }
+  for (std::size_t i = 0; i < x.averaged_nets.size(); ++i) {
+    if (!(x.averaged_nets[i] == y.averaged_nets[i])) return false;
   }
   return x.trial == y.trial && x.updates == y.updates;
 }
@@ -101,6 +106,8 @@ std::vector<qcon::QconConfig> configs() {
   d.replay.capacity = 77;
   d.replay.updates = 3;
   d.learning_rate_schedule = qcon::TemperatureSchedule{qcon::ScheduleKind::exponential, 0.05, 0.01, 0.0, 0.9};
+  d.policy_average.enabled = true;  // greedy play from the averaged nets, which the file must keep
+  d.policy_average.rate = 0.01;
   out.push_back(d);
   return out;
 }
@@ -282,6 +289,14 @@ void metadata_round_trips_and_old_files_load() {
   CHECK(v1.version == 1);
   CHECK(v1.metadata.empty());
   CHECK(qcon::format_agent(v1.agent) == qcon::format_agent(agent));
+  // ... and one written before policy averaging: no policy-average line, read as off
+  std::string before_average = old;
+  const auto line = before_average.find("policy-average off");
+  CHECK(line != std::string::npos);
+  before_average.erase(line, before_average.find('\n', line) + 1 - line);
+  const qcon::AgentFile unaveraged = qcon::parse_agent_file(before_average, "old.qcon");
+  CHECK(!unaveraged.agent.config().policy_average.enabled);
+  CHECK(qcon::format_agent(unaveraged.agent) == qcon::format_agent(agent));
   // keys the format cannot hold are refused on writing
   CHECK_THROWS(qcon::Error, qcon::format_agent(agent, {{"has space", "x"}}));
   CHECK_THROWS(qcon::Error, qcon::format_agent(agent, {{"", "x"}}));

@@ -490,6 +490,62 @@ void advantage_learning_target() {
   CHECK_THROWS(qcon::Divergence, qcon::train(env, agent, t));
 }
 
+// Polyak averaging: after every update the averaged nets move by rate towards the nets being trained; those learn
+// exactly as without averaging (the average never feeds back), exploring follows them, and greedy play and
+// q_values read the average
+void policy_average_follows_the_nets() {
+  qcon::QconConfig plain = plane_afterstate_config();
+  plain.exploration = qcon::Exploration::epsilon_greedy;
+  plain.epsilon = 0.2;
+  qcon::QconConfig averaged = plain;
+  averaged.policy_average.enabled = true;
+  averaged.policy_average.rate = 0.1;
+  for (const bool replay : {false, true}) {
+    plain.replay.enabled = averaged.replay.enabled = replay;
+    plain.replay.kind = averaged.replay.kind = qcon::ReplayKind::uniform;
+    plain.replay.capacity = averaged.replay.capacity = 50;
+    plain.replay.updates = averaged.replay.updates = 2;
+    qcon::QconAgent a(plain, 4), b(averaged, 4);
+    qcon::Rng ra(9), rb(9), draws(10);
+    double worst = 0.0, lag = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      Eigen::VectorXd s(2), next(2);
+      s << draws.uniform(-1, 1), draws.uniform(-1, 1);
+      next << draws.uniform(-1, 1), draws.uniform(-1, 1);
+      const int action = a.explore(s, ra);
+      CHECK(b.explore(s, rb) == action);
+      const std::vector<qcon::NetParams> previous = b.state().averaged_nets;
+      const qcon::Transition t{s, action, draws.uniform(-1, 0), next, i % 13 == 0};
+      a.learn(t);
+      b.learn(t);
+      const qcon::NetParams& now = b.state().nets[0];
+      const qcon::NetParams& average = b.state().averaged_nets[0];
+      if (!replay) {
+        for (std::size_t l = 0; l < now.weights.size(); ++l) {
+          const Eigen::MatrixXd want = previous[0].weights[l] + 0.1 * (now.weights[l] - previous[0].weights[l]);
+          worst = std::max(worst, (average.weights[l] - want).cwiseAbs().maxCoeff());
+          const Eigen::VectorXd bias = previous[0].biases[l] + 0.1 * (now.biases[l] - previous[0].biases[l]);
+          worst = std::max(worst, (average.biases[l] - bias).cwiseAbs().maxCoeff());
+        }
+      }
+      lag = std::max(lag, std::abs(b.q_values(s)[0] - a.q_values(s)[0]));
+      CHECK(b.greedy(s) == qcon::select_greedy(b.q_values(s)));
+    }
+    CHECK(a.state().nets[0] == b.state().nets[0]);
+    CHECK(worst <= 1e-15);
+    CHECK(lag > 1e-6);  // the average lags behind the nets, so greedy play does read it
+  }
+  // a saved state must hold the averaged nets exactly when the config averages
+  const qcon::QconAgent with(averaged, 1), without(plain, 1);
+  CHECK_THROWS(qcon::Error, qcon::QconAgent(averaged, without.state()));
+  CHECK_THROWS(qcon::Error, qcon::QconAgent(plain, with.state()));
+  for (const double rate : {0.0, 1.5, std::nan("")}) {
+    qcon::QconConfig bad = averaged;
+    bad.policy_average.rate = rate;
+    CHECK_THROWS(qcon::Error, bad.validate());
+  }
+}
+
 // a teacher's actions replace the learner's choices in the trials it takes: a teacher that plays action 2 in even
 // trials is seen in every step of those, the odd trials are the learner's own choices, and an action out of range
 // is refused
@@ -563,6 +619,8 @@ void checkpoints_resume_bit_for_bit() {
   uniform.target.enabled = true;
   uniform.target.sync_interval = 97;
   uniform.exploration = qcon::Exploration::epsilon_greedy;
+  uniform.policy_average.enabled = true;  // the averaged nets are part of what a checkpoint keeps
+  uniform.policy_average.rate = 0.05;
   qcon::QconConfig lessons = plane_config();
   lessons.replay.enabled = true;
   lessons.replay.lessons = 3;
@@ -628,6 +686,7 @@ int main() {
   learning_rate_schedules();
   small_maze_values();
   advantage_learning_target();
+  policy_average_follows_the_nets();
   boltzmann_frequencies();
   relative_boltzmann_frequencies();
   schedules();

@@ -210,6 +210,13 @@ std::vector<Parameter> make_table() {
   t.push_back({"motor-scale", "NUMBER", "1/deg",
                "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});
+  t.push_back({"average", "off | RATE", "-",
+               "greedy play (evaluations, the saved agent) follows a running average of the nets, each update "
+               "weighted RATE in (0, 1] (Polyak averaging; default off)",
+               "0.0001", [](RunSpec& s, const std::string& v) {
+                 s.agent.policy_average.enabled = v != "off";
+                 if (s.agent.policy_average.enabled) s.agent.policy_average.rate = number("average", v);
+               }});
   t.push_back({"advantage", "K", "-",
                "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
                [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); }});

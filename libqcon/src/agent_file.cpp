@@ -122,10 +122,12 @@ void detail::put_agent(std::ostringstream& out, const QconAgent& agent) {
   out << "target " << (c.target.enabled ? "on" : "off") << ' ' << c.target.sync_interval << '\n';
   out << "double-q " << (c.double_q ? "on" : "off") << '\n';
   out << "advantage-scale " << exact(c.advantage_scale) << '\n';
+  out << "policy-average " << (c.policy_average.enabled ? "on" : "off") << ' ' << exact(c.policy_average.rate) << '\n';
   out << "trial " << agent.state().trial << '\n';
   out << "updates " << agent.state().updates << '\n';
   put_nets(out, "net", agent.state().nets);
   put_nets(out, "target-net", agent.state().target_nets);
+  put_nets(out, "averaged-net", agent.state().averaged_nets);
   out << "end-agent\n";
 }
 
@@ -336,6 +338,12 @@ QconAgent detail::read_agent(TextReader& in) {
   // written since format 2; absent: Q-learning
   if (in.next_is("advantage-scale"))
     c.advantage_scale = in.number(in.expect("advantage-scale", 1), 1, "advantage-scale");
+  // written since policy averaging was added (2026-12-15); absent: off
+  if (in.next_is("policy-average")) {
+    const Line& a = in.expect("policy-average", 2);
+    c.policy_average.enabled = read_switch(in, a, 1, "policy-average");
+    c.policy_average.rate = in.number(a, 2, "policy-average rate");
+  }
   try {
     c.validate();
   } catch (const Error& e) {
@@ -349,6 +357,9 @@ QconAgent detail::read_agent(TextReader& in) {
   for (std::size_t n = 0; n < nets; ++n) state.nets.push_back(read_net(in, "net", n, shape));
   if (c.target.enabled) {
     for (std::size_t n = 0; n < nets; ++n) state.target_nets.push_back(read_net(in, "target-net", n, shape));
+  }
+  if (c.policy_average.enabled) {
+    for (std::size_t n = 0; n < nets; ++n) state.averaged_nets.push_back(read_net(in, "averaged-net", n, shape));
   }
   in.expect("end-agent", 0);
   try {

@@ -57,6 +57,9 @@ void QconConfig::validate() const {
   if (!std::isfinite(advantage_scale) || advantage_scale <= 0.0 || advantage_scale > 1.0) {
     throw Error("qcon config: advantage_scale must be in (0, 1]");
   }
+  if (!std::isfinite(policy_average.rate) || policy_average.rate <= 0.0 || policy_average.rate > 1.0) {
+    throw Error("qcon config: policy_average rate must be in (0, 1]");
+  }
   if (architecture != Architecture::afterstate) {
     if (!afterstate.offsets.empty() || !afterstate.ranges.empty()) {
       throw Error("qcon config: afterstate offsets and ranges are only for the afterstate architecture");
@@ -130,6 +133,15 @@ void check_shape(const NetShape& shape, const NetParams& p, const std::string& w
   if (!ok) throw Error(what + " does not have the configured shape (or holds non-finite weights)");
 }
 
+// copies of the nets the config turns on (target, averaged): count of them (0: off, so none), each of the shape
+void check_copies(const NetShape& shape, const std::vector<NetParams>& copies, std::size_t count,
+                  const std::string& what, const std::string& option) {
+  if (count == 0 && !copies.empty())
+    throw Error("qcon agent: " + what + "s given but the config has " + option + " off");
+  if (copies.size() != count) throw Error("qcon agent: " + what + "s missing");
+  for (std::size_t i = 0; i < copies.size(); ++i) check_shape(shape, copies[i], what + " " + std::to_string(i));
+}
+
 }  // namespace
 
 QconAgent::QconAgent(const QconConfig& config, std::uint64_t seed)
@@ -148,6 +160,7 @@ QconAgent::QconAgent(const QconConfig& config, std::uint64_t seed)
     state_.nets.push_back(random_params(shape_, config_.init_range, rng));
   }
   if (config_.target.enabled) state_.target_nets = state_.nets;
+  if (config_.policy_average.enabled) state_.averaged_nets = state_.nets;
 }
 
 QconAgent::QconAgent(const QconConfig& config, QconState state)
@@ -168,14 +181,10 @@ QconAgent::QconAgent(const QconConfig& config, QconState state)
                 std::to_string(state_.nets.size()));
   }
   for (std::size_t i = 0; i < state_.nets.size(); ++i) check_shape(shape_, state_.nets[i], "net " + std::to_string(i));
-  if (config_.target.enabled) {
-    if (state_.target_nets.size() != state_.nets.size()) throw Error("qcon agent: target nets missing");
-    for (std::size_t i = 0; i < state_.target_nets.size(); ++i) {
-      check_shape(shape_, state_.target_nets[i], "target net " + std::to_string(i));
-    }
-  } else if (!state_.target_nets.empty()) {
-    throw Error("qcon agent: target nets given but target nets are off in the config");
-  }
+  check_copies(shape_, state_.target_nets, config_.target.enabled ? state_.nets.size() : 0, "target net",
+               "target nets");
+  check_copies(shape_, state_.averaged_nets, config_.policy_average.enabled ? state_.nets.size() : 0, "averaged net",
+               "policy averaging");
   if (state_.trial < 0 || state_.updates < 0) throw Error("qcon agent: trial and update counts must be >= 0");
 }
 
@@ -207,11 +216,12 @@ const Eigen::VectorXd& QconAgent::afterstate_input(const Eigen::Ref<const Eigen:
 }
 
 const Eigen::VectorXd& QconAgent::q_values(const Eigen::Ref<const Eigen::VectorXd>& state) {
-  return evaluate(state_.nets, state, q_);
+  return evaluate(config_.policy_average.enabled ? state_.averaged_nets : state_.nets, state, q_);
 }
 
 int QconAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, Rng& rng) {
-  const Eigen::VectorXd& q = q_values(state);
+  // exploration follows the nets being trained; only greedy play reads the average
+  const Eigen::VectorXd& q = evaluate(state_.nets, state, q_);
   if (!q.allFinite()) {
     throw Divergence("qcon agent: the Q values are no longer finite after " + std::to_string(state_.updates) +
                      " updates (learning diverged)");
@@ -282,6 +292,17 @@ double QconAgent::learn_one(const Transition& t) {
       break;
   }
   ++state_.updates;
+  if (config_.policy_average.enabled) {
+    const double rate = config_.policy_average.rate;
+    for (std::size_t n = 0; n < state_.nets.size(); ++n) {
+      NetParams& average = state_.averaged_nets[n];
+      const NetParams& now = state_.nets[n];
+      for (std::size_t l = 0; l < now.weights.size(); ++l) {
+        average.weights[l] += rate * (now.weights[l] - average.weights[l]);
+        average.biases[l] += rate * (now.biases[l] - average.biases[l]);
+      }
+    }
+  }
   // equal shapes: the copy reuses the target nets' storage
   if (config_.target.enabled && state_.updates % config_.target.sync_interval == 0) state_.target_nets = state_.nets;
   return target - before;

@@ -49,6 +49,13 @@ struct TargetNetConfig {
   int sync_interval = 500;  ///< updates between copies (>= 1)
 };
 
+/// A running average of the nets (Polyak averaging) that greedy play follows; off by default. After every update
+/// averaged += rate (nets - averaged), so it averages about the last 1 / rate updates.
+struct PolicyAverageConfig {
+  bool enabled = false;  ///< greedy() and q_values() read the averaged nets instead of the nets being trained
+  double rate = 1e-4;    ///< weight of each update's nets in the average, in (0, 1] (1: the nets themselves)
+};
+
 /// Everything that defines a QCON agent; defaults are the thesis's configuration.
 struct QconConfig {
   int state_size = 6;                                 ///< inputs of each net
@@ -75,6 +82,7 @@ struct QconConfig {
   /// Advantage learning (Baird 1995) when below 1: the target of Q(s, a) is V(s) + (r + gamma V(s') - V(s)) / k with
   /// V = max_a Q, which widens the gaps between actions by 1/k; 1 is Q-learning (the thesis). In (0, 1].
   double advantage_scale = 1.0;
+  PolicyAverageConfig policy_average{};  ///< the averaged nets greedy play follows (off)
 
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;
@@ -86,10 +94,11 @@ struct QconConfig {
 
 /// The learnt state of a QCON agent: what an agent file stores besides the config.
 struct QconState {
-  std::vector<NetParams> nets;         ///< one per action (net_per_action) or one (single_net)
-  std::vector<NetParams> target_nets;  ///< copies for the bootstrap (empty unless target nets are on)
-  long long trial = 0;                 ///< trials ended so far (the schedule's position)
-  long long updates = 0;               ///< learn() calls so far, replays included
+  std::vector<NetParams> nets;           ///< one per action (net_per_action) or one (single_net)
+  std::vector<NetParams> target_nets;    ///< copies for the bootstrap (empty unless target nets are on)
+  std::vector<NetParams> averaged_nets;  ///< the policy's running average (empty unless policy_average is on)
+  long long trial = 0;                   ///< trials ended so far (the schedule's position)
+  long long updates = 0;                 ///< learn() calls so far, replays included
 };
 
 /// What a QCON agent holds besides its QconState while it learns, taken between trials: with the state, enough
@@ -122,7 +131,8 @@ public:
                                           : config_.learning_rate;
   }
 
-  /// Q(state, a) for every action (a view valid until the next call on this agent).
+  /// Q(state, a) for every action as greedy play sees it, from the averaged nets when policy_average is on (a view
+  /// valid until the next call on this agent).
   const Eigen::VectorXd& q_values(const Eigen::Ref<const Eigen::VectorXd>& state);
   /// The configuration.
   const QconConfig& config() const noexcept { return config_; }
