@@ -29,7 +29,9 @@ double median(std::vector<double> v) {
 
 // the ball rolls around classic under a slowly turning tilt; a run restarts at the start after any event
 double brio_steps_per_second(const brio::Maze& maze, const brio::BoardMechanism& mech, int steps) {
-  brio::Simulation sim(maze, mech);
+  brio::PhysicsParams fixed;
+  fixed.max_time_step = 0.0;
+  brio::Simulation sim(maze, mech, fixed);
   const auto start = clock_type::now();
   for (int i = 0; i < steps; ++i) {
     if (i % 100 == 0) {
@@ -39,6 +41,19 @@ double brio_steps_per_second(const brio::Maze& maze, const brio::BoardMechanism&
     if (sim.step() != brio::Event::none) sim.reset({maze.start(), {0.0, 0.0}});
   }
   return steps / seconds_since(start);
+}
+
+// the same roll under the default adaptive steps (1 to 10 ms), the same commands every 0.1 s: simulated seconds per
+// wall-clock second
+double brio_adaptive_seconds_per_second(const brio::Maze& maze, const brio::BoardMechanism& mech, int steps) {
+  brio::Simulation sim(maze, mech);
+  const auto start = clock_type::now();
+  for (int i = 0; i < steps; i += 100) {
+    const double t = i * 1e-3;
+    sim.command(2.5 * deg * std::sin(0.9 * t), 2.5 * deg * std::cos(0.7 * t));
+    if (sim.run_for(0.1) != brio::Event::none) sim.reset({maze.start(), {0.0, 0.0}});
+  }
+  return steps * 1e-3 / seconds_since(start);
 }
 
 // a steel ball of 12.7 mm at rest at the origin, its sphere geom in space (or none); returns the geom
@@ -160,7 +175,7 @@ int main(int argc, char** argv) {
   dInitODE2(0);
   const brio::Maze maze = brio::load_maze_by_name("classic");
   const brio::BoardMechanism mech = brio::load_board_mechanism(brio::default_board_urdf_path());
-  std::vector<double> brio_rates, bare_rates, lone_rates, ratios, startups;
+  std::vector<double> brio_rates, bare_rates, lone_rates, ratios, startups, adaptive, speedups;
   for (int r = 0; r < repeats; ++r) {
     // interleaved, so all three see the same machine load
     const double b = brio_steps_per_second(maze, mech, steps);
@@ -169,6 +184,8 @@ int main(int argc, char** argv) {
     brio_rates.push_back(b);
     bare_rates.push_back(o);
     ratios.push_back(b / o);
+    adaptive.push_back(brio_adaptive_seconds_per_second(maze, mech, steps));
+    speedups.push_back(adaptive.back() / (b * 1e-3));
   }
   for (int r = 0; r < 21; ++r) startups.push_back(startup_seconds());
   std::printf("brio classic, 1 ms step:        median %.0f steps/s (min %.0f, max %.0f) over %d runs of %d steps\n",
@@ -177,6 +194,8 @@ int main(int argc, char** argv) {
   std::printf("bare ODE, ball + 26 boxes:      median %.0f steps/s\n", median(bare_rates));
   std::printf("ODE floor, ball on a plane:     median %.0f steps/s\n", median(lone_rates));
   std::printf("ratio brio / bare (same run):   median %.2f\n", median(ratios));
+  std::printf("brio classic, adaptive steps:   median %.0f simulated s per wall s (1 ms steps: %.0f; ratio %.2f)\n",
+              median(adaptive), median(brio_rates) * 1e-3, median(speedups));
   std::printf("start-up (maze + URDF + scene): median %.2f ms over %zu runs\n", 1e3 * median(startups),
               startups.size());
   return 0;
