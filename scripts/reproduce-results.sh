@@ -321,3 +321,17 @@ for k in 0 1; do
   fixed sweep --param action-step --values 0.3 --set maze=classic --area "$k" --runs 10 --trials 300 --keep-going \
     --csv "$ar/$name-runs.csv" --summary "$ar/$name-summary.csv" --curves "$ar/$name-curves.csv" >/dev/null
 done
+# S3, three more tries under the new defaults (adaptive steps, 2026-12-15): seeds 1-10 to choose, 11-30 to report
+sel=(--runs 10 --seed 1 --trials 1000)
+"$bin" sweep --param start --values fixed,random "${sel[@]}" --csv "$st/start-sel-runs.csv" \
+  --summary "$st/start-sel-summary.csv" --curves "$st/start-sel-curves.csv"
+"$bin" sweep --param average --values off,0.0001,0.00001 "${sel[@]}" --csv "$st/avg-sel-runs.csv" \
+  --summary "$st/avg-sel-summary.csv" --curves "$st/avg-sel-curves.csv"
+"$bin" sweep --param advantage --values 0.5 "${sel[@]}" --csv "$st/adv-sel-runs.csv" \
+  --summary "$st/adv-sel-summary.csv" --curves "$st/adv-sel-curves.csv"
+"$bin" sweep --param gamma --values 0.98 "${sel[@]}" --csv "$st/g98-sel-runs.csv" \
+  --summary "$st/g98-sel-summary.csv" --curves "$st/g98-sel-curves.csv"
+"$bin" sweep --param average --values off,0.00001 --runs 20 --seed 11 --trials 1000 --csv "$st/avg-val-runs.csv" \
+  --summary "$st/avg-val-summary.csv" --curves "$st/avg-val-curves.csv"
+"$bin" plot --curves "$st/avg-val-curves.csv" --png "$st/avg-val-curves.png" \
+  --title "two holes, seeds 11-30, cap 1000: the default against greedy play from averaged nets (rate 1e-5)"
