@@ -335,3 +335,7 @@ sel=(--runs 10 --seed 1 --trials 1000)
   --summary "$st/avg-val-summary.csv" --curves "$st/avg-val-curves.csv"
 "$bin" plot --curves "$st/avg-val-curves.csv" --png "$st/avg-val-curves.png" \
   --title "two holes, seeds 11-30, cap 1000: the default against greedy play from averaged nets (rate 1e-5)"
+# S4's addendum, a cost per action on top of 0.3 deg (2026-12-15, adaptive steps)
+fixed_area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
+"$bin" sweep --param reward --values -0.5/-0.01,-0.5/-0.03 --set action-step=0.3 "${fixed_area[@]}" \
+  --csv "$ar/s4b-cost-runs.csv" --summary "$ar/s4b-cost-summary.csv" --curves "$ar/s4b-cost-curves.csv"
