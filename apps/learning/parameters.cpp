@@ -162,6 +162,10 @@ std::vector<Parameter> make_table() {
   t.push_back({"start-tilt", "DEG", "deg",
                "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 0.5)", "1",
                [](RunSpec& s, const std::string& v) { s.task.start_tilt_deg = number("start-tilt", v); }});
+  t.push_back({"start-span", "FRACTION", "-",
+               "random starts come from this central fraction of the area's extent, in (0, 1] (default 1; the "
+               "evaluations' starts 0.5; on an area's stretch of path, its first fraction)",
+               "0.5", [](RunSpec& s, const std::string& v) { s.task.start_span = number("start-span", v); }});
   t.push_back({"start-offset", "METRES", "m",
                "random starts on an area's stretch of path lie up to this far to either side of it (default 0.004)",
                "0.002",
