@@ -325,6 +325,8 @@ done
 sel=(--runs 10 --seed 1 --trials 1000)
 "$bin" sweep --param start --values fixed,random "${sel[@]}" --csv "$st/start-sel-runs.csv" \
   --summary "$st/start-sel-summary.csv" --curves "$st/start-sel-curves.csv"
+"$bin" sweep --param start-span --values 0.5 --set start=random "${sel[@]}" --csv "$st/span-sel-runs.csv" \
+  --summary "$st/span-sel-summary.csv" --curves "$st/span-sel-curves.csv"
 "$bin" sweep --param average --values off,0.0001,0.00001 "${sel[@]}" --csv "$st/avg-sel-runs.csv" \
   --summary "$st/avg-sel-summary.csv" --curves "$st/avg-sel-curves.csv"
 "$bin" sweep --param advantage --values 0.5 "${sel[@]}" --csv "$st/adv-sel-runs.csv" \
