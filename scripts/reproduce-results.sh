@@ -341,3 +341,8 @@ sel=(--runs 10 --seed 1 --trials 1000)
 fixed_area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
 "$bin" sweep --param reward --values -0.5/-0.01,-0.5/-0.03 --set action-step=0.3 "${fixed_area[@]}" \
   --csv "$ar/s4b-cost-runs.csv" --summary "$ar/s4b-cost-summary.csv" --curves "$ar/s4b-cost-curves.csv"
+# S3, the same defaults with a cap of 2000 trials
+"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 \
+  --csv "$st/cap2k-sel-runs.csv" --summary "$st/cap2k-sel-summary.csv" --curves "$st/cap2k-sel-curves.csv"
+"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 2000 \
+  --csv "$st/cap2k-val-runs.csv" --summary "$st/cap2k-val-summary.csv" --curves "$st/cap2k-val-curves.csv"
