@@ -30,22 +30,29 @@ std::vector<Eigen::VectorXd> random_states(int count, qcon::Rng& rng) {
   return out;
 }
 
-double ns_per_net_update(const std::vector<Eigen::VectorXd>& states, int samples, const qcon::NetShape& shape) {
-  qcon::Rng rng(1);
-  qcon::NetParams p = qcon::random_params(shape, 0.5, rng);
-  qcon::NetScratch scratch(shape);
+// ns per call of train(state) -> prediction over samples calls on a power-of-two ring of states (a mask, not a
+// division, picks the next one); the predictions are summed so that the work cannot be optimised away
+template <class State, class Train>
+double ns_per_sample(const std::vector<State>& states, int samples, Train&& train) {
   double sink = 0.0;
   std::size_t next = 0;
   const auto start = clock_type::now();
   for (int i = 0; i < samples; ++i) {
-    // a power-of-two ring of inputs: a mask, not a division, picks the next one
-    const auto& s = states[next];
+    sink += train(states[next]);
     next = (next + 1) & (states.size() - 1);
-    sink += qcon::train_sample(shape, p, s, 0, 0.25 * s[0], 0.05, scratch);
   }
   const double ns = std::chrono::duration<double, std::nano>(clock_type::now() - start).count() / samples;
   if (sink == 12345.678) std::printf(" ");
   return ns;
+}
+
+double ns_per_net_update(const std::vector<Eigen::VectorXd>& states, int samples, const qcon::NetShape& shape) {
+  qcon::Rng rng(1);
+  qcon::NetParams p = qcon::random_params(shape, 0.5, rng);
+  qcon::NetScratch scratch(shape);
+  return ns_per_sample(states, samples, [&](const Eigen::VectorXd& s) {
+    return qcon::train_sample(shape, p, s, 0, 0.25 * s[0], 0.05, scratch);
+  });
 }
 
 // the peer: the same 6-10-1 net (Lin's units f(x) = 1/(1+e^-x) - 0.5, a linear output, one SGD step per sample)
@@ -78,18 +85,9 @@ double ns_per_eigen_update(const std::vector<Eigen::VectorXd>& states, int sampl
   for (Eigen::Index r = 0; r < 10; ++r) net.b1[r] = rng.uniform(-0.5, 0.5);
   for (Eigen::Index c = 0; c < 10; ++c) net.w2[c] = rng.uniform(-0.5, 0.5);
   net.b2 = rng.uniform(-0.5, 0.5);
-  std::vector<Eigen::Matrix<double, 6, 1>> fixed(states.begin(), states.end());
-  double sink = 0.0;
-  std::size_t next = 0;
-  const auto start = clock_type::now();
-  for (int i = 0; i < samples; ++i) {
-    const auto& s = fixed[next];
-    next = (next + 1) & (fixed.size() - 1);
-    sink += net.train(s, 0.25 * s[0], 0.05);
-  }
-  const double ns = std::chrono::duration<double, std::nano>(clock_type::now() - start).count() / samples;
-  if (sink == 12345.678) std::printf(" ");
-  return ns;
+  const std::vector<Eigen::Matrix<double, 6, 1>> fixed(states.begin(), states.end());
+  return ns_per_sample(fixed, samples,
+                       [&](const Eigen::Matrix<double, 6, 1>& s) { return net.train(s, 0.25 * s[0], 0.05); });
 }
 
 double ns_per_qcon_step(const std::vector<Eigen::VectorXd>& states, int steps) {
