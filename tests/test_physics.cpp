@@ -423,8 +423,11 @@ void failures_are_reported() {
 }
 
 // under the adaptive scheme: 1000 short rolls on classic from random places, speeds and tilts end as they do at
-// the fixed step (the same hole, goal or none, and a wall touched or not) in at least 99 % of them
-void adaptive_matches_fixed() {
+// the fixed step (the same hole, goal or none, and a wall touched or not) in at least 99 % of them; jolted, the
+// commands also move by 0.1 deg about each axis every 50 ms (the learning task's actions, which lift the floor into
+// the ball and make it hop), in at least 98 % (docs/physics.md: the fixed step itself, its start nudged by 1 um,
+// ends alike in about 99 %); both print that nudged reference beside
+void adaptive_matches_fixed(bool jolted) {
   if (physics.max_steps_per_step() <= 1) return;
   const brio::Maze maze = brio::load_maze_by_name("classic");
   brio::PhysicsParams fixed = physics;
@@ -449,18 +452,29 @@ void adaptive_matches_fixed() {
     bool touched;
     std::uint64_t solver_steps;
   };
-  auto roll = [&](const brio::PhysicsParams& p, const brio::BallStart& start, double roll_cmd, double pitch_cmd) {
+  const std::uint64_t action = steps_for(0.05);
+  auto roll = [&](const brio::PhysicsParams& p, const brio::BallStart& start, double roll_cmd, double pitch_cmd,
+                  std::uint64_t jolts) {
     brio::Simulation sim(maze, brio::BoardMechanism{}, p);
     sim.reset(start);
     sim.command(roll_cmd, pitch_cmd);
     bool touched = false;
     for (const auto end = steps_for(1.0); sim.state().steps < end;) {
-      if (sim.step_at_most(end - sim.state().steps) != brio::Event::none) break;
+      const std::uint64_t next = jolted ? std::min(end, (sim.state().steps / action + 1) * action) : end;
+      if (sim.step_at_most(next - sim.state().steps) != brio::Event::none) break;
+      if (jolted && sim.state().steps == next && next < end) {
+        // one bit of jolts per axis and action: the sign of its 0.1 deg offset
+        const auto k = 2 * (sim.state().steps / action);
+        roll_cmd += ((jolts >> (k % 64)) & 1 ? 0.1 : -0.1) * deg;
+        pitch_cmd += ((jolts >> ((k + 1) % 64)) & 1 ? 0.1 : -0.1) * deg;
+        sim.command(roll_cmd, pitch_cmd);
+      }
       const auto b = sim.ball();
       touched = touched || wall_gap({b.position.x(), b.position.y()}) < 1e-4;
     }
     return Outcome{sim.state().event, sim.state().hole, touched, sim.solver_steps()};
   };
+  int nudged_same = 0;
   int rolls = 0, same = 0, touching = 0, holes = 0;
   std::uint64_t fixed_steps = 0, adaptive_steps = 0;
   while (rolls < 1000) {
@@ -472,8 +486,15 @@ void adaptive_matches_fixed() {
     const double speed = 0.3 * uniform(), angle = 2.0 * std::numbers::pi * uniform();
     const brio::BallStart start{at, {speed * std::cos(angle), speed * std::sin(angle)}};
     const double roll_cmd = (4.0 * uniform() - 2.0) * deg, pitch_cmd = (4.0 * uniform() - 2.0) * deg;
-    const Outcome a = roll(fixed, start, roll_cmd, pitch_cmd);
-    const Outcome b = roll(physics, start, roll_cmd, pitch_cmd);
+    const std::uint64_t jolts =
+        jolted ? static_cast<std::uint64_t>(uniform() * 0x1.0p53) * 2048u + static_cast<std::uint64_t>(rolls & 2047)
+               : 0;
+    const Outcome a = roll(fixed, start, roll_cmd, pitch_cmd, jolts);
+    const Outcome b = roll(physics, start, roll_cmd, pitch_cmd, jolts);
+    brio::BallStart nudged = start;
+    nudged.position.x() += 1e-6;
+    const Outcome c = roll(fixed, nudged, roll_cmd, pitch_cmd, jolts);
+    nudged_same += a.event == c.event && a.hole == c.hole && a.touched == c.touched;
     ++rolls;
     same += a.event == b.event && a.hole == b.hole && a.touched == b.touched;
     touching += a.touched;
@@ -482,12 +503,61 @@ void adaptive_matches_fixed() {
     adaptive_steps += b.solver_steps;
   }
   std::printf(
-      "adaptive against fixed: %d of %d rolls end alike (%d fall into a hole, %d touch a wall at the fixed step); "
-      "%.2f solver steps per 50 ms action against %.2f\n",
-      same, rolls, holes, touching, 50.0 * static_cast<double>(adaptive_steps) / static_cast<double>(fixed_steps),
-      50.0);
-  CHECK(same >= 990);
+      "adaptive against fixed%s: %d of %d rolls end alike (%d fall into a hole, %d touch a wall at the fixed step); "
+      "%.2f solver steps per 50 ms action against %.2f; the fixed step nudged by 1 um: %d alike\n",
+      jolted ? " (jolted)" : "", same, rolls, holes, touching,
+      50.0 * static_cast<double>(adaptive_steps) / static_cast<double>(fixed_steps), 50.0, nudged_same);
+  CHECK(same >= (jolted ? 980 : 990));
   CHECK(adaptive_steps < fixed_steps);
+}
+
+// under the adaptive scheme: a ball on the open floor (classic without walls and holes), from 20 places at rest,
+// under a tilt of (0.5, -0.3) deg jolted by a random 0.1 deg either way about each axis every 50 ms (the floor lifted
+// into the ball and dropped from under it, as the task's actions do), ends 2 s later where the fixed step's ball
+// does, within 1 % of the distance it rolled
+void jolted_ball_follows_fixed() {
+  if (physics.max_steps_per_step() <= 1) return;
+  brio::MazeDef open = walled_board_without_holes();
+  open.walls.clear();
+  const brio::Maze maze(open);
+  brio::PhysicsParams fixed = physics;
+  fixed.max_time_step = 0.0;
+  std::uint64_t seed = 7;
+  auto bit = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return (seed >> 62) & 1;
+  };
+  double worst = 0.0, worst_v = 0.0, worst_share = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const brio::Vec2 at(0.04 + 0.01 * k, 0.05 + 0.007 * k);
+    std::vector<int> signs;
+    for (int i = 0; i < 80; ++i) signs.push_back(bit() ? 1 : -1);
+    auto run = [&](const brio::PhysicsParams& p) {
+      brio::Simulation sim(maze, brio::BoardMechanism{}, p);
+      sim.reset({at, {0.0, 0.0}});
+      double roll = 0.0, pitch = 0.0;
+      const std::uint64_t action = steps_for(0.05);
+      for (int a = 0; a < 40; ++a) {
+        roll = 0.5 * deg + signs[2 * a] * 0.1 * deg;
+        pitch = -0.3 * deg + signs[2 * a + 1] * 0.1 * deg;
+        sim.command(roll, pitch);
+        const std::uint64_t end = sim.state().steps + action;
+        while (sim.state().steps < end) sim.step_at_most(end - sim.state().steps);
+      }
+      return sim.ball();
+    };
+    const brio::BallOnBoard a = run(fixed), b = run(physics);
+    const double gap = (a.position - b.position).norm();
+    const double rolled = (brio::Vec2(a.position.x(), a.position.y()) - at).norm();
+    worst = std::max(worst, gap);
+    worst_v = std::max(worst_v, (a.velocity - b.velocity).norm());
+    worst_share = std::max(worst_share, gap / rolled);
+  }
+  std::printf(
+      "jolted on the open floor: after 2 s the balls are at most %.3g m apart (%.2f %% of the distance rolled), their "
+      "velocities %.3g m/s\n",
+      worst, 100.0 * worst_share, worst_v);
+  CHECK(worst_share <= 0.01);
 }
 
 }  // namespace
@@ -527,6 +597,8 @@ int main(int argc, char** argv) {
   variation_is_physics();
   servo_is_rate_limited();
   failures_are_reported();
-  adaptive_matches_fixed();
+  adaptive_matches_fixed(false);
+  adaptive_matches_fixed(true);
+  jolted_ball_follows_fixed();
   return test::finish("test_physics");
 }

@@ -38,6 +38,7 @@ constexpr double touching = 1e-4;               // m: a wall this close is in co
 constexpr double resting_contact_speed = 0.01;  // m/s: in contact with a wall, long steps only below this speed
 constexpr double resting_depth = 1e-4;          // m: on the floor means sunk into it by at most this (not above it),
 constexpr double resting_speed = 5e-3;          // m/s: and |vz| below this (a wall contact this slow does not bounce)
+constexpr double rising_depth = 1e-3;           // m: a ball sunk by at most this and rising is being pushed out
 
 void set_rotation(dBodyID body, const Eigen::Matrix3d& R) {
   dMatrix3 m;
@@ -264,10 +265,11 @@ struct Simulation::Impl {
   }
 
   // the next step's length in time steps, at most limit: 1 under the fixed scheme, while a servo moves, while the
-  // ball lands or leaves the floor, is over a hole or the goal, or touches a wall faster than resting_contact_speed
-  // or pressing into it faster than a contact that does not bounce; else the longest step that closes no watched
-  // gap (wall, hole rim, goal, the floor below a hop) by more than adaptive_fraction of it and carries the ball no
-  // farther than adaptive_travel, at its velocity plus twice the steepest board's acceleration
+  // ball lands or sinks into the floor (not while it rises out of it), is over a hole or the goal, or touches a wall
+  // faster than resting_contact_speed or pressing into it faster than a contact that does not bounce; else the
+  // longest step that closes no watched gap (wall, hole rim, goal, the floor below a hop) by more than
+  // adaptive_fraction of it and carries the ball no farther than adaptive_travel, at its velocity plus twice the
+  // steepest board's acceleration
   int choose_steps(std::uint64_t limit) const {
     const int most = params.max_steps_per_step();
     if (most <= 1 || limit <= 1) return 1;
@@ -275,11 +277,13 @@ struct Simulation::Impl {
     const BallOnBoard b = ball_on_board();
     const double r = params.ball_radius;
     // on the floor (sunk into it by at most resting_depth: a resting ball sits up to the surface layer deep, and
-    // barely moving up or down), or in a hop's free flight above it, whose landing is watched as a gap below
+    // barely moving up or down), rising out of it (pushed out by the contact after a tilt lifted the floor into the
+    // ball; the rise counts as travel), or in a hop's free flight above it, whose landing is watched as a gap below
     const double dz = b.position.z() - r, vz = b.velocity.z();
-    const bool on_floor = dz <= 0.0 && dz >= -resting_depth && std::abs(vz) <= resting_speed;
+    const bool resting = dz <= 0.0 && dz >= -resting_depth && std::abs(vz) <= resting_speed;
+    const bool rising = dz <= 0.0 && dz >= -rising_depth && vz > 0.0;
     const bool flying = dz > 0.0 && dz < adaptive_horizon;
-    if (!on_floor && !flying) return 1;
+    if (!resting && !rising && !flying) return 1;
     const Vec2 p(b.position.x(), b.position.y()), v(b.velocity.x(), b.velocity.y());
     // each watched gap (m) with the ball's speed towards it (m/s)
     std::array<std::pair<double, double>, 16> gaps;
@@ -314,7 +318,7 @@ struct Simulation::Impl {
       if (gap <= touching) return 1;
       if (gap <= adaptive_horizon && !watch(gap, p - maze.goal()->centre)) return 1;
     }
-    const double speed = v.norm();
+    const double speed = rising ? std::hypot(v.norm(), vz) : v.norm();
     int n = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(most), limit));
     for (; n > 1; --n) {
       const double h = n * params.time_step;
