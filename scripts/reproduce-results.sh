@@ -4,12 +4,15 @@
 set -euo pipefail
 bin=./build/default/apps/brio
 # every study here that does not name max-step ran at the fixed 1 ms physics step, the default before adaptive
-# steps became it (2026-12-15): fixed runs them so (a later --set max-step=... overrides it)
+# steps became it (2026-12-15), and without averaged nets, the default since later that day: fixed runs them so (a
+# later --set max-step=... or average=... overrides it). The studies run under adaptive steps before the rising
+# rule (docs/physics.md) give other runs now, the same within noise, not bit for bit.
 fixed() {
   local command=$1
   shift
   case "$command" in
-  train | sweep | play) "$bin" "$command" --set max-step=0 "$@" ;;
+  train | sweep) "$bin" "$command" --set max-step=0 --set average=off "$@" ;;
+  play) "$bin" "$command" --set max-step=0 "$@" ;;
   *) "$bin" "$command" "$@" ;;
   esac
 }
@@ -118,6 +121,10 @@ done
 "$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
   --set schedule=exponential:1:0.1:0.91 --set max-step=0.01 \
   --csv "$out/adaptive-alpha-runs.csv" --summary "$out/adaptive-alpha-summary.csv"
+# ... and again once a ball rising out of the floor took long steps too (2026-12-15, later)
+"$brio" sweep --param alpha --values 0.01,0.1,0.2,0.25,0.3,0.4,0.5,0.7 --runs 20 --trials 1000 \
+  --set schedule=exponential:1:0.1:0.91 --set max-step=0.01 \
+  --csv "$out/rising-alpha-runs.csv" --summary "$out/rising-alpha-summary.csv"
 
 # section 0: the default (floor 0.1), cap 1000
 "$brio" sweep --param hidden --values 2,3,4,10,20,40 --runs 20 --trials 1000 \
@@ -341,6 +348,22 @@ sel=(--runs 10 --seed 1 --trials 1000)
 fixed_area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
 "$bin" sweep --param reward --values -0.5/-0.01,-0.5/-0.03 --set action-step=0.3 "${fixed_area[@]}" \
   --csv "$ar/s4b-cost-runs.csv" --summary "$ar/s4b-cost-summary.csv" --curves "$ar/s4b-cost-curves.csv"
+# S3 under the rising rule (2026-12-15, later): the defaults of then (average off) on seeds 11-30, averaging chosen
+# on seeds 1-10, and the new default (average 3e-6) on 11-30 with its stable agents 100 trials on
+"$bin" sweep --param average --values off --runs 20 --seed 11 --trials 1000 --csv "$st/rising-def-val-runs.csv" \
+  --summary "$st/rising-def-val-summary.csv" --curves "$st/rising-def-val-curves.csv"
+"$bin" sweep --param average --values off,0.00001,0.000003 --runs 10 --seed 1 --trials 1000 \
+  --csv "$st/rising-avg-sel-runs.csv" --summary "$st/rising-avg-sel-summary.csv" --curves "$st/rising-avg-sel-curves.csv"
+"$bin" sweep --param average --values 0.000003 --runs 20 --seed 11 --trials 1000 --csv "$st/rising-avg-val-runs.csv" \
+  --summary "$st/rising-avg-val-summary.csv" --curves "$st/rising-avg-val-curves.csv"
+echo "seed,learnt_trial,trained_to,eval_starts,eval_successes,eval_holes" >"$st/rising-avg-lasting.csv"
+tail -n +2 "$st/rising-avg-val-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
+  "$bin" train --seed "$seed" --trials $((learnt + 100)) --keep-going --out "$st/a.qcon" >/dev/null
+  "$bin" eval --agent "$st/a.qcon" --starts 50 --seed 1000 --json |
+    python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']},{e['outcomes']['hole']}\")" \
+      >>"$st/rising-avg-lasting.csv"
+done
+rm -f "$st/a.qcon"
 # S3, the same defaults with a cap of 2000 trials
 "$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 \
   --csv "$st/cap2k-sel-runs.csv" --summary "$st/cap2k-sel-summary.csv" --curves "$st/cap2k-sel-curves.csv"

@@ -77,25 +77,32 @@ expect 0 "" -- "$brio" sim --maze two-holes --tilt 0,-1 --seconds 5 --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["event"]=="hole" and d["hole"]==1, d' \
   "$work/out" || fail "two-holes pitch -1 deg did not end in hole 1: $(cat "$work/out")"
 
-# training: a few seeded two holes runs of the thesis's learner learn; the same seed writes the same trial log.
-# docs/results.md section 0: with that learner all 20 runs met the first-pass measure, in 221.5 +- 220.1 trials, and
-# a random policy's first full trial would come after ~26 trials on average. Asked here: every one of seeds 1 to 3
-# lasts a full trial within 100 trials, and at least two of them pass once within 250.
+# training: seeded two holes runs of the thesis's learner learn; the same seed writes the same trial log.
+# docs/results.md sections 0 and 0b': with that learner (alpha 0.2) every one of 20 runs lasted a full trial within
+# 36 trials, and 13 to 15 of 20 passed once within 250 trials (the thesis's 80.4 +- 30.2 would have nearly all of
+# them pass), while a random policy's first full trial would come after ~26 trials on average. Asked here: every
+# one of seeds 1 to 10 lasts a full trial within 100 trials, and at least 4 of them pass once within 250 (a pass
+# rate of 65 % falls below that with a probability of 3 %); the first seed that passed is used below.
 thesis=(--learner thesis --measure first-pass)
 learnt=0
-for seed in 1 2 3; do
+passed=
+for seed in 1 2 3 4 5 6 7 8 9 10; do
   expect 0 "" -- "$brio" train "${thesis[@]}" --seed "$seed" --trials 250 --log "$work/log$seed.csv" --out "$work/agent$seed.qcon" --json
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["first_full_trial"] is not None and d["first_full_trial"] <= 100, d' \
     "$work/out" || fail "train --seed $seed had no full trial within 100 trials: $(cat "$work/out")"
-  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["greedy_learned_trial"] is not None else 1)' \
-    "$work/out" && learnt=$((learnt + 1))
+  if python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["greedy_learned_trial"] is not None else 1)' \
+    "$work/out"; then
+    learnt=$((learnt + 1))
+    passed=${passed:-$seed}
+  fi
 done
-[ "$learnt" -ge 2 ] || fail "only $learnt of seeds 1 to 3 met the strict measure within 250 trials"
+[ "$learnt" -ge 4 ] || fail "only $learnt of seeds 1 to 10 met the strict measure within 250 trials"
+passed=${passed:-1}
 head -1 "$work/log1.csv" | grep -qx "trial,steps,end,total_reward,temperature,greedy_full_of_starts" ||
   fail "trial log header: $(head -1 "$work/log1.csv")"
 head -2 "$work/agent1.qcon" | grep -q "qcon-agent 3" || fail "train --out did not write an agent file"
-expect 0 "" -- "$brio" train "${thesis[@]}" --seed 2 --trials 250 --log "$work/again2.csv"
-cmp -s "$work/log2.csv" "$work/again2.csv" || fail "the same seed gave a different trial log"
+expect 0 "" -- "$brio" train "${thesis[@]}" --seed "$passed" --trials 250 --log "$work/again.csv"
+cmp -s "$work/log$passed.csv" "$work/again.csv" || fail "the same seed gave a different trial log"
 expect 0 "" -- "$brio" train --random-policy 20
 grep -q "random policy on two-holes" "$work/out" || fail "train --random-policy printed: $(cat "$work/out")"
 expect 2 "alpha" -- "$brio" train --alpha -1
@@ -145,18 +152,18 @@ expect 2 "argument 3 is empty" -- "$brio" maze check ""
 
 # brio eval: the saved agent under its recorded task; the same seed gives the same output; the first plays are the
 # trainer's last evaluation (train stopped there, so they all lasted)
-expect 0 "" -- "$brio" eval --agent "$work/agent2.qcon" --starts 12 --json
+expect 0 "" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 12 --json
 cp "$work/out" "$work/eval-a.json"
-expect 0 "" -- "$brio" eval --agent "$work/agent2.qcon" --starts 12 --json
+expect 0 "" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 12 --json
 cmp -s "$work/eval-a.json" "$work/out" || fail "brio eval of the same agent and seed printed different output"
-expect 0 "" -- "$brio" train "${thesis[@]}" --seed 2 --trials 250 --json
+expect 0 "" -- "$brio" train "${thesis[@]}" --seed "$passed" --trials 250 --json
 python3 -c 'import json,sys
 t, e = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 assert t["greedy_learned_trial"] is not None, t
 trainer = [(p["steps"], p["end"]) for p in t["last_evaluation"]]
 assert trainer == [(p["steps"], p["end"]) for p in e["plays"][:len(trainer)]], (trainer, e["plays"])
 assert e["task_recorded"] and e["success"] == "lasted" and e["successes"] >= len(trainer), e' "$work/out"   "$work/eval-a.json" || fail "brio eval does not replay the trainer's evaluation: $(head -c 300 "$work/eval-a.json")"
-expect 2 "--starts" -- "$brio" eval --agent "$work/agent2.qcon" --starts 0
+expect 2 "--starts" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 0
 expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
 # area tasks: reaching the subgoal is a success in training, in evaluations and in brio eval
 areas="$(dirname "$0")/data/two-areas.maze"
@@ -193,15 +200,23 @@ assert e["successes"] == e["outcomes"]["subgoal"] and e["outcomes"]["lasted"] ==
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
-# learning that lasts: with the default learner (afterstates, uniform replay, target nets; docs/results.md §S3)
-# seed 2 reaches the stable measure, and 50 trials after it was cut off its agent lasts from at least 45 of 50 fresh
-# starts
-expect 0 "" -- "$brio" train --seed 2 --trials 400 --keep-going --out "$work/lasting.qcon" --json
-python3 -c 'import json,sys
+# learning that lasts: with the default learner (afterstates, uniform replay, target nets, averaged nets;
+# docs/results.md §S3: 8 of 10 selection seeds learnt by trial 300, 18 of 20 held-out seeds within the cap) one of
+# seeds 1 to 3 reaches the stable measure by trial 300, and 50 trials after its stable window its agent lasts from
+# at least 45 of 50 fresh starts (a rate of 80 % misses all three seeds with a probability of 1 %)
+stable_seed=
+for seed in 1 2 3; do
+  expect 0 "" -- "$brio" train --seed "$seed" --trials 550 --keep-going --out "$work/lasting.qcon" --json
+  if python3 -c 'import json,sys
 d = json.load(open(sys.argv[1]))
 assert d["measure"] == "stable" and d["learner"] == "lasting", d
-assert d["stable_learned_trial"] is not None and d["stable_learned_trial"] + 200 + 50 <= d["trials"], d["stable_learned_trial"]
-' "$work/out" || fail "the seeded run did not reach the stable measure 250 trials before its end"
+sys.exit(0 if d["stable_learned_trial"] is not None and d["stable_learned_trial"] + 200 + 50 <= d["trials"] else 1)
+' "$work/out"; then
+    stable_seed=$seed
+    break
+  fi
+done
+[ -n "$stable_seed" ] || fail "none of seeds 1 to 3 reached the stable measure by trial 300"
 expect 0 "" -- "$brio" eval --agent "$work/lasting.qcon" --starts 50 --seed 99 --json
 python3 -c 'import json,sys
 e = json.load(open(sys.argv[1]))

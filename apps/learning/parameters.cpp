@@ -216,7 +216,7 @@ std::vector<Parameter> make_table() {
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});
   t.push_back({"average", "off | RATE", "-",
                "greedy play (evaluations, the saved agent) follows a running average of the nets, each update "
-               "weighted RATE in (0, 1] (Polyak averaging; default off)",
+               "weighted RATE in (0, 1] (Polyak averaging; default 0.000003; the thesis learner off)",
                "0.0001", [](RunSpec& s, const std::string& v) {
                  s.agent.policy_average.enabled = v != "off";
                  if (s.agent.policy_average.enabled) s.agent.policy_average.rate = number("average", v);

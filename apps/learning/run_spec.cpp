@@ -27,6 +27,7 @@ void use_learner(RunSpec& spec, Learner learner) {
   a.replay = {};
   a.learning_rate_schedule.reset();
   a.target = {};
+  a.policy_average = {};
   if (learner == Learner::thesis) {
     a.learning_rate = 0.2;  // thesis Table 4.3
     a.hidden = {10};
@@ -50,6 +51,10 @@ void use_learner(RunSpec& spec, Learner learner) {
   a.replay.updates = 4;
   a.target.enabled = true;
   a.target.sync_interval = 1000;
+  // greedy play from nets averaged over about the last 140 trials' updates: chosen on seeds 1-10 and reported on
+  // seeds 11-30 (docs/results.md, section S3, "under the rising rule")
+  a.policy_average.enabled = true;
+  a.policy_average.rate = 3e-6;
 }
 
 RunSpec default_run_spec() {
