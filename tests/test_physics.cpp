@@ -4,6 +4,8 @@
 #include <brio/brio.hpp>
 
 #include <algorithm>
+#include <functional>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -511,53 +513,80 @@ void adaptive_matches_fixed(bool jolted) {
   CHECK(adaptive_steps < fixed_steps);
 }
 
-// under the adaptive scheme: a ball on the open floor (classic without walls and holes), from 20 places at rest,
-// under a tilt of (0.5, -0.3) deg jolted by a random 0.1 deg either way about each axis every 50 ms (the floor lifted
-// into the ball and dropped from under it, as the task's actions do), ends 2 s later where the fixed step's ball
-// does, within 1 % of the distance it rolled
-void jolted_ball_follows_fixed() {
-  if (physics.max_steps_per_step() <= 1) return;
+// for 20 starts at rest: how far apart (as a share of the distance the fixed step's ball rolled) the adaptive
+// scheme's ball and the fixed step's end after 2 s on the open floor (classic without walls and holes), the tilt
+// (roll, pitch) of start k jolted by a random 0.1 deg either way about each axis every 50 ms, as the task's actions
+// do (the floor lifted into the ball and dropped from under it); sorted, smallest first
+std::vector<double> jolted_gaps(std::uint64_t seed, const std::function<brio::Vec2(int)>& start,
+                                const std::function<std::array<double, 2>(int)>& tilt) {
   brio::MazeDef open = walled_board_without_holes();
   open.walls.clear();
   const brio::Maze maze(open);
   brio::PhysicsParams fixed = physics;
   fixed.max_time_step = 0.0;
-  std::uint64_t seed = 7;
   auto bit = [&seed] {
     seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return (seed >> 62) & 1;
+    return (seed >> 62) & 1 ? 1 : -1;
   };
-  double worst = 0.0, worst_v = 0.0, worst_share = 0.0;
+  std::vector<double> shares;
   for (int k = 0; k < 20; ++k) {
-    const brio::Vec2 at(0.04 + 0.01 * k, 0.05 + 0.007 * k);
+    const brio::Vec2 at = start(k);
+    const auto [roll, pitch] = tilt(k);
     std::vector<int> signs;
-    for (int i = 0; i < 80; ++i) signs.push_back(bit() ? 1 : -1);
+    for (int i = 0; i < 80; ++i) signs.push_back(bit());
     auto run = [&](const brio::PhysicsParams& p) {
       brio::Simulation sim(maze, brio::BoardMechanism{}, p);
       sim.reset({at, {0.0, 0.0}});
-      double roll = 0.0, pitch = 0.0;
       const std::uint64_t action = steps_for(0.05);
-      for (int a = 0; a < 40; ++a) {
-        roll = 0.5 * deg + signs[2 * a] * 0.1 * deg;
-        pitch = -0.3 * deg + signs[2 * a + 1] * 0.1 * deg;
-        sim.command(roll, pitch);
+      for (std::size_t a = 0; a < 40; ++a) {
+        sim.command(roll + signs[2 * a] * 0.1 * deg, pitch + signs[2 * a + 1] * 0.1 * deg);
         const std::uint64_t end = sim.state().steps + action;
         while (sim.state().steps < end) sim.step_at_most(end - sim.state().steps);
       }
       return sim.ball();
     };
-    const brio::BallOnBoard a = run(fixed), b = run(physics);
-    const double gap = (a.position - b.position).norm();
-    const double rolled = (brio::Vec2(a.position.x(), a.position.y()) - at).norm();
-    worst = std::max(worst, gap);
-    worst_v = std::max(worst_v, (a.velocity - b.velocity).norm());
-    worst_share = std::max(worst_share, gap / rolled);
+    const brio::BallOnBoard f = run(fixed), v = run(physics);
+    shares.push_back((f.position - v.position).norm() / (brio::Vec2(f.position.x(), f.position.y()) - at).norm());
   }
+  std::sort(shares.begin(), shares.end());
+  return shares;
+}
+
+// under the adaptive scheme: a jolted ball on the open floor (tilt (0.5, -0.3) deg) ends within 1 % of the distance
+// it rolled from the fixed step's ball
+void jolted_ball_follows_fixed() {
+  if (physics.max_steps_per_step() <= 1) return;
+  const auto shares = jolted_gaps(
+      7, [](int k) { return brio::Vec2(0.04 + 0.01 * k, 0.05 + 0.007 * k); },
+      [](int) {
+        return std::array<double, 2>{0.5 * deg, -0.3 * deg};
+      });
   std::printf(
-      "jolted on the open floor: after 2 s the balls are at most %.3g m apart (%.2f %% of the distance rolled), their "
-      "velocities %.3g m/s\n",
-      worst, 100.0 * worst_share, worst_v);
-  CHECK(worst_share <= 0.01);
+      "jolted on the open floor: after 2 s the balls are apart by %.3f %% of the distance rolled in the "
+      "median, %.2f %% at most\n",
+      100.0 * 0.5 * (shares[9] + shares[10]), 100.0 * shares.back());
+  CHECK(shares.back() <= 0.01);
+}
+
+// under the adaptive scheme: a jolted ball parked against the frame's wall (pressed into it by a 1 deg pitch) and
+// rolling along it (a 0.3 deg roll either way) ends within 1 % of the distance it rolled from the fixed step's ball,
+// and in the median within 0.1 % (docs/physics.md: long steps for a ball sliding along a wall at up to 5 cm/s, which
+// moved a learning result, gave 0.17 % here; the rules kept give about 0.03 %)
+void parked_ball_follows_fixed() {
+  if (physics.max_steps_per_step() <= 1) return;
+  const double wall_x = brio::Maze(walled_board_without_holes()).field().x();
+  const auto shares = jolted_gaps(
+      11, [wall_x](int k) { return brio::Vec2(wall_x - r - 0.0005, 0.04 + 0.005 * k); },
+      [](int k) {
+        return std::array<double, 2>{(k % 2 ? 0.3 : -0.3) * deg, 1.0 * deg};
+      });
+  const double median = 0.5 * (shares[9] + shares[10]);
+  std::printf(
+      "parked against a wall: after 2 s the balls are apart by %.3f %% of the distance rolled in the median, "
+      "%.2f %% at most\n",
+      100.0 * median, 100.0 * shares.back());
+  CHECK(shares.back() <= 0.01);
+  CHECK(median <= 0.001);
 }
 
 }  // namespace
@@ -600,5 +629,6 @@ int main(int argc, char** argv) {
   adaptive_matches_fixed(false);
   adaptive_matches_fixed(true);
   jolted_ball_follows_fixed();
+  parked_ball_follows_fixed();
   return test::finish("test_physics");
 }
