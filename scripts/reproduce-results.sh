@@ -364,6 +364,11 @@ tail -n +2 "$st/rising-avg-val-runs.csv" | awk -F, '$10 != "" {print $4, $10}' |
       >>"$st/rising-avg-lasting.csv"
 done
 rm -f "$st/a.qcon"
+# S4's addendum: averaged nets on the format example's areas, 10 seeds each (2026-12-15, later)
+for k in 0 1; do
+  "$bin" sweep --param average --values off,0.000003 --set maze=tests/data/two-areas.maze --area "$k" --runs 10 \
+    --trials 300 --csv "$ar/avg-a$k-runs.csv" --summary "$ar/avg-a$k-summary.csv" --curves "$ar/avg-a$k-curves.csv"
+done
 # S3, the same defaults with a cap of 2000 trials
 "$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 \
   --csv "$st/cap2k-sel-runs.csv" --summary "$st/cap2k-sel-summary.csv" --curves "$st/cap2k-sel-curves.csv"

@@ -80,6 +80,9 @@ void use_area_defaults(RunSpec& spec, const std::function<bool(const std::string
   if (!given("progress-reward")) spec.task.rewards.progress = area_progress_reward;
   if (!given("start-speed")) spec.task.start_speed = area_start_speed;
   if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;
+  // an area's 300 trials are about twice the averaged nets' memory: read from them, the subgoal is reached half as
+  // often (docs/results.md, section S4, "averaged nets")
+  if (!given("average")) spec.agent.policy_average = {};
   spec.task.random_start = true;
 }
 
