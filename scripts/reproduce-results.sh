@@ -369,6 +369,11 @@ for k in 0 1; do
   "$bin" sweep --param average --values off,0.000003 --set maze=tests/data/two-areas.maze --area "$k" --runs 10 \
     --trials 300 --csv "$ar/avg-a$k-runs.csv" --summary "$ar/avg-a$k-summary.csv" --curves "$ar/avg-a$k-curves.csv"
 done
+fa=(--set maze=tests/data/two-areas.maze --runs 10 --trials 300 --keep-going)
+"$bin" sweep --param explore --values epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 --area 0 "${fa[@]}" \
+  --csv "$ar/pers10-pers01-runs.csv" --curves "$ar/pers10-pers01-curves.csv"
+"$bin" sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.1:100 --area 1 "${fa[@]}" \
+  --csv "$ar/pers10-fa1-runs.csv" --curves "$ar/pers10-fa1-curves.csv"
 # S3, the same defaults with a cap of 2000 trials
 "$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 \
   --csv "$st/cap2k-sel-runs.csv" --summary "$st/cap2k-sel-summary.csv" --curves "$st/cap2k-sel-curves.csv"
