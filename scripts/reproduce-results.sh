@@ -5,8 +5,9 @@ set -euo pipefail
 bin=./build/default/apps/brio
 # every study here that does not name max-step ran at the fixed 1 ms physics step, the default before adaptive
 # steps became it (2026-12-15), and without averaged nets, the default since later that day: fixed runs them so (a
-# later --set max-step=... or average=... overrides it). The studies run under adaptive steps before the rising
-# rule (docs/physics.md) give other runs now, the same within noise, not bit for bit.
+# later --set max-step=... or average=... overrides it); the two holes studies under adaptive steps from before
+# averaging name average=off themselves. Those run under adaptive steps before the rising rule (docs/physics.md)
+# give other runs now, the same within noise, not bit for bit.
 fixed() {
   local command=$1
   shift
@@ -30,6 +31,20 @@ brio_run() {
   esac
 }
 brio=brio_run
+# the stable runs of a sweep's runs CSV ($1), each trained again to its learnt trial + 100 (the same run, by the train
+# command given after the two files) and played by brio eval from 50 fresh starts: one line each into the CSV $2
+lasting_check() {
+  local runs=$1 csv=$2
+  shift 2
+  echo "seed,learnt_trial,trained_to,eval_starts,eval_successes,eval_holes" >"$csv"
+  tail -n +2 "$runs" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
+    "$@" --seed "$seed" --trials $((learnt + 100)) --keep-going --out "$st/a.qcon" >/dev/null
+    "$bin" eval --agent "$st/a.qcon" --starts 50 --seed 1000 --json |
+      python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']},{e['outcomes']['hole']}\")" \
+        >>"$csv"
+  done
+  rm -f "$st/a.qcon"
+}
 out=docs/results
 mkdir -p "$out" "$out/mazes"
 # sections 1 to 7 of docs/results.md ran with the thesis's temperature floor (0.0002), the default before section 0
@@ -288,14 +303,7 @@ fixed sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --t
 fixed sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 1000 --set max-step=0.01 \
   --csv "$st/adaptive-def-val-runs.csv" --summary "$st/adaptive-def-val-summary.csv" --curves "$st/adaptive-def-val-curves.csv"
 # ... and its stable agents 100 trials after their learnt trial, from 50 fresh starts
-echo "seed,learnt_trial,trained_to,eval_starts,eval_successes,eval_holes" >"$st/adaptive-lasting.csv"
-tail -n +2 "$st/adaptive-def-val-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
-  fixed train --seed "$seed" --trials $((learnt + 100)) --keep-going --set max-step=0.01 --out "$st/a.qcon" >/dev/null
-  "$bin" eval --agent "$st/a.qcon" --starts 50 --seed 1000 --json |
-    python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']},{e['outcomes']['hole']}\")" \
-      >>"$st/adaptive-lasting.csv"
-done
-rm -f "$st/a.qcon"
+lasting_check "$st/adaptive-def-val-runs.csv" "$st/adaptive-lasting.csv" fixed train --set max-step=0.01
 fixed train --seed 22 --trials 770 --keep-going --out "$st/last-22.qcon" --json >/dev/null
 "$bin" eval --agent "$st/last-22.qcon" --starts 50 --seed 1000 --json >"$st/last-22.json"
 rm -f "$st/last-22.qcon"
@@ -329,7 +337,7 @@ for k in 0 1; do
     --csv "$ar/$name-runs.csv" --summary "$ar/$name-summary.csv" --curves "$ar/$name-curves.csv" >/dev/null
 done
 # S3, three more tries under the new defaults (adaptive steps, 2026-12-15): seeds 1-10 to choose, 11-30 to report
-sel=(--runs 10 --seed 1 --trials 1000)
+sel=(--runs 10 --seed 1 --trials 1000 --set average=off)
 "$bin" sweep --param start --values fixed,random "${sel[@]}" --csv "$st/start-sel-runs.csv" \
   --summary "$st/start-sel-summary.csv" --curves "$st/start-sel-curves.csv"
 "$bin" sweep --param start-span --values 0.5 --set start=random "${sel[@]}" --csv "$st/span-sel-runs.csv" \
@@ -356,14 +364,7 @@ fixed_area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
   --csv "$st/rising-avg-sel-runs.csv" --summary "$st/rising-avg-sel-summary.csv" --curves "$st/rising-avg-sel-curves.csv"
 "$bin" sweep --param average --values 0.000003 --runs 20 --seed 11 --trials 1000 --csv "$st/rising-avg-val-runs.csv" \
   --summary "$st/rising-avg-val-summary.csv" --curves "$st/rising-avg-val-curves.csv"
-echo "seed,learnt_trial,trained_to,eval_starts,eval_successes,eval_holes" >"$st/rising-avg-lasting.csv"
-tail -n +2 "$st/rising-avg-val-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
-  "$bin" train --seed "$seed" --trials $((learnt + 100)) --keep-going --out "$st/a.qcon" >/dev/null
-  "$bin" eval --agent "$st/a.qcon" --starts 50 --seed 1000 --json |
-    python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']},{e['outcomes']['hole']}\")" \
-      >>"$st/rising-avg-lasting.csv"
-done
-rm -f "$st/a.qcon"
+lasting_check "$st/rising-avg-val-runs.csv" "$st/rising-avg-lasting.csv" "$bin" train
 # S4's addendum: averaged nets on the format example's areas, 10 seeds each (2026-12-15, later)
 for k in 0 1; do
   "$bin" sweep --param average --values off,0.000003 --set maze=tests/data/two-areas.maze --area "$k" --runs 10 \
@@ -375,7 +376,7 @@ fa=(--set maze=tests/data/two-areas.maze --runs 10 --trials 300 --keep-going)
 "$bin" sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.1:100 --area 1 "${fa[@]}" \
   --csv "$ar/pers10-fa1-runs.csv" --curves "$ar/pers10-fa1-curves.csv"
 # S3, the same defaults with a cap of 2000 trials
-"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 \
+"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 --set average=off \
   --csv "$st/cap2k-sel-runs.csv" --summary "$st/cap2k-sel-summary.csv" --curves "$st/cap2k-sel-curves.csv"
-"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 2000 \
+"$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 2000 --set average=off \
   --csv "$st/cap2k-val-runs.csv" --summary "$st/cap2k-val-summary.csv" --curves "$st/cap2k-val-curves.csv"

@@ -4,8 +4,8 @@
 #include <brio/brio.hpp>
 
 #include <algorithm>
-#include <functional>
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -516,9 +516,12 @@ void adaptive_matches_fixed(bool jolted) {
 // for 20 starts at rest: how far apart (as a share of the distance the fixed step's ball rolled) the adaptive
 // scheme's ball and the fixed step's end after 2 s on the open floor (classic without walls and holes), the tilt
 // (roll, pitch) of start k jolted by a random 0.1 deg either way about each axis every 50 ms, as the task's actions
-// do (the floor lifted into the ball and dropped from under it); sorted, smallest first
-std::vector<double> jolted_gaps(std::uint64_t seed, const std::function<brio::Vec2(int)>& start,
-                                const std::function<std::array<double, 2>(int)>& tilt) {
+// do (the floor lifted into the ball and dropped from under it): the median and the largest share
+struct GapShares {
+  double median, worst;
+};
+GapShares jolted_gaps(std::uint64_t seed, const std::function<brio::Vec2(int)>& start,
+                      const std::function<std::array<double, 2>(int)>& tilt) {
   brio::MazeDef open = walled_board_without_holes();
   open.walls.clear();
   const brio::Maze maze(open);
@@ -549,7 +552,7 @@ std::vector<double> jolted_gaps(std::uint64_t seed, const std::function<brio::Ve
     shares.push_back((f.position - v.position).norm() / (brio::Vec2(f.position.x(), f.position.y()) - at).norm());
   }
   std::sort(shares.begin(), shares.end());
-  return shares;
+  return {0.5 * (shares[9] + shares[10]), shares.back()};
 }
 
 // under the adaptive scheme: a jolted ball on the open floor (tilt (0.5, -0.3) deg) ends within 1 % of the distance
@@ -564,8 +567,8 @@ void jolted_ball_follows_fixed() {
   std::printf(
       "jolted on the open floor: after 2 s the balls are apart by %.3f %% of the distance rolled in the "
       "median, %.2f %% at most\n",
-      100.0 * 0.5 * (shares[9] + shares[10]), 100.0 * shares.back());
-  CHECK(shares.back() <= 0.01);
+      100.0 * shares.median, 100.0 * shares.worst);
+  CHECK(shares.worst <= 0.01);
 }
 
 // under the adaptive scheme: a jolted ball parked against the frame's wall (pressed into it by a 1 deg pitch) and
@@ -580,13 +583,12 @@ void parked_ball_follows_fixed() {
       [](int k) {
         return std::array<double, 2>{(k % 2 ? 0.3 : -0.3) * deg, 1.0 * deg};
       });
-  const double median = 0.5 * (shares[9] + shares[10]);
   std::printf(
       "parked against a wall: after 2 s the balls are apart by %.3f %% of the distance rolled in the median, "
       "%.2f %% at most\n",
-      100.0 * median, 100.0 * shares.back());
-  CHECK(shares.back() <= 0.01);
-  CHECK(median <= 0.001);
+      100.0 * shares.median, 100.0 * shares.worst);
+  CHECK(shares.worst <= 0.01);
+  CHECK(shares.median <= 0.001);
 }
 
 }  // namespace
