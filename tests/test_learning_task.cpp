@@ -256,6 +256,69 @@ int path_following_plays(int area, bool along_path, int starts) {
   return reached;
 }
 
+// the path inputs, worked out by hand on the format example's area 0 (path (0.02, 0.02) -> (0.08, 0.02) -> (0.1,
+// 0.068), holes at (0.06, 0.05) and (0.125, 0.02)): how far along the stretch, the path 2 cm on, the nearest hole
+void path_inputs() {
+  // the example's areas have no entries; with area 0's at the path's start it has a stretch of path to see
+  brio::MazeDef def = brio::load_maze(BRIO_TEST_DATA_DIR "/two-areas.maze").def();
+  const brio::Maze plain(def);
+  def.areas[0].entry = brio::Vec2(0.02, 0.02);
+  const brio::Maze maze(def);
+  brio::TaskConfig config;
+  config.area = 0;
+  config.inputs = brio::StateInputs::path;
+  config.start = brio::Vec2(0.04, 0.02);
+  brio::LearningTask task(maze, mechanism, physics, config);
+  CHECK(task.input_count() == 11);
+  task.reset(1);
+  const auto [from, to] = *task.stretch();
+  CHECK_NEAR(from, 0.0, 1e-12);
+  CHECK_NEAR(to, 0.06 + std::hypot(0.02, 0.048), 1e-9);
+  brio::PathInputs in = task.observed_path_inputs();
+  CHECK(in == task.true_path_inputs());
+  CHECK_NEAR(in[0], 0.02 / to, 1e-9);
+  // 2 cm on along the first leg, in decimetres
+  CHECK_NEAR(in[1], 0.2, 1e-9);
+  CHECK_NEAR(in[2], 0.0, 1e-9);
+  // the hole (0.06, 0.05) is 3.6 cm away, nearer than (0.125, 0.02)
+  CHECK_NEAR(in[3], 0.2, 1e-9);
+  CHECK_NEAR(in[4], 0.3, 1e-9);
+  // 1 cm before the kink the point 2 cm on lies 1 cm up the second leg, along (0.02, 0.048) / 0.052
+  config.start = brio::Vec2(0.07, 0.02);
+  brio::LearningTask kink(maze, mechanism, physics, config);
+  kink.reset(1);
+  in = kink.observed_path_inputs();
+  CHECK_NEAR(in[1], 10.0 * (0.08 + 0.01 * 0.02 / 0.052 - 0.07), 1e-9);
+  CHECK_NEAR(in[2], 10.0 * (0.01 * 0.048 / 0.052), 1e-9);
+  // a hole farther than 5 cm reads as 5 cm away in its direction
+  const brio::MazePath path(maze.path());
+  const brio::Vec2 far(0.19, 0.07);
+  in = brio::path_inputs(maze, path, {from, to}, to, far, 10.0);
+  const brio::Vec2 d = (brio::Vec2(0.125, 0.02) - far).normalized() * 0.5;
+  CHECK_NEAR(in[0], 1.0, 1e-12);
+  CHECK_NEAR(in[3], d.x(), 1e-9);
+  CHECK_NEAR(in[4], d.y(), 1e-9);
+  // random starts: the fraction lies within the start span; observation noise reaches the path inputs too
+  config.start.reset();
+  config.random_start = true;
+  config.start_span = 0.5;
+  config.realism.observation_noise = 0.01;
+  brio::LearningTask noisy(maze, mechanism, physics, config);
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    noisy.reset(seed);
+    const brio::PathInputs t = noisy.true_path_inputs();
+    CHECK(t[0] >= 0.0 && t[0] <= 0.5 + 1e-9);
+    CHECK(noisy.observed_path_inputs() != t);
+  }
+  // the whole field has no stretch of path to see
+  brio::TaskConfig field;
+  field.inputs = brio::StateInputs::path;
+  CHECK_THROWS(brio::Error, brio::LearningTask(brio::load_maze_by_name("two-holes"), mechanism, physics, field));
+  CHECK(brio::LearningTask(maze, mechanism, physics, brio::TaskConfig{}).input_count() == 6);
+  field.area = 0;
+  CHECK_THROWS(brio::Error, brio::LearningTask(plain, mechanism, physics, field));
+}
+
 void areas_are_controllable() {
   for (int area : {0, 1}) {
     const int path = path_following_plays(area, true, 20), straight = path_following_plays(area, false, 20);
@@ -270,6 +333,7 @@ int main() {
   state_and_actions();
   the_task_is_controllable();
   areas_are_controllable();
+  path_inputs();
   holes_end_the_trial();
   areas_and_subgoals();
   random_starts();

@@ -168,8 +168,9 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   base.task.area = o.area;
   learning::apply_settings(base, o.settings);
   // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
-  learning::use_area_defaults(
-      base, [&o](const std::string& name) { return o.param == name || learning::sets_parameter(o.settings, name); });
+  learning::use_area_defaults(base, learning::learner_from_string(o.learner), [&o](const std::string& name) {
+    return o.param == name || learning::sets_parameter(o.settings, name);
+  });
   base.measure = learning::measure_from_string(o.measure);
   base.stop_when_learned = !o.keep_going;
   base.curve = !o.curves.empty() || o.record_curves;

@@ -166,7 +166,9 @@ int run(TrainOptions& o) {
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
   if (o.all_areas) o.spec.task.area = 0;
-  learning::use_area_defaults(o.spec, [&given](const std::string& name) { return given.count(name) > 0; });
+  learning::use_area_defaults(o.spec, learning::learner_from_string(o.learner),
+                              [&given](const std::string& name) { return given.count(name) > 0; });
+  learning::resolve_inputs(o.spec, maze, o.all_areas);
   if (o.all_areas) return run_all_areas(o, maze, mechanism);
   if (o.random_trials > 0) {
     // the baseline: a uniformly random policy, no learning

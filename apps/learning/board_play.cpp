@@ -18,8 +18,11 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
       config_(config),
       noise_(config.seed),
       progress_(MazePath(model_->maze().path())) {
+  // the committee's QCONs see what they were trained on; the whole field itself has no stretch of path
+  inputs_ = spec_.task.inputs;
   spec_.task.area = -1;
   spec_.task.random_start = false;
+  spec_.task.inputs = StateInputs::thesis;
   if (config_.max_actions < 1) throw Error("play: max_actions must be >= 1");
   if (!std::isfinite(config_.start_noise) || config_.start_noise < 0.0 || config_.start_noise > 0.1) {
     throw Error("play: start_noise must be in [0, 0.1] m");
@@ -28,13 +31,27 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
   for (const Area& a : model_->maze().areas()) {
     const auto along = area_stretch(path, a);
     subgoal_along_.push_back(along ? along->second : path.nearest(a.subgoal));
+    stretches_.push_back(along);
   }
   if (committee_) {
-    if (committee_->state_size() != LearningTask::state_size ||
+    TaskConfig trained = spec.task;
+    trained.inputs = inputs_;
+    const int inputs = LearningTask::input_count_for(trained);
+    if (committee_->state_size() != inputs ||
         committee_->action_count() != static_cast<int>(LearningTask::actions.size())) {
       throw Error("play: the committee's agents take " + std::to_string(committee_->state_size()) + " inputs and " +
-                  std::to_string(committee_->action_count()) + " actions; the labyrinth task has 6 and 4");
+                  std::to_string(committee_->action_count()) + " actions; the labyrinth task with inputs=" +
+                  to_string(inputs_) + " has " + std::to_string(inputs) + " and 4");
     }
+    if (inputs_ == StateInputs::path) {
+      for (std::size_t k = 0; k < stretches_.size(); ++k) {
+        if (!stretches_[k]) {
+          throw Error("play: the committee sees path inputs, but area " + model_->maze().areas()[k].name +
+                      " of maze '" + model_->maze().name() + "' has no stretch of path");
+        }
+      }
+    }
+    observation_.resize(inputs);
     if (committee_->regions().size() != model_->maze().areas().size()) {
       throw Error("play: the committee has " + std::to_string(committee_->regions().size()) + " areas, the maze '" +
                   model_->maze().name() + "' " + std::to_string(model_->maze().areas().size()));
@@ -77,12 +94,28 @@ void BoardPlay::begin() {
   q_ = {};
 }
 
+const Eigen::VectorXd& BoardPlay::observation(int area) {
+  observation_.head(LearningTask::state_size) =
+      Eigen::Map<const Eigen::VectorXd>(state_.data(), LearningTask::state_size);
+  if (inputs_ == StateInputs::path) {
+    // the area's path inputs, its stretch's nearest point taken from the ball's progress along the whole path
+    const auto& stretch = *stretches_[static_cast<std::size_t>(area)];
+    const double along = std::clamp(progress_.current(), stretch.first, stretch.second);
+    const auto p = task_->simulation().ball().position;
+    const PathInputs in =
+        path_inputs(model_->maze(), progress_.path(), stretch, along, Vec2(p.x(), p.y()), spec_.task.state_scale);
+    observation_.tail(static_cast<Eigen::Index>(in.size())) =
+        Eigen::Map<const Eigen::VectorXd>(in.data(), static_cast<Eigen::Index>(in.size()));
+  }
+  return observation_;
+}
+
 void BoardPlay::choose_area() {
   const Maze& maze = model_->maze();
   const int n = static_cast<int>(maze.areas().size());
   const auto p = task_->simulation().ball().position;
   const Vec2 ball(p.x(), p.y());
-  const Eigen::Map<const Eigen::VectorXd> s(state_.data(), LearningTask::state_size);
+  const Eigen::VectorXd& s = observation(area_);
   int next = area_;
   // at its subgoal (within its radius, or past it along the path, as the area's task counts it) an area hands over
   // to the next; elsewhere the area the ball is in, nearest in order
@@ -102,9 +135,9 @@ void BoardPlay::choose_area() {
 
 bool BoardPlay::step() {
   if (ended_) return false;
-  const Eigen::Map<const Eigen::VectorXd> s(state_.data(), LearningTask::state_size);
   if (committee_) {
     choose_area();
+    const Eigen::VectorXd& s = observation(area_);
     const Eigen::VectorXd q = committee_->q_values_by(area_, s);
     for (std::size_t a = 0; a < q_.size(); ++a) q_[a] = q[static_cast<Eigen::Index>(a)];
     chosen_ = committee_->greedy_by(area_, s);

@@ -64,6 +64,8 @@ public:
 
 private:
   void choose_area();
+  // what area's QCON sees now: the state in the committee's frame, then that area's path inputs if it takes them
+  const Eigen::VectorXd& observation(int area);
 
   ModelPtr model_;
   RunSpec spec_;
@@ -73,7 +75,10 @@ private:
   std::unique_ptr<LearningTask> task_;
   PathProgress progress_;
   std::vector<double> subgoal_along_;  // arc length (m) of each area's subgoal along the path
+  std::vector<std::optional<std::pair<double, double>>> stretches_;  // each area's stretch of path (m)
+  StateInputs inputs_ = StateInputs::thesis;                         // what the committee's QCONs see
   TaskState state_{};
+  Eigen::VectorXd observation_;
   BoardEpisode episode_;
   int episode_number_ = 0;
   bool ended_ = true;

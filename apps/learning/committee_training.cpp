@@ -30,7 +30,7 @@ std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task)
     // later areas win where areas overlap (a plain select); play hands over along the order (select_from)
     r.priority = static_cast<int>(i);
     const Vec2 shift = k * ((a.min + a.max) / 2.0 - field_centre);
-    r.origin = Eigen::VectorXd::Zero(LearningTask::state_size);
+    r.origin = Eigen::VectorXd::Zero(LearningTask::input_count_for(task));
     r.origin[0] = shift.x();
     r.origin[1] = shift.y();
     regions.push_back(std::move(r));

@@ -8,13 +8,12 @@
 namespace brio::learning {
 namespace {
 
-qcon::QconAgent checked(qcon::QconAgent agent) {
-  if (agent.state_size() != LearningTask::state_size ||
-      agent.action_count() != static_cast<int>(LearningTask::actions.size())) {
+qcon::QconAgent checked(qcon::QconAgent agent, const TaskConfig& task) {
+  const int inputs = LearningTask::input_count_for(task);
+  if (agent.state_size() != inputs || agent.action_count() != static_cast<int>(LearningTask::actions.size())) {
     throw brio::Error("the agent has " + std::to_string(agent.state_size()) + " inputs and " +
                       std::to_string(agent.action_count()) + " actions; the labyrinth task needs " +
-                      std::to_string(LearningTask::state_size) + " and " +
-                      std::to_string(LearningTask::actions.size()));
+                      std::to_string(inputs) + " and " + std::to_string(LearningTask::actions.size()));
   }
   return agent;
 }
@@ -24,7 +23,7 @@ qcon::QconAgent checked(qcon::QconAgent agent) {
 GreedyPlay::GreedyPlay(ModelPtr model, const RunSpec& spec, qcon::QconAgent agent)
     : spec_(spec),
       env_(std::move(model), evaluation_task(spec)),
-      agent_(checked(std::move(agent))),
+      agent_(checked(std::move(agent), spec.task)),
       starts_(evaluation_seed(spec.seed)),
       episode_(env_, spec.max_steps) {
   begin();

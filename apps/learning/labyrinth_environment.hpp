@@ -13,7 +13,7 @@ class LabyrinthEnvironment : public qcon::Environment {
 public:
   LabyrinthEnvironment(ModelPtr model, const TaskConfig& config) : task_(std::move(model), config) {}
 
-  int state_size() const override { return LearningTask::state_size; }
+  int state_size() const override { return task_.input_count(); }
   int action_count() const override { return static_cast<int>(LearningTask::actions.size()); }
   Eigen::VectorXd reset(qcon::Rng& rng) override { return vector(task_.reset(rng.next())); }
   qcon::StepResult step(int action) override {
@@ -30,8 +30,15 @@ public:
   long long actions() const { return actions_; }
 
 private:
-  static Eigen::VectorXd vector(const TaskState& s) {
-    return Eigen::Map<const Eigen::VectorXd>(s.data(), LearningTask::state_size);
+  // the observation: the state, then the path inputs when the task has them
+  Eigen::VectorXd vector(const TaskState& s) const {
+    Eigen::VectorXd v(task_.input_count());
+    v.head(LearningTask::state_size) = Eigen::Map<const Eigen::VectorXd>(s.data(), LearningTask::state_size);
+    if (v.size() > LearningTask::state_size) {
+      const PathInputs& p = task_.observed_path_inputs();
+      v.tail(static_cast<Eigen::Index>(p.size())) = Eigen::Map<const Eigen::VectorXd>(p.data(), p.size());
+    }
+    return v;
   }
   LearningTask task_;
   TaskStep last_{};

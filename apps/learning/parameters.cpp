@@ -60,8 +60,9 @@ std::optional<int> off_or_count(const std::string& name, const std::string& text
 
 std::vector<Parameter> make_table() {
   std::vector<Parameter> t;
-  t.push_back({"alpha", "NUMBER", "-", "backprop learning rate (default 0.01; the thesis learner 0.2, Table 4.3)",
-               "0.5", [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
+  t.push_back({"alpha", "NUMBER", "-",
+               "backprop learning rate (default 0.01; areas 0.04; the thesis learner 0.2, Table 4.3)", "0.5",
+               [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
   t.push_back({"alpha-schedule", "off | linear:START:END:STEP | exponential:START:END:FACTOR", "-",
                "the learning rate per trial instead of alpha, falling from START to END (default off)",
                "exponential:0.01:0.002:0.995", [](RunSpec& s, const std::string& v) {
@@ -120,7 +121,8 @@ std::vector<Parameter> make_table() {
   t.push_back(
       {"replay", "off | LESSONS | uniform:CAPACITY:UPDATES", "-",
        "Lin's experience replay of the last LESSONS trials after each trial, or UPDATES updates after each step "
-       "on transitions drawn uniformly from the last CAPACITY (default uniform:100000:4; the thesis learner off)",
+       "on transitions drawn uniformly from the last CAPACITY (default uniform:100000:4; areas uniform:100000:64; the "
+       "thesis learner off)",
        "5", [](RunSpec& s, const std::string& v) {
          const auto parts = app::split(v, ':');
          if (parts[0] == "uniform") {
@@ -170,6 +172,19 @@ std::vector<Parameter> make_table() {
                "random starts on an area's stretch of path lie up to this far to either side of it (default 0.004)",
                "0.002",
                [](RunSpec& s, const std::string& v) { s.task.path_start_offset = number("start-offset", v); }});
+  t.push_back({"inputs", "thesis | path", "-",
+               "what the nets see: the thesis's state (x, y, Vx, Vy, P1, P2), or it and the path inputs of an area's "
+               "stretch (how far along it, the path 2 cm ahead, the nearest hole; docs/learning.md; default thesis; "
+               "areas with a stretch of path: path)",
+               "thesis", [](RunSpec& s, const std::string& v) {
+                 if (v == "thesis") {
+                   s.task.inputs = StateInputs::thesis;
+                 } else if (v == "path") {
+                   s.task.inputs = StateInputs::path;
+                 } else {
+                   throw UsageError("inputs: expected 'thesis' or 'path', got '" + v + "'");
+                 }
+               }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
   t.push_back({"max-step", "SECONDS", "s",
@@ -180,7 +195,8 @@ std::vector<Parameter> make_table() {
                "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed | "
                "epsilon-persistent:EPSILON:LONGEST",
                "-",
-               "action selection while learning (default epsilon-greedy:0.05; the thesis learner boltzmann, with the "
+               "action selection while learning (default epsilon-greedy:0.05; areas epsilon-persistent:0.05:100; the "
+               "thesis learner boltzmann, with the "
                "schedule's temperature; boltzmann-relative scales it by each state's spread of Q values; "
                "epsilon-annealed takes epsilon from the schedule; epsilon-persistent repeats each random action for "
                "a run of 1 to LONGEST actions, P(n) ~ 1/n^2)",
@@ -216,7 +232,7 @@ std::vector<Parameter> make_table() {
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});
   t.push_back({"average", "off | RATE", "-",
                "greedy play (evaluations, the saved agent) follows a running average of the nets, each update "
-               "weighted RATE in (0, 1] (Polyak averaging; default 0.000003; the thesis learner off)",
+               "weighted RATE in (0, 1] (Polyak averaging; default 0.000003; areas 0.00001; the thesis learner off)",
                "0.0001", [](RunSpec& s, const std::string& v) {
                  s.agent.policy_average.enabled = v != "off";
                  if (s.agent.policy_average.enabled) s.agent.policy_average.rate = number("average", v);

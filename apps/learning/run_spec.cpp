@@ -2,6 +2,7 @@
 
 #include "usage_error.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -73,17 +74,41 @@ void require_area(const Maze& maze, int area) {
   }
 }
 
-void use_area_defaults(RunSpec& spec, const std::function<bool(const std::string&)>& given) {
+void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(const std::string&)>& given) {
   if (spec.task.area < 0) return;
   if (!given("reward")) spec.task.rewards.hole = -0.5;
   if (!given("leave-reward")) spec.task.rewards.left_area = area_leave_reward;
   if (!given("progress-reward")) spec.task.rewards.progress = area_progress_reward;
   if (!given("start-speed")) spec.task.start_speed = area_start_speed;
   if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;
-  // an area's 300 trials are about twice the averaged nets' memory: read from them, the subgoal is reached half as
-  // often (docs/results.md, section S4, "averaged nets")
-  if (!given("average")) spec.agent.policy_average = {};
+  if (!given("inputs")) spec.path_inputs_where_possible = true;
   spec.task.random_start = true;
+  if (learner != Learner::lasting) return;
+  // 16 times the updates per action, at 4 times the rate, exploration in runs of one tilt, and greedy play from nets
+  // averaged at 1e-5 per update (about the last 100 trials' updates at this rate): chosen on classic's areas a1 and
+  // a2, seeds 1-10, and reported on seeds 11-30 (docs/results.md, section S7)
+  if (!given("average")) {
+    spec.agent.policy_average.enabled = true;
+    spec.agent.policy_average.rate = area_average_rate;
+  }
+  if (!given("replay")) spec.agent.replay.updates = area_replay_updates;
+  if (!given("alpha")) spec.agent.learning_rate = area_learning_rate;
+  if (!given("explore")) {
+    spec.agent.exploration = qcon::Exploration::epsilon_persistent;
+    spec.agent.epsilon = area_epsilon;
+    spec.agent.persistence = area_persistence;
+  }
+}
+
+void resolve_inputs(RunSpec& spec, const Maze& maze, bool all_areas) {
+  if (!spec.path_inputs_where_possible || spec.task.area < 0) return;
+  const MazePath path(maze.path());
+  const auto& areas = maze.areas();
+  const auto has_stretch = [&path](const Area& a) { return area_stretch(path, a).has_value(); };
+  const bool stretched = all_areas ? std::all_of(areas.begin(), areas.end(), has_stretch)
+                                   : spec.task.area < static_cast<int>(areas.size()) &&
+                                         has_stretch(areas[static_cast<std::size_t>(spec.task.area)]);
+  spec.task.inputs = stretched ? StateInputs::path : StateInputs::thesis;
 }
 
 BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> rate) {
@@ -99,7 +124,7 @@ qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const 
   constexpr double deg = 180.0 / std::numbers::pi;
   qcon::AfterstateConfig a;
   for (const auto& offset : LearningTask::actions) {
-    std::vector<double> row(LearningTask::state_size, 0.0);
+    std::vector<double> row(static_cast<std::size_t>(LearningTask::input_count_for(task)), 0.0);
     row[4] = offset[0] * task.action_step_deg * task.motor_scale;
     row[5] = offset[1] * task.action_step_deg * task.motor_scale;
     a.offsets.push_back(std::move(row));
@@ -112,7 +137,7 @@ qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const 
 
 qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run_mechanism) {
   qcon::QconConfig c = spec.agent;
-  c.state_size = LearningTask::state_size;
+  c.state_size = LearningTask::input_count_for(spec.task);
   c.action_count = static_cast<int>(LearningTask::actions.size());
   c.afterstate = {};
   if (c.architecture == qcon::Architecture::afterstate) c.afterstate = motor_afterstates(run_mechanism, spec.task);

@@ -38,6 +38,7 @@ struct RunSpec {
   int stable_window = 200;  // stable: trials after the learnt one whose every evaluation must pass
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
   int teacher_every = 0;    // every K-th training trial (1st, K+1-th, ...) is played by brio::follow_path; 0: none
+  bool path_inputs_where_possible = false;  // resolve_inputs gives inputs=path to areas with a stretch of path
 };
 
 // "first-pass" or "stable" (the CLI's --measure and the task record)
@@ -68,7 +69,10 @@ RunSpec default_run_spec();
 void require_area(const Maze& maze, int area);
 
 // the thesis's area rewards and random starts when the spec trains an area (hole -0.5 unless the user set one)
-void use_area_defaults(RunSpec& spec, const std::function<bool(const std::string&)>& given);
+void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(const std::string&)>& given);
+// once the maze is known: the path inputs for spec's area (with all_areas: for every area of maze) when
+// path_inputs_where_possible and it has a stretch of path (every one of them has), else the inputs as set
+void resolve_inputs(RunSpec& spec, const Maze& maze, bool all_areas);
 
 // the mechanism with both servos at rate (rad/s; unset keeps the URDF's limits)
 BoardMechanism with_servo_rate(BoardMechanism mechanism, std::optional<double> rate);
@@ -93,6 +97,13 @@ inline constexpr double area_start_tilt_deg = 0.5;
 // as a hole, and the whole stretch of path is worth 1 on the way (docs/learning.md, "Areas")
 inline constexpr double area_leave_reward = -0.5;
 inline constexpr double area_progress_reward = 1.0;
+// the lasting learner's settings on an area (use_area_defaults): replayed updates per action, the learning rate,
+// persistent exploration's epsilon and longest run of one random action, and the averaged nets' rate per update
+inline constexpr int area_replay_updates = 64;
+inline constexpr double area_learning_rate = 0.04;
+inline constexpr double area_epsilon = 0.05;
+inline constexpr int area_persistence = 100;
+inline constexpr double area_average_rate = 1e-5;
 
 // the task greedy evaluations play: random starts from the central evaluation_span of the area
 TaskConfig evaluation_task(const RunSpec& spec);

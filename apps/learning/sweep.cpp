@@ -27,7 +27,10 @@ SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& v
     if (!plan.mazes.count(s.maze)) plan.mazes.emplace(s.maze, load_maze_by_name(s.maze));
     plan.specs.push_back(s);
   }
-  for (const RunSpec& s : plan.specs) require_area(plan.mazes.at(s.maze), s.task.area);
+  for (RunSpec& s : plan.specs) {
+    require_area(plan.mazes.at(s.maze), s.task.area);
+    resolve_inputs(s, plan.mazes.at(s.maze), false);
+  }
   // a value may be fine alone and clash with the rest of the task (a period that is no whole number of steps)
   for (std::size_t i = 0; i < plan.specs.size(); ++i) {
     try {

@@ -125,6 +125,12 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(later(real("brio.task.start_speed", t.start_speed)));
   f.push_back(later(real("brio.task.start_tilt_deg", t.start_tilt_deg)));
   f.push_back(later(real("brio.task.path_start_offset", t.path_start_offset)));
+  f.push_back(later({"brio.task.inputs", [&t] { return std::string(to_string(t.inputs)); },
+                     [&t](const std::string& v) {
+                       if (v != "thesis" && v != "path") return false;
+                       t.inputs = v == "path" ? StateInputs::path : StateInputs::thesis;
+                       return true;
+                     }}));
   f.push_back(flag("brio.task.fixed_start", has_start));
   f.push_back(real("brio.task.start.x", start.x()));
   f.push_back(real("brio.task.start.y", start.y()));

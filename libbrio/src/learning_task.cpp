@@ -3,6 +3,7 @@
 #include "brio/error.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -18,6 +19,27 @@ const char* to_string(TaskEnd end) noexcept {
     case TaskEnd::unstable: return "unstable";
   }
   return "unknown";
+}
+
+const char* to_string(StateInputs inputs) noexcept { return inputs == StateInputs::path ? "path" : "thesis"; }
+
+PathInputs path_inputs(const Maze& maze, const MazePath& path, std::pair<double, double> stretch, double along,
+                       const Vec2& p, double scale) {
+  const double length = stretch.second - stretch.first;
+  const double f = length > 0.0 ? (along - stretch.first) / length : 1.0;
+  const Vec2 ahead = path.point_at(along + path_lookahead) - p;
+  // the nearest hole's centre, seen no farther than hole_input_reach
+  Vec2 hole(hole_input_reach, 0.0);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Hole& h : maze.holes()) {
+    const Vec2 d = h.centre - p;
+    if (d.norm() < nearest) {
+      nearest = d.norm();
+      hole = d;
+    }
+  }
+  if (nearest > hole_input_reach) hole *= hole_input_reach / nearest;
+  return {f, scale * ahead.x(), scale * ahead.y(), scale * hole.x(), scale * hole.y()};
 }
 
 void TaskConfig::validate() const {
@@ -104,6 +126,9 @@ LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
     throw Error("task: action_period " + std::to_string(config_.action_period) +
                 " s is not a whole number of physics steps of " + std::to_string(physics_.time_step) + " s");
   }
+  if (config_.inputs == StateInputs::path && !stretch_) {
+    throw Error("task: inputs=path needs an area on the maze's path (an area with an entry, on a maze with a path)");
+  }
   sim_ = std::make_unique<Simulation>(model_);
 }
 
@@ -171,6 +196,20 @@ TaskState LearningTask::true_state() const {
           k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
 }
 
+PathInputs LearningTask::true_path_inputs() const {
+  if (config_.inputs != StateInputs::path) return {};
+  const auto b = sim_->ball().position;
+  return path_inputs(maze_, path_, *stretch_, along_, Vec2(b.x(), b.y()), config_.state_scale);
+}
+
+void LearningTask::observe_path_inputs() {
+  if (config_.inputs != StateInputs::path) return;
+  observed_path_ = true_path_inputs();
+  if (config_.realism.observation_noise > 0.0) {
+    for (double& v : observed_path_) v += config_.realism.observation_noise * gaussian();
+  }
+}
+
 TaskState LearningTask::reset(std::uint64_t seed) {
   random_state_ = seed;
   const TaskRealism& real = config_.realism;
@@ -206,6 +245,7 @@ TaskState LearningTask::reset(std::uint64_t seed) {
   if (real.observation_noise > 0.0) {
     for (double& v : s) v += real.observation_noise * gaussian();
   }
+  observe_path_inputs();
   return s;
 }
 
@@ -274,6 +314,7 @@ TaskStep LearningTask::step(int action) {
   if (config_.realism.observation_noise > 0.0) {
     for (double& v : out.state) v += config_.realism.observation_noise * gaussian();
   }
+  observe_path_inputs();
   return out;
 }
 

@@ -23,6 +23,31 @@ namespace brio {
 /// pitch (tilts about y, moves the ball along x) and P2 = roll (about x, moves it along -y), in degrees.
 using TaskState = std::array<double, 6>;
 
+/// What the learner observes besides the state s.
+enum class StateInputs {
+  thesis,  ///< the state s alone (the thesis)
+  path     ///< s and the path inputs of the area's stretch of path (PathInputs)
+};
+
+/// Lowercase name: "thesis", "path".
+const char* to_string(StateInputs inputs) noexcept;
+
+/// The path inputs (f, Cx, Cy, Hx, Hy): f the fraction of the area's stretch of path the ball's nearest point of it
+/// has come (0 at the entry, 1 at the subgoal), C the offset from the ball to the path path_lookahead further on,
+/// and H the offset to the nearest hole's centre, its length capped at hole_input_reach; offsets in the board frame
+/// times state_scale.
+using PathInputs = std::array<double, 5>;
+
+/// How far ahead of the ball's nearest point the path inputs' C looks along the path (m).
+inline constexpr double path_lookahead = 0.02;
+/// The path inputs' offset to the nearest hole is at most this long (m): farther holes all read as this far.
+inline constexpr double hole_input_reach = 0.05;
+
+/// The path inputs of a ball at p (m, board frame) whose nearest point of a stretch of path lies at arc length along
+/// (m), for the stretch [from, to] (m) of path on maze, offsets times scale.
+PathInputs path_inputs(const Maze& maze, const MazePath& path, std::pair<double, double> stretch, double along,
+                       const Vec2& p, double scale);
+
 /// Why a step ended a trial.
 enum class TaskEnd {
   none,        ///< still running
@@ -74,9 +99,10 @@ struct TaskConfig {
   double start_speed = 0.0;      ///< random starts on a stretch of path roll along it at U(0, start_speed) (m/s)
   double start_tilt_deg = 0.0;   ///< random starts begin with each motor at U(-t, t) degrees (within its limits)
   double path_start_offset = 0.004;  ///< random starts on a stretch of path lie up to this far to either side (m)
-  std::optional<Vec2> start;         ///< fixed start (m, board frame); default: the maze's start, else the area centre
-  TaskRewards rewards{};             ///< rewards by outcome
-  TaskRealism realism{};             ///< noise, delay, randomised physics (off)
+  StateInputs inputs = StateInputs::thesis;  ///< what is observed besides s; path needs an area on the maze's path
+  std::optional<Vec2> start;  ///< fixed start (m, board frame); default: the maze's start, else the area centre
+  TaskRewards rewards{};      ///< rewards by outcome
+  TaskRealism realism{};      ///< noise, delay, randomised physics (off)
   /// Throws brio::Error naming the first invalid field.
   void validate() const;
 };
@@ -94,8 +120,14 @@ class LearningTask {
 public:
   /// The four actions as (pitch, roll) offsets in units of action_step_deg: (-,+), (-,-), (+,+), (+,-).
   static constexpr std::array<std::array<int, 2>, 4> actions{{{-1, 1}, {-1, -1}, {1, 1}, {1, -1}}};
-  /// Length of the state.
+  /// Length of the state s.
   static constexpr int state_size = 6;
+  /// Length of the observation: s, followed by the path inputs when config().inputs is path.
+  int input_count() const noexcept { return input_count_for(config_); }
+  /// The observation's length under config: 6, or 11 with the path inputs.
+  static int input_count_for(const TaskConfig& config) noexcept {
+    return state_size + (config.inputs == StateInputs::path ? static_cast<int>(PathInputs{}.size()) : 0);
+  }
 
   /// Sets up the task on model; throws brio::Error on a bad config or an area index the maze lacks.
   LearningTask(ModelPtr model, const TaskConfig& config);
@@ -126,8 +158,13 @@ public:
   const TaskConfig& config() const noexcept { return config_; }
   /// The state of the ball and motors now, without noise.
   TaskState true_state() const;
+  /// The path inputs observed with the last reset or step (with their noise), when config().inputs is path.
+  const PathInputs& observed_path_inputs() const noexcept { return observed_path_; }
+  /// The path inputs of the ball now, without noise; zeros unless config().inputs is path.
+  PathInputs true_path_inputs() const;
 
 private:
+  void observe_path_inputs();
   Vec2 random_start();
   Vec2 random_path_start();
   double uniform();
@@ -144,6 +181,7 @@ private:
   std::optional<std::pair<double, double>> stretch_;  // arc lengths (m) of the area's entry and subgoal
   Vec2 start_velocity_{0.0, 0.0};                     // of the trial being set up (m/s)
   double along_ = 0.0;                                // arc length (m) of the ball's nearest point of the stretch
+  PathInputs observed_path_{};
   int substeps_ = 1;
   std::unique_ptr<Simulation> sim_;
   std::uint64_t random_state_ = 0;
