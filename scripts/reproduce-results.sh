@@ -8,14 +8,41 @@ bin=./build/default/apps/brio
 # later --set max-step=... or average=... overrides it); the two holes studies under adaptive steps from before
 # averaging name average=off themselves. Those run under adaptive steps before the rising rule (docs/physics.md)
 # give other runs now, the same within noise, not bit for bit.
+# The area studies before section S7 ran under the area task and learner of their day: the thesis's inputs, starts
+# up to 0.05 m/s and 0.5 deg without the hand-over rule, the lasting learner's 4 replayed updates per action at
+# alpha 0.01 with epsilon-greedy 0.05 and the nets' own greedy play, and committees without hand-over rounds:
+# area_pins prints those settings for a command line that trains areas (later settings on it still win)
+area_pins() {
+  local areas=0 thesis=0 all=0 a
+  for a in "$@"; do
+    case "$a" in
+    --area | --all-areas) areas=1 ;;
+    thesis) thesis=1 ;;
+    esac
+    [ "$a" = --all-areas ] && all=1
+  done
+  [ "$areas" = 1 ] || return 0
+  printf '%s\n' --set inputs=thesis --set handover=off --set start-speed=0.05 --set start-tilt=0.5
+  [ "$thesis" = 1 ] ||
+    printf '%s\n' --set replay=uniform:100000:4 --set alpha=0.01 --set explore=epsilon-greedy:0.05 --set average=off
+  [ "$all" = 0 ] || printf '%s\n' --handover-rounds 0
+}
 fixed() {
-  local command=$1
+  local command=$1 pins
   shift
+  mapfile -t pins < <(area_pins "$@")
   case "$command" in
-  train | sweep) "$bin" "$command" --set max-step=0 --set average=off "$@" ;;
+  train | sweep) "$bin" "$command" --set max-step=0 --set average=off "${pins[@]}" "$@" ;;
   play) "$bin" "$command" --set max-step=0 "$@" ;;
   *) "$bin" "$command" "$@" ;;
   esac
+}
+# an area study of before section S7 under adaptive steps
+then_areas() {
+  local command=$1 pins
+  shift
+  mapfile -t pins < <(area_pins "$@")
+  "$bin" "$command" "${pins[@]}" "$@"
 }
 # every study here ran before the lasting learner and the stable measure became the defaults: train and sweep start
 # from the thesis learner (which the S2/S3 settings then change) and judge by the first pass unless they name --measure
@@ -354,7 +381,7 @@ sel=(--runs 10 --seed 1 --trials 1000 --set average=off)
   --title "two holes, seeds 11-30, cap 1000: the default against greedy play from averaged nets (rate 1e-5)"
 # S4's addendum, a cost per action on top of 0.3 deg (2026-12-15, adaptive steps)
 fixed_area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
-"$bin" sweep --param reward --values -0.5/-0.01,-0.5/-0.03 --set action-step=0.3 "${fixed_area[@]}" \
+then_areas sweep --param reward --values -0.5/-0.01,-0.5/-0.03 --set action-step=0.3 "${fixed_area[@]}" \
   --csv "$ar/s4b-cost-runs.csv" --summary "$ar/s4b-cost-summary.csv" --curves "$ar/s4b-cost-curves.csv"
 # S3 under the rising rule (2026-12-15, later): the defaults of then (average off) on seeds 11-30, averaging chosen
 # on seeds 1-10, and the new default (average 3e-6) on 11-30 with its stable agents 100 trials on
@@ -367,16 +394,39 @@ fixed_area=(--area 0 --set maze=tests/data/two-areas.maze --runs 5 --trials 300)
 lasting_check "$st/rising-avg-val-runs.csv" "$st/rising-avg-lasting.csv" "$bin" train
 # S4's addendum: averaged nets on the format example's areas, 10 seeds each (2026-12-15, later)
 for k in 0 1; do
-  "$bin" sweep --param average --values off,0.000003 --set maze=tests/data/two-areas.maze --area "$k" --runs 10 \
+  then_areas sweep --param average --values off,0.000003 --set maze=tests/data/two-areas.maze --area "$k" --runs 10 \
     --trials 300 --csv "$ar/avg-a$k-runs.csv" --summary "$ar/avg-a$k-summary.csv" --curves "$ar/avg-a$k-curves.csv"
 done
 fa=(--set maze=tests/data/two-areas.maze --runs 10 --trials 300 --keep-going)
-"$bin" sweep --param explore --values epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 --area 0 "${fa[@]}" \
+then_areas sweep --param explore --values epsilon-persistent:0.05:100,epsilon-persistent:0.1:100 --area 0 "${fa[@]}" \
   --csv "$ar/pers10-pers01-runs.csv" --curves "$ar/pers10-pers01-curves.csv"
-"$bin" sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.1:100 --area 1 "${fa[@]}" \
+then_areas sweep --param explore --values epsilon-greedy:0.05,epsilon-persistent:0.1:100 --area 1 "${fa[@]}" \
   --csv "$ar/pers10-fa1-runs.csv" --curves "$ar/pers10-fa1-curves.csv"
 # S3, the same defaults with a cap of 2000 trials
 "$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 10 --seed 1 --trials 2000 --set average=off \
   --csv "$st/cap2k-sel-runs.csv" --summary "$st/cap2k-sel-summary.csv" --curves "$st/cap2k-sel-curves.csv"
 "$bin" sweep --param explore --values epsilon-greedy:0.05 --runs 20 --seed 11 --trials 2000 --set average=off \
   --csv "$st/cap2k-val-runs.csv" --summary "$st/cap2k-val-summary.csv" --curves "$st/cap2k-val-curves.csv"
+# S7, areas that learn and committees that reach the goal (2026-12-15, later). The tuning runs in s7-tune/ were made
+# with the settings of their values on top of the area defaults of the day (classic a1 and a2, seeds 1-10, cap 300),
+# e.g. for the 64 replayed updates:
+#   brio sweep --param replay --values uniform:100000:32,uniform:100000:64 --set maze=classic --set inputs=path \
+#     --area K --runs 10 --trials 300 --keep-going --csv s7-tune/r32-cK-runs.csv --curves s7-tune/r32-cK-curves.csv
+# the area defaults now, seeds 1-10 (the choice of inputs) and 11-30 (held out), and the format example
+for k in 0 1; do
+  n=$([ "$k" = 0 ] && echo a1 || echo a2)
+  "$bin" sweep --param inputs --values thesis,path --set maze=classic --area "$k" --runs 10 --seed 1 --trials 500 \
+    --keep-going --csv "$ar/s7-sel-$n-runs.csv" --summary "$ar/s7-sel-$n-summary.csv" --curves "$ar/s7-sel-$n-curves.csv"
+  "$bin" sweep --param maze --values classic --area "$k" --runs 20 --seed 11 --trials 500 --keep-going \
+    --csv "$ar/s7-val-$n-runs.csv" --summary "$ar/s7-val-$n-summary.csv" --curves "$ar/s7-val-$n-curves.csv"
+  "$bin" sweep --param maze --values tests/data/two-areas.maze --area "$k" --runs 10 --seed 1 --trials 500 --keep-going \
+    --csv "$ar/s7-fmt-a$k-runs.csv" --summary "$ar/s7-fmt-a$k-summary.csv" --curves "$ar/s7-fmt-a$k-curves.csv"
+done
+"$bin" plot --curves "$ar/s7-val-a1-curves.csv" --png "$ar/s7-val-a1-curves.png" \
+  --title "classic area a1: 20 held-out runs (seeds 11-30), the area defaults of section S7 (thesis Figure 4.7)"
+"$bin" plot --curves "$ar/s7-val-a2-curves.csv" --png "$ar/s7-val-a2-curves.png" \
+  --title "classic area a2: 20 held-out runs (seeds 11-30), the area defaults of section S7 (thesis Figure 4.8)"
+for m in medium easy classic; do
+  "$bin" train --maze "$m" --all-areas --trials 600 --seed 1 --out "$ar/s7-$m.committee" >"$ar/s7-$m-train.txt"
+  "$bin" play --agent "$ar/s7-$m.committee" --episodes 100 >"$ar/s7-$m-play.txt"
+done

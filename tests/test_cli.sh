@@ -167,7 +167,9 @@ expect 2 "--starts" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 0
 expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
 # area tasks: reaching the subgoal is a success in training, in evaluations and in brio eval
 areas="$(dirname "$0")/data/two-areas.maze"
-expect 0 "" -- "$brio" train --maze "$areas" --area 0 --seed 1 --trials 40 --measure stable --curve "$work/area-curve.csv" \
+# (area 1: under the area defaults its first subgoal came within 24 trials in each of seeds 1-10, area 0's within 2
+# to 211: docs/results/areas/s7-fmt-a*-runs.csv)
+expect 0 "" -- "$brio" train --maze "$areas" --area 1 --seed 1 --trials 40 --measure stable --curve "$work/area-curve.csv" \
   --log "$work/area-log.csv" --out "$work/area.qcon" --json
 cp "$work/out" "$work/area-train.json"
 python3 -c 'import json,sys,csv
@@ -183,7 +185,8 @@ for r in curve:
     assert int(r["hole_plays"]) + int(r["success_plays"]) + int(r["other_plays"]) == 10, r
 ' "$work/out" "$work/area-log.csv" "$work/area-curve.csv" || fail "an area run does not count the subgoal as success"
 # brio sweep trains the same area task: run 0 (seed 1) reaches the subgoal first at the same trial as brio train
-expect 0 "" -- "$brio" sweep --param alpha --values 0.01 --area 0 --set maze="$areas" --runs 1 --trials 40 \
+# (alpha 0.04 is the area default, so naming it changes nothing)
+expect 0 "" -- "$brio" sweep --param alpha --values 0.04 --area 1 --set maze="$areas" --runs 1 --trials 40 \
   --measure stable --csv "$work/area-sweep.csv" --json
 python3 -c 'import json,sys,csv
 d = json.load(open(sys.argv[1]))
@@ -194,7 +197,7 @@ expect 2 "--area: maze" -- "$brio" sweep --param alpha --values 0.2 --area 2 --s
 expect 0 "" -- "$brio" eval --agent "$work/area.qcon" --starts 10 --json
 python3 -c 'import json,sys
 e = json.load(open(sys.argv[1]))
-assert e["success"] == "subgoal" and e["area"] == 0, e
+assert e["success"] == "subgoal" and e["area"] == 1, e
 assert e["successes"] == e["outcomes"]["subgoal"] and e["outcomes"]["lasted"] == 0, e' "$work/out" ||
   fail "brio eval of an area agent does not count the subgoal: $(head -c 300 "$work/out")"
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
@@ -330,6 +333,7 @@ expect 2 "one of the two" -- "$brio" play --follow-path --agent "$work/agent1.qc
 expect 2 "not a committee" -- "$brio" play --agent "$work/agent1.qcon" --episodes 1
 expect 2 "--log: not with --all-areas" -- "$brio" train --maze "$work/cut.maze" --all-areas --out "$work/c.qcon" --log "$work/l.csv"
 expect 2 "has no areas" -- "$brio" train --maze two-holes --all-areas --out "$work/c.qcon"
+expect 2 "--handover-rounds: only with --all-areas" -- "$brio" train --handover-rounds 1 --trials 1
 expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 1 --out "$work/c1.qcon"
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 2 --out "$work/c2.qcon" --json

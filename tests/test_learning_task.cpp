@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 namespace {
@@ -96,6 +97,24 @@ void areas_and_subgoals() {
   for (; k < 600 && st.end == brio::TaskEnd::none; ++k) st = task.step(k % 2 == 0 ? 2 : 3);
   CHECK(st.end == brio::TaskEnd::subgoal);
   CHECK_NEAR(st.reward, 1.0, 0.0);
+  const auto arrival = task.simulation().ball().velocity;
+  const double speed = std::hypot(arrival.x(), arrival.y());
+  const double pitch_deg = task.simulation().state().pitch * 180.0 / std::numbers::pi;
+  CHECK(speed > 0.0 && pitch_deg > 0.5);
+  // a subgoal that takes only a slower or a more level ball over: this one rolls past it and out of the area
+  const auto hand_over_end = [&](double max_speed, double max_tilt_deg) {
+    brio::TaskConfig c = config;
+    c.handover_speed = max_speed;
+    c.handover_tilt_deg = max_tilt_deg;
+    brio::LearningTask t(maze, mechanism, physics, c);
+    t.reset(3);
+    brio::TaskStep e;
+    for (int i = 0; i < 600 && e.end == brio::TaskEnd::none; ++i) e = t.step(i % 2 == 0 ? 2 : 3);
+    return e.end;
+  };
+  CHECK(hand_over_end(0.5 * speed, 90.0) == brio::TaskEnd::left_area);
+  CHECK(hand_over_end(1.0, 0.5 * pitch_deg) == brio::TaskEnd::left_area);
+  CHECK(hand_over_end(2.0 * speed, 2.0 * pitch_deg) == brio::TaskEnd::subgoal);
   // without a subgoal in the way the ball leaves the area
   config.start = brio::Vec2(0.05, 0.03);
   brio::LearningTask off(maze, mechanism, physics, config);
@@ -319,6 +338,44 @@ void path_inputs() {
   CHECK_THROWS(brio::Error, brio::LearningTask(plain, mechanism, physics, field));
 }
 
+// random starts may take a state handed over by a neighbouring area: its ball position, velocity and motors
+void handed_over_starts() {
+  const brio::Maze maze(area_maze());
+  brio::TaskConfig config;
+  config.area = 0;
+  config.random_start = true;
+  const brio::TaskStart h{brio::Vec2(0.04, 0.06), brio::Vec2(0.02, -0.01), 0.01, -0.005};
+  config.handed_over = {h};
+  config.handed_over_share = 1.0;
+  brio::LearningTask task(maze, mechanism, physics, config);
+  const brio::TaskState s = task.reset(7);
+  CHECK_NEAR(s[0], 10.0 * (0.04 - 0.05), 1e-12);
+  CHECK_NEAR(s[1], 10.0 * (0.06 - 0.05), 1e-12);
+  CHECK_NEAR(s[2], 10.0 * 0.02, 1e-12);
+  CHECK_NEAR(s[3], 10.0 * -0.01, 1e-12);
+  CHECK_NEAR(task.simulation().state().pitch_command, 0.01, 1e-12);
+  CHECK_NEAR(task.simulation().state().roll_command, -0.005, 1e-12);
+  // at a share of one half, about half of 400 starts are the handed-over one
+  config.handed_over_share = 0.5;
+  brio::LearningTask half(maze, mechanism, physics, config);
+  int handed = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    half.reset(seed);
+    const auto p = half.simulation().ball().position;
+    handed += std::abs(p.x() - 0.04) < 1e-12 && std::abs(p.y() - 0.06) < 1e-12 ? 1 : 0;
+  }
+  std::printf("handed-over starts: %d of 400 at a share of 0.5\n", handed);
+  CHECK(handed >= 170 && handed <= 230);
+  config.handed_over_share = 1.5;
+  CHECK_THROWS(brio::Error, brio::LearningTask(maze, mechanism, physics, config));
+  config.handed_over_share = 0.5;
+  config.handed_over[0].velocity.x() = std::nan("");
+  CHECK_THROWS(brio::Error, brio::LearningTask(maze, mechanism, physics, config));
+  config.handed_over.clear();
+  config.handover_speed = 0.0;
+  CHECK_THROWS(brio::Error, brio::LearningTask(maze, mechanism, physics, config));
+}
+
 void areas_are_controllable() {
   for (int area : {0, 1}) {
     const int path = path_following_plays(area, true, 20), straight = path_following_plays(area, false, 20);
@@ -334,6 +391,7 @@ int main() {
   the_task_is_controllable();
   areas_are_controllable();
   path_inputs();
+  handed_over_starts();
   holes_end_the_trial();
   areas_and_subgoals();
   random_starts();

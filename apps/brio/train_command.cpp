@@ -36,6 +36,7 @@ struct TrainOptions {
   int random_trials = 0;
   bool all_areas = false;
   int jobs = 0;
+  int handover_rounds = 3;
   CLI::App* command = nullptr;
 };
 
@@ -99,10 +100,10 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Progress progress("train " + std::to_string(maze.areas().size()) + " areas", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
-  learning::CommitteeRun run =
-      learning::train_committee(maze, mechanism, o.spec, jobs, [&](long long done, long long total) {
-        progress.update(static_cast<double>(done) / static_cast<double>(total));
-      });
+  learning::CommitteeRun run = learning::train_committee(
+      maze, mechanism, o.spec, jobs,
+      [&](long long done, long long total) { progress.update(static_cast<double>(done) / static_cast<double>(total)); },
+      o.handover_rounds);
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   learning::RunSpec whole = o.spec;
@@ -137,6 +138,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["actions"] = actions;
   j["physics_steps"] = steps;
   j["jobs"] = jobs;
+  j["handover_rounds"] = o.handover_rounds;
   j["wall_seconds"] = seconds;
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -165,6 +167,9 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
+  if (!o.all_areas && o.command->count("--handover-rounds") > 0) {
+    throw UsageError("--handover-rounds: only with --all-areas");
+  }
   if (o.all_areas) o.spec.task.area = 0;
   learning::use_area_defaults(o.spec, learning::learner_from_string(o.learner),
                               [&given](const std::string& name) { return given.count(name) > 0; });
@@ -306,6 +311,11 @@ void add_train_command(CLI::App& app, int& exit_code) {
               "brio play plays from start to goal");
   c->add_option("--jobs", o.jobs, "with --all-areas: areas trained at once (default: every core)")
       ->check(CLI::Range(1, 1024));
+  c->add_option("--handover-rounds", o.handover_rounds,
+                "with --all-areas: rounds in which the committee plays the board and every area that lost the ball "
+                "trains again with the states it took control in as half of its starts, kept if it then loses it "
+                "less (default 3; 0: each area on its own starts only)")
+      ->check(CLI::Range(0, 10));
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
       ->check(app::seed_validator());
   for (const learning::Parameter& p : learning::parameters()) {

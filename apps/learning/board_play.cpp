@@ -89,7 +89,7 @@ void BoardPlay::begin() {
   episode_ = BoardEpisode{};
   ended_ = false;
   area_ = committee_ ? 0 : -1;
-  if (committee_) episode_.areas.push_back(0);
+  if (committee_) take_control(0);
   chosen_ = -1;
   q_ = {};
 }
@@ -120,17 +120,30 @@ void BoardPlay::choose_area() {
   // at its subgoal (within its radius, or past it along the path, as the area's task counts it) an area hands over
   // to the next; elsewhere the area the ball is in, nearest in order
   const Vec2& subgoal = maze.areas()[static_cast<std::size_t>(area_)].subgoal;
-  const bool at_subgoal = (ball - subgoal).norm() <= spec_.task.subgoal_radius ||
-                          (progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)] &&
-                           (ball - subgoal).norm() <= subgoal_line_reach);
+  const SimState& sim = task_->simulation().state();
+  const double tilt = spec_.task.handover_tilt_deg * std::numbers::pi / 180.0;
+  const auto v = task_->simulation().ball().velocity;
+  const bool can_hand_over = std::hypot(v.x(), v.y()) <= spec_.task.handover_speed && std::abs(sim.pitch) <= tilt &&
+                             std::abs(sim.roll) <= tilt;
+  const bool at_subgoal = can_hand_over && ((ball - subgoal).norm() <= spec_.task.subgoal_radius ||
+                                            (progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)] &&
+                                             (ball - subgoal).norm() <= subgoal_line_reach));
   if (area_ + 1 < n && at_subgoal) {
     episode_.passed.push_back(area_);
     next = area_ + 1;
   } else {
     next = committee_->select_from(s, area_).value_or(area_);
   }
-  if (next != area_) episode_.areas.push_back(next);
+  if (next != area_) take_control(next);
   area_ = next;
+}
+
+void BoardPlay::take_control(int area) {
+  const Simulation& sim = task_->simulation();
+  const BallOnBoard b = sim.ball();
+  episode_.areas.push_back(area);
+  episode_.taken.push_back({Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()),
+                            sim.state().pitch_command, sim.state().roll_command});
 }
 
 bool BoardPlay::step() {

@@ -27,13 +27,14 @@ struct BoardPlayConfig {
 
 // one start-to-goal episode
 struct BoardEpisode {
-  TaskEnd end = TaskEnd::none;  // subgoal: the goal was reached; none: cut off at max_actions
-  int hole = -1;                // the hole it ended in (0-based), -1 if none
-  int actions = 0;              // actions taken
-  double time_s = 0.0;          // simulated time to the end (s)
-  double progress = 0.0;        // the farthest point reached along the path, as a fraction of its length
-  std::vector<int> areas;       // the areas that took control, in order (committee plays)
-  std::vector<int> passed;      // the areas left through their subgoal (the last: through the goal)
+  TaskEnd end = TaskEnd::none;   // subgoal: the goal was reached; none: cut off at max_actions
+  int hole = -1;                 // the hole it ended in (0-based), -1 if none
+  int actions = 0;               // actions taken
+  double time_s = 0.0;           // simulated time to the end (s)
+  double progress = 0.0;         // the farthest point reached along the path, as a fraction of its length
+  std::vector<int> areas;        // the areas that took control, in order (committee plays)
+  std::vector<TaskStart> taken;  // the ball and motor commands as each of them took control
+  std::vector<int> passed;       // the areas left through their subgoal (the last: through the goal)
 };
 
 // one play of a whole board, action by action
@@ -64,6 +65,7 @@ public:
 
 private:
   void choose_area();
+  void take_control(int area);
   // what area's QCON sees now: the state in the committee's frame, then that area's path inputs if it takes them
   const Eigen::VectorXd& observation(int area);
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace brio::learning {
@@ -159,10 +160,10 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"start-speed", "M_PER_S", "m/s",
                "random starts on an area's stretch of path roll along it at a speed uniform in [0, this] (default 0; "
-               "areas 0.05)",
+               "areas 0.1)",
                "0.1", [](RunSpec& s, const std::string& v) { s.task.start_speed = number("start-speed", v); }});
   t.push_back({"start-tilt", "DEG", "deg",
-               "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 0.5)", "1",
+               "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 1)", "2",
                [](RunSpec& s, const std::string& v) { s.task.start_tilt_deg = number("start-tilt", v); }});
   t.push_back({"start-span", "FRACTION", "-",
                "random starts come from this central fraction of the area's extent, in (0, 1] (default 1; the "
@@ -184,6 +185,19 @@ std::vector<Parameter> make_table() {
                  } else {
                    throw UsageError("inputs: expected 'thesis' or 'path', got '" + v + "'");
                  }
+               }});
+  t.push_back({"handover", "off | SPEED:TILT", "m/s:deg",
+               "an area's subgoal counts only for a ball at most SPEED fast with both motors within TILT of level, "
+               "so that the next area can take it over; a faster or tilted ball rolls on (default off; areas 0.1:1)",
+               "0.1:2", [](RunSpec& s, const std::string& v) {
+                 if (v == "off") {
+                   s.task.handover_speed = s.task.handover_tilt_deg = std::numeric_limits<double>::infinity();
+                   return;
+                 }
+                 const auto parts = app::split(v, ':');
+                 if (parts.size() != 2) throw UsageError("handover: expected 'off' or 'SPEED:TILT', got '" + v + "'");
+                 s.task.handover_speed = number("handover", parts[0]);
+                 s.task.handover_tilt_deg = number("handover", parts[1]);
                }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});

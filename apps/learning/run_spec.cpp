@@ -82,6 +82,10 @@ void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(
   if (!given("start-speed")) spec.task.start_speed = area_start_speed;
   if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;
   if (!given("inputs")) spec.path_inputs_where_possible = true;
+  if (!given("handover")) {
+    spec.task.handover_speed = area_handover_speed;
+    spec.task.handover_tilt_deg = area_handover_tilt_deg;
+  }
   spec.task.random_start = true;
   if (learner != Learner::lasting) return;
   // 16 times the updates per action, at 4 times the rate, exploration in runs of one tilt, and greedy play from nets

@@ -90,9 +90,13 @@ qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run
 
 // an area task's random starts (use_area_defaults): how fast they roll along the path (m/s) and how far each motor
 // is tilted (deg) at most. The path-following rule hands over at 0.016 to 0.020 m/s with the motors within 0.5 deg
-// (classic, 3 plays, 78 hand-overs: docs/results.md); a learnt area rolls faster, so the speed has room above it
-inline constexpr double area_start_speed = 0.05;
-inline constexpr double area_start_tilt_deg = 0.5;
+// (classic, 3 plays, 78 hand-overs: docs/results.md); learnt areas roll faster and tilt more (section S7)
+inline constexpr double area_start_speed = 0.1;
+inline constexpr double area_start_tilt_deg = 1.0;
+// an area's subgoal takes the ball over only as slow and as level as the next area's starts (use_area_defaults):
+// a learnt area otherwise hands over at up to 0.13 m/s with a motor at 2.5 deg (docs/results.md, section S7)
+inline constexpr double area_handover_speed = area_start_speed;
+inline constexpr double area_handover_tilt_deg = area_start_tilt_deg;
 // an area task's rewards besides the thesis's (-0.5 in a hole, +1 at the subgoal): rolling out of the area is as bad
 // as a hole, and the whole stretch of path is worth 1 on the way (docs/learning.md, "Areas")
 inline constexpr double area_leave_reward = -0.5;

@@ -9,8 +9,10 @@
 #include <brio/version.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace brio::learning {
@@ -40,6 +42,20 @@ Field later(Field f) {
 Field real(std::string key, double& v) {
   return {std::move(key), [&v] { return exact(v); },
           [&v](const std::string& t) {
+            const auto x = app::parse_finite(t);
+            if (x) v = *x;
+            return x.has_value();
+          }};
+}
+
+// a bound that may be off (infinite): "off" or a finite number
+Field limit(std::string key, double& v) {
+  return {std::move(key), [&v] { return std::isinf(v) ? std::string("off") : exact(v); },
+          [&v](const std::string& t) {
+            if (t == "off") {
+              v = std::numeric_limits<double>::infinity();
+              return true;
+            }
             const auto x = app::parse_finite(t);
             if (x) v = *x;
             return x.has_value();
@@ -131,6 +147,8 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
                        t.inputs = v == "path" ? StateInputs::path : StateInputs::thesis;
                        return true;
                      }}));
+  f.push_back(later(limit("brio.task.handover_speed", t.handover_speed)));
+  f.push_back(later(limit("brio.task.handover_tilt_deg", t.handover_tilt_deg)));
   f.push_back(flag("brio.task.fixed_start", has_start));
   f.push_back(real("brio.task.start.x", start.x()));
   f.push_back(real("brio.task.start.y", start.y()));

@@ -66,6 +66,17 @@ void TaskConfig::validate() const {
     throw Error("task: path_start_offset must be in [0, 1] m");
   }
   if (start && !start->allFinite()) throw Error("task: start must be finite");
+  if (std::isnan(handover_speed) || handover_speed <= 0.0) throw Error("task: handover_speed must be > 0 m/s");
+  if (std::isnan(handover_tilt_deg) || handover_tilt_deg <= 0.0) throw Error("task: handover_tilt_deg must be > 0 deg");
+  if (!finite(handed_over_share) || handed_over_share < 0.0 || handed_over_share > 1.0) {
+    throw Error("task: handed_over_share must be in [0, 1]");
+  }
+  for (std::size_t i = 0; i < handed_over.size(); ++i) {
+    const TaskStart& h = handed_over[i];
+    if (!h.position.allFinite() || !h.velocity.allFinite() || !finite(h.pitch) || !finite(h.roll)) {
+      throw Error("task: handed-over start " + std::to_string(i) + " must be finite");
+    }
+  }
   for (double r : {rewards.hole, rewards.subgoal, rewards.left_area, rewards.step, rewards.progress}) {
     if (!finite(r)) throw Error("task: rewards must be finite");
   }
@@ -196,6 +207,12 @@ TaskState LearningTask::true_state() const {
           k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
 }
 
+bool LearningTask::can_hand_over(const BallOnBoard& b) const {
+  const double tilt = config_.handover_tilt_deg * std::numbers::pi / 180.0;
+  return std::hypot(b.velocity.x(), b.velocity.y()) <= config_.handover_speed &&
+         std::abs(sim_->state().pitch) <= tilt && std::abs(sim_->state().roll) <= tilt;
+}
+
 PathInputs LearningTask::true_path_inputs() const {
   if (config_.inputs != StateInputs::path) return {};
   const auto b = sim_->ball().position;
@@ -221,7 +238,19 @@ TaskState LearningTask::reset(std::uint64_t seed) {
   }
   Vec2 start;
   start_velocity_ = Vec2::Zero();
-  if (config_.random_start && stretch_) {
+  pitch_command_ = roll_command_ = 0.0;
+  const bool handed_over =
+      config_.random_start && !config_.handed_over.empty() && uniform() < config_.handed_over_share;
+  if (handed_over) {
+    // one of the states a neighbouring area's policy handed the ball over in
+    const auto n = config_.handed_over.size();
+    const TaskStart& h =
+        config_.handed_over[std::min(n - 1, static_cast<std::size_t>(uniform() * static_cast<double>(n)))];
+    start = h.position;
+    start_velocity_ = h.velocity;
+    pitch_command_ = clamp_to_limits(mechanism_.pitch, h.pitch);
+    roll_command_ = clamp_to_limits(mechanism_.roll, h.roll);
+  } else if (config_.random_start && stretch_) {
     start = random_path_start();
   } else if (config_.random_start) {
     start = random_start();
@@ -232,8 +261,7 @@ TaskState LearningTask::reset(std::uint64_t seed) {
   } else {
     start = centre();
   }
-  pitch_command_ = roll_command_ = 0.0;
-  if (config_.random_start && config_.start_tilt_deg > 0.0) {
+  if (!handed_over && config_.random_start && config_.start_tilt_deg > 0.0) {
     const double t = config_.start_tilt_deg * std::numbers::pi / 180.0;
     pitch_command_ = clamp_to_limits(mechanism_.pitch, t * (2.0 * uniform() - 1.0));
     roll_command_ = clamp_to_limits(mechanism_.roll, t * (2.0 * uniform() - 1.0));
@@ -282,8 +310,10 @@ TaskStep LearningTask::step(int action) {
                              std::min(stretch_->second, along_ + path_window));
       step_progress += along_ - was;
     }
-    if (subgoal_ && ((p - *subgoal_).norm() <= config_.subgoal_radius ||
-                     (stretch_ && along_ >= stretch_->second && (p - *subgoal_).norm() <= subgoal_line_reach))) {
+    if (subgoal_ &&
+        ((p - *subgoal_).norm() <= config_.subgoal_radius ||
+         (stretch_ && along_ >= stretch_->second && (p - *subgoal_).norm() <= subgoal_line_reach)) &&
+        can_hand_over(b)) {
       at_subgoal = true;
       break;
     }

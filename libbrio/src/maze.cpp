@@ -59,6 +59,17 @@ std::vector<Vec2> wall_corners(const Wall& wall) {
 
 double distance_to_wall(const Wall& wall, const Vec2& p) { return detail::wall_offset(wall, p).distance(); }
 
+bool ball_fits(const Maze& maze, const Vec2& p, double r) {
+  if (p.x() < r || p.y() < r || p.x() > maze.field().x() - r || p.y() > maze.field().y() - r) return false;
+  for (const Wall& w : maze.walls()) {
+    if (distance_to_wall(w, p) < r) return false;
+  }
+  for (const Hole& h : maze.holes()) {
+    if ((p - h.centre).norm() <= h.radius) return false;
+  }
+  return true;
+}
+
 std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
   ProblemList out;
   const auto& field = def.field;

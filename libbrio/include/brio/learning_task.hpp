@@ -12,9 +12,11 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace brio {
 
@@ -84,6 +86,14 @@ struct TaskRealism {
 /// On an area's stretch of path, coming to its end reaches the subgoal only this near it (m): not from across a wall.
 inline constexpr double subgoal_line_reach = 0.03;
 
+/// A state a trial may start from, as a neighbouring area's policy hands the ball over.
+struct TaskStart {
+  Vec2 position{0.0, 0.0};  ///< ball centre (m, board frame)
+  Vec2 velocity{0.0, 0.0};  ///< ball velocity (m/s, board frame)
+  double pitch = 0.0;       ///< pitch command (rad), clamped to the joint's limits
+  double roll = 0.0;        ///< roll command (rad), clamped to the joint's limits
+};
+
 /// How the task is set up.
 struct TaskConfig {
   int area = -1;                 ///< index into the maze's areas; -1: the whole field, no subgoal (two holes)
@@ -100,6 +110,12 @@ struct TaskConfig {
   double start_tilt_deg = 0.0;   ///< random starts begin with each motor at U(-t, t) degrees (within its limits)
   double path_start_offset = 0.004;  ///< random starts on a stretch of path lie up to this far to either side (m)
   StateInputs inputs = StateInputs::thesis;  ///< what is observed besides s; path needs an area on the maze's path
+  /// The subgoal counts only for a ball at most this fast (m/s) with both motors within handover_tilt_deg of level,
+  /// so that the next area gets the ball in a state it can take over; a faster or tilted ball rolls on.
+  double handover_speed = std::numeric_limits<double>::infinity();
+  double handover_tilt_deg = std::numeric_limits<double>::infinity();  ///< see handover_speed (deg)
+  std::vector<TaskStart> handed_over;  ///< random starts take one of these in handed_over_share of the trials
+  double handed_over_share = 0.5;      ///< the share of random starts drawn from handed_over, in [0, 1]
   std::optional<Vec2> start;  ///< fixed start (m, board frame); default: the maze's start, else the area centre
   TaskRewards rewards{};      ///< rewards by outcome
   TaskRealism realism{};      ///< noise, delay, randomised physics (off)
@@ -165,6 +181,7 @@ public:
 
 private:
   void observe_path_inputs();
+  bool can_hand_over(const BallOnBoard& b) const;
   Vec2 random_start();
   Vec2 random_path_start();
   double uniform();

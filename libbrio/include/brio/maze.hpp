@@ -122,6 +122,10 @@ private:
   MazeDef def_;
 };
 
+/// True when a ball of radius r (m) at p (m, board frame) can be put there: it overlaps no wall and not the frame,
+/// and its centre is over no hole (what Simulation::reset accepts).
+bool ball_fits(const Maze& maze, const Vec2& p, double r);
+
 /// True when two maze descriptions are equal element by element (exact comparison of every number).
 bool operator==(const MazeDef& lhs, const MazeDef& rhs);
 
