@@ -430,3 +430,11 @@ for m in medium easy classic; do
   "$bin" train --maze "$m" --all-areas --trials 600 --seed 1 --out "$ar/s7-$m.committee" >"$ar/s7-$m-train.txt"
   "$bin" play --agent "$ar/s7-$m.committee" --episodes 100 >"$ar/s7-$m-play.txt"
 done
+# S7, the committees' spread over seeds
+for m in medium easy classic; do
+  for s in 2 3; do
+    "$bin" train --maze "$m" --all-areas --trials 600 --seed "$s" --out "$ar/s7-tune/$m-seed$s.committee" \
+      >"$ar/s7-tune/committee-$m-seed$s-train.txt"
+    "$bin" play --agent "$ar/s7-tune/$m-seed$s.committee" --episodes 100 >"$ar/s7-tune/committee-$m-seed$s-play.txt"
+  done
+done
