@@ -207,10 +207,11 @@ TaskState LearningTask::true_state() const {
           k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
 }
 
-bool LearningTask::can_hand_over(const BallOnBoard& b) const {
-  const double tilt = config_.handover_tilt_deg * std::numbers::pi / 180.0;
-  return std::hypot(b.velocity.x(), b.velocity.y()) <= config_.handover_speed &&
-         std::abs(sim_->state().pitch) <= tilt && std::abs(sim_->state().roll) <= tilt;
+bool within_handover(const TaskConfig& config, const Simulation& sim) {
+  const double tilt = config.handover_tilt_deg * std::numbers::pi / 180.0;
+  const auto v = sim.ball().velocity;
+  return std::hypot(v.x(), v.y()) <= config.handover_speed && std::abs(sim.state().pitch) <= tilt &&
+         std::abs(sim.state().roll) <= tilt;
 }
 
 PathInputs LearningTask::true_path_inputs() const {
@@ -313,7 +314,7 @@ TaskStep LearningTask::step(int action) {
     if (subgoal_ &&
         ((p - *subgoal_).norm() <= config_.subgoal_radius ||
          (stretch_ && along_ >= stretch_->second && (p - *subgoal_).norm() <= subgoal_line_reach)) &&
-        can_hand_over(b)) {
+        within_handover(config_, *sim_)) {
       at_subgoal = true;
       break;
     }

@@ -123,6 +123,10 @@ struct TaskConfig {
   void validate() const;
 };
 
+/// True when config's hand-over bounds let sim's ball be handed over at a subgoal: no faster than handover_speed,
+/// both joints within handover_tilt_deg of level.
+bool within_handover(const TaskConfig& config, const Simulation& sim);
+
 /// One action's outcome.
 struct TaskStep {
   TaskState state{};            ///< the observed next state
@@ -181,7 +185,6 @@ public:
 
 private:
   void observe_path_inputs();
-  bool can_hand_over(const BallOnBoard& b) const;
   Vec2 random_start();
   Vec2 random_path_start();
   double uniform();
