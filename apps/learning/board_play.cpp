@@ -120,10 +120,8 @@ void BoardPlay::choose_area() {
   // at its subgoal (within its radius, or past it along the path, as the area's task counts it) an area hands over
   // to the next; elsewhere the area the ball is in, nearest in order
   const Vec2& subgoal = maze.areas()[static_cast<std::size_t>(area_)].subgoal;
-  const bool at_subgoal = within_handover(spec_.task, task_->simulation()) &&
-                          ((ball - subgoal).norm() <= spec_.task.subgoal_radius ||
-                           (progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)] &&
-                            (ball - subgoal).norm() <= subgoal_line_reach));
+  const bool at_subgoal = reaches_subgoal(spec_.task, task_->simulation(), subgoal,
+                                          progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)]);
   if (area_ + 1 < n && at_subgoal) {
     episode_.passed.push_back(area_);
     next = area_ + 1;

@@ -52,10 +52,8 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   std::exception_ptr failure;
   const long long total = static_cast<long long>(n) * spec.max_trials * (1 + handover_rounds);
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
-  TaskConfig whole = spec.task;
-  whole.area = -1;
-  RunSpec whole_spec = spec;
-  whole_spec.task = whole;
+  RunSpec whole = spec;
+  whole.task.area = -1;
   // one round: the areas asked for trained from scratch, jobs at a time, with the states they were handed among
   // their starts
   auto round = [&](int number, const std::vector<bool>& train) {
@@ -98,8 +96,8 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     for (auto& r : results) agents.push_back(*r.agent);
     BoardPlayConfig config;
     config.seed = area_seed(spec.seed, n) ^ 0x4a4d0e7a4a4d0e7aull ^ number;
-    const qcon::Committee committee(std::move(agents), area_regions(maze, whole));
-    const std::vector<BoardEpisode> episodes = play_board(model, whole_spec, committee, config, handover_episodes);
+    const qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
+    const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes);
     for (const BoardEpisode& e : episodes) {
       for (std::size_t i = 0; i < e.areas.size(); ++i) {
         const TaskStart& t = e.taken[i];
@@ -143,7 +141,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   }
   std::vector<qcon::QconAgent> agents;
   for (auto& r : results) agents.push_back(std::move(*r.agent));
-  qcon::Committee committee(std::move(agents), area_regions(maze, whole));
+  qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
   return {std::move(results), std::move(committee)};
 }
 

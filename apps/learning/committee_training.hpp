@@ -33,12 +33,13 @@ struct CommitteeRun {
 inline constexpr int handover_episodes = 100;
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time; then, up to
-// handover_rounds times, the committee plays handover_episodes episodes of the whole board, and every area an
-// episode ended in trains again from scratch with the states it took control in so far as half of its starts
-// (docs/learning.md, "hand-overs"); progress(done, total) is called with the trials done. The result does not
+// handover_rounds times, the committee plays handover_episodes episodes of the whole board, every area that took
+// the ball and did not pass all of it on trains again from scratch with the states it took control in so far as
+// half of its starts, and a retrained area is kept only if it then passes on at least as large a share
+// (docs/learning.md, "Hand-over rounds"); progress(done, total) is called with the trials done. The result does not
 // depend on jobs.
 CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec, int jobs,
-                             const std::function<void(long long, long long)>& progress = {}, int handover_rounds = 1);
+                             const std::function<void(long long, long long)>& progress, int handover_rounds);
 
 // writes the committee with the task record of the whole board (task.area = -1) atomically
 void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,

@@ -178,13 +178,9 @@ std::vector<Parameter> make_table() {
                "stretch (how far along it, the path 2 cm ahead, the nearest hole; docs/learning.md; default thesis; "
                "areas with a stretch of path: path)",
                "thesis", [](RunSpec& s, const std::string& v) {
-                 if (v == "thesis") {
-                   s.task.inputs = StateInputs::thesis;
-                 } else if (v == "path") {
-                   s.task.inputs = StateInputs::path;
-                 } else {
-                   throw UsageError("inputs: expected 'thesis' or 'path', got '" + v + "'");
-                 }
+                 const auto inputs = state_inputs_from_string(v);
+                 if (!inputs) throw UsageError("inputs: expected 'thesis' or 'path', got '" + v + "'");
+                 s.task.inputs = *inputs;
                }});
   t.push_back({"handover", "off | SPEED:TILT", "m/s:deg",
                "an area's subgoal counts only for a ball at most SPEED fast with both motors within TILT of level, "

@@ -143,9 +143,9 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(later(real("brio.task.path_start_offset", t.path_start_offset)));
   f.push_back(later({"brio.task.inputs", [&t] { return std::string(to_string(t.inputs)); },
                      [&t](const std::string& v) {
-                       if (v != "thesis" && v != "path") return false;
-                       t.inputs = v == "path" ? StateInputs::path : StateInputs::thesis;
-                       return true;
+                       const auto inputs = state_inputs_from_string(v);
+                       if (inputs) t.inputs = *inputs;
+                       return inputs.has_value();
                      }}));
   f.push_back(later(limit("brio.task.handover_speed", t.handover_speed)));
   f.push_back(later(limit("brio.task.handover_tilt_deg", t.handover_tilt_deg)));

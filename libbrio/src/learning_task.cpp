@@ -23,6 +23,12 @@ const char* to_string(TaskEnd end) noexcept {
 
 const char* to_string(StateInputs inputs) noexcept { return inputs == StateInputs::path ? "path" : "thesis"; }
 
+std::optional<StateInputs> state_inputs_from_string(const std::string& name) {
+  if (name == "thesis") return StateInputs::thesis;
+  if (name == "path") return StateInputs::path;
+  return std::nullopt;
+}
+
 PathInputs path_inputs(const Maze& maze, const MazePath& path, std::pair<double, double> stretch, double along,
                        const Vec2& p, double scale) {
   const double length = stretch.second - stretch.first;
@@ -207,10 +213,12 @@ TaskState LearningTask::true_state() const {
           k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
 }
 
-bool within_handover(const TaskConfig& config, const Simulation& sim) {
+bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2& subgoal, bool past_stretch_end) {
+  const BallOnBoard b = sim.ball();
+  const double distance = (Vec2(b.position.x(), b.position.y()) - subgoal).norm();
+  if (distance > config.subgoal_radius && !(past_stretch_end && distance <= subgoal_line_reach)) return false;
   const double tilt = config.handover_tilt_deg * std::numbers::pi / 180.0;
-  const auto v = sim.ball().velocity;
-  return std::hypot(v.x(), v.y()) <= config.handover_speed && std::abs(sim.state().pitch) <= tilt &&
+  return std::hypot(b.velocity.x(), b.velocity.y()) <= config.handover_speed && std::abs(sim.state().pitch) <= tilt &&
          std::abs(sim.state().roll) <= tilt;
 }
 
@@ -311,10 +319,7 @@ TaskStep LearningTask::step(int action) {
                              std::min(stretch_->second, along_ + path_window));
       step_progress += along_ - was;
     }
-    if (subgoal_ &&
-        ((p - *subgoal_).norm() <= config_.subgoal_radius ||
-         (stretch_ && along_ >= stretch_->second && (p - *subgoal_).norm() <= subgoal_line_reach)) &&
-        within_handover(config_, *sim_)) {
+    if (subgoal_ && reaches_subgoal(config_, *sim_, *subgoal_, stretch_ && along_ >= stretch_->second)) {
       at_subgoal = true;
       break;
     }

@@ -33,6 +33,8 @@ enum class StateInputs {
 
 /// Lowercase name: "thesis", "path".
 const char* to_string(StateInputs inputs) noexcept;
+/// The inputs named name ("thesis" or "path"), or nullopt.
+std::optional<StateInputs> state_inputs_from_string(const std::string& name);
 
 /// The path inputs (f, Cx, Cy, Hx, Hy): f the fraction of the area's stretch of path the ball's nearest point of it
 /// has come (0 at the entry, 1 at the subgoal), C the offset from the ball to the path path_lookahead further on,
@@ -123,9 +125,10 @@ struct TaskConfig {
   void validate() const;
 };
 
-/// True when config's hand-over bounds let sim's ball be handed over at a subgoal: no faster than handover_speed,
-/// both joints within handover_tilt_deg of level.
-bool within_handover(const TaskConfig& config, const Simulation& sim);
+/// True when sim's ball reaches subgoal (m, board frame) under config: within subgoal_radius of it, or within
+/// subgoal_line_reach of it once past_stretch_end (its nearest path point at or past the subgoal's arc length), and
+/// within the hand-over bounds (no faster than handover_speed, both joints within handover_tilt_deg of level).
+bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2& subgoal, bool past_stretch_end);
 
 /// One action's outcome.
 struct TaskStep {
