@@ -36,7 +36,8 @@ private:
     v.head(LearningTask::state_size) = Eigen::Map<const Eigen::VectorXd>(s.data(), LearningTask::state_size);
     if (v.size() > LearningTask::state_size) {
       const PathInputs& p = task_.observed_path_inputs();
-      v.tail(static_cast<Eigen::Index>(p.size())) = Eigen::Map<const Eigen::VectorXd>(p.data(), p.size());
+      v.tail(static_cast<Eigen::Index>(p.size())) =
+          Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
     }
     return v;
   }
