@@ -7,18 +7,21 @@ for tool in Xvfb xdotool; do
   command -v "$tool" >/dev/null || { echo "test_view_window: $tool is missing (Debian: xvfb, xdotool)"; exit 1; }
 done
 work=$(mktemp -d)
-display=":$((90 + RANDOM % 400))"
-Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+fail() { echo "test_view_window: FAIL: $*"; exit 1; }
+# Xvfb picks a free display itself and writes its number to fd 3 once it accepts clients (no guessed number that
+# another server may hold, no race with its start-up on a loaded machine)
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true; rm -rf "$work"' EXIT
-export DISPLAY="$display"
-for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
-fail() { echo "test_view_window: FAIL: $*"; exit 1; }
+for _ in $(seq 300); do [ -s "$work/display" ] && break; kill -0 $xvfb 2>/dev/null || break; sleep 0.1; done
+[ -s "$work/display" ] || { cat "$work/xvfb.log"; fail "Xvfb did not start"; }
+export DISPLAY=":$(tr -d '[:space:]' <"$work/display")"
+for _ in $(seq 100); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
 
 # play: hold Right for a while, then Up, then close with Escape
 "$view" --play --maze two-holes --size 800x500 --quit-after 40 --report "$work/play.json" &
 pid=$!
-for _ in $(seq 100); do xdotool search --name "brio-view" >/dev/null 2>&1 && break; sleep 0.1; done
+for _ in $(seq 300); do xdotool search --name "brio-view" >/dev/null 2>&1 && break; sleep 0.1; done
 xdotool search --name "brio-view" >/dev/null 2>&1 || fail "no brio-view window appeared"
 sleep 1
 xdotool mousemove 400 250
@@ -46,7 +49,7 @@ PY
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/edit.maze"
 "$view" --edit --maze "$work/edit.maze" --size 800x500 --quit-after 40 --report "$work/edit.json" &
 pid=$!
-for _ in $(seq 100); do xdotool search --name "brio-view" >/dev/null 2>&1 && break; sleep 0.1; done
+for _ in $(seq 300); do xdotool search --name "brio-view" >/dev/null 2>&1 && break; sleep 0.1; done
 sleep 1
 # a click at the centre would put the hole on the start: refused; a tenth of the width to the left is free floor
 xdotool mousemove 400 250
