@@ -334,10 +334,15 @@ expect 2 "not a committee" -- "$brio" play --agent "$work/agent1.qcon" --episode
 expect 2 "--log: not with --all-areas" -- "$brio" train --maze "$work/cut.maze" --all-areas --out "$work/c.qcon" --log "$work/l.csv"
 expect 2 "has no areas" -- "$brio" train --maze two-holes --all-areas --out "$work/c.qcon"
 expect 2 "--handover-rounds: only with --all-areas" -- "$brio" train --handover-rounds 1 --trials 1
+expect 2 "--handover-check: only with --all-areas" -- "$brio" train --handover-check off --trials 1
+expect 2 "--handover-check" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-check maybe --out "$work/c.qcon"
 expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 1 --out "$work/c1.qcon"
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 2 --out "$work/c2.qcon" --json
 cmp -s "$work/c1.qcon" "$work/c2.qcon" || fail "a committee trained on 1 and on 2 threads differs"
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --out "$work/c3.qcon" --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
+  || fail "train --all-areas --handover-check off --json does not say so"
 grep -q '^kind committee' "$work/c1.qcon" || fail "train --all-areas did not write a committee file"
 expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 3 and d["player"] == "committee" and d["areas"][0]["entered"] == 3' \

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <string>
 
 namespace {
 
@@ -115,6 +116,31 @@ void areas_and_subgoals() {
   CHECK(hand_over_end(0.5 * speed, 90.0) == brio::TaskEnd::left_area);
   CHECK(hand_over_end(1.0, 0.5 * pitch_deg) == brio::TaskEnd::left_area);
   CHECK(hand_over_end(2.0 * speed, 2.0 * pitch_deg) == brio::TaskEnd::subgoal);
+  // a test of the hand-over sees the ball as it reaches the subgoal; turned down, the trial ends as lost, at the
+  // hole's reward
+  const auto checked_end = [&](bool accept, brio::TaskStart& seen, double& reward) {
+    brio::TaskConfig c = config;
+    c.handover_check = [accept, &seen](const brio::TaskStart& there) {
+      seen = there;
+      return accept;
+    };
+    brio::LearningTask t(maze, mechanism, physics, c);
+    t.reset(3);
+    brio::TaskStep e;
+    for (int i = 0; i < 600 && e.end == brio::TaskEnd::none; ++i) e = t.step(i % 2 == 0 ? 2 : 3);
+    reward = e.reward;
+    return e.end;
+  };
+  brio::TaskStart seen;
+  double reward = 0.0;
+  CHECK(checked_end(false, seen, reward) == brio::TaskEnd::handover_lost);
+  CHECK_NEAR(reward, -0.5, 0.0);
+  CHECK((seen.position - brio::Vec2(0.09, 0.05)).norm() <= config.subgoal_radius);
+  CHECK_NEAR(seen.velocity.norm(), speed, 1e-12);
+  CHECK_NEAR(seen.pitch, task.simulation().state().pitch_command, 1e-12);
+  CHECK(checked_end(true, seen, reward) == brio::TaskEnd::subgoal);
+  CHECK_NEAR(reward, 1.0, 0.0);
+  CHECK(std::string(brio::to_string(brio::TaskEnd::handover_lost)) == "handover_lost");
   // without a subgoal in the way the ball leaves the area
   config.start = brio::Vec2(0.05, 0.03);
   brio::LearningTask off(maze, mechanism, physics, config);

@@ -37,6 +37,7 @@ struct TrainOptions {
   bool all_areas = false;
   int jobs = 0;
   int handover_rounds = 3;
+  std::string handover_check = "on";
   CLI::App* command = nullptr;
 };
 
@@ -103,7 +104,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   learning::CommitteeRun run = learning::train_committee(
       maze, mechanism, o.spec, jobs,
       [&](long long done, long long total) { progress.update(static_cast<double>(done) / static_cast<double>(total)); },
-      o.handover_rounds);
+      o.handover_rounds, o.handover_check == "on");
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   learning::RunSpec whole = o.spec;
@@ -139,6 +140,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["physics_steps"] = steps;
   j["jobs"] = jobs;
   j["handover_rounds"] = o.handover_rounds;
+  j["handover_check"] = o.handover_check == "on";
   j["wall_seconds"] = seconds;
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -167,8 +169,8 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  if (!o.all_areas && o.command->count("--handover-rounds") > 0) {
-    throw UsageError("--handover-rounds: only with --all-areas");
+  for (const char* option : {"--handover-rounds", "--handover-check"}) {
+    if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
   learning::use_area_defaults(o.spec, learning::learner_from_string(o.learner),
@@ -316,6 +318,11 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "trains again with the states it took control in as half of its starts, kept if it then loses it "
                 "less (default 3; 0: each area on its own starts only)")
       ->check(CLI::Range(0, 10));
+  c->add_option("--handover-check", o.handover_check,
+                "with --all-areas: on trains the areas from the last to the first, and an area's ball reaching its "
+                "subgoal counts only if the next area's trained policy then reaches its own (default on; off: all "
+                "areas at once, every subgoal reach counts)")
+      ->check(CLI::IsMember({"on", "off"}));
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
       ->check(app::seed_validator());
   for (const learning::Parameter& p : learning::parameters()) {

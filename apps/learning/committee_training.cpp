@@ -1,11 +1,14 @@
 #include "committee_training.hpp"
 
 #include "board_play.hpp"
+#include "labyrinth_environment.hpp"
 #include "parameters.hpp"
 #include "usage_error.hpp"
 
 #include <brio/data_files.hpp>
 #include <qcon/agent_file.hpp>
+#include <qcon/episode.hpp>
+#include <qcon/random.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -40,54 +43,107 @@ std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task)
   return regions;
 }
 
+std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, const RunSpec& successor,
+                                                      const qcon::QconAgent& agent) {
+  TaskConfig task = successor.task;
+  task.random_start = true;
+  task.handed_over_share = 1.0;
+  task.handover_check = nullptr;
+  const double radius = successor.physics.ball_radius;
+  return [model, task, greedy = qcon::QconAgent(agent), radius](const TaskStart& there) mutable {
+    // a ball pressed into a wall (contacts overlap a little) cannot be set down there: not tested, it passes
+    if (!ball_fits(model->maze(), there.position, radius)) return true;
+    TaskConfig t = task;
+    t.handed_over = {there};
+    LabyrinthEnvironment env(model, t);
+    qcon::Rng starts(0x5eed0f5acc3550ull);
+    const qcon::TrialInfo play = qcon::play_greedy(env, greedy, handover_check_actions, starts);
+    return !play.terminal || static_cast<TaskEnd>(play.reason) == TaskEnd::subgoal;
+  };
+}
+
 CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec, int jobs,
-                             const std::function<void(long long, long long)>& progress, int handover_rounds) {
+                             const std::function<void(long long, long long)>& progress, int handover_rounds,
+                             bool check_handovers) {
   const int n = static_cast<int>(maze.areas().size());
   if (n == 0) throw app::UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions)");
   if (handover_rounds < 0) throw app::UsageError("--handover-rounds: expected 0 or more");
   std::vector<RunResult> results(static_cast<std::size_t>(n));
   std::vector<std::vector<TaskStart>> handed(static_cast<std::size_t>(n));  // the starts each area is handed
-  std::vector<long long> done(static_cast<std::size_t>(n), 0);
+  long long trials_done = 0;
   std::mutex mutex;
   std::exception_ptr failure;
-  const long long total = static_cast<long long>(n) * spec.max_trials * (1 + handover_rounds);
+  // trials the bar runs to: every area once (twice when hand-overs are checked), then every round's retraining
+  const long long total = static_cast<long long>(n) * spec.max_trials * ((check_handovers ? 2 : 1) + handover_rounds);
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
   RunSpec whole = spec;
   whole.task.area = -1;
-  // one round: the areas asked for trained from scratch, jobs at a time, with the states they were handed among
-  // their starts
-  auto round = [&](int number, const std::vector<bool>& train) {
-    std::atomic<int> next{0};
+  const auto passes = [](const RunSpec& s, const RunResult& r) {
+    int count = 0;
+    for (const auto& p : r.last_evaluation) count += task_success(s, p) ? 1 : 0;
+    return count;
+  };
+  // the spec area k trains with in round number: a fresh seed each round (so that one unlucky seed does not fail an
+  // area every round), the states it was handed among its starts
+  auto area_spec = [&](int k, int number) {
+    RunSpec s = spec;
+    s.task.area = k;
+    s.task.handed_over = handed[static_cast<std::size_t>(k)];
+    s.seed = area_seed(spec.seed, k) + static_cast<std::uint64_t>(number) * static_cast<std::uint64_t>(n);
+    return s;
+  };
+  // the test of area k's hand-overs by the next area's policy, when hand-overs are checked and that policy passed
+  // its last evaluation (a weak one would fail every area before it)
+  auto with_check = [&](RunSpec s) {
+    const int k = s.task.area;
+    if (!check_handovers || k + 1 >= n || !results[static_cast<std::size_t>(k) + 1].agent) return s;
+    const RunResult& after = results[static_cast<std::size_t>(k) + 1];
+    RunSpec next = spec;
+    next.task.area = k + 1;
+    if (passes(next, after) >= spec.stable_pass) s.task.handover_check = successor_check(model, next, *after.agent);
+    return s;
+  };
+  // trains every spec from scratch, jobs at a time; the results in the order of the specs
+  auto train_all = [&](const std::vector<RunSpec>& specs) {
+    std::vector<RunResult> out(specs.size());
+    std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (int k = next++; k < n; k = next++) {
-        if (!train[static_cast<std::size_t>(k)]) continue;
+      for (std::size_t i = next++; i < specs.size(); i = next++) {
         try {
-          RunSpec s = spec;
-          s.task.area = k;
-          s.task.handed_over = handed[static_cast<std::size_t>(k)];
-          // each round's retraining from a fresh seed, so that one unlucky seed does not fail an area every round
-          s.seed = area_seed(spec.seed, k) + static_cast<std::uint64_t>(number) * static_cast<std::uint64_t>(n);
-          RunResult r = run_training(maze, urdf_mechanism, s, [&](long long trial) {
+          long long last = 0;
+          RunResult r = run_training(maze, urdf_mechanism, specs[i], [&](long long trial) {
             if (!progress) return;
             std::lock_guard<std::mutex> lock(mutex);
-            done[static_cast<std::size_t>(k)] = number * spec.max_trials + trial;
-            long long sum = 0;
-            for (long long d : done) sum += d;
-            progress(sum, total);
+            trials_done += trial - last;
+            last = trial;
+            progress(std::min(trials_done, total), total);
           });
           std::lock_guard<std::mutex> lock(mutex);
-          results[static_cast<std::size_t>(k)] = std::move(r);
+          out[i] = std::move(r);
         } catch (...) {
           std::lock_guard<std::mutex> lock(mutex);
           if (!failure) failure = std::current_exception();
-          next = n;
+          next = specs.size();
         }
       }
     };
     std::vector<std::thread> threads;
-    for (int t = 0; t < std::max(1, std::min(jobs, n)); ++t) threads.emplace_back(worker);
+    const int count = std::max(1, std::min(jobs, static_cast<int>(specs.size())));
+    for (int t = 0; t < count; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
+    return out;
+  };
+  // one round: the areas asked for trained from scratch
+  auto round = [&](int number, const std::vector<bool>& train) {
+    std::vector<RunSpec> specs;
+    for (int k = 0; k < n; ++k) {
+      if (train[static_cast<std::size_t>(k)]) specs.push_back(with_check(area_spec(k, number)));
+    }
+    std::vector<RunResult> trained = train_all(specs);
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      results[static_cast<std::size_t>(specs[i].task.area)] = std::move(trained[i]);
+    }
   };
   // the committee as it stands plays the board: where it loses the ball, and the states every area took control
   // in, kept as starts for its next retraining
@@ -117,7 +173,23 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   const auto pass_rate = [](const BoardSummary& s, std::size_t k) {
     return s.area_entered[k] > 0 ? static_cast<double>(s.area_passed[k]) / s.area_entered[k] : -1.0;
   };
-  round(0, std::vector<bool>(static_cast<std::size_t>(n), true));
+  if (check_handovers) {
+    // from the last area back to the first, each with and without the test of its hand-overs by the next area's
+    // policy (the two at once); the tested one is kept if it passed its last evaluation, else the untested one
+    for (int k = n - 1; k >= 0; --k) {
+      const RunSpec plain = area_spec(k, 0);
+      const RunSpec tested = with_check(plain);
+      if (!tested.task.handover_check) {
+        results[static_cast<std::size_t>(k)] = std::move(train_all({plain})[0]);
+        continue;
+      }
+      std::vector<RunResult> both = train_all({tested, plain});
+      const bool keep_tested = passes(tested, both[0]) >= spec.stable_pass;
+      results[static_cast<std::size_t>(k)] = std::move(both[keep_tested ? 0 : 1]);
+    }
+  } else {
+    round(0, std::vector<bool>(static_cast<std::size_t>(n), true));
+  }
   if (handover_rounds > 0) {
     // each round retrains, from scratch, the areas that lost the ball, with the states they took control in as half
     // of their starts, and keeps a retrained area only if it then passes on at least as large a share of the

@@ -39,7 +39,17 @@ inline constexpr int handover_episodes = 100;
 // (docs/learning.md, "Hand-over rounds"); progress(done, total) is called with the trials done. The result does not
 // depend on jobs.
 CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec, int jobs,
-                             const std::function<void(long long, long long)>& progress, int handover_rounds);
+                             const std::function<void(long long, long long)>& progress, int handover_rounds,
+                             bool check_handovers);
+
+// actions the next area's policy must keep the ball out of holes and in its area for, from a hand-over state
+inline constexpr int handover_check_actions = 20;
+
+// a test of the states the area before successor hands the ball over in: successor's agent plays greedily from
+// there under successor's task (without a check of its own) for handover_check_actions, and the test passes unless
+// the ball falls into a hole or leaves the area or the board in that time
+std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, const RunSpec& successor,
+                                                      const qcon::QconAgent& agent);
 
 // writes the committee with the task record of the whole board (task.area = -1) atomically
 void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,

@@ -17,6 +17,7 @@ const char* to_string(TaskEnd end) noexcept {
     case TaskEnd::left_area: return "left_area";
     case TaskEnd::left_board: return "left_board";
     case TaskEnd::unstable: return "unstable";
+    case TaskEnd::handover_lost: return "handover_lost";
   }
   return "unknown";
 }
@@ -336,8 +337,15 @@ TaskStep LearningTask::step(int action) {
     case Event::none: out.end = at_subgoal ? TaskEnd::subgoal : left_area ? TaskEnd::left_area : TaskEnd::none; break;
   }
   out.hole = sim_->state().hole;
+  if (at_subgoal && config_.handover_check) {
+    const BallOnBoard b = sim_->ball();
+    const TaskStart there{Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()), pitch_command_,
+                          roll_command_};
+    if (!config_.handover_check(there)) out.end = TaskEnd::handover_lost;
+  }
   switch (out.end) {
-    case TaskEnd::hole: out.reward = config_.rewards.hole; break;
+    case TaskEnd::hole:
+    case TaskEnd::handover_lost: out.reward = config_.rewards.hole; break;
     case TaskEnd::subgoal: out.reward = config_.rewards.subgoal; break;
     case TaskEnd::left_area: out.reward = config_.rewards.left_area; break;
     default: out.reward = config_.rewards.step; break;

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -54,15 +55,16 @@ PathInputs path_inputs(const Maze& maze, const MazePath& path, std::pair<double,
 
 /// Why a step ended a trial.
 enum class TaskEnd {
-  none,        ///< still running
-  hole,        ///< the ball fell into a hole
-  subgoal,     ///< the ball reached the area's subgoal (or the maze's goal)
-  left_area,   ///< the ball rolled out of the area
-  left_board,  ///< the ball left the board
-  unstable     ///< the simulation became unstable
+  none,          ///< still running
+  hole,          ///< the ball fell into a hole
+  subgoal,       ///< the ball reached the area's subgoal (or the maze's goal)
+  left_area,     ///< the ball rolled out of the area
+  left_board,    ///< the ball left the board
+  unstable,      ///< the simulation became unstable
+  handover_lost  ///< the ball reached the subgoal in a state that TaskConfig::handover_check turned down
 };
 
-/// Lowercase name: "none", "hole", "subgoal", "left_area", "left_board", "unstable".
+/// Lowercase name: "none", "hole", "subgoal", "left_area", "left_board", "unstable", "handover_lost".
 const char* to_string(TaskEnd end) noexcept;
 
 /// Rewards of a step by how it ended (the thesis: two holes -1 in a hole, 0 otherwise; areas -0.5 in a hole, +1 at
@@ -118,6 +120,9 @@ struct TaskConfig {
   double handover_tilt_deg = std::numeric_limits<double>::infinity();  ///< see handover_speed (deg)
   std::vector<TaskStart> handed_over;  ///< random starts take one of these in handed_over_share of the trials
   double handed_over_share = 0.5;      ///< the share of random starts drawn from handed_over, in [0, 1]
+  /// When set, a ball reaching the area's subgoal is handed over only if this returns true for its state there
+  /// (board frame; the motors' commands); otherwise the trial ends as handover_lost with the hole's reward.
+  std::function<bool(const TaskStart&)> handover_check;
   std::optional<Vec2> start;  ///< fixed start (m, board frame); default: the maze's start, else the area centre
   TaskRewards rewards{};      ///< rewards by outcome
   TaskRealism realism{};      ///< noise, delay, randomised physics (off)
