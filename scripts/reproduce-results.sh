@@ -438,3 +438,17 @@ for m in medium easy classic; do
     "$bin" play --agent "$ar/s7-tune/$m-seed$s.committee" --episodes 100 >"$ar/s7-tune/committee-$m-seed$s-play.txt"
   done
 done
+# S8, hand-overs checked by the next area's policy (2026-12-16): the committees of seeds 1-3 (the default
+# --handover-check on), and seed 1 of medium with the check off (section S7's committee, bit for bit)
+s8="$ar/s8"
+mkdir -p "$s8"
+"$bin" train --maze medium --all-areas --trials 600 --seed 1 --handover-check off --out "$s8/medium-off-1.committee" \
+  >"$s8/medium-off-1-train.txt"
+"$bin" play --agent "$s8/medium-off-1.committee" --episodes 100 >"$s8/medium-off-1-play.txt"
+for m in medium easy classic; do
+  for s in 1 2 3; do
+    "$bin" train --maze "$m" --all-areas --trials 600 --seed "$s" --out "$s8/$m-on-$s.committee" >"$s8/$m-on-$s-train.txt"
+    "$bin" play --agent "$s8/$m-on-$s.committee" --episodes 100 >"$s8/$m-on-$s-play.txt"
+  done
+done
+for s in 7 8; do "$bin" play --agent "$s8/easy-on-3.committee" --episodes 100 --seed "$s"; done
