@@ -451,4 +451,5 @@ for m in medium easy classic; do
     "$bin" play --agent "$s8/$m-on-$s.committee" --episodes 100 >"$s8/$m-on-$s-play.txt"
   done
 done
-for s in 7 8; do "$bin" play --agent "$s8/easy-on-3.committee" --episodes 100 --seed "$s"; done
+for s in 7 8 12345; do "$bin" play --agent "$s8/easy-on-3.committee" --episodes 100 --seed "$s"; done
+# apps/agents/easy.committee is $s8/easy-on-3.committee (byte for byte on the build of 2026-12-16)

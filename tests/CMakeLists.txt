@@ -37,6 +37,8 @@ if(BRIO_BUILD_APPS)
   # a training run killed with SIGKILL and resumed from its checkpoint ends byte for byte as one never killed
   add_test(NAME test_train_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_train_resume.sh $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_train_resume PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  add_test(NAME test_shipped_agents COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shipped_agents.sh $<TARGET_FILE:brio_cli>)
+  set_tests_properties(test_shipped_agents PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   foreach(mode shards mpi)
     add_test(NAME test_sweep_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cluster.sh $<TARGET_FILE:brio_cli> ${mode}
