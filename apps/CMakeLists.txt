@@ -62,6 +62,7 @@ endif()
 target_link_libraries(brio_cli PRIVATE brio_learning CLI11::CLI11 nlohmann_json::nlohmann_json)
 brio_enable_warnings(brio_cli)
 install(TARGETS brio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(GNUInstallDirs)
 install(DIRECTORY agents DESTINATION ${CMAKE_INSTALL_DATADIR}/brio)
 
 # the viewer builds only where OpenGL (with EGL), GLFW, FreeType and libpng are found
