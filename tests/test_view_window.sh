@@ -9,8 +9,10 @@ done
 work=$(mktemp -d)
 fail() { echo "test_view_window: FAIL: $*"; exit 1; }
 # Xvfb picks a free display itself and writes its number to fd 3 once it accepts clients (no guessed number that
-# another server may hold, no race with its start-up on a loaded machine)
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+# another server may hold, no race with its start-up on a loaded machine); -noreset: an X server resets when its
+# last client leaves, and a brio-view connecting during that reset (after xdotool's probe, or between the play and
+# the editor) fails to open the display
+Xvfb -displayfd 3 -noreset -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true; rm -rf "$work"' EXIT
 for _ in $(seq 300); do [ -s "$work/display" ] && break; kill -0 $xvfb 2>/dev/null || break; sleep 0.1; done
