@@ -335,6 +335,7 @@ expect 2 "--log: not with --all-areas" -- "$brio" train --maze "$work/cut.maze" 
 expect 2 "has no areas" -- "$brio" train --maze two-holes --all-areas --out "$work/c.qcon"
 expect 2 "--handover-rounds: only with --all-areas" -- "$brio" train --handover-rounds 1 --trials 1
 expect 2 "--handover-check: only with --all-areas" -- "$brio" train --handover-check off --trials 1
+expect 2 "--committees: only with --all-areas" -- "$brio" train --committees 2 --trials 1
 expect 2 "--handover-check" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-check maybe --out "$work/c.qcon"
 expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 1 --out "$work/c1.qcon"
@@ -343,6 +344,13 @@ cmp -s "$work/c1.qcon" "$work/c2.qcon" || fail "a committee trained on 1 and on 
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
   || fail "train --all-areas --handover-check off --json does not say so"
+# two committees judged on episodes of their own: the kept one is the committee its seed trains alone
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --out "$work/c4.qcon" --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; assert [x["seed"] for x in c] == [4, 5] and d["seed"] in (4, 5) and all(x["episodes"] == 100 for x in c), d' \
+  "$work/out" || fail "train --committees 2 --json does not list the two judged committees"
+kept=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$work/out")
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed "$kept" --out "$work/c5.qcon"
+cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the one its seed trains alone"
 grep -q '^kind committee' "$work/c1.qcon" || fail "train --all-areas did not write a committee file"
 expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 3 and d["player"] == "committee" and d["areas"][0]["entered"] == 3' \

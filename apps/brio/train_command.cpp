@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <thread>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,7 @@ struct TrainOptions {
   int jobs = 0;
   int handover_rounds = 3;
   std::string handover_check = "on";
+  int committees = 1;
   CLI::App* command = nullptr;
 };
 
@@ -101,19 +103,47 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Progress progress("train " + std::to_string(maze.areas().size()) + " areas", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
-  learning::CommitteeRun run = learning::train_committee(
-      maze, mechanism, o.spec, jobs,
-      [&](long long done, long long total) { progress.update(static_cast<double>(done) / static_cast<double>(total)); },
-      o.handover_rounds, o.handover_check == "on");
+  // --committees K: K committees from seeds seed, seed + 1, ..., each judged on whole-board episodes of its own,
+  // the one with the most goals (then the most progress; the first on a tie) kept
+  std::optional<learning::CommitteeRun> run;
+  nlohmann::json judged = nlohmann::json::array();
+  std::uint64_t chosen_seed = o.spec.seed;
+  learning::BoardSummary best;
+  for (int c = 0; c < o.committees; ++c) {
+    learning::RunSpec spec = o.spec;
+    spec.seed = o.spec.seed + static_cast<std::uint64_t>(c);
+    learning::CommitteeRun trained = learning::train_committee(
+        maze, mechanism, spec, jobs,
+        [&](long long done, long long total) {
+          progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
+                          static_cast<double>(o.committees));
+        },
+        o.handover_rounds, o.handover_check == "on");
+    if (o.committees == 1) {
+      run = std::move(trained);
+      break;
+    }
+    const learning::BoardSummary score = learning::judge_committee(maze, mechanism, spec, trained.committee);
+    judged.push_back({{"seed", spec.seed},
+                      {"goals", score.goals},
+                      {"episodes", score.episodes},
+                      {"mean_progress", score.mean_progress}});
+    if (!run || score.goals > best.goals || (score.goals == best.goals && score.mean_progress > best.mean_progress)) {
+      run = std::move(trained);
+      best = score;
+      chosen_seed = spec.seed;
+    }
+  }
   progress.finish();
+  o.spec.seed = chosen_seed;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   learning::RunSpec whole = o.spec;
   whole.task.area = -1;
-  learning::save_trained_committee(o.out, run.committee, learning::make_task_record(whole, maze, mechanism));
+  learning::save_trained_committee(o.out, run->committee, learning::make_task_record(whole, maze, mechanism));
   nlohmann::json areas = nlohmann::json::array();
   long long actions = 0, steps = 0;
-  for (std::size_t k = 0; k < run.areas.size(); ++k) {
-    const learning::RunResult& r = run.areas[k];
+  for (std::size_t k = 0; k < run->areas.size(); ++k) {
+    const learning::RunResult& r = run->areas[k];
     learning::RunSpec s = o.spec;
     s.task.area = static_cast<int>(k);
     int successes = 0;
@@ -141,13 +171,20 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["jobs"] = jobs;
   j["handover_rounds"] = o.handover_rounds;
   j["handover_check"] = o.handover_check == "on";
+  if (o.committees > 1) j["committees"] = judged;
   j["wall_seconds"] = seconds;
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return exit_ok;
   }
   std::printf("maze %s, seed %llu: %zu areas trained (%d at a time), committee written to %s\n", maze.name().c_str(),
-              static_cast<unsigned long long>(o.spec.seed), run.areas.size(), jobs, o.out.c_str());
+              static_cast<unsigned long long>(o.spec.seed), run->areas.size(), jobs, o.out.c_str());
+  for (const auto& c : judged) {
+    std::printf("committee of seed %llu: %d of %d judging episodes to the goal, mean progress %.1f %%%s\n",
+                static_cast<unsigned long long>(c["seed"].get<std::uint64_t>()), c["goals"].get<int>(),
+                c["episodes"].get<int>(), 100.0 * c["mean_progress"].get<double>(),
+                c["seed"].get<std::uint64_t>() == o.spec.seed ? " (kept)" : "");
+  }
   std::printf("%-5s %-8s %7s %11s %7s %s\n", "area", "name", "trials", "first pass", "stable", "last evaluation");
   for (const auto& a : areas) {
     auto show = [](const nlohmann::json& v) {
@@ -169,7 +206,7 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  for (const char* option : {"--handover-rounds", "--handover-check"}) {
+  for (const char* option : {"--handover-rounds", "--handover-check", "--committees"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -323,6 +360,10 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "subgoal counts only if the next area's trained policy then reaches its own (default on; off: all "
                 "areas at once, every subgoal reach counts)")
       ->check(CLI::IsMember({"on", "off"}));
+  c->add_option("--committees", o.committees,
+                "with --all-areas: train this many committees, from --seed, --seed + 1, ..., judge each on 100 "
+                "whole-board episodes of its own start noise and keep the one with the most goals (default 1)")
+      ->check(CLI::Range(1, 100));
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
       ->check(app::seed_validator());
   for (const learning::Parameter& p : learning::parameters()) {

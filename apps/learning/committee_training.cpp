@@ -217,6 +217,17 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   return {std::move(results), std::move(committee)};
 }
 
+BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
+                             const qcon::Committee& committee) {
+  RunSpec whole = spec;
+  whole.task.area = -1;
+  BoardPlayConfig config;
+  config.seed = spec.seed ^ 0x6a09e667f3bcc909ull;
+  const std::vector<BoardEpisode> episodes =
+      play_board(make_run_model(maze, urdf_mechanism, spec), whole, committee, config, judging_episodes);
+  return summarise(episodes, static_cast<int>(maze.areas().size()));
+}
+
 void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,
                             const TaskRecord& record) {
   qcon::save_committee(committee, path, to_metadata(record));

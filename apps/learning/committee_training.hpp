@@ -3,6 +3,7 @@
 // put together as a qcon::Committee whose regions are the areas and whose members each see the state in their own
 // area's frame; saved as one committee file with its task record, and loaded back for play
 
+#include "board_play.hpp"
 #include "run_spec.hpp"
 #include "task_record.hpp"
 #include "training.hpp"
@@ -50,6 +51,14 @@ inline constexpr int handover_check_actions = 20;
 // the ball falls into a hole or leaves the area or the board in that time
 std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, const RunSpec& successor,
                                                       const qcon::QconAgent& agent);
+
+// the whole-board episodes a committee is judged on when several are trained (brio train --committees)
+inline constexpr int judging_episodes = 100;
+
+// a committee's play of judging_episodes episodes of the whole board from start noise of its own (seeded by
+// spec.seed, apart from brio play's and the hand-over rounds'), to choose among committees by goals, then progress
+BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
+                             const qcon::Committee& committee);
 
 // writes the committee with the task record of the whole board (task.area = -1) atomically
 void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,
