@@ -453,3 +453,18 @@ for m in medium easy classic; do
 done
 for s in 7 8 12345; do "$bin" play --agent "$s8/easy-on-3.committee" --episodes 100 --seed "$s"; done
 # apps/agents/easy.committee is $s8/easy-on-3.committee (byte for byte on the build of 2026-12-16)
+# S8, several committees with the best kept, and a cost per action (2026-12-16)
+for m in easy medium; do
+  "$bin" train --maze "$m" --all-areas --trials 600 --seed 1 --committees 3 --out "$s8/$m-best3.committee" \
+    >"$s8/$m-best3-train.txt"
+  "$bin" play --agent "$s8/$m-best3.committee" --episodes 100 >"$s8/$m-best3-play.txt"
+  "$bin" play --agent "$s8/$m-best3.committee" --episodes 100 --seed 7 >"$s8/$m-best3-play7.txt"
+done
+mkdir -p "$s8/step-cost"
+for s in 1 2 3; do
+  for m in easy medium; do
+    "$bin" train --maze "$m" --all-areas --trials 600 --seed "$s" --set reward=-0.5/-0.005 \
+      --out "$s8/step-cost/$m-$s-0.005.committee" >"$s8/step-cost/$m-$s-0.005-train.txt"
+    "$bin" play --agent "$s8/step-cost/$m-$s-0.005.committee" --episodes 100 >"$s8/step-cost/$m-$s-0.005-play.txt"
+  done
+done
