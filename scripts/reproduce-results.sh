@@ -468,3 +468,6 @@ for s in 1 2 3; do
     "$bin" play --agent "$s8/step-cost/$m-$s-0.005.committee" --episodes 100 >"$s8/step-cost/$m-$s-0.005-play.txt"
   done
 done
+"$bin" train --maze medium --all-areas --trials 600 --seed 4 --committees 3 --jobs 1 --out "$s8/medium-best456.committee" \
+  >"$s8/medium-best456-train.txt"
+"$bin" play --agent "$s8/medium-best456.committee" --episodes 100 >"$s8/medium-best456-play.txt"
