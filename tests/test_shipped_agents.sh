@@ -5,11 +5,9 @@
 set -euo pipefail
 brio="$1"
 agents="$(dirname "$0")/../apps/agents"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-python3 - "$brio" "$agents" "$work" <<'PY'
+python3 - "$brio" "$agents" <<'PY'
 import json, math, subprocess, sys
-brio, folder, work = sys.argv[1:4]
+brio, folder = sys.argv[1:3]
 index = json.load(open(f"{folder}/agents.json"))
 failures = 0
 for a in index["agents"]:

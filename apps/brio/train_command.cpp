@@ -146,8 +146,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     const learning::RunResult& r = run->areas[k];
     learning::RunSpec s = o.spec;
     s.task.area = static_cast<int>(k);
-    int successes = 0;
-    for (const auto& p : r.last_evaluation) successes += learning::task_success(s, p) ? 1 : 0;
+    const int successes = learning::last_evaluation_successes(s, r);
     actions += r.actions;
     steps += r.physics_steps;
     auto trial = [](long long t) { return t < 0 ? nlohmann::json(nullptr) : nlohmann::json(t); };
@@ -357,12 +356,15 @@ void add_train_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 10));
   c->add_option("--handover-check", o.handover_check,
                 "with --all-areas: on trains the areas from the last to the first, and an area's ball reaching its "
-                "subgoal counts only if the next area's trained policy then reaches its own (default on; off: all "
-                "areas at once, every subgoal reach counts)")
+                "subgoal counts only if the next area's trained policy then keeps it out of holes and in its area "
+                "for " +
+                    std::to_string(learning::handover_check_actions) +
+                    " actions (default on; off: all areas at once, every subgoal reach counts)")
       ->check(CLI::IsMember({"on", "off"}));
   c->add_option("--committees", o.committees,
-                "with --all-areas: train this many committees, from --seed, --seed + 1, ..., judge each on 100 "
-                "whole-board episodes of its own start noise and keep the one with the most goals (default 1)")
+                "with --all-areas: train this many committees, from --seed, --seed + 1, ..., judge each on " +
+                    std::to_string(learning::judging_episodes) +
+                    " whole-board episodes of its own start noise and keep the one with the most goals (default 1)")
       ->check(CLI::Range(1, 100));
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
       ->check(app::seed_validator());

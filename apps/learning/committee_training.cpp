@@ -78,11 +78,6 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
   RunSpec whole = spec;
   whole.task.area = -1;
-  const auto passes = [](const RunSpec& s, const RunResult& r) {
-    int count = 0;
-    for (const auto& p : r.last_evaluation) count += task_success(s, p) ? 1 : 0;
-    return count;
-  };
   // the spec area k trains with in round number: a fresh seed each round (so that one unlucky seed does not fail an
   // area every round), the states it was handed among its starts
   auto area_spec = [&](int k, int number) {
@@ -100,7 +95,8 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     const RunResult& after = results[static_cast<std::size_t>(k) + 1];
     RunSpec next = spec;
     next.task.area = k + 1;
-    if (passes(next, after) >= spec.stable_pass) s.task.handover_check = successor_check(model, next, *after.agent);
+    if (last_evaluation_successes(next, after) >= spec.stable_pass)
+      s.task.handover_check = successor_check(model, next, *after.agent);
     return s;
   };
   // trains every spec from scratch, jobs at a time; the results in the order of the specs
@@ -184,7 +180,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         continue;
       }
       std::vector<RunResult> both = train_all({tested, plain});
-      const bool keep_tested = passes(tested, both[0]) >= spec.stable_pass;
+      const bool keep_tested = last_evaluation_successes(tested, both[0]) >= spec.stable_pass;
       results[static_cast<std::size_t>(k)] = std::move(both[keep_tested ? 0 : 1]);
     }
   } else {

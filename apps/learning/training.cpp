@@ -9,6 +9,7 @@
 #include <qcon/error.hpp>
 #include <qcon/trainer.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace brio::learning {
@@ -139,6 +140,11 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play) {
   if (spec.task.area >= 0) return play.terminal && static_cast<TaskEnd>(play.reason) == TaskEnd::subgoal;
   return !play.terminal && play.steps >= spec.max_steps;
+}
+
+int last_evaluation_successes(const RunSpec& spec, const RunResult& result) {
+  return static_cast<int>(std::count_if(result.last_evaluation.begin(), result.last_evaluation.end(),
+                                        [&spec](const qcon::TrialInfo& play) { return task_success(spec, play); }));
 }
 
 std::string curve_csv(const RunResult& result) {

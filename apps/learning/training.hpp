@@ -66,6 +66,8 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
 
 // whether a play or trial of spec's task succeeded: it lasted max_steps (whole field) or reached the subgoal (area)
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play);
+// how many plays of result's last greedy evaluation succeeded under spec's task
+int last_evaluation_successes(const RunSpec& spec, const RunResult& result);
 
 // the per-trial CSV (columns in docs/learning.md)
 std::string trial_log_csv(const RunResult& result);
