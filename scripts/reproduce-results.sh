@@ -471,3 +471,25 @@ done
 "$bin" train --maze medium --all-areas --trials 600 --seed 4 --committees 3 --jobs 1 --out "$s8/medium-best456.committee" \
   >"$s8/medium-best456-train.txt"
 "$bin" play --agent "$s8/medium-best456.committee" --episodes 100 >"$s8/medium-best456-play.txt"
+# S9: the format example's areas with their entries declared, start clearance (not kept), keep=best (2026-12-16)
+s9=docs/results/areas/s9
+mkdir -p "$s9"
+for k in 0 1; do
+  "$bin" sweep --param maze --values "$s9/two-areas-entries.maze" --area "$k" --runs 10 --seed 1 --trials 500 \
+    --keep-going --csv "$s9/fmt-entries-a$k-runs.csv" --summary "$s9/fmt-entries-a$k-summary.csv" \
+    --curves "$s9/fmt-entries-a$k-curves.csv"
+  "$bin" plot --curves "$s9/fmt-entries-a$k-curves.csv" --png "$s9/fmt-entries-a$k-curves.png" \
+    --title "format example area $k, its entry declared: 10 runs (seeds 1-10), the area defaults (thesis Figures 4.7/4.8)"
+done
+"$bin" train --maze tests/data/two-areas.maze --area 0 --seed 1 --trials 500 --keep-going --out "$s9/fmt-a0-seed1.qcon"
+"$bin" eval --agent "$s9/fmt-a0-seed1.qcon" --starts 40 --log "$s9/fmt-a0-seed1-eval.csv" >"$s9/fmt-a0-seed1-eval.txt"
+"$bin" train --maze classic --all-areas --trials 600 --seed 1 --set keep=best:3:30 --out "$s9/classic-keep-1.committee" \
+  >"$s9/classic-keep-1-train.txt"
+"$bin" play --agent "$s9/classic-keep-1.committee" --episodes 100 >"$s9/classic-keep-1-play.txt"
+"$bin" train --maze classic --area 8 --seed 1 --trials 600 --keep-going --out "$s9/a9-seed1.qcon"
+"$bin" eval --agent "$s9/a9-seed1.qcon" --starts 30 --log "$s9/a9-seed1-eval.csv" >"$s9/a9-seed1-eval.txt"
+for m in classic "$s9/classic-a9-west2mm.maze"; do
+  tag=$([ "$m" = classic ] && echo a9 || echo a9-west2mm)
+  "$bin" sweep --param maze --values "$m" --area 8 --runs 10 --seed 1 --trials 600 --keep-going \
+    --csv "$s9/$tag-runs.csv" --curves "$s9/$tag-curves.csv"
+done

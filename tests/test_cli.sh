@@ -200,6 +200,26 @@ e = json.load(open(sys.argv[1]))
 assert e["success"] == "subgoal" and e["area"] == 1, e
 assert e["successes"] == e["outcomes"]["subgoal"] and e["outcomes"]["lasted"] == 0, e' "$work/out" ||
   fail "brio eval of an area agent does not count the subgoal: $(head -c 300 "$work/out")"
+# keep=best: the same training, then the best of its final agent and the agents of its 2 best evaluations on 10
+# fresh starts, which brio eval replays with the judging seed; the final agent (area.qcon) does no better there
+expect 0 "" -- "$brio" train --maze "$areas" --area 1 --seed 1 --trials 40 --set keep=best:2:10 --out "$work/kept.qcon" \
+  --json
+cp "$work/out" "$work/kept-train.json"
+judging=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["kept"]["judging_seed"])' "$work/kept-train.json")
+expect 0 "" -- "$brio" eval --agent "$work/kept.qcon" --seed "$judging" --starts 10 --json
+cp "$work/out" "$work/kept-eval.json"
+expect 0 "" -- "$brio" eval --agent "$work/area.qcon" --seed "$judging" --starts 10 --json
+python3 -c 'import json,sys
+t, plain, kept, final = (json.load(open(f)) for f in sys.argv[1:5])
+k = t["kept"]
+assert t["first_full_trial"] == plain["first_full_trial"] and t["trials"] == plain["trials"], (t, plain)
+assert k["starts"] == 10 and k["after_trials"] in (10, 20, 30, 40), k
+assert kept["successes"] == k["successes"], (kept["successes"], k)
+assert final["successes"] <= k["successes"], (final["successes"], k)
+' "$work/kept-train.json" "$work/area-train.json" "$work/kept-eval.json" "$work/out" ||
+  fail "keep=best does not keep the best agent on the starts brio eval replays"
+expect 2 "keep: expected 1 to 100 candidates" -- "$brio" train --set keep=best:0:10 --trials 1
+expect 2 "keep: expected 'last' or 'best:C:N'" -- "$brio" train --set keep=best:3 --trials 1
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"

@@ -150,15 +150,19 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     actions += r.actions;
     steps += r.physics_steps;
     auto trial = [](long long t) { return t < 0 ? nlohmann::json(nullptr) : nlohmann::json(t); };
-    areas.push_back({{"area", k},
-                     {"name", maze.areas()[k].name},
-                     {"seed", learning::area_seed(o.spec.seed, static_cast<int>(k))},
-                     {"trials", r.trials},
-                     {"first_full_trial", trial(r.first_full_trial)},
-                     {"greedy_learned_trial", trial(r.greedy_learned)},
-                     {"stable_learned_trial", trial(r.stable_learned)},
-                     {"last_evaluation_successes", successes},
-                     {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())}});
+    areas.push_back(
+        {{"area", k},
+         {"name", maze.areas()[k].name},
+         {"seed", learning::area_seed(o.spec.seed, static_cast<int>(k))},
+         {"trials", r.trials},
+         {"first_full_trial", trial(r.first_full_trial)},
+         {"greedy_learned_trial", trial(r.greedy_learned)},
+         {"stable_learned_trial", trial(r.stable_learned)},
+         {"last_evaluation_successes", successes},
+         {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())},
+         {"kept_after_trials", trial(r.kept_after)},
+         {"kept_successes", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.kept_successes)},
+         {"kept_starts", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.keep_starts)}});
   }
   nlohmann::json j;
   j["maze"] = maze.name();
@@ -184,15 +188,23 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                 c["episodes"].get<int>(), 100.0 * c["mean_progress"].get<double>(),
                 c["seed"].get<std::uint64_t>() == o.spec.seed ? " (kept)" : "");
   }
-  std::printf("%-5s %-8s %7s %11s %7s %s\n", "area", "name", "trials", "first pass", "stable", "last evaluation");
+  std::printf("%-5s %-8s %7s %11s %7s %-31s%s\n", "area", "name", "trials", "first pass", "stable", "last evaluation",
+              o.spec.keep_candidates > 0 ? "kept agent" : "");
   for (const auto& a : areas) {
     auto show = [](const nlohmann::json& v) {
       return v.is_null() ? std::string("-") : std::to_string(v.get<long long>());
     };
-    std::printf("%-5d %-8s %7lld %11s %7s %d of %d reach the subgoal\n", a["area"].get<int>(),
-                a["name"].get<std::string>().c_str(), a["trials"].get<long long>(),
-                show(a["greedy_learned_trial"]).c_str(), show(a["stable_learned_trial"]).c_str(),
-                a["last_evaluation_successes"].get<int>(), a["last_evaluation_starts"].get<int>());
+    char last[64];
+    std::snprintf(last, sizeof last, "%d of %d reach the subgoal", a["last_evaluation_successes"].get<int>(),
+                  a["last_evaluation_starts"].get<int>());
+    std::string kept;
+    if (!a["kept_successes"].is_null()) {
+      kept = "after " + show(a["kept_after_trials"]) + ": " + std::to_string(a["kept_successes"].get<int>()) + " of " +
+             std::to_string(a["kept_starts"].get<int>()) + " fresh starts";
+    }
+    std::printf("%-5d %-8s %7lld %11s %7s %-31s%s\n", a["area"].get<int>(), a["name"].get<std::string>().c_str(),
+                a["trials"].get<long long>(), show(a["greedy_learned_trial"]).c_str(),
+                show(a["stable_learned_trial"]).c_str(), last, kept.c_str());
   }
   std::printf("%lld actions, %lld physics steps in %.1f s\n", actions, steps, seconds);
   return exit_ok;
@@ -287,6 +299,12 @@ int run(TrainOptions& o) {
                      {"reward", p.total_reward}});
   }
   j["last_evaluation"] = plays;
+  if (r.kept_successes >= 0) {
+    j["kept"] = {{"after_trials", r.kept_after},
+                 {"successes", r.kept_successes},
+                 {"starts", o.spec.keep_starts},
+                 {"judging_seed", learning::keep_judging_seed(o.spec.seed)}};
+  }
   j["actions"] = r.actions;
   j["physics_steps"] = r.physics_steps;
   j["solver_warnings"] = r.solver_warnings;
@@ -329,6 +347,10 @@ int run(TrainOptions& o) {
       } else {
         std::printf("stable: not learnt within %lld trials\n", r.trials);
       }
+    }
+    if (r.kept_successes >= 0) {
+      std::printf("kept: the agent after trial %lld, %s from %d of %d fresh starts\n", r.kept_after, success,
+                  r.kept_successes, o.spec.keep_starts);
     }
     std::printf("%lld actions, %lld physics steps in %.2f s (%.0f steps/s)\n", r.actions, r.physics_steps, seconds,
                 static_cast<double>(r.physics_steps) / seconds);

@@ -95,8 +95,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     const RunResult& after = results[static_cast<std::size_t>(k) + 1];
     RunSpec next = spec;
     next.task.area = k + 1;
-    if (last_evaluation_successes(next, after) >= spec.stable_pass)
-      s.task.handover_check = successor_check(model, next, *after.agent);
+    if (agent_passes(next, after)) s.task.handover_check = successor_check(model, next, *after.agent);
     return s;
   };
   // trains every spec from scratch, jobs at a time; the results in the order of the specs
@@ -180,7 +179,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         continue;
       }
       std::vector<RunResult> both = train_all({tested, plain});
-      const bool keep_tested = last_evaluation_successes(tested, both[0]) >= spec.stable_pass;
+      const bool keep_tested = agent_passes(tested, both[0]);
       results[static_cast<std::size_t>(k)] = std::move(both[keep_tested ? 0 : 1]);
     }
   } else {

@@ -247,6 +247,28 @@ std::vector<Parameter> make_table() {
                  s.agent.policy_average.enabled = v != "off";
                  if (s.agent.policy_average.enabled) s.agent.policy_average.rate = number("average", v);
                }});
+  t.push_back(
+      {"keep", "last | best:C:N", "-",
+       "the run's agent: the one training ends with, or the best of it and the agents of the C best greedy "
+       "evaluations, each played again from N fresh starts of the evaluations' kind (brio train --json says the "
+       "seed brio eval replays them with; default last)",
+       "best:3:30", [](RunSpec& s, const std::string& v) {
+         if (v == "last") {
+           s.keep_candidates = 0;
+           return;
+         }
+         const auto parts = app::split(v, ':');
+         if (parts.size() != 3 || parts[0] != "best") {
+           throw UsageError("keep: expected 'last' or 'best:C:N', got '" + v + "'");
+         }
+         const int c = whole("keep", parts[1]);
+         const int n = whole("keep", parts[2]);
+         if (c < 1 || c > 100 || n < 1 || n > 10000) {
+           throw UsageError("keep: expected 1 to 100 candidates and 1 to 10000 starts, got '" + v + "'");
+         }
+         s.keep_candidates = c;
+         s.keep_starts = n;
+       }});
   t.push_back({"advantage", "K", "-",
                "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
                [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); }});

@@ -167,4 +167,6 @@ bool full_evaluations(const RunSpec& spec) { return spec.curve || spec.measure =
 
 std::uint64_t evaluation_seed(std::uint64_t seed) noexcept { return seed ^ 0xe7a1e7a1e7a1e7a1ull; }
 
+std::uint64_t keep_judging_seed(std::uint64_t seed) noexcept { return seed ^ 0x6b656570ull; }
+
 }  // namespace brio::learning

@@ -39,6 +39,9 @@ struct RunSpec {
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
   int teacher_every = 0;    // every K-th training trial (1st, K+1-th, ...) is played by brio::follow_path; 0: none
   bool path_inputs_where_possible = false;  // resolve_inputs gives inputs=path to areas with a stretch of path
+  int keep_candidates = 0;  // 0: the agent as training ends is the run's agent; C: the best of it and the agents of
+                            // the C best evaluations, played again from keep_starts fresh starts (keep=best)
+  int keep_starts = 30;     // greedy plays from fresh starts that judge each kept candidate
 };
 
 // "first-pass" or "stable" (the CLI's --measure and the task record)
@@ -115,5 +118,8 @@ TaskConfig evaluation_task(const RunSpec& spec);
 // the one seeding rule: every greedy evaluation of a run with this seed (in training, brio eval and brio-view)
 // draws its starts in order from a generator seeded with evaluation_seed(seed)
 std::uint64_t evaluation_seed(std::uint64_t seed) noexcept;
+// keep=best judges its candidates on the greedy plays of a run with this seed: brio eval --seed
+// keep_judging_seed(seed) plays the same starts
+std::uint64_t keep_judging_seed(std::uint64_t seed) noexcept;
 
 }  // namespace brio::learning

@@ -127,6 +127,8 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(whole("brio.run.stable_pass", s.stable_pass));
   f.push_back(whole("brio.run.stable_window", s.stable_window));
   f.push_back(flag("brio.run.curve", s.curve));
+  f.push_back(later(whole("brio.run.keep_candidates", s.keep_candidates)));
+  f.push_back(later(whole("brio.run.keep_starts", s.keep_starts)));
   f.push_back(flag("brio.run.servo", has_servo));
   f.push_back(real("brio.run.servo_rate", servo));
   TaskConfig& t = s.task;

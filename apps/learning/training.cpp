@@ -64,6 +64,13 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   // the stable measure: the start of the current run of passing evaluations, and whether it is long enough
   long long passing_since = before.passing_since;
+  // keep=best: the agents of the best evaluations so far (most passed, then latest)
+  struct Candidate {
+    int passed = 0;
+    long long after = 0;
+    qcon::QconState state;
+  };
+  std::vector<Candidate> candidates;
   qcon::TrainerCallbacks callbacks;
   callbacks.on_trial = [&](const qcon::TrialInfo& info) {
     TrialRow row;
@@ -90,6 +97,17 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
       mean += (p.steps - mean) / n;
     }
     result.curve.push_back(c);
+    if (spec.keep_candidates > 0) {
+      Candidate now{e.passed, e.after_trials, agent.state()};
+      if (static_cast<int>(candidates.size()) < spec.keep_candidates) {
+        candidates.push_back(std::move(now));
+      } else {
+        auto worst = std::min_element(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+          return a.passed != b.passed ? a.passed < b.passed : a.after < b.after;
+        });
+        if (now.passed >= worst->passed) *worst = std::move(now);
+      }
+    }
     if (spec.measure == Measure::stable && result.stable_learned < 0) {
       if (e.passed < spec.stable_pass) {
         passing_since = -1;
@@ -133,6 +151,31 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   result.actions = done.training_actions + done.evaluation_actions;
   result.physics_steps = done.physics_steps;
   result.solver_warnings = done.solver_warnings;
+  if (spec.keep_candidates > 0) {
+    // every candidate and the final agent play the same fresh starts; the most successful is kept, the later on a tie
+    std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.after < b.after; });
+    if (candidates.empty() || candidates.back().after != summary.trials) {
+      candidates.push_back({0, summary.trials, agent.state()});
+    }
+    LabyrinthEnvironment judge_env(model, evaluation_task(spec));
+    for (const Candidate& c : candidates) {
+      qcon::QconAgent candidate(agent.config(), c.state);
+      qcon::Rng starts(evaluation_seed(keep_judging_seed(spec.seed)));
+      int successes = 0;
+      // a candidate that can no longer draw level with the best so far stops playing
+      for (int i = 0; i < spec.keep_starts && successes + spec.keep_starts - i >= result.kept_successes; ++i) {
+        if (task_success(spec, qcon::play_greedy(judge_env, candidate, spec.max_steps, starts))) ++successes;
+      }
+      if (successes >= result.kept_successes) {
+        result.kept_successes = successes;
+        result.kept_after = c.after;
+        result.agent.emplace(std::move(candidate));
+      }
+    }
+    result.actions += judge_env.actions();
+    result.physics_steps += static_cast<long long>(judge_env.task().simulation().solver_steps());
+    return result;
+  }
   result.agent.emplace(std::move(agent));
   return result;
 }
@@ -145,6 +188,12 @@ bool task_success(const RunSpec& spec, const qcon::TrialInfo& play) {
 int last_evaluation_successes(const RunSpec& spec, const RunResult& result) {
   return static_cast<int>(std::count_if(result.last_evaluation.begin(), result.last_evaluation.end(),
                                         [&spec](const qcon::TrialInfo& play) { return task_success(spec, play); }));
+}
+
+bool agent_passes(const RunSpec& spec, const RunResult& result) {
+  if (result.kept_successes < 0) return last_evaluation_successes(spec, result) >= spec.stable_pass;
+  return static_cast<long long>(result.kept_successes) * spec.evaluation_starts >=
+         static_cast<long long>(spec.stable_pass) * spec.keep_starts;
 }
 
 std::string curve_csv(const RunResult& result) {

@@ -48,7 +48,9 @@ struct RunResult {
   std::vector<TrialRow> rows;
   std::vector<qcon::TrialInfo> last_evaluation;  // the plays of the last greedy evaluation, in start order
   std::vector<CurvePoint> curve;                 // every greedy evaluation, in order
-  std::optional<qcon::QconAgent> agent;
+  std::optional<qcon::QconAgent> agent;          // the run's agent (spec.keep_candidates: the best candidate)
+  long long kept_after = -1;  // keep=best: the trials after which the kept agent was taken (-1: keep=last)
+  int kept_successes = -1;    // keep=best: its successes in spec.keep_starts fresh greedy plays (-1: keep=last)
 };
 
 // where a run saves its complete state, how often, and the checkpoint it continues from
@@ -68,6 +70,9 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play);
 // how many plays of result's last greedy evaluation succeeded under spec's task
 int last_evaluation_successes(const RunSpec& spec, const RunResult& result);
+// whether result's agent passes as the stable measure's evaluations do (stable_pass of evaluation_starts): its last
+// evaluation, or with keep=best the same share of its keep_starts fresh plays
+bool agent_passes(const RunSpec& spec, const RunResult& result);
 
 // the per-trial CSV (columns in docs/learning.md)
 std::string trial_log_csv(const RunResult& result);
