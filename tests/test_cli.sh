@@ -220,6 +220,8 @@ assert final["successes"] <= k["successes"], (final["successes"], k)
   fail "keep=best does not keep the best agent on the starts brio eval replays"
 expect 2 "keep: expected 1 to 100 candidates" -- "$brio" train --set keep=best:0:10 --trials 1
 expect 2 "keep: expected 'last' or 'best:C:N'" -- "$brio" train --set keep=best:3 --trials 1
+expect 2 "keep=best: its candidate agents are not kept in checkpoints" -- "$brio" train --set keep=best:3:30 --trials 1 \
+  --checkpoint "$work/keep.ckpt"
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"

@@ -68,6 +68,11 @@ void apply_options(TrainOptions& o, std::set<std::string>& given) {
   if (o.random_trials > 0 && (!o.checkpoint.empty() || !o.resume.empty())) {
     throw UsageError("--random-policy: learns nothing, so it takes no --checkpoint or --resume");
   }
+  if (s.keep_candidates > 0 && (!o.checkpoint.empty() || !o.resume.empty())) {
+    throw UsageError(
+        "keep=best: its candidate agents are not kept in checkpoints, so it takes no --checkpoint or "
+        "--resume");
+  }
   if (o.command->count("--random-policy") > 0 && o.random_trials < 1) {
     throw UsageError("--random-policy: expected a number of trials >= 1");
   }
