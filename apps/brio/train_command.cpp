@@ -154,20 +154,19 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     const int successes = learning::last_evaluation_successes(s, r);
     actions += r.actions;
     steps += r.physics_steps;
-    auto trial = [](long long t) { return t < 0 ? nlohmann::json(nullptr) : nlohmann::json(t); };
-    areas.push_back(
-        {{"area", k},
-         {"name", maze.areas()[k].name},
-         {"seed", learning::area_seed(o.spec.seed, static_cast<int>(k))},
-         {"trials", r.trials},
-         {"first_full_trial", trial(r.first_full_trial)},
-         {"greedy_learned_trial", trial(r.greedy_learned)},
-         {"stable_learned_trial", trial(r.stable_learned)},
-         {"last_evaluation_successes", successes},
-         {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())},
-         {"kept_after_trials", trial(r.kept_after)},
-         {"kept_successes", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.kept_successes)},
-         {"kept_starts", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.keep_starts)}});
+    auto known = [](long long v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
+    areas.push_back({{"area", k},
+                     {"name", maze.areas()[k].name},
+                     {"seed", learning::area_seed(o.spec.seed, static_cast<int>(k))},
+                     {"trials", r.trials},
+                     {"first_full_trial", known(r.first_full_trial)},
+                     {"greedy_learned_trial", known(r.greedy_learned)},
+                     {"stable_learned_trial", known(r.stable_learned)},
+                     {"last_evaluation_successes", successes},
+                     {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())},
+                     {"kept_after_trials", known(r.kept_after)},
+                     {"kept_successes", known(r.kept_successes)},
+                     {"kept_starts", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.keep_starts)}});
   }
   nlohmann::json j;
   j["maze"] = maze.name();

@@ -98,14 +98,14 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     }
     result.curve.push_back(c);
     if (spec.keep_candidates > 0) {
-      Candidate now{e.passed, e.after_trials, agent.state()};
+      // the agent's state is copied only when it takes a place among the candidates
       if (static_cast<int>(candidates.size()) < spec.keep_candidates) {
-        candidates.push_back(std::move(now));
+        candidates.push_back({e.passed, e.after_trials, agent.state()});
       } else {
         auto worst = std::min_element(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
           return a.passed != b.passed ? a.passed < b.passed : a.after < b.after;
         });
-        if (now.passed >= worst->passed) *worst = std::move(now);
+        if (e.passed >= worst->passed) *worst = {e.passed, e.after_trials, agent.state()};
       }
     }
     if (spec.measure == Measure::stable && result.stable_learned < 0) {
