@@ -2,7 +2,8 @@
 # the suite under the sanitizers (docs/reliability.md), run by CI after the test command; any report fails it:
 #   1. every test again under AddressSanitizer and UndefinedBehaviorSanitizer (preset asan, optimised), leaks
 #      checked, third-party drivers' leaks suppressed by library name (tests/lsan.supp);
-#   2. the tests that run threads (sweeps over --jobs, killed and resumed) under ThreadSanitizer (preset tsan);
+#   2. the tests that run threads (sweeps over --jobs, killed and resumed; committees over --jobs) under
+#      ThreadSanitizer (preset tsan);
 #   3. each libFuzzer target (tests/fuzz, preset fuzz, clang) for BRIO_FUZZ_SECONDS (default 30) from a corpus of
 #      the built-in files and brio's own outputs, then on every kept regression input (tests/fuzz/regressions).
 # BRIO_SANITIZERS=asan,tsan,fuzz picks the stages.
@@ -20,17 +21,19 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 if has asan; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j2
-  # drivers and plugins stay loaded (dlclose does nothing), so that leaks inside them can be named by library
+  # drivers and plugins stay loaded (dlclose does nothing), so that leaks inside them can be named by library;
+  # Mesa's llvmpipe renders on the calling thread (LP_NUM_THREADS=0): its worker threads, still running at exit,
+  # crashed LeakSanitizer's stop-the-world tracer ("Tracer caught signal 11") in one CI run of test_view_cli
   cc -shared -fPIC -O2 tests/keep_libraries_loaded.c -o build/asan/keep_libraries_loaded.so
   LD_PRELOAD="$root/build/asan/keep_libraries_loaded.so" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0" \
-    ctest --preset asan -j2
+    LP_NUM_THREADS=0 ctest --preset asan -j2
 fi
 
 if has tsan; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j2 --target brio_cli
   # ThreadSanitizer's shadow memory needs the classic address layout on kernels with large mmap randomisation
-  setarch "$(uname -m)" -R ctest --preset tsan -R '^(test_sweep_shards|test_train_resume)$'
+  setarch "$(uname -m)" -R ctest --preset tsan -R '^(test_sweep_shards|test_train_resume|test_committee_threads)$'
 fi
 
 if has fuzz; then

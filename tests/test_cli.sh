@@ -321,66 +321,6 @@ expect 2 "epsilon-persistent:EPSILON:LONGEST', got 'epsilon-persistent:0.1'" -- 
 expect 2 "persistence must be in 1..10000" -- "$brio" train --set explore=epsilon-persistent:0.1:0 --trials 1
 expect 0 "" -- "$brio" train --set explore=epsilon-persistent:0.1:50 --trials 2 --steps 20
 
-# areas along the path: at most two reachable holes each, chained from the start to the goal, as shipped
-expect 0 "" -- "$brio" maze regions classic --json
-python3 - "$work/out" <<'PY' || fail "maze regions classic --json does not chain areas of at most two holes"
-import json, sys
-d = json.load(open(sys.argv[1]))
-a = d["areas"]
-assert len(a) >= 10 and all(len(x["holes"]) <= 2 for x in a)
-assert all(a[k]["entry_m"] == a[k - 1]["subgoal_m"] for k in range(1, len(a)))
-assert abs(a[-1]["path_to_m"] - d["path_length_m"]) < 2e-3
-PY
-expect 0 "" -- "$brio" maze regions "$areas" --out "$work/cut.maze" --max-holes 1
-expect 0 "" -- "$brio" maze check "$work/cut.maze"
-grep -q "^# a short corridor with a kink" "$work/cut.maze" || fail "maze regions --out lost the file's comments"
-[ "$(grep -c '^area ' "$work/cut.maze")" -ge 2 ] || fail "maze regions --out wrote fewer than two areas"
-expect 0 "" -- "$brio" maze regions "$work/cut.maze" --from-file
-expect 2 "has no marked path" -- "$brio" maze regions two-holes
-expect 2 "keeps to 0 reachable holes" -- "$brio" maze regions classic --max-holes 0 --out "$work/none.maze"
-[ ! -e "$work/none.maze" ] || fail "a refused maze regions wrote its maze"
-expect 2 "--from-file: maze 'two-holes' has no areas" -- "$brio" maze regions two-holes --from-file
-if command -v gnuplot >/dev/null; then
-  expect 0 "" -- "$brio" maze regions medium --png "$work/regions.png"
-  [ -s "$work/regions.png" ] || fail "maze regions --png wrote no picture"
-fi
-
-# the whole board: the path-following baseline, a committee trained on every area, refusals
-expect 0 "" -- "$brio" play --follow-path --maze easy --episodes 2 --max-actions 60 --trace "$work/play.csv" --json
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 2 and d["timeouts"] == 2 and 0 < d["mean_progress"] < 1' \
-  "$work/out" || fail "play --follow-path --json is not the expected summary"
-[ "$(wc -l <"$work/play.csv")" -eq 121 ] || fail "play --trace does not hold one row per action"
-expect 2 "one of the two" -- "$brio" play --episodes 1
-expect 2 "one of the two" -- "$brio" play --follow-path --agent "$work/agent1.qcon" --episodes 1
-expect 2 "not a committee" -- "$brio" play --agent "$work/agent1.qcon" --episodes 1
-expect 2 "--log: not with --all-areas" -- "$brio" train --maze "$work/cut.maze" --all-areas --out "$work/c.qcon" --log "$work/l.csv"
-expect 2 "has no areas" -- "$brio" train --maze two-holes --all-areas --out "$work/c.qcon"
-expect 2 "--handover-rounds: only with --all-areas" -- "$brio" train --handover-rounds 1 --trials 1
-expect 2 "--handover-check: only with --all-areas" -- "$brio" train --handover-check off --trials 1
-expect 2 "--committees: only with --all-areas" -- "$brio" train --committees 2 --trials 1
-expect 2 "--handover-check" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-check maybe --out "$work/c.qcon"
-expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 1 --out "$work/c1.qcon"
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --jobs 2 --out "$work/c2.qcon" --json
-cmp -s "$work/c1.qcon" "$work/c2.qcon" || fail "a committee trained on 1 and on 2 threads differs"
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --out "$work/c3.qcon" --json
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
-  || fail "train --all-areas --handover-check off --json does not say so"
-# two committees judged on episodes of their own: the kept one is the committee its seed trains alone
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --out "$work/c4.qcon" --json
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; assert [x["seed"] for x in c] == [4, 5] and d["seed"] in (4, 5) and all(x["episodes"] == 100 for x in c), d' \
-  "$work/out" || fail "train --committees 2 --json does not list the two judged committees"
-kept=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$work/out")
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed "$kept" --out "$work/c5.qcon"
-cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the one its seed trains alone"
-grep -q '^kind committee' "$work/c1.qcon" || fail "train --all-areas did not write a committee file"
-expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 3 and d["player"] == "committee" and d["areas"][0]["entered"] == 3' \
-  "$work/out" || fail "play --agent --json is not the expected summary"
-cp "$work/out" "$work/play1.json"
-expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
-cmp -s "$work/out" "$work/play1.json" || fail "two plays of the same committee and seed differ"
-
 if [ "$failures" -ne 0 ]; then
   echo "test_cli: $failures failure(s)"
   exit 1
