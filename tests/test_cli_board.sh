@@ -55,6 +55,31 @@ expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --st
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --handover-rounds 0 --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
   || fail "train --all-areas --handover-check off --json does not say so"
+# a leave margin widens every region of the committee by as much (state units: 10 per metre), origins unchanged
+quick=(train --maze "$work/cut.maze" --all-areas --trials 1 --steps 10 --handover-check off --handover-rounds 0)
+expect 0 "" -- "$brio" "${quick[@]}" --set leave-margin=0 --out "$work/m0.qcon"
+expect 0 "" -- "$brio" "${quick[@]}" --set leave-margin=0.004 --out "$work/m4.qcon"
+python3 - "$work/m0.qcon" "$work/m4.qcon" <<'PY' || fail "a leave margin of 4 mm does not widen the regions by 0.04"
+import sys
+def regions(path):
+    out, name = {}, None
+    for line in open(path):
+        w = line.split()
+        if w and w[0] == "region":
+            name = w[1]
+            out[name] = {}
+        elif name and w and w[0] in ("lo", "hi", "origin"):
+            out[name][w[0]] = [float(x) for x in w[1:]]
+        elif w and w[0] == "agent":
+            name = None
+    return out
+a, b = regions(sys.argv[1]), regions(sys.argv[2])
+assert a.keys() == b.keys() and len(a) >= 2, (a, b)
+for n in a:
+    assert all(abs(x - 0.04 - y) < 1e-12 for x, y in zip(a[n]["lo"], b[n]["lo"])), n
+    assert all(abs(x + 0.04 - y) < 1e-12 for x, y in zip(a[n]["hi"], b[n]["hi"])), n
+    assert a[n]["origin"] == b[n]["origin"], n
+PY
 # two committees judged on episodes of their own: the kept one is the committee its seed trains alone
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --handover-rounds 0 --out "$work/c4.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; assert [x["seed"] for x in c] == [4, 5] and d["seed"] in (4, 5) and all(x["episodes"] == 100 for x in c), d' \

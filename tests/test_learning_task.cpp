@@ -149,6 +149,24 @@ void areas_and_subgoals() {
   for (k = 0; k < 600 && st.end == brio::TaskEnd::none; ++k) st = off.step(k % 2 == 0 ? 2 : 3);
   CHECK(st.end == brio::TaskEnd::left_area);
   CHECK_NEAR(st.reward, 0.0, 0.0);
+  // it has left once its centre is past the edge (x = 0.1) by more than the leave margin, and by no more than the
+  // margin and one solver step's roll (steps of at most 10 ms)
+  for (double margin : {0.0, 0.005}) {
+    config.leave_margin = margin;
+    brio::LearningTask t(maze, mechanism, physics, config);
+    t.reset(3);
+    st = {};
+    for (k = 0; k < 600 && st.end == brio::TaskEnd::none; ++k) st = t.step(k % 2 == 0 ? 2 : 3);
+    CHECK(st.end == brio::TaskEnd::left_area);
+    const auto ball = t.simulation().ball();
+    const double past = ball.position.x() - 0.1;
+    CHECK(past > margin);
+    CHECK(past <= margin + std::abs(ball.velocity.x()) * 0.01 + 1e-6);
+  }
+  config.leave_margin = -0.001;
+  CHECK_THROWS(brio::Error, config.validate());
+  config.leave_margin = std::nan("");
+  CHECK_THROWS(brio::Error, config.validate());
 }
 
 void random_starts() {

@@ -30,8 +30,10 @@ std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task)
     r.name = a.name;
     r.kind = qcon::RegionKind::box;
     r.dims = {0, 1};
-    r.lo = Eigen::Vector2d(k * (a.min - field_centre));
-    r.hi = Eigen::Vector2d(k * (a.max - field_centre));
+    // as far as the area's task keeps the ball (its leave margin), so that play hands over where training ended
+    const Vec2 margin(task.leave_margin, task.leave_margin);
+    r.lo = Eigen::Vector2d(k * (a.min - margin - field_centre));
+    r.hi = Eigen::Vector2d(k * (a.max + margin - field_centre));
     // later areas win where areas overlap (a plain select); play hands over along the order (select_from)
     r.priority = static_cast<int>(i);
     const Vec2 shift = k * ((a.min + a.max) / 2.0 - field_centre);

@@ -173,6 +173,10 @@ std::vector<Parameter> make_table() {
                "random starts on an area's stretch of path lie up to this far to either side of it (default 0.004)",
                "0.002",
                [](RunSpec& s, const std::string& v) { s.task.path_start_offset = number("start-offset", v); }});
+  t.push_back({"leave-margin", "METRES", "m",
+               "a ball has left its area once its centre is this far outside the area's rectangle, and a committee's "
+               "agent keeps the ball as far (default 0; areas 0)",
+               "0.003", [](RunSpec& s, const std::string& v) { s.task.leave_margin = number("leave-margin", v); }});
   t.push_back({"inputs", "thesis | path", "-",
                "what the nets see: the thesis's state (x, y, Vx, Vy, P1, P2), or it and the path inputs of an area's "
                "stretch (how far along it, the path 2 cm ahead, the nearest hole; docs/learning.md; default thesis; "

@@ -103,6 +103,8 @@ inline constexpr double area_handover_tilt_deg = area_start_tilt_deg;
 // an area task's rewards besides the thesis's (-0.5 in a hole, +1 at the subgoal): rolling out of the area is as bad
 // as a hole, and the whole stretch of path is worth 1 on the way (docs/learning.md, "Areas")
 inline constexpr double area_leave_reward = -0.5;
+// how far outside its rectangle an area's ball may roll before it has left the area (m), its region as far in play
+inline constexpr double area_leave_margin = 0.0;
 inline constexpr double area_progress_reward = 1.0;
 // the lasting learner's settings on an area (use_area_defaults): replayed updates per action, the learning rate,
 // persistent exploration's epsilon and longest run of one random action, and the averaged nets' rate per update

@@ -72,6 +72,9 @@ void TaskConfig::validate() const {
   if (!finite(path_start_offset) || path_start_offset < 0.0 || path_start_offset > 1.0) {
     throw Error("task: path_start_offset must be in [0, 1] m");
   }
+  if (!finite(leave_margin) || leave_margin < 0.0 || leave_margin > 1.0) {
+    throw Error("task: leave_margin must be in [0, 1] m");
+  }
   if (start && !start->allFinite()) throw Error("task: start must be finite");
   if (std::isnan(handover_speed) || handover_speed <= 0.0) throw Error("task: handover_speed must be > 0 m/s");
   if (std::isnan(handover_tilt_deg) || handover_tilt_deg <= 0.0) throw Error("task: handover_tilt_deg must be > 0 deg");
@@ -324,7 +327,9 @@ TaskStep LearningTask::step(int action) {
       at_subgoal = true;
       break;
     }
-    if (config_.area >= 0 && (p.x() < lo_.x() || p.y() < lo_.y() || p.x() > hi_.x() || p.y() > hi_.y())) {
+    const double m = config_.leave_margin;
+    if (config_.area >= 0 &&
+        (p.x() < lo_.x() - m || p.y() < lo_.y() - m || p.x() > hi_.x() + m || p.y() > hi_.y() + m)) {
       left_area = true;
       break;
     }
