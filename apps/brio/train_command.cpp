@@ -40,6 +40,7 @@ struct TrainOptions {
   int handover_rounds = 3;
   std::string handover_check = "on";
   int committees = 1;
+  int area_seeds = 1;
   CLI::App* command = nullptr;
 };
 
@@ -87,6 +88,14 @@ qcon::TrainingCheckpoint load_checkpoint_file(const std::string& path) {
   return qcon::parse_checkpoint(app::read_text_file(path, qcon::max_checkpoint_file_bytes), path);
 }
 
+// --area-seeds: every seed an area trained from and its successes on the judging starts, in seed order (else null)
+nlohmann::json seed_candidates(const learning::RunResult& r) {
+  if (r.seed_candidates.empty()) return nullptr;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [seed, successes] : r.seed_candidates) out.push_back({{"seed", seed}, {"successes", successes}});
+  return out;
+}
+
 // brio train --all-areas: one QCON per area of the maze, in parallel, saved as one committee file
 int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) {
   for (const auto& [option, given] :
@@ -118,12 +127,11 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     learning::RunSpec spec = o.spec;
     spec.seed = o.spec.seed + static_cast<std::uint64_t>(c);
     learning::CommitteeRun trained = learning::train_committee(
-        maze, mechanism, spec, jobs,
+        maze, mechanism, spec, {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds},
         [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
-        },
-        o.handover_rounds, o.handover_check == "on");
+        });
     if (o.committees == 1) {
       run = std::move(trained);
       break;
@@ -155,18 +163,22 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     actions += r.actions;
     steps += r.physics_steps;
     auto known = [](long long v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
-    areas.push_back({{"area", k},
-                     {"name", maze.areas()[k].name},
-                     {"seed", learning::area_seed(o.spec.seed, static_cast<int>(k))},
-                     {"trials", r.trials},
-                     {"first_full_trial", known(r.first_full_trial)},
-                     {"greedy_learned_trial", known(r.greedy_learned)},
-                     {"stable_learned_trial", known(r.stable_learned)},
-                     {"last_evaluation_successes", successes},
-                     {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())},
-                     {"kept_after_trials", known(r.kept_after)},
-                     {"kept_successes", known(r.kept_successes)},
-                     {"kept_starts", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.keep_starts)}});
+    areas.push_back(
+        {{"area", k},
+         {"name", maze.areas()[k].name},
+         {"seed", r.seed},
+         {"trials", r.trials},
+         {"first_full_trial", known(r.first_full_trial)},
+         {"greedy_learned_trial", known(r.greedy_learned)},
+         {"stable_learned_trial", known(r.stable_learned)},
+         {"last_evaluation_successes", successes},
+         {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())},
+         {"kept_after_trials", known(r.kept_after)},
+         {"kept_successes", known(r.kept_successes)},
+         {"kept_starts", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.keep_starts)},
+         {"seed_successes", known(r.seed_successes)},
+         {"seed_candidates", seed_candidates(r)},
+         {"seed_starts", r.seed_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(learning::area_seed_starts)}});
   }
   nlohmann::json j;
   j["maze"] = maze.name();
@@ -178,6 +190,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["jobs"] = jobs;
   j["handover_rounds"] = o.handover_rounds;
   j["handover_check"] = o.handover_check == "on";
+  j["area_seeds"] = o.area_seeds;
   if (o.committees > 1) j["committees"] = judged;
   j["wall_seconds"] = seconds;
   if (o.json) {
@@ -192,8 +205,10 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                 c["episodes"].get<int>(), 100.0 * c["mean_progress"].get<double>(),
                 c["seed"].get<std::uint64_t>() == o.spec.seed ? " (kept)" : "");
   }
-  std::printf("%-5s %-8s %7s %11s %7s %-31s%s\n", "area", "name", "trials", "first pass", "stable", "last evaluation",
-              o.spec.keep_candidates > 0 ? "kept agent" : "");
+  // the kept agent's and the chosen seed's columns only when they were asked for
+  const int kept_width = o.spec.keep_candidates > 0 ? 36 : 0;
+  std::printf("%-5s %-8s %7s %11s %7s %-31s%-*s%s\n", "area", "name", "trials", "first pass", "stable",
+              "last evaluation", kept_width, kept_width > 0 ? "kept agent" : "", o.area_seeds > 1 ? "chosen seed" : "");
   for (const auto& a : areas) {
     auto show = [](const nlohmann::json& v) {
       return v.is_null() ? std::string("-") : std::to_string(v.get<long long>());
@@ -206,9 +221,14 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
       kept = "after " + show(a["kept_after_trials"]) + ": " + std::to_string(a["kept_successes"].get<int>()) + " of " +
              std::to_string(a["kept_starts"].get<int>()) + " fresh starts";
     }
-    std::printf("%-5d %-8s %7lld %11s %7s %-31s%s\n", a["area"].get<int>(), a["name"].get<std::string>().c_str(),
+    std::string chosen;
+    if (!a["seed_successes"].is_null()) {
+      chosen = std::to_string(a["seed"].get<std::uint64_t>()) + ": " + std::to_string(a["seed_successes"].get<int>()) +
+               " of " + std::to_string(a["seed_starts"].get<int>()) + " fresh starts";
+    }
+    std::printf("%-5d %-8s %7lld %11s %7s %-31s%-*s%s\n", a["area"].get<int>(), a["name"].get<std::string>().c_str(),
                 a["trials"].get<long long>(), show(a["greedy_learned_trial"]).c_str(),
-                show(a["stable_learned_trial"]).c_str(), last, kept.c_str());
+                show(a["stable_learned_trial"]).c_str(), last, kept_width, kept.c_str(), chosen.c_str());
   }
   std::printf("%lld actions, %lld physics steps in %.1f s\n", actions, steps, seconds);
   return exit_ok;
@@ -221,7 +241,7 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  for (const char* option : {"--handover-rounds", "--handover-check", "--committees"}) {
+  for (const char* option : {"--handover-rounds", "--handover-check", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -391,6 +411,12 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "with --all-areas: train this many committees, from --seed, --seed + 1, ..., judge each on " +
                     std::to_string(learning::judging_episodes) +
                     " whole-board episodes of its own start noise and keep the one with the most goals (default 1)")
+      ->check(CLI::Range(1, 100));
+  c->add_option("--area-seeds", o.area_seeds,
+                "with --all-areas: train each area from this many seeds (its own, then + " +
+                    std::to_string(learning::area_seed_stride) + " each), judge each seed's agent on the same " +
+                    std::to_string(learning::area_seed_starts) +
+                    " fresh starts and keep the most successful (default 1)")
       ->check(CLI::Range(1, 100));
   c->add_option("--seed", o.spec.seed, "seed of the weights, starts and exploration (default 1)")
       ->check(app::seed_validator());

@@ -64,19 +64,23 @@ std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, con
   };
 }
 
-CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec, int jobs,
-                             const std::function<void(long long, long long)>& progress, int handover_rounds,
-                             bool check_handovers) {
+CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
+                             const CommitteeOptions& options,
+                             const std::function<void(long long, long long)>& progress) {
   const int n = static_cast<int>(maze.areas().size());
+  const int jobs = options.jobs, handover_rounds = options.handover_rounds, seeds = options.area_seeds;
+  const bool check_handovers = options.check_handovers;
   if (n == 0) throw app::UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions)");
   if (handover_rounds < 0) throw app::UsageError("--handover-rounds: expected 0 or more");
+  if (seeds < 1 || seeds > 100) throw app::UsageError("--area-seeds: expected 1 to 100");
   std::vector<RunResult> results(static_cast<std::size_t>(n));
   std::vector<std::vector<TaskStart>> handed(static_cast<std::size_t>(n));  // the starts each area is handed
   long long trials_done = 0;
   std::mutex mutex;
   std::exception_ptr failure;
   // trials the bar runs to: every area once (twice when hand-overs are checked), then every round's retraining
-  const long long total = static_cast<long long>(n) * spec.max_trials * ((check_handovers ? 2 : 1) + handover_rounds);
+  const long long total =
+      static_cast<long long>(n) * seeds * spec.max_trials * ((check_handovers ? 2 : 1) + handover_rounds);
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
   RunSpec whole = spec;
   whole.task.area = -1;
@@ -100,36 +104,64 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     if (agent_passes(next, after)) s.task.handover_check = successor_check(model, next, *after.agent);
     return s;
   };
-  // trains every spec from scratch, jobs at a time; the results in the order of the specs
+  // trains every spec from scratch (each from its seeds, every seed judged on the same fresh starts when there are
+  // several), jobs runs at a time; the results in the order of the specs, each its most successful seed's
   auto train_all = [&](const std::vector<RunSpec>& specs) {
-    std::vector<RunResult> out(specs.size());
+    const std::size_t runs = specs.size() * static_cast<std::size_t>(seeds);
+    std::vector<RunResult> out(runs);
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (std::size_t i = next++; i < specs.size(); i = next++) {
+      for (std::size_t i = next++; i < runs; i = next++) {
         try {
+          const RunSpec& base = specs[i / static_cast<std::size_t>(seeds)];
+          RunSpec s = base;
+          s.seed = base.seed + static_cast<std::uint64_t>(i % static_cast<std::size_t>(seeds)) * area_seed_stride;
           long long last = 0;
-          RunResult r = run_training(maze, urdf_mechanism, specs[i], [&](long long trial) {
+          RunResult r = run_training(maze, urdf_mechanism, s, [&](long long trial) {
             if (!progress) return;
             std::lock_guard<std::mutex> lock(mutex);
             trials_done += trial - last;
             last = trial;
             progress(std::min(trials_done, total), total);
           });
+          if (seeds > 1) {
+            LabyrinthEnvironment judge(model, evaluation_task(s));
+            r.seed_successes = fresh_successes(judge, s, *r.agent, area_seed_starts, keep_judging_seed(base.seed));
+            r.actions += judge.actions();
+            r.physics_steps += static_cast<long long>(judge.task().simulation().solver_steps());
+          }
           std::lock_guard<std::mutex> lock(mutex);
           out[i] = std::move(r);
         } catch (...) {
           std::lock_guard<std::mutex> lock(mutex);
           if (!failure) failure = std::current_exception();
-          next = specs.size();
+          next = runs;
         }
       }
     };
     std::vector<std::thread> threads;
-    const int count = std::max(1, std::min(jobs, static_cast<int>(specs.size())));
+    const int count = std::max(1, std::min(jobs, static_cast<int>(runs)));
     for (int t = 0; t < count; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
-    return out;
+    std::vector<RunResult> best;
+    for (std::size_t i = 0; i < runs; i += static_cast<std::size_t>(seeds)) {
+      std::size_t chosen = i;
+      long long actions = 0, steps = 0;
+      std::vector<std::pair<std::uint64_t, int>> tried;
+      for (std::size_t j = i; j < i + static_cast<std::size_t>(seeds); ++j) {
+        if (out[j].seed_successes > out[chosen].seed_successes) chosen = j;
+        actions += out[j].actions;
+        steps += out[j].physics_steps;
+        if (seeds > 1) tried.emplace_back(out[j].seed, out[j].seed_successes);
+      }
+      // the chosen run counts the work of all of its area's seeds
+      out[chosen].actions = actions;
+      out[chosen].physics_steps = steps;
+      out[chosen].seed_candidates = std::move(tried);
+      best.push_back(std::move(out[chosen]));
+    }
+    return best;
   };
   // one round: the areas asked for trained from scratch
   auto round = [&](int number, const std::vector<bool>& train) {

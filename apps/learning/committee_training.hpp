@@ -33,15 +33,29 @@ struct CommitteeRun {
 // whole-board episodes each hand-over round plays to find where the committee loses the ball
 inline constexpr int handover_episodes = 100;
 
-// trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time; then, up to
-// handover_rounds times, the committee plays handover_episodes episodes of the whole board, every area that took
+// with several seeds per area (--area-seeds K), the fresh greedy plays each seed's agent is judged on (the same
+// starts for all of an area's seeds), and the seed of candidate j of a run of seed s: s + j * area_seed_stride
+inline constexpr int area_seed_starts = 30;
+inline constexpr std::uint64_t area_seed_stride = 0x9e3779b97f4a7c15ull;
+
+// how train_committee trains: areas at a time, hand-over rounds, whether hand-overs are checked, seeds per area
+struct CommitteeOptions {
+  int jobs = 1;
+  int handover_rounds = 3;
+  bool check_handovers = true;
+  int area_seeds = 1;
+};
+
+// trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
+// K runs of each area from seeds of their own, the one whose agent succeeds from the most of area_seed_starts fresh
+// starts kept, the first on a tie); then, up to handover_rounds times, the committee plays handover_episodes episodes of the whole board, every area that took
 // the ball and did not pass all of it on trains again from scratch with the states it took control in so far as
 // half of its starts, and a retrained area is kept only if it then passes on at least as large a share
 // (docs/learning.md, "Hand-over rounds"); progress(done, total) is called with the trials done. The result does not
 // depend on jobs.
-CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec, int jobs,
-                             const std::function<void(long long, long long)>& progress, int handover_rounds,
-                             bool check_handovers);
+CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
+                             const CommitteeOptions& options,
+                             const std::function<void(long long, long long)>& progress);
 
 // actions the next area's policy must keep the ball out of holes and in its area for, from a hand-over state
 inline constexpr int handover_check_actions = 20;

@@ -53,6 +53,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
 
   RunResult result;
+  result.seed = spec.seed;
   // what the run had done before the checkpoint it continues: its log, curve, measures and counters
   RunCounters before;
   if (checkpoints.resume) {
@@ -160,12 +161,9 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     LabyrinthEnvironment judge_env(model, evaluation_task(spec));
     for (const Candidate& c : candidates) {
       qcon::QconAgent candidate(agent.config(), c.state);
-      qcon::Rng starts(evaluation_seed(keep_judging_seed(spec.seed)));
-      int successes = 0;
       // a candidate that can no longer draw level with the best so far stops playing
-      for (int i = 0; i < spec.keep_starts && successes + spec.keep_starts - i >= result.kept_successes; ++i) {
-        if (task_success(spec, qcon::play_greedy(judge_env, candidate, spec.max_steps, starts))) ++successes;
-      }
+      const int successes = fresh_successes(judge_env, spec, candidate, spec.keep_starts, keep_judging_seed(spec.seed),
+                                            result.kept_successes);
       if (successes >= result.kept_successes) {
         result.kept_successes = successes;
         result.kept_after = c.after;
@@ -178,6 +176,16 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   result.agent.emplace(std::move(agent));
   return result;
+}
+
+int fresh_successes(LabyrinthEnvironment& env, const RunSpec& spec, qcon::QconAgent& agent, int starts,
+                    std::uint64_t seed, int at_least) {
+  qcon::Rng draws(evaluation_seed(seed));
+  int successes = 0;
+  for (int i = 0; i < starts && successes + starts - i >= at_least; ++i) {
+    if (task_success(spec, qcon::play_greedy(env, agent, spec.max_steps, draws))) ++successes;
+  }
+  return successes;
 }
 
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play) {

@@ -2,6 +2,7 @@
 // one seeded training run of a QCON on a labyrinth task with the "trials to learn" measures (brio train, brio
 // sweep), and the task's baseline: a uniformly random policy
 
+#include "labyrinth_environment.hpp"
 #include "run_spec.hpp"
 
 #include <brio/maze.hpp>
@@ -38,6 +39,7 @@ struct CurvePoint {
 };
 
 struct RunResult {
+  std::uint64_t seed = 0;           // the run's seed (spec.seed)
   long long first_full_trial = -1;  // the first training trial that succeeded (1-based), -1 if none
   long long greedy_learned = -1;    // first pass: trials after which the greedy policy succeeded from every start
   long long stable_learned = -1;    // stable: the learnt trial of docs/learning.md, -1 if not met
@@ -51,6 +53,8 @@ struct RunResult {
   std::optional<qcon::QconAgent> agent;          // the run's agent (spec.keep_candidates: the best candidate)
   long long kept_after = -1;  // keep=best: the trials after which the kept agent was taken (-1: keep=last)
   int kept_successes = -1;    // keep=best: its successes in spec.keep_starts fresh greedy plays (-1: keep=last)
+  int seed_successes = -1;  // --area-seeds: its successes in area_seed_starts fresh plays, the most of the area's seeds
+  std::vector<std::pair<std::uint64_t, int>> seed_candidates;  // --area-seeds: each seed tried and its successes
 };
 
 // where a run saves its complete state, how often, and the checkpoint it continues from
@@ -70,6 +74,10 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play);
 // how many plays of result's last greedy evaluation succeeded under spec's task
 int last_evaluation_successes(const RunSpec& spec, const RunResult& result);
+// how many of starts greedy plays of agent in env (spec's evaluation task) succeed, the starts drawn from
+// evaluation_seed(seed); it stops once it can no longer reach at_least (the count then falls short of it)
+int fresh_successes(LabyrinthEnvironment& env, const RunSpec& spec, qcon::QconAgent& agent, int starts,
+                    std::uint64_t seed, int at_least = 0);
 // whether result's agent passes as the stable measure's evaluations do (stable_pass of evaluation_starts): its last
 // evaluation, or with keep=best the same share of its keep_starts fresh plays
 bool agent_passes(const RunSpec& spec, const RunResult& result);
