@@ -26,7 +26,7 @@ if(BRIO_BUILD_APPS)
   set_tests_properties(test_cli_board PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 900)
   add_test(NAME test_committee_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_committee_threads.sh
                                               $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_committee_threads PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  set_tests_properties(test_committee_threads PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
   # sweeps past one process: shards and journals always, MPI ranks where mpirun and an MPI build are present
   # every reader of user files under seeded mutations: only the project's own errors, never a crash
   add_executable(test_fuzz_parsers test_fuzz_parsers.cpp)

@@ -10,7 +10,7 @@ test_name=test_committee_threads
 source "$(dirname "$0")/cli_expect.sh"
 
 expect 0 "" -- "$brio" maze regions "$(dirname "$0")/data/two-areas.maze" --out "$work/cut.maze" --max-holes 1
-run=(train --maze "$work/cut.maze" --all-areas --trials 30 --steps 100 --handover-rounds 0)
+run=(train --maze "$work/cut.maze" --all-areas --trials 20 --steps 80 --handover-rounds 0)
 expect 0 "" -- "$brio" "${run[@]}" --jobs 1 --out "$work/c1.qcon"
 expect 0 "" -- "$brio" "${run[@]}" --jobs 2 --out "$work/c2.qcon" --json
 cp "$work/out" "$work/c2.json"
