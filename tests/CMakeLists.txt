@@ -21,7 +21,8 @@ target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAK
 
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 900)
+  # 145 s here alone, 726 s under ASan beside two other tests (scripts/sanitizer-tests.sh)
+  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 1800)
   add_test(NAME test_cli_board COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_board.sh $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_cli_board PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 900)
   add_test(NAME test_committee_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_committee_threads.sh
