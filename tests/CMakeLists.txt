@@ -1,4 +1,5 @@
-# plain test executables run by ctest; the data folder is the source tree's
+# plain test executables run by ctest; the data folder is the source tree's. COST (seconds alone, here) starts the
+# long tests first under ctest -j, for a fresh build has no timings of its own
 set(BRIO_TEST_ENV "BRIO_DATA_DIR=${PROJECT_SOURCE_DIR}/libbrio/data")
 
 function(brio_add_test name)
@@ -22,9 +23,9 @@ target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAK
 if(BRIO_BUILD_APPS)
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
   # 145 s here alone, 726 s under ASan beside two other tests (scripts/sanitizer-tests.sh)
-  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 1800)
+  set_tests_properties(test_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 1800 COST 100)
   add_test(NAME test_cli_board COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_board.sh $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_cli_board PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 900)
+  set_tests_properties(test_cli_board PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 900 COST 30)
   add_test(NAME test_committee_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_committee_threads.sh
                                               $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_committee_threads PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
@@ -57,7 +58,7 @@ endif()
 add_test(NAME test_brio_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libbrio
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer/brio)
-set_tests_properties(test_brio_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(test_brio_consumer PROPERTIES TIMEOUT 600 COST 45)
 
 # libqcon tests link qcon alone (never brio); the examples folder holds their shared environments
 function(qcon_add_test name)
@@ -77,7 +78,7 @@ qcon_add_test(test_agent_file)
 add_test(NAME test_qcon_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libqcon
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer/qcon)
-set_tests_properties(test_qcon_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(test_qcon_consumer PROPERTIES TIMEOUT 600 COST 35)
 
 # the viewer's tests, where brio-view is built
 if(TARGET brio_view_core)
@@ -97,7 +98,7 @@ endif()
 if(TARGET brio_view_core)
   add_test(NAME test_view_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_cli.sh $<TARGET_FILE:brio_view> $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_view_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  set_tests_properties(test_view_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300 COST 40)
   add_test(NAME test_view_window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_window.sh $<TARGET_FILE:brio_view>)
   set_tests_properties(test_view_window PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
 endif()
