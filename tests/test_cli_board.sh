@@ -80,6 +80,26 @@ for n in a:
     assert all(abs(x + 0.04 - y) < 1e-12 for x, y in zip(a[n]["hi"], b[n]["hi"])), n
     assert a[n]["origin"] == b[n]["origin"], n
 PY
+# the hand-over check's length: 20 actions unless asked, said in --json; other lengths are accepted, 0 is not
+short=(train --maze "$work/cut.maze" --all-areas --trials 3 --steps 20 --handover-rounds 0)
+expect 0 "" -- "$brio" "${short[@]}" --out "$work/h.qcon" --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check_actions"] == 20, d' \
+  "$work/out" || fail "train --all-areas --json does not give the hand-over check's 20 actions"
+expect 0 "" -- "$brio" "${short[@]}" --handover-check-actions 20 --out "$work/h20.qcon"
+cmp -s "$work/h.qcon" "$work/h20.qcon" || fail "--handover-check-actions 20 is not the default"
+expect 0 "" -- "$brio" "${short[@]}" --handover-check-actions 200 --out "$work/h200.qcon" --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check_actions"] == 200, d' \
+  "$work/out" || fail "train --all-areas --handover-check-actions 200 --json does not say so"
+expect 2 "--handover-check-actions" -- "$brio" "${short[@]}" --handover-check-actions 0 --out "$work/h0.qcon"
+expect 2 "--handover-check-actions: only with --all-areas" -- "$brio" train --handover-check-actions 5 --trials 1
+# a wall hold is part of the committee's task record (older records read as none); 0, the default, changes nothing
+expect 0 "" -- "$brio" "${short[@]}" --set wall-hold=0 --out "$work/w0.qcon"
+cmp -s "$work/h.qcon" "$work/w0.qcon" || fail "--set wall-hold=0 is not the default committee"
+expect 0 "" -- "$brio" "${short[@]}" --set wall-hold=0.003 --out "$work/w3.qcon"
+grep -q '^meta brio.task.wall_hold 0.003' "$work/w3.qcon" || fail "the committee's task record lacks its wall hold"
+expect 2 "wall_hold" -- "$brio" "${short[@]}" --set wall-hold=0.06 --out "$work/w6.qcon"
+[ ! -e "$work/w6.qcon" ] || fail "a refused wall hold left a committee file"
+
 # two committees judged on episodes of their own: the kept one is the committee its seed trains alone
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --handover-rounds 0 --out "$work/c4.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; assert [x["seed"] for x in c] == [4, 5] and d["seed"] in (4, 5) and all(x["episodes"] == 100 for x in c), d' \

@@ -167,6 +167,13 @@ void areas_and_subgoals() {
   CHECK_THROWS(brio::Error, config.validate());
   config.leave_margin = std::nan("");
   CHECK_THROWS(brio::Error, config.validate());
+  config.leave_margin = 0.0;
+  for (double hold : {-0.001, 0.051, std::nan("")}) {
+    config.wall_hold = hold;
+    CHECK_THROWS(brio::Error, config.validate());
+  }
+  config.wall_hold = 0.003;
+  config.validate();
 }
 
 void random_starts() {

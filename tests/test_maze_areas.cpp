@@ -181,8 +181,42 @@ void built_in_boards() {
 
 }  // namespace
 
+// a ball against a wall just beyond its area's side is held in by it; anywhere else beyond the side it has left
+void walls_hold_the_ball_in() {
+  const double r = 0.00635;
+  const brio::Maze m(corridor({}));
+  const brio::Maze gap(corridor({}, true));
+  brio::Area a{"a", {0.008, 0.04}, {0.2, 0.06}, {0.19, 0.05}, std::nullopt};
+  // the lower wall's upper face is at y = 0.0325: a ball touching it has its centre r above, 1.15 mm below the side
+  const double touching = 0.0325 + r;
+  CHECK(brio::area_holds(m, a, {0.05, 0.05}, r, 0.0, 0.0));
+  CHECK(!brio::area_holds(m, a, {0.05, touching}, r, 0.0, 0.0));
+  CHECK(brio::area_holds(m, a, {0.05, touching}, r, 0.0, 0.003));
+  CHECK(brio::area_holds(m, a, {0.05, touching + 0.0004}, r, 0.0, 0.003));
+  // not pressed against it: a millimetre off the wall, or over the gap in it
+  CHECK(!brio::area_holds(m, a, {0.05, touching + 0.0007}, r, 0.0, 0.003));
+  CHECK(!brio::area_holds(gap, a, {0.1, touching}, r, 0.0, 0.003));
+  CHECK(brio::area_holds(gap, a, {0.06, touching}, r, 0.0, 0.003));
+  // further beyond the side than the hold
+  CHECK(!brio::area_holds(m, a, {0.05, touching}, r, 0.0, 0.001));
+  // the margin widens the rectangle itself
+  CHECK(brio::area_holds(m, a, {0.05, touching}, r, 0.0012, 0.0));
+  // beyond the left side (x = 0.008) the frame holds a ball that touches it (centre at x = r), not one that does not
+  CHECK(brio::area_holds(m, a, {r, 0.05}, r, 0.0, 0.003));
+  CHECK(!brio::area_holds(m, a, {r + 0.001, 0.05}, r, 0.0, 0.003));
+  // a wall that touches the ball across the other axis does not hold it beyond this side
+  brio::Area right{"b", {0.1, 0.04}, {0.2, 0.06}, {0.19, 0.05}, std::nullopt};
+  CHECK(!brio::area_holds(m, right, {0.099, touching + 0.002}, r, 0.0, 0.003));
+  CHECK(!brio::area_holds(m, right, {0.099, touching}, r, 0.0, 0.003));
+  // beyond two sides at a corner, each must be held
+  brio::Area corner{"c", {0.1, 0.04}, {0.2, 0.06}, {0.19, 0.05}, std::nullopt};
+  CHECK(!brio::area_holds(m, corner, {0.0995, touching}, r, 0.0, 0.003));
+  CHECK(brio::area_holds(m, corner, {0.1, touching}, r, 0.0, 0.003));
+}
+
 int main() {
   path_geometry();
+  walls_hold_the_ball_in();
   reachability();
   cut_a_corridor();
   built_in_boards();

@@ -41,6 +41,7 @@ struct TrainOptions {
   std::string handover_check = "on";
   int committees = 1;
   int area_seeds = 1;
+  int handover_check_actions = learning::default_handover_check_actions;
   CLI::App* command = nullptr;
 };
 
@@ -127,7 +128,8 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     learning::RunSpec spec = o.spec;
     spec.seed = o.spec.seed + static_cast<std::uint64_t>(c);
     learning::CommitteeRun trained = learning::train_committee(
-        maze, mechanism, spec, {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds},
+        maze, mechanism, spec,
+        {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions},
         [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
@@ -191,6 +193,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["handover_rounds"] = o.handover_rounds;
   j["handover_check"] = o.handover_check == "on";
   j["area_seeds"] = o.area_seeds;
+  j["handover_check_actions"] = o.handover_check_actions;
   if (o.committees > 1) j["committees"] = judged;
   j["wall_seconds"] = seconds;
   if (o.json) {
@@ -241,7 +244,8 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  for (const char* option : {"--handover-rounds", "--handover-check", "--committees", "--area-seeds"}) {
+  for (const char* option :
+       {"--handover-rounds", "--handover-check", "--handover-check-actions", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -403,10 +407,14 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--handover-check", o.handover_check,
                 "with --all-areas: on trains the areas from the last to the first, and an area's ball reaching its "
                 "subgoal counts only if the next area's trained policy then keeps it out of holes and in its area "
-                "for " +
-                    std::to_string(learning::handover_check_actions) +
-                    " actions (default on; off: all areas at once, every subgoal reach counts)")
+                "for --handover-check-actions actions (default on; off: all areas at once, every subgoal reach "
+                "counts)")
       ->check(CLI::IsMember({"on", "off"}));
+  c->add_option("--handover-check-actions", o.handover_check_actions,
+                "with --all-areas and --handover-check on: actions the next area's policy must keep a handed-over "
+                "ball out of holes and in its area for, unless it reaches its own subgoal sooner (default " +
+                    std::to_string(learning::default_handover_check_actions) + ")")
+      ->check(CLI::Range(1, 100000));
   c->add_option("--committees", o.committees,
                 "with --all-areas: train this many committees, from --seed, --seed + 1, ..., judge each on " +
                     std::to_string(learning::judging_episodes) +

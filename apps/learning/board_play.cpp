@@ -1,6 +1,7 @@
 #include "board_play.hpp"
 
 #include <brio/error.hpp>
+#include <brio/maze_areas.hpp>
 #include <brio/path_follower.hpp>
 
 #include <algorithm>
@@ -125,6 +126,11 @@ void BoardPlay::choose_area() {
   if (area_ + 1 < n && at_subgoal) {
     episode_.passed.push_back(area_);
     next = area_ + 1;
+  } else if (spec_.task.wall_hold > 0.0 &&
+             area_holds(maze, maze.areas()[static_cast<std::size_t>(area_)], ball, spec_.physics.ball_radius,
+                        spec_.task.leave_margin, spec_.task.wall_hold)) {
+    // a ball pressed against a wall just beyond the area's rectangle stays with it, as in its training
+    next = area_;
   } else {
     next = committee_->select_from(s, area_).value_or(area_);
   }

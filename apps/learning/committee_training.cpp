@@ -46,20 +46,20 @@ std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task)
 }
 
 std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, const RunSpec& successor,
-                                                      const qcon::QconAgent& agent) {
+                                                      const qcon::QconAgent& agent, int actions) {
   TaskConfig task = successor.task;
   task.random_start = true;
   task.handed_over_share = 1.0;
   task.handover_check = nullptr;
   const double radius = successor.physics.ball_radius;
-  return [model, task, greedy = qcon::QconAgent(agent), radius](const TaskStart& there) mutable {
+  return [model, task, greedy = qcon::QconAgent(agent), radius, actions](const TaskStart& there) mutable {
     // a ball pressed into a wall (contacts overlap a little) cannot be set down there: not tested, it passes
     if (!ball_fits(model->maze(), there.position, radius)) return true;
     TaskConfig t = task;
     t.handed_over = {there};
     LabyrinthEnvironment env(model, t);
     qcon::Rng starts(0x5eed0f5acc3550ull);
-    const qcon::TrialInfo play = qcon::play_greedy(env, greedy, handover_check_actions, starts);
+    const qcon::TrialInfo play = qcon::play_greedy(env, greedy, actions, starts);
     return !play.terminal || static_cast<TaskEnd>(play.reason) == TaskEnd::subgoal;
   };
 }
@@ -73,6 +73,9 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   if (n == 0) throw app::UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions)");
   if (handover_rounds < 0) throw app::UsageError("--handover-rounds: expected 0 or more");
   if (seeds < 1 || seeds > 100) throw app::UsageError("--area-seeds: expected 1 to 100");
+  if (options.handover_check_actions < 1 || options.handover_check_actions > 100000) {
+    throw app::UsageError("--handover-check-actions: expected 1 to 100000");
+  }
   std::vector<RunResult> results(static_cast<std::size_t>(n));
   std::vector<std::vector<TaskStart>> handed(static_cast<std::size_t>(n));  // the starts each area is handed
   long long trials_done = 0;
@@ -101,7 +104,8 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     const RunResult& after = results[static_cast<std::size_t>(k) + 1];
     RunSpec next = spec;
     next.task.area = k + 1;
-    if (agent_passes(next, after)) s.task.handover_check = successor_check(model, next, *after.agent);
+    if (agent_passes(next, after))
+      s.task.handover_check = successor_check(model, next, *after.agent, options.handover_check_actions);
     return s;
   };
   // trains every spec from scratch (each from its seeds, every seed judged on the same fresh starts when there are

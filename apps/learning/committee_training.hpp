@@ -38,12 +38,17 @@ inline constexpr int handover_episodes = 100;
 inline constexpr int area_seed_starts = 30;
 inline constexpr std::uint64_t area_seed_stride = 0x9e3779b97f4a7c15ull;
 
+// actions the next area's policy must keep the ball out of holes and in its area for, from a hand-over state,
+// unless asked otherwise (--handover-check-actions)
+inline constexpr int default_handover_check_actions = 20;
+
 // how train_committee trains: areas at a time, hand-over rounds, whether hand-overs are checked, seeds per area
 struct CommitteeOptions {
   int jobs = 1;
   int handover_rounds = 3;
   bool check_handovers = true;
   int area_seeds = 1;
+  int handover_check_actions = default_handover_check_actions;
 };
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
@@ -57,14 +62,11 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
                              const CommitteeOptions& options,
                              const std::function<void(long long, long long)>& progress);
 
-// actions the next area's policy must keep the ball out of holes and in its area for, from a hand-over state
-inline constexpr int handover_check_actions = 20;
-
 // a test of the states the area before successor hands the ball over in: successor's agent plays greedily from
-// there under successor's task (without a check of its own) for handover_check_actions, and the test passes unless
-// the ball falls into a hole or leaves the area or the board in that time
+// there under successor's task (without a check of its own) for up to actions actions, and the test passes unless
+// the ball falls into a hole or leaves the area or the board in that time (reaching successor's subgoal passes)
 std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, const RunSpec& successor,
-                                                      const qcon::QconAgent& agent);
+                                                      const qcon::QconAgent& agent, int actions);
 
 // the whole-board episodes a committee is judged on when several are trained (brio train --committees)
 inline constexpr int judging_episodes = 100;

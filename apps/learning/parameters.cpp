@@ -177,6 +177,10 @@ std::vector<Parameter> make_table() {
                "a ball has left its area once its centre is this far outside the area's rectangle, and a committee's "
                "agent keeps the ball as far (default 0; areas 0)",
                "0.003", [](RunSpec& s, const std::string& v) { s.task.leave_margin = number("leave-margin", v); }});
+  t.push_back({"wall-hold", "METRES", "m",
+               "up to this far beyond a side of its area's rectangle, a ball pressed against a wall or the frame "
+               "beyond that side has not left the area, in training and in a committee's play (default 0; areas 0)",
+               "0.003", [](RunSpec& s, const std::string& v) { s.task.wall_hold = number("wall-hold", v); }});
   t.push_back({"inputs", "thesis | path", "-",
                "what the nets see: the thesis's state (x, y, Vx, Vy, P1, P2), or it and the path inputs of an area's "
                "stretch (how far along it, the path 2 cm ahead, the nearest hole; docs/learning.md; default thesis; "

@@ -105,6 +105,9 @@ inline constexpr double area_handover_tilt_deg = area_start_tilt_deg;
 inline constexpr double area_leave_reward = -0.5;
 // how far outside its rectangle an area's ball may roll before it has left the area (m), its region as far in play
 inline constexpr double area_leave_margin = 0.0;
+// how far beyond its rectangle a ball pressed against a wall there is still in its area (m; docs/learning.md):
+// none, as 3 mm did not help classic's committee (docs/results.md, section S11)
+inline constexpr double area_wall_hold = 0.0;
 inline constexpr double area_progress_reward = 1.0;
 // the lasting learner's settings on an area (use_area_defaults): replayed updates per action, the learning rate,
 // persistent exploration's epsilon and longest run of one random action, and the averaged nets' rate per update

@@ -144,6 +144,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(later(real("brio.task.start_tilt_deg", t.start_tilt_deg)));
   f.push_back(later(real("brio.task.path_start_offset", t.path_start_offset)));
   f.push_back(later(real("brio.task.leave_margin", t.leave_margin)));
+  f.push_back(later(real("brio.task.wall_hold", t.wall_hold)));
   f.push_back(later({"brio.task.inputs", [&t] { return std::string(to_string(t.inputs)); },
                      [&t](const std::string& v) {
                        const auto inputs = state_inputs_from_string(v);
@@ -251,6 +252,8 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   r.spec.physics.max_time_step = 0.0;
   // ... and from before the leave margin: their areas ended at the rectangle
   r.spec.task.leave_margin = 0.0;
+  // ... and from before the wall hold: a ball against a wall beyond the rectangle had left
+  r.spec.task.wall_hold = 0.0;
   std::uint64_t seed = 0;
   double servo = 0.0;
   bool has_servo = false, has_start = false;

@@ -1,6 +1,7 @@
 #include "brio/learning_task.hpp"
 
 #include "brio/error.hpp"
+#include "brio/maze_areas.hpp"
 
 #include <cmath>
 #include <limits>
@@ -75,6 +76,7 @@ void TaskConfig::validate() const {
   if (!finite(leave_margin) || leave_margin < 0.0 || leave_margin > 1.0) {
     throw Error("task: leave_margin must be in [0, 1] m");
   }
+  if (!finite(wall_hold) || wall_hold < 0.0 || wall_hold > 0.05) throw Error("task: wall_hold must be in [0, 0.05] m");
   if (start && !start->allFinite()) throw Error("task: start must be finite");
   if (std::isnan(handover_speed) || handover_speed <= 0.0) throw Error("task: handover_speed must be > 0 m/s");
   if (std::isnan(handover_tilt_deg) || handover_tilt_deg <= 0.0) throw Error("task: handover_tilt_deg must be > 0 deg");
@@ -329,7 +331,9 @@ TaskStep LearningTask::step(int action) {
     }
     const double m = config_.leave_margin;
     if (config_.area >= 0 &&
-        (p.x() < lo_.x() - m || p.y() < lo_.y() - m || p.x() > hi_.x() + m || p.y() > hi_.y() + m)) {
+        (p.x() < lo_.x() - m || p.y() < lo_.y() - m || p.x() > hi_.x() + m || p.y() > hi_.y() + m) &&
+        !(config_.wall_hold > 0.0 && area_holds(maze_, maze_.areas()[static_cast<std::size_t>(config_.area)], p,
+                                                physics_.ball_radius, m, config_.wall_hold))) {
       left_area = true;
       break;
     }

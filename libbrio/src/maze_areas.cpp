@@ -2,6 +2,7 @@
 
 #include "brio/error.hpp"
 #include "brio/maze_path.hpp"
+#include "wall_offset.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -261,6 +262,39 @@ std::vector<Area> compute_areas(const Maze& maze, const AreaOptions& options) {
                 " areas");
   }
   return areas;
+}
+
+namespace {
+
+// true when a wall or the frame touches the ball centred at p (radius r) on its side towards out (a unit axis)
+bool pressed_outwards(const Maze& maze, const Vec2& p, double r, const Vec2& out) {
+  const double reach = r + wall_touch_distance;
+  const double frame_gap = out.x() < 0.0   ? p.x()
+                           : out.x() > 0.0 ? maze.field().x() - p.x()
+                           : out.y() < 0.0 ? p.y()
+                                           : maze.field().y() - p.y();
+  if (frame_gap <= reach) return true;
+  for (const Wall& w : maze.walls()) {
+    const detail::WallOffset o = detail::wall_offset(w, p);
+    const double d = o.distance();
+    // from the ball towards the wall's nearest point, mostly along out
+    if (d > 0.0 && d <= reach && -o.vector().dot(out) >= 0.7 * d) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool area_holds(const Maze& maze, const Area& area, const Vec2& p, double r, double margin, double hold) {
+  const Vec2 lo = area.min - Vec2(margin, margin), hi = area.max + Vec2(margin, margin);
+  const bool below_x = p.x()<lo.x(), above_x = p.x()> hi.x();
+  const bool below_y = p.y()<lo.y(), above_y = p.y()> hi.y();
+  if (!below_x && !above_x && !below_y && !above_y) return true;
+  if (!(hold > 0.0)) return false;
+  if (lo.x() - p.x() > hold || p.x() - hi.x() > hold || lo.y() - p.y() > hold || p.y() - hi.y() > hold) return false;
+  if ((below_x || above_x) && !pressed_outwards(maze, p, r, Vec2(below_x ? -1.0 : 1.0, 0.0))) return false;
+  if ((below_y || above_y) && !pressed_outwards(maze, p, r, Vec2(0.0, below_y ? -1.0 : 1.0))) return false;
+  return true;
 }
 
 }  // namespace brio

@@ -114,6 +114,9 @@ struct TaskConfig {
   double start_tilt_deg = 0.0;   ///< random starts begin with each motor at U(-t, t) degrees (within its limits)
   double path_start_offset = 0.004;  ///< random starts on a stretch of path lie up to this far to either side (m)
   double leave_margin = 0.0;  ///< the ball has left its area once its centre is this far outside the rectangle (m)
+  /// Up to this far beyond a side (m), a ball pressed against a wall or the frame beyond that side has not left its
+  /// area (area_holds): the wall keeps it in; 0: the rectangle alone.
+  double wall_hold = 0.0;
   StateInputs inputs = StateInputs::thesis;  ///< what is observed besides s; path needs an area on the maze's path
   /// The subgoal counts only for a ball at most this fast (m/s) with both motors within handover_tilt_deg of level,
   /// so that the next area gets the ball in a state it can take over; a faster or tilted ball rolls on.

@@ -34,4 +34,12 @@ std::vector<std::vector<int>> reachable_holes(const Maze& maze, const std::vecto
 /// no stretch of path there keeps to options.max_holes, or when the maze has no path.
 std::vector<Area> compute_areas(const Maze& maze, const AreaOptions& options = {});
 
+/// How far from a wall's footprint or the frame a ball's surface may be and still press against it (m).
+inline constexpr double wall_touch_distance = 0.0005;
+
+/// True when a ball of radius r (m) centred at p (m, board frame) is in area: inside its rectangle widened by
+/// margin (m), or, beyond a side by at most hold (m), pressed against a wall or the frame that lies beyond that side
+/// (within wall_touch_distance of it, the wall's nearest point outwards of the ball), so that the wall keeps it in.
+bool area_holds(const Maze& maze, const Area& area, const Vec2& p, double r, double margin, double hold);
+
 }  // namespace brio
