@@ -493,3 +493,24 @@ for m in classic "$s9/classic-a9-west2mm.maze"; do
   "$bin" sweep --param maze --values "$m" --area 8 --runs 10 --seed 1 --trials 600 --keep-going \
     --csv "$s9/$tag-runs.csv" --curves "$s9/$tag-curves.csv"
 done
+
+# section S11: classic's areas alone, where the chain breaks, the hand-over check's length and a wall hold
+s11=docs/results/areas/s11
+mkdir -p "$s11"
+for a in $(seq 0 26); do
+  "$bin" train --maze classic --area "$a" --trials 600 --seed 1 --keep-going --out "$s11/alone-a$a.qcon" >/dev/null
+  "$bin" eval --agent "$s11/alone-a$a.qcon" --starts 30 --seed 1000 >"$s11/alone-a$a-eval.txt"
+done
+for hold in 0 0.003; do
+  for seed in 1 2 3; do
+    "$bin" train --maze classic --area 8 --trials 600 --seed "$seed" --keep-going --set wall-hold="$hold" \
+      --out "$s11/a9-hold$hold-seed$seed.qcon" >/dev/null
+    "$bin" eval --agent "$s11/a9-hold$hold-seed$seed.qcon" --starts 30 --seed 1000 >"$s11/a9-hold$hold-seed$seed-eval.txt"
+  done
+done
+for run in "cl1:" "cl1-h120:--handover-check-actions 120" "cl1-wh3:--set wall-hold=0.003"; do
+  tag="${run%%:*}"
+  # shellcheck disable=SC2086
+  "$bin" train --maze classic --all-areas --trials 600 --seed 1 ${run#*:} --out "$s11/$tag.committee" >"$s11/$tag-train.txt"
+  "$bin" play --agent "$s11/$tag.committee" --episodes 100 --trace "$s11/$tag-trace.csv" >"$s11/$tag-play.txt"
+done
