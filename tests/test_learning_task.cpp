@@ -174,6 +174,12 @@ void areas_and_subgoals() {
   }
   config.wall_hold = 0.003;
   config.validate();
+  for (double margin : {-0.001, 0.2, std::nan("")}) {
+    config.handover_stop_margin = margin;
+    CHECK_THROWS(brio::Error, config.validate());
+  }
+  config.handover_stop_margin = 0.002;
+  config.validate();
 }
 
 void random_starts() {
@@ -437,7 +443,76 @@ void areas_are_controllable() {
   }
 }
 
+// braking by the actions from level, each axis turned 0.1 deg per 50 ms against the ball's velocity: the ball's
+// deceleration k w t (k = 5/7 g, w = 2 deg/s, small angles) stops a ball at v0 after (2/3) v0 T, T = sqrt(2 v0 / k w)
+// (the tilt lagging a whole step), or after v0 T' - k w (T'^3 / 6 + P T'^2 / 2) with the tilt a step ahead (P = 50 ms)
+void braking_before_holes() {
+  const double v0 = 0.04, k = 5.0 / 7.0 * physics.gravity, w = 0.1 * std::numbers::pi / 180.0 / 0.05, p = 0.05;
+  const double lag_t = std::sqrt(2.0 * v0 / (k * w)), lag = 2.0 / 3.0 * v0 * lag_t;
+  const double lead_t = -p + std::sqrt(p * p + 2.0 * v0 / (k * w));
+  const double lead = v0 * lead_t - k * w * (lead_t * lead_t * lead_t / 6.0 + p * lead_t * lead_t / 2.0);
+  CHECK(lead < lag && lead > 0.01);
+  const brio::TaskConfig config;
+  const brio::Vec2 from(0.05, 0.05);
+  // a hole whose rim lies rim_at ahead of the ball along direction
+  const auto stops = [&](const brio::Vec2& direction, double rim_at, double margin, bool wall_between) {
+    brio::MazeDef d;
+    d.name = "brake";
+    d.field = {0.2, 0.2};
+    d.start = {0.02, 0.02};
+    d.holes = {{from + direction * (rim_at + 0.0075), 0.0075}};
+    if (wall_between) {
+      // 2 mm thick, its near face 2 mm beyond the ball's surface
+      const brio::Vec2 c = from + direction * (physics.ball_radius + 0.003), across(-direction.y(), direction.x());
+      d.walls = {{c - 0.02 * across, c + 0.02 * across, 0.002, 0.012}};
+    }
+    const brio::ModelPtr model = brio::make_model(brio::Maze(d), mechanism, physics);
+    return brio::stops_clear_of_holes(*model, config, from, v0 * direction, 0.0, 0.0, margin);
+  };
+  for (const brio::Vec2& direction :
+       {brio::Vec2(1.0, 0.0), brio::Vec2(0.0, 1.0), brio::Vec2(-1.0, 0.0), brio::Vec2(0.0, -1.0)}) {
+    CHECK(stops(direction, lag + 0.001, 0.0, false));
+    CHECK(!stops(direction, lead - 0.001, 0.0, false));
+    // the margin keeps the ball that much further from the rim
+    CHECK(!stops(direction, lag + 0.001, 0.002, false));
+    CHECK(stops(direction, lag + 0.003, 0.002, false));
+    // a wall in the way stops it first
+    CHECK(stops(direction, lead - 0.001, 0.0, true));
+  }
+  // a ball at rest is stopped wherever it is
+  brio::MazeDef d;
+  d.name = "rest";
+  d.field = {0.2, 0.2};
+  d.start = {0.02, 0.02};
+  d.holes = {{{0.06, 0.05}, 0.0075}};
+  const brio::ModelPtr model = brio::make_model(brio::Maze(d), mechanism, physics);
+  CHECK(brio::stops_clear_of_holes(*model, config, from, {0.0, 0.0}, 0.0, 0.0, 0.0));
+}
+
+// the subgoal of an area hands over only inside the next area when asked; the last area's is not affected
+void handover_inside_next() {
+  brio::MazeDef d = area_maze();
+  d.areas = {{"left", {0.0, 0.0}, {0.1, 0.1}, {0.095, 0.05}, std::nullopt},
+             {"right", {0.09, 0.0}, {0.2, 0.1}, {0.19, 0.09}, std::nullopt}};
+  const brio::Maze maze(d);
+  const auto reaches = [&](int area, const brio::Vec2& p, bool inside_next) {
+    brio::TaskConfig c;
+    c.area = area;
+    c.start = p;
+    c.handover_inside_next = inside_next;
+    brio::LearningTask t(maze, mechanism, physics, c);
+    t.reset(3);
+    return brio::reaches_subgoal(c, t.simulation(), maze.areas()[static_cast<std::size_t>(area)].subgoal, false);
+  };
+  CHECK(reaches(0, {0.087, 0.05}, false));
+  CHECK(!reaches(0, {0.087, 0.05}, true));
+  CHECK(reaches(0, {0.092, 0.05}, true));
+  CHECK(reaches(1, {0.185, 0.09}, true));
+}
+
 int main() {
+  braking_before_holes();
+  handover_inside_next();
   state_and_actions();
   the_task_is_controllable();
   areas_are_controllable();

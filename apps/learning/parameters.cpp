@@ -203,6 +203,25 @@ std::vector<Parameter> make_table() {
                  s.task.handover_speed = number("handover", parts[0]);
                  s.task.handover_tilt_deg = number("handover", parts[1]);
                }});
+  t.push_back({"handover-inside", "on | off", "-",
+               "an area's subgoal counts only for a ball inside the next area (its rectangle, the leave margin and "
+               "the wall hold), in training and in a committee's play (default off; areas off)",
+               "on", [](RunSpec& s, const std::string& v) {
+                 if (v != "on" && v != "off")
+                   throw UsageError("handover-inside: expected 'on' or 'off', got '" + v + "'");
+                 s.task.handover_inside_next = v == "on";
+               }});
+  t.push_back({"handover-stop", "off | METRES", "m",
+               "an area's subgoal counts only for a ball that braking by the actions stops before its centre comes "
+               "this near a hole's rim (brio::stops_clear_of_holes); one that cannot be stopped in time rolls on "
+               "(default off; areas off)",
+               "0.002", [](RunSpec& s, const std::string& v) {
+                 if (v == "off") {
+                   s.task.handover_stop_margin.reset();
+                   return;
+                 }
+                 s.task.handover_stop_margin = number("handover-stop", v);
+               }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
   t.push_back({"max-step", "SECONDS", "s",

@@ -80,6 +80,8 @@ void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(
   if (!given("leave-reward")) spec.task.rewards.left_area = area_leave_reward;
   if (!given("leave-margin")) spec.task.leave_margin = area_leave_margin;
   if (!given("wall-hold")) spec.task.wall_hold = area_wall_hold;
+  if (!given("handover-stop")) spec.task.handover_stop_margin = area_handover_stop_margin;
+  if (!given("handover-inside")) spec.task.handover_inside_next = area_handover_inside_next;
   if (!given("progress-reward")) spec.task.rewards.progress = area_progress_reward;
   if (!given("start-speed")) spec.task.start_speed = area_start_speed;
   if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;

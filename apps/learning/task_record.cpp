@@ -48,6 +48,20 @@ Field real(std::string key, double& v) {
           }};
 }
 
+// a setting that may be off (unset): "off" or a finite number
+Field optional_real(std::string key, std::optional<double>& v) {
+  return {std::move(key), [&v] { return v ? exact(*v) : std::string("off"); },
+          [&v](const std::string& t) {
+            if (t == "off") {
+              v.reset();
+              return true;
+            }
+            const auto x = app::parse_finite(t);
+            if (x) v = *x;
+            return x.has_value();
+          }};
+}
+
 // a bound that may be off (infinite): "off" or a finite number
 Field limit(std::string key, double& v) {
   return {std::move(key), [&v] { return std::isinf(v) ? std::string("off") : exact(v); },
@@ -153,6 +167,8 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
                      }}));
   f.push_back(later(limit("brio.task.handover_speed", t.handover_speed)));
   f.push_back(later(limit("brio.task.handover_tilt_deg", t.handover_tilt_deg)));
+  f.push_back(later(optional_real("brio.task.handover_stop_margin", t.handover_stop_margin)));
+  f.push_back(later(flag("brio.task.handover_inside_next", t.handover_inside_next)));
   f.push_back(flag("brio.task.fixed_start", has_start));
   f.push_back(real("brio.task.start.x", start.x()));
   f.push_back(real("brio.task.start.y", start.y()));

@@ -3,10 +3,12 @@
 #include "brio/error.hpp"
 #include "brio/maze_areas.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace brio {
 
@@ -80,6 +82,10 @@ void TaskConfig::validate() const {
   if (start && !start->allFinite()) throw Error("task: start must be finite");
   if (std::isnan(handover_speed) || handover_speed <= 0.0) throw Error("task: handover_speed must be > 0 m/s");
   if (std::isnan(handover_tilt_deg) || handover_tilt_deg <= 0.0) throw Error("task: handover_tilt_deg must be > 0 deg");
+  if (handover_stop_margin &&
+      (!finite(*handover_stop_margin) || *handover_stop_margin < 0.0 || *handover_stop_margin > 0.1)) {
+    throw Error("task: handover_stop_margin must be in [0, 0.1] m");
+  }
   if (!finite(handed_over_share) || handed_over_share < 0.0 || handed_over_share > 1.0) {
     throw Error("task: handed_over_share must be in [0, 1]");
   }
@@ -224,8 +230,68 @@ bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2
   const double distance = (Vec2(b.position.x(), b.position.y()) - subgoal).norm();
   if (distance > config.subgoal_radius && !(past_stretch_end && distance <= subgoal_line_reach)) return false;
   const double tilt = config.handover_tilt_deg * std::numbers::pi / 180.0;
-  return std::hypot(b.velocity.x(), b.velocity.y()) <= config.handover_speed && std::abs(sim.state().pitch) <= tilt &&
-         std::abs(sim.state().roll) <= tilt;
+  if (!(std::hypot(b.velocity.x(), b.velocity.y()) <= config.handover_speed && std::abs(sim.state().pitch) <= tilt &&
+        std::abs(sim.state().roll) <= tilt)) {
+    return false;
+  }
+  const Maze& maze = sim.maze();
+  if (config.handover_inside_next && config.area >= 0 &&
+      static_cast<std::size_t>(config.area) + 1 < maze.areas().size() &&
+      !area_holds(maze, maze.areas()[static_cast<std::size_t>(config.area) + 1], Vec2(b.position.x(), b.position.y()),
+                  sim.model()->physics().ball_radius, config.leave_margin, config.wall_hold)) {
+    return false;
+  }
+  return !config.handover_stop_margin ||
+         stops_clear_of_holes(*sim.model(), config, Vec2(b.position.x(), b.position.y()),
+                              Vec2(b.velocity.x(), b.velocity.y()), sim.state().pitch_command, sim.state().roll_command,
+                              *config.handover_stop_margin);
+}
+
+bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
+                          double roll, double margin) {
+  const Maze& maze = model.maze();
+  const BoardMechanism& joints = model.mechanism();
+  const double r = model.physics().ball_radius;
+  const double k = 5.0 / 7.0 * model.physics().gravity;
+  const double step = config.action_step_deg * std::numbers::pi / 180.0;
+  constexpr double dt = 0.001, longest = 3.0;
+  const int per_action = std::max(1, static_cast<int>(std::lround(config.action_period / dt)));
+  // only the holes and walls a ball could reach in that time matter
+  const double tilt_max = std::max({std::abs(joints.pitch.lower), std::abs(joints.pitch.upper),
+                                    std::abs(joints.roll.lower), std::abs(joints.roll.upper)});
+  const double reach = v.norm() * longest + 0.5 * k * std::sin(tilt_max) * longest * longest + r + margin;
+  std::vector<const Hole*> holes;
+  for (const Hole& h : maze.holes()) {
+    if ((h.centre - p).norm() <= reach + h.radius) holes.push_back(&h);
+  }
+  std::vector<const Wall*> walls;
+  for (const Wall& w : maze.walls()) {
+    if (distance_to_wall(w, p) <= reach) walls.push_back(&w);
+  }
+  Vec2 x = p, u = v;
+  double joint_p = pitch, joint_r = roll, command_p = pitch, command_r = roll;
+  for (int i = 0; i * dt < longest; ++i) {
+    if (u.dot(v) <= 0.0) return true;
+    if (i % per_action == 0) {
+      // each joint against its axis's velocity (positive pitch drives +x, positive roll -y), else back to level
+      const double dp = std::abs(u.x()) > 1e-4 ? (u.x() > 0.0 ? -1.0 : 1.0) : (command_p > 0.0 ? -1.0 : 1.0);
+      const double dr = std::abs(u.y()) > 1e-4 ? (u.y() > 0.0 ? 1.0 : -1.0) : (command_r > 0.0 ? -1.0 : 1.0);
+      command_p = clamp_to_limits(joints.pitch, command_p + dp * step);
+      command_r = clamp_to_limits(joints.roll, command_r + dr * step);
+    }
+    joint_p = servo_advance(joints.pitch, joint_p, command_p, dt);
+    joint_r = servo_advance(joints.roll, joint_r, command_r, dt);
+    u += dt * Vec2(k * std::sin(joint_p), -k * std::sin(joint_r));
+    x += dt * u;
+    for (const Hole* h : holes) {
+      if ((x - h->centre).norm() < h->radius + margin) return false;
+    }
+    for (const Wall* w : walls) {
+      if (distance_to_wall(*w, x) < r) return true;
+    }
+    if (x.x() < r || x.y() < r || x.x() > maze.field().x() - r || x.y() > maze.field().y() - r) return true;
+  }
+  return true;
 }
 
 PathInputs LearningTask::true_path_inputs() const {

@@ -122,6 +122,12 @@ struct TaskConfig {
   /// so that the next area gets the ball in a state it can take over; a faster or tilted ball rolls on.
   double handover_speed = std::numeric_limits<double>::infinity();
   double handover_tilt_deg = std::numeric_limits<double>::infinity();  ///< see handover_speed (deg)
+  /// When set, the subgoal counts only for a ball that braking by the task's actions stops before its centre comes
+  /// within this far (m) of a hole's rim (stops_clear_of_holes); a ball that cannot be stopped in time rolls on.
+  std::optional<double> handover_stop_margin;
+  /// When true, an area's subgoal counts only for a ball the next area holds (area_holds, under leave_margin and
+  /// wall_hold), so that the next area does not lose it at once; the last area's goal is not affected.
+  bool handover_inside_next = false;
   std::vector<TaskStart> handed_over;  ///< random starts take one of these in handed_over_share of the trials
   double handed_over_share = 0.5;      ///< the share of random starts drawn from handed_over, in [0, 1]
   /// When set, a ball reaching the area's subgoal is handed over only if this returns true for its state there
@@ -138,6 +144,14 @@ struct TaskConfig {
 /// subgoal_line_reach of it once past_stretch_end (its nearest path point at or past the subgoal's arc length), and
 /// within the hand-over bounds (no faster than handover_speed, both joints within handover_tilt_deg of level).
 bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2& subgoal, bool past_stretch_end);
+
+/// True when braking by config's actions (every action_period both joints turned by action_step_deg, each against
+/// the ball's velocity along its axis, within the joints' limits, at the servos' rates) stops a ball at p rolling
+/// at v (m, m/s, board frame), the joints commanded to pitch and roll (rad), before its centre comes within margin
+/// (m) of any hole's rim: the rolling law a = 5/7 g sin(tilt) on each axis (positive pitch towards +x, positive roll
+/// towards -y), rolling resistance left out; a ball that reaches a wall first counts as stopped there.
+bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
+                          double roll, double margin);
 
 /// One action's outcome.
 struct TaskStep {
