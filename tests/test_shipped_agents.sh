@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # every shipped committee (apps/agents/agents.json) still plays its board to its stated success: 20 episodes with
-# fresh start noise (a seed none of its stated plays used), at least as many goals as a binomial at the stated
-# rate gives with probability 0.999
+# fresh start noise (a seed none of its stated plays used), with its play_options, at least as many goals as a
+# binomial at the stated rate gives with probability 0.999
 set -euo pipefail
 brio="$1"
 agents="$(dirname "$0")/../apps/agents"
@@ -21,8 +21,10 @@ for a in index["agents"]:
         if below > 0.001:
             need = k
             break
+    # the options its stated plays were made with (such as a longer cut-off), the same for this play
+    options = a.get("play_options", [])
     out = subprocess.run([brio, "play", "--agent", f"{folder}/{a['file']}", "--episodes", str(n), "--seed", "12345",
-                          "--json"], capture_output=True, text=True)
+                          "--json", *options], capture_output=True, text=True)
     if out.returncode != 0:
         print(f"test_shipped_agents: FAIL: {a['file']}: brio play exited {out.returncode}: {out.stderr[:400]}")
         failures += 1
