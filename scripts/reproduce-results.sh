@@ -514,3 +514,19 @@ for run in "cl1:" "cl1-h120:--handover-check-actions 120" "cl1-wh3:--set wall-ho
   "$bin" train --maze classic --all-areas --trials 600 --seed 1 ${run#*:} --out "$s11/$tag.committee" >"$s11/$tag-train.txt"
   "$bin" play --agent "$s11/$tag.committee" --episodes 100 --trace "$s11/$tag-trace.csv" >"$s11/$tag-play.txt"
 done
+
+# section S12: the two hand-over rules, alone and together, one seed per area and three; plays at 60 s and 240 s
+s12=docs/results/areas/s12
+mkdir -p "$s12"
+for run in "cl1-hs:--set handover-stop=0.002" "cl1-hi:--set handover-inside=on" \
+  "cl1-his:--set handover-inside=on --set handover-stop=0.002" \
+  "cl1-both-s3:--area-seeds 3 --set handover-inside=on --set handover-stop=0.002"; do
+  tag="${run%%:*}"
+  # shellcheck disable=SC2086
+  "$bin" train --maze classic --all-areas --trials 600 --seed 1 ${run#*:} --out "$s12/$tag.committee" >"$s12/$tag-train.txt"
+  "$bin" play --agent "$s12/$tag.committee" --episodes 100 >"$s12/$tag-play.txt"
+done
+for seed in 1 7 8; do
+  "$bin" play --agent "$s12/cl1-both-s3.committee" --episodes 100 --seed "$seed" --max-actions 4800 \
+    >"$s12/cl1-both-s3-play-240s-seed$seed.txt"
+done
