@@ -99,11 +99,12 @@ expect 0 "" -- "$brio" "${short[@]}" --set wall-hold=0.003 --out "$work/w3.qcon"
 grep -q '^meta brio.task.wall_hold 0.003' "$work/w3.qcon" || fail "the committee's task record lacks its wall hold"
 expect 2 "wall_hold" -- "$brio" "${short[@]}" --set wall-hold=0.06 --out "$work/w6.qcon"
 [ ! -e "$work/w6.qcon" ] || fail "a refused wall hold left a committee file"
-# the two hand-over rules are part of the task record too; bad values are refused
-expect 0 "" -- "$brio" "${short[@]}" --set handover-inside=on --set handover-stop=0.002 --out "$work/r.qcon"
-grep -q '^meta brio.task.handover_inside_next on' "$work/r.qcon" || fail "the task record lacks handover_inside_next"
-grep -q '^meta brio.task.handover_stop_margin 0.002' "$work/r.qcon" || fail "the task record lacks handover_stop_margin"
-grep -q '^meta brio.task.handover_stop_margin off' "$work/h.qcon" || fail "the default record does not say the braking rule is off"
+# the two hand-over rules are part of the task record too, on for areas unless turned off; bad values are refused
+grep -q '^meta brio.task.handover_inside_next on' "$work/h.qcon" || fail "the task record lacks handover_inside_next on"
+grep -q '^meta brio.task.handover_stop_margin 0.002' "$work/h.qcon" || fail "the task record lacks handover_stop_margin"
+expect 0 "" -- "$brio" "${short[@]}" --set handover-inside=off --set handover-stop=off --out "$work/r.qcon"
+grep -q '^meta brio.task.handover_inside_next off' "$work/r.qcon" || fail "handover-inside=off is not recorded"
+grep -q '^meta brio.task.handover_stop_margin off' "$work/r.qcon" || fail "handover-stop=off is not recorded"
 expect 2 "handover-inside" -- "$brio" "${short[@]}" --set handover-inside=maybe --out "$work/r2.qcon"
 expect 2 "handover_stop_margin" -- "$brio" "${short[@]}" --set handover-stop=-0.001 --out "$work/r3.qcon"
 

@@ -205,7 +205,7 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"handover-inside", "on | off", "-",
                "an area's subgoal counts only for a ball inside the next area (its rectangle, the leave margin and "
-               "the wall hold), in training and in a committee's play (default off; areas off)",
+               "the wall hold), in training and in a committee's play (default off; areas on)",
                "on", [](RunSpec& s, const std::string& v) {
                  if (v != "on" && v != "off")
                    throw UsageError("handover-inside: expected 'on' or 'off', got '" + v + "'");
@@ -214,7 +214,7 @@ std::vector<Parameter> make_table() {
   t.push_back({"handover-stop", "off | METRES", "m",
                "an area's subgoal counts only for a ball that braking by the actions stops before its centre comes "
                "this near a hole's rim (brio::stops_clear_of_holes); one that cannot be stopped in time rolls on "
-               "(default off; areas off)",
+               "(default off; areas 0.002)",
                "0.002", [](RunSpec& s, const std::string& v) {
                  if (v == "off") {
                    s.task.handover_stop_margin.reset();

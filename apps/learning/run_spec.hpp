@@ -108,10 +108,10 @@ inline constexpr double area_leave_margin = 0.0;
 // how far beyond its rectangle a ball pressed against a wall there is still in its area (m; docs/learning.md):
 // none, as 3 mm did not help classic's committee (docs/results.md, section S11)
 inline constexpr double area_wall_hold = 0.0;
-// how near a hole's rim braking may bring a handed-over ball (m; docs/learning.md): off
-inline constexpr std::optional<double> area_handover_stop_margin = std::nullopt;
-// whether an area hands the ball over only inside the next area (docs/learning.md): no
-inline constexpr bool area_handover_inside_next = false;
+// how near a hole's rim braking may bring a handed-over ball (m; docs/learning.md, docs/results.md section S12)
+inline constexpr std::optional<double> area_handover_stop_margin = 0.002;
+// whether an area hands the ball over only inside the next area (docs/learning.md, docs/results.md section S12)
+inline constexpr bool area_handover_inside_next = true;
 inline constexpr double area_progress_reward = 1.0;
 // the lasting learner's settings on an area (use_area_defaults): replayed updates per action, the learning rate,
 // persistent exploration's epsilon and longest run of one random action, and the averaged nets' rate per update
