@@ -23,7 +23,7 @@ struct PlayOptions {
   int episodes = 100;
   std::uint64_t seed = 1;
   double start_noise = 0.001;
-  int max_actions = 1200;
+  int max_actions = learning::BoardPlayConfig{}.max_actions;
   std::vector<std::string> settings;
   std::string trace;
   bool json = false;
@@ -175,7 +175,9 @@ void add_play_command(CLI::App& app, int& exit_code) {
   c->add_option("--seed", o.seed, "seed of the start noise (default 1)")->check(app::seed_validator());
   c->add_option("--start-noise", o.start_noise, "standard deviation of the start along each axis (m, default 0.001)")
       ->check(CLI::Range(0.0, 0.1));
-  c->add_option("--max-actions", o.max_actions, "actions before an episode is cut off (default 1200: 60 s)")
+  c->add_option("--max-actions", o.max_actions,
+                "actions before an episode is cut off (default " +
+                    std::to_string(learning::BoardPlayConfig{}.max_actions) + ": 240 s)")
       ->check(CLI::Range(1, 1000000));
   c->add_option("--set", o.settings, "NAME=VALUE overriding a recorded setting (brio parameters)");
   c->add_option("--trace", o.trace, "write every action of every episode here (CSV, columns in docs/cli.md)");

@@ -22,8 +22,12 @@ namespace brio::learning {
 struct BoardPlayConfig {
   std::uint64_t seed = 1;      // seeds the episodes' start noise
   double start_noise = 0.001;  // standard deviation of the start position along each axis (m)
-  int max_actions = 1200;      // actions before an episode is cut off (1200 at 50 ms: 60 s)
+  int max_actions = 4800;      // actions before an episode is cut off (4800 at 50 ms: 240 s; classic's committee
+                               // takes about 63 s, docs/results.md section S12)
 };
+
+// the cut-off of the episodes training plays (hand-over rounds, judging several committees): 60 s at 50 ms
+inline constexpr int training_episode_actions = 1200;
 
 // one start-to-goal episode
 struct BoardEpisode {

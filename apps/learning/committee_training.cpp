@@ -185,6 +185,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     for (auto& r : results) agents.push_back(*r.agent);
     BoardPlayConfig config;
     config.seed = area_seed(spec.seed, n) ^ 0x4a4d0e7a4a4d0e7aull ^ number;
+    config.max_actions = training_episode_actions;
     const qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
     const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes);
     for (const BoardEpisode& e : episodes) {
@@ -256,6 +257,7 @@ BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   whole.task.area = -1;
   BoardPlayConfig config;
   config.seed = spec.seed ^ 0x6a09e667f3bcc909ull;
+  config.max_actions = training_episode_actions;
   const std::vector<BoardEpisode> episodes =
       play_board(make_run_model(maze, urdf_mechanism, spec), whole, committee, config, judging_episodes);
   return summarise(episodes, static_cast<int>(maze.areas().size()));
