@@ -123,10 +123,7 @@ void BoardPlay::choose_area() {
   const Vec2& subgoal = maze.areas()[static_cast<std::size_t>(area_)].subgoal;
   const bool at_subgoal = reaches_subgoal(spec_.task, task_->simulation(), subgoal,
                                           progress_.current() >= subgoal_along_[static_cast<std::size_t>(area_)]);
-  const bool inside_next = !spec_.task.handover_inside_next || area_ + 1 >= n ||
-                           area_holds(maze, maze.areas()[static_cast<std::size_t>(area_) + 1], ball,
-                                      spec_.physics.ball_radius, spec_.task.leave_margin, spec_.task.wall_hold);
-  if (area_ + 1 < n && at_subgoal && inside_next) {
+  if (area_ + 1 < n && at_subgoal && next_area_takes(maze, spec_.task, area_, ball, spec_.physics.ball_radius)) {
     episode_.passed.push_back(area_);
     next = area_ + 1;
   } else if (spec_.task.wall_hold > 0.0 &&

@@ -22,6 +22,13 @@ double number(const std::string& name, const std::string& text) {
   return *v;
 }
 
+// true for yes, false for no; anything else refused, naming both
+bool either(const std::string& name, const std::string& text, const std::string& yes, const std::string& no) {
+  if (text != yes && text != no)
+    throw UsageError(name + ": expected '" + yes + "' or '" + no + "', got '" + text + "'");
+  return text == yes;
+}
+
 int whole(const std::string& name, const std::string& text) {
   const double v = number(name, text);
   if (v != std::floor(v) || std::abs(v) > 1e9) throw UsageError(name + ": '" + text + "' is not a whole number");
@@ -153,11 +160,8 @@ std::vector<Parameter> make_table() {
   t.push_back({"start", "fixed | random", "-",
                "training trials start at the maze's start or anywhere in the area "
                "(default fixed; areas random)",
-               "random", [](RunSpec& s, const std::string& v) {
-                 if (v != "fixed" && v != "random")
-                   throw UsageError("start: expected 'fixed' or 'random', got '" + v + "'");
-                 s.task.random_start = v == "random";
-               }});
+               "random",
+               [](RunSpec& s, const std::string& v) { s.task.random_start = !either("start", v, "fixed", "random"); }});
   t.push_back({"start-speed", "M_PER_S", "m/s",
                "random starts on an area's stretch of path roll along it at a speed uniform in [0, this] (default 0; "
                "areas 0.1)",
@@ -207,9 +211,7 @@ std::vector<Parameter> make_table() {
                "an area's subgoal counts only for a ball inside the next area (its rectangle, the leave margin and "
                "the wall hold), in training and in a committee's play (default off; areas on)",
                "on", [](RunSpec& s, const std::string& v) {
-                 if (v != "on" && v != "off")
-                   throw UsageError("handover-inside: expected 'on' or 'off', got '" + v + "'");
-                 s.task.handover_inside_next = v == "on";
+                 s.task.handover_inside_next = either("handover-inside", v, "on", "off");
                }});
   t.push_back({"handover-stop", "off | METRES", "m",
                "an area's subgoal counts only for a ball that braking by the actions stops before its centre comes "

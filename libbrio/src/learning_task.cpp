@@ -234,17 +234,19 @@ bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2
         std::abs(sim.state().roll) <= tilt)) {
     return false;
   }
-  const Maze& maze = sim.maze();
-  if (config.handover_inside_next && config.area >= 0 &&
-      static_cast<std::size_t>(config.area) + 1 < maze.areas().size() &&
-      !area_holds(maze, maze.areas()[static_cast<std::size_t>(config.area) + 1], Vec2(b.position.x(), b.position.y()),
-                  sim.model()->physics().ball_radius, config.leave_margin, config.wall_hold)) {
+  const Vec2 p(b.position.x(), b.position.y());
+  if (config.area >= 0 && !next_area_takes(sim.maze(), config, config.area, p, sim.model()->physics().ball_radius)) {
     return false;
   }
   return !config.handover_stop_margin ||
-         stops_clear_of_holes(*sim.model(), config, Vec2(b.position.x(), b.position.y()),
-                              Vec2(b.velocity.x(), b.velocity.y()), sim.state().pitch_command, sim.state().roll_command,
-                              *config.handover_stop_margin);
+         stops_clear_of_holes(*sim.model(), config, p, Vec2(b.velocity.x(), b.velocity.y()), sim.state().pitch_command,
+                              sim.state().roll_command, *config.handover_stop_margin);
+}
+
+bool next_area_takes(const Maze& maze, const TaskConfig& config, int area, const Vec2& p, double r) {
+  const std::size_t next = static_cast<std::size_t>(area) + 1;
+  return !config.handover_inside_next || next >= maze.areas().size() ||
+         area_holds(maze, maze.areas()[next], p, r, config.leave_margin, config.wall_hold);
 }
 
 bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,

@@ -287,8 +287,8 @@ bool pressed_outwards(const Maze& maze, const Vec2& p, double r, const Vec2& out
 
 bool area_holds(const Maze& maze, const Area& area, const Vec2& p, double r, double margin, double hold) {
   const Vec2 lo = area.min - Vec2(margin, margin), hi = area.max + Vec2(margin, margin);
-  const bool below_x = p.x()<lo.x(), above_x = p.x()> hi.x();
-  const bool below_y = p.y()<lo.y(), above_y = p.y()> hi.y();
+  const bool below_x = lo.x() > p.x(), above_x = p.x() > hi.x();
+  const bool below_y = lo.y() > p.y(), above_y = p.y() > hi.y();
   if (!below_x && !above_x && !below_y && !above_y) return true;
   if (!(hold > 0.0)) return false;
   if (lo.x() - p.x() > hold || p.x() - hi.x() > hold || lo.y() - p.y() > hold || p.y() - hi.y() > hold) return false;

@@ -145,6 +145,11 @@ struct TaskConfig {
 /// within the hand-over bounds (no faster than handover_speed, both joints within handover_tilt_deg of level).
 bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2& subgoal, bool past_stretch_end);
 
+/// True unless config.handover_inside_next asks that the area after area (an index into maze's areas) hold a ball
+/// of radius r (m) centred at p (m, board frame) and it does not (area_holds, under leave_margin and wall_hold);
+/// the last area has none after it, so its goal is not affected.
+bool next_area_takes(const Maze& maze, const TaskConfig& config, int area, const Vec2& p, double r);
+
 /// True when braking by config's actions (every action_period both joints turned by action_step_deg, each against
 /// the ball's velocity along its axis, within the joints' limits, at the servos' rates) stops a ball at p rolling
 /// at v (m, m/s, board frame), the joints commanded to pitch and roll (rad), before its centre comes within margin
