@@ -51,7 +51,20 @@ expect 2 "--handover-check" -- "$brio" train --maze "$work/cut.maze" --all-areas
 expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
 # every round of retraining plays the board 100 times (the slow part of these runs): one round here, none below
 # (the same committee on 1 and 2 threads: test_committee_threads.sh)
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --jobs 1 --out "$work/c1.qcon"
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --handover-play-actions 200 --jobs 1 --out "$work/c1.qcon" --json
+# one play per round (0: after the first training); the committee kept is the round with the most goals, then progress
+python3 - "$work/out" <<'PY' || fail "train --all-areas --json does not list the hand-over rounds' plays and the kept one"
+import json, sys
+d = json.load(open(sys.argv[1]))
+r = d["handover_round_plays"]
+assert [x["round"] for x in r] == list(range(len(r))) and 1 <= len(r) <= 2, r
+assert r[0]["retrained"] == [] and all(set(x["reverted"]) <= set(x["retrained"]) for x in r), r
+assert all(x["episodes"] == 100 and 0 <= x["goals"] <= 100 and 0 <= x["mean_progress"] <= 1 for x in r), r
+best = max(range(len(r)), key=lambda i: (r[i]["goals"], r[i]["mean_progress"], -i))
+assert d["kept_round"] == best and d["handover_play_actions"] == 200, (d["kept_round"], r)
+PY
+expect 2 "--handover-play-actions: expected 1 to 1000000" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-play-actions 0 --out "$work/c0.qcon"
+expect 2 "--handover-play-actions: only with --all-areas" -- "$brio" train --handover-play-actions 5 --trials 1
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --handover-rounds 0 --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
   || fail "train --all-areas --handover-check off --json does not say so"
@@ -109,7 +122,7 @@ expect 2 "handover-inside" -- "$brio" "${short[@]}" --set handover-inside=maybe 
 expect 2 "handover_stop_margin" -- "$brio" "${short[@]}" --set handover-stop=-0.001 --out "$work/r3.qcon"
 
 # two committees judged on episodes of their own: the kept one is the committee its seed trains alone
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --handover-rounds 0 --out "$work/c4.qcon" --json
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --handover-rounds 0 --handover-play-actions 200 --out "$work/c4.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; assert [x["seed"] for x in c] == [4, 5] and d["seed"] in (4, 5) and all(x["episodes"] == 100 for x in c), d' \
   "$work/out" || fail "train --committees 2 --json does not list the two judged committees"
 kept=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$work/out")

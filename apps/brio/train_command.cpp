@@ -11,6 +11,7 @@
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -42,6 +43,7 @@ struct TrainOptions {
   int committees = 1;
   int area_seeds = 1;
   int handover_check_actions = learning::default_handover_check_actions;
+  int handover_play_actions = learning::BoardPlayConfig{}.max_actions;
   CLI::App* command = nullptr;
 };
 
@@ -129,7 +131,8 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     spec.seed = o.spec.seed + static_cast<std::uint64_t>(c);
     learning::CommitteeRun trained = learning::train_committee(
         maze, mechanism, spec,
-        {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions},
+        {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions,
+         o.handover_play_actions},
         [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
@@ -138,7 +141,8 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
       run = std::move(trained);
       break;
     }
-    const learning::BoardSummary score = learning::judge_committee(maze, mechanism, spec, trained.committee);
+    const learning::BoardSummary score =
+        learning::judge_committee(maze, mechanism, spec, trained.committee, o.handover_play_actions);
     judged.push_back({{"seed", spec.seed},
                       {"goals", score.goals},
                       {"episodes", score.episodes},
@@ -194,7 +198,19 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["handover_check"] = o.handover_check == "on";
   j["area_seeds"] = o.area_seeds;
   j["handover_check_actions"] = o.handover_check_actions;
+  j["handover_play_actions"] = o.handover_play_actions;
   if (o.committees > 1) j["committees"] = judged;
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const learning::HandoverRound& r : run->rounds) {
+    rounds.push_back({{"round", r.number},
+                      {"retrained", r.retrained},
+                      {"reverted", r.reverted},
+                      {"goals", r.goals},
+                      {"episodes", learning::handover_episodes},
+                      {"mean_progress", r.mean_progress}});
+  }
+  j["handover_round_plays"] = rounds;
+  j["kept_round"] = run->rounds.empty() ? nlohmann::json(nullptr) : nlohmann::json(run->kept_round);
   j["wall_seconds"] = seconds;
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -207,6 +223,16 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                 static_cast<unsigned long long>(c["seed"].get<std::uint64_t>()), c["goals"].get<int>(),
                 c["episodes"].get<int>(), 100.0 * c["mean_progress"].get<double>(),
                 c["seed"].get<std::uint64_t>() == o.spec.seed ? " (kept)" : "");
+  }
+  for (const learning::HandoverRound& r : run->rounds) {
+    std::string names;
+    for (int k : r.retrained) {
+      names += (names.empty() ? "" : " ") + maze.areas()[static_cast<std::size_t>(k)].name;
+      if (std::find(r.reverted.begin(), r.reverted.end(), k) != r.reverted.end()) names += " (put back)";
+    }
+    std::printf("hand-over round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n", r.number,
+                r.number == 0 ? "the first training" : ("trained again " + names).c_str(), r.goals,
+                learning::handover_episodes, 100.0 * r.mean_progress, r.number == run->kept_round ? " (kept)" : "");
   }
   // the kept agent's and the chosen seed's columns only when they were asked for
   const int kept_width = o.spec.keep_candidates > 0 ? 36 : 0;
@@ -244,8 +270,8 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  for (const char* option :
-       {"--handover-rounds", "--handover-check", "--handover-check-actions", "--committees", "--area-seeds"}) {
+  for (const char* option : {"--handover-rounds", "--handover-check", "--handover-check-actions",
+                             "--handover-play-actions", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -410,6 +436,10 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "for --handover-check-actions actions (default on; off: all areas at once, every subgoal reach "
                 "counts)")
       ->check(CLI::IsMember({"on", "off"}));
+  c->add_option("--handover-play-actions", o.handover_play_actions,
+                "with --all-areas: actions before a whole-board episode of the hand-over rounds or of judging "
+                "--committees is cut off (default " +
+                    std::to_string(learning::BoardPlayConfig{}.max_actions) + ", as brio play)");
   c->add_option("--handover-check-actions", o.handover_check_actions,
                 "with --all-areas and --handover-check on: actions the next area's policy must keep a handed-over "
                 "ball out of holes and in its area for, unless it reaches its own subgoal sooner (default " +

@@ -26,9 +26,6 @@ struct BoardPlayConfig {
                                // takes about 63 s, docs/results.md section S12)
 };
 
-// the cut-off of the episodes training plays (hand-over rounds, judging several committees): 60 s at 50 ms
-inline constexpr int training_episode_actions = 1200;
-
 // one start-to-goal episode
 struct BoardEpisode {
   TaskEnd end = TaskEnd::none;   // subgoal: the goal was reached; none: cut off at max_actions

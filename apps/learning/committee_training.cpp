@@ -76,6 +76,9 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   if (options.handover_check_actions < 1 || options.handover_check_actions > 100000) {
     throw app::UsageError("--handover-check-actions: expected 1 to 100000");
   }
+  if (options.play_actions < 1 || options.play_actions > 1000000) {
+    throw app::UsageError("--handover-play-actions: expected 1 to 1000000");
+  }
   std::vector<RunResult> results(static_cast<std::size_t>(n));
   std::vector<std::vector<TaskStart>> handed(static_cast<std::size_t>(n));  // the starts each area is handed
   long long trials_done = 0;
@@ -185,7 +188,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     for (auto& r : results) agents.push_back(*r.agent);
     BoardPlayConfig config;
     config.seed = area_seed(spec.seed, n) ^ 0x4a4d0e7a4a4d0e7aull ^ number;
-    config.max_actions = training_episode_actions;
+    config.max_actions = options.play_actions;
     const qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
     const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes);
     for (const BoardEpisode& e : episodes) {
@@ -224,40 +227,56 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   } else {
     round(0, std::vector<bool>(static_cast<std::size_t>(n), true));
   }
+  std::vector<HandoverRound> rounds;
+  int kept_round = 0;
   if (handover_rounds > 0) {
     // each round retrains, from scratch, the areas that lost the ball, with the states they took control in as half
     // of their starts, and keeps a retrained area only if it then passes on at least as large a share of the
-    // episodes it takes control in
+    // episodes it takes control in; a round can still hand the next areas balls they lose, so the committee kept
+    // is the one of the round that reached the goal most often
     BoardSummary now = play(0);
+    rounds.push_back({0, {}, {}, now.goals, now.mean_progress});
+    std::vector<RunResult> best = results;
     for (int number = 1; number <= handover_rounds; ++number) {
       const std::vector<bool> lost = losing(now);
       if (std::none_of(lost.begin(), lost.end(), [](bool b) { return b; })) break;
       const std::vector<RunResult> before = results;
       round(number, lost);
       const BoardSummary after = play(static_cast<std::uint64_t>(number) * 2 - 1);
-      bool reverted = false;
+      HandoverRound record{number, {}, {}, 0, 0.0};
       for (std::size_t k = 0; k < lost.size(); ++k) {
-        if (lost[k] && pass_rate(after, k) < std::max(0.0, pass_rate(now, k))) {
+        if (!lost[k]) continue;
+        record.retrained.push_back(static_cast<int>(k));
+        if (pass_rate(after, k) < std::max(0.0, pass_rate(now, k))) {
           results[k] = before[k];
-          reverted = true;
+          record.reverted.push_back(static_cast<int>(k));
         }
       }
-      now = reverted ? play(static_cast<std::uint64_t>(number) * 2) : after;
+      now = record.reverted.empty() ? after : play(static_cast<std::uint64_t>(number) * 2);
+      record.goals = now.goals;
+      record.mean_progress = now.mean_progress;
+      const HandoverRound& kept = rounds[static_cast<std::size_t>(kept_round)];
+      if (record.goals > kept.goals || (record.goals == kept.goals && record.mean_progress > kept.mean_progress)) {
+        kept_round = number;
+        best = results;
+      }
+      rounds.push_back(std::move(record));
     }
+    results = std::move(best);
   }
   std::vector<qcon::QconAgent> agents;
   for (auto& r : results) agents.push_back(std::move(*r.agent));
   qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
-  return {std::move(results), std::move(committee)};
+  return {std::move(results), std::move(committee), std::move(rounds), kept_round};
 }
 
 BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                             const qcon::Committee& committee) {
+                             const qcon::Committee& committee, int max_actions) {
   RunSpec whole = spec;
   whole.task.area = -1;
   BoardPlayConfig config;
   config.seed = spec.seed ^ 0x6a09e667f3bcc909ull;
-  config.max_actions = training_episode_actions;
+  config.max_actions = max_actions;
   const std::vector<BoardEpisode> episodes =
       play_board(make_run_model(maze, urdf_mechanism, spec), whole, committee, config, judging_episodes);
   return summarise(episodes, static_cast<int>(maze.areas().size()));

@@ -24,10 +24,23 @@ std::uint64_t area_seed(std::uint64_t seed, int area) noexcept;
 // whole field (task.area = -1), each with the origin that turns that state into the area's own
 std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task);
 
-// every area trained: the runs in area order and the committee of their agents
+// one whole-board play of the hand-over rounds: the committee as it stood after round number (0: the first
+// training), the areas that round trained again and those of them it put back, and how the committee played
+struct HandoverRound {
+  int number = 0;
+  std::vector<int> retrained;  // areas (0-based) trained again in this round
+  std::vector<int> reverted;   // of those, the areas whose previous QCON was put back
+  int goals = 0;               // of handover_episodes episodes
+  double mean_progress = 0.0;  // along the path, as a fraction of its length
+};
+
+// every area trained: the runs in area order, the committee of their agents, the hand-over rounds' plays and the
+// round whose committee was kept (the one with the most goals, then the most progress; the earliest on a tie)
 struct CommitteeRun {
   std::vector<RunResult> areas;
   qcon::Committee committee;
+  std::vector<HandoverRound> rounds;
+  int kept_round = 0;
 };
 
 // whole-board episodes each hand-over round plays to find where the committee loses the ball
@@ -49,15 +62,16 @@ struct CommitteeOptions {
   bool check_handovers = true;
   int area_seeds = 1;
   int handover_check_actions = default_handover_check_actions;
+  int play_actions = BoardPlayConfig{}.max_actions;  // the cut-off of the hand-over rounds' whole-board episodes
 };
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
 // K runs of each area from seeds of their own, the one whose agent succeeds from the most of area_seed_starts fresh
 // starts kept, the first on a tie); then, up to handover_rounds times, the committee plays handover_episodes episodes of the whole board, every area that took
 // the ball and did not pass all of it on trains again from scratch with the states it took control in so far as
-// half of its starts, and a retrained area is kept only if it then passes on at least as large a share
-// (docs/learning.md, "Hand-over rounds"); progress(done, total) is called with the trials done. The result does not
-// depend on jobs.
+// half of its starts, and a retrained area is kept only if it then passes on at least as large a share; the
+// committee kept is that of the round whose play reached the goal most often (docs/learning.md, "Hand-over rounds");
+// progress(done, total) is called with the trials done. The result does not depend on jobs.
 CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                              const CommitteeOptions& options,
                              const std::function<void(long long, long long)>& progress);
@@ -71,10 +85,11 @@ std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, con
 // the whole-board episodes a committee is judged on when several are trained (brio train --committees)
 inline constexpr int judging_episodes = 100;
 
-// a committee's play of judging_episodes episodes of the whole board from start noise of its own (seeded by
-// spec.seed, apart from brio play's and the hand-over rounds'), to choose among committees by goals, then progress
+// a committee's play of judging_episodes episodes of the whole board (each cut off after max_actions) from start
+// noise of its own (seeded by spec.seed, apart from brio play's and the hand-over rounds'), to choose among
+// committees by goals, then progress
 BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                             const qcon::Committee& committee);
+                             const qcon::Committee& committee, int max_actions = BoardPlayConfig{}.max_actions);
 
 // writes the committee with the task record of the whole board (task.area = -1) atomically
 void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,
