@@ -530,3 +530,19 @@ for seed in 1 7 8; do
   "$bin" play --agent "$s12/cl1-both-s3.committee" --episodes 100 --seed "$seed" --max-actions 4800 \
     >"$s12/cl1-both-s3-play-240s-seed$seed.txt"
 done
+
+# section S13: hand-over rounds that play to 240 s, the best round kept (6 rounds, the defaults since); with 3 rounds
+# the best of seed 1's rounds is its last, so "--handover-rounds 3" gives the row "3, at 240 s"; the row "6, the last
+# kept" came from a build between the two changes and is not reproduced here
+s13=docs/results/areas/s13
+mkdir -p "$s13"
+for run in "cl1-r240:1:--handover-rounds 3" "cl1-best6:1:--handover-rounds 6" "cl2-best6:2:--handover-rounds 6"; do
+  tag="${run%%:*}"
+  rest="${run#*:}"
+  # shellcheck disable=SC2086
+  "$bin" train --maze classic --all-areas --trials 600 --seed "${rest%%:*}" --area-seeds 3 ${rest#*:} \
+    --out "$s13/$tag.committee" >"$s13/$tag-train.txt"
+  for seed in 1 7 8; do
+    "$bin" play --agent "$s13/$tag.committee" --episodes 100 --seed "$seed" >"$s13/$tag-play$seed.txt"
+  done
+done

@@ -98,7 +98,7 @@ endif()
 if(TARGET brio_view_core)
   add_test(NAME test_view_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_cli.sh $<TARGET_FILE:brio_view> $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_view_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300 COST 40)
+  set_tests_properties(test_view_cli PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600 COST 40)
   add_test(NAME test_view_window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_window.sh $<TARGET_FILE:brio_view>)
   set_tests_properties(test_view_window PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
 endif()

@@ -38,7 +38,7 @@ struct TrainOptions {
   int random_trials = 0;
   bool all_areas = false;
   int jobs = 0;
-  int handover_rounds = 3;
+  int handover_rounds = learning::CommitteeOptions{}.handover_rounds;
   std::string handover_check = "on";
   int committees = 1;
   int area_seeds = 1;
@@ -428,8 +428,10 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--handover-rounds", o.handover_rounds,
                 "with --all-areas: rounds in which the committee plays the board and every area that lost the ball "
                 "trains again with the states it took control in as half of its starts, kept if it then loses it "
-                "less (default 3; 0: each area on its own starts only)")
-      ->check(CLI::Range(0, 10));
+                "less; the committee of the round that reached the goal most often is kept (default " +
+                    std::to_string(learning::CommitteeOptions{}.handover_rounds) +
+                    "; 0: each area on its own starts only)")
+      ->check(CLI::Range(0, 30));
   c->add_option("--handover-check", o.handover_check,
                 "with --all-areas: on trains the areas from the last to the first, and an area's ball reaching its "
                 "subgoal counts only if the next area's trained policy then keeps it out of holes and in its area "

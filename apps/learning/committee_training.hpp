@@ -58,7 +58,7 @@ inline constexpr int default_handover_check_actions = 20;
 // how train_committee trains: areas at a time, hand-over rounds, whether hand-overs are checked, seeds per area
 struct CommitteeOptions {
   int jobs = 1;
-  int handover_rounds = 3;
+  int handover_rounds = 6;  // 3 until 2026-12-17 (docs/results.md section S13)
   bool check_handovers = true;
   int area_seeds = 1;
   int handover_check_actions = default_handover_check_actions;
