@@ -546,3 +546,13 @@ for run in "cl1-r240:1:--handover-rounds 3" "cl1-best6:1:--handover-rounds 6" "c
     "$bin" play --agent "$s13/$tag.committee" --episodes 100 --seed "$seed" >"$s13/$tag-play$seed.txt"
   done
 done
+# section S14: the format example's areas under the area defaults of 2026-12-17 (outputs beside S13's)
+for k in 0 1; do
+  "$bin" sweep --param maze --values docs/results/areas/s9/two-areas-entries.maze --area "$k" --runs 10 --seed 1 \
+    --trials 500 --keep-going --csv "$s13/fmt500-a$k-runs.csv" --summary "$s13/fmt500-a$k-summary.csv" \
+    --curves "$s13/fmt500-a$k-curves.csv"
+  "$bin" plot --curves "$s13/fmt500-a$k-curves.csv" --png "$s13/fmt500-a$k-curves.png" \
+    --title "format example area $k, its entry declared: 10 runs (seeds 1-10), the area defaults of 2026-12-17 (thesis Figures 4.7/4.8)"
+  "$bin" train --maze docs/results/areas/s9/two-areas-entries.maze --area "$k" --seed 6 --trials 500 --keep-going \
+    --curve "$s13/s6-a$k.csv" --out "$s13/s6-a$k.qcon" >/dev/null
+done
