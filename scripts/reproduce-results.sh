@@ -556,3 +556,12 @@ for k in 0 1; do
   "$bin" train --maze docs/results/areas/s9/two-areas-entries.maze --area "$k" --seed 6 --trials 500 --keep-going \
     --curve "$s13/s6-a$k.csv" --out "$s13/s6-a$k.qcon" >/dev/null
 done
+# section S13: a26 alone, 600 and 1200 trials, seeds 1-3
+mkdir -p "$s13/a26"
+for t in 600 1200; do
+  for seed in 1 2 3; do
+    "$bin" train --maze classic --area 25 --trials "$t" --seed "$seed" --keep-going --out "$s13/a26/a26-t$t-s$seed.qcon" >/dev/null
+    "$bin" eval --agent "$s13/a26/a26-t$t-s$seed.qcon" --starts 30 --seed 1000 >"$s13/a26/a26-t$t-s$seed-eval.txt"
+  done
+done
+"$bin" eval --agent "$s13/a26/a26-t600-s1.qcon" --starts 30 --seed 1000 --log "$s13/a26/a26-log.csv" >/dev/null
