@@ -57,17 +57,6 @@ done
 "$view" --offscreen --trace "$work/trace.csv" --frames "$work/frames" --fps 10 --size 320x200 >/dev/null
 frames=$(ls "$work/frames" | grep -c '^frame_[0-9]*\.png$')
 [ "$frames" -ge 15 ] && [ "$frames" -le 16 ] || fail "expected 15 or 16 trace frames, got $frames"
-# a time-lapse at twice the speed: a frame per 0.2 s of the 0.5 s and of the 2 s hold (a second of video)
-rm -rf "$work/frames"
-"$view" --offscreen --trace "$work/trace.csv" --frames "$work/frames" --fps 10 --speed 2 --size 160x100 >/dev/null
-frames=$(ls "$work/frames" | grep -c '^frame_[0-9]*\.png$')
-[ "$frames" -ge 12 ] && [ "$frames" -le 13 ] || fail "expected 12 or 13 time-lapse frames, got $frames"
-# --seconds bounds the simulated time: 1 s at 0.2 s a frame is frames 0 to 5
-rm -rf "$work/frames"
-"$view" --offscreen --trace "$work/trace.csv" --frames "$work/frames" --fps 10 --speed 2 --seconds 1 \
-  --size 160x100 >/dev/null
-frames=$(ls "$work/frames" | grep -c '^frame_[0-9]*\.png$')
-[ "$frames" -eq 6 ] || fail "expected 6 frames within --seconds 1, got $frames"
 
 # a trained two holes agent: one PNG at 1 s, and a GIF of its episode when ffmpeg is present
 "$brio" train --maze two-holes --seed 1 --trials 60 --out "$work/agent.qcon" >/dev/null

@@ -38,13 +38,8 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-hud", o.hud, "leave the heads-up display out");
   app.add_option("--fps", o.fps, "offscreen frames per second (default 30)")->check(CLI::Range(1.0, 240.0));
   app.add_option("--seconds", o.seconds,
-                 "offscreen: longest stretch of simulated time rendered (s; default: until the episodes or the "
-                 "trace end)")
+                 "offscreen: longest stretch rendered (s, default 32: a 600-action episode and its hold)")
       ->check(CLI::Range(0.0, 3600.0));
-  app.add_option("--speed", o.speed,
-                 "offscreen --frames and --video: simulated seconds per second of video (default 1; 4: a "
-                 "time-lapse four times as fast)")
-      ->check(CLI::Range(0.05, 100.0));
   app.add_option("--at", o.at, "offscreen --png of an episode or trace: the time shown (s)")
       ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--episodes", o.episodes, "agent episodes to render offscreen (default 1)")

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <optional>
 #include <unistd.h>
 
@@ -58,8 +57,7 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
       log = learning::play_log_header();
       episode->record_to(&log);
     }
-    // an episode's last frame stays a second of video, whatever the speed
-    return agent_frames(std::move(episode), o.episodes, o.speed);
+    return agent_frames(std::move(episode), o.episodes);
   };
   auto finish = [&] {
     if (!o.log.empty()) brio::app::write_file_atomically(o.log, log);
@@ -71,8 +69,7 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
   if (!o.agent.empty()) {
     source = agent_source();
   } else if (!o.trace.empty()) {
-    source = trace_frames(std::make_shared<TraceReplay>(o.trace, trace_bounds(session)), session.physics.ball_radius,
-                          o.speed);
+    source = trace_frames(std::make_shared<TraceReplay>(o.trace, trace_bounds(session)), session.physics.ball_radius);
   }
 
   const FontAtlas font = load_font_atlas(default_font_path(), 18);
@@ -103,8 +100,7 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
     // the episode starts again from its beginning for the frames or the video
     if (!o.agent.empty()) source = agent_source();
     if (!o.trace.empty())
-      source = trace_frames(std::make_shared<TraceReplay>(o.trace, trace_bounds(session)), session.physics.ball_radius,
-                            o.speed);
+      source = trace_frames(std::make_shared<TraceReplay>(o.trace, trace_bounds(session)), session.physics.ball_radius);
   }
   if (o.frames.empty() && o.video.empty()) return 0;
   if (!source) throw UsageError("--frames and --video need an --agent or a --trace to animate");
@@ -112,15 +108,12 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
   std::optional<VideoWriter> video;
   if (!o.video.empty()) video.emplace(o.video, o.width, o.height, o.fps);
   if (!o.frames.empty()) std::filesystem::create_directories(o.frames);
-  // frame k shows simulated time k * speed / fps; without --seconds the source's end (episodes, trace) ends it
-  const double step = o.speed / o.fps;
-  const long long last =
-      o.seconds ? static_cast<long long>(std::floor(*o.seconds / step + 1e-9)) : std::numeric_limits<long long>::max();
+  const long long last = static_cast<long long>(std::floor(o.seconds * o.fps));
   long long count = 0;
   for (long long k = 0; k <= last; ++k) {
     ViewState v;
     HudInfo h;
-    if (!(*source)(static_cast<double>(k) * step, v, h)) break;
+    if (!(*source)(static_cast<double>(k) / o.fps, v, h)) break;
     const RgbImage image = render(v, h);
     if (video) video->add(image);
     if (!o.frames.empty()) {

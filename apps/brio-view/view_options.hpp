@@ -28,10 +28,8 @@ struct ViewOptions {
   bool top = false;                               // camera straight down
   bool hud = true;
   double fps = 30.0;
-  std::optional<double>
-      seconds;         // longest simulated time rendered offscreen (s); none: until the episodes or trace end
-  double speed = 1.0;  // offscreen: simulated seconds per second of video (a time-lapse above 1)
-  double at = 0.0;     // time of the --png frame in an episode or trace (s)
+  double seconds = 32.0;  // longest episode or trace time rendered offscreen (a 600-action episode and its hold)
+  double at = 0.0;        // time of the --png frame in an episode or trace (s)
   int episodes = 1;
   std::uint64_t seed = 1;  // with --agent: replaces the recorded seed of the episode starts when seed_given
   bool seed_given = false;
