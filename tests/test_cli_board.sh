@@ -62,9 +62,14 @@ assert r[0]["retrained"] == [] and all(set(x["reverted"]) <= set(x["retrained"])
 assert all(x["episodes"] == 100 and 0 <= x["goals"] <= 100 and 0 <= x["mean_progress"] <= 1 for x in r), r
 best = max(range(len(r)), key=lambda i: (r[i]["goals"], r[i]["mean_progress"], -i))
 assert d["kept_round"] == best and d["handover_play_actions"] == 200, (d["kept_round"], r)
+# every round starts from the round before it (--handover-from last, the default)
+assert d["handover_from"] == "last" and r[0]["from"] is None, r
+assert all(r[i]["from"] == i - 1 for i in range(1, len(r))), r
 PY
 expect 2 "--handover-play-actions: expected 1 to 1000000" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-play-actions 0 --out "$work/c0.qcon"
 expect 2 "--handover-play-actions: only with --all-areas" -- "$brio" train --handover-play-actions 5 --trials 1
+expect 2 "--handover-from: only with --all-areas" -- "$brio" train --handover-from last --trials 1
+expect 2 "--handover-from" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-from worst --out "$work/c0.qcon"
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --handover-rounds 0 --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
   || fail "train --all-areas --handover-check off --json does not say so"

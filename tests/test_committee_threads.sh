@@ -18,6 +18,12 @@ cmp -s "$work/c1.qcon" "$work/c2.qcon" || fail "a committee trained on 1 and on 
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["jobs"] == 2 and len(d["areas"]) == 2, d' \
   "$work/out" || fail "train --all-areas --jobs 2 --json does not list two areas trained on 2 threads"
 
+# hand-overs checked with two seeds per area: the untested runs fill the cores while the tested ones wait for the
+# next area's kept QCON, and the committee is still the same on 1 and 2 threads
+expect 0 "" -- "$brio" "${run[@]}" --area-seeds 2 --jobs 1 --out "$work/t1.qcon"
+expect 0 "" -- "$brio" "${run[@]}" --area-seeds 2 --jobs 2 --out "$work/t2.qcon"
+cmp -s "$work/t1.qcon" "$work/t2.qcon" || fail "a committee of checked hand-overs and 2 seeds per area differs on 1 and 2 threads"
+
 # two seeds per area: the same on 1 and 2 threads; each area tried its own seed (the one a single seed trains) and
 # that seed plus the stride, and kept the one with the most successes on the shared starts, the first on a tie
 # (hand-overs unchecked, so that each area's runs do not depend on the seed its successor kept)

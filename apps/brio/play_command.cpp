@@ -9,9 +9,11 @@
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 namespace brio::cli {
 namespace {
@@ -26,6 +28,7 @@ struct PlayOptions {
   int max_actions = learning::BoardPlayConfig{}.max_actions;
   std::vector<std::string> settings;
   std::string trace;
+  int jobs = 0;
   bool json = false;
   CLI::App* command = nullptr;
 };
@@ -74,29 +77,28 @@ int run(const PlayOptions& o) {
   config.seed = o.seed;
   config.start_noise = o.start_noise;
   config.max_actions = o.max_actions;
-  learning::BoardPlay play(model, spec, committee, config);
   Progress progress("play", show_progress(o.json));
-  std::vector<learning::BoardEpisode> episodes;
-  std::string trace = "episode,action,time_s,x_m,y_m,vx_m_s,vy_m_s,pitch_deg,roll_deg,area,chosen,progress\n";
-  char row[400];
-  for (int e = 0; e < o.episodes; ++e) {
-    if (e > 0) play.begin();
-    bool going = true;
-    while (going) {
-      going = play.step();
-      if (!o.trace.empty()) {
-        const auto b = play.task().simulation().ball();
-        const auto& st = play.task().simulation().state();
-        std::snprintf(row, sizeof row, "%d,%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%d,%.5f\n", play.episode_number(),
-                      play.episode().actions, play.episode().time_s, b.position.x(), b.position.y(), b.velocity.x(),
-                      b.velocity.y(), st.pitch * 180.0 / 3.141592653589793, st.roll * 180.0 / 3.141592653589793,
-                      play.active_area(), play.chosen_action(), play.episode().progress);
-        trace += row;
-      }
-    }
-    episodes.push_back(play.episode());
-    progress.update(static_cast<double>(e + 1) / o.episodes);
+  // one trace per episode, each written by the thread that plays it
+  std::vector<std::string> traces(o.trace.empty() ? 0 : static_cast<std::size_t>(o.episodes));
+  learning::BoardStepHook record;
+  if (!o.trace.empty()) {
+    record = [&traces](int episode, const learning::BoardPlay& play) {
+      char row[400];
+      const auto b = play.task().simulation().ball();
+      const auto& st = play.task().simulation().state();
+      std::snprintf(row, sizeof row, "%d,%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%d,%.5f\n", play.episode_number(),
+                    play.episode().actions, play.episode().time_s, b.position.x(), b.position.y(), b.velocity.x(),
+                    b.velocity.y(), st.pitch * 180.0 / 3.141592653589793, st.roll * 180.0 / 3.141592653589793,
+                    play.active_area(), play.chosen_action(), play.episode().progress);
+      traces[static_cast<std::size_t>(episode)] += row;
+    };
   }
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::vector<learning::BoardEpisode> episodes =
+      learning::play_board(model, spec, committee, config, o.episodes, jobs, record,
+                           [&](int finished) { progress.update(static_cast<double>(finished) / o.episodes); });
+  std::string trace = "episode,action,time_s,x_m,y_m,vx_m_s,vy_m_s,pitch_deg,roll_deg,area,chosen,progress\n";
+  for (const std::string& t : traces) trace += t;
   progress.finish();
   const int areas = committee ? static_cast<int>(model->maze().areas().size()) : 0;
   const learning::BoardSummary s = learning::summarise(episodes, areas);
@@ -180,6 +182,8 @@ void add_play_command(CLI::App& app, int& exit_code) {
                     std::to_string(learning::BoardPlayConfig{}.max_actions) + ": 240 s)")
       ->check(CLI::Range(1, 1000000));
   c->add_option("--set", o.settings, "NAME=VALUE overriding a recorded setting (brio parameters)");
+  c->add_option("--jobs", o.jobs, "episodes played at once (default: every core; the same results whatever it is)")
+      ->check(CLI::Range(1, 1024));
   c->add_option("--trace", o.trace, "write every action of every episode here (CSV, columns in docs/cli.md)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->callback([&exit_code] { exit_code = run(o); });

@@ -40,6 +40,7 @@ struct TrainOptions {
   int jobs = 0;
   int handover_rounds = learning::CommitteeOptions{}.handover_rounds;
   std::string handover_check = "on";
+  std::string handover_from = "last";
   int committees = 1;
   int area_seeds = 1;
   int handover_check_actions = learning::default_handover_check_actions;
@@ -132,7 +133,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     learning::CommitteeRun trained = learning::train_committee(
         maze, mechanism, spec,
         {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions,
-         o.handover_play_actions},
+         o.handover_play_actions, o.handover_from == "best"},
         [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
@@ -142,7 +143,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
       break;
     }
     const learning::BoardSummary score =
-        learning::judge_committee(maze, mechanism, spec, trained.committee, o.handover_play_actions);
+        learning::judge_committee(maze, mechanism, spec, trained.committee, o.handover_play_actions, jobs);
     judged.push_back({{"seed", spec.seed},
                       {"goals", score.goals},
                       {"episodes", score.episodes},
@@ -199,10 +200,12 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["area_seeds"] = o.area_seeds;
   j["handover_check_actions"] = o.handover_check_actions;
   j["handover_play_actions"] = o.handover_play_actions;
+  j["handover_from"] = o.handover_from;
   if (o.committees > 1) j["committees"] = judged;
   nlohmann::json rounds = nlohmann::json::array();
   for (const learning::HandoverRound& r : run->rounds) {
     rounds.push_back({{"round", r.number},
+                      {"from", r.from < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.from)},
                       {"retrained", r.retrained},
                       {"reverted", r.reverted},
                       {"goals", r.goals},
@@ -230,9 +233,13 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
       names += (names.empty() ? "" : " ") + maze.areas()[static_cast<std::size_t>(k)].name;
       if (std::find(r.reverted.begin(), r.reverted.end(), k) != r.reverted.end()) names += " (put back)";
     }
+    const std::string what =
+        r.number == 0
+            ? "the first training"
+            : (r.from + 1 == r.number ? "" : "from round " + std::to_string(r.from) + ", ") + "trained again " + names;
     std::printf("hand-over round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n", r.number,
-                r.number == 0 ? "the first training" : ("trained again " + names).c_str(), r.goals,
-                learning::handover_episodes, 100.0 * r.mean_progress, r.number == run->kept_round ? " (kept)" : "");
+                what.c_str(), r.goals, learning::handover_episodes, 100.0 * r.mean_progress,
+                r.number == run->kept_round ? " (kept)" : "");
   }
   // the kept agent's and the chosen seed's columns only when they were asked for
   const int kept_width = o.spec.keep_candidates > 0 ? 36 : 0;
@@ -271,7 +278,7 @@ int run(TrainOptions& o) {
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
   for (const char* option : {"--handover-rounds", "--handover-check", "--handover-check-actions",
-                             "--handover-play-actions", "--committees", "--area-seeds"}) {
+                             "--handover-play-actions", "--handover-from", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -438,6 +445,10 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "for --handover-check-actions actions (default on; off: all areas at once, every subgoal reach "
                 "counts)")
       ->check(CLI::IsMember({"on", "off"}));
+  c->add_option("--handover-from", o.handover_from,
+                "with --all-areas: last starts every hand-over round from the committee of the round just before, best "
+                "from that of the round that reached the goal most often so far (default last)")
+      ->check(CLI::IsMember({"best", "last"}));
   c->add_option("--handover-play-actions", o.handover_play_actions,
                 "with --all-areas: actions before a whole-board episode of the hand-over rounds or of judging "
                 "--committees is cut off (default " +

@@ -5,9 +5,13 @@
 #include <brio/path_follower.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <numbers>
+#include <thread>
 
 namespace brio::learning {
 
@@ -61,30 +65,40 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
   begin();
 }
 
-void BoardPlay::begin() {
-  ++episode_number_;
-  // the start: the maze's, moved by Gaussian noise (Box-Muller from the episodes' generator), kept free
-  const Maze& maze = model_->maze();
-  Vec2 start = maze.start();
+EpisodeStart draw_episode_start(const Maze& maze, double ball_radius, double start_noise, qcon::Rng& noise) {
+  EpisodeStart out;
+  out.position = maze.start();
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const double u = 1.0 - noise_.uniform(), v = noise_.uniform();
-    const double r = std::sqrt(-2.0 * std::log(u)) * config_.start_noise;
+    const double u = 1.0 - noise.uniform(), v = noise.uniform();
+    const double r = std::sqrt(-2.0 * std::log(u)) * start_noise;
     const Vec2 p = maze.start() + r * Vec2(std::cos(2.0 * std::numbers::pi * v), std::sin(2.0 * std::numbers::pi * v));
     bool free = true;
-    const double ball = spec_.physics.ball_radius;
-    for (const Wall& w : maze.walls()) free = free && distance_to_wall(w, p) >= ball;
-    for (const Hole& h : maze.holes()) free = free && (p - h.centre).norm() > h.radius + ball;
-    free =
-        free && p.x() >= ball && p.y() >= ball && p.x() <= maze.field().x() - ball && p.y() <= maze.field().y() - ball;
+    for (const Wall& w : maze.walls()) free = free && distance_to_wall(w, p) >= ball_radius;
+    for (const Hole& h : maze.holes()) free = free && (p - h.centre).norm() > h.radius + ball_radius;
+    free = free && p.x() >= ball_radius && p.y() >= ball_radius && p.x() <= maze.field().x() - ball_radius &&
+           p.y() <= maze.field().y() - ball_radius;
     if (free) {
-      start = p;
+      out.position = p;
       break;
     }
   }
+  out.reset_seed = noise.next();
+  return out;
+}
+
+void BoardPlay::begin() {
+  // the start: the maze's, moved by Gaussian noise (Box-Muller from the episodes' generator), kept free
+  begin(draw_episode_start(model_->maze(), spec_.physics.ball_radius, config_.start_noise, noise_),
+        episode_number_ + 1);
+}
+
+void BoardPlay::begin(const EpisodeStart& from, int number) {
+  episode_number_ = number;
+  const Vec2 start = from.position;
   TaskConfig t = spec_.task;
   t.start = start;
   task_ = std::make_unique<LearningTask>(model_, t);
-  state_ = task_->reset(noise_.next());
+  state_ = task_->reset(from.reset_seed);
   progress_.reset();
   progress_.update(start);
   episode_ = BoardEpisode{};
@@ -176,14 +190,47 @@ bool BoardPlay::step() {
 }
 
 std::vector<BoardEpisode> play_board(ModelPtr model, const RunSpec& spec, std::optional<qcon::Committee> committee,
-                                     const BoardPlayConfig& config, int episodes) {
-  BoardPlay play(std::move(model), spec, std::move(committee), config);
-  std::vector<BoardEpisode> out;
+                                     const BoardPlayConfig& config, int episodes, int jobs, const BoardStepHook& step,
+                                     const std::function<void(int)>& done) {
+  // the starts in order, as one play beginning episode after episode draws them
+  std::vector<EpisodeStart> starts;
+  qcon::Rng noise(config.seed);
   for (int e = 0; e < episodes; ++e) {
-    if (e > 0) play.begin();
-    while (play.step()) {}
-    out.push_back(play.episode());
+    starts.push_back(draw_episode_start(model->maze(), spec.physics.ball_radius, config.start_noise, noise));
   }
+  std::vector<BoardEpisode> out(static_cast<std::size_t>(std::max(episodes, 0)));
+  std::atomic<int> next{0};
+  int finished = 0;
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    try {
+      BoardPlay play(model, spec, committee, config);
+      for (int e = next++; e < episodes; e = next++) {
+        play.begin(starts[static_cast<std::size_t>(e)], e + 1);
+        while (play.step()) {
+          if (step) step(e, play);
+        }
+        if (step) step(e, play);
+        std::lock_guard<std::mutex> lock(mutex);
+        out[static_cast<std::size_t>(e)] = play.episode();
+        if (done) done(++finished);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = episodes;
+    }
+  };
+  const int threads_used = std::max(1, std::min(jobs, episodes));
+  if (threads_used == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < threads_used; ++t) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
   return out;
 }
 

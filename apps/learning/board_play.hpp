@@ -11,6 +11,7 @@
 #include <qcon/random.hpp>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,6 +39,16 @@ struct BoardEpisode {
   std::vector<int> passed;       // the areas left through their subgoal (the last: through the goal)
 };
 
+// where an episode starts: the ball's position on the board (m, board frame) and the seed of its reset
+struct EpisodeStart {
+  Vec2 position = Vec2::Zero();
+  std::uint64_t reset_seed = 0;
+};
+
+// the next episode's start from the episodes' generator: maze's start moved by Gaussian noise of standard deviation
+// start_noise (m) per axis, kept where a ball of radius ball_radius (m) is free (else the start itself)
+EpisodeStart draw_episode_start(const Maze& maze, double ball_radius, double start_noise, qcon::Rng& noise);
+
 // one play of a whole board, action by action
 class BoardPlay {
 public:
@@ -47,6 +58,8 @@ public:
             const BoardPlayConfig& config);
   // starts the next episode from the maze's start, moved by the start noise
   void begin();
+  // starts episode number (1-based) from start, as begin() would have for that episode
+  void begin(const EpisodeStart& start, int number);
   // takes one action; false once the episode has ended (goal, hole, off the board, max_actions)
   bool step();
   bool ended() const noexcept { return ended_; }
@@ -90,9 +103,14 @@ private:
   int chosen_ = -1;
 };
 
-// plays episodes whole
+// called after every action of episode (0-based) with its play, from the thread playing it
+using BoardStepHook = std::function<void(int episode, const BoardPlay& play)>;
+
+// plays episodes whole, jobs at a time (each episode the same whatever jobs: its start is drawn in order first);
+// step, if given, sees every action, and done(episodes finished) is called as they finish (under a lock)
 std::vector<BoardEpisode> play_board(ModelPtr model, const RunSpec& spec, std::optional<qcon::Committee> committee,
-                                     const BoardPlayConfig& config, int episodes);
+                                     const BoardPlayConfig& config, int episodes, int jobs = 1,
+                                     const BoardStepHook& step = {}, const std::function<void(int)>& done = {});
 
 // over the episodes: successes, times, the holes that caught the ball, and each area's record
 struct BoardSummary {

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -111,62 +113,76 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
       s.task.handover_check = successor_check(model, next, *after.agent, options.handover_check_actions);
     return s;
   };
-  // trains every spec from scratch (each from its seeds, every seed judged on the same fresh starts when there are
-  // several), jobs runs at a time; the results in the order of the specs, each its most successful seed's
-  auto train_all = [&](const std::vector<RunSpec>& specs) {
-    const std::size_t runs = specs.size() * static_cast<std::size_t>(seeds);
-    std::vector<RunResult> out(runs);
+  // one seed's run of a spec: candidate j of its seeds, judged on the area's fresh starts when there are several
+  auto train_seed = [&](const RunSpec& base, int j) {
+    RunSpec s = base;
+    s.seed = base.seed + static_cast<std::uint64_t>(j) * area_seed_stride;
+    long long last = 0;
+    RunResult r = run_training(maze, urdf_mechanism, s, [&](long long trial) {
+      if (!progress) return;
+      std::lock_guard<std::mutex> lock(mutex);
+      trials_done += trial - last;
+      last = trial;
+      progress(std::min(trials_done, total), total);
+    });
+    if (seeds > 1) {
+      LabyrinthEnvironment judge(model, evaluation_task(s));
+      r.seed_successes = fresh_successes(judge, s, *r.agent, area_seed_starts, keep_judging_seed(base.seed));
+      r.actions += judge.actions();
+      r.physics_steps += static_cast<long long>(judge.task().simulation().solver_steps());
+    }
+    return r;
+  };
+  // of one spec's seed runs (in seed order), the most successful (the first on a tie), counting the work of all
+  auto pick = [&](std::vector<RunResult>& out) {
+    std::size_t chosen = 0;
+    long long actions = 0, steps = 0;
+    std::vector<std::pair<std::uint64_t, int>> tried;
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      if (out[j].seed_successes > out[chosen].seed_successes) chosen = j;
+      actions += out[j].actions;
+      steps += out[j].physics_steps;
+      if (seeds > 1) tried.emplace_back(out[j].seed, out[j].seed_successes);
+    }
+    out[chosen].actions = actions;
+    out[chosen].physics_steps = steps;
+    out[chosen].seed_candidates = std::move(tried);
+    return std::move(out[chosen]);
+  };
+  // runs work(i) for i in [0, count) on jobs threads; the first exception stops the rest and is rethrown
+  auto run_parallel = [&](std::size_t count, const std::function<void(std::size_t)>& work) {
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (std::size_t i = next++; i < runs; i = next++) {
+      for (std::size_t i = next++; i < count; i = next++) {
         try {
-          const RunSpec& base = specs[i / static_cast<std::size_t>(seeds)];
-          RunSpec s = base;
-          s.seed = base.seed + static_cast<std::uint64_t>(i % static_cast<std::size_t>(seeds)) * area_seed_stride;
-          long long last = 0;
-          RunResult r = run_training(maze, urdf_mechanism, s, [&](long long trial) {
-            if (!progress) return;
-            std::lock_guard<std::mutex> lock(mutex);
-            trials_done += trial - last;
-            last = trial;
-            progress(std::min(trials_done, total), total);
-          });
-          if (seeds > 1) {
-            LabyrinthEnvironment judge(model, evaluation_task(s));
-            r.seed_successes = fresh_successes(judge, s, *r.agent, area_seed_starts, keep_judging_seed(base.seed));
-            r.actions += judge.actions();
-            r.physics_steps += static_cast<long long>(judge.task().simulation().solver_steps());
-          }
-          std::lock_guard<std::mutex> lock(mutex);
-          out[i] = std::move(r);
+          work(i);
         } catch (...) {
           std::lock_guard<std::mutex> lock(mutex);
           if (!failure) failure = std::current_exception();
-          next = runs;
+          next = count;
         }
       }
     };
     std::vector<std::thread> threads;
-    const int count = std::max(1, std::min(jobs, static_cast<int>(runs)));
-    for (int t = 0; t < count; ++t) threads.emplace_back(worker);
+    const int used = std::max(1, std::min(jobs, static_cast<int>(count)));
+    for (int t = 0; t < used; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
+  };
+  // trains every spec from scratch, each from its seeds, jobs runs at a time; the results in the order of the specs
+  auto train_all = [&](const std::vector<RunSpec>& specs) {
+    const auto per = static_cast<std::size_t>(seeds);
+    std::vector<RunResult> out(specs.size() * per);
+    run_parallel(out.size(), [&](std::size_t i) {
+      RunResult r = train_seed(specs[i / per], static_cast<int>(i % per));
+      std::lock_guard<std::mutex> lock(mutex);
+      out[i] = std::move(r);
+    });
     std::vector<RunResult> best;
-    for (std::size_t i = 0; i < runs; i += static_cast<std::size_t>(seeds)) {
-      std::size_t chosen = i;
-      long long actions = 0, steps = 0;
-      std::vector<std::pair<std::uint64_t, int>> tried;
-      for (std::size_t j = i; j < i + static_cast<std::size_t>(seeds); ++j) {
-        if (out[j].seed_successes > out[chosen].seed_successes) chosen = j;
-        actions += out[j].actions;
-        steps += out[j].physics_steps;
-        if (seeds > 1) tried.emplace_back(out[j].seed, out[j].seed_successes);
-      }
-      // the chosen run counts the work of all of its area's seeds
-      out[chosen].actions = actions;
-      out[chosen].physics_steps = steps;
-      out[chosen].seed_candidates = std::move(tried);
-      best.push_back(std::move(out[chosen]));
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      std::vector<RunResult> runs(std::make_move_iterator(out.begin() + static_cast<std::ptrdiff_t>(i * per)),
+                                  std::make_move_iterator(out.begin() + static_cast<std::ptrdiff_t>((i + 1) * per)));
+      best.push_back(pick(runs));
     }
     return best;
   };
@@ -190,7 +206,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     config.seed = area_seed(spec.seed, n) ^ 0x4a4d0e7a4a4d0e7aull ^ number;
     config.max_actions = options.play_actions;
     const qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
-    const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes);
+    const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes, jobs);
     for (const BoardEpisode& e : episodes) {
       for (std::size_t i = 0; i < e.areas.size(); ++i) {
         const TaskStart& t = e.taken[i];
@@ -211,19 +227,83 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     return s.area_entered[k] > 0 ? static_cast<double>(s.area_passed[k]) / s.area_entered[k] : -1.0;
   };
   if (check_handovers) {
-    // from the last area back to the first, each with and without the test of its hand-overs by the next area's
-    // policy (the two at once); the tested one is kept if it passed its last evaluation, else the untested one
+    // every area trains with and without the test of its hand-overs by the next area's policy, and the tested one is
+    // kept if it passed its last evaluation, else the untested one. The untested runs need nothing and fill the
+    // cores; area k's tested runs need area k + 1's kept QCON, so they go first as soon as it is known (the chain
+    // runs from the last area to the first). The results are those of the areas one after another.
+    struct Job {
+      int area;
+      bool tested;
+      int seed;
+    };
+    const auto count = static_cast<std::size_t>(n);
+    std::vector<std::vector<RunResult>> plain_runs(count, std::vector<RunResult>(static_cast<std::size_t>(seeds)));
+    std::vector<std::vector<RunResult>> tested_runs = plain_runs;
+    std::vector<RunSpec> tested_specs(count);
+    // runs still to come per area; for the tested ones -1 while it is not known whether the area is tested
+    std::vector<int> plain_left(count, seeds), tested_left(count, -1);
+    tested_left[count - 1] = 0;
+    tested_specs[count - 1] = area_spec(n - 1, 0);
+    std::deque<Job> queue;
     for (int k = n - 1; k >= 0; --k) {
-      const RunSpec plain = area_spec(k, 0);
-      const RunSpec tested = with_check(plain);
-      if (!tested.task.handover_check) {
-        results[static_cast<std::size_t>(k)] = std::move(train_all({plain})[0]);
-        continue;
-      }
-      std::vector<RunResult> both = train_all({tested, plain});
-      const bool keep_tested = agent_passes(tested, both[0]);
-      results[static_cast<std::size_t>(k)] = std::move(both[keep_tested ? 0 : 1]);
+      for (int j = 0; j < seeds; ++j) queue.push_back({k, false, j});
     }
+    int finished = 0;
+    std::condition_variable wake;
+    // with the lock held: area k is kept once all of its runs are in, and then area k - 1's tested runs can start
+    auto settle = [&](int k) {
+      for (; k >= 0; --k) {
+        const auto a = static_cast<std::size_t>(k);
+        if (plain_left[a] != 0 || tested_left[a] != 0) return;
+        RunResult plain = pick(plain_runs[a]);
+        if (tested_specs[a].task.handover_check) {
+          RunResult tested = pick(tested_runs[a]);
+          const bool keep_tested = agent_passes(tested_specs[a], tested);
+          results[a] = std::move(keep_tested ? tested : plain);
+        } else {
+          results[a] = std::move(plain);
+        }
+        ++finished;
+        if (k == 0) return;
+        tested_specs[a - 1] = with_check(area_spec(k - 1, 0));
+        if (tested_specs[a - 1].task.handover_check) {
+          tested_left[a - 1] = seeds;
+          for (int j = seeds - 1; j >= 0; --j) queue.push_front({k - 1, true, j});
+          return;
+        }
+        tested_left[a - 1] = 0;
+      }
+    };
+    auto worker = [&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      for (;;) {
+        wake.wait(lock, [&] { return !queue.empty() || finished == n || failure; });
+        if (failure || queue.empty()) return;
+        const Job job = queue.front();
+        queue.pop_front();
+        const auto a = static_cast<std::size_t>(job.area);
+        const RunSpec run_spec = job.tested ? tested_specs[a] : area_spec(job.area, 0);
+        lock.unlock();
+        RunResult r;
+        try {
+          r = train_seed(run_spec, job.seed);
+        } catch (...) {
+          lock.lock();
+          if (!failure) failure = std::current_exception();
+          wake.notify_all();
+          return;
+        }
+        lock.lock();
+        (job.tested ? tested_runs : plain_runs)[a][static_cast<std::size_t>(job.seed)] = std::move(r);
+        --(job.tested ? tested_left : plain_left)[a];
+        settle(job.area);
+        wake.notify_all();
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < std::max(1, jobs); ++t) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
   } else {
     round(0, std::vector<bool>(static_cast<std::size_t>(n), true));
   }
@@ -233,17 +313,24 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     // each round retrains, from scratch, the areas that lost the ball, with the states they took control in as half
     // of their starts, and keeps a retrained area only if it then passes on at least as large a share of the
     // episodes it takes control in; a round can still hand the next areas balls they lose, so the committee kept
-    // is the one of the round that reached the goal most often
+    // is the one of the round that reached the goal most often, and (from best) every round starts from it
     BoardSummary now = play(0);
-    rounds.push_back({0, {}, {}, now.goals, now.mean_progress});
+    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress});
     std::vector<RunResult> best = results;
+    BoardSummary best_play = now;
+    int from = 0;
     for (int number = 1; number <= handover_rounds; ++number) {
+      if (options.rounds_from_best && from != kept_round) {
+        results = best;
+        now = best_play;
+        from = kept_round;
+      }
       const std::vector<bool> lost = losing(now);
       if (std::none_of(lost.begin(), lost.end(), [](bool b) { return b; })) break;
       const std::vector<RunResult> before = results;
       round(number, lost);
       const BoardSummary after = play(static_cast<std::uint64_t>(number) * 2 - 1);
-      HandoverRound record{number, {}, {}, 0, 0.0};
+      HandoverRound record{number, from, {}, {}, 0, 0.0};
       for (std::size_t k = 0; k < lost.size(); ++k) {
         if (!lost[k]) continue;
         record.retrained.push_back(static_cast<int>(k));
@@ -255,10 +342,12 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
       now = record.reverted.empty() ? after : play(static_cast<std::uint64_t>(number) * 2);
       record.goals = now.goals;
       record.mean_progress = now.mean_progress;
+      from = number;
       const HandoverRound& kept = rounds[static_cast<std::size_t>(kept_round)];
       if (record.goals > kept.goals || (record.goals == kept.goals && record.mean_progress > kept.mean_progress)) {
         kept_round = number;
         best = results;
+        best_play = now;
       }
       rounds.push_back(std::move(record));
     }
@@ -271,14 +360,14 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
 }
 
 BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                             const qcon::Committee& committee, int max_actions) {
+                             const qcon::Committee& committee, int max_actions, int jobs) {
   RunSpec whole = spec;
   whole.task.area = -1;
   BoardPlayConfig config;
   config.seed = spec.seed ^ 0x6a09e667f3bcc909ull;
   config.max_actions = max_actions;
   const std::vector<BoardEpisode> episodes =
-      play_board(make_run_model(maze, urdf_mechanism, spec), whole, committee, config, judging_episodes);
+      play_board(make_run_model(maze, urdf_mechanism, spec), whole, committee, config, judging_episodes, jobs);
   return summarise(episodes, static_cast<int>(maze.areas().size()));
 }
 

@@ -25,9 +25,11 @@ std::uint64_t area_seed(std::uint64_t seed, int area) noexcept;
 std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task);
 
 // one whole-board play of the hand-over rounds: the committee as it stood after round number (0: the first
-// training), the areas that round trained again and those of them it put back, and how the committee played
+// training), the round whose committee it started from, the areas it trained again and those of them it put
+// back, and how the committee played
 struct HandoverRound {
   int number = 0;
+  int from = -1;               // the round whose committee this one retrained (-1 for round 0)
   std::vector<int> retrained;  // areas (0-based) trained again in this round
   std::vector<int> reverted;   // of those, the areas whose previous QCON was put back
   int goals = 0;               // of handover_episodes episodes
@@ -63,6 +65,7 @@ struct CommitteeOptions {
   int area_seeds = 1;
   int handover_check_actions = default_handover_check_actions;
   int play_actions = BoardPlayConfig{}.max_actions;  // the cut-off of the hand-over rounds' whole-board episodes
+  bool rounds_from_best = false;  // each round retrains the best committee so far, not the last (section S15)
 };
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
@@ -70,7 +73,8 @@ struct CommitteeOptions {
 // starts kept, the first on a tie); then, up to handover_rounds times, the committee plays handover_episodes episodes of the whole board, every area that took
 // the ball and did not pass all of it on trains again from scratch with the states it took control in so far as
 // half of its starts, and a retrained area is kept only if it then passes on at least as large a share; the
-// committee kept is that of the round whose play reached the goal most often (docs/learning.md, "Hand-over rounds");
+// committee kept is that of the round whose play reached the goal most often, and with rounds_from_best every round
+// retrains that committee rather than the last round's (docs/learning.md, "Hand-over rounds");
 // progress(done, total) is called with the trials done. The result does not depend on jobs.
 CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                              const CommitteeOptions& options,
@@ -87,9 +91,10 @@ inline constexpr int judging_episodes = 100;
 
 // a committee's play of judging_episodes episodes of the whole board (each cut off after max_actions) from start
 // noise of its own (seeded by spec.seed, apart from brio play's and the hand-over rounds'), to choose among
-// committees by goals, then progress
+// committees by goals, then progress; jobs episodes at a time
 BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                             const qcon::Committee& committee, int max_actions = BoardPlayConfig{}.max_actions);
+                             const qcon::Committee& committee, int max_actions = BoardPlayConfig{}.max_actions,
+                             int jobs = 1);
 
 // writes the committee with the task record of the whole board (task.area = -1) atomically
 void save_trained_committee(const std::filesystem::path& path, const qcon::Committee& committee,
