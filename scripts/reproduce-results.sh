@@ -540,7 +540,7 @@ for run in "cl1-r240:1:--handover-rounds 3" "cl1-best6:1:--handover-rounds 6" "c
   tag="${run%%:*}"
   rest="${run#*:}"
   # shellcheck disable=SC2086
-  "$bin" train --maze classic --all-areas --trials 600 --seed "${rest%%:*}" --area-seeds 3 ${rest#*:} \
+  "$bin" train --maze classic --all-areas --trials 600 --seed "${rest%%:*}" --area-seeds 3 ${rest#*:} --polish-rounds 0 \
     --out "$s13/$tag.committee" >"$s13/$tag-train.txt"
   for seed in 1 7 8; do
     "$bin" play --agent "$s13/$tag.committee" --episodes 100 --seed "$seed" >"$s13/$tag-play$seed.txt"
@@ -565,3 +565,24 @@ for t in 600 1200; do
   done
 done
 "$bin" eval --agent "$s13/a26/a26-t600-s1.qcon" --starts 30 --seed 1000 --log "$s13/a26/a26-log.csv" >/dev/null
+# section S15: rounds from the best committee, and polish rounds (the default since then) on classic seeds 1 and 2
+# and on easy seed 3
+s15=docs/results/areas/s15
+mkdir -p "$s15"
+for run in "cl1-fb:classic:1:--area-seeds 3 --polish-rounds 0 --handover-from best" "cl1-pol:classic:1:--area-seeds 3" \
+  "cl2-pol:classic:2:--area-seeds 3" "easy3-pol:easy:3:"; do
+  tag="${run%%:*}"
+  rest="${run#*:}"
+  maze="${rest%%:*}"
+  rest="${rest#*:}"
+  # shellcheck disable=SC2086
+  "$bin" train --maze "$maze" --all-areas --trials 600 --seed "${rest%%:*}" ${rest#*:} --out "$s15/$tag.committee" \
+    >"$s15/$tag-train.txt"
+  for seed in 1 7 8; do
+    "$bin" play --agent "$s15/$tag.committee" --episodes 100 --seed "$seed" >"$s15/$tag-play$seed.txt"
+  done
+done
+"$bin" train --maze classic --all-areas --trials 600 --seed 1 --area-seeds 3 --polish-rounds 0 \
+  --out "$s15/cl1-nopolish.committee" >"$s15/cl1-nopolish-train.txt"
+"$bin" train --maze classic --all-areas --trials 600 --seed 1 --area-seeds 3 --handover-rounds 0 \
+  --out "$s15/cl1-rounds0.committee" >"$s15/cl1-rounds0-train.txt"

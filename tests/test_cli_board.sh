@@ -49,26 +49,32 @@ expect 2 "--handover-check: only with --all-areas" -- "$brio" train --handover-c
 expect 2 "--committees: only with --all-areas" -- "$brio" train --committees 2 --trials 1
 expect 2 "--handover-check" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-check maybe --out "$work/c.qcon"
 expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
-# every round of retraining plays the board 100 times (the slow part of these runs): one round here, none below
+# every round of retraining plays the board 100 times (the slow part of these runs): one round and one polish round here, none below
 # (the same committee on 1 and 2 threads: test_committee_threads.sh)
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --handover-play-actions 200 --jobs 1 --out "$work/c1.qcon" --json
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --polish-rounds 1 --handover-play-actions 200 --jobs 1 --out "$work/c1.qcon" --json
 # one play per round (0: after the first training); the committee kept is the round with the most goals, then progress
 python3 - "$work/out" <<'PY' || fail "train --all-areas --json does not list the hand-over rounds' plays and the kept one"
 import json, sys
 d = json.load(open(sys.argv[1]))
 r = d["handover_round_plays"]
-assert [x["round"] for x in r] == list(range(len(r))) and 1 <= len(r) <= 2, r
+assert [x["round"] for x in r] == list(range(len(r))) and 1 <= len(r) <= 3, r
 assert r[0]["retrained"] == [] and all(set(x["reverted"]) <= set(x["retrained"]) for x in r), r
 assert all(x["episodes"] == 100 and 0 <= x["goals"] <= 100 and 0 <= x["mean_progress"] <= 1 for x in r), r
 best = max(range(len(r)), key=lambda i: (r[i]["goals"], r[i]["mean_progress"], -i))
 assert d["kept_round"] == best and d["handover_play_actions"] == 200, (d["kept_round"], r)
-# every round starts from the round before it (--handover-from last, the default)
-assert d["handover_from"] == "last" and r[0]["from"] is None, r
-assert all(r[i]["from"] == i - 1 for i in range(1, len(r))), r
+# every hand-over round starts from the round before it (--handover-from last, the default); a polish round from
+# the best round before it, and it retrains one area, put back by no local test
+key = lambda i: (r[i]["goals"], r[i]["mean_progress"], -i)
+assert d["handover_from"] == "last" and d["polish_rounds"] == 1 and r[0]["from"] is None, r
+assert all(r[i]["from"] == i - 1 for i in range(1, len(r)) if not r[i]["polish"]), r
+assert all(r[i]["from"] == max(range(i), key=key) and len(r[i]["retrained"]) == 1 and r[i]["reverted"] == []
+           for i in range(1, len(r)) if r[i]["polish"]), r
+assert [x["polish"] for x in r] == [False, False, True][:len(r)], r
 PY
 expect 2 "--handover-play-actions: expected 1 to 1000000" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-play-actions 0 --out "$work/c0.qcon"
 expect 2 "--handover-play-actions: only with --all-areas" -- "$brio" train --handover-play-actions 5 --trials 1
 expect 2 "--handover-from: only with --all-areas" -- "$brio" train --handover-from last --trials 1
+expect 2 "--polish-rounds: only with --all-areas" -- "$brio" train --polish-rounds 2 --trials 1
 expect 2 "--handover-from" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-from worst --out "$work/c0.qcon"
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --handover-rounds 0 --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \

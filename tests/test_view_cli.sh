@@ -106,7 +106,7 @@ mkfifo "$work/f.csv"
 expect_error "not a regular file" --offscreen --png "$work/z.png" --trace "$work/f.csv"
 # a committee (every area of a small maze) plays the whole board: a PNG with the area in charge; its play log refused
 "$brio" maze regions "$(dirname "$0")/data/two-areas.maze" --max-holes 1 --out "$work/cut.maze" >/dev/null
-"$brio" train --maze "$work/cut.maze" --all-areas --trials 2 --steps 30 --jobs 1 --out "$work/committee.qcon" >/dev/null
+"$brio" train --maze "$work/cut.maze" --all-areas --trials 2 --steps 30 --jobs 1 --handover-rounds 0 --out "$work/committee.qcon" >/dev/null
 "$view" --offscreen --agent "$work/committee.qcon" --png "$work/committee.png" --at 0.5 --size 320x200 >/dev/null
 [ -s "$work/committee.png" ] || fail "no committee PNG"
 expect_error "brio play --trace logs a committee" --offscreen --agent "$work/committee.qcon" --png "$work/c2.png" \

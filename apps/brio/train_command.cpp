@@ -41,6 +41,7 @@ struct TrainOptions {
   int handover_rounds = learning::CommitteeOptions{}.handover_rounds;
   std::string handover_check = "on";
   std::string handover_from = "last";
+  int polish_rounds = learning::CommitteeOptions{}.polish_rounds;
   int committees = 1;
   int area_seeds = 1;
   int handover_check_actions = learning::default_handover_check_actions;
@@ -133,7 +134,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     learning::CommitteeRun trained = learning::train_committee(
         maze, mechanism, spec,
         {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions,
-         o.handover_play_actions, o.handover_from == "best"},
+         o.handover_play_actions, o.polish_rounds, o.handover_from == "best"},
         [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
@@ -201,11 +202,13 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["handover_check_actions"] = o.handover_check_actions;
   j["handover_play_actions"] = o.handover_play_actions;
   j["handover_from"] = o.handover_from;
+  j["polish_rounds"] = o.polish_rounds;
   if (o.committees > 1) j["committees"] = judged;
   nlohmann::json rounds = nlohmann::json::array();
   for (const learning::HandoverRound& r : run->rounds) {
     rounds.push_back({{"round", r.number},
                       {"from", r.from < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.from)},
+                      {"polish", r.polish},
                       {"retrained", r.retrained},
                       {"reverted", r.reverted},
                       {"goals", r.goals},
@@ -237,9 +240,9 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
         r.number == 0
             ? "the first training"
             : (r.from + 1 == r.number ? "" : "from round " + std::to_string(r.from) + ", ") + "trained again " + names;
-    std::printf("hand-over round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n", r.number,
-                what.c_str(), r.goals, learning::handover_episodes, 100.0 * r.mean_progress,
-                r.number == run->kept_round ? " (kept)" : "");
+    std::printf("%s round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n",
+                r.polish ? "polish" : "hand-over", r.number, what.c_str(), r.goals, learning::handover_episodes,
+                100.0 * r.mean_progress, r.number == run->kept_round ? " (kept)" : "");
   }
   // the kept agent's and the chosen seed's columns only when they were asked for
   const int kept_width = o.spec.keep_candidates > 0 ? 36 : 0;
@@ -277,8 +280,9 @@ int run(TrainOptions& o) {
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
-  for (const char* option : {"--handover-rounds", "--handover-check", "--handover-check-actions",
-                             "--handover-play-actions", "--handover-from", "--committees", "--area-seeds"}) {
+  for (const char* option :
+       {"--handover-rounds", "--handover-check", "--handover-check-actions", "--handover-play-actions",
+        "--handover-from", "--polish-rounds", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -445,6 +449,12 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "for --handover-check-actions actions (default on; off: all areas at once, every subgoal reach "
                 "counts)")
       ->check(CLI::IsMember({"on", "off"}));
+  c->add_option("--polish-rounds", o.polish_rounds,
+                "with --all-areas: after the hand-over rounds, rounds that each retrain only the area losing the most "
+                "balls in the best committee's play, keeping the committee it makes if it reaches the goal more often "
+                "(default " +
+                    std::to_string(learning::CommitteeOptions{}.polish_rounds) + "; none when --handover-rounds is 0)")
+      ->check(CLI::Range(0, 100));
   c->add_option("--handover-from", o.handover_from,
                 "with --all-areas: last starts every hand-over round from the committee of the round just before, best "
                 "from that of the round that reached the goal most often so far (default last)")

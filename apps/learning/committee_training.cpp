@@ -309,32 +309,50 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   }
   std::vector<HandoverRound> rounds;
   int kept_round = 0;
-  if (handover_rounds > 0) {
+  // polish rounds follow the hand-over rounds: none without them
+  const int polish_rounds = handover_rounds > 0 ? options.polish_rounds : 0;
+  if (options.polish_rounds < 0 || options.polish_rounds > 100) {
+    throw app::UsageError("--polish-rounds: expected 0 to 100");
+  }
+  if (handover_rounds + polish_rounds > 0) {
     // each round retrains, from scratch, the areas that lost the ball, with the states they took control in as half
     // of their starts, and keeps a retrained area only if it then passes on at least as large a share of the
     // episodes it takes control in; a round can still hand the next areas balls they lose, so the committee kept
-    // is the one of the round that reached the goal most often, and (from best) every round starts from it
+    // is the one of the round that reached the goal most often, and (from best) every round starts from it.
+    // Polish rounds follow: each retrains only the area that loses the most balls in the best committee's play,
+    // and the committee it makes is kept only if it reaches the goal more often
     BoardSummary now = play(0);
-    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress});
+    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress, false});
     std::vector<RunResult> best = results;
     BoardSummary best_play = now;
     int from = 0;
-    for (int number = 1; number <= handover_rounds; ++number) {
-      if (options.rounds_from_best && from != kept_round) {
+    for (int number = 1; number <= handover_rounds + polish_rounds; ++number) {
+      const bool polish = number > handover_rounds;
+      if ((polish || options.rounds_from_best) && from != kept_round) {
         results = best;
         now = best_play;
         from = kept_round;
       }
-      const std::vector<bool> lost = losing(now);
+      std::vector<bool> lost = losing(now);
       if (std::none_of(lost.begin(), lost.end(), [](bool b) { return b; })) break;
+      if (polish) {
+        // the area that lost the most balls (the first on a tie)
+        std::size_t worst = 0;
+        for (std::size_t k = 1; k < lost.size(); ++k) {
+          const int dropped = now.area_entered[k] - now.area_passed[k];
+          if (dropped > now.area_entered[worst] - now.area_passed[worst]) worst = k;
+        }
+        lost.assign(lost.size(), false);
+        lost[worst] = true;
+      }
       const std::vector<RunResult> before = results;
       round(number, lost);
       const BoardSummary after = play(static_cast<std::uint64_t>(number) * 2 - 1);
-      HandoverRound record{number, from, {}, {}, 0, 0.0};
+      HandoverRound record{number, from, {}, {}, 0, 0.0, polish};
       for (std::size_t k = 0; k < lost.size(); ++k) {
         if (!lost[k]) continue;
         record.retrained.push_back(static_cast<int>(k));
-        if (pass_rate(after, k) < std::max(0.0, pass_rate(now, k))) {
+        if (!polish && pass_rate(after, k) < std::max(0.0, pass_rate(now, k))) {
           results[k] = before[k];
           record.reverted.push_back(static_cast<int>(k));
         }

@@ -34,6 +34,7 @@ struct HandoverRound {
   std::vector<int> reverted;   // of those, the areas whose previous QCON was put back
   int goals = 0;               // of handover_episodes episodes
   double mean_progress = 0.0;  // along the path, as a fraction of its length
+  bool polish = false;         // a polish round: the best committee's worst area alone trained again
 };
 
 // every area trained: the runs in area order, the committee of their agents, the hand-over rounds' plays and the
@@ -65,6 +66,8 @@ struct CommitteeOptions {
   int area_seeds = 1;
   int handover_check_actions = default_handover_check_actions;
   int play_actions = BoardPlayConfig{}.max_actions;  // the cut-off of the hand-over rounds' whole-board episodes
+  int polish_rounds = 8;  // after the hand-over rounds (none without them): the best committee's worst area retrained
+                          // alone (docs/results.md section S15)
   bool rounds_from_best = false;  // each round retrains the best committee so far, not the last (section S15)
 };
 
