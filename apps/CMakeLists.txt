@@ -15,6 +15,7 @@ add_library(brio_learning STATIC
   learning/parameters.cpp
   learning/training.cpp
   learning/committee_training.cpp
+  learning/parallel_for.cpp
   learning/board_play.cpp
   learning/run_checkpoint.cpp
   learning/task_record.cpp

@@ -1,17 +1,16 @@
 #include "board_play.hpp"
 
+#include "parallel_for.hpp"
+
 #include <brio/error.hpp>
 #include <brio/maze_areas.hpp>
 #include <brio/path_follower.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <mutex>
 #include <numbers>
-#include <thread>
 
 namespace brio::learning {
 
@@ -199,38 +198,23 @@ std::vector<BoardEpisode> play_board(ModelPtr model, const RunSpec& spec, std::o
     starts.push_back(draw_episode_start(model->maze(), spec.physics.ball_radius, config.start_noise, noise));
   }
   std::vector<BoardEpisode> out(static_cast<std::size_t>(std::max(episodes, 0)));
-  std::atomic<int> next{0};
+  // one play per thread, begun anew for each of its episodes
+  std::vector<std::optional<BoardPlay>> plays(static_cast<std::size_t>(std::max(jobs, 1)));
   int finished = 0;
   std::mutex mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      BoardPlay play(model, spec, committee, config);
-      for (int e = next++; e < episodes; e = next++) {
-        play.begin(starts[static_cast<std::size_t>(e)], e + 1);
-        while (play.step()) {
-          if (step) step(e, play);
-        }
-        if (step) step(e, play);
-        std::lock_guard<std::mutex> lock(mutex);
-        out[static_cast<std::size_t>(e)] = play.episode();
-        if (done) done(++finished);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = episodes;
+  parallel_for(out.size(), jobs, [&](std::size_t e, int thread) {
+    std::optional<BoardPlay>& play = plays[static_cast<std::size_t>(thread)];
+    if (!play) play.emplace(model, spec, committee, config);
+    play->begin(starts[e], static_cast<int>(e) + 1);
+    bool going = true;
+    while (going) {
+      going = play->step();
+      if (step) step(static_cast<int>(e), *play);
     }
-  };
-  const int threads_used = std::max(1, std::min(jobs, episodes));
-  if (threads_used == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int t = 0; t < threads_used; ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+    std::lock_guard<std::mutex> lock(mutex);
+    out[e] = play->episode();
+    if (done) done(++finished);
+  });
   return out;
 }
 

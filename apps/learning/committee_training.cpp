@@ -2,6 +2,7 @@
 
 #include "board_play.hpp"
 #include "labyrinth_environment.hpp"
+#include "parallel_for.hpp"
 #include "parameters.hpp"
 #include "usage_error.hpp"
 
@@ -11,7 +12,6 @@
 #include <qcon/random.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -74,6 +74,9 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   const bool check_handovers = options.check_handovers;
   if (n == 0) throw app::UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions)");
   if (handover_rounds < 0) throw app::UsageError("--handover-rounds: expected 0 or more");
+  if (options.polish_rounds < 0 || options.polish_rounds > 100) {
+    throw app::UsageError("--polish-rounds: expected 0 to 100");
+  }
   if (seeds < 1 || seeds > 100) throw app::UsageError("--area-seeds: expected 1 to 100");
   if (options.handover_check_actions < 1 || options.handover_check_actions > 100000) {
     throw app::UsageError("--handover-check-actions: expected 1 to 100000");
@@ -149,31 +152,11 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     out[chosen].seed_candidates = std::move(tried);
     return std::move(out[chosen]);
   };
-  // runs work(i) for i in [0, count) on jobs threads; the first exception stops the rest and is rethrown
-  auto run_parallel = [&](std::size_t count, const std::function<void(std::size_t)>& work) {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t i = next++; i < count; i = next++) {
-        try {
-          work(i);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          next = count;
-        }
-      }
-    };
-    std::vector<std::thread> threads;
-    const int used = std::max(1, std::min(jobs, static_cast<int>(count)));
-    for (int t = 0; t < used; ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
-  };
   // trains every spec from scratch, each from its seeds, jobs runs at a time; the results in the order of the specs
   auto train_all = [&](const std::vector<RunSpec>& specs) {
     const auto per = static_cast<std::size_t>(seeds);
     std::vector<RunResult> out(specs.size() * per);
-    run_parallel(out.size(), [&](std::size_t i) {
+    parallel_for(out.size(), jobs, [&](std::size_t i, int) {
       RunResult r = train_seed(specs[i / per], static_cast<int>(i % per));
       std::lock_guard<std::mutex> lock(mutex);
       out[i] = std::move(r);
@@ -311,9 +294,6 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   int kept_round = 0;
   // polish rounds follow the hand-over rounds: none without them
   const int polish_rounds = handover_rounds > 0 ? options.polish_rounds : 0;
-  if (options.polish_rounds < 0 || options.polish_rounds > 100) {
-    throw app::UsageError("--polish-rounds: expected 0 to 100");
-  }
   if (handover_rounds + polish_rounds > 0) {
     // each round retrains, from scratch, the areas that lost the ball, with the states they took control in as half
     // of their starts, and keeps a retrained area only if it then passes on at least as large a share of the
