@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Committee training time against the number of areas (the first 1, 2, 4, 8 and all 27 areas of classic) on one
-# and on two cores: brio train --all-areas --trials 300 --seed 1, as the README's retraining command.
+# and on two cores: the first training of the README's retraining command (brio train --all-areas --trials 600
+# --seed 1 --area-seeds 3), without its hand-over and polish rounds, which play the whole board and so need all of
+# its areas.
 # usage: bench/bench_committee.sh BRIO_BINARY [REPEATS]; prints one CSV row per run and a median table
 set -euo pipefail
 brio=${1:?usage: bench_committee.sh BRIO_BINARY [REPEATS]}
@@ -17,8 +19,8 @@ for n in 1 2 4 8 "$total"; do
   for ((r = 1; r <= repeats; r++)); do
     for jobs in 1 2; do
       start=$(date +%s%N)
-      CI=1 "$brio" train --maze "$work/classic-$n.maze" --all-areas --trials 300 --seed 1 --jobs "$jobs" \
-        --out "$work/c.committee" >/dev/null
+      CI=1 "$brio" train --maze "$work/classic-$n.maze" --all-areas --trials 600 --seed 1 --area-seeds 3 \
+        --handover-rounds 0 --jobs "$jobs" --out "$work/c.committee" >/dev/null
       end=$(date +%s%N)
       ms=$(((end - start) / 1000000))
       printf '%s,%s,%s,%d.%03d\n' "$n" "$jobs" "$r" $((ms / 1000)) $((ms % 1000))

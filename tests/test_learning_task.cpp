@@ -489,6 +489,70 @@ void braking_before_holes() {
   CHECK(brio::stops_clear_of_holes(*model, config, from, {0.0, 0.0}, 0.0, 0.0, 0.0));
 }
 
+// the braking check (which watches only the holes and walls whose gap can have closed) answers as its definition:
+// every hole and wall within reach tested at every millisecond, holes first; on classic, from random places,
+// velocities, tilts and margins
+bool stops_clear_by_definition(const brio::Model& model, const brio::TaskConfig& config, const brio::Vec2& p,
+                               const brio::Vec2& v, double pitch, double roll, double margin) {
+  const brio::Maze& maze = model.maze();
+  const brio::BoardMechanism& joints = model.mechanism();
+  const double r = model.physics().ball_radius, k = 5.0 / 7.0 * model.physics().gravity;
+  const double step = config.action_step_deg * std::numbers::pi / 180.0;
+  const double dt = 0.001, longest = 3.0;
+  const int per_action = std::max(1, static_cast<int>(std::lround(config.action_period / dt)));
+  const double tilt_max = std::max({std::abs(joints.pitch.lower), std::abs(joints.pitch.upper),
+                                    std::abs(joints.roll.lower), std::abs(joints.roll.upper)});
+  const double reach = v.norm() * longest + 0.5 * k * std::sin(tilt_max) * longest * longest + r + margin;
+  brio::Vec2 x = p, u = v;
+  double joint_p = pitch, joint_r = roll, command_p = pitch, command_r = roll;
+  for (int i = 0; i * dt < longest; ++i) {
+    if (u.dot(v) <= 0.0) return true;
+    if (i % per_action == 0) {
+      const double dp = std::abs(u.x()) > 1e-4 ? (u.x() > 0.0 ? -1.0 : 1.0) : (command_p > 0.0 ? -1.0 : 1.0);
+      const double dr = std::abs(u.y()) > 1e-4 ? (u.y() > 0.0 ? 1.0 : -1.0) : (command_r > 0.0 ? -1.0 : 1.0);
+      command_p = brio::clamp_to_limits(joints.pitch, command_p + dp * step);
+      command_r = brio::clamp_to_limits(joints.roll, command_r + dr * step);
+    }
+    joint_p = brio::servo_advance(joints.pitch, joint_p, command_p, dt);
+    joint_r = brio::servo_advance(joints.roll, joint_r, command_r, dt);
+    u += dt * brio::Vec2(k * std::sin(joint_p), -k * std::sin(joint_r));
+    x += dt * u;
+    for (const brio::Hole& h : maze.holes()) {
+      if ((h.centre - p).norm() <= reach + h.radius && (x - h.centre).norm() < h.radius + margin) return false;
+    }
+    for (const brio::Wall& w : maze.walls()) {
+      if (brio::distance_to_wall(w, p) <= reach && brio::distance_to_wall(w, x) < r) return true;
+    }
+    if (x.x() < r || x.y() < r || x.x() > maze.field().x() - r || x.y() > maze.field().y() - r) return true;
+  }
+  return true;
+}
+
+void braking_check_as_defined() {
+  const brio::ModelPtr model = brio::make_model(brio::load_maze_by_name("classic"), mechanism, physics);
+  const brio::TaskConfig config;
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double deg = std::numbers::pi / 180.0;
+  int cases = 0, clear = 0, agree = 0;
+  while (cases < 3000) {
+    const brio::Vec2 p(model->maze().field().x() * unit(rng), model->maze().field().y() * unit(rng));
+    if (!brio::ball_fits(model->maze(), p, physics.ball_radius)) continue;
+    const double speed = 0.3 * unit(rng), heading = 2.0 * std::numbers::pi * unit(rng);
+    const brio::Vec2 v(speed * std::cos(heading), speed * std::sin(heading));
+    const double pitch = (6.0 * unit(rng) - 3.0) * deg, roll = (6.0 * unit(rng) - 3.0) * deg;
+    const double margin = 0.004 * unit(rng);
+    const bool fast = brio::stops_clear_of_holes(*model, config, p, v, pitch, roll, margin);
+    agree += fast == stops_clear_by_definition(*model, config, p, v, pitch, roll, margin);
+    clear += fast;
+    ++cases;
+  }
+  std::printf("braking check: %d of %d cases as defined (%d stop clear)\n", agree, cases, clear);
+  CHECK(agree == cases);
+  // both answers are well represented, so the comparison means something
+  CHECK(clear > cases / 10 && clear < cases * 9 / 10);
+}
+
 // the subgoal of an area hands over only inside the next area when asked; the last area's is not affected
 void handover_inside_next() {
   brio::MazeDef d = area_maze();
@@ -512,6 +576,7 @@ void handover_inside_next() {
 
 int main() {
   braking_before_holes();
+  braking_check_as_defined();
   handover_inside_next();
   state_and_actions();
   the_task_is_controllable();

@@ -262,14 +262,24 @@ bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
   const double tilt_max = std::max({std::abs(joints.pitch.lower), std::abs(joints.pitch.upper),
                                     std::abs(joints.roll.lower), std::abs(joints.roll.upper)});
   const double reach = v.norm() * longest + 0.5 * k * std::sin(tilt_max) * longest * longest + r + margin;
-  std::vector<const Hole*> holes;
+  // each hole and wall with a lower bound on its clearance (the gap beyond its test, m) as of the distance
+  // travelled so far: the gaps change by at most the distance travelled, so a gap is computed again only once the
+  // bound can no longer show it clear (the same answers as computing every gap at every step)
+  struct Watched {
+    const Hole* hole = nullptr;
+    const Wall* wall = nullptr;
+    double clear_until = -1.0;  // travelled distance (m) up to which the test surely passes
+  };
+  std::vector<Watched> watched;
   for (const Hole& h : maze.holes()) {
-    if ((h.centre - p).norm() <= reach + h.radius) holes.push_back(&h);
+    if ((h.centre - p).norm() <= reach + h.radius) watched.push_back({&h, nullptr});
   }
-  std::vector<const Wall*> walls;
+  const std::size_t n_holes = watched.size();
   for (const Wall& w : maze.walls()) {
-    if (distance_to_wall(w, p) <= reach) walls.push_back(&w);
+    if (distance_to_wall(w, p) <= reach) watched.push_back({nullptr, &w});
   }
+  constexpr double slack = 1e-9;  // m, far above the rounding of the gaps and of the distance travelled
+  double travelled = 0.0;
   Vec2 x = p, u = v;
   double joint_p = pitch, joint_r = roll, command_p = pitch, command_r = roll;
   for (int i = 0; i * dt < longest; ++i) {
@@ -285,11 +295,20 @@ bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
     joint_r = servo_advance(joints.roll, joint_r, command_r, dt);
     u += dt * Vec2(k * std::sin(joint_p), -k * std::sin(joint_r));
     x += dt * u;
-    for (const Hole* h : holes) {
-      if ((x - h->centre).norm() < h->radius + margin) return false;
-    }
-    for (const Wall* w : walls) {
-      if (distance_to_wall(*w, x) < r) return true;
+    travelled += dt * u.norm();
+    for (std::size_t j = 0; j < watched.size(); ++j) {
+      Watched& w = watched[j];
+      if (travelled < w.clear_until) continue;
+      if (j < n_holes) {
+        const double d = (x - w.hole->centre).norm();
+        if (d < w.hole->radius + margin) return false;
+        w.clear_until = travelled + (d - (w.hole->radius + margin)) - slack;
+      } else {
+        // holes come first: every hole is clear at this step before a wall's contact ends the roll
+        const double d = distance_to_wall(*w.wall, x);
+        if (d < r) return true;
+        w.clear_until = travelled + (d - r) - slack;
+      }
     }
     if (x.x() < r || x.y() < r || x.x() > maze.field().x() - r || x.y() > maze.field().y() - r) return true;
   }
