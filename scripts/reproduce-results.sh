@@ -586,3 +586,24 @@ done
   --out "$s15/cl1-nopolish.committee" >"$s15/cl1-nopolish-train.txt"
 "$bin" train --maze classic --all-areas --trials 600 --seed 1 --area-seeds 3 --handover-rounds 0 \
   --out "$s15/cl1-rounds0.committee" >"$s15/cl1-rounds0-train.txt"
+
+# section S16: the default classic committee (seed 1) trained again by this build, and polish rounds that pick by the
+# board on classic seeds 1 and 2, with the shipped committee played on the same fresh play seeds
+s16=docs/results/areas/s16
+mkdir -p "$s16"
+"$bin" train --maze classic --all-areas --trials 600 --seed 1 --area-seeds 3 --handover-rounds 6 \
+  --out "$s16/cl1-area.committee" >"$s16/cl1-area-train-fast.txt"
+for seed in 1 2; do
+  "$bin" train --maze classic --all-areas --trials 600 --seed "$seed" --area-seeds 3 --handover-rounds 6 \
+    --polish-pick board --out "$s16/cl$seed-board.committee" >"$s16/cl$seed-board-train.txt"
+done
+for play in 1 7 8 21 22 23 24 25; do
+  "$bin" play --agent "$s16/cl1-board.committee" --episodes 100 --seed "$play" >"$s16/cl1-board-play$play.txt"
+done
+for play in 1 7 8; do
+  "$bin" play --agent "$s16/cl2-board.committee" --episodes 100 --seed "$play" >"$s16/cl2-board-play$play.txt"
+done
+for play in 21 22 23 24 25; do
+  "$bin" play --agent apps/agents/classic.committee --episodes 100 --seed "$play" >"$s16/shipped-play$play.txt"
+done
+bash bench/bench_committee.sh "$bin" 1 >"$s16/bench-committee.txt"

@@ -70,7 +70,21 @@ assert all(r[i]["from"] == i - 1 for i in range(1, len(r)) if not r[i]["polish"]
 assert all(r[i]["from"] == max(range(i), key=key) and len(r[i]["retrained"]) == 1 and r[i]["reverted"] == []
            for i in range(1, len(r)) if r[i]["polish"]), r
 assert [x["polish"] for x in r] == [False, False, True][:len(r)], r
+assert d["polish_pick"] == "area" and all(x["candidate_goals"] == [] for x in r), r
 PY
+# --polish-pick board: a polish round's seed runs each play the board, and the one with the most goals is kept
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --polish-rounds 1 --polish-pick board --area-seeds 2 --handover-play-actions 200 --jobs 2 --out "$work/c1b.qcon" --json
+python3 - "$work/out" <<'PY' || fail "train --polish-pick board does not keep the seed run whose committee reached the goal most often"
+import json, sys
+d = json.load(open(sys.argv[1]))
+r = d["handover_round_plays"]
+assert d["polish_pick"] == "board" and d["area_seeds"] == 2, d
+assert all(x["candidate_goals"] == [] for x in r if not x["polish"]) and r[-1]["polish"], r
+for x in r:
+    if x["polish"]:
+        assert len(x["candidate_goals"]) == 2 and x["goals"] == max(x["candidate_goals"]), x
+PY
+expect 2 "--polish-pick: only with --all-areas" -- "$brio" train --polish-pick board --trials 1
 expect 2 "--handover-play-actions: expected 1 to 1000000" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-play-actions 0 --out "$work/c0.qcon"
 expect 2 "--handover-play-actions: only with --all-areas" -- "$brio" train --handover-play-actions 5 --trials 1
 expect 2 "--handover-from: only with --all-areas" -- "$brio" train --handover-from last --trials 1

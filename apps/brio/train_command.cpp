@@ -42,6 +42,7 @@ struct TrainOptions {
   std::string handover_check = "on";
   std::string handover_from = "last";
   int polish_rounds = learning::CommitteeOptions{}.polish_rounds;
+  std::string polish_pick = learning::CommitteeOptions{}.polish_pick_board ? "board" : "area";
   int committees = 1;
   int area_seeds = 1;
   int handover_check_actions = learning::default_handover_check_actions;
@@ -134,7 +135,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
     learning::CommitteeRun trained = learning::train_committee(
         maze, mechanism, spec,
         {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions,
-         o.handover_play_actions, o.polish_rounds, o.handover_from == "best"},
+         o.handover_play_actions, o.polish_rounds, o.handover_from == "best", o.polish_pick == "board"},
         [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
@@ -203,6 +204,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   j["handover_play_actions"] = o.handover_play_actions;
   j["handover_from"] = o.handover_from;
   j["polish_rounds"] = o.polish_rounds;
+  j["polish_pick"] = o.polish_pick;
   if (o.committees > 1) j["committees"] = judged;
   nlohmann::json rounds = nlohmann::json::array();
   for (const learning::HandoverRound& r : run->rounds) {
@@ -212,6 +214,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                       {"retrained", r.retrained},
                       {"reverted", r.reverted},
                       {"goals", r.goals},
+                      {"candidate_goals", r.candidate_goals},
                       {"episodes", learning::handover_episodes},
                       {"mean_progress", r.mean_progress}});
   }
@@ -236,10 +239,14 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
       names += (names.empty() ? "" : " ") + maze.areas()[static_cast<std::size_t>(k)].name;
       if (std::find(r.reverted.begin(), r.reverted.end(), k) != r.reverted.end()) names += " (put back)";
     }
-    const std::string what =
-        r.number == 0
-            ? "the first training"
-            : (r.from + 1 == r.number ? "" : "from round " + std::to_string(r.from) + ", ") + "trained again " + names;
+    std::string candidates;
+    for (int g : r.candidate_goals)
+      candidates += (candidates.empty() ? " (its seeds' goals: " : ", ") + std::to_string(g);
+    if (!candidates.empty()) candidates += ")";
+    const std::string what = r.number == 0
+                                 ? "the first training"
+                                 : (r.from + 1 == r.number ? "" : "from round " + std::to_string(r.from) + ", ") +
+                                       "trained again " + names + candidates;
     std::printf("%s round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n",
                 r.polish ? "polish" : "hand-over", r.number, what.c_str(), r.goals, learning::handover_episodes,
                 100.0 * r.mean_progress, r.number == run->kept_round ? " (kept)" : "");
@@ -282,7 +289,7 @@ int run(TrainOptions& o) {
   learning::require_area(maze, o.spec.task.area);
   for (const char* option :
        {"--handover-rounds", "--handover-check", "--handover-check-actions", "--handover-play-actions",
-        "--handover-from", "--polish-rounds", "--committees", "--area-seeds"}) {
+        "--handover-from", "--polish-rounds", "--polish-pick", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -455,6 +462,12 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "(default " +
                     std::to_string(learning::CommitteeOptions{}.polish_rounds) + "; none when --handover-rounds is 0)")
       ->check(CLI::Range(0, 100));
+  c->add_option("--polish-pick", o.polish_pick,
+                "with --all-areas and --area-seeds above 1: which of a polish round's seed runs is kept: area, the "
+                "one succeeding from the most of the area's fresh starts; board, the one whose committee reaches the "
+                "goal most often in the round's play (default " +
+                    o.polish_pick + ")")
+      ->check(CLI::IsMember({"area", "board"}));
   c->add_option("--handover-from", o.handover_from,
                 "with --all-areas: last starts every hand-over round from the committee of the round just before, best "
                 "from that of the round that reached the goal most often so far (default last)")

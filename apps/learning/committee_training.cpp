@@ -153,7 +153,8 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     return std::move(out[chosen]);
   };
   // trains every spec from scratch, each from its seeds, jobs runs at a time; the results in the order of the specs
-  auto train_all = [&](const std::vector<RunSpec>& specs) {
+  // every spec's seed runs, in spec then seed order
+  auto train_candidates = [&](const std::vector<RunSpec>& specs) {
     const auto per = static_cast<std::size_t>(seeds);
     std::vector<RunResult> out(specs.size() * per);
     parallel_for(out.size(), jobs, [&](std::size_t i, int) {
@@ -161,6 +162,11 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
       std::lock_guard<std::mutex> lock(mutex);
       out[i] = std::move(r);
     });
+    return out;
+  };
+  auto train_all = [&](const std::vector<RunSpec>& specs) {
+    const auto per = static_cast<std::size_t>(seeds);
+    std::vector<RunResult> out = train_candidates(specs);
     std::vector<RunResult> best;
     for (std::size_t i = 0; i < specs.size(); ++i) {
       std::vector<RunResult> runs(std::make_move_iterator(out.begin() + static_cast<std::ptrdiff_t>(i * per)),
@@ -182,7 +188,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   };
   // the committee as it stands plays the board: where it loses the ball, and the states every area took control
   // in, kept as starts for its next retraining
-  auto play = [&](std::uint64_t number) {
+  auto play = [&](std::uint64_t number, bool keep_handed = true) {
     std::vector<qcon::QconAgent> agents;
     for (auto& r : results) agents.push_back(*r.agent);
     BoardPlayConfig config;
@@ -190,7 +196,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     config.max_actions = options.play_actions;
     const qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
     const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes, jobs);
-    for (const BoardEpisode& e : episodes) {
+    for (const BoardEpisode& e : keep_handed ? episodes : std::vector<BoardEpisode>{}) {
       for (std::size_t i = 0; i < e.areas.size(); ++i) {
         const TaskStart& t = e.taken[i];
         if (ball_fits(maze, t.position, spec.physics.ball_radius)) {
@@ -302,7 +308,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     // Polish rounds follow: each retrains only the area that loses the most balls in the best committee's play,
     // and the committee it makes is kept only if it reaches the goal more often
     BoardSummary now = play(0);
-    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress, false});
+    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress, false, {}});
     std::vector<RunResult> best = results;
     BoardSummary best_play = now;
     int from = 0;
@@ -326,9 +332,39 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         lost[worst] = true;
       }
       const std::vector<RunResult> before = results;
-      round(number, lost);
-      const BoardSummary after = play(static_cast<std::uint64_t>(number) * 2 - 1);
-      HandoverRound record{number, from, {}, {}, 0, 0.0, polish};
+      HandoverRound record{number, from, {}, {}, 0, 0.0, polish, {}};
+      BoardSummary after;
+      if (polish && options.polish_pick_board && seeds > 1) {
+        // every seed's run of the worst area plays the board in the committee (the same episodes for each), and
+        // the one reaching the goal most often (then the most progress; the first on a tie) is kept
+        const auto worst = static_cast<std::size_t>(std::find(lost.begin(), lost.end(), true) - lost.begin());
+        std::vector<RunResult> candidates = train_candidates({with_check(area_spec(static_cast<int>(worst), number))});
+        long long actions = 0, steps = 0;
+        std::size_t chosen = 0;
+        std::vector<std::pair<std::uint64_t, int>> tried_seeds;
+        for (std::size_t j = 0; j < candidates.size(); ++j) {
+          actions += candidates[j].actions;
+          steps += candidates[j].physics_steps;
+          tried_seeds.emplace_back(candidates[j].seed, candidates[j].seed_successes);
+          results[worst] = candidates[j];
+          const BoardSummary tried = play(static_cast<std::uint64_t>(number) * 2 - 1, false);
+          record.candidate_goals.push_back(tried.goals);
+          if (j == 0 || tried.goals > after.goals ||
+              (tried.goals == after.goals && tried.mean_progress > after.mean_progress)) {
+            after = tried;
+            chosen = j;
+          }
+        }
+        results[worst] = std::move(candidates[chosen]);
+        results[worst].actions = actions;
+        results[worst].physics_steps = steps;
+        results[worst].seed_candidates = std::move(tried_seeds);
+        // the states of the kept committee's play, as a round's play keeps them
+        play(static_cast<std::uint64_t>(number) * 2 - 1);
+      } else {
+        round(number, lost);
+        after = play(static_cast<std::uint64_t>(number) * 2 - 1);
+      }
       for (std::size_t k = 0; k < lost.size(); ++k) {
         if (!lost[k]) continue;
         record.retrained.push_back(static_cast<int>(k));

@@ -29,12 +29,13 @@ std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task)
 // back, and how the committee played
 struct HandoverRound {
   int number = 0;
-  int from = -1;               // the round whose committee this one retrained (-1 for round 0)
-  std::vector<int> retrained;  // areas (0-based) trained again in this round
-  std::vector<int> reverted;   // of those, the areas whose previous QCON was put back
-  int goals = 0;               // of handover_episodes episodes
-  double mean_progress = 0.0;  // along the path, as a fraction of its length
-  bool polish = false;         // a polish round: the best committee's worst area alone trained again
+  int from = -1;                     // the round whose committee this one retrained (-1 for round 0)
+  std::vector<int> retrained;        // areas (0-based) trained again in this round
+  std::vector<int> reverted;         // of those, the areas whose previous QCON was put back
+  int goals = 0;                     // of handover_episodes episodes
+  double mean_progress = 0.0;        // along the path, as a fraction of its length
+  bool polish = false;               // a polish round: the best committee's worst area alone trained again
+  std::vector<int> candidate_goals;  // polish rounds picking by the board: each seed's run's goals, in seed order
 };
 
 // every area trained: the runs in area order, the committee of their agents, the hand-over rounds' plays and the
@@ -68,7 +69,9 @@ struct CommitteeOptions {
   int play_actions = BoardPlayConfig{}.max_actions;  // the cut-off of the hand-over rounds' whole-board episodes
   int polish_rounds = 8;  // after the hand-over rounds (none without them): the best committee's worst area retrained
                           // alone (docs/results.md section S15)
-  bool rounds_from_best = false;  // each round retrains the best committee so far, not the last (section S15)
+  bool rounds_from_best = false;   // each round retrains the best committee so far, not the last (section S15)
+  bool polish_pick_board = false;  // with area_seeds > 1: a polish round keeps the seed whose committee plays best,
+                                   // not the one the area's own fresh starts favour
 };
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
