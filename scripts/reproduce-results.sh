@@ -607,3 +607,10 @@ for play in 21 22 23 24 25; do
   "$bin" play --agent apps/agents/classic.committee --episodes 100 --seed "$play" >"$s16/shipped-play$play.txt"
 done
 bash bench/bench_committee.sh "$bin" 1 >"$s16/bench-committee.txt"
+# a26 cut in two by hand (the file is kept with the outputs)
+"$bin" train --maze "$s16/classic-a26-split.maze" --all-areas --trials 600 --seed 1 --area-seeds 3 --handover-rounds 6 \
+  --out "$s16/split-cl1.committee" >"$s16/split-cl1-train.txt"
+for play in 1 7 8; do
+  "$bin" play --agent "$s16/split-cl1.committee" --maze "$s16/classic-a26-split.maze" --episodes 100 --seed "$play" \
+    >"$s16/split-cl1-play$play.txt"
+done
