@@ -136,24 +136,29 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     }
     return r;
   };
-  // of one spec's seed runs (in seed order), the most successful (the first on a tie), counting the work of all
-  auto pick = [&](std::vector<RunResult>& out) {
-    std::size_t chosen = 0;
+  // of one spec's seed runs (in seed order), run chosen, counting the work of all and listing every seed tried
+  auto keep_run = [&](std::vector<RunResult>& out, std::size_t chosen) {
     long long actions = 0, steps = 0;
     std::vector<std::pair<std::uint64_t, int>> tried;
-    for (std::size_t j = 0; j < out.size(); ++j) {
-      if (out[j].seed_successes > out[chosen].seed_successes) chosen = j;
-      actions += out[j].actions;
-      steps += out[j].physics_steps;
-      if (seeds > 1) tried.emplace_back(out[j].seed, out[j].seed_successes);
+    for (const RunResult& r : out) {
+      actions += r.actions;
+      steps += r.physics_steps;
+      if (seeds > 1) tried.emplace_back(r.seed, r.seed_successes);
     }
     out[chosen].actions = actions;
     out[chosen].physics_steps = steps;
     out[chosen].seed_candidates = std::move(tried);
     return std::move(out[chosen]);
   };
-  // trains every spec from scratch, each from its seeds, jobs runs at a time; the results in the order of the specs
-  // every spec's seed runs, in spec then seed order
+  // of one spec's seed runs, the most successful on the area's fresh starts (the first on a tie)
+  auto pick = [&](std::vector<RunResult>& out) {
+    std::size_t chosen = 0;
+    for (std::size_t j = 1; j < out.size(); ++j) {
+      if (out[j].seed_successes > out[chosen].seed_successes) chosen = j;
+    }
+    return keep_run(out, chosen);
+  };
+  // every spec's seed runs from scratch, jobs runs at a time, in spec then seed order
   auto train_candidates = [&](const std::vector<RunSpec>& specs) {
     const auto per = static_cast<std::size_t>(seeds);
     std::vector<RunResult> out(specs.size() * per);
@@ -164,6 +169,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     });
     return out;
   };
+  // every spec trained from its seeds, the picked run of each in the order of the specs
   auto train_all = [&](const std::vector<RunSpec>& specs) {
     const auto per = static_cast<std::size_t>(seeds);
     std::vector<RunResult> out = train_candidates(specs);
@@ -186,17 +192,19 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
       results[static_cast<std::size_t>(specs[i].task.area)] = std::move(trained[i]);
     }
   };
-  // the committee as it stands plays the board: where it loses the ball, and the states every area took control
-  // in, kept as starts for its next retraining
-  auto play = [&](std::uint64_t number, bool keep_handed = true) {
+  // the committee as it stands plays the board
+  auto play_episodes = [&](std::uint64_t number) {
     std::vector<qcon::QconAgent> agents;
     for (auto& r : results) agents.push_back(*r.agent);
     BoardPlayConfig config;
     config.seed = area_seed(spec.seed, n) ^ 0x4a4d0e7a4a4d0e7aull ^ number;
     config.max_actions = options.play_actions;
     const qcon::Committee committee(std::move(agents), area_regions(maze, whole.task));
-    const std::vector<BoardEpisode> episodes = play_board(model, whole, committee, config, handover_episodes, jobs);
-    for (const BoardEpisode& e : keep_handed ? episodes : std::vector<BoardEpisode>{}) {
+    return play_board(model, whole, committee, config, handover_episodes, jobs);
+  };
+  // the states every area took control in during a play, kept as starts for its next retraining
+  auto keep_handed = [&](const std::vector<BoardEpisode>& episodes) {
+    for (const BoardEpisode& e : episodes) {
       for (std::size_t i = 0; i < e.areas.size(); ++i) {
         const TaskStart& t = e.taken[i];
         if (ball_fits(maze, t.position, spec.physics.ball_radius)) {
@@ -204,6 +212,11 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         }
       }
     }
+  };
+  // a play of the committee as it stands: where it loses the ball, its hand-over states kept
+  auto play = [&](std::uint64_t number) {
+    const std::vector<BoardEpisode> episodes = play_episodes(number);
+    keep_handed(episodes);
     return summarise(episodes, n);
   };
   // areas that took control of the ball and did not all pass it on through their subgoal
@@ -321,9 +334,9 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
       }
       std::vector<bool> lost = losing(now);
       if (std::none_of(lost.begin(), lost.end(), [](bool b) { return b; })) break;
+      std::size_t worst = 0;
       if (polish) {
         // the area that lost the most balls (the first on a tie)
-        std::size_t worst = 0;
         for (std::size_t k = 1; k < lost.size(); ++k) {
           const int dropped = now.area_entered[k] - now.area_passed[k];
           if (dropped > now.area_entered[worst] - now.area_passed[worst]) worst = k;
@@ -337,30 +350,24 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
       if (polish && options.polish_pick_board && seeds > 1) {
         // every seed's run of the worst area plays the board in the committee (the same episodes for each), and
         // the one reaching the goal most often (then the most progress; the first on a tie) is kept
-        const auto worst = static_cast<std::size_t>(std::find(lost.begin(), lost.end(), true) - lost.begin());
         std::vector<RunResult> candidates = train_candidates({with_check(area_spec(static_cast<int>(worst), number))});
-        long long actions = 0, steps = 0;
+        std::vector<BoardEpisode> chosen_episodes;
         std::size_t chosen = 0;
-        std::vector<std::pair<std::uint64_t, int>> tried_seeds;
         for (std::size_t j = 0; j < candidates.size(); ++j) {
-          actions += candidates[j].actions;
-          steps += candidates[j].physics_steps;
-          tried_seeds.emplace_back(candidates[j].seed, candidates[j].seed_successes);
           results[worst] = candidates[j];
-          const BoardSummary tried = play(static_cast<std::uint64_t>(number) * 2 - 1, false);
+          std::vector<BoardEpisode> episodes = play_episodes(static_cast<std::uint64_t>(number) * 2 - 1);
+          const BoardSummary tried = summarise(episodes, n);
           record.candidate_goals.push_back(tried.goals);
           if (j == 0 || tried.goals > after.goals ||
               (tried.goals == after.goals && tried.mean_progress > after.mean_progress)) {
             after = tried;
             chosen = j;
+            chosen_episodes = std::move(episodes);
           }
         }
-        results[worst] = std::move(candidates[chosen]);
-        results[worst].actions = actions;
-        results[worst].physics_steps = steps;
-        results[worst].seed_candidates = std::move(tried_seeds);
-        // the states of the kept committee's play, as a round's play keeps them
-        play(static_cast<std::uint64_t>(number) * 2 - 1);
+        results[worst] = keep_run(candidates, chosen);
+        // the kept committee's hand-over states, as a round's play keeps them
+        keep_handed(chosen_episodes);
       } else {
         round(number, lost);
         after = play(static_cast<std::uint64_t>(number) * 2 - 1);

@@ -274,7 +274,6 @@ bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
   for (const Hole& h : maze.holes()) {
     if ((h.centre - p).norm() <= reach + h.radius) watched.push_back({&h, nullptr});
   }
-  const std::size_t n_holes = watched.size();
   for (const Wall& w : maze.walls()) {
     if (distance_to_wall(w, p) <= reach) watched.push_back({nullptr, &w});
   }
@@ -296,15 +295,14 @@ bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
     u += dt * Vec2(k * std::sin(joint_p), -k * std::sin(joint_r));
     x += dt * u;
     travelled += dt * u.norm();
-    for (std::size_t j = 0; j < watched.size(); ++j) {
-      Watched& w = watched[j];
+    // the holes come first in the list: every hole is clear at this step before a wall's contact ends the roll
+    for (Watched& w : watched) {
       if (travelled < w.clear_until) continue;
-      if (j < n_holes) {
+      if (w.hole) {
         const double d = (x - w.hole->centre).norm();
         if (d < w.hole->radius + margin) return false;
         w.clear_until = travelled + (d - (w.hole->radius + margin)) - slack;
       } else {
-        // holes come first: every hole is clear at this step before a wall's contact ends the roll
         const double d = distance_to_wall(*w.wall, x);
         if (d < r) return true;
         w.clear_until = travelled + (d - r) - slack;
