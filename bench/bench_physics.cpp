@@ -1,5 +1,5 @@
 // Physics speed: steps per second on the classic board at a 1 ms step, against a bare ODE scene (one ball on a
-// plane with 26 boxes in a dSimpleSpace) and ODE's floor (one ball on a plane, nothing else) measured in the same
+// plane with 26 boxes in a dSimpleSpace; also with brio's rolling-resistance rows) and ODE's floor (one ball on a plane, nothing else) measured in the same
 // run, and start-up time (maze + URDF + scene).
 #include <brio/brio.hpp>
 
@@ -77,12 +77,18 @@ void restart_ball(dBodyID ball) {
 
 dWorldID bare_world;
 dJointGroupID bare_contacts;
+bool bare_rolling = false;
 
 void bare_near(void*, dGeomID a, dGeomID b) {
   dContact c[4];
   const int n = dCollide(a, b, 4, &c[0].geom, sizeof(dContact));
   for (int i = 0; i < n; ++i) {
     c[i].surface.mode = dContactApprox1 | dContactBounce;
+    if (bare_rolling) {
+      // brio's floor rows: rolling resistance c_rr r about both tangents and the normal
+      c[i].surface.mode |= dContactRolling;
+      c[i].surface.rho = c[i].surface.rho2 = c[i].surface.rhoN = brio::PhysicsParams{}.rolling_resistance * 0.00635;
+    }
     c[i].surface.mu = 0.4;
     c[i].surface.bounce = 0.5;
     c[i].surface.bounce_vel = 0.005;
@@ -90,8 +96,10 @@ void bare_near(void*, dGeomID a, dGeomID b) {
   }
 }
 
-// the reference: one steel ball rolling on a plane among 26 static boxes, dSimpleSpace, dWorldStep
-double bare_ode_steps_per_second(int steps) {
+// the reference: one steel ball rolling on a plane among 26 static boxes, dSimpleSpace, dWorldStep; with rolling,
+// its contacts carry brio's three rolling-resistance rows
+double bare_ode_steps_per_second(int steps, bool rolling) {
+  bare_rolling = rolling;
   bare_world = dWorldCreate();
   bare_contacts = dJointGroupCreate(0);
   dWorldSetGravity(bare_world, std::sin(2.0 * deg) * 9.81, 0.0, -9.81);
@@ -175,15 +183,19 @@ int main(int argc, char** argv) {
   dInitODE2(0);
   const brio::Maze maze = brio::load_maze_by_name("classic");
   const brio::BoardMechanism mech = brio::load_board_mechanism(brio::default_board_urdf_path());
-  std::vector<double> brio_rates, bare_rates, lone_rates, ratios, startups, adaptive, speedups;
+  std::vector<double> brio_rates, bare_rates, rolling_rates, lone_rates, ratios, rolling_ratios, startups, adaptive,
+      speedups;
   for (int r = 0; r < repeats; ++r) {
-    // interleaved, so all three see the same machine load
+    // interleaved, so all see the same machine load
     const double b = brio_steps_per_second(maze, mech, steps);
-    const double o = bare_ode_steps_per_second(steps);
+    const double o = bare_ode_steps_per_second(steps, false);
+    const double o_rolling = bare_ode_steps_per_second(steps, true);
     lone_rates.push_back(lone_ball_steps_per_second(steps));
     brio_rates.push_back(b);
     bare_rates.push_back(o);
     ratios.push_back(b / o);
+    rolling_rates.push_back(o_rolling);
+    rolling_ratios.push_back(b / o_rolling);
     adaptive.push_back(brio_adaptive_seconds_per_second(maze, mech, steps));
     speedups.push_back(adaptive.back() / (b * 1e-3));
   }
@@ -192,8 +204,10 @@ int main(int argc, char** argv) {
               median(brio_rates), *std::min_element(brio_rates.begin(), brio_rates.end()),
               *std::max_element(brio_rates.begin(), brio_rates.end()), repeats, steps);
   std::printf("bare ODE, ball + 26 boxes:      median %.0f steps/s\n", median(bare_rates));
+  std::printf("bare ODE with rolling rows:     median %.0f steps/s\n", median(rolling_rates));
   std::printf("ODE floor, ball on a plane:     median %.0f steps/s\n", median(lone_rates));
   std::printf("ratio brio / bare (same run):   median %.2f\n", median(ratios));
+  std::printf("ratio brio / bare with rolling: median %.2f\n", median(rolling_ratios));
   std::printf("brio classic, adaptive steps:   median %.0f simulated s per wall s (1 ms steps: %.0f; ratio %.2f)\n",
               median(adaptive), median(brio_rates) * 1e-3, median(speedups));
   std::printf("start-up (maze + URDF + scene): median %.2f ms over %zu runs\n", 1e3 * median(startups),

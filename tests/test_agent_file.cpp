@@ -105,6 +105,7 @@ std::vector<qcon::QconConfig> configs() {
   d.replay.kind = qcon::ReplayKind::uniform;
   d.replay.capacity = 77;
   d.replay.updates = 3;
+  d.replay.ending_updates = 2;  // the fourth value of its replay-kind line
   d.learning_rate_schedule = qcon::TemperatureSchedule{qcon::ScheduleKind::exponential, 0.05, 0.01, 0.0, 0.9};
   d.policy_average.enabled = true;  // greedy play from the averaged nets, which the file must keep
   d.policy_average.rate = 0.01;
@@ -223,6 +224,14 @@ void bad_files_are_refused() {
                "expected action 1");
   expect_error(replace_line("\n" + after, "replay-kind", "replay-kind random 10 1").substr(1),
                "expected lessons or uniform");
+  expect_error(replace_line("\n" + after, "replay-kind", "replay-kind uniform 77 3 0").substr(1),
+               "replay ending updates");
+  expect_error(replace_line("\n" + after, "replay-kind", "replay-kind lessons 77 3 2").substr(1),
+               "ending updates need uniform replay");
+  expect_error(replace_line("\n" + after, "replay-kind", "replay-kind uniform 77 3 2 1").substr(1), "3 or 4 values");
+  // without ending updates the line keeps its three values, as every file written before them
+  CHECK(good.find("\nreplay-kind lessons 100000 4\n") != std::string::npos);
+  CHECK(after.find("\nreplay-kind uniform 77 3 2\n") != std::string::npos);
   expect_error(replace_line("\n" + good, "persistence", "persistence 0").substr(1), "persistence");
   const std::string persistent = qcon::format_agent(trained_agent(configs()[1], 2));
   expect_error(replace_line("\n" + persistent, "persistence", "").substr(1), "persistence");

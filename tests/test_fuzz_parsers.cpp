@@ -193,6 +193,7 @@ int main(int argc, char** argv) {
     r.replay.kind = kind;
     r.replay.capacity = 4;
     r.replay.lessons = 2;
+    r.replay.ending_updates = kind == qcon::ReplayKind::uniform ? 1 : 0;  // and its endings section
     qcon::QconAgent learner(r, 3);
     qcon::Transition t{Eigen::Vector3d(0.1, -0.2, 0.3), 1, -0.5, Eigen::Vector3d(0.2, -0.1, 0.25), false};
     for (int i = 0; i < 6; ++i) {

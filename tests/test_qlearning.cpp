@@ -322,11 +322,42 @@ void afterstates_and_uniform_replay() {
   }
   CHECK(first.state().updates == 10 * (1 + 5));
   CHECK(first.state().nets == second.state().nets);
+  // ending updates: none while no trial has ended (the same nets as without them, bit for bit), then that many
+  // more after every step, each on a kept ending
+  qcon::QconConfig e = u;
+  e.replay.ending_updates = 3;
+  qcon::QconAgent with_endings(e, 8), without(u, 8);
+  Eigen::VectorXd a(2), b(2), finish(2);
+  a << 0.1, 0.2;
+  b << 0.2, 0.2;
+  finish << 0.9, 0.9;
+  for (int k = 0; k < 4; ++k) {
+    with_endings.learn({a, k % 4, 0.0, b, false});
+    without.learn({a, k % 4, 0.0, b, false});
+  }
+  CHECK(with_endings.state().nets == without.state().nets && with_endings.state().updates == 4 * 6);
+  const Eigen::VectorXd before_ending = with_endings.q_values(b);
+  with_endings.learn({b, 1, 1.0, finish, true});
+  CHECK(with_endings.state().updates == 4 * 6 + 1 + 5 + 3);
+  CHECK(with_endings.memory().endings.size() == 1 && with_endings.memory().endings[0].terminal);
+  with_endings.learn({a, 2, 0.0, b, false});
+  CHECK(with_endings.state().updates == 4 * 6 + 2 * (1 + 5 + 3) && with_endings.memory().endings.size() == 1);
+  // the ending's reward drawn again: its value moved towards +1 further than one plain step would move it
+  without.learn({b, 1, 1.0, finish, true});
+  without.learn({a, 2, 0.0, b, false});
+  CHECK(with_endings.q_values(b)[1] - before_ending[1] > without.q_values(b)[1] - before_ending[1]);
   qcon::QconConfig bad = plane_config();
   bad.replay.capacity = 0;
   CHECK_THROWS(qcon::Error, bad.validate());
   bad = plane_config();
   bad.replay.updates = 65;
+  CHECK_THROWS(qcon::Error, bad.validate());
+  bad = u;
+  bad.replay.ending_updates = 65;
+  CHECK_THROWS(qcon::Error, bad.validate());
+  bad = plane_config();
+  bad.replay.enabled = true;
+  bad.replay.ending_updates = 1;  // Lin's lessons have no ring of endings
   CHECK_THROWS(qcon::Error, bad.validate());
   bad = plane_afterstate_config();
   bad.afterstate.offsets.pop_back();
@@ -616,6 +647,7 @@ void checkpoints_resume_bit_for_bit() {
   uniform.replay.kind = qcon::ReplayKind::uniform;
   uniform.replay.capacity = 500;
   uniform.replay.updates = 2;
+  uniform.replay.ending_updates = 2;  // the ring of trial endings is part of what a checkpoint keeps
   uniform.target.enabled = true;
   uniform.target.sync_interval = 97;
   uniform.exploration = qcon::Exploration::epsilon_greedy;

@@ -127,23 +127,28 @@ std::vector<Parameter> make_table() {
                  s.maze = v;
                }});
   t.push_back(
-      {"replay", "off | LESSONS | uniform:CAPACITY:UPDATES", "-",
+      {"replay", "off | LESSONS | uniform:CAPACITY:UPDATES[:ENDINGS]", "-",
        "Lin's experience replay of the last LESSONS trials after each trial, or UPDATES updates after each step "
-       "on transitions drawn uniformly from the last CAPACITY (default uniform:100000:4; areas uniform:100000:64; the "
-       "thesis learner off)",
+       "on transitions drawn uniformly from the last CAPACITY, then ENDINGS more on transitions drawn from the last "
+       "CAPACITY that ended a trial (default uniform:100000:4; areas uniform:100000:64; the thesis learner off)",
        "5", [](RunSpec& s, const std::string& v) {
          const auto parts = app::split(v, ':');
          if (parts[0] == "uniform") {
-           if (parts.size() != 3) throw UsageError("replay: expected 'uniform:CAPACITY:UPDATES', got '" + v + "'");
+           if (parts.size() != 3 && parts.size() != 4) {
+             throw UsageError(
+                 "replay: expected 'uniform:CAPACITY:UPDATES' or 'uniform:CAPACITY:UPDATES:ENDINGS', got '" + v + "'");
+           }
            s.agent.replay.enabled = true;
            s.agent.replay.kind = qcon::ReplayKind::uniform;
            s.agent.replay.capacity = whole("replay", parts[1]);
            s.agent.replay.updates = whole("replay", parts[2]);
+           s.agent.replay.ending_updates = parts.size() == 4 ? whole("replay", parts[3]) : 0;
            return;
          }
          const auto n = off_or_count("replay", v);
          s.agent.replay.enabled = n.has_value();
          s.agent.replay.kind = qcon::ReplayKind::lessons;
+         s.agent.replay.ending_updates = 0;
          if (n) s.agent.replay.lessons = *n;
        }});
   t.push_back({"target", "off | UPDATES", "updates",

@@ -118,7 +118,10 @@ void detail::put_agent(std::ostringstream& out, const QconAgent& agent) {
       << ' ' << exact(c.schedule.step) << ' ' << exact(c.schedule.factor) << '\n';
   out << "replay " << (c.replay.enabled ? "on" : "off") << ' ' << c.replay.lessons << ' ' << c.replay.passes << ' '
       << (c.replay.backwards ? "backwards" : "forwards") << '\n';
-  out << "replay-kind " << to_string(c.replay.kind) << ' ' << c.replay.capacity << ' ' << c.replay.updates << '\n';
+  out << "replay-kind " << to_string(c.replay.kind) << ' ' << c.replay.capacity << ' ' << c.replay.updates;
+  // written since ending updates were added, and only when there are any
+  if (c.replay.ending_updates > 0) out << ' ' << c.replay.ending_updates;
+  out << '\n';
   out << "target " << (c.target.enabled ? "on" : "off") << ' ' << c.target.sync_interval << '\n';
   out << "double-q " << (c.double_q ? "on" : "off") << '\n';
   out << "advantage-scale " << exact(c.advantage_scale) << '\n';
@@ -322,12 +325,20 @@ QconAgent detail::read_agent(TextReader& in) {
   }
   // written since uniform replay was added; absent: Lin's lessons
   if (in.next_is("replay-kind")) {
-    const Line& k = in.expect("replay-kind", 3);
+    const Line& k = in.expect("replay-kind");
+    // a fourth value, the ending updates, written since they were added and only when there are any
+    if (k.tokens.size() != 4 && k.tokens.size() != 5) {
+      in.fail(k.number, "'replay-kind' takes 3 or 4 values, got " + std::to_string(k.tokens.size() - 1));
+    }
     const auto kind = replay_kind_from_string(k.tokens[1]);
     if (!kind) in.fail(k.number, "replay-kind: expected lessons or uniform, got '" + std::string(k.tokens[1]) + "'");
     c.replay.kind = *kind;
     c.replay.capacity = static_cast<int>(in.integer(k, 2, "replay capacity", 1, 10000000));
     c.replay.updates = static_cast<int>(in.integer(k, 3, "replay updates", 1, 64));
+    if (k.tokens.size() == 5) {
+      c.replay.ending_updates = static_cast<int>(in.integer(k, 4, "replay ending updates", 1, 64));
+      if (c.replay.kind != ReplayKind::uniform) in.fail(k.number, "replay-kind: ending updates need uniform replay");
+    }
   }
   {
     const Line& t = in.expect("target", 2);

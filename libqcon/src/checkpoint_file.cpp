@@ -112,6 +112,10 @@ std::string format_checkpoint(const TrainerProgress& p, const QconAgent& agent, 
   }
   out << "transitions " << memory.transitions.size() << ' ' << memory.transitions_next << '\n';
   for (const Transition& t : memory.transitions) put_step(out, t);
+  if (agent.config().replay.ending_updates > 0) {
+    out << "endings " << memory.endings.size() << ' ' << memory.endings_next << '\n';
+    for (const Transition& t : memory.endings) put_step(out, t);
+  }
   out << "payload " << payload.size() << '\n';
   for (const auto& row : payload) {
     out << "row";
@@ -159,6 +163,12 @@ TrainingCheckpoint parse_checkpoint(std::string_view text, const std::string& so
   m.transitions_next = static_cast<std::size_t>(in.integer(tr, 2, "transitions next slot", 0, c.replay.capacity - 1));
   m.transitions.reserve(static_cast<std::size_t>(kept));
   for (long long i = 0; i < kept; ++i) m.transitions.push_back(read_step(in, c.state_size, c.action_count));
+  if (c.replay.ending_updates > 0) {
+    const Line& en = in.expect("endings", 2);
+    const long long endings = in.integer(en, 1, "endings", 0, c.replay.capacity);
+    m.endings_next = static_cast<std::size_t>(in.integer(en, 2, "endings next slot", 0, c.replay.capacity - 1));
+    for (long long i = 0; i < endings; ++i) m.endings.push_back(read_step(in, c.state_size, c.action_count));
+  }
   try {
     agent.restore_memory(std::move(m));
   } catch (const Error& e) {

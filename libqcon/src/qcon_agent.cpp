@@ -154,6 +154,7 @@ QconAgent::QconAgent(const QconConfig& config, std::uint64_t seed)
       after_(config_.state_size),
       memory_(config_.replay.lessons),
       transitions_(config_.replay.capacity),
+      endings_(config_.replay.capacity),
       replay_rng_(seed ^ replay_stream) {
   Rng rng(seed);
   for (std::size_t i = 0; i < config_.net_count(); ++i) {
@@ -174,6 +175,7 @@ QconAgent::QconAgent(const QconConfig& config, QconState state)
       after_(config_.state_size),
       memory_(config_.replay.lessons),
       transitions_(config_.replay.capacity),
+      endings_(config_.replay.capacity),
       // a loaded agent's replay draws continue from its update count (its memory starts empty)
       replay_rng_(static_cast<std::uint64_t>(state_.updates) ^ replay_stream) {
   if (state_.nets.size() != config_.net_count()) {
@@ -317,6 +319,13 @@ double QconAgent::learn(const Transition& transition) {
   }
   transitions_.record(transition);
   for (int k = 0; k < config_.replay.updates; ++k) learn_one(transitions_[replay_rng_.below(transitions_.size())]);
+  if (config_.replay.ending_updates > 0) {
+    if (transition.terminal) endings_.record(transition);
+    // the rare steps that end a trial (a hole, a subgoal) drawn again on their own
+    for (int k = 0; k < config_.replay.ending_updates && endings_.size() > 0; ++k) {
+      learn_one(endings_[replay_rng_.below(endings_.size())]);
+    }
+  }
   return td;
 }
 
@@ -345,6 +354,9 @@ QconMemory QconAgent::memory() const {
   m.transitions.reserve(transitions_.size());
   for (std::size_t i = 0; i < transitions_.size(); ++i) m.transitions.push_back(transitions_[i]);
   m.transitions_next = transitions_.next_slot();
+  m.endings.reserve(endings_.size());
+  for (std::size_t i = 0; i < endings_.size(); ++i) m.endings.push_back(endings_[i]);
+  m.endings_next = endings_.next_slot();
   m.replay_rng = replay_rng_.state();
   return m;
 }
@@ -363,14 +375,23 @@ void QconAgent::restore_memory(QconMemory memory) {
   for (const Transition& t : memory.transitions) {
     if (!fits(t)) throw Error("qcon agent: a remembered transition does not fit the agent's state or actions");
   }
+  for (const Transition& t : memory.endings) {
+    if (!fits(t) || !t.terminal) {
+      throw Error(
+          "qcon agent: a remembered trial ending does not fit the agent's state or actions, or is not terminal");
+    }
+  }
   LessonMemory lessons(config_.replay.lessons);
   lessons.restore({memory.lessons.begin(), memory.lessons.end()});
   TransitionMemory transitions(config_.replay.capacity);
   transitions.restore(std::move(memory.transitions), memory.transitions_next);
+  TransitionMemory endings(config_.replay.capacity);
+  endings.restore(std::move(memory.endings), memory.endings_next);
   Rng rng;
   rng.set_state(memory.replay_rng);
   memory_ = std::move(lessons);
   transitions_ = std::move(transitions);
+  endings_ = std::move(endings);
   replay_rng_ = rng;
   run_left_ = 0;
 }

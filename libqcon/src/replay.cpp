@@ -19,6 +19,8 @@ void ReplayConfig::validate() const {
   if (passes < 1 || passes > 100) throw Error("replay: passes must be 1 to 100");
   if (capacity < 1 || capacity > 10000000) throw Error("replay: capacity must be 1 to 10000000 transitions");
   if (updates < 1 || updates > 64) throw Error("replay: updates must be 1 to 64 per step");
+  if (ending_updates < 0 || ending_updates > 64) throw Error("replay: ending updates must be 0 to 64 per step");
+  if (ending_updates > 0 && kind != ReplayKind::uniform) throw Error("replay: ending updates need uniform replay");
 }
 
 TransitionMemory::TransitionMemory(int capacity) : capacity_(static_cast<std::size_t>(capacity < 1 ? 1 : capacity)) {}

@@ -107,6 +107,8 @@ struct QconMemory {
   std::vector<std::vector<Transition>> lessons;  ///< Lin's replay: the kept lessons, oldest first
   std::vector<Transition> transitions;           ///< uniform replay: the ring's transitions, in storage order
   std::size_t transitions_next = 0;              ///< the ring slot written next
+  std::vector<Transition> endings;               ///< uniform replay: the ring of trial endings, in storage order
+  std::size_t endings_next = 0;                  ///< the slot of that ring written next
   std::array<std::uint64_t, 4> replay_rng{};     ///< the state of the generator of uniform replay's draws
 };
 
@@ -161,6 +163,7 @@ private:
   Eigen::VectorXd after_;
   LessonMemory memory_;
   TransitionMemory transitions_;
+  TransitionMemory endings_;  // the most recent terminal transitions, for ending_updates
   Rng replay_rng_;
   int run_action_ = 0;  // epsilon-persistent: the random action being repeated, and how many repeats are left
   int run_left_ = 0;

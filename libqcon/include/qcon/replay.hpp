@@ -17,7 +17,8 @@ namespace qcon {
 /// What is kept and how it is replayed.
 enum class ReplayKind {
   lessons,  ///< Lin's: the most recent lessons (trials), replayed after each trial, each from its last step back
-  uniform   ///< a ring of the most recent transitions; after each online update, `updates` drawn uniformly from it
+  uniform   ///< a ring of the most recent transitions; after each online update, `updates` drawn uniformly from it,
+            ///< then `ending_updates` from a ring of the most recent transitions that ended a trial
 };
 
 /// The file and CLI name: "lessons", "uniform".
@@ -34,6 +35,7 @@ struct ReplayConfig {
   bool backwards = true;                  ///< replay each lesson from its last step to its first (Lin); else in order
   int capacity = 100000;                  ///< uniform: most recent transitions kept (1 to 10^7)
   int updates = 4;                        ///< uniform: updates on drawn transitions after each online update (1 to 64)
+  int ending_updates = 0;  ///< uniform: then updates on transitions drawn from the trial endings kept (0 to 64)
   /// Throws qcon::Error naming the first invalid field.
   void validate() const;
 };
