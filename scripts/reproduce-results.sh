@@ -603,8 +603,9 @@ done
 for play in 1 7 8; do
   "$bin" play --agent "$s16/cl2-board.committee" --episodes 100 --seed "$play" >"$s16/cl2-board-play$play.txt"
 done
+# the committee shipped then: the default command's, cl1-area.committee byte for byte
 for play in 21 22 23 24 25; do
-  "$bin" play --agent apps/agents/classic.committee --episodes 100 --seed "$play" >"$s16/shipped-play$play.txt"
+  "$bin" play --agent "$s16/cl1-area.committee" --episodes 100 --seed "$play" >"$s16/shipped-play$play.txt"
 done
 bash bench/bench_committee.sh "$bin" 1 >"$s16/bench-committee.txt"
 # a26 cut in two by hand (the file is kept with the outputs)
@@ -613,4 +614,41 @@ bash bench/bench_committee.sh "$bin" 1 >"$s16/bench-committee.txt"
 for play in 1 7 8; do
   "$bin" play --agent "$s16/split-cl1.committee" --maze "$s16/classic-a26-split.maze" --episodes 100 --seed "$play" \
     >"$s16/split-cl1-play$play.txt"
+done
+
+# section S17: the format example's areas (entries declared) under twelve settings, seeds 1-10, then replayed trial
+# endings on seeds 11-30 and on classic's a1 and a2 (the ensemble rows came from a scratch build and are not here)
+s17=docs/results/areas/s17
+mkdir -p "$s17"
+fmt=docs/results/areas/s9/two-areas-entries.maze
+for a in 0 1; do
+  area_sweep() { "$bin" sweep --area "$a" --trials 500 --keep-going "$@" >/dev/null; }
+  area_sweep --param gamma --values 0.9,0.98 --set maze=$fmt --runs 10 --seed 1 --run-dir "$s17/g-a$a"
+  area_sweep --param explore --values epsilon-persistent:0.1:100,epsilon-persistent:0.02:100 --set maze=$fmt \
+    --runs 10 --seed 1 --run-dir "$s17/e-a$a"
+  area_sweep --param average --values 0.000003,0.00003 --set maze=$fmt --runs 10 --seed 1 --run-dir "$s17/av-a$a"
+  area_sweep --param period --values 0.1,0.025 --set maze=$fmt --runs 10 --seed 1 --run-dir "$s17/p-a$a"
+  area_sweep --param gamma --values 0.975 --set period=0.025 --set maze=$fmt --runs 10 --seed 1 --run-dir "$s17/p25-a$a"
+  for k in 4 16; do
+    area_sweep --param replay --values uniform:100000:64:$k --set maze=$fmt --runs 10 --seed 1 --run-dir "$s17/t$k-a$a"
+  done
+  for k in 0 4; do
+    area_sweep --param replay --values uniform:100000:64:$k --set maze=$fmt --runs 20 --seed 11 --run-dir "$s17/v$k-a$a"
+    area_sweep --param replay --values uniform:100000:64:$k --set maze=classic --runs 10 --seed 1 --run-dir "$s17/c$k-a$a"
+  done
+done
+
+# section S18: sixteen polish rounds that pick by the board, classic seeds 1 and 2 (seed 1's is the shipped
+# committee), each played on fresh play seeds
+s18=docs/results/areas/s18
+mkdir -p "$s18"
+for seed in 1 2; do
+  "$bin" train --maze classic --all-areas --trials 600 --seed "$seed" --area-seeds 3 --handover-rounds 6 \
+    --polish-rounds 16 --polish-pick board --out "$s18/p16b-s$seed.committee" --json >"$s18/p16b-s$seed.json"
+done
+for play in 1 7 8 21 22 23 24 25; do
+  "$bin" play --agent "$s18/p16b-s1.committee" --episodes 100 --seed "$play" >"$s18/p16b-s1-play$play.txt"
+done
+for play in 21 22 23 24 25; do
+  "$bin" play --agent "$s18/p16b-s2.committee" --episodes 100 --seed "$play" >"$s18/p16b-s2-play$play.txt"
 done
