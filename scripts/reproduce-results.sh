@@ -646,8 +646,19 @@ for seed in 1 2; do
   "$bin" train --maze classic --all-areas --trials 600 --seed "$seed" --area-seeds 3 --handover-rounds 6 \
     --polish-rounds 16 --polish-pick board --out "$s18/p16b-s$seed.committee" --json >"$s18/p16b-s$seed.json"
 done
-for play in 1 7 8 21 22 23 24 25; do
+for play in 1 7 8 21 22 23 24 25 31 32 33 34 35; do
   "$bin" play --agent "$s18/p16b-s1.committee" --episodes 100 --seed "$play" >"$s18/p16b-s1-play$play.txt"
+done
+# four hand-over rounds; with 4 polish rounds the same committee as with 16
+"$bin" train --maze classic --all-areas --trials 600 --seed 1 --area-seeds 3 --handover-rounds 4 --polish-rounds 16 \
+  --polish-pick board --out "$s18/h4p16b-s1.committee" --json >"$s18/h4p16b-s1.json"
+"$bin" train --maze classic --all-areas --trials 600 --seed 1 --area-seeds 3 --handover-rounds 4 --polish-rounds 4 \
+  --polish-pick board --out "$s18/h4p4b-s1.committee" --json >"$s18/h4p4b-s1.json"
+for play in 1 7 8 21 22 23 24 25; do
+  "$bin" play --agent "$s18/h4p16b-s1.committee" --episodes 100 --seed "$play" >"$s18/h4p16b-s1-play$play.txt"
+done
+for play in 31 32 33 34 35; do
+  "$bin" play --agent "$s18/h4p4b-s1.committee" --episodes 100 --seed "$play" >"$s18/h4p4b-s1-play$play.txt"
 done
 for play in 21 22 23 24 25; do
   "$bin" play --agent "$s18/p16b-s2.committee" --episodes 100 --seed "$play" >"$s18/p16b-s2-play$play.txt"
