@@ -1,6 +1,6 @@
 // Physics speed: steps per second on the classic board at a 1 ms step, against a bare ODE scene (one ball on a
-// plane with 26 boxes in a dSimpleSpace; also with brio's rolling-resistance rows) and ODE's floor (one ball on a plane, nothing else) measured in the same
-// run, and start-up time (maze + URDF + scene).
+// plane with 26 boxes in a dSimpleSpace; also with brio's rolling-resistance rows) and ODE's floor (one ball on a
+// plane, nothing else) measured in the same run, and start-up time (maze + URDF + scene).
 #include <brio/brio.hpp>
 
 #include <ode/ode.h>
