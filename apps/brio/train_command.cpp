@@ -216,7 +216,9 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                       {"goals", r.goals},
                       {"candidate_goals", r.candidate_goals},
                       {"episodes", learning::handover_episodes},
-                      {"mean_progress", r.mean_progress}});
+                      {"mean_progress", r.mean_progress},
+                      {"train_seconds", r.train_seconds},
+                      {"play_seconds", r.play_seconds}});
   }
   j["handover_round_plays"] = rounds;
   j["kept_round"] = run->rounds.empty() ? nlohmann::json(nullptr) : nlohmann::json(run->kept_round);

@@ -12,10 +12,12 @@
 #include <qcon/random.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace brio::learning {
@@ -228,11 +230,19 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   const auto pass_rate = [](const BoardSummary& s, std::size_t k) {
     return s.area_entered[k] > 0 ? static_cast<double>(s.area_passed[k]) / s.area_entered[k] : -1.0;
   };
+  // wall seconds since the last call
+  auto lap = [last = std::chrono::steady_clock::now()]() mutable {
+    const auto t = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(t - last).count();
+    last = t;
+    return s;
+  };
   if (check_handovers) {
-    // every area trains with and without the test of its hand-overs by the next area's policy, and the tested one is
-    // kept if it passed its last evaluation, else the untested one. The untested runs need nothing and fill the
-    // cores; area k's tested runs need area k + 1's kept QCON, so they go first as soon as it is known (the chain
-    // runs from the last area to the first). The results are those of the areas one after another.
+    // every area trains with the test of its hand-overs by the next area's policy, and the tested run is kept if it
+    // passed its last evaluation, else the area's untested run. Area k's tested runs need area k + 1's kept QCON,
+    // so they form a chain from the last area to the first and go first; the untested runs are needed only for the
+    // last area, for an area whose successor is not tested, and for a tested run that failed, and they fill the
+    // cores meanwhile, nearest the chain first. The results are those of the areas one after another.
     struct Job {
       int area;
       bool tested;
@@ -244,45 +254,76 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     std::vector<RunSpec> tested_specs(count);
     // runs still to come per area; for the tested ones -1 while it is not known whether the area is tested
     std::vector<int> plain_left(count, seeds), tested_left(count, -1);
+    // whether an area's untested runs are known to be needed, its tested runs' pick, and whether it is kept
+    std::vector<bool> plain_needed(count, false), kept(count, false);
+    std::vector<std::optional<RunResult>> tested_pick(count);
     tested_left[count - 1] = 0;
     tested_specs[count - 1] = area_spec(n - 1, 0);
-    std::deque<Job> queue;
+    // runs known to be needed, and untested runs that may be
+    std::deque<Job> needed, spare;
     for (int k = n - 1; k >= 0; --k) {
-      for (int j = 0; j < seeds; ++j) queue.push_back({k, false, j});
+      for (int j = 0; j < seeds; ++j) spare.push_back({k, false, j});
     }
     int finished = 0;
     std::condition_variable wake;
-    // with the lock held: area k is kept once all of its runs are in, and then area k - 1's tested runs can start
+    // with the lock held: area k's untested runs not yet started move to the needed ones
+    auto need_plain = [&](int k) {
+      if (plain_needed[static_cast<std::size_t>(k)]) return;
+      plain_needed[static_cast<std::size_t>(k)] = true;
+      std::deque<Job> rest;
+      std::vector<Job> moved;
+      for (const Job& job : spare) {
+        if (job.area == k) {
+          moved.push_back(job);
+        } else {
+          rest.push_back(job);
+        }
+      }
+      spare = std::move(rest);
+      for (auto it = moved.rbegin(); it != moved.rend(); ++it) needed.push_front(*it);
+    };
+    // with the lock held: area k is kept once the runs it needs are in, and then area k - 1's tested runs can start
     auto settle = [&](int k) {
       for (; k >= 0; --k) {
         const auto a = static_cast<std::size_t>(k);
-        if (plain_left[a] != 0 || tested_left[a] != 0) return;
-        RunResult plain = pick(plain_runs[a]);
-        if (tested_specs[a].task.handover_check) {
-          RunResult tested = pick(tested_runs[a]);
-          const bool keep_tested = agent_passes(tested_specs[a], tested);
-          results[a] = std::move(keep_tested ? tested : plain);
+        if (kept[a] || tested_left[a] != 0) return;
+        if (tested_specs[a].task.handover_check && !plain_needed[a]) {
+          if (!tested_pick[a]) tested_pick[a] = pick(tested_runs[a]);
+          if (agent_passes(tested_specs[a], *tested_pick[a])) {
+            results[a] = std::move(*tested_pick[a]);
+          } else {
+            need_plain(k);
+          }
         } else {
-          results[a] = std::move(plain);
+          need_plain(k);
         }
+        if (plain_needed[a]) {
+          if (plain_left[a] != 0) return;
+          results[a] = pick(plain_runs[a]);
+        }
+        // the untested runs of a kept tested area are not needed: those not started are dropped
+        std::erase_if(spare, [k](const Job& job) { return job.area == k; });
+        kept[a] = true;
         ++finished;
         if (k == 0) return;
         tested_specs[a - 1] = with_check(area_spec(k - 1, 0));
         if (tested_specs[a - 1].task.handover_check) {
           tested_left[a - 1] = seeds;
-          for (int j = seeds - 1; j >= 0; --j) queue.push_front({k - 1, true, j});
+          for (int j = seeds - 1; j >= 0; --j) needed.push_front({k - 1, true, j});
           return;
         }
         tested_left[a - 1] = 0;
       }
     };
+    settle(n - 1);
     auto worker = [&] {
       std::unique_lock<std::mutex> lock(mutex);
       for (;;) {
-        wake.wait(lock, [&] { return !queue.empty() || finished == n || failure; });
-        if (failure || queue.empty()) return;
-        const Job job = queue.front();
-        queue.pop_front();
+        wake.wait(lock, [&] { return !needed.empty() || !spare.empty() || finished == n || failure; });
+        if (failure || finished == n) return;
+        std::deque<Job>& from = needed.empty() ? spare : needed;
+        const Job job = from.front();
+        from.pop_front();
         const auto a = static_cast<std::size_t>(job.area);
         const RunSpec run_spec = job.tested ? tested_specs[a] : area_spec(job.area, 0);
         lock.unlock();
@@ -320,8 +361,9 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     // is the one of the round that reached the goal most often, and (from best) every round starts from it.
     // Polish rounds follow: each retrains only the area that loses the most balls in the best committee's play,
     // and the committee it makes is kept only if it reaches the goal more often
+    const double first_training = lap();
     BoardSummary now = play(0);
-    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress, false, {}});
+    rounds.push_back({0, -1, {}, {}, now.goals, now.mean_progress, false, {}, first_training, lap()});
     std::vector<RunResult> best = results;
     BoardSummary best_play = now;
     int from = 0;
@@ -345,12 +387,14 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         lost[worst] = true;
       }
       const std::vector<RunResult> before = results;
-      HandoverRound record{number, from, {}, {}, 0, 0.0, polish, {}};
+      HandoverRound record{number, from, {}, {}, 0, 0.0, polish, {}, 0.0, 0.0};
       BoardSummary after;
+      lap();
       if (polish && options.polish_pick_board && seeds > 1) {
         // every seed's run of the worst area plays the board in the committee (the same episodes for each), and
         // the one reaching the goal most often (then the most progress; the first on a tie) is kept
         std::vector<RunResult> candidates = train_candidates({with_check(area_spec(static_cast<int>(worst), number))});
+        record.train_seconds = lap();
         std::vector<BoardEpisode> chosen_episodes;
         std::size_t chosen = 0;
         for (std::size_t j = 0; j < candidates.size(); ++j) {
@@ -370,6 +414,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         keep_handed(chosen_episodes);
       } else {
         round(number, lost);
+        record.train_seconds = lap();
         after = play(static_cast<std::uint64_t>(number) * 2 - 1);
       }
       for (std::size_t k = 0; k < lost.size(); ++k) {
@@ -381,6 +426,7 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
         }
       }
       now = record.reverted.empty() ? after : play(static_cast<std::uint64_t>(number) * 2);
+      record.play_seconds = lap();
       record.goals = now.goals;
       record.mean_progress = now.mean_progress;
       from = number;

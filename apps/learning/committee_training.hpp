@@ -36,6 +36,8 @@ struct HandoverRound {
   double mean_progress = 0.0;        // along the path, as a fraction of its length
   bool polish = false;               // a polish round: the best committee's worst area alone trained again
   std::vector<int> candidate_goals;  // polish rounds picking by the board: each seed's run's goals, in seed order
+  double train_seconds = 0.0;        // wall time of the round's training (round 0: the first training), s
+  double play_seconds = 0.0;         // wall time of the round's plays of the board, s
 };
 
 // every area trained: the runs in area order, the committee of their agents, the hand-over rounds' plays and the
