@@ -7,6 +7,7 @@ brio_enable_warnings(bench_physics)
 
 add_executable(bench_qcon bench_qcon.cpp)
 target_link_libraries(bench_qcon PRIVATE qcon::qcon)
+target_include_directories(bench_qcon PRIVATE ${PROJECT_SOURCE_DIR}/libqcon/src)
 brio_enable_warnings(bench_qcon)
 
 if(TARGET brio_view_core)

@@ -1,8 +1,10 @@
 // Learning speed: one forward + backward + update of a 6-10-1 net per sample, beside a plain fixed-size Eigen net
 // of the same arithmetic (measured alternately, the ratio printed), the default learner's 6-40-1 tanh net, and a
 // full QCON step of the thesis's agent (4 nets of 6-10-1: Q(s', .) for the target, one net trained, then Boltzmann
-// over Q(s, .)).
+// over Q(s, .)); the 6-40-1 net also with the four-wide (AVX2) loops switched off, alternately, the ratio printed.
 #include <qcon/qcon.hpp>
+
+#include "wide_kernels.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -126,13 +128,20 @@ int main(int argc, char** argv) {
   qcon::NetShape default_net;                    // the default learner's: 6-40-1, tanh hidden units, linear output
   default_net.sizes = {6, 40, 1};
   default_net.hidden = qcon::Activation::tanh;
-  std::vector<double> net, eigen, ratio, wide, step;
+  std::vector<double> net, eigen, ratio, wide, pairs, width_ratio, step;
+  const bool has_wide = qcon::detail::use_wide_kernels(true);
   for (int r = 0; r < repeats; ++r) {
     // ours and the peer alternately, so both see the same machine load; the ratio is taken per repeat
     net.push_back(ns_per_net_update(states, samples, thesis_net));
     eigen.push_back(ns_per_eigen_update(states, samples));
     ratio.push_back(net.back() / eigen.back());
     wide.push_back(ns_per_net_update(states, samples / 4, default_net));
+    if (has_wide) {
+      qcon::detail::use_wide_kernels(false);
+      pairs.push_back(ns_per_net_update(states, samples / 4, default_net));
+      qcon::detail::use_wide_kernels(true);
+      width_ratio.push_back(wide.back() / pairs.back());
+    }
     step.push_back(ns_per_qcon_step(states, samples / 4));
   }
   std::printf("6-10-1 net, forward + backward + update: median %.1f ns per sample (min %.1f, max %.1f) over %d runs\n",
@@ -143,7 +152,14 @@ int main(int argc, char** argv) {
               *std::max_element(eigen.begin(), eigen.end()));
   std::printf("ours / Eigen: median %.3f (min %.3f, max %.3f; below 1: ours is faster)\n", median(ratio),
               *std::min_element(ratio.begin(), ratio.end()), *std::max_element(ratio.begin(), ratio.end()));
-  std::printf("6-40-1 tanh net (the default learner's): median %.1f ns per sample\n", median(wide));
+  std::printf("6-40-1 tanh net (the default learner's): median %.1f ns per sample%s\n", median(wide),
+              has_wide ? ", four-wide loops (AVX2)" : " (no AVX2 here: pair loops)");
+  if (has_wide) {
+    std::printf("the same with the pair loops (SSE2):      median %.1f ns per sample\n", median(pairs));
+    std::printf("four-wide / pairs: median %.3f (min %.3f, max %.3f; the same bits either way)\n", median(width_ratio),
+                *std::min_element(width_ratio.begin(), width_ratio.end()),
+                *std::max_element(width_ratio.begin(), width_ratio.end()));
+  }
   std::printf("QCON step (4 nets forward on s', 1 trained, 4 forward + Boltzmann on s): median %.1f ns\n",
               median(step));
   return 0;

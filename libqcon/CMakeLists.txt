@@ -27,6 +27,7 @@ add_library(qcon
   src/text_reader.cpp
   src/trainer.cpp
   src/version.cpp
+  src/wide_kernels.cpp
 )
 add_library(qcon::qcon ALIAS qcon)
 set_target_properties(qcon PROPERTIES EXPORT_NAME qcon POSITION_INDEPENDENT_CODE ON)

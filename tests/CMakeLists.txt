@@ -71,6 +71,8 @@ function(qcon_add_test name)
 endfunction()
 
 qcon_add_test(test_net)
+# white-box: the net kernels' two widths compared
+target_include_directories(test_net PRIVATE ${PROJECT_SOURCE_DIR}/libqcon/src)
 qcon_add_test(test_qlearning)
 qcon_add_test(test_committee)
 qcon_add_test(test_agent_file)

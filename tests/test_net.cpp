@@ -3,7 +3,12 @@
 
 #include <qcon/qcon.hpp>
 
+#include "wide_kernels.hpp"
+
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstdio>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -260,6 +265,61 @@ void same_seed_same_weights() {
   CHECK_THROWS(qcon::Error, (qcon::NetShape{{3, 0, 1}}.validate()));
 }
 
+// the four-wide loops (AVX2, where the CPU has it) give the pair loops' bits: forward on every dispatched shape and
+// others, inputs from tiny to overflowing and non-finite, and whole training runs compared weight by weight
+void wide_and_pair_kernels_agree() {
+  if (!qcon::detail::use_wide_kernels(true)) {
+    std::printf("kernels: this CPU has no AVX2; only the pair loops run\n");
+    return;
+  }
+  const std::vector<std::vector<int>> shapes{{6, 10, 1}, {6, 20, 1},   {6, 40, 1}, {7, 13, 3},
+                                             {5, 41, 2}, {3, 4, 5, 2}, {6, 12, 1}, {2, 1}};
+  qcon::Rng rng(2026);
+  long compared = 0, differing = 0;
+  auto same = [&](double a, double b) {
+    ++compared;
+    if (std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(b)) ++differing;
+  };
+  for (const auto& sizes : shapes) {
+    for (Activation hidden : {Activation::tanh, Activation::symmetric, Activation::lin}) {
+      qcon::NetShape shape{sizes};
+      shape.hidden = hidden;
+      shape.output = Activation::linear;
+      qcon::NetParams wide = qcon::random_params(shape, 1.5, rng);
+      qcon::NetParams pairs = wide;
+      qcon::NetScratch a(shape), b(shape);
+      Eigen::VectorXd x(sizes.front());
+      for (int trial = 0; trial < 400; ++trial) {
+        const double scale = trial % 5 == 0 ? 400.0 : (trial % 5 == 1 ? 1e-9 : 3.0);
+        for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = rng.uniform(-scale, scale);
+        if (trial == 7) x[0] = std::numeric_limits<double>::infinity();
+        if (trial == 8) x[0] = -std::numeric_limits<double>::infinity();
+        if (trial == 9) x[0] = std::numeric_limits<double>::quiet_NaN();
+        qcon::detail::use_wide_kernels(true);
+        const Eigen::VectorXd out_wide = qcon::forward(shape, wide, x, a);
+        qcon::detail::use_wide_kernels(false);
+        const Eigen::VectorXd out_pairs = qcon::forward(shape, pairs, x, b);
+        for (Eigen::Index k = 0; k < out_wide.size(); ++k) same(out_wide[k], out_pairs[k]);
+        if (trial < 10 || !x.allFinite()) continue;
+        const double target = rng.uniform(-1.0, 1.0);
+        qcon::detail::use_wide_kernels(true);
+        qcon::train_sample(shape, wide, x, 0, target, 0.05, a);
+        qcon::detail::use_wide_kernels(false);
+        qcon::train_sample(shape, pairs, x, 0, target, 0.05, b);
+      }
+      for (std::size_t l = 0; l < wide.weights.size(); ++l) {
+        for (Eigen::Index i = 0; i < wide.weights[l].size(); ++i)
+          same(wide.weights[l].data()[i], pairs.weights[l].data()[i]);
+        for (Eigen::Index i = 0; i < wide.biases[l].size(); ++i) same(wide.biases[l][i], pairs.biases[l][i]);
+      }
+    }
+  }
+  qcon::detail::use_wide_kernels(true);
+  std::printf("kernels: %ld outputs and weights compared, four-wide against pairs, %ld differ\n", compared, differing);
+  CHECK(compared > 10000);
+  CHECK(differing == 0);
+}
+
 }  // namespace
 
 int main() {
@@ -269,5 +329,6 @@ int main() {
   regression_converges();
   no_allocation_per_call();
   same_seed_same_weights();
+  wide_and_pair_kernels_agree();
   return test::finish("test_net");
 }

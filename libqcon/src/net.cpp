@@ -2,6 +2,7 @@
 
 #include "pair_math.hpp"
 #include "qcon/error.hpp"
+#include "wide_kernels.hpp"
 
 #include <bit>
 #include <cmath>
@@ -76,6 +77,14 @@ using detail::exp_pair;
 using detail::load_pair;
 using detail::Pair;
 using detail::store_pair;
+using detail::wide_kernels;
+#if defined(QCON_WIDE_KERNELS)
+using detail::load_quad;
+using detail::Quad;
+using detail::splat;
+using detail::store_quad;
+using detail::tanh_quad;
+#endif
 
 // x <- 1/(1+e^(-c x)) - offset, two at a time (offset 0.5: Lin's f)
 void logistic_in_place(double* x, Eigen::Index n, double c, double offset) {
@@ -95,8 +104,23 @@ Pair tanh_pair(Pair x, double c) {
   return std::bit_cast<Pair>(std::bit_cast<Bits>((one - e) / (one + e)) | (bits & sign));
 }
 
+#if defined(QCON_WIDE_KERNELS)
+// tanh_in_place four at a time (wide_kernels.hpp), the last units as it does them
+__attribute__((target("avx2"))) void tanh_in_place_wide(double* x, Eigen::Index n, double c) {
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4) store_quad(x + i, tanh_quad(load_quad(x + i), c));
+  // the upper halves cleared before any SSE code runs: a dirty AVX state slows it severalfold
+  _mm256_zeroupper();
+  for (; i + 2 <= n; i += 2) store_pair(x + i, tanh_pair(load_pair(x + i), c));
+  if (i < n) x[i] = tanh_pair(Pair{x[i], 0.0}, c)[0];
+}
+#endif
+
 // x <- tanh(c x), two at a time; an odd last unit goes through the same pair arithmetic
 void tanh_in_place(double* x, Eigen::Index n, double c) {
+#if defined(QCON_WIDE_KERNELS)
+  if (wide_kernels()) return tanh_in_place_wide(x, n, c);
+#endif
   Eigen::Index i = 0;
   for (; i + 2 <= n; i += 2) store_pair(x + i, tanh_pair(load_pair(x + i), c));
   if (i < n) x[i] = tanh_pair(Pair{x[i], 0.0}, c)[0];
@@ -143,15 +167,16 @@ void times_derivative(Activation a, double slope, const Eigen::VectorXd& y, Eige
   }
 }
 
-// out = W in + b for a column-major W of rows x cols; R and C fix the sizes at compile time (0: the run-time
-// ones), so the common layers get fully unrolled loops, with the same operations in the same order either way
+// out = W in + b for a column-major W of rows x cols, from unit first on; R and C fix the sizes at compile time
+// (0: the run-time ones), so the common layers get fully unrolled loops, with the same operations in the same
+// order either way
 template <Eigen::Index R, Eigen::Index C>
 void affine(const double* __restrict w, const double* __restrict b, const double* __restrict in, double* __restrict out,
-            Eigen::Index rows_at_run_time, Eigen::Index cols_at_run_time) {
+            Eigen::Index rows_at_run_time, Eigen::Index cols_at_run_time, Eigen::Index first = 0) {
   const Eigen::Index rows = R > 0 ? R : rows_at_run_time, cols = C > 0 ? C : cols_at_run_time;
   // eight, four or two units at a time in register accumulators: independent chains, one broadcast of each input
   // per block, and no store per multiply-add
-  Eigen::Index j = 0;
+  Eigen::Index j = first;
   for (; j + 8 <= rows; j += 8) {
     Pair a0 = load_pair(b + j), a1 = load_pair(b + j + 2), a2 = load_pair(b + j + 4), a3 = load_pair(b + j + 6);
     for (Eigen::Index i = 0; i < cols; ++i) {
@@ -196,10 +221,43 @@ void affine(const double* __restrict w, const double* __restrict b, const double
   }
 }
 
+#if defined(QCON_WIDE_KERNELS)
+// affine with eight and four units at a time in AVX registers (wide_kernels.hpp): every unit's sum still starts at
+// its bias and adds the inputs' products in input order; two units and a lone one as affine does them
+template <Eigen::Index R, Eigen::Index C>
+__attribute__((target("avx2"))) void affine_wide(const double* __restrict w, const double* __restrict b,
+                                                 const double* __restrict in, double* __restrict out,
+                                                 Eigen::Index rows_at_run_time, Eigen::Index cols_at_run_time) {
+  const Eigen::Index rows = R > 0 ? R : rows_at_run_time, cols = C > 0 ? C : cols_at_run_time;
+  Eigen::Index j = 0;
+  for (; j + 8 <= rows; j += 8) {
+    Quad low = load_quad(b + j), high = load_quad(b + j + 4);
+    for (Eigen::Index i = 0; i < cols; ++i) {
+      const Quad x = splat(in[i]);
+      const double* c = w + i * rows + j;
+      low += load_quad(c) * x;
+      high += load_quad(c + 4) * x;
+    }
+    store_quad(out + j, low);
+    store_quad(out + j + 4, high);
+  }
+  for (; j + 4 <= rows; j += 4) {
+    Quad sum = load_quad(b + j);
+    for (Eigen::Index i = 0; i < cols; ++i) sum += load_quad(w + i * rows + j) * splat(in[i]);
+    store_quad(out + j, sum);
+  }
+  _mm256_zeroupper();  // as in tanh_in_place_wide; the compiler leaves it out before this tail call
+  affine<R, C>(w, b, in, out, rows, cols, j);
+}
+#endif
+
 template <Eigen::Index R, Eigen::Index C>
 struct Affine {
   static void run(Eigen::Index rows, Eigen::Index cols, const double* w, const double* b, const double* in,
                   double* out) {
+#if defined(QCON_WIDE_KERNELS)
+    if (R != 1 && wide_kernels()) return affine_wide<R, C>(w, b, in, out, rows, cols);
+#endif
     affine<R, C>(w, b, in, out, rows, cols);
   }
 };
