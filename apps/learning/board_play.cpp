@@ -5,6 +5,7 @@
 #include <brio/error.hpp>
 #include <brio/maze_areas.hpp>
 #include <brio/path_follower.hpp>
+#include <qcon/selection.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -166,7 +167,8 @@ bool BoardPlay::step() {
     const Eigen::VectorXd& s = observation(area_);
     const Eigen::VectorXd q = committee_->q_values_by(area_, s);
     for (std::size_t a = 0; a < q_.size(); ++a) q_[a] = q[static_cast<Eigen::Index>(a)];
-    chosen_ = committee_->greedy_by(area_, s);
+    // the greedy action of those Q values, as greedy_by would choose it, without evaluating the nets again
+    chosen_ = qcon::select_greedy(q);
   } else {
     chosen_ = follow_path(*task_, model_->maze(), state_);
   }
