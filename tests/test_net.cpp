@@ -6,11 +6,11 @@
 #include "wide_kernels.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <atomic>
-#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <new>

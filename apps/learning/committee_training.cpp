@@ -270,17 +270,10 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
     auto need_plain = [&](int k) {
       if (plain_needed[static_cast<std::size_t>(k)]) return;
       plain_needed[static_cast<std::size_t>(k)] = true;
-      std::deque<Job> rest;
-      std::vector<Job> moved;
-      for (const Job& job : spare) {
-        if (job.area == k) {
-          moved.push_back(job);
-        } else {
-          rest.push_back(job);
-        }
-      }
-      spare = std::move(rest);
-      for (auto it = moved.rbegin(); it != moved.rend(); ++it) needed.push_front(*it);
+      const auto moved =
+          std::stable_partition(spare.begin(), spare.end(), [k](const Job& job) { return job.area != k; });
+      needed.insert(needed.begin(), moved, spare.end());
+      spare.erase(moved, spare.end());
     };
     // with the lock held: area k is kept once the runs it needs are in, and then area k - 1's tested runs can start
     auto settle = [&](int k) {

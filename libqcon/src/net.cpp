@@ -104,26 +104,30 @@ Pair tanh_pair(Pair x, double c) {
   return std::bit_cast<Pair>(std::bit_cast<Bits>((one - e) / (one + e)) | (bits & sign));
 }
 
+// x <- tanh(c x) from unit first on, two at a time; an odd last unit goes through the same pair arithmetic
+void tanh_in_place_pairs(double* x, Eigen::Index n, double c, Eigen::Index first) {
+  Eigen::Index i = first;
+  for (; i + 2 <= n; i += 2) store_pair(x + i, tanh_pair(load_pair(x + i), c));
+  if (i < n) x[i] = tanh_pair(Pair{x[i], 0.0}, c)[0];
+}
+
 #if defined(QCON_WIDE_KERNELS)
-// tanh_in_place four at a time (wide_kernels.hpp), the last units as it does them
+// tanh_in_place four at a time (wide_kernels.hpp), the last units as the pair loop does them
 __attribute__((target("avx2"))) void tanh_in_place_wide(double* x, Eigen::Index n, double c) {
   Eigen::Index i = 0;
   for (; i + 4 <= n; i += 4) store_quad(x + i, tanh_quad(load_quad(x + i), c));
   // the upper halves cleared before any SSE code runs: a dirty AVX state slows it severalfold
   _mm256_zeroupper();
-  for (; i + 2 <= n; i += 2) store_pair(x + i, tanh_pair(load_pair(x + i), c));
-  if (i < n) x[i] = tanh_pair(Pair{x[i], 0.0}, c)[0];
+  tanh_in_place_pairs(x, n, c, i);
 }
 #endif
 
-// x <- tanh(c x), two at a time; an odd last unit goes through the same pair arithmetic
+// x <- tanh(c x), four or two at a time
 void tanh_in_place(double* x, Eigen::Index n, double c) {
 #if defined(QCON_WIDE_KERNELS)
   if (wide_kernels()) return tanh_in_place_wide(x, n, c);
 #endif
-  Eigen::Index i = 0;
-  for (; i + 2 <= n; i += 2) store_pair(x + i, tanh_pair(load_pair(x + i), c));
-  if (i < n) x[i] = tanh_pair(Pair{x[i], 0.0}, c)[0];
+  tanh_in_place_pairs(x, n, c, 0);
 }
 
 void squash(Activation a, double slope, Eigen::VectorXd& v) {
