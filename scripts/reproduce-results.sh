@@ -663,3 +663,64 @@ done
 for play in 21 22 23 24 25; do
   "$bin" play --agent "$s18/p16b-s2.committee" --episodes 100 --seed "$play" >"$s18/p16b-s2-play$play.txt"
 done
+
+# section S20: per-start success of every seed's agent after 300 trials, the evaluation starts no agent passes, the
+# braking rule for starts and a finer action period (the start replay rows came from a scratch build, not kept)
+s20=docs/results/areas/s20
+mkdir -p "$s20"
+agents=$(mktemp -d)
+successes() { "$bin" eval "$@" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["successes"])'; }
+# fresh-starts.csv: setting, area, seed, the agent's successes from its own 10 evaluation starts (the defaults only)
+# and from 200 fresh ones; the setting is its --set options (none: the defaults)
+fresh_row() {
+  local a=$1 seed=$2
+  shift 2
+  local name="$*" file="$agents/a$a-s$seed-$(echo "$*" | tr ' =' '_-').qcon" own=""
+  "$bin" train --maze $fmt --area "$a" --seed "$seed" --trials 300 --keep-going "$@" --out "$file" >/dev/null
+  [ -z "$name" ] && own=$(successes --agent "$file" --starts 10)
+  name=$(echo "${name:-defaults}" | sed 's/--set //g')
+  echo "\"$name\",$a,$seed,$own,$(successes --agent "$file" --starts 200 --seed 1000)"
+}
+{
+  echo "setting,area,seed,evaluation_successes_of_10,fresh_successes_of_200"
+  for a in 0 1; do for seed in $(seq 1 30); do fresh_row "$a" "$seed"; done; done
+  for a in 0 1; do
+    for seed in $(seq 1 10); do
+      fresh_row "$a" "$seed" --set gamma=0.98
+      fresh_row "$a" "$seed" --set gamma=0.985
+      for g in 0.975 0.98 0.985 0.99; do fresh_row "$a" "$seed" --set period=0.025 --set gamma=$g; done
+    done
+  done
+  for seed in $(seq 1 10); do
+    fresh_row 1 "$seed" --set hidden=64
+    fresh_row 1 "$seed" --set alpha=0.02
+  done
+} >"$s20/fresh-starts.csv"
+# hard-starts.csv: how many of the 30 default agents succeed from each of the evaluation starts of seeds 30 and 18
+# (area 1) and 6, 1, 21 and 18 (area 0), without and with the braking rule for starts
+{
+  echo "area,evaluation_seed,start_stop,start,agents_succeeding_of_30"
+  for pair in 1:30 1:18 0:6 0:1 0:21 0:18 1:30:0.005 1:18:0.005 0:6:0.005; do
+    IFS=: read -r a e stop <<<"$pair"
+    stop=${stop:-off}
+    for seed in $(seq 1 30); do
+      "$bin" eval --agent "$agents/a$a-s$seed-.qcon" --starts 10 --seed "$e" --set start-stop=$stop --json |
+        python3 -c 'import json, sys; print("".join("1" if p["success"] else "." for p in json.load(sys.stdin)["plays"]))'
+    done | python3 -c 'import sys; r = sys.stdin.read().split(); [print(f"'"$a,$e,$stop"',{i + 1},{sum(x[i] == chr(49) for x in r)}") for i in range(10)]'
+  done
+} >"$s20/hard-starts.csv"
+rm -r "$agents"
+stable() { "$bin" sweep --trials 500 --keep-going "$@" >/dev/null; }
+for a in 0 1; do
+  stable --param start-stop --values 0.002,0.005 --set maze=$fmt --area $a --runs 10 --seed 1 --csv "$s20/ks-a$a-runs.csv" --summary "$s20/ks-a$a-summary.csv"
+  stable --param start-stop --values 0.005 --set maze=$fmt --area $a --runs 20 --seed 11 --csv "$s20/ksv-a$a-runs.csv" --summary "$s20/ksv-a$a-summary.csv"
+  stable --param start-stop --values off,0.005 --set maze=$fmt --set period=0.025 --set gamma=0.985 --area $a --runs 10 --seed 1 --csv "$s20/pv-a$a-s1-runs.csv" --summary "$s20/pv-a$a-s1-summary.csv"
+  stable --param gamma --values 0.985 --set maze=$fmt --set period=0.025 --steps 1200 --area $a --runs 10 --seed 1 --csv "$s20/st-a$a-runs.csv" --summary "$s20/st-a$a-summary.csv"
+done
+stable --param start-stop --values off,0.005 --set maze=$fmt --set period=0.025 --set gamma=0.985 --area 1 --runs 20 --seed 11 --csv "$s20/pv-a1-s11-runs.csv" --summary "$s20/pv-a1-s11-summary.csv"
+stable --param gamma --values 0.985 --set maze=$fmt --set period=0.025 --area 0 --runs 20 --seed 11 --csv "$s20/pv-a0-s11-runs.csv" --summary "$s20/pv-a0-s11-summary.csv"
+for sd in 1:10 11:20; do
+  stable --param start-stop --values off,0.005 --set maze=$fmt --set gamma=0.985 --area 0 --runs ${sd##*:} --seed ${sd%%:*} --csv "$s20/gv-a0-s${sd%%:*}-runs.csv" --summary "$s20/gv-a0-s${sd%%:*}-summary.csv"
+done
+stable --param reward --values -0.5/-0.001,-0.5/-0.003 --set maze=$fmt --area 0 --runs 10 --seed 1 --csv "$s20/rw-a0-runs.csv" --summary "$s20/rw-a0-summary.csv"
+stable --param gamma --values 0.985 --set maze=classic --set period=0.025 --area 0 --runs 10 --seed 1 --csv "$s20/cl-a0-runs.csv" --summary "$s20/cl-a0-summary.csv"

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -489,6 +490,74 @@ void braking_before_holes() {
   CHECK(brio::stops_clear_of_holes(*model, config, from, {0.0, 0.0}, 0.0, 0.0, 0.0));
 }
 
+// a ball at rest on a board tilted by t0 towards a hole: braking (each joint turned 0.1 deg per 50 ms back to
+// level and beyond) stops it after (2/3) k t0^3 / w^2 with the tilt lagging (k = 5/7 g, w = 2 deg/s, small
+// angles), after (2/3) k (t0 - w P)^3 / w^2 with it a step ahead (P = 50 ms); stops_clear_of_holes calls a ball
+// at rest stopped, keeps_clear_of_holes follows it for the whole horizon
+void braking_from_rest() {
+  const double k = 5.0 / 7.0 * physics.gravity, w = 0.1 * std::numbers::pi / 180.0 / 0.05, p = 0.05;
+  const double t0 = std::numbers::pi / 180.0;
+  const double lag = 2.0 / 3.0 * k * t0 * t0 * t0 / (w * w);
+  const double lead = 2.0 / 3.0 * k * std::pow(t0 - w * p, 3) / (w * w);
+  CHECK(lead > 0.014 && lag < 0.021);
+  const brio::TaskConfig config;
+  const brio::Vec2 from(0.05, 0.05);
+  // pitch drives +x, roll drives -y
+  for (const auto& [direction, pitch, roll] :
+       {std::tuple{brio::Vec2(1.0, 0.0), t0, 0.0}, std::tuple{brio::Vec2(0.0, -1.0), 0.0, t0},
+        std::tuple{brio::Vec2(-1.0, 0.0), -t0, 0.0}}) {
+    const auto keeps = [&](double rim_at) {
+      brio::MazeDef d;
+      d.name = "rest";
+      d.field = {0.2, 0.2};
+      d.start = {0.02, 0.02};
+      d.holes = {{from + direction * (rim_at + 0.0075), 0.0075}};
+      const brio::ModelPtr model = brio::make_model(brio::Maze(d), mechanism, physics);
+      return brio::keeps_clear_of_holes(*model, config, from, {0.0, 0.0}, pitch, roll, 0.0);
+    };
+    CHECK(!keeps(lead - 0.002));
+    CHECK(keeps(lag + 0.002));
+  }
+}
+
+// with start_stop_margin, every random start of an area is one that braking keeps that far from the holes' rims
+// (the format example's right area, whose path passes 10 mm from a hole's rim, has starts that it does not)
+void random_starts_clear_of_holes() {
+  brio::MazeDef def = brio::load_maze(BRIO_TEST_DATA_DIR "/two-areas.maze").def();
+  def.areas[0].entry = brio::Vec2(0.02, 0.02);
+  def.areas[1].entry = brio::Vec2(0.1, 0.068);
+  const brio::ModelPtr model = brio::make_model(brio::Maze(def), mechanism, physics);
+  brio::TaskConfig c;
+  c.area = 1;
+  c.random_start = true;
+  c.start_speed = 0.1;
+  c.start_tilt_deg = 1.0;
+  const auto clear_starts = [&](const brio::TaskConfig& config, int trials) {
+    brio::LearningTask task(model, config);
+    int clear = 0;
+    for (int i = 0; i < trials; ++i) {
+      task.reset(static_cast<std::uint64_t>(1000 + i));
+      const brio::BallOnBoard b = task.simulation().ball();
+      const brio::SimState& s = task.simulation().state();
+      clear += brio::keeps_clear_of_holes(*model, config, {b.position.x(), b.position.y()},
+                                          {b.velocity.x(), b.velocity.y()}, s.pitch_command, s.roll_command, 0.005);
+    }
+    return clear;
+  };
+  const int unfiltered = clear_starts(c, 300);
+  c.start_stop_margin = 0.005;
+  const int filtered = clear_starts(c, 300);
+  std::printf("random starts in the right area that braking keeps 5 mm clear: %d of 300, with the margin %d\n",
+              unfiltered, filtered);
+  CHECK(unfiltered < 300);
+  CHECK(filtered == 300);
+  // the same seed, the same start
+  brio::LearningTask a(model, c), b(model, c);
+  CHECK(a.reset(77) == b.reset(77));
+  c.start_stop_margin = 0.2;
+  CHECK_THROWS(brio::Error, brio::LearningTask(model, c));
+}
+
 // the braking check (which watches only the holes and walls whose gap can have closed) answers as its definition:
 // every hole and wall within reach tested at every millisecond, holes first; on classic, from random places,
 // velocities, tilts and margins
@@ -577,6 +646,8 @@ void handover_inside_next() {
 int main() {
   braking_before_holes();
   braking_check_as_defined();
+  braking_from_rest();
+  random_starts_clear_of_holes();
   handover_inside_next();
   state_and_actions();
   the_task_is_controllable();

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace brio::learning {
 namespace {
@@ -20,6 +21,12 @@ double number(const std::string& name, const std::string& text) {
   const auto v = app::parse_finite(text);
   if (!v) throw UsageError(name + ": '" + text + "' is not a finite number");
   return *v;
+}
+
+// "off" (unset) or a number
+std::optional<double> number_or_off(const std::string& name, const std::string& text) {
+  if (text == "off") return std::nullopt;
+  return number(name, text);
 }
 
 // true for yes, false for no; anything else refused, naming both
@@ -218,16 +225,17 @@ std::vector<Parameter> make_table() {
                "on", [](RunSpec& s, const std::string& v) {
                  s.task.handover_inside_next = either("handover-inside", v, "on", "off");
                }});
+  t.push_back(
+      {"start-stop", "off | METRES", "m",
+       "random starts (not handed-over ones) only where braking by the actions keeps the ball's centre this far from "
+       "every hole's rim for 3 s (brio::keeps_clear_of_holes); others are drawn again (default off)",
+       "0.002", [](RunSpec& s, const std::string& v) { s.task.start_stop_margin = number_or_off("start-stop", v); }});
   t.push_back({"handover-stop", "off | METRES", "m",
                "an area's subgoal counts only for a ball that braking by the actions stops before its centre comes "
                "this near a hole's rim (brio::stops_clear_of_holes); one that cannot be stopped in time rolls on "
                "(default off; areas 0.002)",
                "0.002", [](RunSpec& s, const std::string& v) {
-                 if (v == "off") {
-                   s.task.handover_stop_margin.reset();
-                   return;
-                 }
-                 s.task.handover_stop_margin = number("handover-stop", v);
+                 s.task.handover_stop_margin = number_or_off("handover-stop", v);
                }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
                [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});

@@ -32,10 +32,18 @@ struct Field {
   std::function<std::string()> get;
   std::function<bool(const std::string&)> set;  // false: the text is not a valid value
   bool added_later = false;                     // records of older versions lack it: its default is what they did
+  std::function<bool()> omitted{};              // when it returns true the field is not written (read back as unset)
 };
 
 Field later(Field f) {
   f.added_later = true;
+  return f;
+}
+
+// an optional setting written only when set: records without it read back as unset, as before it existed
+Field unless_off(Field f, const std::optional<double>& v) {
+  f.added_later = true;
+  f.omitted = [&v] { return !v.has_value(); };
   return f;
 }
 
@@ -168,6 +176,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(later(limit("brio.task.handover_speed", t.handover_speed)));
   f.push_back(later(limit("brio.task.handover_tilt_deg", t.handover_tilt_deg)));
   f.push_back(later(optional_real("brio.task.handover_stop_margin", t.handover_stop_margin)));
+  f.push_back(unless_off(optional_real("brio.task.start_stop_margin", t.start_stop_margin), t.start_stop_margin));
   f.push_back(later(flag("brio.task.handover_inside_next", t.handover_inside_next)));
   f.push_back(flag("brio.task.fixed_start", has_start));
   f.push_back(real("brio.task.start.x", start.x()));
@@ -251,8 +260,9 @@ qcon::AgentMetadata to_metadata(const TaskRecord& record) {
   Vec2 start = r.spec.task.start.value_or(Vec2(0.0, 0.0));
   std::string agent_text = agent_summary(r.spec.agent);
   qcon::AgentMetadata out;
-  for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text))
-    out.emplace_back(f.key, f.get());
+  for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text)) {
+    if (!f.omitted || !f.omitted()) out.emplace_back(f.key, f.get());
+  }
   return out;
 }
 

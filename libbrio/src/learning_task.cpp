@@ -86,6 +86,9 @@ void TaskConfig::validate() const {
       (!finite(*handover_stop_margin) || *handover_stop_margin < 0.0 || *handover_stop_margin > 0.1)) {
     throw Error("task: handover_stop_margin must be in [0, 0.1] m");
   }
+  if (start_stop_margin && (!finite(*start_stop_margin) || *start_stop_margin < 0.0 || *start_stop_margin > 0.1)) {
+    throw Error("task: start_stop_margin must be in [0, 0.1] m");
+  }
   if (!finite(handed_over_share) || handed_over_share < 0.0 || handed_over_share > 1.0) {
     throw Error("task: handed_over_share must be in [0, 1]");
   }
@@ -249,8 +252,12 @@ bool next_area_takes(const Maze& maze, const TaskConfig& config, int area, const
          area_holds(maze, maze.areas()[next], p, r, config.leave_margin, config.wall_hold);
 }
 
-bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
-                          double roll, double margin) {
+namespace {
+
+// the braking rule of stops_clear_of_holes from (p, v, pitch, roll); until_reversed: done once the velocity turns
+// against v, else only at the horizon, at a wall or at the field's edge
+bool brakes_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
+                           double roll, double margin, bool until_reversed) {
   const Maze& maze = model.maze();
   const BoardMechanism& joints = model.mechanism();
   const double r = model.physics().ball_radius;
@@ -282,7 +289,7 @@ bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
   Vec2 x = p, u = v;
   double joint_p = pitch, joint_r = roll, command_p = pitch, command_r = roll;
   for (int i = 0; i * dt < longest; ++i) {
-    if (u.dot(v) <= 0.0) return true;
+    if (until_reversed && u.dot(v) <= 0.0) return true;
     if (i % per_action == 0) {
       // each joint against its axis's velocity (positive pitch drives +x, positive roll -y), else back to level
       const double dp = std::abs(u.x()) > 1e-4 ? (u.x() > 0.0 ? -1.0 : 1.0) : (command_p > 0.0 ? -1.0 : 1.0);
@@ -311,6 +318,18 @@ bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
     if (x.x() < r || x.y() < r || x.x() > maze.field().x() - r || x.y() > maze.field().y() - r) return true;
   }
   return true;
+}
+
+}  // namespace
+
+bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
+                          double roll, double margin) {
+  return brakes_clear_of_holes(model, config, p, v, pitch, roll, margin, true);
+}
+
+bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
+                          double roll, double margin) {
+  return brakes_clear_of_holes(model, config, p, v, pitch, roll, margin, false);
 }
 
 PathInputs LearningTask::true_path_inputs() const {
@@ -350,21 +369,31 @@ TaskState LearningTask::reset(std::uint64_t seed) {
     start_velocity_ = h.velocity;
     pitch_command_ = clamp_to_limits(mechanism_.pitch, h.pitch);
     roll_command_ = clamp_to_limits(mechanism_.roll, h.roll);
-  } else if (config_.random_start && stretch_) {
-    start = random_path_start();
   } else if (config_.random_start) {
-    start = random_start();
+    // a random start, drawn again (position, speed and tilt) until the ball can be braked clear of the holes
+    for (int attempt = 0;; ++attempt) {
+      start = stretch_ ? random_path_start() : random_start();
+      if (config_.start_tilt_deg > 0.0) {
+        const double t = config_.start_tilt_deg * std::numbers::pi / 180.0;
+        pitch_command_ = clamp_to_limits(mechanism_.pitch, t * (2.0 * uniform() - 1.0));
+        roll_command_ = clamp_to_limits(mechanism_.roll, t * (2.0 * uniform() - 1.0));
+      }
+      if (!config_.start_stop_margin || keeps_clear_of_holes(*model_, config_, start, start_velocity_, pitch_command_,
+                                                             roll_command_, *config_.start_stop_margin)) {
+        break;
+      }
+      if (attempt == 9999) {
+        throw Error("task: found no random start in area " + std::to_string(config_.area) + " that braking keeps " +
+                    std::to_string(*config_.start_stop_margin) +
+                    " m clear of the holes' rims after 10000 tries (start_stop_margin)");
+      }
+    }
   } else if (config_.start) {
     start = *config_.start;
   } else if (config_.area < 0) {
     start = maze_.start();
   } else {
     start = centre();
-  }
-  if (!handed_over && config_.random_start && config_.start_tilt_deg > 0.0) {
-    const double t = config_.start_tilt_deg * std::numbers::pi / 180.0;
-    pitch_command_ = clamp_to_limits(mechanism_.pitch, t * (2.0 * uniform() - 1.0));
-    roll_command_ = clamp_to_limits(mechanism_.roll, t * (2.0 * uniform() - 1.0));
   }
   sim_->reset({start, start_velocity_}, roll_command_, pitch_command_);
   if (stretch_) along_ = path_.nearest(start, stretch_->first, stretch_->second);

@@ -113,6 +113,9 @@ struct TaskConfig {
   double start_speed = 0.0;      ///< random starts on a stretch of path roll along it at U(0, start_speed) (m/s)
   double start_tilt_deg = 0.0;   ///< random starts begin with each motor at U(-t, t) degrees (within its limits)
   double path_start_offset = 0.004;  ///< random starts on a stretch of path lie up to this far to either side (m)
+  /// When set, random starts (not the handed-over ones) are drawn again until braking by the task's actions keeps
+  /// the ball's centre this far (m) from every hole's rim for 3 s (keeps_clear_of_holes).
+  std::optional<double> start_stop_margin;
   double leave_margin = 0.0;  ///< the ball has left its area once its centre is this far outside the rectangle (m)
   /// Up to this far beyond a side (m), a ball pressed against a wall or the frame beyond that side has not left its
   /// area (area_holds): the wall keeps it in; 0: the rectangle alone.
@@ -156,6 +159,13 @@ bool next_area_takes(const Maze& maze, const TaskConfig& config, int area, const
 /// (m) of any hole's rim: the rolling law a = 5/7 g sin(tilt) on each axis (positive pitch towards +x, positive roll
 /// towards -y), rolling resistance left out; a ball that reaches a wall first counts as stopped there.
 bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
+                          double roll, double margin);
+
+/// True when the braking rule of stops_clear_of_holes, held for its whole horizon of 3 s (not ended once the
+/// velocity turns against v), keeps the centre of a ball at p rolling at v (m, m/s, board frame), the joints
+/// commanded to pitch and roll (rad), at least margin (m) from every hole's rim: a ball at rest on a board tilted
+/// towards a hole is not clear because it has not yet moved.
+bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
                           double roll, double margin);
 
 /// One action's outcome.
