@@ -3,6 +3,33 @@
 # root after building the default preset. Results are bit-identical from run to run.
 set -euo pipefail
 bin=./build/default/apps/brio
+# every area study here ran before the area defaults of section S20 (actions every 0.025 s, gamma 0.985, a lesson
+# every 10th trial): the lasting learner's area commands get period=0.05, gamma=0.95 and teacher=0 unless the command
+# line names that parameter itself (section S20's own rows name all three)
+pinned=$(mktemp)
+trap 'rm -f "$pinned"' EXIT
+cat >"$pinned" <<PIN
+#!/usr/bin/env bash
+areas=0 thesis=0
+for a in "\$@"; do
+  case "\$a" in --area | --all-areas) areas=1 ;; thesis) thesis=1 ;; esac
+done
+pins=()
+if [ "\$areas" = 1 ] && [ "\$thesis" = 0 ] && { [ "\$1" = train ] || [ "\$1" = sweep ]; }; then
+  for p in period=0.05 gamma=0.95 teacher=0; do
+    named=0
+    for a in "\$@"; do
+      case "\$a" in "\${p%%=*}" | "\${p%%=*}="* | "--\${p%%=*}") named=1 ;; esac
+    done
+    [ "\$named" = 1 ] || pins+=(--set "\$p")
+  done
+fi
+command=\$1
+shift
+exec $bin "\$command" "\${pins[@]}" "\$@"
+PIN
+chmod +x "$pinned"
+bin=$pinned
 # every study here that does not name max-step ran at the fixed 1 ms physics step, the default before adaptive
 # steps became it (2026-12-15), and without averaged nets, the default since later that day: fixed runs them so (a
 # later --set max-step=... or average=... overrides it); the two holes studies under adaptive steps from before
@@ -714,13 +741,34 @@ stable() { "$bin" sweep --trials 500 --keep-going "$@" >/dev/null; }
 for a in 0 1; do
   stable --param start-stop --values 0.002,0.005 --set maze=$fmt --area $a --runs 10 --seed 1 --csv "$s20/ks-a$a-runs.csv" --summary "$s20/ks-a$a-summary.csv"
   stable --param start-stop --values 0.005 --set maze=$fmt --area $a --runs 20 --seed 11 --csv "$s20/ksv-a$a-runs.csv" --summary "$s20/ksv-a$a-summary.csv"
-  stable --param start-stop --values off,0.005 --set maze=$fmt --set period=0.025 --set gamma=0.985 --area $a --runs 10 --seed 1 --csv "$s20/pv-a$a-s1-runs.csv" --summary "$s20/pv-a$a-s1-summary.csv"
+  stable --param start-stop --values off --set maze=$fmt --set period=0.025 --set gamma=0.985 --area $a --runs 10 --seed 1 --csv "$s20/pv-a$a-s1-runs.csv" --summary "$s20/pv-a$a-s1-summary.csv"
   stable --param gamma --values 0.985 --set maze=$fmt --set period=0.025 --steps 1200 --area $a --runs 10 --seed 1 --csv "$s20/st-a$a-runs.csv" --summary "$s20/st-a$a-summary.csv"
 done
-stable --param start-stop --values off,0.005 --set maze=$fmt --set period=0.025 --set gamma=0.985 --area 1 --runs 20 --seed 11 --csv "$s20/pv-a1-s11-runs.csv" --summary "$s20/pv-a1-s11-summary.csv"
+stable --param start-stop --values off --set maze=$fmt --set period=0.025 --set gamma=0.985 --area 1 --runs 20 --seed 11 --csv "$s20/pv-a1-s11-runs.csv" --summary "$s20/pv-a1-s11-summary.csv"
 stable --param gamma --values 0.985 --set maze=$fmt --set period=0.025 --area 0 --runs 20 --seed 11 --csv "$s20/pv-a0-s11-runs.csv" --summary "$s20/pv-a0-s11-summary.csv"
 for sd in 1:10 11:20; do
-  stable --param start-stop --values off,0.005 --set maze=$fmt --set gamma=0.985 --area 0 --runs ${sd##*:} --seed ${sd%%:*} --csv "$s20/gv-a0-s${sd%%:*}-runs.csv" --summary "$s20/gv-a0-s${sd%%:*}-summary.csv"
+  stable --param start-stop --values off --set maze=$fmt --set gamma=0.985 --area 0 --runs ${sd##*:} --seed ${sd%%:*} --csv "$s20/gv-a0-s${sd%%:*}-runs.csv" --summary "$s20/gv-a0-s${sd%%:*}-summary.csv"
 done
 stable --param reward --values -0.5/-0.001,-0.5/-0.003 --set maze=$fmt --area 0 --runs 10 --seed 1 --csv "$s20/rw-a0-runs.csv" --summary "$s20/rw-a0-summary.csv"
 stable --param gamma --values 0.985 --set maze=classic --set period=0.025 --area 0 --runs 10 --seed 1 --csv "$s20/cl-a0-runs.csv" --summary "$s20/cl-a0-summary.csv"
+# lessons from the path-following rule: the area defaults since this section (period 0.025, gamma 0.985, teacher 10)
+for a in 0 1; do
+  stable --param teacher --values 10 --set maze=$fmt --set gamma=0.985 --area $a --runs 30 --seed 1 --csv "$s20/tg-a$a-runs.csv" --summary "$s20/tg-a$a-summary.csv"
+  stable --param teacher --values 10 --set maze=$fmt --set gamma=0.985 --set period=0.025 --area $a --runs 30 --seed 1 --csv "$s20/tp-a$a-runs.csv" --summary "$s20/tp-a$a-summary.csv"
+  stable --param teacher --values 10 --set maze=$fmt --set gamma=0.985 --set period=0.025 --area $a --runs 20 --seed 31 --csv "$s20/tph-a$a-runs.csv" --summary "$s20/tph-a$a-summary.csv"
+done
+stable --param teacher --values 10 --set maze=classic --set gamma=0.985 --set period=0.025 --area 0 --runs 10 --seed 1 --csv "$s20/tp-cl-a0-runs.csv" --summary "$s20/tp-cl-a0-summary.csv"
+# the committees of these areas (seed 1's is the shipped apps/agents/classic.committee), each played on fresh seeds;
+# (the brio binary itself, not the pinning wrapper: these train under the area defaults of this section)
+mkdir -p "$s20/committee"
+for seed in 1 2; do
+  ./build/default/apps/brio train --maze classic --all-areas --trials 600 --seed "$seed" --area-seeds 3 \
+    --out "$s20/committee/classic-s$seed.committee" --json >"$s20/committee/classic-s$seed.json"
+done
+for play in 1 7 8 21 22 23 24 25 31 32 33 34 35; do
+  "$bin" play --agent "$s20/committee/classic-s1.committee" --episodes 100 --seed "$play" >"$s20/committee/classic-s1-play$play.txt"
+done
+for play in 1 7 8; do
+  "$bin" play --agent "$s20/committee/classic-s2.committee" --episodes 100 --seed "$play" >"$s20/committee/classic-s2-play$play.txt"
+done
+rm "$s20/committee/classic-s1.committee" "$s20/committee/classic-s2.committee"

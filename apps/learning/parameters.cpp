@@ -89,7 +89,7 @@ std::vector<Parameter> make_table() {
                }});
   t.push_back({"hidden", "COUNT", "units", "hidden units of each net (default 40; the thesis learner 10)", "4",
                [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; }});
-  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.95; the thesis learner 0.8)", "0.9",
+  t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.95; areas 0.985; the thesis learner 0.8)", "0.9",
                [](RunSpec& s, const std::string& v) { s.agent.discount = number("gamma", v); }});
   t.push_back({"schedule", "linear:START:END:STEP | exponential:START:END:FACTOR | constant:T", "-",
                "Boltzmann temperature, or epsilon-annealed's epsilon, per trial (default exponential:1:0.1:0.91; the "
@@ -126,7 +126,8 @@ std::vector<Parameter> make_table() {
                  if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
                  s.agent.hidden_activation = *a;
                }});
-  t.push_back({"period", "SECONDS", "s", "time between actions, a whole number of physics steps (default 0.05)", "0.04",
+  t.push_back({"period", "SECONDS", "s",
+               "time between actions, a whole number of physics steps (default 0.05; areas 0.025)", "0.04",
                [](RunSpec& s, const std::string& v) { s.task.action_period = number("period", v); }});
   t.push_back({"maze", "FILE | NAME", "-", "maze file or built-in name (default two-holes)", "easy",
                [](RunSpec& s, const std::string& v) {
@@ -273,7 +274,7 @@ std::vector<Parameter> make_table() {
                [](RunSpec& s, const std::string& v) { s.task.action_step_deg = number("action-step", v); }});
   t.push_back({"teacher", "K", "trials",
                "every K-th training trial (the 1st, the K+1-th, ...) is played by the path-following rule and learnt "
-               "from, as Lin's lessons from a teacher (default 0: none)",
+               "from, as Lin's lessons from a teacher (default 0: none; areas 10)",
                "3", [](RunSpec& s, const std::string& v) {
                  const int k = whole("teacher", v);
                  if (k < 0 || k > 1000000) throw UsageError("teacher: expected 0 (none) to 1000000, got '" + v + "'");

@@ -99,6 +99,11 @@ void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(
     spec.agent.policy_average.enabled = true;
     spec.agent.policy_average.rate = area_average_rate;
   }
+  // actions every 0.025 s, a discount of 0.985 per action, and every 10th trial a lesson from the path-following
+  // rule: chosen on the format example's areas and reported on seeds 31-50 and classic's a1 (docs/results.md, §S20)
+  if (!given("period")) spec.task.action_period = area_action_period;
+  if (!given("gamma")) spec.agent.discount = area_discount;
+  if (!given("teacher")) spec.teacher_every = area_teacher_every;
   if (!given("replay")) spec.agent.replay.updates = area_replay_updates;
   if (!given("alpha")) spec.agent.learning_rate = area_learning_rate;
   if (!given("explore")) {

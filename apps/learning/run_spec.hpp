@@ -120,6 +120,11 @@ inline constexpr double area_learning_rate = 0.04;
 inline constexpr double area_epsilon = 0.05;
 inline constexpr int area_persistence = 100;
 inline constexpr double area_average_rate = 1e-5;
+// the lasting learner's action period (s), discount per action and lessons from the path-following rule (every K-th
+// trial) on an area (docs/results.md, section S20)
+inline constexpr double area_action_period = 0.025;
+inline constexpr double area_discount = 0.985;
+inline constexpr int area_teacher_every = 10;
 
 // the task greedy evaluations play: random starts from the central evaluation_span of the area
 TaskConfig evaluation_task(const RunSpec& spec);
