@@ -247,6 +247,30 @@ python3 -c 'import json,sys
 e = json.load(open(sys.argv[1]))
 assert e["successes"] >= 45, e["outcomes"]' "$work/out" ||
   fail "the stable agent lasts from fewer than 45 of 50 fresh starts"
+# areas learn too: under the area defaults (actions every 0.025 s, gamma 0.985, a lesson every 10th trial) both areas
+# of the format example with their entries are stable within 300 trials on 49 of 50 seeds each (docs/results.md
+# S20), so in each area one of seeds 1 to 3 reaches the stable measure by trial 300 (a rate of 80 % misses all three
+# with a probability of 1 %), and its agent succeeds from at least 45 of 50 fresh starts
+entries="$(dirname "$0")/data/two-areas-entries.maze"
+for area in 0 1; do
+  area_seed=
+  for seed in 1 2 3; do
+    expect 0 "" -- "$brio" train --maze "$entries" --area "$area" --seed "$seed" --trials 500 --out "$work/area-stable.qcon" --json
+    if python3 -c 'import json,sys
+d = json.load(open(sys.argv[1]))
+assert d["measure"] == "stable" and d["area"] == int(sys.argv[2]), d
+sys.exit(0 if d["stable_learned_trial"] is not None and d["stable_learned_trial"] <= 300 else 1)' "$work/out" "$area"; then
+      area_seed=$seed
+      break
+    fi
+  done
+  [ -n "$area_seed" ] || fail "area $area: none of seeds 1 to 3 reached the stable subgoal measure by trial 300"
+  expect 0 "" -- "$brio" eval --agent "$work/area-stable.qcon" --starts 50 --seed 99 --json
+  python3 -c 'import json,sys
+e = json.load(open(sys.argv[1]))
+assert e["success"] == "subgoal" and e["successes"] >= 45, e["outcomes"]' "$work/out" ||
+    fail "area $area: the stable agent reaches the subgoal from fewer than 45 of 50 fresh starts"
+done
 expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
 expect 2 "--learner: expected 'lasting' or 'thesis', got 'mine'" -- "$brio" train --learner mine --trials 1
 expect 2 "--learner" -- "$brio" sweep --param alpha --values 0.2 --runs 1 --trials 1 --learner mine
