@@ -758,6 +758,7 @@ for a in 0 1; do
   stable --param teacher --values 10 --set maze=$fmt --set gamma=0.985 --set period=0.025 --area $a --runs 20 --seed 31 --csv "$s20/tph-a$a-runs.csv" --summary "$s20/tph-a$a-summary.csv"
 done
 stable --param teacher --values 10 --set maze=classic --set gamma=0.985 --set period=0.025 --area 0 --runs 10 --seed 1 --csv "$s20/tp-cl-a0-runs.csv" --summary "$s20/tp-cl-a0-summary.csv"
+stable --param teacher --values 10 --set maze=classic --set gamma=0.985 --set period=0.025 --area 1 --runs 10 --seed 1 --csv "$s20/tp-cl-a1-runs.csv" --summary "$s20/tp-cl-a1-summary.csv"
 # the committees of these areas (seed 1's is the shipped apps/agents/classic.committee), each played on fresh seeds;
 # (the brio binary itself, not the pinning wrapper: these train under the area defaults of this section)
 mkdir -p "$s20/committee"
