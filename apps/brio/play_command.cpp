@@ -179,7 +179,8 @@ void add_play_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 0.1));
   c->add_option("--max-actions", o.max_actions,
                 "actions before an episode is cut off (default " +
-                    std::to_string(learning::BoardPlayConfig{}.max_actions) + ": 240 s)")
+                    std::to_string(learning::BoardPlayConfig{}.max_actions) +
+                    ": 240 s at 50 ms per action, 120 s at the areas' 25 ms since 2026-12-18)")
       ->check(CLI::Range(1, 1000000));
   c->add_option("--set", o.settings, "NAME=VALUE overriding a recorded setting (brio parameters)");
   c->add_option("--jobs", o.jobs, "episodes played at once (default: every core; the same results whatever it is)")
