@@ -225,22 +225,30 @@ expect 2 "keep=best: its candidate agents are not kept in checkpoints" -- "$brio
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
+# passing_seed: the first of seeds 1 to 3 whose run (brio train ARGS --seed S --json) meets the Python CONDITION on
+# its JSON, d (empty if none does)
+first_passing_seed() {
+  local condition=$1 seed
+  shift
+  passing_seed=
+  for seed in 1 2 3; do
+    expect 0 "" -- "$brio" train "$@" --seed "$seed" --json
+    if python3 -c "import json,sys
+d = json.load(open(sys.argv[1]))
+$condition" "$work/out"; then
+      passing_seed=$seed
+      return
+    fi
+  done
+}
 # learning that lasts: with the default learner (afterstates, uniform replay, target nets, averaged nets;
 # docs/results.md §S3: 8 of 10 selection seeds learnt by trial 300, 18 of 20 held-out seeds within the cap) one of
 # seeds 1 to 3 reaches the stable measure by trial 300, and 50 trials after its stable window its agent lasts from
 # at least 45 of 50 fresh starts (a rate of 80 % misses all three seeds with a probability of 1 %)
-stable_seed=
-for seed in 1 2 3; do
-  expect 0 "" -- "$brio" train --seed "$seed" --trials 550 --keep-going --out "$work/lasting.qcon" --json
-  if python3 -c 'import json,sys
-d = json.load(open(sys.argv[1]))
-assert d["measure"] == "stable" and d["learner"] == "lasting", d
-sys.exit(0 if d["stable_learned_trial"] is not None and d["stable_learned_trial"] + 200 + 50 <= d["trials"] else 1)
-' "$work/out"; then
-    stable_seed=$seed
-    break
-  fi
-done
+first_passing_seed 'assert d["measure"] == "stable" and d["learner"] == "lasting", d
+sys.exit(0 if d["stable_learned_trial"] is not None and d["stable_learned_trial"] + 200 + 50 <= d["trials"] else 1)' \
+  --trials 550 --keep-going --out "$work/lasting.qcon"
+stable_seed=$passing_seed
 [ -n "$stable_seed" ] || fail "none of seeds 1 to 3 reached the stable measure by trial 300"
 expect 0 "" -- "$brio" eval --agent "$work/lasting.qcon" --starts 50 --seed 99 --json
 python3 -c 'import json,sys
@@ -253,17 +261,10 @@ assert e["successes"] >= 45, e["outcomes"]' "$work/out" ||
 # with a probability of 1 %), and its agent succeeds from at least 45 of 50 fresh starts
 entries="$(dirname "$0")/data/two-areas-entries.maze"
 for area in 0 1; do
-  area_seed=
-  for seed in 1 2 3; do
-    expect 0 "" -- "$brio" train --maze "$entries" --area "$area" --seed "$seed" --trials 500 --out "$work/area-stable.qcon" --json
-    if python3 -c 'import json,sys
-d = json.load(open(sys.argv[1]))
-assert d["measure"] == "stable" and d["area"] == int(sys.argv[2]), d
-sys.exit(0 if d["stable_learned_trial"] is not None and d["stable_learned_trial"] <= 300 else 1)' "$work/out" "$area"; then
-      area_seed=$seed
-      break
-    fi
-  done
+  first_passing_seed 'assert d["measure"] == "stable" and d["area"] == '"$area"', d
+sys.exit(0 if d["stable_learned_trial"] is not None and d["stable_learned_trial"] <= 300 else 1)' \
+    --maze "$entries" --area "$area" --trials 500 --out "$work/area-stable.qcon"
+  area_seed=$passing_seed
   [ -n "$area_seed" ] || fail "area $area: none of seeds 1 to 3 reached the stable subgoal measure by trial 300"
   expect 0 "" -- "$brio" eval --agent "$work/area-stable.qcon" --starts 50 --seed 99 --json
   python3 -c 'import json,sys
