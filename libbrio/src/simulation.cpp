@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace brio {
@@ -50,6 +51,12 @@ void set_rotation(dBodyID body, const Eigen::Matrix3d& R) {
 }
 
 Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+// whether two arrays of doubles hold the same bits (a cache key: +0 and -0 differ, a NaN equals itself)
+template <std::size_t N>
+bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
+  return std::memcmp(a.data(), b.data(), N * sizeof(double)) == 0;
+}
 
 }  // namespace
 
@@ -191,15 +198,41 @@ struct Simulation::Impl {
   mutable double cached_roll = 0.0, cached_pitch = 0.0;
   mutable bool rotation_cached = false;
 
+  // the board's angular velocity (rad/s, world frame) at the state's angle and joint rates, computed once per triple
+  const Eigen::Vector3d& board_rate() const {
+    const std::array<double, 3> key{state.roll, state.roll_rate, state.pitch_rate};
+    if (!rate_cached || !same_bits(key, rate_key)) {
+      cached_rate = board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
+      rate_key = key;
+      rate_cached = true;
+    }
+    return cached_rate;
+  }
+  mutable Eigen::Vector3d cached_rate = Eigen::Vector3d::Zero();
+  mutable std::array<double, 3> rate_key{};
+  mutable bool rate_cached = false;
+
+  std::array<double, 4> placed_key{};  // roll, pitch and their rates the board body was last placed at
+  bool board_placed = false;
+  // the step under way turns the board; if not, its contacts join the ball to the static world and the board body
+  // is disabled, so that ODE steps one body instead of two (the same physics: a board at rest is the world)
+  bool board_moves = false;
+
   Eigen::Vector3d to_world(const Eigen::Matrix3d& R, const Eigen::Vector3d& board_point) const {
     return pivot + R * (board_point - pivot);
   }
 
   // sets the board body to the state's angles and joint rates
+  // (nothing to do when the board is where and as fast as it was last placed: the contacts use its position and
+  // velocities, which ODE's step leaves as they were, not its rotation matrix)
   void place_board() {
+    const std::array<double, 4> key{state.roll, state.pitch, state.roll_rate, state.pitch_rate};
+    if (board_placed && same_bits(key, placed_key)) return;
+    placed_key = key;
+    board_placed = true;
     set_rotation(board, rotation());
     dBodySetPosition(board, pivot.x(), pivot.y(), pivot.z());
-    const Eigen::Vector3d w = board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
+    const Eigen::Vector3d& w = board_rate();
     dBodySetAngularVel(board, w.x(), w.y(), w.z());
     dBodySetLinearVel(board, 0.0, 0.0, 0.0);
   }
@@ -274,7 +307,7 @@ struct Simulation::Impl {
     const int most = params.max_steps_per_step();
     if (most <= 1 || limit <= 1) return 1;
     if (state.roll != state.roll_command || state.pitch != state.pitch_command) return 1;
-    const BallOnBoard b = ball_on_board();
+    const BallOnBoard& b = ball_on_board();
     const double r = params.ball_radius;
     // on the floor (sunk into it by at most resting_depth: a resting ball sits up to the surface layer deep, and
     // barely moving up or down), rising out of it (pushed out by the contact after a tilt lifted the floor into the
@@ -376,7 +409,7 @@ struct Simulation::Impl {
     state = SimState{};
     state.roll = state.roll_command = clamp_to_limits(mechanism.roll, roll);
     state.pitch = state.pitch_command = clamp_to_limits(mechanism.pitch, pitch);
-    const Eigen::Matrix3d R = rotation();
+    const Eigen::Matrix3d& R = rotation();
     state.ball_position = to_world(R, {start.position.x(), start.position.y(), r});
     state.ball_velocity = R * Eigen::Vector3d(start.velocity.x(), start.velocity.y(), 0.0);
     const Eigen::Vector3d up = R.col(2);
@@ -401,20 +434,36 @@ struct Simulation::Impl {
         contact.geom.normal[k] = normal[k];
       }
       dJointID j = dJointCreateContact(world.get(), contacts.get(), &contact);
-      dJointAttach(j, board, ball);
+      dJointAttach(j, board_moves ? board : nullptr, ball);
     }
     return n;
   }
 
-  BallOnBoard ball_on_board() const {
-    const Eigen::Matrix3d R = rotation();
-    const Eigen::Vector3d rel = state.ball_position - pivot;
-    const Eigen::Vector3d w = board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
-    BallOnBoard out;
-    out.position = pivot + R.transpose() * rel;
-    out.velocity = R.transpose() * (state.ball_velocity - w.cross(rel));
-    return out;
+  // the ball in the board frame, computed once per state (a step asks for it twice: its event, the next step's size)
+  const BallOnBoard& ball_on_board() const {
+    const std::array<double, 10> key{state.ball_position.x(),
+                                     state.ball_position.y(),
+                                     state.ball_position.z(),
+                                     state.ball_velocity.x(),
+                                     state.ball_velocity.y(),
+                                     state.ball_velocity.z(),
+                                     state.roll,
+                                     state.pitch,
+                                     state.roll_rate,
+                                     state.pitch_rate};
+    if (!ball_cached || !same_bits(key, ball_key)) {
+      const Eigen::Matrix3d& R = rotation();
+      const Eigen::Vector3d rel = state.ball_position - pivot;
+      cached_ball.position = pivot + R.transpose() * rel;
+      cached_ball.velocity = R.transpose() * (state.ball_velocity - board_rate().cross(rel));
+      ball_key = key;
+      ball_cached = true;
+    }
+    return cached_ball;
   }
+  mutable BallOnBoard cached_ball;
+  mutable std::array<double, 10> ball_key{};
+  mutable bool ball_cached = false;
 
   void detect_event() {
     const bool finite = state.ball_position.allFinite() && state.ball_velocity.allFinite() &&
@@ -423,7 +472,7 @@ struct Simulation::Impl {
       state.event = Event::unstable;
       return;
     }
-    const BallOnBoard b = ball_on_board();
+    const BallOnBoard& b = ball_on_board();
     const Vec2 xy(b.position.x(), b.position.y());
     const Vec2 f = maze.field();
     const double t = maze.frame().thickness;
@@ -452,9 +501,15 @@ struct Simulation::Impl {
     state.roll_rate = (roll_next - state.roll) / dt;
     state.pitch_rate = (pitch_next - state.pitch) / dt;
     place_board();
+    board_moves = state.roll_rate != 0.0 || state.pitch_rate != 0.0;
+    if (board_moves) {
+      dBodyEnable(board);
+    } else {
+      dBodyDisable(board);
+    }
 
     // contacts against the floor and the walls near the ball, found in the board frame
-    const Eigen::Matrix3d R = rotation();
+    const Eigen::Matrix3d& R = rotation();
     const Eigen::Vector3d local = pivot + R.transpose() * (state.ball_position - pivot);
     dGeomSetPosition(ball_probe.get(), local.x(), local.y(), local.z());
     collide_ball_with(floor_geom.get(), floor_surface, R);
