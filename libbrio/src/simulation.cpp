@@ -101,6 +101,7 @@ struct Simulation::Impl {
     threading.reset(dThreadingAllocateSelfThreadedImplementation());
     dWorldSetStepThreadingImplementation(world.get(), dThreadingImplementationGetFunctions(threading.get()),
                                          threading.get());
+    dWorldSetStepIslandsProcessingMaxThreadCount(world.get(), 1);  // one ball: one island, stepped on this thread
     contacts.reset(dJointGroupCreate(0));
     dWorldSetGravity(world.get(), 0.0, 0.0, -params.gravity);
     dWorldSetERP(world.get(), params.contact_erp);
