@@ -42,9 +42,8 @@ Field later(Field f) {
 
 // an optional setting written only when set: records without it read back as unset, as before it existed
 Field unless_off(Field f, const std::optional<double>& v) {
-  f.added_later = true;
   f.omitted = [&v] { return !v.has_value(); };
-  return f;
+  return later(std::move(f));
 }
 
 Field real(std::string key, double& v) {

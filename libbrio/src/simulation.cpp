@@ -58,6 +58,26 @@ bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
   return std::memcmp(a.data(), b.data(), N * sizeof(double)) == 0;
 }
 
+// a value computed from N doubles, kept until they change by a bit
+template <std::size_t N, class T>
+class BitsMemo {
+public:
+  template <class Compute>
+  const T& get(const std::array<double, N>& key, Compute&& compute) {
+    if (!valid_ || !same_bits(key, key_)) {
+      value_ = compute();
+      key_ = key;
+      valid_ = true;
+    }
+    return value_;
+  }
+
+private:
+  std::array<double, N> key_{};
+  bool valid_ = false;
+  T value_{};
+};
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -201,23 +221,18 @@ struct Simulation::Impl {
 
   // the board's angular velocity (rad/s, world frame) at the state's angle and joint rates, computed once per triple
   const Eigen::Vector3d& board_rate() const {
-    const std::array<double, 3> key{state.roll, state.roll_rate, state.pitch_rate};
-    if (!rate_cached || !same_bits(key, rate_key)) {
-      cached_rate = board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
-      rate_key = key;
-      rate_cached = true;
-    }
-    return cached_rate;
+    return board_rate_memo.get({state.roll, state.roll_rate, state.pitch_rate}, [this] {
+      return board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
+    });
   }
-  mutable Eigen::Vector3d cached_rate = Eigen::Vector3d::Zero();
-  mutable std::array<double, 3> rate_key{};
-  mutable bool rate_cached = false;
+  mutable BitsMemo<3, Eigen::Vector3d> board_rate_memo;
 
   std::array<double, 4> placed_key{};  // roll, pitch and their rates the board body was last placed at
   bool board_placed = false;
-  // the step under way turns the board; if not, its contacts join the ball to the static world and the board body
-  // is disabled, so that ODE steps one body instead of two (the same physics: a board at rest is the world)
-  bool board_moves = false;
+
+  // whether the step under way turns the board; if not, its contacts join the ball to the static world and the
+  // board body is disabled, so that ODE steps one body instead of two (the same physics: a board at rest is the world)
+  bool board_turns() const { return state.roll_rate != 0.0 || state.pitch_rate != 0.0; }
 
   Eigen::Vector3d to_world(const Eigen::Matrix3d& R, const Eigen::Vector3d& board_point) const {
     return pivot + R * (board_point - pivot);
@@ -435,36 +450,25 @@ struct Simulation::Impl {
         contact.geom.normal[k] = normal[k];
       }
       dJointID j = dJointCreateContact(world.get(), contacts.get(), &contact);
-      dJointAttach(j, board_moves ? board : nullptr, ball);
+      dJointAttach(j, board_turns() ? board : nullptr, ball);
     }
     return n;
   }
 
   // the ball in the board frame, computed once per state (a step asks for it twice: its event, the next step's size)
   const BallOnBoard& ball_on_board() const {
-    const std::array<double, 10> key{state.ball_position.x(),
-                                     state.ball_position.y(),
-                                     state.ball_position.z(),
-                                     state.ball_velocity.x(),
-                                     state.ball_velocity.y(),
-                                     state.ball_velocity.z(),
-                                     state.roll,
-                                     state.pitch,
-                                     state.roll_rate,
-                                     state.pitch_rate};
-    if (!ball_cached || !same_bits(key, ball_key)) {
-      const Eigen::Matrix3d& R = rotation();
-      const Eigen::Vector3d rel = state.ball_position - pivot;
-      cached_ball.position = pivot + R.transpose() * rel;
-      cached_ball.velocity = R.transpose() * (state.ball_velocity - board_rate().cross(rel));
-      ball_key = key;
-      ball_cached = true;
-    }
-    return cached_ball;
+    const Eigen::Vector3d &x = state.ball_position, &v = state.ball_velocity;
+    return ball_memo.get(
+        {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), state.roll, state.pitch, state.roll_rate, state.pitch_rate}, [&] {
+          const Eigen::Matrix3d& R = rotation();
+          const Eigen::Vector3d rel = x - pivot;
+          BallOnBoard out;
+          out.position = pivot + R.transpose() * rel;
+          out.velocity = R.transpose() * (v - board_rate().cross(rel));
+          return out;
+        });
   }
-  mutable BallOnBoard cached_ball;
-  mutable std::array<double, 10> ball_key{};
-  mutable bool ball_cached = false;
+  mutable BitsMemo<10, BallOnBoard> ball_memo;
 
   void detect_event() {
     const bool finite = state.ball_position.allFinite() && state.ball_velocity.allFinite() &&
@@ -502,8 +506,7 @@ struct Simulation::Impl {
     state.roll_rate = (roll_next - state.roll) / dt;
     state.pitch_rate = (pitch_next - state.pitch) / dt;
     place_board();
-    board_moves = state.roll_rate != 0.0 || state.pitch_rate != 0.0;
-    if (board_moves) {
+    if (board_turns()) {
       dBodyEnable(board);
     } else {
       dBodyDisable(board);
