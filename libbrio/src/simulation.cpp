@@ -58,23 +58,35 @@ bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
   return std::memcmp(a.data(), b.data(), N * sizeof(double)) == 0;
 }
 
+// the last of N doubles seen, to tell when they change by a bit
+template <std::size_t N>
+class BitsKey {
+public:
+  // true (and key kept) when key differs from the last one kept, or none was kept yet
+  bool update(const std::array<double, N>& key) {
+    if (valid_ && same_bits(key, key_)) return false;
+    key_ = key;
+    valid_ = true;
+    return true;
+  }
+
+private:
+  std::array<double, N> key_{};
+  bool valid_ = false;
+};
+
 // a value computed from N doubles, kept until they change by a bit
 template <std::size_t N, class T>
 class BitsMemo {
 public:
   template <class Compute>
   const T& get(const std::array<double, N>& key, Compute&& compute) {
-    if (!valid_ || !same_bits(key, key_)) {
-      value_ = compute();
-      key_ = key;
-      valid_ = true;
-    }
+    if (key_.update(key)) value_ = compute();
     return value_;
   }
 
 private:
-  std::array<double, N> key_{};
-  bool valid_ = false;
+  BitsKey<N> key_;
   T value_{};
 };
 
@@ -227,8 +239,7 @@ struct Simulation::Impl {
   }
   mutable BitsMemo<3, Eigen::Vector3d> board_rate_memo;
 
-  std::array<double, 4> placed_key{};  // roll, pitch and their rates the board body was last placed at
-  bool board_placed = false;
+  BitsKey<4> placed_at;  // roll, pitch and their rates the board body was last placed at
 
   // whether the step under way turns the board; if not, its contacts join the ball to the static world and the
   // board body is disabled, so that ODE steps one body instead of two (the same physics: a board at rest is the world)
@@ -242,10 +253,7 @@ struct Simulation::Impl {
   // (nothing to do when the board is where and as fast as it was last placed: the contacts use its position and
   // velocities, which ODE's step leaves as they were, not its rotation matrix)
   void place_board() {
-    const std::array<double, 4> key{state.roll, state.pitch, state.roll_rate, state.pitch_rate};
-    if (board_placed && same_bits(key, placed_key)) return;
-    placed_key = key;
-    board_placed = true;
+    if (!placed_at.update({state.roll, state.pitch, state.roll_rate, state.pitch_rate})) return;
     set_rotation(board, rotation());
     dBodySetPosition(board, pivot.x(), pivot.y(), pivot.z());
     const Eigen::Vector3d& w = board_rate();
