@@ -3,7 +3,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 # what both programs share: usage errors and exit codes, number and list parsing, output-folder checks, file I/O
 add_library(brio_app_support STATIC support/text_values.cpp support/output_paths.cpp support/file_io.cpp support/run_folder.cpp
-                                    support/exit_codes.cpp support/gnuplot.cpp)
+                                    support/exit_codes.cpp support/gnuplot.cpp support/file_lock.cpp)
 target_include_directories(brio_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(brio_app_support PUBLIC CLI11::CLI11 brio::brio)
 brio_enable_warnings(brio_app_support)

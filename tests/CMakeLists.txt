@@ -44,6 +44,20 @@ if(BRIO_BUILD_APPS)
   # a training run killed with SIGKILL and resumed from its checkpoint ends byte for byte as one never killed
   add_test(NAME test_train_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_train_resume.sh $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_train_resume PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  # one ctest case each: test_cli_outputs.gnuplot_text and the like (brio-view's cases where it is built)
+  set(BRIO_VIEW_FOR_TESTS "")
+  set(BRIO_OUTPUT_CASES gnuplot_text not_regular_outputs readonly_outputs inputs_kept checkpoint_kept locks)
+  if(TARGET brio_view)
+    set(BRIO_VIEW_FOR_TESTS $<TARGET_FILE:brio_view>)
+    list(APPEND BRIO_OUTPUT_CASES frames_folder video_no_shell)
+  endif()
+  foreach(case ${BRIO_OUTPUT_CASES})
+    add_test(NAME test_cli_outputs.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_outputs.sh $<TARGET_FILE:brio_cli> "${BRIO_VIEW_FOR_TESTS}"
+                     ${case})
+    set_tests_properties(test_cli_outputs.${case} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300
+                                                             SKIP_RETURN_CODE 77)
+  endforeach()
   add_test(NAME test_shipped_agents COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shipped_agents.sh $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_shipped_agents PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   foreach(mode shards mpi)

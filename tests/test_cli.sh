@@ -53,9 +53,9 @@ ln -s "$work/loop-a.maze" "$work/loop-b.maze"
 expect 2 "a symbolic link that cannot be followed: Too many levels of symbolic links" -- "$brio" maze check "$work/loop-a.maze"
 # a start inside a hole is refused, naming the hole (classic's hole 1 is at 0.011, 0.216)
 expect 2 "lies inside hole 1" -- "$brio" sim --maze classic --tilt 0,0 --seconds 0.1 --start 0.011,0.216
-# a trace onto a folder fails with the reason and leaves no temporary file beside it
+# a trace onto a folder is refused before the run, naming the option, and leaves no temporary file beside it
 mkdir -p "$work/dirs/taken"
-expect 2 "cannot replace the file: Is a directory" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/dirs/taken"
+expect 2 "--trace $work/dirs/taken: is a folder, expected a file name" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/dirs/taken"
 [ -z "$(find "$work/dirs" -name '.*part*')" ] || fail "a failed trace left a temporary file: $(ls -a "$work/dirs")"
 
 # simulations: same inputs, identical outputs; documented trace columns

@@ -6,6 +6,7 @@
 #include "offscreen_context.hpp"
 #include "file_io.hpp"
 #include "output_paths.hpp"
+#include "run_folder.hpp"
 #include "play_log.hpp"
 #include "video_writer.hpp"
 
@@ -17,6 +18,9 @@
 
 namespace brio::view {
 namespace {
+
+// the frames' names in --frames, each '#' a digit of the frame's number
+constexpr const char* frame_name_pattern = "frame_#####.png";
 
 RgbImage grab(OffscreenContext& context) { return {context.width(), context.height(), context.read_rgb()}; }
 
@@ -35,17 +39,18 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
       throw UsageError("--video needs ffmpeg (Debian: apt-get install ffmpeg); --frames DIR writes PNGs instead");
     }
   }
-  // --frames names a folder that may not exist yet; its parent must
-  brio::app::require_output_folders({o.png, o.video, o.frames});
-  if (!o.frames.empty() && std::filesystem::exists(o.frames) && !std::filesystem::is_directory(o.frames)) {
-    throw UsageError("--frames " + o.frames + ": exists and is not a folder");
-  }
-
   if (!o.log.empty() && o.agent.empty()) throw UsageError("--log needs --agent");
-  brio::app::require_output_folders({o.log});
-  brio::app::require_distinct_files(
-      {{"--maze", session.maze_file.string()}, {"--agent", o.agent}, {"--trace", o.trace}, {"--urdf", o.urdf}},
-      {{"--png", o.png}, {"--video", o.video}, {"--frames", o.frames}, {"--log", o.log}});
+  brio::app::require_writable_outputs({{"--png", o.png}, {"--video", o.video}, {"--log", o.log}});
+  const std::vector<brio::app::NamedPath> inputs{
+      {"--maze", session.maze_file.string()}, {"--agent", o.agent}, {"--trace", o.trace}, {"--urdf", o.urdf}};
+  brio::app::require_distinct_files(inputs,
+                                    {{"--png", o.png}, {"--video", o.video}, {"--frames", o.frames}, {"--log", o.log}});
+  // --frames is a folder of this command's frames, replaced whole: absent, or holding only frames of an earlier run
+  if (!o.frames.empty()) {
+    std::vector<brio::app::NamedPath> keep = inputs;
+    keep.insert(keep.end(), {{"--png", o.png}, {"--video", o.video}, {"--log", o.log}});
+    brio::app::require_replaceable_folder("--frames", o.frames, {frame_name_pattern}, keep);
+  }
   // the play log of the agent's episodes as rendered (the last rendering when there are several)
   std::string log;
   auto agent_source = [&] {
@@ -107,7 +112,8 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
 
   std::optional<VideoWriter> video;
   if (!o.video.empty()) video.emplace(o.video, o.width, o.height, o.fps);
-  if (!o.frames.empty()) std::filesystem::create_directories(o.frames);
+  std::optional<brio::app::FolderBuilder> frames;
+  if (!o.frames.empty()) frames.emplace(o.frames);
   const long long last = static_cast<long long>(std::floor(o.seconds * o.fps));
   long long count = 0;
   for (long long k = 0; k <= last; ++k) {
@@ -116,16 +122,18 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
     if (!(*source)(static_cast<double>(k) / o.fps, v, h)) break;
     const RgbImage image = render(v, h);
     if (video) video->add(image);
-    if (!o.frames.empty()) {
+    if (frames) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05lld.png", k);
-      write_png(std::filesystem::path(o.frames) / name, image);
+      const std::vector<std::uint8_t> bytes = encode_png(image);
+      frames->add(name, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     }
     ++count;
     if (on_terminal() && k % 10 == 0) std::fprintf(stderr, "\rrendering frame %lld", k);
   }
   if (on_terminal()) std::fprintf(stderr, "\r\033[K");
   if (video) video->finish();
+  if (frames) frames->commit();
   std::printf("rendered %lld frames at %.0f fps%s%s%s%s\n", count, o.fps, o.video.empty() ? "" : " to ",
               o.video.c_str(), o.frames.empty() ? "" : " into ", o.frames.c_str());
   return finish();

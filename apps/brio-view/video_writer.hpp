@@ -1,10 +1,10 @@
 #pragma once
-// frames piped to ffmpeg as raw RGB, encoded to MP4 (H.264) or an animated GIF by the file's extension; the file
-// appears only when ffmpeg has finished (written beside it, then renamed)
+// frames piped to ffmpeg (started without a shell) as raw RGB, encoded to MP4 (H.264) or an animated GIF by the
+// file's extension; the file appears only when ffmpeg has finished (written beside it, then renamed)
 
 #include "png_file.hpp"
 
-#include <cstdio>
+#include <sys/types.h>
 #include <filesystem>
 
 namespace brio::view {
@@ -23,7 +23,10 @@ public:
 
 private:
   std::filesystem::path path_, temporary_;
-  std::FILE* pipe_ = nullptr;
+  // waits for ffmpeg to end; its exit status (-1 when it did not exit normally)
+  int wait_for_ffmpeg();
+  pid_t child_ = -1;
+  int pipe_ = -1;
   int width_, height_;
 };
 

@@ -323,6 +323,7 @@ void write_report(const App& a, const std::string& path) {
 
 int run_window(const ViewSession& session, const ViewOptions& options) {
   // the editor saves onto the maze file by design; the report must not replace an input
+  brio::app::require_writable_outputs({{"--report", options.report}, {"--save-as", options.save_as}});
   brio::app::require_distinct_files({{"--maze", session.maze_file.string()},
                                      {"--agent", options.agent},
                                      {"--trace", options.trace},

@@ -21,7 +21,7 @@ using app::parse_finite;
 using app::parse_pair;
 using app::read_text_file;
 using app::require_distinct_files;
-using app::require_output_folders;
+using app::require_writable_outputs;
 using app::split;
 using app::UsageError;
 using app::write_file_atomically;

@@ -42,7 +42,7 @@ int run(const EvalOptions& o) {
   for (const std::string& w : a.warnings) std::cerr << "brio: warning: " << w << "\n";
   if (o.command->count("--seed")) a.spec.seed = o.seed;
   if (o.command->count("--steps")) a.spec.max_steps = o.steps;
-  require_output_folders({o.log});
+  require_writable_outputs({{"--log", o.log}});
   require_distinct_files(
       {{"--agent", o.agent}, {"--maze", resolve_maze_path(a.spec.maze).string()}, {"--urdf", o.urdf}},
       {{"--log", o.log}});

@@ -100,6 +100,9 @@ void print_text(const Maze& maze, const std::vector<AreaReport>& areas, const Re
 }
 
 void draw(const Maze& maze, const std::vector<AreaReport>& areas, const std::string& png) {
+  app::require_gnuplot_text("--png", png);
+  app::require_gnuplot_text("maze name", maze.name());
+  for (const AreaReport& a : areas) app::require_gnuplot_text("area name", a.area.name);
   const auto dir = app::temporary_beside(std::filesystem::temp_directory_path() / "brio-regions");
   std::filesystem::create_directories(dir);
   const std::filesystem::path temp_png = app::temporary_beside(png).string() + ".png";
@@ -202,7 +205,7 @@ void write_with_areas(const std::filesystem::path& file, const Maze& maze, const
 
 int run(const RegionsOptions& o) {
   o.areas.validate();
-  require_output_folders({o.png, o.out});
+  require_writable_outputs({{"--png", o.png}, {"--out", o.out}});
   const auto file = resolve_maze_path(o.maze);
   require_distinct_files({{"maze", file.string()}}, {{"--png", o.png}, {"--out", o.out}});
   const Maze maze = load_maze(file);

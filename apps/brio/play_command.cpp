@@ -46,7 +46,7 @@ int run(const PlayOptions& o) {
   if (o.agent.empty() == !o.follow_path) {
     throw UsageError("--agent: give a committee file (brio train --all-areas) or --follow-path, one of the two");
   }
-  require_output_folders({o.trace});
+  require_writable_outputs({{"--trace", o.trace}});
   if (!o.agent.empty()) require_distinct_files({{"--agent", o.agent}}, {{"--trace", o.trace}});
   learning::RunSpec spec;
   ModelPtr model;
@@ -68,7 +68,10 @@ int run(const PlayOptions& o) {
     const Maze maze = load_maze_by_name(spec.maze);
     model = learning::make_run_model(maze, load_board_mechanism(default_board_urdf_path()), spec);
   }
-  if (!o.maze.empty()) require_distinct_files({{"--maze", resolve_maze_path(o.maze).string()}}, {{"--trace", o.trace}});
+  // the maze played is an input too: the one --maze names, or the one recorded in the committee file
+  require_distinct_files({{o.maze.empty() && !o.agent.empty() ? "the maze recorded in --agent" : "--maze",
+                           resolve_maze_path(spec.maze).string()}},
+                         {{"--trace", o.trace}});
   for (const auto& w : warnings) std::fprintf(stderr, "brio: warning: %s\n", w.c_str());
   if (model->maze().path().size() < 2 || !model->maze().goal()) {
     throw UsageError("--maze: maze '" + model->maze().name() + "' has no marked path and goal to play to");

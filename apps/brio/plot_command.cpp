@@ -59,7 +59,9 @@ double number_in(const std::map<std::string, std::string>& row, const std::strin
 
 int run(const PlotOptions& o) {
   if (o.png.empty()) throw UsageError("--png: the picture to write is required");
-  require_output_folders({o.png});
+  require_writable_outputs({{"--png", o.png}});
+  app::require_gnuplot_text("--title", o.title);
+  app::require_gnuplot_text("--png", o.png);
   require_distinct_files({{"--curves", o.curves}}, {{"--png", o.png}});
   bool aggregated = false;
   const auto rows = read_rows(o.curves, aggregated);
@@ -88,6 +90,7 @@ int run(const PlotOptions& o) {
     data[value] += line;
   }
   if (order.empty()) throw UsageError("--value: no such value in " + o.curves);
+  for (const std::string& v : order) app::require_gnuplot_text(o.curves + ": a value in its value column", v);
   const auto dir = app::temporary_beside(std::filesystem::temp_directory_path() / "brio-curves");
   std::filesystem::create_directories(dir);
   const std::filesystem::path temp_png = app::temporary_beside(o.png).string() + ".png";

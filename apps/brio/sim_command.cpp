@@ -55,6 +55,7 @@ int run(const SimOptions& o) {
     throw UsageError("--trace-interval: must be a positive number of seconds");
   }
   const auto maze_path = resolve_maze_path(o.maze);
+  require_writable_outputs({{"--trace", o.trace}});
   require_distinct_files({{"--maze", maze_path.string()}, {"--urdf", o.urdf}}, {{"--trace", o.trace}});
   const Maze maze = load_maze(maze_path);
   const BoardMechanism mechanism =

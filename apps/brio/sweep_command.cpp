@@ -2,6 +2,8 @@
 // an MPI job); a CSV of every run, a summary per value, and a plot of trials to learn against the parameter; shards
 // for batch schedulers, a journal to resume from, and the merge of shards (docs/cluster.md)
 #include "cli_support.hpp"
+#include "file_lock.hpp"
+#include "gnuplot.hpp"
 #include "run_folder.hpp"
 
 #include "parameters.hpp"
@@ -131,8 +133,9 @@ struct PreparedSweep {
   learning::SweepIdentity id;
   learning::Shard shard;
   std::vector<learning::SweepCell> cells;
-  std::vector<std::size_t> todo;  // cells of the shard that no journal holds yet
-  std::size_t resumed = 0;        // cells of the shard read back from the journal
+  std::vector<std::size_t> todo;              // cells of the shard that no journal holds yet
+  std::size_t resumed = 0;                    // cells of the shard read back from the journal
+  std::optional<app::FileLock> journal_lock;  // held while the sweep appends to --journal
   bool journal_exists = false;
   std::size_t journal_bytes = 0;
 };
@@ -161,6 +164,11 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
     }
   }
   const std::vector<std::string> values = split_values(o.values);
+  // the plot, drawn when the runs are done, names the parameter and its values: checked now
+  if (!o.plot.empty()) {
+    app::require_gnuplot_text("--plot", o.plot);
+    for (const std::string& v : values) app::require_gnuplot_text("--values", v);
+  }
   learning::RunSpec base = learning::default_run_spec();
   learning::use_learner(base, learning::learner_from_string(o.learner));
   base.max_trials = o.trials;
@@ -200,7 +208,11 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
 
   p.cells = learning::plan_cells(p.plan);
   if (writes_outputs) {
-    require_output_folders({o.csv, o.summary, o.plot, o.curves, o.journal});
+    require_writable_outputs({{"--csv", o.csv},
+                              {"--summary", o.summary},
+                              {"--plot", o.plot},
+                              {"--curves", o.curves},
+                              {"--journal", o.journal}});
     std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
     for (const auto& [name, maze] : p.plan.mazes) {
       inputs.push_back({o.param == "maze" ? "--values" : "--set maze", resolve_maze_path(name).string()});
@@ -223,6 +235,8 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
                                     {"--journal", o.journal}});
   }
   std::vector<bool> have(p.cells.size(), false);
+  // held until the sweep ends: a second sweep on the same journal is refused before it reads it
+  if (writes_outputs && !o.journal.empty()) p.journal_lock.emplace("--journal", o.journal);
   if (writes_outputs && !o.journal.empty() && std::filesystem::exists(o.journal)) {
     const learning::RecordsFile journal = learning::read_records(o.journal, true);
     if (const std::string d = learning::plan_difference(journal.id.plan, p.id.plan); !d.empty()) {
@@ -410,7 +424,7 @@ int merge(const MergeOptions& o) {
   if (o.csv.empty() && o.summary.empty() && o.plot.empty() && o.curves.empty() && o.run_dir.empty() && !o.json) {
     throw UsageError("merge: nothing to write: give --csv, --summary, --curves, --plot, --run-dir or --json");
   }
-  require_output_folders({o.csv, o.summary, o.plot, o.curves});
+  require_writable_outputs({{"--csv", o.csv}, {"--summary", o.summary}, {"--plot", o.plot}, {"--curves", o.curves}});
   std::vector<app::NamedPath> inputs;
   for (const auto& part : o.parts) inputs.push_back({"a part", part});
   if (!o.run_dir.empty()) {

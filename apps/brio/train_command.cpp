@@ -4,6 +4,7 @@
 #include "committee_training.hpp"
 #include "parameters.hpp"
 #include "run_checkpoint.hpp"
+#include "file_lock.hpp"
 #include "run_folder.hpp"
 #include "task_record.hpp"
 #include "training.hpp"
@@ -32,6 +33,7 @@ struct TrainOptions {
   std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
   std::string out, log, urdf, curve, measure = "stable", learner = "lasting", checkpoint, resume, run_dir;
   int checkpoint_every = 50;
+  bool overwrite_checkpoint = false;
   bool json = false;
   bool keep_going = false;
   bool random_start = false;
@@ -72,6 +74,9 @@ void apply_options(TrainOptions& o, std::set<std::string>& given) {
   if (o.command->count("--checkpoint-every") > 0 && o.checkpoint.empty() && o.resume.empty()) {
     throw UsageError("--checkpoint-every: needs --checkpoint F (or --resume F) to write to");
   }
+  if (o.overwrite_checkpoint && o.checkpoint.empty()) {
+    throw UsageError("--overwrite-checkpoint: needs --checkpoint F, the file it lets the run replace");
+  }
   if (o.random_trials > 0 && (!o.checkpoint.empty() || !o.resume.empty())) {
     throw UsageError("--random-policy: learns nothing, so it takes no --checkpoint or --resume");
   }
@@ -92,6 +97,33 @@ void apply_options(TrainOptions& o, std::set<std::string>& given) {
 qcon::TrainingCheckpoint load_checkpoint_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw UsageError("--resume " + path + ": no such checkpoint file");
   return qcon::parse_checkpoint(app::read_text_file(path, qcon::max_checkpoint_file_bytes), path);
+}
+
+// throws UsageError unless --checkpoint path may be written: absent, or the file --resume continues; a checkpoint
+// of this run or of another, or any other file, is replaced only with --overwrite-checkpoint
+void require_checkpoint_free(const std::string& path, const std::string& resume, const qcon::AgentMetadata& identity,
+                             long long max_trials) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return;
+  if (!resume.empty() && std::filesystem::equivalent(path, resume, ec)) return;
+  const std::string refused = "--checkpoint " + path + ": ";
+  const std::string ask = "; give another file, or --overwrite-checkpoint to replace it";
+  std::optional<qcon::TrainingCheckpoint> saved;
+  try {
+    saved.emplace(qcon::parse_checkpoint(app::read_text_file(path, qcon::max_checkpoint_file_bytes), path));
+  } catch (const std::exception&) {
+    throw UsageError(refused + "exists and is not a readable checkpoint" + ask);
+  }
+  try {
+    // the identity alone: a finished run's checkpoint is still this run's
+    learning::require_same_run(saved->metadata, identity, path, saved->progress.trials,
+                               std::max(max_trials, saved->progress.trials + 1));
+  } catch (const UsageError&) {
+    throw UsageError(refused + "holds the checkpoint of another run (at trial " +
+                     std::to_string(saved->progress.trials) + ")" + ask);
+  }
+  throw UsageError(refused + "holds this run's checkpoint at trial " + std::to_string(saved->progress.trials) +
+                   "; --resume " + path + " continues it, --overwrite-checkpoint starts the run again");
 }
 
 // --area-seeds: every seed an area trained from and its successes on the judging starts, in seed order (else null)
@@ -118,7 +150,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   if (maze.areas().empty()) {
     throw UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions M --out M2 adds them)");
   }
-  require_output_folders({o.out});
+  require_writable_outputs({{"--out", o.out}});
   require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}}, {{"--out", o.out}});
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Progress progress("train " + std::to_string(maze.areas().size()) + " areas", show_progress(o.json));
@@ -329,7 +361,7 @@ int run(TrainOptions& o) {
   // --resume F keeps checkpointing into F unless --checkpoint names another file
   const std::string checkpoint = o.checkpoint.empty() ? o.resume : o.checkpoint;
   // check the output folders before spending the time
-  require_output_folders({o.out, o.log, o.curve, checkpoint});
+  require_writable_outputs({{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", checkpoint}});
   require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}},
                          {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", o.checkpoint}});
   require_distinct_files({{"--resume", o.resume}}, {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}});
@@ -338,6 +370,12 @@ int run(TrainOptions& o) {
   checkpoints.path = checkpoint;
   checkpoints.every = o.checkpoint_every;
   checkpoints.identity = learning::checkpoint_identity(record, learning::run_agent_config(o.spec, record.mechanism));
+  // held for the run: no second command writes or resumes the same checkpoint meanwhile
+  std::optional<app::FileLock> checkpoint_lock;
+  if (!checkpoint.empty()) checkpoint_lock.emplace(o.checkpoint.empty() ? "--resume" : "--checkpoint", checkpoint);
+  if (!o.checkpoint.empty() && !o.overwrite_checkpoint) {
+    require_checkpoint_free(o.checkpoint, o.resume, checkpoints.identity, o.spec.max_trials);
+  }
   std::optional<qcon::TrainingCheckpoint> resumed;
   if (!o.resume.empty()) {
     resumed.emplace(load_checkpoint_file(o.resume));
@@ -521,6 +559,9 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--checkpoint", o.checkpoint,
                 "save the run's complete state here every --checkpoint-every trials, to continue it with --resume");
   c->add_option("--checkpoint-every", o.checkpoint_every, "trials between checkpoints (default 50)");
+  c->add_flag("--overwrite-checkpoint", o.overwrite_checkpoint,
+              "let --checkpoint replace an existing file (another run's checkpoint, or this run's without --resume) at "
+              "the run's first checkpoint");
   c->add_option("--resume", o.resume,
                 "continue the run saved in this checkpoint (the same options; --trials may be larger); it goes on "
                 "checkpointing there unless --checkpoint names another file");

@@ -112,6 +112,9 @@ nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool
 void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
                       long long cap, bool stable) {
   const bool numeric = numeric_axis(summary);
+  app::require_gnuplot_text("--plot", path);
+  app::require_gnuplot_text("--param", param);
+  for (const ValueSummary& v : summary) app::require_gnuplot_text("--values", v.value);
   const auto dir = app::temporary_beside(std::filesystem::temp_directory_path() / "brio-plot");
   std::filesystem::create_directories(dir);
   // a value that is a file (a maze) is labelled by its name alone
@@ -120,13 +123,15 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
     const std::string& v = summary[i].value;
     labels.push_back(v.find('/') != std::string::npos || v.ends_with(".maze") ? std::filesystem::path(v).stem().string()
                                                                               : v);
-    xs.push_back(numeric ? v : std::to_string(i));
+    char x[32];
+    std::snprintf(x, sizeof x, "%.17g", numeric ? *app::parse_finite(v) : static_cast<double>(i));
+    xs.push_back(x);
   }
   std::string data;
   for (std::size_t i = 0; i < summary.size(); ++i) {
-    data += std::to_string(i) + " " + app::gnuplot_double_quoted(labels[i]) + " " + xs[i] + " " +
-            std::to_string(summary[i].first_full.mean) + " " + std::to_string(summary[i].first_full.sd) + " " +
-            std::to_string(summary[i].greedy.mean) + " " + std::to_string(summary[i].greedy.sd) +
+    data += std::to_string(i) + " " + xs[i] + " " + std::to_string(summary[i].first_full.mean) + " " +
+            std::to_string(summary[i].first_full.sd) + " " + std::to_string(summary[i].greedy.mean) + " " +
+            std::to_string(summary[i].greedy.sd) +
             (stable ? " " + std::to_string(summary[i].stable.mean) + " " + std::to_string(summary[i].stable.sd)
                     : std::string()) +
             "\n";
@@ -147,7 +152,7 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
       "\nset ylabel 'training trials'\nset grid\n"
       "set key outside top center horizontal\nset yrange [0:*]\nset xtics (";
   for (std::size_t i = 0; i < summary.size(); ++i)
-    script += (i ? ", " : "") + app::gnuplot_double_quoted(labels[i]) + " " + xs[i];
+    script += (i ? ", " : "") + app::gnuplot_single_quoted(labels[i]) + " " + xs[i];
   script += ")\n";
   // long labels (schedules) would run into each other: slant them
   std::size_t longest = 0;
@@ -161,9 +166,9 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
     script += "set xrange [-0.5:" + std::to_string(static_cast<double>(summary.size()) - 0.5) + "]\n";
   }
   script += "plot " + app::gnuplot_single_quoted((dir / "data.txt").string()) +
-            " using 3:4:5 with yerrorlines lw 2 pt 7 lc rgb '#1f77b4' title 'first trial lasting the full trial', "
-            "'' using 3:6:7 with yerrorlines lw 2 pt 5 lc rgb '#d62728' title 'greedy policy from all starts'" +
-            std::string(stable ? ", '' using 3:8:9 with yerrorlines lw 2 pt 9 lc rgb '#2ca02c' title 'stable (learnt "
+            " using 2:3:4 with yerrorlines lw 2 pt 7 lc rgb '#1f77b4' title 'first trial lasting the full trial', "
+            "'' using 2:5:6 with yerrorlines lw 2 pt 5 lc rgb '#d62728' title 'greedy policy from all starts'" +
+            std::string(stable ? ", '' using 2:7:8 with yerrorlines lw 2 pt 9 lc rgb '#2ca02c' title 'stable (learnt "
                                  "and kept)'"
                                : "") +
             "\n";

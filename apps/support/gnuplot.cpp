@@ -24,19 +24,21 @@ int run_gnuplot(const std::string& script) {
 
 }  // namespace
 
+void require_gnuplot_text(const std::string& what, const std::string& text) {
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c < 0x20 || c == 0x7f) {
+      throw UsageError(what + ": holds a control character (code " + std::to_string(c) + ") at position " +
+                       std::to_string(k + 1) + "; the text drawn by gnuplot must be printable");
+    }
+  }
+}
+
 std::string gnuplot_single_quoted(const std::string& s) {
+  require_gnuplot_text("text for gnuplot", s);
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
-}
-
-std::string gnuplot_double_quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 void finish_gnuplot_png(const std::filesystem::path& dir, const std::filesystem::path& temp_png,

@@ -2,20 +2,59 @@
 
 #include "usage_error.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <utility>
 
 namespace brio::app {
 
-void require_output_folders(std::initializer_list<std::string> paths) {
-  for (const std::string& path : paths) {
-    if (path.empty()) continue;
-    const auto parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-      throw UsageError("the folder of '" + path + "' does not exist");
+namespace {
+
+// the folder a path's entry lives in ("." for a bare name)
+std::filesystem::path folder_of(const std::string& path) {
+  const auto parent = std::filesystem::path(path).lexically_normal().parent_path();
+  return parent.empty() ? std::filesystem::path(".") : parent;
+}
+
+void require_folder_writable(const std::string& option, const std::string& path, const std::filesystem::path& folder) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw UsageError(option + " " + path + ": the folder " + folder.string() + " does not exist");
+  }
+  // the new file is made in the folder and renamed there: both need write and search permission on it
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw UsageError(option + " " + path + ": the folder " + folder.string() + " is not writable (" +
+                     std::strerror(errno) + ")");
+  }
+}
+
+}  // namespace
+
+void require_writable_outputs(const std::vector<NamedPath>& outputs) {
+  for (const NamedPath& out : outputs) {
+    if (out.path.empty()) continue;
+    if (out.path.back() == '/')
+      throw UsageError(out.option + " " + out.path + ": names a folder, expected a file name");
+    require_folder_writable(out.option, out.path, folder_of(out.path));
+    struct stat st {};
+    if (::stat(out.path.c_str(), &st) != 0) continue;
+    if (S_ISDIR(st.st_mode)) {
+      throw UsageError(out.option + " " + out.path + ": is a folder, expected a file name");
+    }
+    if (!S_ISREG(st.st_mode)) {
+      throw UsageError(out.option + " " + out.path +
+                       ": exists and is not a regular file (a FIFO, socket or device); refusing to replace it");
     }
   }
+}
+
+void require_writable_parent(const std::string& option, const std::string& folder) {
+  const std::filesystem::path clean = std::filesystem::path(folder).lexically_normal();
+  const std::filesystem::path named = clean.has_filename() ? clean : clean.parent_path();
+  require_folder_writable(option, folder, named.has_parent_path() ? named.parent_path() : ".");
 }
 
 namespace {

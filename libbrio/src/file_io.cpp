@@ -118,6 +118,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   if (!std::filesystem::is_directory(folder, ec)) {
     throw Error(path.string() + ": error: folder " + folder.string() + " does not exist");
   }
+  // the rename would put a regular file where a folder, FIFO, socket or device was: refused (links followed)
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw Error(path.string() + ": error: exists and is not a regular file (" +
+                (std::filesystem::is_directory(status) ? "a folder" : "a FIFO, socket or device") +
+                "); refusing to replace it");
+  }
   // a temporary name beside the target, unique per process and call, so the rename stays on one file system
   static std::atomic<unsigned> counter{0};
   std::string temp_name = ".";
