@@ -15,7 +15,10 @@ add_library(brio_learning STATIC
   learning/parameters.cpp
   learning/training.cpp
   learning/committee_training.cpp
-  learning/parallel_for.cpp
+  learning/area_trainer.cpp
+  learning/first_training.cpp
+  learning/handover_rounds.cpp
+  learning/work_pool.cpp
   learning/board_play.cpp
   learning/run_checkpoint.cpp
   learning/task_record.cpp

@@ -5,6 +5,7 @@
 #include "cli_support.hpp"
 #include "committee_training.hpp"
 #include "parameters.hpp"
+#include "work_pool.hpp"
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
@@ -13,7 +14,6 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 namespace brio::cli {
 namespace {
@@ -96,7 +96,7 @@ int run(const PlayOptions& o) {
       traces[static_cast<std::size_t>(episode)] += row;
     };
   }
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = learning::threads_for(o.jobs);
   const std::vector<learning::BoardEpisode> episodes =
       learning::play_board(model, spec, committee, config, o.episodes, jobs, record,
                            [&](int finished) { progress.update(static_cast<double>(finished) / o.episodes); });

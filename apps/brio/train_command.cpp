@@ -7,6 +7,7 @@
 #include "file_lock.hpp"
 #include "run_folder.hpp"
 #include "task_record.hpp"
+#include "work_pool.hpp"
 #include "training.hpp"
 
 #include <brio/data_files.hpp>
@@ -19,7 +20,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <thread>
 #include <nlohmann/json.hpp>
 
 namespace brio::cli {
@@ -134,6 +134,21 @@ nlohmann::json seed_candidates(const learning::RunResult& r) {
   return out;
 }
 
+// throws UsageError naming the flag of the first committee option out of its range
+void require_valid(const learning::CommitteeOptions& options) {
+  static const std::map<std::string, std::string> flags{{"handover_rounds", "--handover-rounds"},
+                                                        {"polish_rounds", "--polish-rounds"},
+                                                        {"area_seeds", "--area-seeds"},
+                                                        {"handover_check_actions", "--handover-check-actions"},
+                                                        {"play_actions", "--handover-play-actions"}};
+  try {
+    learning::validate(options);
+  } catch (const learning::CommitteeOptionError& e) {
+    const auto flag = flags.find(e.field);
+    throw UsageError((flag != flags.end() ? flag->second : e.field) + ": " + e.expectation);
+  }
+}
+
 // brio train --all-areas: one QCON per area of the maze, in parallel, saved as one committee file
 int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) {
   for (const auto& [option, given] :
@@ -152,7 +167,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   }
   require_writable_outputs({{"--out", o.out}});
   require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}}, {{"--out", o.out}});
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = learning::threads_for(o.jobs);
   Progress progress("train " + std::to_string(maze.areas().size()) + " areas", show_progress(o.json));
   const auto start = std::chrono::steady_clock::now();
   // --committees K: K committees from seeds seed, seed + 1, ..., each judged on whole-board episodes of its own,
@@ -161,14 +176,21 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
   nlohmann::json judged = nlohmann::json::array();
   std::uint64_t chosen_seed = o.spec.seed;
   learning::BoardSummary best;
+  const learning::CommitteeOptions options{.jobs = jobs,
+                                           .handover_rounds = o.handover_rounds,
+                                           .check_handovers = o.handover_check == "on",
+                                           .area_seeds = o.area_seeds,
+                                           .handover_check_actions = o.handover_check_actions,
+                                           .play_actions = o.handover_play_actions,
+                                           .polish_rounds = o.polish_rounds,
+                                           .rounds_from_best = o.handover_from == "best",
+                                           .polish_pick_board = o.polish_pick == "board"};
+  require_valid(options);
   for (int c = 0; c < o.committees; ++c) {
     learning::RunSpec spec = o.spec;
     spec.seed = o.spec.seed + static_cast<std::uint64_t>(c);
-    learning::CommitteeRun trained = learning::train_committee(
-        maze, mechanism, spec,
-        {jobs, o.handover_rounds, o.handover_check == "on", o.area_seeds, o.handover_check_actions,
-         o.handover_play_actions, o.polish_rounds, o.handover_from == "best", o.polish_pick == "board"},
-        [&](long long done, long long total) {
+    learning::CommitteeRun trained =
+        learning::train_committee(maze, mechanism, spec, options, [&](long long done, long long total) {
           progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(o.committees));
         });

@@ -1,6 +1,6 @@
 #include "board_play.hpp"
 
-#include "parallel_for.hpp"
+#include "work_pool.hpp"
 
 #include <brio/error.hpp>
 #include <brio/maze_areas.hpp>

@@ -13,6 +13,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace brio::learning {
@@ -75,6 +78,17 @@ struct CommitteeOptions {
   bool polish_pick_board = false;  // with area_seeds > 1: a polish round keeps the seed whose committee plays best,
                                    // not the one the area's own fresh starts favour
 };
+
+// a CommitteeOptions field out of its range: the field's name and what it expects (the front end names its flag)
+struct CommitteeOptionError : std::invalid_argument {
+  CommitteeOptionError(std::string field_name, const std::string& expected)
+      : std::invalid_argument(field_name + ": " + expected), field(std::move(field_name)), expectation(expected) {}
+  std::string field;        // e.g. "polish_rounds"
+  std::string expectation;  // e.g. "expected 0 to 100"
+};
+
+// throws CommitteeOptionError for the first field of options out of its range
+void validate(const CommitteeOptions& options);
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
 // K runs of each area from seeds of their own, the one whose agent succeeds from the most of area_seed_starts fresh

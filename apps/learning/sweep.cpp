@@ -3,6 +3,7 @@
 #include "labyrinth_environment.hpp"
 #include "parameters.hpp"
 #include "usage_error.hpp"
+#include "work_pool.hpp"
 
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
@@ -11,7 +12,6 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
-#include <thread>
 
 namespace brio::learning {
 
@@ -44,8 +44,7 @@ SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& v
 }
 
 unsigned sweep_threads(unsigned jobs, std::size_t cells) {
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned n = jobs > 0 ? jobs : hardware;
+  const auto n = static_cast<unsigned>(threads_for(static_cast<int>(jobs)));
   return static_cast<unsigned>(std::min<std::size_t>(n, cells));
 }
 
@@ -85,15 +84,15 @@ void throw_run_failure(const RunFailure& failure) {
 std::optional<RunFailure> run_cells(const SweepPlan& plan, std::vector<SweepCell>& cells,
                                     const std::vector<std::size_t>& todo, unsigned jobs, const CellDone& done,
                                     const SweepProgress& progress) {
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards finished and failure
   std::vector<std::size_t> finished;
   std::size_t finished_count = 0;
   std::optional<RunFailure> failure;
   std::atomic<bool> stop{false};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < todo.size() && !stop; i = next++) {
-      const std::size_t k = todo[i];
+  WorkPool pool(static_cast<int>(sweep_threads(jobs, todo.size())));
+  for (const std::size_t k : todo) {
+    pool.submit([&, k](int) {
+      if (stop) return;
       std::optional<RunFailure> failed;
       try {
         cells[k].result = run_cell(plan, k);
@@ -104,20 +103,11 @@ std::optional<RunFailure> run_cells(const SweepPlan& plan, std::vector<SweepCell
       if (failed && !failure) failure = failed;
       if (failed) stop = true;
       if (!failed) finished.push_back(k);
-    }
-  };
-  const unsigned n = sweep_threads(jobs, todo.size());
-  std::vector<std::thread> threads;
-  std::atomic<unsigned> running{n};
-  for (unsigned t = 0; t < n; ++t) {
-    threads.emplace_back([&] {
-      worker();
-      --running;
     });
   }
-  // the calling thread reports finished runs and progress until every worker has stopped
+  // the calling thread reports finished runs and progress until every run has ended
   for (;;) {
-    const bool last = running.load() == 0;
+    const bool last = pool.wait_for(std::chrono::milliseconds(0));
     std::vector<std::size_t> ready;
     {
       std::lock_guard lock(mutex);
@@ -129,9 +119,8 @@ std::optional<RunFailure> run_cells(const SweepPlan& plan, std::vector<SweepCell
     }
     if (progress) progress(finished_count, todo.size());
     if (last) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(ready.empty() ? 100 : 1));
+    pool.wait_for(std::chrono::milliseconds(ready.empty() ? 100 : 1));
   }
-  for (auto& t : threads) t.join();
   return failure;
 }
 

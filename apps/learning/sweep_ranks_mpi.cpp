@@ -3,6 +3,7 @@
 #include "sweep_ranks.hpp"
 
 #include "sweep_records.hpp"
+#include "work_pool.hpp"
 
 #include <brio/error.hpp>
 
@@ -50,7 +51,7 @@ std::string receive_text(const MPI_Status& probed) {
   return text;
 }
 
-// one rank's worker threads: cells go in, finished runs come out
+// one rank's worker threads (a WorkPool): cells go in, finished runs come out
 class LocalPool {
 public:
   struct Finished {
@@ -59,23 +60,9 @@ public:
     RunFailure failure;
   };
 
-  LocalPool(const SweepPlan& plan, unsigned threads) : plan_(plan) {
-    for (unsigned t = 0; t < threads; ++t) threads_.emplace_back([this] { work(); });
-  }
-  ~LocalPool() {
-    {
-      std::lock_guard lock(mutex_);
-      closed_ = true;
-    }
-    wake_.notify_all();
-    for (auto& t : threads_) t.join();
-  }
+  LocalPool(const SweepPlan& plan, unsigned threads) : plan_(plan), pool_(static_cast<int>(threads)) {}
   void give(std::size_t cell) {
-    {
-      std::lock_guard lock(mutex_);
-      inbox_.push_back(cell);
-    }
-    wake_.notify_one();
+    pool_.submit([this, cell](int) { run(cell); });
   }
   std::vector<Finished> take() {
     std::lock_guard lock(mutex_);
@@ -93,38 +80,26 @@ public:
   }
 
 private:
-  void work() {
-    for (;;) {
-      std::size_t k = 0;
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [this] { return closed_ || !inbox_.empty(); });
-        if (inbox_.empty()) return;
-        k = inbox_.front();
-        inbox_.pop_front();
-      }
-      Finished f;
-      f.cell = k;
-      try {
-        f.result = run_cell(plan_, k);
-      } catch (const std::exception& e) {
-        f.failure = run_failure(plan_, k, e);
-      }
-      {
-        std::lock_guard lock(mutex_);
-        outbox_.push_back(std::move(f));
-      }
-      finished_.notify_one();
+  void run(std::size_t k) {
+    Finished f;
+    f.cell = k;
+    try {
+      f.result = run_cell(plan_, k);
+    } catch (const std::exception& e) {
+      f.failure = run_failure(plan_, k, e);
     }
+    {
+      std::lock_guard lock(mutex_);
+      outbox_.push_back(std::move(f));
+    }
+    finished_.notify_one();
   }
 
   const SweepPlan& plan_;
   std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  std::deque<std::size_t> inbox_;
+  std::condition_variable finished_;
   std::vector<Finished> outbox_;
-  bool closed_ = false;
-  std::vector<std::thread> threads_;
+  WorkPool pool_;  // last: its threads end before the members they use
 };
 
 // rank 0's wait between looks at its threads and its messages: short against any run (seconds)
@@ -134,7 +109,7 @@ void pause_briefly() { std::this_thread::sleep_for(std::chrono::milliseconds(2))
 // sleeps while its threads run (no polling), and rank 0 answers each request at once
 void serve_as_worker(const SweepPlan& plan, unsigned jobs) {
   const SweepIdentity id = transfer_identity(plan);
-  const unsigned threads = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
+  const auto threads = static_cast<unsigned>(threads_for(static_cast<int>(jobs)));
   LocalPool pool(plan, threads);
   const int hello = static_cast<int>(threads);
   MPI_Send(&hello, 1, MPI_INT, 0, tag_hello, MPI_COMM_WORLD);
