@@ -15,6 +15,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# compile_commands.json for the code rules' clang-tidy run (scripts/check-code-rules.sh)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
 option(BRIO_BUILD_APPS "Build the brio command line" ON)
 option(BRIO_BUILD_TESTS "Build the tests" ON)
 option(BRIO_BUILD_BENCH "Build the benchmarks" ON)

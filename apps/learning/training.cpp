@@ -14,14 +14,10 @@
 
 namespace brio::learning {
 
-RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
-                       const std::function<void(long long)>& progress, const RunCheckpoints& checkpoints) {
-  const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
-  LabyrinthEnvironment env(model, spec.task);
-  LabyrinthEnvironment evaluation_env(model, evaluation_task(spec));
-  qcon::QconAgent agent = checkpoints.resume ? checkpoints.resume->agent
-                                             : qcon::QconAgent(run_agent_config(spec, model->mechanism()), spec.seed);
+namespace {
 
+// the trainer's settings for spec: trials, evaluations (the stable or the first-pass protocol) and Lin's lessons
+qcon::TrainerConfig trainer_config(const RunSpec& spec, const LabyrinthEnvironment& env, const Maze& maze) {
   qcon::TrainerConfig trainer;
   trainer.trials = spec.max_trials;
   trainer.max_steps = spec.max_steps;
@@ -31,8 +27,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   trainer.evaluation.starts = spec.evaluation_starts;
   trainer.evaluation.seed = evaluation_seed(spec.seed);
   trainer.evaluation.success = [&spec](const qcon::TrialInfo& play) { return task_success(spec, play); };
-  const bool full = full_evaluations(spec);
-  if (!full) {
+  if (!full_evaluations(spec)) {
     // the first-pass protocol: evaluations once a trial has succeeded; learnt means all plays succeed, so an
     // evaluation ends at its first failure, and none runs after the first that passed
     trainer.evaluation.stop_at_first_failure = true;
@@ -41,7 +36,6 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   // the trainer finds the first pass itself (the first evaluation in which every play succeeded)
   trainer.evaluation.stop_when_all_pass = spec.stop_when_learned && spec.measure == Measure::first_pass;
-
   // Lin's lessons from a teacher: the path-following rule plays every K-th trial, and the agent learns from it
   if (spec.teacher_every > 0) {
     trainer.teacher = [&spec, &env, &maze](long long trial, const Eigen::VectorXd& state) -> std::optional<int> {
@@ -51,7 +45,117 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
       return follow_path(env.task(), maze, s);
     };
   }
+  return trainer;
+}
 
+// an evaluation's point of the learning curve: its plays counted by how they ended, with their mean lengths
+CurvePoint curve_point(const RunSpec& spec, const qcon::EvaluationInfo& e) {
+  CurvePoint c;
+  c.trial = e.after_trials;
+  c.starts = e.trials;
+  for (const qcon::TrialInfo& p : e.plays) {
+    const bool ok = task_success(spec, p);
+    const bool hole = p.terminal && static_cast<TaskEnd>(p.reason) == TaskEnd::hole;
+    int& n = ok ? c.success_plays : hole ? c.hole_plays : c.other_plays;
+    double& mean = ok ? c.success_mean_steps : hole ? c.hole_mean_steps : c.other_mean_steps;
+    ++n;
+    mean += (p.steps - mean) / n;
+  }
+  return c;
+}
+
+// keep=best: an agent kept at an evaluation among the best so far (most passed, then latest)
+struct Candidate {
+  int passed = 0;
+  long long after = 0;
+  qcon::QconState state;
+};
+
+// what a run records as it trains: the trial log, the curve, the stable measure and keep=best's candidates
+class RunRecorder {
+public:
+  RunRecorder(const RunSpec& spec, RunResult& result, long long passing_since)
+      : spec_(spec), result_(result), passing_since_(passing_since) {}
+
+  long long passing_since() const noexcept { return passing_since_; }
+  std::vector<Candidate>& candidates() noexcept { return candidates_; }
+
+  void trial(const qcon::TrialInfo& info) {
+    TrialRow row;
+    row.trial = info.trial + 1;
+    row.steps = info.steps;
+    row.end = info.terminal ? static_cast<TaskEnd>(info.reason) : TaskEnd::none;
+    row.total_reward = info.total_reward;
+    row.temperature = info.temperature;
+    result_.rows.push_back(row);
+  }
+
+  void evaluation(const qcon::EvaluationInfo& e, const qcon::QconAgent& agent) {
+    result_.rows.back().evaluation = e.passed;
+    result_.last_evaluation = e.plays;
+    result_.curve.push_back(curve_point(spec_, e));
+    if (spec_.keep_candidates > 0) keep_candidate(e, agent);
+    if (spec_.measure == Measure::stable && result_.stable_learned < 0) {
+      if (e.passed < spec_.stable_pass) {
+        passing_since_ = -1;
+      } else {
+        if (passing_since_ < 0) passing_since_ = e.after_trials;
+        if (e.after_trials - passing_since_ >= spec_.stable_window) result_.stable_learned = passing_since_;
+      }
+    }
+  }
+
+private:
+  // the agent's state is copied only when it takes a place among the candidates
+  void keep_candidate(const qcon::EvaluationInfo& e, const qcon::QconAgent& agent) {
+    if (static_cast<int>(candidates_.size()) < spec_.keep_candidates) {
+      candidates_.push_back({e.passed, e.after_trials, agent.state()});
+      return;
+    }
+    auto worst = std::min_element(candidates_.begin(), candidates_.end(), [](const auto& a, const auto& b) {
+      return a.passed != b.passed ? a.passed < b.passed : a.after < b.after;
+    });
+    if (e.passed >= worst->passed) *worst = {e.passed, e.after_trials, agent.state()};
+  }
+
+  const RunSpec& spec_;
+  RunResult& result_;
+  long long passing_since_;  // the stable measure: the start of the current run of passing evaluations
+  std::vector<Candidate> candidates_;
+};
+
+// keep=best: every candidate and the final agent play the same fresh starts; the most successful is kept in
+// result, the later on a tie, and the plays' work counted
+void keep_best_candidate(const ModelPtr& model, const RunSpec& spec, std::vector<Candidate> candidates,
+                         const qcon::QconAgent& agent, long long trials, RunResult& result) {
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.after < b.after; });
+  if (candidates.empty() || candidates.back().after != trials) candidates.push_back({0, trials, agent.state()});
+  LabyrinthEnvironment judge_env(model, evaluation_task(spec));
+  for (const Candidate& c : candidates) {
+    qcon::QconAgent candidate(agent.config(), c.state);
+    // a candidate that can no longer draw level with the best so far stops playing
+    const int successes = fresh_successes(judge_env, spec, candidate, spec.keep_starts, keep_judging_seed(spec.seed),
+                                          result.kept_successes);
+    if (successes >= result.kept_successes) {
+      result.kept_successes = successes;
+      result.kept_after = c.after;
+      result.agent.emplace(std::move(candidate));
+    }
+  }
+  result.actions += judge_env.actions();
+  result.physics_steps += static_cast<long long>(judge_env.task().simulation().solver_steps());
+}
+
+}  // namespace
+
+RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
+                       const std::function<void(long long)>& progress, const RunCheckpoints& checkpoints) {
+  const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
+  LabyrinthEnvironment env(model, spec.task);
+  LabyrinthEnvironment evaluation_env(model, evaluation_task(spec));
+  qcon::QconAgent agent = checkpoints.resume ? checkpoints.resume->agent
+                                             : qcon::QconAgent(run_agent_config(spec, model->mechanism()), spec.seed);
+  qcon::TrainerConfig trainer = trainer_config(spec, env, maze);
   RunResult result;
   result.seed = spec.seed;
   // what the run had done before the checkpoint it continues: its log, curve, measures and counters
@@ -63,61 +167,13 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     }
     trainer.resume = checkpoints.resume->progress;
   }
-  // the stable measure: the start of the current run of passing evaluations, and whether it is long enough
-  long long passing_since = before.passing_since;
-  // keep=best: the agents of the best evaluations so far (most passed, then latest)
-  struct Candidate {
-    int passed = 0;
-    long long after = 0;
-    qcon::QconState state;
-  };
-  std::vector<Candidate> candidates;
+  RunRecorder recorder(spec, result, before.passing_since);
   qcon::TrainerCallbacks callbacks;
   callbacks.on_trial = [&](const qcon::TrialInfo& info) {
-    TrialRow row;
-    row.trial = info.trial + 1;
-    row.steps = info.steps;
-    row.end = info.terminal ? static_cast<TaskEnd>(info.reason) : TaskEnd::none;
-    row.total_reward = info.total_reward;
-    row.temperature = info.temperature;
-    result.rows.push_back(row);
-    if (progress) progress(row.trial);
+    recorder.trial(info);
+    if (progress) progress(result.rows.back().trial);
   };
-  callbacks.on_evaluation = [&](const qcon::EvaluationInfo& e) {
-    result.rows.back().evaluation = e.passed;
-    result.last_evaluation = e.plays;
-    CurvePoint c;
-    c.trial = e.after_trials;
-    c.starts = e.trials;
-    for (const qcon::TrialInfo& p : e.plays) {
-      const bool ok = task_success(spec, p);
-      const bool hole = p.terminal && static_cast<TaskEnd>(p.reason) == TaskEnd::hole;
-      int& n = ok ? c.success_plays : hole ? c.hole_plays : c.other_plays;
-      double& mean = ok ? c.success_mean_steps : hole ? c.hole_mean_steps : c.other_mean_steps;
-      ++n;
-      mean += (p.steps - mean) / n;
-    }
-    result.curve.push_back(c);
-    if (spec.keep_candidates > 0) {
-      // the agent's state is copied only when it takes a place among the candidates
-      if (static_cast<int>(candidates.size()) < spec.keep_candidates) {
-        candidates.push_back({e.passed, e.after_trials, agent.state()});
-      } else {
-        auto worst = std::min_element(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-          return a.passed != b.passed ? a.passed < b.passed : a.after < b.after;
-        });
-        if (e.passed >= worst->passed) *worst = {e.passed, e.after_trials, agent.state()};
-      }
-    }
-    if (spec.measure == Measure::stable && result.stable_learned < 0) {
-      if (e.passed < spec.stable_pass) {
-        passing_since = -1;
-      } else {
-        if (passing_since < 0) passing_since = e.after_trials;
-        if (e.after_trials - passing_since >= spec.stable_window) result.stable_learned = passing_since;
-      }
-    }
-  };
+  callbacks.on_evaluation = [&](const qcon::EvaluationInfo& e) { recorder.evaluation(e, agent); };
   callbacks.stop = [&](const qcon::TrialInfo&) {
     return spec.stop_when_learned && spec.measure == Measure::stable && result.stable_learned >= 0;
   };
@@ -127,7 +183,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
                            evaluation_env.task().simulation().solver_warnings(),
                        before.physics_steps + static_cast<long long>(env.task().simulation().solver_steps() +
                                                                      evaluation_env.task().simulation().solver_steps()),
-                       passing_since};
+                       recorder.passing_since()};
   };
   if (!checkpoints.path.empty()) {
     trainer.checkpoint_every = checkpoints.every;
@@ -153,25 +209,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   result.physics_steps = done.physics_steps;
   result.solver_warnings = done.solver_warnings;
   if (spec.keep_candidates > 0) {
-    // every candidate and the final agent play the same fresh starts; the most successful is kept, the later on a tie
-    std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.after < b.after; });
-    if (candidates.empty() || candidates.back().after != summary.trials) {
-      candidates.push_back({0, summary.trials, agent.state()});
-    }
-    LabyrinthEnvironment judge_env(model, evaluation_task(spec));
-    for (const Candidate& c : candidates) {
-      qcon::QconAgent candidate(agent.config(), c.state);
-      // a candidate that can no longer draw level with the best so far stops playing
-      const int successes = fresh_successes(judge_env, spec, candidate, spec.keep_starts, keep_judging_seed(spec.seed),
-                                            result.kept_successes);
-      if (successes >= result.kept_successes) {
-        result.kept_successes = successes;
-        result.kept_after = c.after;
-        result.agent.emplace(std::move(candidate));
-      }
-    }
-    result.actions += judge_env.actions();
-    result.physics_steps += static_cast<long long>(judge_env.task().simulation().solver_steps());
+    keep_best_candidate(model, spec, std::move(recorder.candidates()), agent, summary.trials, result);
     return result;
   }
   result.agent.emplace(std::move(agent));
