@@ -44,6 +44,7 @@ add_executable(brio_cli
   brio/sim_command.cpp
   brio/sweep_command.cpp
   brio/train_command.cpp
+  brio/train_all_areas.cpp
   brio/eval_command.cpp
   brio/parameters_command.cpp
   brio/plot_command.cpp)

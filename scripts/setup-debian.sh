@@ -4,8 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeigen3-dev liburdfdom-dev libcli11-dev nlohmann-json3-dev
   # brio sweep over MPI ranks (mpirun) and its test
   libopenmpi-dev openmpi-bin
-  # the libFuzzer targets (scripts/sanitizer-tests.sh): clang and its fuzzer runtime
-  clang libclang-rt-14-dev
+  # the libFuzzer targets (scripts/sanitizer-tests.sh): clang and its fuzzer runtime; the code rules' clang-tidy
+  clang libclang-rt-14-dev clang-tidy
   # brio-view: OpenGL through GLFW and EGL with Mesa's software renderer, FreeType and DejaVu for the HUD, PNGs
   libgl-dev libegl-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri libglfw3-dev libfreetype-dev fonts-dejavu-core libpng-dev
   # its tests and videos: a virtual X server, synthetic input, and the video encoder

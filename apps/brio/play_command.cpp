@@ -42,73 +42,53 @@ const char* end_name(const learning::BoardEpisode& e) {
   }
 }
 
-int run(const PlayOptions& o) {
-  if (o.agent.empty() == !o.follow_path) {
-    throw UsageError("--agent: give a committee file (brio train --all-areas) or --follow-path, one of the two");
-  }
-  require_writable_outputs({{"--trace", o.trace}});
-  if (!o.agent.empty()) require_distinct_files({{"--agent", o.agent}}, {{"--trace", o.trace}});
+// who plays: the committee of --agent (with its recorded board) or the path-following rule
+struct Player {
   learning::RunSpec spec;
   ModelPtr model;
   std::optional<qcon::Committee> committee;
   std::vector<std::string> warnings;
+};
+
+Player load_player(const PlayOptions& o) {
+  Player p;
   if (!o.agent.empty()) {
     learning::ReplayOverrides overrides;
     if (!o.maze.empty()) overrides.maze = o.maze;
     overrides.settings = o.settings;
     learning::ReplayCommittee c = learning::load_replay_committee(o.agent, overrides);
-    spec = c.spec;
-    model = c.model;
-    committee = std::move(c.committee);
-    warnings = c.warnings;
-  } else {
-    spec = learning::default_run_spec();
-    spec.maze = o.maze.empty() ? "classic" : o.maze;
-    learning::apply_settings(spec, o.settings);
-    const Maze maze = load_maze_by_name(spec.maze);
-    model = learning::make_run_model(maze, load_board_mechanism(default_board_urdf_path()), spec);
+    p.spec = c.spec;
+    p.model = c.model;
+    p.committee = std::move(c.committee);
+    p.warnings = c.warnings;
+    return p;
   }
-  // the maze played is an input too: the one --maze names, or the one recorded in the committee file
-  require_distinct_files({{o.maze.empty() && !o.agent.empty() ? "the maze recorded in --agent" : "--maze",
-                           resolve_maze_path(spec.maze).string()}},
-                         {{"--trace", o.trace}});
-  for (const auto& w : warnings) std::fprintf(stderr, "brio: warning: %s\n", w.c_str());
-  if (model->maze().path().size() < 2 || !model->maze().goal()) {
-    throw UsageError("--maze: maze '" + model->maze().name() + "' has no marked path and goal to play to");
-  }
-  learning::BoardPlayConfig config;
-  config.seed = o.seed;
-  config.start_noise = o.start_noise;
-  config.max_actions = o.max_actions;
-  Progress progress("play", show_progress(o.json));
-  // one trace per episode, each written by the thread that plays it
-  std::vector<std::string> traces(o.trace.empty() ? 0 : static_cast<std::size_t>(o.episodes));
-  learning::BoardStepHook record;
-  if (!o.trace.empty()) {
-    record = [&traces](int episode, const learning::BoardPlay& play) {
-      char row[400];
-      const auto b = play.task().simulation().ball();
-      const auto& st = play.task().simulation().state();
-      std::snprintf(row, sizeof row, "%d,%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%d,%.5f\n", play.episode_number(),
-                    play.episode().actions, play.episode().time_s, b.position.x(), b.position.y(), b.velocity.x(),
-                    b.velocity.y(), st.pitch * 180.0 / 3.141592653589793, st.roll * 180.0 / 3.141592653589793,
-                    play.active_area(), play.chosen_action(), play.episode().progress);
-      traces[static_cast<std::size_t>(episode)] += row;
-    };
-  }
-  const int jobs = learning::threads_for(o.jobs);
-  const std::vector<learning::BoardEpisode> episodes =
-      learning::play_board(model, spec, committee, config, o.episodes, jobs, record,
-                           [&](int finished) { progress.update(static_cast<double>(finished) / o.episodes); });
-  std::string trace = "episode,action,time_s,x_m,y_m,vx_m_s,vy_m_s,pitch_deg,roll_deg,area,chosen,progress\n";
-  for (const std::string& t : traces) trace += t;
-  progress.finish();
-  const int areas = committee ? static_cast<int>(model->maze().areas().size()) : 0;
-  const learning::BoardSummary s = learning::summarise(episodes, areas);
-  if (!o.trace.empty()) write_file_atomically(o.trace, trace);
+  p.spec = learning::default_run_spec();
+  p.spec.maze = o.maze.empty() ? "classic" : o.maze;
+  learning::apply_settings(p.spec, o.settings);
+  const Maze maze = load_maze_by_name(p.spec.maze);
+  p.model = learning::make_run_model(maze, load_board_mechanism(default_board_urdf_path()), p.spec);
+  return p;
+}
+
+// one row of --trace: the action that was just played (columns in docs/cli.md)
+std::string trace_row(const learning::BoardPlay& play) {
+  char row[400];
+  const auto b = play.task().simulation().ball();
+  const auto& st = play.task().simulation().state();
+  std::snprintf(row, sizeof row, "%d,%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%d,%.5f\n", play.episode_number(),
+                play.episode().actions, play.episode().time_s, b.position.x(), b.position.y(), b.velocity.x(),
+                b.velocity.y(), st.pitch * 180.0 / 3.141592653589793, st.roll * 180.0 / 3.141592653589793,
+                play.active_area(), play.chosen_action(), play.episode().progress);
+  return row;
+}
+
+// the summary of the episodes as brio play --json prints it
+nlohmann::json summary_json(const PlayOptions& o, const Player& p, const learning::BoardSummary& s,
+                            const std::vector<learning::BoardEpisode>& episodes, int areas) {
   nlohmann::json j;
-  j["maze"] = model->maze().name();
-  j["player"] = committee ? "committee" : "follow-path";
+  j["maze"] = p.model->maze().name();
+  j["player"] = p.committee ? "committee" : "follow-path";
   if (!o.agent.empty()) j["agent"] = o.agent;
   j["seed"] = o.seed;
   j["episodes"] = s.episodes;
@@ -127,7 +107,7 @@ int run(const PlayOptions& o) {
     const auto k = static_cast<std::size_t>(a);
     per_area.push_back(
         {{"area", a},
-         {"name", model->maze().areas()[k].name},
+         {"name", p.model->maze().areas()[k].name},
          {"entered", s.area_entered[k]},
          {"passed", s.area_passed[k]},
          {"pass_rate", s.area_entered[k] ? nlohmann::json(static_cast<double>(s.area_passed[k]) / s.area_entered[k])
@@ -142,12 +122,13 @@ int run(const PlayOptions& o) {
                     {"progress", e.progress}});
   }
   j["episode_list"] = list;
-  if (o.json) {
-    std::cout << j.dump(2) << "\n";
-    return exit_ok;
-  }
-  std::printf("%s on %s: %d of %d episodes reached the goal (%.1f %%)", committee ? "committee" : "path following",
-              model->maze().name().c_str(), s.goals, s.episodes, 100.0 * s.success_rate);
+  return j;
+}
+
+// the summary as text
+void print_summary(const PlayOptions& o, const Player& p, const learning::BoardSummary& s, int areas) {
+  std::printf("%s on %s: %d of %d episodes reached the goal (%.1f %%)", p.committee ? "committee" : "path following",
+              p.model->maze().name().c_str(), s.goals, s.episodes, 100.0 * s.success_rate);
   if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
   std::printf("\nmean progress along the path %.1f %%; %d cut off after %d actions, %d off the board or unstable\n",
               100.0 * s.mean_progress, s.timeouts, o.max_actions, s.other_ends);
@@ -161,8 +142,54 @@ int run(const PlayOptions& o) {
   for (int a = 0; a < areas; ++a) {
     const auto k = static_cast<std::size_t>(a);
     if (s.area_entered[k] == 0) continue;
-    std::printf("  area %-3d %-6s passed %3d of %3d (%.0f %%)\n", a, model->maze().areas()[k].name.c_str(),
+    std::printf("  area %-3d %-6s passed %3d of %3d (%.0f %%)\n", a, p.model->maze().areas()[k].name.c_str(),
                 s.area_passed[k], s.area_entered[k], 100.0 * s.area_passed[k] / s.area_entered[k]);
+  }
+}
+
+int run(const PlayOptions& o) {
+  if (o.agent.empty() == !o.follow_path) {
+    throw UsageError("--agent: give a committee file (brio train --all-areas) or --follow-path, one of the two");
+  }
+  require_writable_outputs({{"--trace", o.trace}});
+  if (!o.agent.empty()) require_distinct_files({{"--agent", o.agent}}, {{"--trace", o.trace}});
+  const Player player = load_player(o);
+  // the maze played is an input too: the one --maze names, or the one recorded in the committee file
+  require_distinct_files({{o.maze.empty() && !o.agent.empty() ? "the maze recorded in --agent" : "--maze",
+                           resolve_maze_path(player.spec.maze).string()}},
+                         {{"--trace", o.trace}});
+  for (const auto& w : player.warnings) std::fprintf(stderr, "brio: warning: %s\n", w.c_str());
+  if (player.model->maze().path().size() < 2 || !player.model->maze().goal()) {
+    throw UsageError("--maze: maze '" + player.model->maze().name() + "' has no marked path and goal to play to");
+  }
+  learning::BoardPlayConfig config;
+  config.seed = o.seed;
+  config.start_noise = o.start_noise;
+  config.max_actions = o.max_actions;
+  Progress progress("play", show_progress(o.json));
+  // one trace per episode, each written by the thread that plays it
+  std::vector<std::string> traces(o.trace.empty() ? 0 : static_cast<std::size_t>(o.episodes));
+  learning::BoardStepHook record;
+  if (!o.trace.empty()) {
+    record = [&traces](int episode, const learning::BoardPlay& play) {
+      traces[static_cast<std::size_t>(episode)] += trace_row(play);
+    };
+  }
+  const std::vector<learning::BoardEpisode> episodes = learning::play_board(
+      player.model, player.spec, player.committee, config, o.episodes, learning::threads_for(o.jobs), record,
+      [&](int finished) { progress.update(static_cast<double>(finished) / o.episodes); });
+  progress.finish();
+  const int areas = player.committee ? static_cast<int>(player.model->maze().areas().size()) : 0;
+  const learning::BoardSummary s = learning::summarise(episodes, areas);
+  if (!o.trace.empty()) {
+    std::string trace = "episode,action,time_s,x_m,y_m,vx_m_s,vy_m_s,pitch_deg,roll_deg,area,chosen,progress\n";
+    for (const std::string& t : traces) trace += t;
+    write_file_atomically(o.trace, trace);
+  }
+  if (o.json) {
+    std::cout << summary_json(o, player, s, episodes, areas).dump(2) << "\n";
+  } else {
+    print_summary(o, player, s, areas);
   }
   return exit_ok;
 }

@@ -262,9 +262,9 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   return p;
 }
 
-int run(const SweepOptions& o) {
-  learning::SweepRanks ranks;
-  // every rank checks the sweep; a rank that fails alone says why, a failure of every rank is said once by rank 0
+// every rank checks the sweep; a rank that fails alone says why, a failure of every rank is said once by rank 0;
+// the prepared sweep, or the exit code when any rank failed
+std::optional<PreparedSweep> prepare_on_ranks(const SweepOptions& o, learning::SweepRanks& ranks, int& code) {
   std::optional<PreparedSweep> prepared;
   std::exception_ptr failure;
   try {
@@ -276,18 +276,25 @@ int run(const SweepOptions& o) {
   const bool root_ok = ranks.broadcast(failure ? 0 : 1) != 0;
   if (!ranks.all(!failure)) {
     // mpirun ends the job when a rank exits with an error: every rank waits until the message is out
-    const int code = failure && (ranks.root() || root_ok) ? app::report_error("brio", failure) : exit_bad_input;
+    code = failure && (ranks.root() || root_ok) ? app::report_error("brio", failure) : exit_bad_input;
     ranks.barrier();
-    return code;
+    return std::nullopt;
   }
-  PreparedSweep& p = *prepared;
-  if (ranks.broadcast(p.id.plan.dump()) != p.id.plan.dump()) {
+  if (ranks.broadcast(prepared->id.plan.dump()) != prepared->id.plan.dump()) {
     std::cerr << "brio: error: rank " << ranks.rank() << ": the sweep differs from rank 0's (other files or "
               << "options on this machine)\n";
     ranks.abort(exit_bad_input);
   }
-  if (!ranks.all(true)) return exit_bad_input;
+  if (!ranks.all(true)) {
+    code = exit_bad_input;
+    return std::nullopt;
+  }
+  return prepared;
+}
 
+// runs the sweep's missing runs on every rank, appending each to the journal; rank 0's verdict on the runs (0 when
+// all ran), said once by rank 0
+int run_on_ranks(const SweepOptions& o, learning::SweepRanks& ranks, PreparedSweep& p) {
   const bool journal = ranks.root() && !o.journal.empty();
   if (journal) {
     learning::start_journal(o.journal, p.id, p.shard, p.journal_exists, p.journal_bytes);
@@ -297,7 +304,6 @@ int run(const SweepOptions& o) {
     }
   }
   Progress progress("sweep", ranks.root() && show_progress(o.json));
-  const auto start = std::chrono::steady_clock::now();
   std::optional<learning::RunFailure> run_failure;
   try {
     run_failure = ranks.run_cells(
@@ -321,50 +327,70 @@ int run(const SweepOptions& o) {
     return verdict;
   }
   if (run_failure && ranks.size() == 1) learning::throw_run_failure(*run_failure);
+  int code = 0;
   if (run_failure) {
-    int code = exit_failure;
     try {
       learning::throw_run_failure(*run_failure);
     } catch (...) {
       code = app::report_error("brio", std::current_exception());
     }
-    ranks.barrier();
-    return code;
   }
   ranks.barrier();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return code;
+}
 
-  // the rate counts the runs this command ran, not those read back from the journal
-  long long physics_steps = 0;
-  for (std::size_t k : p.todo) physics_steps += p.cells[k].result.physics_steps;
-  std::size_t shard_runs = 0;
-  for (std::size_t k = 0; k < p.cells.size(); ++k) shard_runs += p.shard.holds(k) ? 1 : 0;
+// what a sweep's runs cost: the runs this command ran (not those read back from the journal), their solver steps
+void print_rate(const SweepOptions& o, const learning::SweepRanks& ranks, const PreparedSweep& p, double seconds,
+                long long physics_steps) {
   const unsigned threads =
       learning::sweep_threads(static_cast<unsigned>(o.jobs), std::max<std::size_t>(p.todo.size(), 1));
+  std::printf("%zu runs in %.1f s on %d rank%s x %u threads, %.0f physics steps/s\n", p.todo.size(), seconds,
+              ranks.size(), ranks.size() > 1 ? "s" : "", threads,
+              static_cast<double>(physics_steps) / std::max(seconds, 1e-9));
+}
+
+// --shard K/N: the shard's runs written as a part for brio sweep merge
+void write_shard(const SweepOptions& o, const learning::SweepRanks& ranks, const PreparedSweep& p, double seconds,
+                 long long physics_steps) {
+  std::size_t shard_runs = 0;
+  for (std::size_t k = 0; k < p.cells.size(); ++k) shard_runs += p.shard.holds(k) ? 1 : 0;
+  std::string part = learning::records_header(p.id, p.shard);
+  for (std::size_t k = 0; k < p.cells.size(); ++k) {
+    if (p.shard.holds(k)) part += learning::record_row(p.id, p.cells[k]);
+  }
+  write_file_atomically(o.csv, part);
+  if (o.json) {
+    nlohmann::json j;
+    j["param"] = o.param;
+    j["shard"] = o.shard;
+    j["runs_in_shard"] = shard_runs;
+    j["runs_resumed"] = p.resumed;
+    j["part"] = o.csv;
+    j["wall_seconds"] = seconds;
+    j["physics_steps"] = physics_steps;
+    j["ranks"] = ranks.size();
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("shard %s: %zu of %zu runs written to %s (merge the parts with 'brio sweep merge')\n", o.shard.c_str(),
+              shard_runs, p.cells.size(), o.csv.c_str());
+  print_rate(o, ranks, p, seconds, physics_steps);
+}
+
+int run(const SweepOptions& o) {
+  learning::SweepRanks ranks;
+  int code = exit_ok;
+  std::optional<PreparedSweep> prepared = prepare_on_ranks(o, ranks, code);
+  if (!prepared) return code;
+  PreparedSweep& p = *prepared;
+  const auto start = std::chrono::steady_clock::now();
+  code = run_on_ranks(o, ranks, p);
+  if (!ranks.root() || code != 0) return code;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  long long physics_steps = 0;
+  for (std::size_t k : p.todo) physics_steps += p.cells[k].result.physics_steps;
   if (!o.shard.empty()) {
-    std::string part = learning::records_header(p.id, p.shard);
-    for (std::size_t k = 0; k < p.cells.size(); ++k) {
-      if (p.shard.holds(k)) part += learning::record_row(p.id, p.cells[k]);
-    }
-    write_file_atomically(o.csv, part);
-    if (o.json) {
-      nlohmann::json j;
-      j["param"] = o.param;
-      j["shard"] = o.shard;
-      j["runs_in_shard"] = shard_runs;
-      j["runs_resumed"] = p.resumed;
-      j["part"] = o.csv;
-      j["wall_seconds"] = seconds;
-      j["physics_steps"] = physics_steps;
-      j["ranks"] = ranks.size();
-      std::cout << j.dump(2) << "\n";
-    } else {
-      std::printf("shard %s: %zu of %zu runs written to %s (merge the parts with 'brio sweep merge')\n",
-                  o.shard.c_str(), shard_runs, p.cells.size(), o.csv.c_str());
-      std::printf("%zu runs in %.1f s on %d rank%s x %u threads, %.0f physics steps/s\n", p.todo.size(), seconds,
-                  ranks.size(), ranks.size() > 1 ? "s" : "", threads,
-                  static_cast<double>(physics_steps) / std::max(seconds, 1e-9));
-    }
+    write_shard(o, ranks, p, seconds, physics_steps);
     return exit_ok;
   }
   SweepResults results{p.id, summary_plan(p.id), p.cells};
@@ -378,9 +404,7 @@ int run(const SweepOptions& o) {
     std::cout << j.dump(2) << "\n";
   } else {
     print_summary_table(results, summary);
-    std::printf("%zu runs in %.1f s on %d rank%s x %u threads, %.0f physics steps/s\n", p.todo.size(), seconds,
-                ranks.size(), ranks.size() > 1 ? "s" : "", threads,
-                static_cast<double>(physics_steps) / std::max(seconds, 1e-9));
+    print_rate(o, ranks, p, seconds, physics_steps);
   }
   return exit_ok;
 }

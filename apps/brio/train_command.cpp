@@ -1,5 +1,5 @@
 // brio train: train one QCON on the two holes problem or one area of a maze.
-#include "cli_support.hpp"
+#include "train_options.hpp"
 
 #include "committee_training.hpp"
 #include "parameters.hpp"
@@ -26,31 +26,6 @@ namespace brio::cli {
 namespace {
 
 using learning::RunSpec;
-
-struct TrainOptions {
-  RunSpec spec = learning::default_run_spec();
-  std::map<std::string, std::string> flags;  // --NAME VALUE for the table's parameters
-  std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
-  std::string out, log, urdf, curve, measure = "stable", learner = "lasting", checkpoint, resume, run_dir;
-  int checkpoint_every = 50;
-  bool overwrite_checkpoint = false;
-  bool json = false;
-  bool keep_going = false;
-  bool random_start = false;
-  int random_trials = 0;
-  bool all_areas = false;
-  int jobs = 0;
-  int handover_rounds = learning::CommitteeOptions{}.handover_rounds;
-  std::string handover_check = "on";
-  std::string handover_from = "last";
-  int polish_rounds = learning::CommitteeOptions{}.polish_rounds;
-  std::string polish_pick = learning::CommitteeOptions{}.polish_pick_board ? "board" : "area";
-  int committees = 1;
-  int area_seeds = 1;
-  int handover_check_actions = learning::default_handover_check_actions;
-  int handover_play_actions = learning::BoardPlayConfig{}.max_actions;
-  CLI::App* command = nullptr;
-};
 
 void apply_options(TrainOptions& o, std::set<std::string>& given) {
   RunSpec& s = o.spec;
@@ -126,250 +101,26 @@ void require_checkpoint_free(const std::string& path, const std::string& resume,
                    "; --resume " + path + " continues it, --overwrite-checkpoint starts the run again");
 }
 
-// --area-seeds: every seed an area trained from and its successes on the judging starts, in seed order (else null)
-nlohmann::json seed_candidates(const learning::RunResult& r) {
-  if (r.seed_candidates.empty()) return nullptr;
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [seed, successes] : r.seed_candidates) out.push_back({{"seed", seed}, {"successes", successes}});
-  return out;
-}
-
-// throws UsageError naming the flag of the first committee option out of its range
-void require_valid(const learning::CommitteeOptions& options) {
-  static const std::map<std::string, std::string> flags{{"handover_rounds", "--handover-rounds"},
-                                                        {"polish_rounds", "--polish-rounds"},
-                                                        {"area_seeds", "--area-seeds"},
-                                                        {"handover_check_actions", "--handover-check-actions"},
-                                                        {"play_actions", "--handover-play-actions"}};
-  try {
-    learning::validate(options);
-  } catch (const learning::CommitteeOptionError& e) {
-    const auto flag = flags.find(e.field);
-    throw UsageError((flag != flags.end() ? flag->second : e.field) + ": " + e.expectation);
-  }
-}
-
-// brio train --all-areas: one QCON per area of the maze, in parallel, saved as one committee file
-int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) {
-  for (const auto& [option, given] :
-       std::vector<std::pair<std::string, bool>>{{"--area", o.command->count("--area") > 0},
-                                                 {"--log", !o.log.empty()},
-                                                 {"--curve", !o.curve.empty()},
-                                                 {"--run-dir", !o.run_dir.empty()},
-                                                 {"--checkpoint", !o.checkpoint.empty()},
-                                                 {"--resume", !o.resume.empty()},
-                                                 {"--random-policy", o.random_trials > 0}}) {
-    if (given) throw UsageError(option + ": not with --all-areas, which trains every area and writes one committee");
-  }
-  if (o.out.empty()) throw UsageError("--all-areas: --out names the committee file to write");
-  if (maze.areas().empty()) {
-    throw UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions M --out M2 adds them)");
-  }
-  require_writable_outputs({{"--out", o.out}});
-  require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}}, {{"--out", o.out}});
-  const int jobs = learning::threads_for(o.jobs);
-  Progress progress("train " + std::to_string(maze.areas().size()) + " areas", show_progress(o.json));
-  const auto start = std::chrono::steady_clock::now();
-  // --committees K: K committees from seeds seed, seed + 1, ..., each judged on whole-board episodes of its own,
-  // the one with the most goals (then the most progress; the first on a tie) kept
-  std::optional<learning::CommitteeRun> run;
-  nlohmann::json judged = nlohmann::json::array();
-  std::uint64_t chosen_seed = o.spec.seed;
-  learning::BoardSummary best;
-  const learning::CommitteeOptions options{.jobs = jobs,
-                                           .handover_rounds = o.handover_rounds,
-                                           .check_handovers = o.handover_check == "on",
-                                           .area_seeds = o.area_seeds,
-                                           .handover_check_actions = o.handover_check_actions,
-                                           .play_actions = o.handover_play_actions,
-                                           .polish_rounds = o.polish_rounds,
-                                           .rounds_from_best = o.handover_from == "best",
-                                           .polish_pick_board = o.polish_pick == "board"};
-  require_valid(options);
-  for (int c = 0; c < o.committees; ++c) {
-    learning::RunSpec spec = o.spec;
-    spec.seed = o.spec.seed + static_cast<std::uint64_t>(c);
-    learning::CommitteeRun trained =
-        learning::train_committee(maze, mechanism, spec, options, [&](long long done, long long total) {
-          progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
-                          static_cast<double>(o.committees));
-        });
-    if (o.committees == 1) {
-      run = std::move(trained);
-      break;
-    }
-    const learning::BoardSummary score =
-        learning::judge_committee(maze, mechanism, spec, trained.committee, o.handover_play_actions, jobs);
-    judged.push_back({{"seed", spec.seed},
-                      {"goals", score.goals},
-                      {"episodes", score.episodes},
-                      {"mean_progress", score.mean_progress}});
-    if (!run || score.goals > best.goals || (score.goals == best.goals && score.mean_progress > best.mean_progress)) {
-      run = std::move(trained);
-      best = score;
-      chosen_seed = spec.seed;
-    }
-  }
-  progress.finish();
-  o.spec.seed = chosen_seed;
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  learning::RunSpec whole = o.spec;
-  whole.task.area = -1;
-  learning::save_trained_committee(o.out, run->committee, learning::make_task_record(whole, maze, mechanism));
-  nlohmann::json areas = nlohmann::json::array();
-  long long actions = 0, steps = 0;
-  for (std::size_t k = 0; k < run->areas.size(); ++k) {
-    const learning::RunResult& r = run->areas[k];
-    learning::RunSpec s = o.spec;
-    s.task.area = static_cast<int>(k);
-    const int successes = learning::last_evaluation_successes(s, r);
-    actions += r.actions;
-    steps += r.physics_steps;
-    auto known = [](long long v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
-    areas.push_back(
-        {{"area", k},
-         {"name", maze.areas()[k].name},
-         {"seed", r.seed},
-         {"trials", r.trials},
-         {"first_full_trial", known(r.first_full_trial)},
-         {"greedy_learned_trial", known(r.greedy_learned)},
-         {"stable_learned_trial", known(r.stable_learned)},
-         {"last_evaluation_successes", successes},
-         {"last_evaluation_starts", static_cast<int>(r.last_evaluation.size())},
-         {"kept_after_trials", known(r.kept_after)},
-         {"kept_successes", known(r.kept_successes)},
-         {"kept_starts", r.kept_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.keep_starts)},
-         {"seed_successes", known(r.seed_successes)},
-         {"seed_candidates", seed_candidates(r)},
-         {"seed_starts", r.seed_successes < 0 ? nlohmann::json(nullptr) : nlohmann::json(learning::area_seed_starts)}});
-  }
-  nlohmann::json j;
-  j["maze"] = maze.name();
-  j["seed"] = o.spec.seed;
-  j["committee"] = o.out;
-  j["areas"] = areas;
-  j["actions"] = actions;
-  j["physics_steps"] = steps;
-  j["jobs"] = jobs;
-  j["handover_rounds"] = o.handover_rounds;
-  j["handover_check"] = o.handover_check == "on";
-  j["area_seeds"] = o.area_seeds;
-  j["handover_check_actions"] = o.handover_check_actions;
-  j["handover_play_actions"] = o.handover_play_actions;
-  j["handover_from"] = o.handover_from;
-  j["polish_rounds"] = o.polish_rounds;
-  j["polish_pick"] = o.polish_pick;
-  if (o.committees > 1) j["committees"] = judged;
-  nlohmann::json rounds = nlohmann::json::array();
-  for (const learning::HandoverRound& r : run->rounds) {
-    rounds.push_back({{"round", r.number},
-                      {"from", r.from < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.from)},
-                      {"polish", r.polish},
-                      {"retrained", r.retrained},
-                      {"reverted", r.reverted},
-                      {"goals", r.goals},
-                      {"candidate_goals", r.candidate_goals},
-                      {"episodes", learning::handover_episodes},
-                      {"mean_progress", r.mean_progress},
-                      {"train_seconds", r.train_seconds},
-                      {"play_seconds", r.play_seconds}});
-  }
-  j["handover_round_plays"] = rounds;
-  j["kept_round"] = run->rounds.empty() ? nlohmann::json(nullptr) : nlohmann::json(run->kept_round);
-  j["wall_seconds"] = seconds;
+// --random-policy N: the baseline, a uniformly random policy that learns nothing
+int run_random_policy(const TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) {
+  const learning::RandomPolicyResult b = learning::random_policy(maze, mechanism, o.spec, o.random_trials);
   if (o.json) {
+    nlohmann::json j;
+    j["maze"] = maze.name();
+    j["random_policy_trials"] = b.trials;
+    j["survived"] = b.survived;
+    j["mean_steps"] = b.mean_steps;
     std::cout << j.dump(2) << "\n";
-    return exit_ok;
+  } else {
+    std::printf("random policy on %s: %d of %d trials lasted %d actions (%.1f %%), %.1f actions on average\n",
+                maze.name().c_str(), b.survived, b.trials, o.spec.max_steps, 100.0 * b.survived / b.trials,
+                b.mean_steps);
   }
-  std::printf("maze %s, seed %llu: %zu areas trained (%d at a time), committee written to %s\n", maze.name().c_str(),
-              static_cast<unsigned long long>(o.spec.seed), run->areas.size(), jobs, o.out.c_str());
-  for (const auto& c : judged) {
-    std::printf("committee of seed %llu: %d of %d judging episodes to the goal, mean progress %.1f %%%s\n",
-                static_cast<unsigned long long>(c["seed"].get<std::uint64_t>()), c["goals"].get<int>(),
-                c["episodes"].get<int>(), 100.0 * c["mean_progress"].get<double>(),
-                c["seed"].get<std::uint64_t>() == o.spec.seed ? " (kept)" : "");
-  }
-  for (const learning::HandoverRound& r : run->rounds) {
-    std::string names;
-    for (int k : r.retrained) {
-      names += (names.empty() ? "" : " ") + maze.areas()[static_cast<std::size_t>(k)].name;
-      if (std::find(r.reverted.begin(), r.reverted.end(), k) != r.reverted.end()) names += " (put back)";
-    }
-    std::string candidates;
-    for (int g : r.candidate_goals)
-      candidates += (candidates.empty() ? " (its seeds' goals: " : ", ") + std::to_string(g);
-    if (!candidates.empty()) candidates += ")";
-    const std::string what = r.number == 0
-                                 ? "the first training"
-                                 : (r.from + 1 == r.number ? "" : "from round " + std::to_string(r.from) + ", ") +
-                                       "trained again " + names + candidates;
-    std::printf("%s round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n",
-                r.polish ? "polish" : "hand-over", r.number, what.c_str(), r.goals, learning::handover_episodes,
-                100.0 * r.mean_progress, r.number == run->kept_round ? " (kept)" : "");
-  }
-  // the kept agent's and the chosen seed's columns only when they were asked for
-  const int kept_width = o.spec.keep_candidates > 0 ? 36 : 0;
-  std::printf("%-5s %-8s %7s %11s %7s %-31s%-*s%s\n", "area", "name", "trials", "first pass", "stable",
-              "last evaluation", kept_width, kept_width > 0 ? "kept agent" : "", o.area_seeds > 1 ? "chosen seed" : "");
-  for (const auto& a : areas) {
-    auto show = [](const nlohmann::json& v) {
-      return v.is_null() ? std::string("-") : std::to_string(v.get<long long>());
-    };
-    char last[64];
-    std::snprintf(last, sizeof last, "%d of %d reach the subgoal", a["last_evaluation_successes"].get<int>(),
-                  a["last_evaluation_starts"].get<int>());
-    std::string kept;
-    if (!a["kept_successes"].is_null()) {
-      kept = "after " + show(a["kept_after_trials"]) + ": " + std::to_string(a["kept_successes"].get<int>()) + " of " +
-             std::to_string(a["kept_starts"].get<int>()) + " fresh starts";
-    }
-    std::string chosen;
-    if (!a["seed_successes"].is_null()) {
-      chosen = std::to_string(a["seed"].get<std::uint64_t>()) + ": " + std::to_string(a["seed_successes"].get<int>()) +
-               " of " + std::to_string(a["seed_starts"].get<int>()) + " fresh starts";
-    }
-    std::printf("%-5d %-8s %7lld %11s %7s %-31s%-*s%s\n", a["area"].get<int>(), a["name"].get<std::string>().c_str(),
-                a["trials"].get<long long>(), show(a["greedy_learned_trial"]).c_str(),
-                show(a["stable_learned_trial"]).c_str(), last, kept_width, kept.c_str(), chosen.c_str());
-  }
-  std::printf("%lld actions, %lld physics steps in %.1f s\n", actions, steps, seconds);
   return exit_ok;
 }
 
-int run(TrainOptions& o) {
-  std::set<std::string> given;
-  apply_options(o, given);
-  const Maze maze = load_maze_by_name(o.spec.maze);
-  const BoardMechanism mechanism =
-      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
-  learning::require_area(maze, o.spec.task.area);
-  for (const char* option :
-       {"--handover-rounds", "--handover-check", "--handover-check-actions", "--handover-play-actions",
-        "--handover-from", "--polish-rounds", "--polish-pick", "--committees", "--area-seeds"}) {
-    if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
-  }
-  if (o.all_areas) o.spec.task.area = 0;
-  learning::use_area_defaults(o.spec, learning::learner_from_string(o.learner),
-                              [&given](const std::string& name) { return given.count(name) > 0; });
-  learning::resolve_inputs(o.spec, maze, o.all_areas);
-  if (o.all_areas) return run_all_areas(o, maze, mechanism);
-  if (o.random_trials > 0) {
-    // the baseline: a uniformly random policy, no learning
-    const learning::RandomPolicyResult b = learning::random_policy(maze, mechanism, o.spec, o.random_trials);
-    if (o.json) {
-      nlohmann::json j;
-      j["maze"] = maze.name();
-      j["random_policy_trials"] = b.trials;
-      j["survived"] = b.survived;
-      j["mean_steps"] = b.mean_steps;
-      std::cout << j.dump(2) << "\n";
-    } else {
-      std::printf("random policy on %s: %d of %d trials lasted %d actions (%.1f %%), %.1f actions on average\n",
-                  maze.name().c_str(), b.survived, b.trials, o.spec.max_steps, 100.0 * b.survived / b.trials,
-                  b.mean_steps);
-    }
-    return exit_ok;
-  }
+// the outputs of one run checked before the time is spent: folders, kinds, collisions and the run folder
+void require_run_outputs(const TrainOptions& o, const std::string& checkpoint) {
   if (!o.run_dir.empty()) {
     app::require_replaceable_folder("--run-dir", o.run_dir, {"agent.qcon", "log.csv", "curve.csv", "result.json"},
                                     {{"--maze", resolve_maze_path(o.spec.maze).string()},
@@ -380,13 +131,86 @@ int run(TrainOptions& o) {
                                      {"--log", o.log},
                                      {"--curve", o.curve}});
   }
-  // --resume F keeps checkpointing into F unless --checkpoint names another file
-  const std::string checkpoint = o.checkpoint.empty() ? o.resume : o.checkpoint;
-  // check the output folders before spending the time
   require_writable_outputs({{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", checkpoint}});
   require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}},
                          {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", o.checkpoint}});
   require_distinct_files({{"--resume", o.resume}}, {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}});
+}
+
+// what brio train --json prints, and --run-dir keeps as result.json
+nlohmann::json result_json(const TrainOptions& o, const Maze& maze, const learning::RunResult& r, double seconds) {
+  const auto known = [](long long v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  nlohmann::json j;
+  j["maze"] = maze.name();
+  j["area"] = o.spec.task.area;
+  j["seed"] = o.spec.seed;
+  j["trials"] = r.trials;
+  j["first_full_trial"] = known(r.first_full_trial);
+  j["greedy_learned_trial"] = known(r.greedy_learned);
+  j["measure"] = o.measure;
+  j["learner"] = o.learner;
+  j["stable_learned_trial"] = known(r.stable_learned);
+  nlohmann::json plays = nlohmann::json::array();
+  for (const auto& p : r.last_evaluation) {
+    plays.push_back({{"steps", p.steps},
+                     {"end", p.terminal ? to_string(static_cast<TaskEnd>(p.reason)) : "cut_off"},
+                     {"reward", p.total_reward}});
+  }
+  j["last_evaluation"] = plays;
+  if (r.kept_successes >= 0) {
+    j["kept"] = {{"after_trials", r.kept_after},
+                 {"successes", r.kept_successes},
+                 {"starts", o.spec.keep_starts},
+                 {"judging_seed", learning::keep_judging_seed(o.spec.seed)}};
+  }
+  j["actions"] = r.actions;
+  j["physics_steps"] = r.physics_steps;
+  j["solver_warnings"] = r.solver_warnings;
+  j["wall_seconds"] = seconds;
+  if (!o.out.empty()) j["agent"] = o.out;
+  if (!o.log.empty()) j["log"] = o.log;
+  if (!o.run_dir.empty()) j["run_dir"] = o.run_dir;
+  return j;
+}
+
+// what brio train prints as text
+void print_result(const TrainOptions& o, const Maze& maze, const learning::RunResult& r, double seconds) {
+  std::printf("maze %s%s, seed %llu: %lld trials\n", maze.name().c_str(),
+              o.spec.task.area >= 0 ? (", area " + std::to_string(o.spec.task.area)).c_str() : "",
+              static_cast<unsigned long long>(o.spec.seed), r.trials);
+  if (r.first_full_trial > 0) {
+    std::printf("first trial lasting %d actions: %lld\n", o.spec.max_steps, r.first_full_trial);
+  } else {
+    std::printf("no trial lasted %d actions\n", o.spec.max_steps);
+  }
+  const char* success = o.spec.task.area >= 0 ? "reaches the subgoal" : "lasts the trial";
+  if (r.greedy_learned > 0) {
+    std::printf("greedy policy %s from %d of %d starts after trial %lld\n", success, o.spec.evaluation_starts,
+                o.spec.evaluation_starts, r.greedy_learned);
+  } else {
+    std::printf("the greedy policy never %s from all %d starts\n", success, o.spec.evaluation_starts);
+  }
+  if (o.spec.measure == learning::Measure::stable) {
+    if (r.stable_learned > 0) {
+      std::printf("stable: learnt at trial %lld (every evaluation of the next %d trials passed %d of %d)\n",
+                  r.stable_learned, o.spec.stable_window, o.spec.stable_pass, o.spec.evaluation_starts);
+    } else {
+      std::printf("stable: not learnt within %lld trials\n", r.trials);
+    }
+  }
+  if (r.kept_successes >= 0) {
+    std::printf("kept: the agent after trial %lld, %s from %d of %d fresh starts\n", r.kept_after, success,
+                r.kept_successes, o.spec.keep_starts);
+  }
+  std::printf("%lld actions, %lld physics steps in %.2f s (%.0f steps/s)\n", r.actions, r.physics_steps, seconds,
+              static_cast<double>(r.physics_steps) / seconds);
+}
+
+// one QCON trained, checkpointed into --checkpoint and resumed from --resume; its outputs written
+int run_one(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) {
+  // --resume F keeps checkpointing into F unless --checkpoint names another file
+  const std::string checkpoint = o.checkpoint.empty() ? o.resume : o.checkpoint;
+  require_run_outputs(o, checkpoint);
   const learning::TaskRecord record = learning::make_task_record(o.spec, maze, mechanism);
   learning::RunCheckpoints checkpoints;
   checkpoints.path = checkpoint;
@@ -416,36 +240,7 @@ int run(TrainOptions& o) {
       checkpoints);
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json j;
-  j["maze"] = maze.name();
-  j["area"] = o.spec.task.area;
-  j["seed"] = o.spec.seed;
-  j["trials"] = r.trials;
-  j["first_full_trial"] = r.first_full_trial < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.first_full_trial);
-  j["greedy_learned_trial"] = r.greedy_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.greedy_learned);
-  j["measure"] = o.measure;
-  j["learner"] = o.learner;
-  j["stable_learned_trial"] = r.stable_learned < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.stable_learned);
-  nlohmann::json plays = nlohmann::json::array();
-  for (const auto& p : r.last_evaluation) {
-    plays.push_back({{"steps", p.steps},
-                     {"end", p.terminal ? to_string(static_cast<TaskEnd>(p.reason)) : "cut_off"},
-                     {"reward", p.total_reward}});
-  }
-  j["last_evaluation"] = plays;
-  if (r.kept_successes >= 0) {
-    j["kept"] = {{"after_trials", r.kept_after},
-                 {"successes", r.kept_successes},
-                 {"starts", o.spec.keep_starts},
-                 {"judging_seed", learning::keep_judging_seed(o.spec.seed)}};
-  }
-  j["actions"] = r.actions;
-  j["physics_steps"] = r.physics_steps;
-  j["solver_warnings"] = r.solver_warnings;
-  j["wall_seconds"] = seconds;
-  if (!o.out.empty()) j["agent"] = o.out;
-  if (!o.log.empty()) j["log"] = o.log;
-  if (!o.run_dir.empty()) j["run_dir"] = o.run_dir;
+  const nlohmann::json j = result_json(o, maze, r, seconds);
   if (!o.log.empty()) write_file_atomically(o.log, learning::trial_log_csv(r));
   if (!o.curve.empty()) write_file_atomically(o.curve, learning::curve_csv(r));
   if (!o.out.empty()) learning::save_trained_agent(o.out, *r.agent, record);
@@ -459,37 +254,30 @@ int run(TrainOptions& o) {
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("maze %s%s, seed %llu: %lld trials\n", maze.name().c_str(),
-                o.spec.task.area >= 0 ? (", area " + std::to_string(o.spec.task.area)).c_str() : "",
-                static_cast<unsigned long long>(o.spec.seed), r.trials);
-    if (r.first_full_trial > 0) {
-      std::printf("first trial lasting %d actions: %lld\n", o.spec.max_steps, r.first_full_trial);
-    } else {
-      std::printf("no trial lasted %d actions\n", o.spec.max_steps);
-    }
-    const char* success = o.spec.task.area >= 0 ? "reaches the subgoal" : "lasts the trial";
-    if (r.greedy_learned > 0) {
-      std::printf("greedy policy %s from %d of %d starts after trial %lld\n", success, o.spec.evaluation_starts,
-                  o.spec.evaluation_starts, r.greedy_learned);
-    } else {
-      std::printf("the greedy policy never %s from all %d starts\n", success, o.spec.evaluation_starts);
-    }
-    if (o.spec.measure == learning::Measure::stable) {
-      if (r.stable_learned > 0) {
-        std::printf("stable: learnt at trial %lld (every evaluation of the next %d trials passed %d of %d)\n",
-                    r.stable_learned, o.spec.stable_window, o.spec.stable_pass, o.spec.evaluation_starts);
-      } else {
-        std::printf("stable: not learnt within %lld trials\n", r.trials);
-      }
-    }
-    if (r.kept_successes >= 0) {
-      std::printf("kept: the agent after trial %lld, %s from %d of %d fresh starts\n", r.kept_after, success,
-                  r.kept_successes, o.spec.keep_starts);
-    }
-    std::printf("%lld actions, %lld physics steps in %.2f s (%.0f steps/s)\n", r.actions, r.physics_steps, seconds,
-                static_cast<double>(r.physics_steps) / seconds);
+    print_result(o, maze, r, seconds);
   }
   return exit_ok;
+}
+
+int run(TrainOptions& o) {
+  std::set<std::string> given;
+  apply_options(o, given);
+  const Maze maze = load_maze_by_name(o.spec.maze);
+  const BoardMechanism mechanism =
+      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  learning::require_area(maze, o.spec.task.area);
+  for (const char* option :
+       {"--handover-rounds", "--handover-check", "--handover-check-actions", "--handover-play-actions",
+        "--handover-from", "--polish-rounds", "--polish-pick", "--committees", "--area-seeds"}) {
+    if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
+  }
+  if (o.all_areas) o.spec.task.area = 0;
+  learning::use_area_defaults(o.spec, learning::learner_from_string(o.learner),
+                              [&given](const std::string& name) { return given.count(name) > 0; });
+  learning::resolve_inputs(o.spec, maze, o.all_areas);
+  if (o.all_areas) return run_all_areas(o, maze, mechanism);
+  if (o.random_trials > 0) return run_random_policy(o, maze, mechanism);
+  return run_one(o, maze, mechanism);
 }
 
 }  // namespace

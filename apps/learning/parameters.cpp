@@ -73,7 +73,8 @@ std::optional<int> off_or_count(const std::string& name, const std::string& text
   return whole(name, text);
 }
 
-std::vector<Parameter> make_table() {
+// a data table, one entry per parameter: longer than a function should be, on purpose
+std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
   std::vector<Parameter> t;
   t.push_back({"alpha", "NUMBER", "-",
                "backprop learning rate (default 0.01; areas 0.04; the thesis learner 0.2, Table 4.3)", "0.5",

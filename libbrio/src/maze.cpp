@@ -70,39 +70,32 @@ bool ball_fits(const Maze& maze, const Vec2& p, double r) {
   return true;
 }
 
-std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
-  ProblemList out;
-  const auto& field = def.field;
+namespace {
 
+// the maze's name, field, frame and element counts; whether the field's size is usable for the checks below
+bool check_outline(ProblemList& out, const MazeDef& def) {
+  const auto& field = def.field;
   if (def.name.empty()) {
     out.add(MazeElement::name, 0, "name must not be empty");
   } else if (def.name.find_first_of(" \t\r\n") != std::string::npos) {
     out.add(MazeElement::name, 0, "name must not contain spaces");
   }
-
   check_positive(out, MazeElement::field, 0, "field width", field.x(), MazeLimits::max_field);
   check_positive(out, MazeElement::field, 0, "field depth", field.y(), MazeLimits::max_field);
-  const bool field_ok = std::isfinite(field.x()) && std::isfinite(field.y()) && field.x() > 0 && field.y() > 0;
   check_positive(out, MazeElement::frame, 0, "frame thickness", def.frame.thickness, 1.0);
   check_positive(out, MazeElement::frame, 0, "frame height", def.frame.height, 1.0);
+  const auto limit = [&](std::size_t count, std::size_t max, MazeElement element, const char* what) {
+    if (count > max) out.add(element, max, std::string("too many ") + what + " (limit " + std::to_string(max) + ")");
+  };
+  limit(def.walls.size(), MazeLimits::max_walls, MazeElement::wall, "walls");
+  limit(def.holes.size(), MazeLimits::max_holes, MazeElement::hole, "holes");
+  limit(def.path.size(), MazeLimits::max_path, MazeElement::path, "path waypoints");
+  limit(def.areas.size(), MazeLimits::max_areas, MazeElement::area, "areas");
+  return std::isfinite(field.x()) && std::isfinite(field.y()) && field.x() > 0 && field.y() > 0;
+}
 
-  if (def.walls.size() > MazeLimits::max_walls) {
-    out.add(MazeElement::wall, MazeLimits::max_walls,
-            "too many walls (limit " + std::to_string(MazeLimits::max_walls) + ")");
-  }
-  if (def.holes.size() > MazeLimits::max_holes) {
-    out.add(MazeElement::hole, MazeLimits::max_holes,
-            "too many holes (limit " + std::to_string(MazeLimits::max_holes) + ")");
-  }
-  if (def.path.size() > MazeLimits::max_path) {
-    out.add(MazeElement::path, MazeLimits::max_path,
-            "too many path waypoints (limit " + std::to_string(MazeLimits::max_path) + ")");
-  }
-  if (def.areas.size() > MazeLimits::max_areas) {
-    out.add(MazeElement::area, MazeLimits::max_areas,
-            "too many areas (limit " + std::to_string(MazeLimits::max_areas) + ")");
-  }
-
+// every wall's numbers and its place in the field; which walls are sound enough to check the rest against
+std::vector<bool> check_walls(ProblemList& out, const MazeDef& def, bool field_ok) {
   std::vector<bool> wall_ok(def.walls.size(), false);
   for (std::size_t i = 0; i < def.walls.size(); ++i) {
     const Wall& w = def.walls[i];
@@ -118,17 +111,21 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
     }
     if (out.problems.size() != before) continue;
     wall_ok[i] = true;
-    if (field_ok) {
-      for (const Vec2& c : wall_corners(w)) {
-        if (!inside_field(c, field)) {
-          out.add(MazeElement::wall, i,
-                  "wall from " + str(w.a) + " to " + str(w.b) + " reaches outside the playing field at " + str(c));
-          break;
-        }
+    if (!field_ok) continue;
+    for (const Vec2& c : wall_corners(w)) {
+      if (!inside_field(c, def.field)) {
+        out.add(MazeElement::wall, i,
+                "wall from " + str(w.a) + " to " + str(w.b) + " reaches outside the playing field at " + str(c));
+        break;
       }
     }
   }
+  return wall_ok;
+}
 
+// every hole's numbers, its place in the field, and that it cuts no wall and overlaps no earlier hole
+std::vector<bool> check_holes(ProblemList& out, const MazeDef& def, bool field_ok, const std::vector<bool>& wall_ok) {
+  const auto& field = def.field;
   std::vector<bool> hole_ok(def.holes.size(), false);
   for (std::size_t i = 0; i < def.holes.size(); ++i) {
     const Hole& h = def.holes[i];
@@ -158,14 +155,24 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
       }
     }
   }
+  return hole_ok;
+}
 
-  // a point the ball is meant to occupy: inside the field, not in a hole, not in a wall
-  auto check_free_point = [&](MazeElement element, std::size_t index, const std::string& what, const Vec2& p) {
+// the checks of points the ball is meant to occupy, against the sound walls and holes
+struct PointChecks {
+  ProblemList& out;
+  const MazeDef& def;
+  bool field_ok;
+  const std::vector<bool>& wall_ok;
+  const std::vector<bool>& hole_ok;
+
+  // a point inside the field, not in a hole, not in a wall
+  void free_point(MazeElement element, std::size_t index, const std::string& what, const Vec2& p) const {
     if (!finite(p)) {
       out.add(element, index, what + " must be finite numbers");
       return;
     }
-    if (field_ok && !inside_field(p, field)) {
+    if (field_ok && !inside_field(p, def.field)) {
       out.add(element, index, what + " " + str(p) + " lies outside the playing field");
       return;
     }
@@ -181,44 +188,51 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
         return;
       }
     }
-  };
-  check_free_point(MazeElement::start, 0, "start", def.start);
+  }
+
   // the ball is placed at the start: it must fit there (BRIO's ball, PhysicsParams' default radius), as the
   // simulation demands
-  const double ball = PhysicsParams{}.ball_radius;
-  if (finite(def.start) && field_ok && inside_field(def.start, field)) {
+  void start() const {
+    free_point(MazeElement::start, 0, "start", def.start);
+    const double ball = PhysicsParams{}.ball_radius;
     const Vec2& s = def.start;
-    if (s.x() < ball || s.y() < ball || s.x() > field.x() - ball || s.y() > field.y() - ball) {
-      out.add(MazeElement::start, 0,
-              "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) +
-                  " m): it overlaps the frame of the playing field");
-    } else {
-      for (std::size_t j = 0; j < def.walls.size(); ++j) {
-        if (!wall_ok[j]) continue;
-        const double gap = distance_to_wall(def.walls[j], s);  // 0 inside the wall: check_free_point says so
-        if (gap > 0.0 && gap < ball) {
-          out.add(MazeElement::start, 0,
-                  "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) +
-                      " m): it overlaps wall " + std::to_string(j + 1));
-          break;
-        }
+    if (!finite(s) || !field_ok || !inside_field(s, def.field)) return;
+    const std::string no_room =
+        "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) + " m): it overlaps ";
+    if (s.x() < ball || s.y() < ball || s.x() > def.field.x() - ball || s.y() > def.field.y() - ball) {
+      out.add(MazeElement::start, 0, no_room + "the frame of the playing field");
+      return;
+    }
+    for (std::size_t j = 0; j < def.walls.size(); ++j) {
+      if (!wall_ok[j]) continue;
+      const double gap = distance_to_wall(def.walls[j], s);  // 0 inside the wall: free_point says so
+      if (gap > 0.0 && gap < ball) {
+        out.add(MazeElement::start, 0, no_room + "wall " + std::to_string(j + 1));
+        return;
       }
     }
   }
-  if (def.goal) {
-    check_free_point(MazeElement::goal, 0, "goal", def.goal->centre);
-    check_positive(out, MazeElement::goal, 0, "goal radius", def.goal->radius, 1.0);
-  }
+};
 
+// the path's waypoints: finite and inside the field
+void check_path(ProblemList& out, const MazeDef& def, bool field_ok) {
   for (std::size_t i = 0; i < def.path.size() && i < MazeLimits::max_path; ++i) {
     const Vec2& p = def.path[i];
     if (!finite(p)) {
       out.add(MazeElement::path, i, "path waypoint must be finite numbers");
-    } else if (field_ok && !inside_field(p, field)) {
+    } else if (field_ok && !inside_field(p, def.field)) {
       out.add(MazeElement::path, i, "path waypoint " + str(p) + " lies outside the playing field");
     }
   }
+}
 
+// whether p lies in the closed box from lo to hi
+bool in_box(const Vec2& p, const Vec2& lo, const Vec2& hi) {
+  return !(p.x() < lo.x() || p.x() > hi.x() || p.y() < lo.y() || p.y() > hi.y());
+}
+
+// every area: a one-word name used once, finite ordered corners inside the field, its subgoal and entry inside it
+void check_areas(ProblemList& out, const MazeDef& def, bool field_ok) {
   std::set<std::string> area_names;
   for (std::size_t i = 0; i < def.areas.size() && i < MazeLimits::max_areas; ++i) {
     const Area& a = def.areas[i];
@@ -235,18 +249,33 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
       out.add(MazeElement::area, i, "area corners must satisfy x0 < x1 and y0 < y1");
       continue;
     }
-    if (field_ok && (!inside_field(a.min, field) || !inside_field(a.max, field))) {
+    if (field_ok && (!inside_field(a.min, def.field) || !inside_field(a.max, def.field))) {
       out.add(MazeElement::area, i, "area '" + a.name + "' reaches outside the playing field");
     }
-    if (a.subgoal.x() < a.min.x() || a.subgoal.x() > a.max.x() || a.subgoal.y() < a.min.y() ||
-        a.subgoal.y() > a.max.y()) {
+    if (!in_box(a.subgoal, a.min, a.max)) {
       out.add(MazeElement::area, i, "subgoal " + str(a.subgoal) + " lies outside area '" + a.name + "'");
     }
-    if (a.entry && (a.entry->x() < a.min.x() || a.entry->x() > a.max.x() || a.entry->y() < a.min.y() ||
-                    a.entry->y() > a.max.y())) {
+    if (a.entry && !in_box(*a.entry, a.min, a.max)) {
       out.add(MazeElement::area, i, "entry " + str(*a.entry) + " lies outside area '" + a.name + "'");
     }
   }
+}
+
+}  // namespace
+
+std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
+  ProblemList out;
+  const bool field_ok = check_outline(out, def);
+  const std::vector<bool> wall_ok = check_walls(out, def, field_ok);
+  const std::vector<bool> hole_ok = check_holes(out, def, field_ok, wall_ok);
+  const PointChecks points{out, def, field_ok, wall_ok, hole_ok};
+  points.start();
+  if (def.goal) {
+    points.free_point(MazeElement::goal, 0, "goal", def.goal->centre);
+    check_positive(out, MazeElement::goal, 0, "goal radius", def.goal->radius, 1.0);
+  }
+  check_path(out, def, field_ok);
+  check_areas(out, def, field_ok);
   return std::move(out.problems);
 }
 

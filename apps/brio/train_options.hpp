@@ -1,0 +1,48 @@
+#pragma once
+// brio train's options, shared by its two halves: one QCON (train_command.cpp) and a committee of one QCON per area
+// (train_all_areas.cpp)
+
+#include "cli_support.hpp"
+
+#include "board_play.hpp"
+#include "committee_training.hpp"
+#include "run_spec.hpp"
+
+#include <brio/board_mechanism.hpp>
+#include <brio/maze.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace brio::cli {
+
+struct TrainOptions {
+  learning::RunSpec spec = learning::default_run_spec();
+  std::map<std::string, std::string> flags;  // --NAME VALUE for the table's parameters
+  std::vector<std::string> settings;         // NAME=VALUE pairs, applied in order after the flags
+  std::string out, log, urdf, curve, measure = "stable", learner = "lasting", checkpoint, resume, run_dir;
+  int checkpoint_every = 50;
+  bool overwrite_checkpoint = false;
+  bool json = false;
+  bool keep_going = false;
+  bool random_start = false;
+  int random_trials = 0;
+  bool all_areas = false;
+  int jobs = 0;
+  int handover_rounds = learning::CommitteeOptions{}.handover_rounds;
+  std::string handover_check = "on";
+  std::string handover_from = "last";
+  int polish_rounds = learning::CommitteeOptions{}.polish_rounds;
+  std::string polish_pick = learning::CommitteeOptions{}.polish_pick_board ? "board" : "area";
+  int committees = 1;
+  int area_seeds = 1;
+  int handover_check_actions = learning::default_handover_check_actions;
+  int handover_play_actions = learning::BoardPlayConfig{}.max_actions;
+  CLI::App* command = nullptr;
+};
+
+// brio train --all-areas: one QCON per area of the maze, in parallel, saved as one committee file
+int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism);
+
+}  // namespace brio::cli
