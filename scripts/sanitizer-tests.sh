@@ -26,7 +26,7 @@ if has asan; then
   # crashed LeakSanitizer's stop-the-world tracer ("Tracer caught signal 11") in one CI run of test_view_cli
   cc -shared -fPIC -O2 tests/keep_libraries_loaded.c -o build/asan/keep_libraries_loaded.so
   LD_PRELOAD="$root/build/asan/keep_libraries_loaded.so" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0" \
-    LP_NUM_THREADS=0 ctest --preset asan -j2
+    LP_NUM_THREADS=0 ctest --preset asan -j2 -LE static
 fi
 
 if has tsan; then

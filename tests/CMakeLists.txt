@@ -68,6 +68,11 @@ if(BRIO_BUILD_APPS)
   endforeach()
 endif()
 
+# the house rules (scripts/check-code-rules.sh): function size, the one thread pool, the seam, no scratch paths;
+# labelled static, so that the sanitizer builds do not run it again
+add_test(NAME test_code_rules COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-code-rules.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(test_code_rules PROPERTIES LABELS static TIMEOUT 900 COST 60)
+
 # each library, built alone and installed, serves a project that only calls find_package
 add_test(NAME test_brio_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_SOURCE_DIR}/libbrio

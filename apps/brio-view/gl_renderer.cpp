@@ -323,6 +323,14 @@ struct GlRenderer::Impl {
     }
     glBindVertexArray(0);
   }
+
+  void draw_once(const Mesh& mesh, const std::array<float, 4>& c) const;
+  void begin_frame(const OrbitCamera& camera, int width, int height) const;
+  void draw_board(const Eigen::Matrix4f& board) const;
+  void draw_shadows(const ViewState& state, const Eigen::Matrix4d& board, const Eigen::Vector3d& light_world,
+                    const Eigen::Matrix4d& ball_model) const;
+  void draw_areas(const ViewState& state, const Eigen::Matrix4f& board) const;
+  void draw_editor_marks(const ViewState& state);
 };
 
 GlRenderer::GlRenderer(const BoardMechanism& mechanism, const FontAtlas& font)
@@ -407,8 +415,22 @@ void GlRenderer::set_maze(const MazeDef& maze) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
-void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int width, int height, const HudInfo* hud) {
-  Impl& m = *impl_;
+namespace {
+// the light falls from this direction (world frame, towards the light)
+const Eigen::Vector3d light_direction = Eigen::Vector3d(-0.35, 0.35, 1.0).normalized();
+}  // namespace
+
+// draws one overlay mesh in colour c, uploaded for this frame only
+void GlRenderer::Impl::draw_once(const Mesh& mesh, const std::array<float, 4>& c) const {
+  GpuMesh g;
+  g.upload(mesh);
+  tint(&c);
+  g.draw();
+  g.release();
+}
+
+// a cleared frame, the camera, the light and the hole texture set on the lit program
+void GlRenderer::Impl::begin_frame(const OrbitCamera& camera, int width, int height) const {
   glViewport(0, 0, width, height);
   glClearColor(0.17f, 0.19f, 0.23f, 1.0f);
   glClearStencil(0);
@@ -417,56 +439,44 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-
-  const Eigen::Matrix4d board = board_to_world(m.maze, m.mechanism, state.roll, state.pitch);
-  const Eigen::Matrix4f board_f = to_float(board);
-  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
   const Eigen::Matrix4f view_projection =
       to_float(camera.projection(static_cast<double>(width) / height) * camera.view());
-  // the unit sphere scaled, turned and placed as the ball (board frame)
-  Eigen::Matrix4d ball_model = Eigen::Matrix4d::Identity();
-  ball_model.block<3, 3>(0, 0) = state.ball_orientation.toRotationMatrix() * state.ball_radius;
-  ball_model.block<3, 1>(0, 3) = state.ball;
-  const Eigen::Vector3d light_world = Eigen::Vector3d(-0.35, 0.35, 1.0).normalized();
   const Eigen::Vector3d eye = camera.eye();
-
-  glUseProgram(m.lit);
-  glUniformMatrix4fv(m.at(m.lit, "u_view_projection"), 1, GL_FALSE, view_projection.data());
-  glUniform3f(m.at(m.lit, "u_light"), static_cast<float>(light_world.x()), static_cast<float>(light_world.y()),
-              static_cast<float>(light_world.z()));
-  glUniform3f(m.at(m.lit, "u_eye"), static_cast<float>(eye.x()), static_cast<float>(eye.y()),
-              static_cast<float>(eye.z()));
+  glUseProgram(lit);
+  glUniformMatrix4fv(at(lit, "u_view_projection"), 1, GL_FALSE, view_projection.data());
+  glUniform3f(at(lit, "u_light"), static_cast<float>(light_direction.x()), static_cast<float>(light_direction.y()),
+              static_cast<float>(light_direction.z()));
+  glUniform3f(at(lit, "u_eye"), static_cast<float>(eye.x()), static_cast<float>(eye.y()), static_cast<float>(eye.z()));
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, m.holes_texture);
-  glUniform1i(m.at(m.lit, "u_hole_distance"), 0);
-  glUniform1f(m.at(m.lit, "u_texel"), static_cast<float>(m.texel));
-  glUniform2f(m.at(m.lit, "u_grid"), static_cast<float>(m.grid_x), static_cast<float>(m.grid_y));
-  glUniform1i(m.at(m.lit, "u_unlit"), 0);
-  m.tint(nullptr);
+  glBindTexture(GL_TEXTURE_2D, holes_texture);
+  glUniform1i(at(lit, "u_hole_distance"), 0);
+  glUniform1f(at(lit, "u_texel"), static_cast<float>(texel));
+  glUniform2f(at(lit, "u_grid"), static_cast<float>(grid_x), static_cast<float>(grid_y));
+  glUniform1i(at(lit, "u_unlit"), 0);
+  tint(nullptr);
+}
 
-  // the fixed box's bottom, then the board
-  glUniform1i(m.at(m.lit, "u_cut_holes"), 0);
-  m.uniforms(identity, identity);
-  m.material(0.35f, 0.0f, 1.0f, 0);
-  m.base.draw();
-  m.uniforms(board_f, identity);
-  m.material(0.30f, 0.08f, 24.0f, 0);
-  m.solid.draw();
-  m.material(0.45f, 0.0f, 1.0f, 0);
-  m.holes.draw();
-  glUniform1i(m.at(m.lit, "u_cut_holes"), 1);
-  m.slab.draw();
-  m.material(0.32f, 0.05f, 16.0f, 0);
-  m.floor.draw();
+// the fixed box's bottom, then the board
+void GlRenderer::Impl::draw_board(const Eigen::Matrix4f& board) const {
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  glUniform1i(at(lit, "u_cut_holes"), 0);
+  uniforms(identity, identity);
+  material(0.35f, 0.0f, 1.0f, 0);
+  base.draw();
+  uniforms(board, identity);
+  material(0.30f, 0.08f, 24.0f, 0);
+  solid.draw();
+  material(0.45f, 0.0f, 1.0f, 0);
+  holes.draw();
+  glUniform1i(at(lit, "u_cut_holes"), 1);
+  slab.draw();
+  material(0.32f, 0.05f, 16.0f, 0);
+  floor.draw();
+}
 
-  // markings and shadows lie on the floor: drawn over it without writing depth
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(-1.0f, -1.0f);
-  glDepthMask(GL_FALSE);
-  m.material(0.6f, 0.0f, 1.0f, 0);
-  m.markings.draw();
-
-  // shadows: everything flattened onto the floor along the light, each pixel darkened once (stencil)
+// shadows: everything flattened onto the floor along the light, each pixel darkened once (stencil)
+void GlRenderer::Impl::draw_shadows(const ViewState& state, const Eigen::Matrix4d& board,
+                                    const Eigen::Vector3d& light_world, const Eigen::Matrix4d& ball_model) const {
   const Eigen::Vector3d l = board.block<3, 3>(0, 0).transpose() * light_world;
   Eigen::Matrix4f flatten = Eigen::Matrix4f::Identity();
   const double lift = 0.0001;
@@ -482,85 +492,96 @@ void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int wid
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   const std::array<float, 4> shadow{0.0f, 0.0f, 0.0f, 0.38f};
-  m.tint(&shadow);
-  glUniform1i(m.at(m.lit, "u_unlit"), 1);
-  m.uniforms(board_f, flatten);
-  m.solid.draw();
+  tint(&shadow);
+  glUniform1i(at(lit, "u_unlit"), 1);
+  const Eigen::Matrix4f board_f = to_float(board);
+  uniforms(board_f, flatten);
+  solid.draw();
   if (state.show_ball && state.ball.z() > 0.0) {
-    m.uniforms(board_f, flatten * to_float(ball_model));
-    m.ball.draw();
+    uniforms(board_f, flatten * to_float(ball_model));
+    ball.draw();
   }
   glDisable(GL_STENCIL_TEST);
+}
 
-  // areas: translucent over the floor (not over the holes), the active one brighter
-  glUniform1i(m.at(m.lit, "u_cut_holes"), 1);
-  m.uniforms(board_f, identity);
-  for (std::size_t k = 0; k < m.area_fills.size(); ++k) {
+// areas: translucent over the floor (not over the holes), the active one brighter
+void GlRenderer::Impl::draw_areas(const ViewState& state, const Eigen::Matrix4f& board) const {
+  glUniform1i(at(lit, "u_cut_holes"), 1);
+  uniforms(board, Eigen::Matrix4f::Identity());
+  for (std::size_t k = 0; k < area_fills.size(); ++k) {
     const bool active = static_cast<int>(k) == state.active_area;
     const std::array<float, 4> fill = active ? palette::active_area : palette::area;
-    m.tint(&fill);
-    m.area_fills[k].draw();
+    tint(&fill);
+    area_fills[k].draw();
     const std::array<float, 4> edge =
         active ? std::array<float, 4>{1.0f, 0.8f, 0.1f, 0.95f} : std::array<float, 4>{0.25f, 0.45f, 0.95f, 0.55f};
-    m.tint(&edge);
-    m.area_outlines[k].draw();
+    tint(&edge);
+    area_outlines[k].draw();
   }
-  // editor overlays: selection boxes and the cursor
-  glUniform1i(m.at(m.lit, "u_cut_holes"), 0);
+}
+
+// editor overlays: selection boxes, the grid, the segment being drawn and the cursor
+void GlRenderer::Impl::draw_editor_marks(const ViewState& state) {
+  glUniform1i(at(lit, "u_cut_holes"), 0);
   for (const auto& box : state.highlight_boxes) {
     Mesh outline;
     const Vec2 lo = box[0], hi = box[1];
     outline.add_polyline({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}, lo}, 0.0009, 0.013, {1, 1, 1, 1});
-    GpuMesh g;
-    g.upload(outline);
-    const std::array<float, 4> c{1.0f, 0.3f, 0.9f, 0.95f};
-    m.tint(&c);
-    g.draw();
-    g.release();
+    draw_once(outline, {1.0f, 0.3f, 0.9f, 0.95f});
   }
   if (state.grid > 0.0) {
-    if (state.grid != m.grid_pitch) {
+    if (state.grid != grid_pitch) {
       Mesh lines;
-      const double fx = m.maze.field.x(), fy = m.maze.field.y();
+      const double fx = maze.field.x(), fy = maze.field.y();
       for (double x = 0.0; x <= fx + 1e-9; x += state.grid)
         lines.add_polyline({{x, 0.0}, {x, fy}}, 0.0003, 0.0003, {1, 1, 1, 1});
       for (double y = 0.0; y <= fy + 1e-9; y += state.grid)
         lines.add_polyline({{0.0, y}, {fx, y}}, 0.0003, 0.0003, {1, 1, 1, 1});
-      m.grid.upload(lines);
-      m.grid_pitch = state.grid;
+      grid.upload(lines);
+      grid_pitch = state.grid;
     }
     const std::array<float, 4> c{0.25f, 0.2f, 0.15f, 0.22f};
-    m.tint(&c);
-    m.grid.draw();
+    tint(&c);
+    grid.draw();
   }
   if (state.segment) {
     Mesh line;
     line.add_polyline({(*state.segment)[0], (*state.segment)[1]}, 0.005, 0.0007, {1, 1, 1, 1});
-    GpuMesh g;
-    g.upload(line);
-    const std::array<float, 4> c{1.0f, 0.3f, 0.9f, 0.6f};
-    m.tint(&c);
-    g.draw();
-    g.release();
+    draw_once(line, {1.0f, 0.3f, 0.9f, 0.6f});
   }
   if (state.cursor) {
     Mesh ring;
     ring.add_ring(*state.cursor, 0.0025, 0.0035, 0.0006, 24, {1, 1, 1, 1});
-    GpuMesh g;
-    g.upload(ring);
-    const std::array<float, 4> c{1.0f, 1.0f, 1.0f, 0.9f};
-    m.tint(&c);
-    g.draw();
-    g.release();
+    draw_once(ring, {1.0f, 1.0f, 1.0f, 0.9f});
   }
+}
+
+void GlRenderer::draw(const ViewState& state, const OrbitCamera& camera, int width, int height, const HudInfo* hud) {
+  Impl& m = *impl_;
+  m.begin_frame(camera, width, height);
+  const Eigen::Matrix4d board = board_to_world(m.maze, m.mechanism, state.roll, state.pitch);
+  const Eigen::Matrix4f board_f = to_float(board);
+  // the unit sphere scaled, turned and placed as the ball (board frame)
+  Eigen::Matrix4d ball_model = Eigen::Matrix4d::Identity();
+  ball_model.block<3, 3>(0, 0) = state.ball_orientation.toRotationMatrix() * state.ball_radius;
+  ball_model.block<3, 1>(0, 3) = state.ball;
+  m.draw_board(board_f);
+  // markings and shadows lie on the floor: drawn over it without writing depth
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1.0f, -1.0f);
+  glDepthMask(GL_FALSE);
+  m.material(0.6f, 0.0f, 1.0f, 0);
+  m.markings.draw();
+  m.draw_shadows(state, board, light_direction, ball_model);
+  m.draw_areas(state, board_f);
+  m.draw_editor_marks(state);
   glDepthMask(GL_TRUE);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_BLEND);
   m.tint(nullptr);
   glUniform1i(m.at(m.lit, "u_unlit"), 0);
-
   if (state.show_ball) {
-    m.uniforms(to_float(board * ball_model), identity);
+    m.uniforms(to_float(board * ball_model), Eigen::Matrix4f::Identity());
     m.material(0.25f, 0.9f, 90.0f, 1);
     m.ball.draw();
   }

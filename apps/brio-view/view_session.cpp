@@ -2,7 +2,6 @@
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
-#include <qcon/agent_file.hpp>
 
 #include <iostream>
 
@@ -23,7 +22,7 @@ void use_model(ViewSession& s, ModelPtr model, const std::string& maze) {
 
 ViewSession load_session(const ViewOptions& options) {
   ViewSession s;
-  if (!options.agent.empty() && qcon::load_agent_file_kind(options.agent) == qcon::AgentFileKind::committee) {
+  if (!options.agent.empty() && learning::is_committee_file(options.agent)) {
     // a committee plays the whole board of its record from its start, as brio play does
     if (options.area_given) throw UsageError("--area: a committee plays the whole board, every area");
     learning::ReplayOverrides overrides;

@@ -321,21 +321,15 @@ void write_report(const App& a, const std::string& path) {
 
 }  // namespace
 
-int run_window(const ViewSession& session, const ViewOptions& options) {
-  // the editor saves onto the maze file by design; the report must not replace an input
-  brio::app::require_writable_outputs({{"--report", options.report}, {"--save-as", options.save_as}});
-  brio::app::require_distinct_files({{"--maze", session.maze_file.string()},
-                                     {"--agent", options.agent},
-                                     {"--trace", options.trace},
-                                     {"--urdf", options.urdf}},
-                                    {{"--report", options.report}});
-  App a(session, options);
+namespace {
+
+// the mode the options ask for, with everything that can fail on bad input loaded before a window opens
+void load_mode(App& a, const ViewSession& session, const ViewOptions& options) {
   a.mode = options.play             ? Mode::play
            : options.edit           ? Mode::edit
            : !options.agent.empty() ? Mode::agent
            : !options.trace.empty() ? Mode::trace
                                     : Mode::look;
-  // load everything that can fail on bad input before a window opens
   if (a.mode == Mode::agent) {
     a.agent = std::shared_ptr<AgentEpisode>(make_agent_episode(session));
     a.source = agent_frames(a.agent, 0);
@@ -346,12 +340,16 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
   }
   if (a.mode == Mode::play) a.game.emplace(session.model);
   if (a.mode == Mode::edit) a.editor.emplace(session.maze->def());
-  const FontAtlas font = load_font_atlas(default_font_path(), 18);
+}
 
+// an OpenGL 3.3 core window with a stencil buffer and 4x multisampling; null (and a message) when none opens,
+// with exit_code the status to end with
+GLFWwindow* open_window(const ViewSession& session, const ViewOptions& options, int& exit_code) {
   glfwSetErrorCallback([](int, const char* text) { std::cerr << "brio-view: GLFW: " << text << "\n"; });
   if (glfwInit() == GLFW_FALSE) {
     std::cerr << "brio-view: error: no display (set DISPLAY, or use --offscreen)\n";
-    return 2;
+    exit_code = 2;
+    return nullptr;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -364,11 +362,116 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
   if (window == nullptr) {
     glfwTerminate();
     std::cerr << "brio-view: error: could not open an OpenGL 3.3 window\n";
-    return 1;
+    exit_code = 1;
+    return nullptr;
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
+  return window;
+}
+
+// play mode's frame: the arrow keys turn the knobs in real time, the physics advances by dt
+void play_frame(App& a, GLFWwindow* window, double real_dt, double dt, ViewState& view, HudInfo& hud) {
+  const double pitch_in = (glfwGetKey(window, GLFW_KEY_RIGHT) == GLFW_PRESS ? 1.0 : 0.0) -
+                          (glfwGetKey(window, GLFW_KEY_LEFT) == GLFW_PRESS ? 1.0 : 0.0);
+  // up moves the ball away from the viewer (+y): negative roll tilts it that way
+  const double roll_in = (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS ? 1.0 : 0.0) -
+                         (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS ? 1.0 : 0.0);
+  if (!a.paused) {
+    if (pitch_in != 0.0 || roll_in != 0.0) a.game->turn_knobs(pitch_in, roll_in, real_dt);
+    const Event before = a.game->simulation().state().event;
+    a.game->advance(dt);
+    const Event after = a.game->simulation().state().event;
+    if (after != before) a.events.push_back(to_string(after));
+  }
+  view = a.game->view();
+  hud = a.game->hud();
+}
+
+// an agent's or a trace's frame: the clock runs at the chosen speed, and the source starts again at its end
+void source_frame(App& a, const ViewSession& session, double dt, ViewState& view, HudInfo& hud) {
+  if (!a.paused) a.clock += dt * a.speed;
+  if (!(*a.source)(a.clock, view, hud)) {
+    a.clock = 0.0;
+    if (a.trace) a.source = trace_frames(a.trace, session.physics.ball_radius);
+  }
+  char b[64];
+  std::snprintf(b, sizeof b, "speed x%g%s", a.speed, a.paused ? "  (paused)" : "");
+  hud.lines.push_back(b);
+  hud.footer = "space: pause  +/-: speed  R: restart  C: camera  drag: orbit  wheel: zoom  Esc: quit";
+  if (a.agent && a.agent->episode() != a.last_episode) {
+    a.last_episode = a.agent->episode();
+    a.events.push_back("episode " + std::to_string(a.agent->episode()));
+  }
+}
+
+// the editor's frame: the board from above without the ball, the cursor, the selection and what is being drawn
+void edit_frame(App& a, ViewState& view, HudInfo& hud) {
+  view.show_ball = false;
+  view.cursor = a.floor_under_cursor();
+  if (a.selected.kind == Pick::Kind::area && a.selected.index < a.editor->maze().areas.size()) {
+    view.active_area = static_cast<int>(a.selected.index);
+  }
+  if (a.tool == Tool::area && a.drag_from && view.cursor) {
+    view.highlight_boxes.push_back({a.drag_from->cwiseMin(*view.cursor), a.drag_from->cwiseMax(*view.cursor)});
+  }
+  if (a.tool == Tool::wall && a.drag_from && view.cursor) view.segment = {*a.drag_from, *view.cursor};
+  view.grid = a.editor->cell();
+  hud = a.edit_hud();
+}
+
+// the window's loop until it is closed (or --quit-after), one frame of the mode each time round
+void run_loop(App& a, GLFWwindow* window, const ViewSession& session, const ViewOptions& options,
+              GlRenderer& renderer) {
+  const double started = glfwGetTime();
+  double last = started;
+  ViewState still = still_view(session, options);
+  while (glfwWindowShouldClose(window) == GLFW_FALSE) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    const double real_dt = std::min(now - last, 0.5);  // knobs turn in real time
+    const double dt = std::min(real_dt, 0.1);          // the physics catches up at most 0.1 s per frame
+    last = now;
+    if (options.quit_after > 0.0 && now - started >= options.quit_after) break;
+    int ww = 1, wh = 1;
+    glfwGetWindowSize(window, &ww, &wh);
+    glfwGetFramebufferSize(window, &a.width, &a.height);
+    a.scale_x = static_cast<double>(a.width) / std::max(ww, 1);
+    a.scale_y = static_cast<double>(a.height) / std::max(wh, 1);
+    ViewState view = still;
+    HudInfo hud;
+    if (a.mode == Mode::play) {
+      play_frame(a, window, real_dt, dt, view, hud);
+    } else if (a.source) {
+      source_frame(a, session, dt, view, hud);
+    } else if (a.mode == Mode::edit) {
+      edit_frame(a, view, hud);
+    } else {
+      hud.lines.push_back("maze " + session.maze->name());
+      hud.footer = "drag: orbit  wheel: zoom  C: camera  Esc: quit";
+    }
+    renderer.draw(view, a.camera, a.width, a.height, options.hud ? &hud : nullptr);
+    glfwSwapBuffers(window);
+    ++a.frames;
+  }
+}
+
+}  // namespace
+
+int run_window(const ViewSession& session, const ViewOptions& options) {
+  // the editor saves onto the maze file by design; the report must not replace an input
+  brio::app::require_writable_outputs({{"--report", options.report}, {"--save-as", options.save_as}});
+  brio::app::require_distinct_files({{"--maze", session.maze_file.string()},
+                                     {"--agent", options.agent},
+                                     {"--trace", options.trace},
+                                     {"--urdf", options.urdf}},
+                                    {{"--report", options.report}});
+  App a(session, options);
+  load_mode(a, session, options);
+  const FontAtlas font = load_font_atlas(default_font_path(), 18);
   int exit_code = 0;
+  GLFWwindow* window = open_window(session, options, exit_code);
+  if (window == nullptr) return exit_code;
   {
     GlRenderer renderer(session.mechanism, font);
     renderer.set_maze(a.editor ? a.editor->maze() : session.maze->def());
@@ -386,74 +489,7 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
     glfwSetMouseButtonCallback(window, on_mouse_button);
     glfwSetCursorPosCallback(window, on_cursor);
     glfwSetScrollCallback(window, on_scroll);
-
-    const double started = glfwGetTime();
-    double last = started;
-    ViewState still = still_view(session, options);
-    while (glfwWindowShouldClose(window) == GLFW_FALSE) {
-      glfwPollEvents();
-      const double now = glfwGetTime();
-      const double real_dt = std::min(now - last, 0.5);  // knobs turn in real time
-      const double dt = std::min(real_dt, 0.1);          // the physics catches up at most 0.1 s per frame
-      last = now;
-      if (options.quit_after > 0.0 && now - started >= options.quit_after) break;
-      int ww = 1, wh = 1;
-      glfwGetWindowSize(window, &ww, &wh);
-      glfwGetFramebufferSize(window, &a.width, &a.height);
-      a.scale_x = static_cast<double>(a.width) / std::max(ww, 1);
-      a.scale_y = static_cast<double>(a.height) / std::max(wh, 1);
-
-      ViewState view = still;
-      HudInfo hud;
-      if (a.mode == Mode::play) {
-        const double pitch_in = (glfwGetKey(window, GLFW_KEY_RIGHT) == GLFW_PRESS ? 1.0 : 0.0) -
-                                (glfwGetKey(window, GLFW_KEY_LEFT) == GLFW_PRESS ? 1.0 : 0.0);
-        // up moves the ball away from the viewer (+y): negative roll tilts it that way
-        const double roll_in = (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS ? 1.0 : 0.0) -
-                               (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS ? 1.0 : 0.0);
-        if (!a.paused) {
-          if (pitch_in != 0.0 || roll_in != 0.0) a.game->turn_knobs(pitch_in, roll_in, real_dt);
-          const Event before = a.game->simulation().state().event;
-          a.game->advance(dt);
-          const Event after = a.game->simulation().state().event;
-          if (after != before) a.events.push_back(to_string(after));
-        }
-        view = a.game->view();
-        hud = a.game->hud();
-      } else if (a.source) {
-        if (!a.paused) a.clock += dt * a.speed;
-        if (!(*a.source)(a.clock, view, hud)) {
-          a.clock = 0.0;
-          if (a.trace) a.source = trace_frames(a.trace, session.physics.ball_radius);
-        }
-        char b[64];
-        std::snprintf(b, sizeof b, "speed x%g%s", a.speed, a.paused ? "  (paused)" : "");
-        hud.lines.push_back(b);
-        hud.footer = "space: pause  +/-: speed  R: restart  C: camera  drag: orbit  wheel: zoom  Esc: quit";
-        if (a.agent && a.agent->episode() != a.last_episode) {
-          a.last_episode = a.agent->episode();
-          a.events.push_back("episode " + std::to_string(a.agent->episode()));
-        }
-      } else if (a.mode == Mode::edit) {
-        view.show_ball = false;
-        view.cursor = a.floor_under_cursor();
-        if (a.selected.kind == Pick::Kind::area && a.selected.index < a.editor->maze().areas.size()) {
-          view.active_area = static_cast<int>(a.selected.index);
-        }
-        if (a.tool == Tool::area && a.drag_from && view.cursor) {
-          view.highlight_boxes.push_back({a.drag_from->cwiseMin(*view.cursor), a.drag_from->cwiseMax(*view.cursor)});
-        }
-        if (a.tool == Tool::wall && a.drag_from && view.cursor) view.segment = {*a.drag_from, *view.cursor};
-        view.grid = a.editor->cell();
-        hud = a.edit_hud();
-      } else {
-        hud.lines.push_back("maze " + session.maze->name());
-        hud.footer = "drag: orbit  wheel: zoom  C: camera  Esc: quit";
-      }
-      renderer.draw(view, a.camera, a.width, a.height, options.hud ? &hud : nullptr);
-      glfwSwapBuffers(window);
-      ++a.frames;
-    }
+    run_loop(a, window, session, options, renderer);
     if (!options.report.empty()) {
       try {
         write_report(a, options.report);

@@ -107,6 +107,10 @@ void save_trained_committee(const std::filesystem::path& path, const qcon::Commi
   qcon::save_committee(committee, path, to_metadata(record));
 }
 
+bool is_committee_file(const std::filesystem::path& path) {
+  return qcon::load_agent_file_kind(path) == qcon::AgentFileKind::committee;
+}
+
 ReplayCommittee load_replay_committee(const std::filesystem::path& path, const ReplayOverrides& overrides) {
   if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::committee) {
     throw app::UsageError(path.string() +

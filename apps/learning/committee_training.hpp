@@ -130,6 +130,9 @@ struct ReplayCommittee {
   std::vector<std::string> warnings;
 };
 
+// whether path holds a committee (brio train --all-areas) rather than one agent; throws as qcon's readers do
+bool is_committee_file(const std::filesystem::path& path);
+
 // loads a committee file written by save_trained_committee; refuses (UsageError) a single agent, a file without a
 // task record, and a maze that is not the recorded one (unless overrides.maze asks for it)
 ReplayCommittee load_replay_committee(const std::filesystem::path& path, const ReplayOverrides& overrides);
