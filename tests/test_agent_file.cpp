@@ -113,7 +113,7 @@ std::vector<qcon::QconConfig> configs() {
   return out;
 }
 
-void agents_round_trip() {
+TEST_CASE(agents_round_trip) {
   for (const qcon::QconConfig& c : configs()) {
     qcon::QconAgent agent = trained_agent(c, 3);
     const std::string text = qcon::format_agent(agent);
@@ -149,7 +149,7 @@ void agents_round_trip() {
   std::filesystem::remove_all(dir);
 }
 
-void committees_round_trip() {
+TEST_CASE(committees_round_trip) {
   qcon::QconConfig c;
   c.state_size = 3;
   c.action_count = 2;
@@ -214,7 +214,7 @@ std::string replace_line(const std::string& text, const std::string& start, cons
   return text.substr(0, at + 1) + with + text.substr(end);
 }
 
-void bad_files_are_refused() {
+TEST_CASE(bad_files_are_refused) {
   const std::string good = qcon::format_agent(trained_agent(configs()[0], 2));
   expect_error("", "ends early");
   const std::string after = qcon::format_agent(trained_agent(configs()[3], 2));
@@ -277,7 +277,7 @@ void bad_files_are_refused() {
 }  // namespace
 
 // metadata is stored and returned as it was given, whatever its bytes; version 1 files (no metadata) still load
-void metadata_round_trips_and_old_files_load() {
+TEST_CASE(metadata_round_trips_and_old_files_load) {
   const qcon::QconAgent agent = trained_agent(configs()[0], 3);
   const qcon::AgentMetadata meta{{"brio.maze", "my maze #1 (100% wood)"},
                                  {"empty", ""},
@@ -323,7 +323,7 @@ void metadata_round_trips_and_old_files_load() {
 
 // a changed byte anywhere is caught by the checksum, weights beyond the bound are refused on reading and writing,
 // and version 2 files (no checksum) still load
-void checksums_and_weight_bounds() {
+TEST_CASE(checksums_and_weight_bounds) {
   const qcon::QconAgent agent = trained_agent(configs()[0], 4);
   const std::string good = qcon::format_agent(agent, {{"k", "v"}});
   const std::size_t checksum_line = static_cast<std::size_t>(std::count(good.begin(), good.end(), '\n'));
@@ -371,11 +371,4 @@ void checksums_and_weight_bounds() {
   CHECK_THROWS(qcon::Error, qcon::parse_committee(committee, "memory"));
 }
 
-int main() {
-  agents_round_trip();
-  committees_round_trip();
-  bad_files_are_refused();
-  metadata_round_trips_and_old_files_load();
-  checksums_and_weight_bounds();
-  return test::finish("test_agent_file");
-}
+TEST_MAIN("test_agent_file")

@@ -21,7 +21,7 @@ std::string urdf(const std::string& roll_limit, const std::string& pitch_axis = 
          R"("/><limit lower="-0.1" upper="0.1" velocity="0.5" effort="1"/></joint></robot>)";
 }
 
-void shipped_urdf_gives_the_thesis_limits() {
+TEST_CASE(shipped_urdf_gives_the_thesis_limits) {
   const brio::BoardMechanism m = brio::load_board_mechanism(brio::default_board_urdf_path());
   CHECK_NEAR(m.roll.lower, -3.0 * deg, 1e-12);
   CHECK_NEAR(m.roll.upper, 3.0 * deg, 1e-12);
@@ -32,7 +32,7 @@ void shipped_urdf_gives_the_thesis_limits() {
   CHECK((m.pitch.axis - Eigen::Vector3d::UnitY()).norm() < 1e-12);
 }
 
-void another_urdf_changes_the_limits() {
+TEST_CASE(another_urdf_changes_the_limits) {
   const brio::BoardMechanism m =
       brio::parse_board_urdf(urdf(R"(<limit lower="-0.2" upper="0.15" velocity="2" effort="1"/>)"), "other.urdf");
   CHECK_NEAR(m.roll.lower, -0.2, 1e-15);
@@ -55,7 +55,7 @@ void expect_urdf_error(const std::string& xml, const std::string& phrase) {
   }
 }
 
-void bad_urdfs_are_rejected() {
+TEST_CASE(bad_urdfs_are_rejected) {
   expect_urdf_error("<robot", "bad.urdf");
   expect_urdf_error("", "bad.urdf");
   expect_urdf_error(urdf(""), "roll");                                                              // no limit
@@ -68,7 +68,7 @@ void bad_urdfs_are_rejected() {
   CHECK_THROWS(brio::Error, brio::load_board_mechanism("/nonexistent/board.urdf"));
 }
 
-void servo_and_rotation() {
+TEST_CASE(servo_and_rotation) {
   const brio::TiltJoint j;
   const double dt = 0.001;
   // moves at the rate limit, never beyond the target, and arrives exactly
@@ -98,10 +98,4 @@ void servo_and_rotation() {
 
 }  // namespace
 
-int main() {
-  shipped_urdf_gives_the_thesis_limits();
-  another_urdf_changes_the_limits();
-  bad_urdfs_are_rejected();
-  servo_and_rotation();
-  return test::finish("test_board_mechanism");
-}
+TEST_MAIN("test_board_mechanism")

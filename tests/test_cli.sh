@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# the brio command line: help everywhere, exit 2 with a located message on bad input, deterministic traces.
+# the brio command line, one case at a time (test_cli.sh BRIO CASE; ctest lists each case as test_cli.CASE): help
+# everywhere, exit 2 with a located message on bad input, deterministic traces, learning that learns.
+# (the cases' bodies are not indented: some hold Python programs in quotes)
 set -uo pipefail
 brio="$1"
-test_name=test_cli
+case_name="$2"
+test_name="test_cli.$case_name"
 # shellcheck source=cli_expect.sh
 source "$(dirname "$0")/cli_expect.sh"
+thesis=(--learner thesis --measure first-pass)
+areas="$(dirname "$0")/data/two-areas.maze"
 
+case_help_and_builtin_mazes() {
 for sub in "" "maze" "maze check" "maze info" "sim" "train" "sweep"; do
   # shellcheck disable=SC2086
   expect 0 "" -- "$brio" $sub --help
@@ -18,7 +24,9 @@ for name in classic medium easy two-holes; do
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["holes"] >= 2' "$work/out" ||
     fail "maze info $name --json is not the expected JSON"
 done
+}
 
+case_bad_maze_files() {
 # bad maze files: the message names file and line
 printf 'brio-maze 1\nname x\nfield 0.1 0.1\nstart 0.05 0.05\nhole 0.05 0.05\n' >"$work/start-in-hole.maze"
 expect 2 "start-in-hole.maze:4:" -- "$brio" maze check "$work/start-in-hole.maze"
@@ -33,7 +41,9 @@ expect 2 "latin1.maze:2:9: error: byte 0xE9 is not valid UTF-8" -- "$brio" maze 
 expect 2 "latin1.maze:2:" -- "$brio" maze check "$work/latin1.maze"
 printf '\xef\xbb\xbfbrio-maze 1\nname x\nfield 0.1 0.1\nstart 0.05 0.05\n' >"$work/bom.maze"
 expect 2 "byte-order mark" -- "$brio" maze check "$work/bom.maze"
+}
 
+case_bad_options() {
 # bad options
 expect 2 "pitch limits" -- "$brio" sim --maze classic --tilt 0,5 --seconds 1
 expect 2 "--tilt" -- "$brio" sim --maze classic --tilt 1 --seconds 1
@@ -57,7 +67,9 @@ expect 2 "lies inside hole 1" -- "$brio" sim --maze classic --tilt 0,0 --seconds
 mkdir -p "$work/dirs/taken"
 expect 2 "--trace $work/dirs/taken: is a folder, expected a file name" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/dirs/taken"
 [ -z "$(find "$work/dirs" -name '.*part*')" ] || fail "a failed trace left a temporary file: $(ls -a "$work/dirs")"
+}
 
+case_simulations() {
 # simulations: same inputs, identical outputs; documented trace columns
 expect 0 "" -- "$brio" sim --maze classic --tilt 1,-2 --seconds 3 --trace "$work/a.csv" --json
 cp "$work/out" "$work/a.json"
@@ -76,14 +88,15 @@ ls "$work" | grep -q '\.tmp' && fail "temporary files left behind"
 expect 0 "" -- "$brio" sim --maze two-holes --tilt 0,-1 --seconds 5 --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["event"]=="hole" and d["hole"]==1, d' \
   "$work/out" || fail "two-holes pitch -1 deg did not end in hole 1: $(cat "$work/out")"
+}
 
+case_thesis_learner_and_eval() {
 # training: seeded two holes runs of the thesis's learner learn; the same seed writes the same trial log.
 # docs/results.md sections 0 and 0b': with that learner (alpha 0.2) every one of 20 runs lasted a full trial within
 # 36 trials, and 13 to 15 of 20 passed once within 250 trials (the thesis's 80.4 +- 30.2 would have nearly all of
 # them pass), while a random policy's first full trial would come after ~26 trials on average. Asked here: every
 # one of seeds 1 to 10 lasts a full trial within 100 trials, and at least 4 of them pass once within 250 (a pass
 # rate of 65 % falls below that with a probability of 3 %); the first seed that passed is used below.
-thesis=(--learner thesis --measure first-pass)
 learnt=0
 passed=
 for seed in 1 2 3 4 5 6 7 8 9 10; do
@@ -111,6 +124,24 @@ expect 2 "schedule" -- "$brio" train --schedule linear:1
 expect 2 "" -- "$brio" train --trials 0
 expect 2 "does not exist" -- "$brio" train --trials 5 --log "$work/none/log.csv"
 
+# brio eval: the saved agent under its recorded task; the same seed gives the same output; the first plays are the
+# trainer's last evaluation (train stopped there, so they all lasted)
+expect 0 "" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 12 --json
+cp "$work/out" "$work/eval-a.json"
+expect 0 "" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 12 --json
+cmp -s "$work/eval-a.json" "$work/out" || fail "brio eval of the same agent and seed printed different output"
+expect 0 "" -- "$brio" train "${thesis[@]}" --seed "$passed" --trials 250 --json
+python3 -c 'import json,sys
+t, e = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert t["greedy_learned_trial"] is not None, t
+trainer = [(p["steps"], p["end"]) for p in t["last_evaluation"]]
+assert trainer == [(p["steps"], p["end"]) for p in e["plays"][:len(trainer)]], (trainer, e["plays"])
+assert e["task_recorded"] and e["success"] == "lasted" and e["successes"] >= len(trainer), e' "$work/out"   "$work/eval-a.json" || fail "brio eval does not replay the trainer's evaluation: $(head -c 300 "$work/eval-a.json")"
+expect 2 "--starts" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 0
+expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
+}
+
+case_sweeps() {
 # sweeps: the same CSV whatever --jobs is
 expect 0 "" -- "$brio" sweep --param alpha --values 0.01,0.02 --runs 2 --trials 40 --jobs 1 --csv "$work/s1.csv"
 expect 0 "" -- "$brio" sweep --param alpha --values 0.01,0.02 --runs 2 --trials 40 --jobs 2 --csv "$work/s2.csv" \
@@ -120,6 +151,9 @@ cmp -s "$work/s1.csv" "$work/s2.csv" || fail "sweep CSVs differ between --jobs 1
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["summary"]) == 2, d' "$work/out" ||
   fail "sweep --json summary"
 expect 2 "unknown parameter 'speed'" -- "$brio" sweep --param speed --values 1,2 --runs 1
+}
+
+case_parameter_table() {
 # the parameter table: every entry is accepted by --set (with its documented example), by brio train --NAME, and
 # appears in both --help texts; docs/cli.md holds the table as brio prints it
 expect 0 "" -- "$brio" train --help
@@ -149,24 +183,10 @@ expect 2 "--alpha: expected a value, got ''" -- "$brio" train --alpha '' --trial
 expect 2 "--trace: expected a value, got ''" -- "$brio" sim --maze classic --tilt 0,1 --seconds 0.1 --trace ''
 expect 2 "--out: expected a value, got ''" -- "$brio" train --trials 1 --out=
 expect 2 "argument 3 is empty" -- "$brio" maze check ""
+}
 
-# brio eval: the saved agent under its recorded task; the same seed gives the same output; the first plays are the
-# trainer's last evaluation (train stopped there, so they all lasted)
-expect 0 "" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 12 --json
-cp "$work/out" "$work/eval-a.json"
-expect 0 "" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 12 --json
-cmp -s "$work/eval-a.json" "$work/out" || fail "brio eval of the same agent and seed printed different output"
-expect 0 "" -- "$brio" train "${thesis[@]}" --seed "$passed" --trials 250 --json
-python3 -c 'import json,sys
-t, e = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
-assert t["greedy_learned_trial"] is not None, t
-trainer = [(p["steps"], p["end"]) for p in t["last_evaluation"]]
-assert trainer == [(p["steps"], p["end"]) for p in e["plays"][:len(trainer)]], (trainer, e["plays"])
-assert e["task_recorded"] and e["success"] == "lasted" and e["successes"] >= len(trainer), e' "$work/out"   "$work/eval-a.json" || fail "brio eval does not replay the trainer's evaluation: $(head -c 300 "$work/eval-a.json")"
-expect 2 "--starts" -- "$brio" eval --agent "$work/agent$passed.qcon" --starts 0
-expect 2 "no-such.qcon" -- "$brio" eval --agent "$work/no-such.qcon"
+case_area_tasks() {
 # area tasks: reaching the subgoal is a success in training, in evaluations and in brio eval
-areas="$(dirname "$0")/data/two-areas.maze"
 # (area 1: under the area defaults its first subgoal came within 24 trials in each of seeds 1-10, area 0's within 2
 # to 211: docs/results/areas/s7-fmt-a*-runs.csv)
 expect 0 "" -- "$brio" train --maze "$areas" --area 1 --seed 1 --trials 40 --measure stable --curve "$work/area-curve.csv" \
@@ -225,6 +245,8 @@ expect 2 "keep=best: its candidate agents are not kept in checkpoints" -- "$brio
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
+}
+
 # passing_seed: the first of seeds 1 to 3 whose run (brio train ARGS --seed S --json) meets the Python CONDITION on
 # its JSON, d (empty if none does)
 first_passing_seed() {
@@ -241,6 +263,8 @@ $condition" "$work/out"; then
     fi
   done
 }
+
+case_lasting_learner() {
 # learning that lasts: with the default learner (afterstates, uniform replay, target nets, averaged nets;
 # docs/results.md §S3: 8 of 10 selection seeds learnt by trial 300, 18 of 20 held-out seeds within the cap) one of
 # seeds 1 to 3 reaches the stable measure by trial 300, and 50 trials after its stable window its agent lasts from
@@ -255,6 +279,9 @@ python3 -c 'import json,sys
 e = json.load(open(sys.argv[1]))
 assert e["successes"] >= 45, e["outcomes"]' "$work/out" ||
   fail "the stable agent lasts from fewer than 45 of 50 fresh starts"
+}
+
+case_areas_learn() {
 # areas learn too: under the area defaults (actions every 0.025 s, gamma 0.985, a lesson every 10th trial) both areas
 # of the format example with their entries are stable within 300 trials on 49 of 50 seeds each (docs/results.md
 # S20), so in each area one of seeds 1 to 3 reaches the stable measure by trial 300 (a rate of 80 % misses all three
@@ -275,6 +302,9 @@ done
 expect 2 "--measure" -- "$brio" train --measure sometimes --trials 1
 expect 2 "--learner: expected 'lasting' or 'thesis', got 'mine'" -- "$brio" train --learner mine --trials 1
 expect 2 "--learner" -- "$brio" sweep --param alpha --values 0.2 --runs 1 --trials 1 --learner mine
+}
+
+case_seeds_and_divergence() {
 # seeds are whole numbers from 0 to 2^64 - 1: no wrap of -1, no clamp of 2^64
 expect 2 "expected a whole number from 0 to 18446744073709551615, got '-1'" -- "$brio" train --seed -1 --trials 1
 expect 2 "got '18446744073709551616'" -- "$brio" train --seed 18446744073709551616 --trials 1
@@ -286,7 +316,9 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["seed"] == 1844
 expect 1 "learning diverged" -- "$brio" train --alpha 100 --trials 50
 grep -q "alpha 100" "$work/err" || fail "the divergence message does not name the learning rate: $(cat "$work/err")"
 expect 1 "alpha=100, seed 1" -- "$brio" sweep --param alpha --values 100 --runs 1 --trials 50
+}
 
+case_outputs_not_inputs() {
 # an output that is an input, or another output, is refused before anything is written (compared by device and
 # inode, so a link or another spelling of the path is caught too), and the input is left as it was
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/in.maze"
@@ -308,12 +340,18 @@ expect 2 "name the same file" -- "$brio" sweep --param alpha --values 0.2 --runs
   --summary "$work/s.csv"
 cmp -s "$work/in.maze" "$work/in.orig" || fail "a refused command changed its input"
 [ ! -e "$work/same" ] && [ ! -e "$work/s.csv" ] || fail "a refused command wrote an output"
+}
 
+case_fifo_inputs() {
 # a FIFO given as a maze is refused at once instead of blocking
 mkfifo "$work/f.maze"
 expect 2 "not a regular file" -- timeout 20 "$brio" maze check "$work/f.maze"
 expect 2 "not a regular file" -- timeout 20 "$brio" sim --maze "$work/f.maze" --tilt 0,1 --seconds 1
+}
 
+case_agent_records() {
+# an agent of the thesis's learner for the changed-file cases below
+expect 0 "" -- "$brio" train "${thesis[@]}" --seed 1 --trials 20 --out "$work/agent1.qcon"
 # an agent remembers its maze: a changed maze file is refused, --maze plays it anyway with a warning
 cp "$(dirname "$0")/../libbrio/data/mazes/two-holes.maze" "$work/mine.maze"
 expect 0 "" -- "$brio" train --maze "$work/mine.maze" --seed 1 --trials 3 --out "$work/mine.qcon"
@@ -329,6 +367,9 @@ awk '/^net 0 layer 0 weights/ && !done {
   "$work/agent1.qcon" >"$work/flipped.qcon"
 cmp -s "$work/agent1.qcon" "$work/flipped.qcon" && fail "the flipped agent is the same as the saved one"
 expect 2 "flipped.qcon:$(wc -l <"$work/agent1.qcon"): error: checksum" -- "$brio" eval --agent "$work/flipped.qcon" --starts 1
+}
+
+case_value_clashes() {
 expect 2 "alpha" -- "$brio" sweep --param alpha --values 0.2,-1 --runs 1
 expect 2 "empty value" -- "$brio" sweep --param alpha --values 0.2,,0.3 --runs 1
 # a value that clashes with the rest of the task is refused before any run, and nothing is written
@@ -345,9 +386,15 @@ expect 2 "explore=epsilon-greedy:1.5: qcon config: epsilon must be in [0, 1]" --
 expect 2 "epsilon-persistent:EPSILON:LONGEST', got 'epsilon-persistent:0.1'" -- "$brio" train --set explore=epsilon-persistent:0.1 --trials 1
 expect 2 "persistence must be in 1..10000" -- "$brio" train --set explore=epsilon-persistent:0.1:0 --trials 1
 expect 0 "" -- "$brio" train --set explore=epsilon-persistent:0.1:50 --trials 2 --steps 20
+}
 
-if [ "$failures" -ne 0 ]; then
-  echo "test_cli: $failures failure(s)"
+if ! declare -F "case_$case_name" >/dev/null; then
+  echo "$test_name: no such case" >&2
+  exit 2
+fi
+"case_$case_name"
+if [ "$failures" -gt 0 ]; then
+  echo "$test_name: $failures failed" >&2
   exit 1
 fi
-echo "test_cli: all checks passed"
+echo "$test_name: passed"

@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# the whole board from the command line: areas along the path, the path-following baseline, committees trained on
-# every area (the kept one of several), brio play, and their refusals.
+# the whole board from the command line, one case at a time (test_cli_board.sh BRIO CASE): areas along the path, the
+# path-following baseline, committees trained on every area (the kept one of several), brio play, and their
+# refusals. (the cases' bodies are not indented: some hold Python programs)
 set -uo pipefail
 brio="$1"
-test_name=test_cli_board
+case_name="$2"
+test_name="test_cli_board.$case_name"
 # shellcheck source=cli_expect.sh
 source "$(dirname "$0")/cli_expect.sh"
 areas="$(dirname "$0")/data/two-areas.maze"
-# a single agent (not a committee) for the refusals below
-expect 0 "" -- "$brio" train --trials 1 --steps 5 --out "$work/agent1.qcon"
 
+# the format example cut into areas of one reachable hole each, as the committee cases train on
+cut_maze() { expect 0 "" -- "$brio" maze regions "$areas" --out "$work/cut.maze" --max-holes 1; }
+
+case_areas_along_the_path() {
 # areas along the path: at most two reachable holes each, chained from the start to the goal, as shipped
 expect 0 "" -- "$brio" maze regions classic --json
 python3 - "$work/out" <<'PY' || fail "maze regions classic --json does not chain areas of at most two holes"
@@ -33,7 +37,12 @@ if command -v gnuplot >/dev/null; then
   expect 0 "" -- "$brio" maze regions medium --png "$work/regions.png"
   [ -s "$work/regions.png" ] || fail "maze regions --png wrote no picture"
 fi
+}
 
+case_follow_path_and_refusals() {
+# a single agent (not a committee) for the refusals below
+expect 0 "" -- "$brio" train --trials 1 --steps 5 --out "$work/agent1.qcon"
+cut_maze
 # the whole board: the path-following baseline, a committee trained on every area, refusals
 expect 0 "" -- "$brio" play --follow-path --maze easy --episodes 2 --max-actions 60 --trace "$work/play.csv" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 2 and d["timeouts"] == 2 and 0 < d["mean_progress"] < 1' \
@@ -49,6 +58,10 @@ expect 2 "--handover-check: only with --all-areas" -- "$brio" train --handover-c
 expect 2 "--committees: only with --all-areas" -- "$brio" train --committees 2 --trials 1
 expect 2 "--handover-check" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-check maybe --out "$work/c.qcon"
 expect 2 "--out names the committee file" -- "$brio" train --maze "$work/cut.maze" --all-areas
+}
+
+case_handover_rounds_and_play() {
+cut_maze
 # every round of retraining plays the board 100 times (the slow part of these runs): one round and one polish round here, none below
 # (the same committee on 1 and 2 threads: test_committee_threads.sh)
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --polish-rounds 1 --handover-play-actions 200 --jobs 1 --out "$work/c1.qcon" --json
@@ -72,6 +85,17 @@ assert all(r[i]["from"] == max(range(i), key=key) and len(r[i]["retrained"]) == 
 assert [x["polish"] for x in r] == [False, False, True][:len(r)], r
 assert d["polish_pick"] == "area" and all(x["candidate_goals"] == [] for x in r), r
 PY
+grep -q '^kind committee' "$work/c1.qcon" || fail "train --all-areas did not write a committee file"
+expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 3 and d["player"] == "committee" and d["areas"][0]["entered"] == 3' \
+  "$work/out" || fail "play --agent --json is not the expected summary"
+cp "$work/out" "$work/play1.json"
+expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
+cmp -s "$work/out" "$work/play1.json" || fail "two plays of the same committee and seed differ"
+}
+
+case_polish_pick_board() {
+cut_maze
 # --polish-pick board: a polish round's seed runs each play the board, and the one with the most goals is kept
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --polish-rounds 1 --polish-pick board --area-seeds 2 --handover-play-actions 200 --jobs 2 --out "$work/c1b.qcon" --json
 python3 - "$work/out" <<'PY' || fail "train --polish-pick board does not keep the seed run whose committee reached the goal most often"
@@ -84,6 +108,10 @@ for x in r:
     if x["polish"]:
         assert len(x["candidate_goals"]) == 2 and x["goals"] == max(x["candidate_goals"]), x
 PY
+}
+
+case_committee_options() {
+cut_maze
 expect 2 "--polish-pick: only with --all-areas" -- "$brio" train --polish-pick board --trials 1
 expect 2 "--handover-play-actions: expected 1 to 1000000" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-play-actions 0 --out "$work/c0.qcon"
 expect 2 "--handover-play-actions: only with --all-areas" -- "$brio" train --handover-play-actions 5 --trials 1
@@ -93,6 +121,10 @@ expect 2 "--handover-from" -- "$brio" train --maze "$work/cut.maze" --all-areas 
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --handover-rounds 0 --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \
   || fail "train --all-areas --handover-check off --json does not say so"
+}
+
+case_leave_margin() {
+cut_maze
 # a leave margin widens every region of the committee by as much (state units: 10 per metre), origins unchanged
 quick=(train --maze "$work/cut.maze" --all-areas --trials 1 --steps 10 --handover-check off --handover-rounds 0)
 expect 0 "" -- "$brio" "${quick[@]}" --set leave-margin=0 --out "$work/m0.qcon"
@@ -118,6 +150,10 @@ for n in a:
     assert all(abs(x + 0.04 - y) < 1e-12 for x, y in zip(a[n]["hi"], b[n]["hi"])), n
     assert a[n]["origin"] == b[n]["origin"], n
 PY
+}
+
+case_handover_check_and_record() {
+cut_maze
 # the hand-over check's length: 20 actions unless asked, said in --json; other lengths are accepted, 0 is not
 short=(train --maze "$work/cut.maze" --all-areas --trials 3 --steps 20 --handover-rounds 0)
 expect 0 "" -- "$brio" "${short[@]}" --out "$work/h.qcon" --json
@@ -145,7 +181,10 @@ grep -q '^meta brio.task.handover_inside_next off' "$work/r.qcon" || fail "hando
 grep -q '^meta brio.task.handover_stop_margin off' "$work/r.qcon" || fail "handover-stop=off is not recorded"
 expect 2 "handover-inside" -- "$brio" "${short[@]}" --set handover-inside=maybe --out "$work/r2.qcon"
 expect 2 "handover_stop_margin" -- "$brio" "${short[@]}" --set handover-stop=-0.001 --out "$work/r3.qcon"
+}
 
+case_committees_judged() {
+cut_maze
 # two committees judged on episodes of their own: the kept one is the committee its seed trains alone
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed 4 --committees 2 --handover-rounds 0 --handover-play-actions 200 --out "$work/c4.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; assert [x["seed"] for x in c] == [4, 5] and d["seed"] in (4, 5) and all(x["episodes"] == 100 for x in c), d' \
@@ -153,16 +192,15 @@ python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["committees"]; 
 kept=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$work/out")
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --seed "$kept" --handover-rounds 0 --out "$work/c5.qcon"
 cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the one its seed trains alone"
-grep -q '^kind committee' "$work/c1.qcon" || fail "train --all-areas did not write a committee file"
-expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"] == 3 and d["player"] == "committee" and d["areas"][0]["entered"] == 3' \
-  "$work/out" || fail "play --agent --json is not the expected summary"
-cp "$work/out" "$work/play1.json"
-expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
-cmp -s "$work/out" "$work/play1.json" || fail "two plays of the same committee and seed differ"
+}
 
-if [ "$failures" -ne 0 ]; then
-  echo "test_cli_board: $failures failure(s)"
+if ! declare -F "case_$case_name" >/dev/null; then
+  echo "$test_name: no such case" >&2
+  exit 2
+fi
+"case_$case_name"
+if [ "$failures" -gt 0 ]; then
+  echo "$test_name: $failures failed" >&2
   exit 1
 fi
-echo "test_cli_board: all checks passed"
+echo "$test_name: passed"

@@ -147,7 +147,16 @@ case_locks() {
   [ ! -e t2.ckpt.lock ] || fail "a finished run left its lock file"
 }
 
+# brio-view's cases, where it is built
+need_view() {
+  if [ ! -x "$view" ]; then
+    echo "$test_name: skipped: brio-view is not built"
+    exit 77
+  fi
+}
+
 case_frames_folder() {
+  need_view
   expect 0 "" -- "$brio" train --trials 1 --steps 20 --out a.qcon
   expect 0 "" -- "$view" --offscreen --agent a.qcon --frames F --fps 5 --seconds 2 --size 160x90
   local first
@@ -165,6 +174,7 @@ case_frames_folder() {
 }
 
 case_video_no_shell() {
+  need_view
   if ! command -v ffmpeg >/dev/null; then
     echo "$test_name: skipped: no ffmpeg"
     exit 77

@@ -35,7 +35,7 @@ qcon::QconConfig config() {
   return c;
 }
 
-void regions_contain_what_they_should() {
+TEST_CASE(regions_contain_what_they_should) {
   const qcon::Region b = box("b", {0, 1}, {0.0, -1.0}, {1.0, 1.0});
   b.validate(3);
   CHECK(b.contains(Eigen::Vector3d(0.5, 0.0, 99.0)));  // dimension 2 is not looked at
@@ -63,7 +63,7 @@ void regions_contain_what_they_should() {
   CHECK_THROWS(qcon::Error, flat.validate(3));
 }
 
-void selector_uses_priority_and_fallback() {
+TEST_CASE(selector_uses_priority_and_fallback) {
   std::vector<qcon::QconAgent> agents;
   for (int i = 0; i < 3; ++i) agents.emplace_back(config(), static_cast<std::uint64_t>(i + 1));
   // a wide box, a triangle inside it with higher priority, and a far box; agent 0 is the fallback
@@ -109,7 +109,7 @@ void selector_uses_priority_and_fallback() {
   CHECK_THROWS(qcon::Error, qcon::Committee(std::move(one), {}, -1));
 }
 
-void own_frames_and_hand_over() {
+TEST_CASE(own_frames_and_hand_over) {
   // three boxes along x overlapping by 0.5: [0, 2], [1.5, 4], [3.5, 6]; each agent sees x less its box's centre
   std::vector<qcon::QconAgent> agents;
   for (int i = 0; i < 3; ++i) agents.emplace_back(config(), static_cast<std::uint64_t>(i + 1));
@@ -155,9 +155,4 @@ void own_frames_and_hand_over() {
 
 }  // namespace
 
-int main() {
-  regions_contain_what_they_should();
-  selector_uses_priority_and_fallback();
-  own_frames_and_hand_over();
-  return test::finish("test_committee");
-}
+TEST_MAIN("test_committee")

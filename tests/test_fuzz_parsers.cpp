@@ -153,8 +153,10 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const int rounds = argc > 1 ? std::atoi(argv[1]) : 4000;
+// mutations per seed and reader (the executable's argument; 4000 by default)
+int rounds = 4000;
+
+TEST_CASE(mazes) {
   const auto data = brio::data_directory();
   std::vector<std::string> mazes;
   for (const char* m : {"two-holes", "easy", "classic"})
@@ -162,9 +164,15 @@ int main(int argc, char** argv) {
   mazes.push_back(file_text(std::filesystem::path(BRIO_TEST_DATA_DIR) / "two-areas.maze"));
   fuzz("maze", mazes, rounds, [](const std::string& t) { (void)brio::parse_maze(t, "fuzz.maze"); });
 
+}
+
+TEST_CASE(urdfs) {
   const std::string urdf = file_text(brio::default_board_urdf_path());
   fuzz("urdf", {urdf}, rounds / 4, [](const std::string& t) { (void)brio::parse_board_urdf(t, "fuzz.urdf"); });
 
+}
+
+TEST_CASE(agents_and_committees) {
   qcon::QconConfig c;
   c.state_size = 3;
   c.action_count = 2;
@@ -185,6 +193,13 @@ int main(int argc, char** argv) {
   fuzz("committee", {qcon::format_committee(qcon::Committee({a}, {all}, -1))}, rounds / 2,
        [](const std::string& t) { (void)qcon::parse_committee_file(t, "fuzz.qcon"); });
 
+}
+
+TEST_CASE(checkpoints) {
+  qcon::QconConfig c;
+  c.state_size = 3;
+  c.action_count = 2;
+  c.hidden = {4};
   // checkpoints: the checksum is checked first, so half the mutations get a fresh checksum to reach the content
   std::vector<std::string> checkpoints;
   for (const qcon::ReplayKind kind : {qcon::ReplayKind::uniform, qcon::ReplayKind::lessons}) {
@@ -214,6 +229,9 @@ int main(int argc, char** argv) {
     (void)qcon::parse_checkpoint(input, "fuzz.ckpt");
   });
 
+}
+
+TEST_CASE(sweep_records) {
   const std::string records =
       "# brio sweep records 1\n"
       "# plan {\"area\":-1,\"brio\":\"0.1.0\",\"curves\":true,\"learner\":\"lasting\",\"mazes\":{\"two-holes\":"
@@ -231,7 +249,10 @@ int main(int argc, char** argv) {
   });
   std::filesystem::remove(records_file);
 
+}
+
 #ifdef BRIO_FUZZ_TRACES
+TEST_CASE(traces) {
   const std::string trace =
       "time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event\n"
       "0.000000,0.05,0.05,0.00635,0,0,0,0,0,none\n"
@@ -248,6 +269,11 @@ int main(int argc, char** argv) {
     (void)brio::view::TraceReplay(trace_file, bounds);
   });
   std::filesystem::remove(trace_file);
+}
 #endif
-  return test::finish("test_fuzz_parsers");
+
+int main(int argc, char** argv) {
+  const test::Options options = test::options(argc, argv);
+  if (!options.args.empty()) rounds = std::atoi(options.args[0].c_str());
+  return test::run_cases("test_fuzz_parsers", options);
 }

@@ -19,7 +19,7 @@ namespace {
 const brio::BoardMechanism mechanism{};
 const brio::PhysicsParams physics{};
 
-void state_and_actions() {
+TEST_CASE(state_and_actions) {
   const brio::Maze maze = brio::load_maze_by_name("two-holes");
   brio::TaskConfig config;
   brio::LearningTask task(maze, mechanism, physics, config);
@@ -53,7 +53,7 @@ void state_and_actions() {
   CHECK_THROWS(brio::Error, task.step(-1));
 }
 
-void holes_end_the_trial() {
+TEST_CASE(holes_end_the_trial) {
   const brio::Maze maze = brio::load_maze_by_name("two-holes");
   brio::LearningTask task(maze, mechanism, physics, brio::TaskConfig{});
   task.reset(1);
@@ -82,7 +82,7 @@ brio::MazeDef area_maze() {
   return d;
 }
 
-void areas_and_subgoals() {
+TEST_CASE(areas_and_subgoals) {
   const brio::Maze maze(area_maze());
   brio::TaskConfig config;
   config.area = 0;
@@ -183,7 +183,7 @@ void areas_and_subgoals() {
   config.validate();
 }
 
-void random_starts() {
+TEST_CASE(random_starts) {
   const brio::Maze maze = brio::load_maze_by_name("two-holes");
   brio::TaskConfig config;
   config.random_start = true;
@@ -203,7 +203,7 @@ void random_starts() {
   CHECK(a != c);
 }
 
-void realism() {
+TEST_CASE(realism) {
   const brio::Maze maze = brio::load_maze_by_name("two-holes");
   brio::TaskConfig config;
   config.realism.action_delay = 2;
@@ -240,7 +240,7 @@ void realism() {
   CHECK(std::abs(varied.simulation().params().ball_density / physics.ball_density - 1.0) <= 0.2);
 }
 
-void bad_configs() {
+TEST_CASE(bad_configs) {
   const brio::Maze maze = brio::load_maze_by_name("two-holes");
   brio::TaskConfig c;
   c.action_period = 0.0505;  // not a whole number of 1 ms steps
@@ -294,7 +294,7 @@ int controlled_plays(double pitch_sign, int random_percent) {
   return lasted;
 }
 
-void the_task_is_controllable() {
+TEST_CASE(the_task_is_controllable) {
   const int steered = controlled_plays(-1.0, 0), noisy = controlled_plays(-1.0, 30), wrong = controlled_plays(1.0, 0);
   std::printf(
       "two holes, steering the tilt: %d of 20 starts last 600 actions, %d with 30 %% random actions, %d with "
@@ -335,7 +335,7 @@ int path_following_plays(int area, bool along_path, int starts) {
 
 // the path inputs, worked out by hand on the format example's area 0 (path (0.02, 0.02) -> (0.08, 0.02) -> (0.1,
 // 0.068), holes at (0.06, 0.05) and (0.125, 0.02)): how far along the stretch, the path 2 cm on, the nearest hole
-void path_inputs() {
+TEST_CASE(path_inputs) {
   // the example's areas have no entries; with area 0's at the path's start it has a stretch of path to see
   brio::MazeDef def = brio::load_maze(BRIO_TEST_DATA_DIR "/two-areas.maze").def();
   const brio::Maze plain(def);
@@ -397,7 +397,7 @@ void path_inputs() {
 }
 
 // random starts may take a state handed over by a neighbouring area: its ball position, velocity and motors
-void handed_over_starts() {
+TEST_CASE(handed_over_starts) {
   const brio::Maze maze(area_maze());
   brio::TaskConfig config;
   config.area = 0;
@@ -434,7 +434,7 @@ void handed_over_starts() {
   CHECK_THROWS(brio::Error, brio::LearningTask(maze, mechanism, physics, config));
 }
 
-void areas_are_controllable() {
+TEST_CASE(areas_are_controllable) {
   for (int area : {0, 1}) {
     const int path = path_following_plays(area, true, 20), straight = path_following_plays(area, false, 20);
     std::printf("area %d: following the path reaches the subgoal from %d of 20 starts, aiming straight at it %d\n",
@@ -447,7 +447,7 @@ void areas_are_controllable() {
 // braking by the actions from level, each axis turned 0.1 deg per 50 ms against the ball's velocity: the ball's
 // deceleration k w t (k = 5/7 g, w = 2 deg/s, small angles) stops a ball at v0 after (2/3) v0 T, T = sqrt(2 v0 / k w)
 // (the tilt lagging a whole step), or after v0 T' - k w (T'^3 / 6 + P T'^2 / 2) with the tilt a step ahead (P = 50 ms)
-void braking_before_holes() {
+TEST_CASE(braking_before_holes) {
   const double v0 = 0.04, k = 5.0 / 7.0 * physics.gravity, w = 0.1 * std::numbers::pi / 180.0 / 0.05, p = 0.05;
   const double lag_t = std::sqrt(2.0 * v0 / (k * w)), lag = 2.0 / 3.0 * v0 * lag_t;
   const double lead_t = -p + std::sqrt(p * p + 2.0 * v0 / (k * w));
@@ -494,7 +494,7 @@ void braking_before_holes() {
 // level and beyond) stops it after (2/3) k t0^3 / w^2 with the tilt lagging (k = 5/7 g, w = 2 deg/s, small
 // angles), after (2/3) k (t0 - w P)^3 / w^2 with it a step ahead (P = 50 ms); stops_clear_of_holes calls a ball
 // at rest stopped, keeps_clear_of_holes follows it for the whole horizon
-void braking_from_rest() {
+TEST_CASE(braking_from_rest) {
   const double k = 5.0 / 7.0 * physics.gravity, w = 0.1 * std::numbers::pi / 180.0 / 0.05, p = 0.05;
   const double t0 = std::numbers::pi / 180.0;
   const double lag = 2.0 / 3.0 * k * t0 * t0 * t0 / (w * w);
@@ -522,7 +522,7 @@ void braking_from_rest() {
 
 // with start_stop_margin, every random start of an area is one that braking keeps that far from the holes' rims
 // (the format example's right area, whose path passes 10 mm from a hole's rim, has starts that it does not)
-void random_starts_clear_of_holes() {
+TEST_CASE(random_starts_clear_of_holes) {
   brio::MazeDef def = brio::load_maze(BRIO_TEST_DATA_DIR "/two-areas.maze").def();
   def.areas[0].entry = brio::Vec2(0.02, 0.02);
   def.areas[1].entry = brio::Vec2(0.1, 0.068);
@@ -597,7 +597,7 @@ bool stops_clear_by_definition(const brio::Model& model, const brio::TaskConfig&
   return true;
 }
 
-void braking_check_as_defined() {
+TEST_CASE(braking_check_as_defined) {
   const brio::ModelPtr model = brio::make_model(brio::load_maze_by_name("classic"), mechanism, physics);
   const brio::TaskConfig config;
   std::mt19937_64 rng(20261217);
@@ -623,7 +623,7 @@ void braking_check_as_defined() {
 }
 
 // the subgoal of an area hands over only inside the next area when asked; the last area's is not affected
-void handover_inside_next() {
+TEST_CASE(handover_inside_next) {
   brio::MazeDef d = area_maze();
   d.areas = {{"left", {0.0, 0.0}, {0.1, 0.1}, {0.095, 0.05}, std::nullopt},
              {"right", {0.09, 0.0}, {0.2, 0.1}, {0.19, 0.09}, std::nullopt}};
@@ -643,21 +643,4 @@ void handover_inside_next() {
   CHECK(reaches(1, {0.185, 0.09}, true));
 }
 
-int main() {
-  braking_before_holes();
-  braking_check_as_defined();
-  braking_from_rest();
-  random_starts_clear_of_holes();
-  handover_inside_next();
-  state_and_actions();
-  the_task_is_controllable();
-  areas_are_controllable();
-  path_inputs();
-  handed_over_starts();
-  holes_end_the_trial();
-  areas_and_subgoals();
-  random_starts();
-  realism();
-  bad_configs();
-  return test::finish("test_learning_task");
-}
+TEST_MAIN("test_learning_task")

@@ -16,7 +16,7 @@ namespace {
 
 using brio::Vec2;
 
-void path_geometry() {
+TEST_CASE(path_geometry) {
   // a U: along y = 0 for 0.1 m, up 0.02 m, back 0.1 m along y = 0.02 (0.22 m)
   const brio::MazePath u({{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.02}, {0.0, 0.02}});
   CHECK_NEAR(u.length(), 0.22, 1e-12);
@@ -71,7 +71,7 @@ brio::MazeDef corridor(const std::vector<double>& hole_x, bool gap_in_lower_wall
   return d;
 }
 
-void reachability() {
+TEST_CASE(reachability) {
   const brio::Maze closed(corridor({0.2}));
   brio::Area all{"all", {0.0, 0.0}, {0.3, 0.1}, {0.25, 0.05}, Vec2(0.01, 0.05)};
   // the corridor's own hole only: the one behind the wall is out of reach
@@ -94,7 +94,7 @@ int corridor_holes(const brio::Maze& m, const brio::Area& a) {
   return n;
 }
 
-void cut_a_corridor() {
+TEST_CASE(cut_a_corridor) {
   // the path passes over no hole here: holes beside it, alternately above and below the centreline
   brio::MazeDef d = corridor({});
   for (double x : {0.06, 0.09, 0.14, 0.17, 0.22, 0.25}) d.holes.insert(d.holes.begin(), {{x, 0.05}, 0.0075});
@@ -149,7 +149,7 @@ void cut_a_corridor() {
   CHECK_THROWS(brio::Error, bad.validate());
 }
 
-void built_in_boards() {
+TEST_CASE(built_in_boards) {
   for (const char* name : {"classic", "medium", "easy"}) {
     const brio::Maze m = brio::load_maze(brio::resolve_maze_path(name));
     std::printf("%s ships %zu areas\n", name, m.areas().size());
@@ -182,7 +182,7 @@ void built_in_boards() {
 }  // namespace
 
 // a ball against a wall just beyond its area's side is held in by it; anywhere else beyond the side it has left
-void walls_hold_the_ball_in() {
+TEST_CASE(walls_hold_the_ball_in) {
   const double r = 0.00635;
   const brio::Maze m(corridor({}));
   const brio::Maze gap(corridor({}, true));
@@ -214,11 +214,4 @@ void walls_hold_the_ball_in() {
   CHECK(brio::area_holds(m, corner, {0.1, touching}, r, 0.0, 0.003));
 }
 
-int main() {
-  path_geometry();
-  walls_hold_the_ball_in();
-  reachability();
-  cut_a_corridor();
-  built_in_boards();
-  return test::finish("test_maze_areas");
-}
+TEST_MAIN("test_maze_areas")

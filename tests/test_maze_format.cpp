@@ -28,7 +28,7 @@ void expect_error(const std::string& text, int line, const std::string& phrase) 
   }
 }
 
-void builtins_round_trip() {
+TEST_CASE(builtins_round_trip) {
   for (const std::string& name : brio::builtin_maze_names()) {
     const brio::Maze maze = brio::load_maze_by_name(name);
     const std::string text = brio::format_maze(maze);
@@ -49,7 +49,7 @@ void builtins_round_trip() {
   CHECK_NEAR(two.field().y(), 0.032, 1e-12);
 }
 
-void save_and_load_a_file() {
+TEST_CASE(save_and_load_a_file) {
   const auto dir = std::filesystem::temp_directory_path() / "brio_test_maze_format";
   std::filesystem::create_directories(dir);
   const auto file = dir / "classic copy.maze";
@@ -75,7 +75,7 @@ void save_and_load_a_file() {
   std::filesystem::remove_all(dir);
 }
 
-void bad_inputs_are_located() {
+TEST_CASE(bad_inputs_are_located) {
   // the format is UTF-8: a byte-order mark is named, a byte that is not UTF-8 is located; UTF-8 in a comment is fine
   expect_error(
       "\xEF\xBB\xBF"
@@ -140,7 +140,7 @@ void bad_inputs_are_located() {
   expect_error(std::string("brio-maze 1\nname t\0x\n", 21), 2, "NUL");
 }
 
-void model_validation() {
+TEST_CASE(model_validation) {
   brio::MazeDef d;
   d.name = "m";
   d.field = {0.2, 0.1};
@@ -156,10 +156,4 @@ void model_validation() {
 
 }  // namespace
 
-int main() {
-  builtins_round_trip();
-  save_and_load_a_file();
-  bad_inputs_are_located();
-  model_validation();
-  return test::finish("test_maze_format");
-}
+TEST_MAIN("test_maze_format")

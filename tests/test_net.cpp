@@ -41,7 +41,7 @@ double loss(const qcon::NetShape& shape, const qcon::NetParams& p, const Eigen::
 }
 
 // the descent direction from backprop equals -dE/dw by central differences, for every parameter
-void gradients_match_finite_differences() {
+TEST_CASE(gradients_match_finite_differences) {
   const std::vector<std::vector<int>> shapes{{3, 5, 1}, {6, 10, 1}, {4, 7, 5, 3}, {2, 1}};
   const Activation all[] = {Activation::lin, Activation::logistic, Activation::symmetric, Activation::tanh,
                             Activation::linear};
@@ -99,7 +99,7 @@ void gradients_match_finite_differences() {
 }
 
 // the activations are the stated formulas
-void activations_are_the_formulas() {
+TEST_CASE(activations_are_the_formulas) {
   for (double x : {-3.0, -0.5, 0.0, 0.7, 4.0}) {
     CHECK_NEAR(qcon::activate(Activation::lin, x, 1.0), 1.0 / (1.0 + std::exp(-x)) - 0.5, 1e-15);
     CHECK_NEAR(qcon::activate(Activation::logistic, x, 2.0), 1.0 / (1.0 + std::exp(-2.0 * x)), 1e-15);
@@ -168,7 +168,7 @@ void activations_are_the_formulas() {
 }
 
 // online backprop (Algorithm 1) learns XOR with Lin's units
-void learns_xor() {
+TEST_CASE(learns_xor) {
   qcon::NetShape shape;
   shape.sizes = {2, 4, 1};
   shape.hidden = Activation::tanh;
@@ -199,7 +199,7 @@ void learns_xor() {
 }
 
 // a 1-D regression of sin(pi x) on [-1, 1] converges: the error falls by two orders of magnitude
-void regression_converges() {
+TEST_CASE(regression_converges) {
   qcon::NetShape shape;
   shape.sizes = {1, 10, 1};
   shape.hidden = Activation::lin;
@@ -228,7 +228,7 @@ void regression_converges() {
   CHECK(after < 0.005);
 }
 
-void no_allocation_per_call() {
+TEST_CASE(no_allocation_per_call) {
   qcon::NetShape shape;
   shape.sizes = {6, 10, 1};
   qcon::Rng rng(1);
@@ -253,7 +253,7 @@ void no_allocation_per_call() {
   CHECK(allocations.load() == agent_before);
 }
 
-void same_seed_same_weights() {
+TEST_CASE(same_seed_same_weights) {
   qcon::NetShape shape;
   qcon::Rng a(42), b(42), c(43);
   CHECK(qcon::random_params(shape, 0.5, a) == qcon::random_params(shape, 0.5, b));
@@ -267,7 +267,7 @@ void same_seed_same_weights() {
 
 // the four-wide loops (AVX2, where the CPU has it) give the pair loops' bits: forward on every dispatched shape and
 // others, inputs from tiny to overflowing and non-finite, and whole training runs compared weight by weight
-void wide_and_pair_kernels_agree() {
+TEST_CASE(wide_and_pair_kernels_agree) {
   if (!qcon::detail::use_wide_kernels(true)) {
     std::printf("kernels: this CPU has no AVX2; only the pair loops run\n");
     return;
@@ -322,13 +322,4 @@ void wide_and_pair_kernels_agree() {
 
 }  // namespace
 
-int main() {
-  gradients_match_finite_differences();
-  activations_are_the_formulas();
-  learns_xor();
-  regression_converges();
-  no_allocation_per_call();
-  same_seed_same_weights();
-  wide_and_pair_kernels_agree();
-  return test::finish("test_net");
-}
+TEST_MAIN("test_net")

@@ -55,7 +55,7 @@ double fitted_acceleration(const std::vector<double>& t, const std::vector<doubl
 }
 
 // 1. a solid sphere rolling without slipping accelerates at 5/7 g sin(theta)
-void rolling_law() {
+TEST_CASE(rolling_law) {
   const brio::Maze maze(open_board());
   const brio::BoardMechanism mech;
   for (double angle_deg : {1.0, 2.0, 3.0}) {
@@ -82,7 +82,7 @@ void rolling_law() {
 }
 
 // 2. a ball at rest on a level board stays put
-void rest_on_level_board() {
+TEST_CASE(rest_on_level_board) {
   const brio::Maze maze(open_board());
   brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   const auto before = sim.ball().position;
@@ -96,7 +96,7 @@ void rest_on_level_board() {
 }
 
 // 3. rolling over the floor between holes and across every grid cell: no vertical bumps
-void no_bumps_at_seams() {
+TEST_CASE(no_bumps_at_seams) {
   brio::MazeDef d = open_board();
   // a row of holes beside the ball's line: each hole edge passes 1 mm from the point under the ball centre
   for (int i = 0; i < 8; ++i) d.holes.push_back({{0.03 + 0.03 * i, 0.1155 + 0.0085}, 0.0075});
@@ -117,7 +117,7 @@ void no_bumps_at_seams() {
 }
 
 // 4. slow balls fall into holes; fast ones fly over
-void holes_catch_slow_balls_only() {
+TEST_CASE(holes_catch_slow_balls_only) {
   brio::MazeDef d = open_board();
   const double R = 0.0075;
   d.holes = {{{0.05, 0.05}, R}, {{0.12, 0.1155}, R}, {{0.2, 0.18}, R}};
@@ -178,7 +178,7 @@ void holes_catch_slow_balls_only() {
 }
 
 // 5. walls stop the fastest ball the board can produce and bounce it back with the set restitution
-void walls_hold_and_bounce() {
+TEST_CASE(walls_hold_and_bounce) {
   const brio::BoardMechanism mech;
   // steepest slope: both joints at their limits; the floor normal's z is cos(roll) cos(pitch)
   const double theta = std::acos(std::cos(mech.roll.upper) * std::cos(mech.pitch.upper));
@@ -230,7 +230,7 @@ brio::MazeDef walled_board_without_holes() {
 // 6. with the board held still, the ball's mechanical energy can only decrease; the one gain the contact
 // solver may add is pushing the ball back out of the floor after a landing, worth at most m g times the deepest
 // penetration beyond the resting depth (the surface layer)
-void energy_never_grows() {
+TEST_CASE(energy_never_grows) {
   const brio::Maze maze(walled_board_without_holes());
   brio::Simulation sim(maze, brio::BoardMechanism{}, physics);
   sim.reset({maze.start(), {0.3, -0.2}}, 3.0 * deg, -2.0 * deg);
@@ -302,7 +302,7 @@ std::uint64_t scripted_run(const brio::Maze& maze, std::uint64_t steps) {
   return hash_state(sim.state());
 }
 
-void deterministic() {
+TEST_CASE(deterministic) {
   const brio::Maze maze = brio::load_maze_by_name("classic");
   const auto a = scripted_run(maze, 5000);
   const auto b = scripted_run(maze, 5000);
@@ -324,7 +324,7 @@ void deterministic() {
 // a per-trial variation changes the simulation in place exactly as a world built with the varied physics would
 // behave, leaves the shared model alone, and is not cumulative; a floor made slippery enough lets the ball slide
 // at g (sin - mu cos), faster than the rolling 5/7 g sin
-void variation_is_physics() {
+TEST_CASE(variation_is_physics) {
   const brio::ModelPtr model = brio::make_model(brio::load_maze_by_name("classic"), brio::BoardMechanism{}, physics);
   brio::PhysicsParams varied = physics;
   varied.floor_friction *= 0.7;
@@ -365,7 +365,7 @@ void variation_is_physics() {
 }
 
 // the board follows a command at the servo rate from the URDF
-void servo_is_rate_limited() {
+TEST_CASE(servo_is_rate_limited) {
   const brio::Maze maze(open_board());
   const brio::BoardMechanism mech;
   brio::Simulation sim(maze, mech, physics);
@@ -384,7 +384,7 @@ void servo_is_rate_limited() {
 }
 
 // a ball leaving the board or going unstable is reported, never propagated
-void failures_are_reported() {
+TEST_CASE(failures_are_reported) {
   brio::MazeDef d = open_board();
   const brio::Maze maze(d);
   brio::PhysicsParams p = physics;
@@ -557,7 +557,11 @@ GapShares jolted_gaps(std::uint64_t seed, const std::function<brio::Vec2(int)>& 
 
 // under the adaptive scheme: a jolted ball on the open floor (tilt (0.5, -0.3) deg) ends within 1 % of the distance
 // it rolled from the fixed step's ball
-void jolted_ball_follows_fixed() {
+TEST_CASE(adaptive_rolls_end_as_fixed) { adaptive_matches_fixed(false); }
+
+TEST_CASE(adaptive_jolted_rolls_end_as_fixed) { adaptive_matches_fixed(true); }
+
+TEST_CASE(jolted_ball_follows_fixed) {
   if (physics.max_steps_per_step() <= 1) return;
   const auto shares = jolted_gaps(
       7, [](int k) { return brio::Vec2(0.04 + 0.01 * k, 0.05 + 0.007 * k); },
@@ -575,7 +579,7 @@ void jolted_ball_follows_fixed() {
 // rolling along it (a 0.3 deg roll either way) ends within 1 % of the distance it rolled from the fixed step's ball,
 // and in the median within 0.1 % (docs/physics.md: long steps for a ball sliding along a wall at up to 5 cm/s, which
 // moved a learning result, gave 0.17 % here; the rules kept give about 0.03 %)
-void parked_ball_follows_fixed() {
+TEST_CASE(parked_ball_follows_fixed) {
   if (physics.max_steps_per_step() <= 1) return;
   const double wall_x = brio::Maze(walled_board_without_holes()).field().x();
   const auto shares = jolted_gaps(
@@ -593,18 +597,20 @@ void parked_ball_follows_fixed() {
 
 }  // namespace
 
-// usage: test_physics [TIME_STEP_S [MAX_STEP_S]]; without arguments the defaults (adaptive steps of 1 to 10 ms); a
+// usage: test_physics [--case NAME] [TIME_STEP_S [MAX_STEP_S]]; without arguments the defaults (adaptive steps of 1 to 10 ms); a
 // longest step of 0 runs every test under the fixed step; under the adaptive scheme it is also checked against the
 // fixed one
 int main(int argc, char** argv) {
-  for (int i = 1; i < std::min(argc, 3); ++i) {
+  const test::Options options = test::options(argc, argv);
+  for (std::size_t i = 0; i < std::min<std::size_t>(options.args.size(), 2); ++i) {
+    const char* text = options.args[i].c_str();
     char* end = nullptr;
-    const double v = std::strtod(argv[i], &end);
-    (i == 1 ? physics.time_step : physics.max_time_step) = v;
-    const bool fixed_steps = i == 2 && v == 0.0;
-    if (end == argv[i] || *end != '\0' || !(fixed_steps || (v > 0.0 && v <= 0.02))) {
+    const double v = std::strtod(text, &end);
+    (i == 0 ? physics.time_step : physics.max_time_step) = v;
+    const bool fixed_steps = i == 1 && v == 0.0;
+    if (end == text || *end != '\0' || !(fixed_steps || (v > 0.0 && v <= 0.02))) {
       std::fprintf(stderr, "test_physics: a time step must be in (0, 0.02] s (a longest step 0: fixed), got '%s'\n",
-                   argv[i]);
+                   text);
       return 2;
     }
   }
@@ -614,23 +620,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "test_physics: %s\n", e.what());
     return 2;
   }
-  std::printf("test_physics: time step %g s, %s\n", physics.time_step,
-              physics.max_steps_per_step() > 1
-                  ? ("adaptive up to " + std::to_string(physics.max_time_step) + " s").c_str()
-                  : "fixed");
-  rolling_law();
-  rest_on_level_board();
-  no_bumps_at_seams();
-  holes_catch_slow_balls_only();
-  walls_hold_and_bounce();
-  energy_never_grows();
-  deterministic();
-  variation_is_physics();
-  servo_is_rate_limited();
-  failures_are_reported();
-  adaptive_matches_fixed(false);
-  adaptive_matches_fixed(true);
-  jolted_ball_follows_fixed();
-  parked_ball_follows_fixed();
-  return test::finish("test_physics");
+  if (!options.list) {
+    std::printf("test_physics: time step %g s, %s\n", physics.time_step,
+                physics.max_steps_per_step() > 1
+                    ? ("adaptive up to " + std::to_string(physics.max_time_step) + " s").c_str()
+                    : "fixed");
+  }
+  return test::run_cases("test_physics", options);
 }

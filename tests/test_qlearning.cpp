@@ -54,7 +54,7 @@ Eigen::VectorXd analytic_values(double g) {
   return v;
 }
 
-void small_maze_values() {
+TEST_CASE(small_maze_values) {
   const double g = 0.9;
   const qcon::FiniteMdp mdp = small_maze();
   const Eigen::VectorXd v = qcon::value_iteration(mdp, g);
@@ -89,7 +89,7 @@ void small_maze_values() {
   CHECK(worst < 1e-9);
 }
 
-void boltzmann_frequencies() {
+TEST_CASE(boltzmann_frequencies) {
   const Eigen::Vector4d q(0.1, 0.5, -0.2, 0.3);
   const double T = 0.3;
   Eigen::Vector4d p;
@@ -123,7 +123,7 @@ void boltzmann_frequencies() {
   for (int i = 0; i < 4; ++i) CHECK_NEAR(counts[i] / draws, 0.25, 0.01);
 }
 
-void schedules() {
+TEST_CASE(schedules) {
   qcon::TemperatureSchedule linear;  // the thesis: 1 down to 0.0002 by 0.001 per trial
   CHECK_NEAR(linear.temperature(0), 1.0, 1e-15);
   CHECK_NEAR(linear.temperature(500), 0.5, 1e-12);
@@ -162,7 +162,7 @@ double goal_fraction(const qcon::EvaluationInfo& e) {
 }
 
 // a QCON learns the plane task: from random starts the greedy policy reaches the goal past the hole
-void qcon_learns_a_continuous_task() {
+TEST_CASE(qcon_learns_a_continuous_task) {
   for (std::uint64_t seed : {1, 2, 3}) {
     examples::PlaneEnvironment env;
     qcon::QconAgent agent(plane_config(), seed);
@@ -184,7 +184,7 @@ void qcon_learns_a_continuous_task() {
   }
 }
 
-void trainer_is_deterministic_and_reports() {
+TEST_CASE(trainer_is_deterministic_and_reports) {
   examples::PlaneEnvironment env;
   auto run = [&](std::uint64_t seed, long long& steps_seen, int& trials_seen, std::vector<long long>& eval_at) {
     qcon::QconAgent agent(plane_config(), 5);
@@ -231,7 +231,7 @@ void trainer_is_deterministic_and_reports() {
 }
 
 // the opt-in extensions run, stay finite, and learn the task too
-void extensions_learn() {
+TEST_CASE(extensions_learn) {
   struct Variant {
     const char* name;
     qcon::QconConfig config;
@@ -279,7 +279,7 @@ void extensions_learn() {
 // the afterstate architecture: Q(s, a) is the one net's value of clamp(s + offset[a]), learn() moves that value
 // towards r + gamma max_a' Q(s', a'); uniform replay adds its updates, draws them from the agent's seed, and
 // refuses bad settings
-void afterstates_and_uniform_replay() {
+TEST_CASE(afterstates_and_uniform_replay) {
   qcon::QconConfig c = plane_afterstate_config();
   qcon::QconAgent agent(c, 4);
   Eigen::VectorXd s(2), next(2);
@@ -373,7 +373,7 @@ void afterstates_and_uniform_replay() {
 // epsilon-persistent: run lengths follow P(n) = (1/n^2) / sum_{k <= L} 1/k^2; steps alternate a geometric number of
 // greedy steps (mean (1 - eps) / eps) with one run, so a share E[n] / (E[n] + (1 - eps) / eps) of steps is random,
 // 3/4 of them off the greedy action (four actions); a persistence of 0 is refused
-void epsilon_persistent_runs() {
+TEST_CASE(epsilon_persistent_runs) {
   const int longest = 20;
   double norm = 0.0, mean = 0.0;
   for (int n = 1; n <= longest; ++n) {
@@ -427,7 +427,7 @@ void epsilon_persistent_runs() {
 
 // epsilon-annealed: epsilon-greedy whose epsilon is the schedule's value of the trial (0.5 at trial 0, 0.1 from
 // trial 40 with a step of 0.01): the share of non-greedy picks is 3/4 of it; a schedule above 1 is refused
-void epsilon_annealed_frequencies() {
+TEST_CASE(epsilon_annealed_frequencies) {
   qcon::QconConfig c = plane_config();
   c.exploration = qcon::Exploration::epsilon_annealed;
   c.schedule.kind = qcon::ScheduleKind::linear;
@@ -460,7 +460,7 @@ void epsilon_annealed_frequencies() {
 
 // relative Boltzmann: the distribution of exp((Q - max Q) / (T (max Q - min Q))), the same whatever the Q values'
 // scale and offset, uniform when they are all equal
-void relative_boltzmann_frequencies() {
+TEST_CASE(relative_boltzmann_frequencies) {
   Eigen::VectorXd q(4);
   q << -0.20, 0.05, -0.90, -0.40;
   const double T = 0.3, spread = 0.95;
@@ -490,7 +490,7 @@ void relative_boltzmann_frequencies() {
 
 // advantage learning's target is V(s) + (r + gamma V(s') - V(s)) / k (Baird 1995): the TD error learn() reports
 // matches it computed from the Q values before the update; k = 1 is the Q-learning target
-void advantage_learning_target() {
+TEST_CASE(advantage_learning_target) {
   for (const double k : {1.0, 0.5, 0.1}) {
     qcon::QconConfig c = plane_config();
     c.advantage_scale = k;
@@ -524,7 +524,7 @@ void advantage_learning_target() {
 // Polyak averaging: after every update the averaged nets move by rate towards the nets being trained; those learn
 // exactly as without averaging (the average never feeds back), exploring follows them, and greedy play and
 // q_values read the average
-void policy_average_follows_the_nets() {
+TEST_CASE(policy_average_follows_the_nets) {
   qcon::QconConfig plain = plane_afterstate_config();
   plain.exploration = qcon::Exploration::epsilon_greedy;
   plain.epsilon = 0.2;
@@ -580,7 +580,7 @@ void policy_average_follows_the_nets() {
 // a teacher's actions replace the learner's choices in the trials it takes: a teacher that plays action 2 in even
 // trials is seen in every step of those, the odd trials are the learner's own choices, and an action out of range
 // is refused
-void teacher_lessons() {
+TEST_CASE(teacher_lessons) {
   examples::PlaneEnvironment env;
   qcon::QconAgent agent(plane_config(), 3);
   qcon::TrainerConfig t;
@@ -614,7 +614,7 @@ void teacher_lessons() {
 
 // a learning-rate schedule sets each trial's backprop step: trial k learns at max(end, start factor^k), and an
 // update's size follows it (the same transition moves Q by less at a smaller rate)
-void learning_rate_schedules() {
+TEST_CASE(learning_rate_schedules) {
   qcon::QconConfig c = plane_config();
   c.learning_rate_schedule = qcon::TemperatureSchedule{qcon::ScheduleKind::exponential, 0.2, 0.05, 0.0, 0.5};
   qcon::QconAgent agent(c, 2);
@@ -641,7 +641,7 @@ void learning_rate_schedules() {
 
 // a run killed after a checkpoint and resumed from its text ends bit for bit where the run without the kill ends:
 // uniform replay with target nets and epsilon-greedy, and Lin's lessons with persistent exploration
-void checkpoints_resume_bit_for_bit() {
+TEST_CASE(checkpoints_resume_bit_for_bit) {
   qcon::QconConfig uniform = plane_afterstate_config();
   uniform.replay.enabled = true;
   uniform.replay.kind = qcon::ReplayKind::uniform;
@@ -712,21 +712,4 @@ void checkpoints_resume_bit_for_bit() {
   CHECK_THROWS(qcon::Error, qcon::parse_checkpoint(text.substr(0, text.size() / 2), "x"));
 }
 
-int main() {
-  teacher_lessons();
-  checkpoints_resume_bit_for_bit();
-  learning_rate_schedules();
-  small_maze_values();
-  advantage_learning_target();
-  policy_average_follows_the_nets();
-  boltzmann_frequencies();
-  relative_boltzmann_frequencies();
-  schedules();
-  qcon_learns_a_continuous_task();
-  trainer_is_deterministic_and_reports();
-  extensions_learn();
-  afterstates_and_uniform_replay();
-  epsilon_annealed_frequencies();
-  epsilon_persistent_runs();
-  return test::finish("test_qlearning");
-}
+TEST_MAIN("test_qlearning")

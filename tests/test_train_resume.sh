@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
 # a brio train run (about 3.5 s) killed with SIGKILL at random moments (each within 1 s) and resumed from its
-# checkpoint ends with the agent, log and curve of the run that was never killed, byte for byte; and resuming
-# refuses what it cannot continue
-# usage: test_train_resume.sh BRIO
+# checkpoint ends with the agent, log and curve of the run that was never killed, byte for byte; resuming refuses
+# what it cannot continue; a run folder is replaced whole. One case at a time: test_train_resume.sh BRIO CASE
 set -uo pipefail
 brio="$1"
-test_name=test_train_resume
+case_name="$2"
+test_name="test_train_resume.$case_name"
 # shellcheck source=cli_expect.sh
 source "$(dirname "$0")/cli_expect.sh"
 same() { cmp -s "$1" "$2" || fail "$3"; }
 
 run=(train --seed 2 --trials 120 --steps 200 --keep-going)
+# the run never killed: its agent, log, curve and counts
+reference_run() {
 expect 0 "" -- "$brio" "${run[@]}" --out "$work/ref.qcon" --log "$work/ref.csv" --curve "$work/ref-curve.csv" --json
 grep -E '"(actions|physics_steps|trials)"' "$work/out" >"$work/ref-counts"
+}
 
+case_killed_and_resumed() {
+reference_run
 # kills at random moments (printed, to replay a failure): the first run once its first checkpoint exists, the
 # second (resumed) run at any moment, then a resume to the end
 k="$work/k.ckpt"
@@ -44,7 +49,13 @@ same "$work/ref-curve.csv" "$work/a-curve.csv" "the resumed run's curve differs"
 same "$work/ref-counts" "$work/a-counts" "the resumed run counts other actions: $(cat "$work/a-counts")"
 # a kill while a checkpoint was being written leaves a temporary file; the next write removes it
 ls -A "$work" | grep -q '\.part\.' && fail "temporary files left behind: $(ls -A "$work" | grep '\.part\.')"
+}
 
+case_refusals() {
+# a checkpoint of the run with --curve, at trial 16
+k="$work/k.ckpt"
+expect 0 "" -- "$brio" train --seed 2 --trials 16 --steps 200 --keep-going --curve "$work/k-curve.csv" \
+  --checkpoint "$k" --checkpoint-every 8
 # what cannot be resumed is refused, naming the option, and nothing is written
 expect 2 "the checkpoint is of another run: brio.run.curve is 'on' there and 'off' here" -- "$brio" "${run[@]}" \
   --resume "$k" --out "$work/never.qcon"
@@ -67,7 +78,10 @@ grep -q "checksum" "$work/err" || fail "a changed checkpoint is not refused by i
 head -c 20000 "$k" >"$work/cut.ckpt"
 expect 2 "cut short" -- "$brio" "${run[@]}" --resume "$work/cut.ckpt"
 [ ! -e "$work/never.qcon" ] || fail "a refused resume wrote its agent"
+}
 
+case_run_folder() {
+reference_run
 # a run folder: the agent, log, curve and result of one run, replaced whole by the next run, never a folder
 # holding anything else
 rd="$work/run"
@@ -89,6 +103,12 @@ expect 2 "exists and is not a folder" -- "$brio" train --seed 4 --trials 10 --st
 expect 2 "does not exist" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$work/no/such/run"
 expect 2 "--checkpoint $rd/c.ckpt lies inside it" -- "$brio" train --seed 4 --trials 10 --steps 100 --run-dir "$rd" \
   --checkpoint "$rd/c.ckpt"
+}
 
+if ! declare -F "case_$case_name" >/dev/null; then
+  echo "$test_name: no such case" >&2
+  exit 2
+fi
+"case_$case_name"
 [ "$failures" -eq 0 ] || exit 1
-echo "$test_name: all checks passed"
+echo "$test_name: passed"

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# brio-view's command line: bad options and files exit 2 with a message that names them and write nothing;
-# offscreen it writes a PNG of a still board, PNG frames of a brio sim trace, and a video of a trained agent.
+# brio-view's command line, one case at a time (test_view_cli.sh VIEW BRIO CASE): bad options and files exit 2 with a
+# message that names them and write nothing; offscreen it writes a PNG of a still board, PNG frames of a brio sim
+# trace, and a video of a trained agent. (the cases' bodies are not indented: some hold Python programs)
 set -euo pipefail
 view="$1"
 brio="$2"
+case_name="$3"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fail() { echo "test_view_cli: FAIL: $*"; exit 1; }
+fail() { echo "test_view_cli.$case_name: FAIL: $*"; exit 1; }
 
 # expect_error PHRASE ARGS...: exit status 2, PHRASE on stderr
 expect_error() {
@@ -16,6 +18,8 @@ expect_error() {
   [ "$status" -eq 2 ] || fail "brio-view $* exited $status, expected 2"
   grep -qF -- "$phrase" "$work/err" || fail "brio-view $*: expected '$phrase' in: $(cat "$work/err")"
 }
+
+case_bad_options() {
 expect_error "--png, --frames and --video need --offscreen" --png "$work/x.png"
 expect_error "--offscreen needs --png FILE" --offscreen
 expect_error "outside the board's joint limits" --offscreen --png "$work/x.png" --tilt 5,0
@@ -39,7 +43,9 @@ printf 'qcon-agent 1\nkind qcon\nagent\nstate-size 6\n' >"$work/broken.qcon"
 expect_error "broken.qcon" --offscreen --png "$work/x.png" --agent "$work/broken.qcon"
 [ ! -e "$work/x.png" ] || fail "a failed run left x.png behind"
 [ ! -e "$work/frames" ] || fail "a failed run left the frames folder behind"
+}
 
+case_still_frames() {
 # a still frame of each built-in board
 for maze in classic medium easy two-holes; do
   "$view" --offscreen --maze "$maze" --png "$work/$maze.png" --size 320x200 --no-hud >/dev/null
@@ -51,13 +57,17 @@ w, h = struct.unpack(">II", data[16:24])
 assert (w, h) == (320, 200), (w, h)
 PY
 done
+}
 
+case_trace_frames() {
 # a trace of brio sim, replayed into PNG frames: one per 1/10 s of its 0.5 s, plus the held last second
 "$brio" sim --maze classic --tilt 0,2 --seconds 0.5 --trace "$work/trace.csv" >/dev/null
 "$view" --offscreen --trace "$work/trace.csv" --frames "$work/frames" --fps 10 --size 320x200 >/dev/null
 frames=$(ls "$work/frames" | grep -c '^frame_[0-9]*\.png$')
 [ "$frames" -ge 15 ] && [ "$frames" -le 16 ] || fail "expected 15 or 16 trace frames, got $frames"
+}
 
+case_agent_png_and_gif() {
 # a trained two holes agent: one PNG at 1 s, and a GIF of its episode when ffmpeg is present
 "$brio" train --maze two-holes --seed 1 --trials 60 --out "$work/agent.qcon" >/dev/null
 "$view" --offscreen --agent "$work/agent.qcon" --png "$work/agent.png" --at 1 --size 320x200 >/dev/null
@@ -67,7 +77,9 @@ if command -v ffmpeg >/dev/null; then
   [ -s "$work/agent.gif" ] || fail "no GIF"
   [ ! -e "$work/agent.gif.part.gif" ] || fail "the partial video was left behind"
 fi
+}
 
+case_recorded_task_and_inputs() {
 # an agent remembers its task: trained with two non-default settings (servo 20 deg/s, a 40 ms action period),
 # brio-view replays it under exactly those, the same greedy episode bit for bit as the trainer's evaluation (whose
 # first play brio eval repeats with the agent's seed; every action logged with 17 digits)
@@ -94,6 +106,7 @@ PY
 cmp -s "$work/other.csv" "$work/view.csv" && fail "an overridden period replayed the same episode"
 expect_error "--seed, --period, --max-actions, --set and --log go with --agent" --offscreen --png "$work/y.png" \
   --set period=0.04
+"$brio" sim --maze classic --tilt 0,2 --seconds 0.5 --trace "$work/trace.csv" >/dev/null
 # an output that is an input is refused, and the input is left as it was
 cp "$work/tuned.qcon" "$work/keep.qcon"
 expect_error "--png $work/tuned.qcon is the same file as --agent" --offscreen --agent "$work/tuned.qcon" \
@@ -104,6 +117,9 @@ cp "$(dirname "$0")/../libbrio/data/mazes/easy.maze" "$work/m.maze"
 expect_error "is the same file as --maze" --offscreen --maze "$work/m.maze" --png "$work/m.maze"
 mkfifo "$work/f.csv"
 expect_error "not a regular file" --offscreen --png "$work/z.png" --trace "$work/f.csv"
+}
+
+case_committee_png() {
 # a committee (every area of a small maze) plays the whole board: a PNG with the area in charge; its play log refused
 "$brio" maze regions "$(dirname "$0")/data/two-areas.maze" --max-holes 1 --out "$work/cut.maze" >/dev/null
 "$brio" train --maze "$work/cut.maze" --all-areas --trials 2 --steps 30 --jobs 1 --handover-rounds 0 --out "$work/committee.qcon" >/dev/null
@@ -112,4 +128,11 @@ expect_error "not a regular file" --offscreen --png "$work/z.png" --trace "$work
 expect_error "brio play --trace logs a committee" --offscreen --agent "$work/committee.qcon" --png "$work/c2.png" \
   --log "$work/c.csv"
 expect_error "a committee plays the whole board" --offscreen --agent "$work/committee.qcon" --png "$work/c3.png" --area 0
-echo "test_view_cli: all checks passed"
+}
+
+if ! declare -F "case_$case_name" >/dev/null; then
+  echo "test_view_cli: no case '$case_name'" >&2
+  exit 2
+fi
+"case_$case_name"
+echo "test_view_cli.$case_name: passed"

@@ -26,7 +26,13 @@ bool contains(const brio::view::EditResult& r, const std::string& phrase) {
   return r && r->find(phrase) != std::string::npos;
 }
 
-void editor_session(const std::filesystem::path& expected, const std::filesystem::path& out) {
+// the expected maze (the executable's argument) and a scratch folder of this process, set by main
+std::filesystem::path expected_maze;
+std::filesystem::path scratch;
+
+TEST_CASE(editor_session) {
+  const std::filesystem::path& expected = expected_maze;
+  const std::filesystem::path out = scratch / "edited.maze";
   using brio::Vec2;
   using brio::view::Pick;
   brio::MazeDef start;
@@ -86,7 +92,7 @@ void editor_session(const std::filesystem::path& expected, const std::filesystem
   CHECK(brio::load_maze(out).def() == e.maze());
 }
 
-void camera() {
+TEST_CASE(camera) {
   brio::view::OrbitCamera cam = brio::view::framing_camera(0.276, 0.231);
   cam.lens_shift = 0.0;
   // the target is at the image centre; a pixel's ray projects back to that pixel
@@ -136,7 +142,8 @@ void expect_bad_trace(const std::filesystem::path& dir, const std::string& rows,
   }
 }
 
-void traces(const std::filesystem::path& dir) {
+TEST_CASE(traces) {
+  const std::filesystem::path& dir = scratch;
   const auto good = dir / "good.csv";
   std::ofstream(good) << trace_header
                       << "0,0.1,0.05,0.00635,0,0,0,0,0,none\n"
@@ -174,15 +181,15 @@ void traces(const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: test_view_model EXPECTED_MAZE\n");
+  const test::Options options = test::options(argc, argv);
+  if (options.args.empty() && !options.list) {
+    std::fprintf(stderr, "usage: test_view_model [--case NAME] EXPECTED_MAZE\n");
     return 2;
   }
-  const auto dir = std::filesystem::temp_directory_path() / ("brio_view_model_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  editor_session(argv[1], dir / "edited.maze");
-  camera();
-  traces(dir);
-  std::filesystem::remove_all(dir);
-  return test::finish("test_view_model");
+  if (!options.args.empty()) expected_maze = options.args[0];
+  scratch = std::filesystem::temp_directory_path() / ("brio_view_model_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  const int result = test::run_cases("test_view_model", options);
+  std::filesystem::remove_all(scratch);
+  return result;
 }

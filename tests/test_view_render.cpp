@@ -77,22 +77,37 @@ double luma_spread(const brio::view::RgbImage& image) {
 
 }  // namespace
 
-int main() {
-  const brio::BoardMechanism mechanism = brio::load_board_mechanism(brio::default_board_urdf_path());
-  const int w = 800, h = 600;
-  const double r = 0.00635;
-  brio::view::OffscreenContext context(w, h);
-  std::printf("renderer: %s\n", context.renderer());
-  const brio::view::FontAtlas font = brio::view::load_font_atlas(brio::view::default_font_path(), 16);
-  brio::view::GlRenderer renderer(mechanism, font);
+// what every case renders with: the board's mechanism, an offscreen context of 800x600, the HUD font, a renderer
+struct Scene {
+  static constexpr int w = 800, h = 600;
+  static constexpr double r = 0.00635;
+  brio::BoardMechanism mechanism = brio::load_board_mechanism(brio::default_board_urdf_path());
+  brio::view::OffscreenContext context{w, h};
+  brio::view::FontAtlas font = brio::view::load_font_atlas(brio::view::default_font_path(), 16);
+  brio::view::GlRenderer renderer{mechanism, font};
+};
 
-  // the ball, level and tilted, on the two holes corridor seen at an angle
+Scene& scene() {
+  static Scene s;
+  static const bool said = (std::printf("renderer: %s\n", s.context.renderer()), true);
+  (void)said;
+  return s;
+}
+
+TEST_CASE(ball_on_the_corridor) {
+  Scene& sc = scene();
+  auto& context = sc.context;
+  auto& renderer = sc.renderer;
+  const brio::BoardMechanism& mechanism = sc.mechanism;
+  const int w = Scene::w, h = Scene::h;
+  const double r = Scene::r;
   const brio::Maze corridor = brio::load_maze_by_name("two-holes");
   renderer.set_maze(corridor.def());
   brio::view::OrbitCamera camera = brio::view::framing_camera(corridor.field().x(), corridor.field().y());
   camera.yaw = -1.2;
   camera.elevation = 1.0;
   const brio::Vec2 spot = open_floor(corridor);
+  // the ball, level and tilted, on the two holes corridor seen at an angle
   for (const double tilt_deg : {0.0, 2.5}) {
     brio::view::ViewState v;
     v.roll = -tilt_deg * std::numbers::pi / 180.0;
@@ -124,6 +139,21 @@ int main() {
       brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_ball.png", image);
   }
 
+}
+
+TEST_CASE(moved_ball) {
+  Scene& sc = scene();
+  auto& context = sc.context;
+  auto& renderer = sc.renderer;
+  const brio::BoardMechanism& mechanism = sc.mechanism;
+  const int w = Scene::w, h = Scene::h;
+  const double r = Scene::r;
+  const brio::Maze corridor = brio::load_maze_by_name("two-holes");
+  renderer.set_maze(corridor.def());
+  brio::view::OrbitCamera camera = brio::view::framing_camera(corridor.field().x(), corridor.field().y());
+  camera.yaw = -1.2;
+  camera.elevation = 1.0;
+  const brio::Vec2 spot = open_floor(corridor);
   // the ball moved along the corridor: its old place shows floor, its new place steel
   brio::view::ViewState moved;
   moved.ball_radius = r;
@@ -136,6 +166,15 @@ int main() {
   const Eigen::Vector3d new_px = pixel_of(camera, level, moved.ball + Eigen::Vector3d(0, 0, r * 0.5), w, h);
   CHECK(is_steel(patch(image, new_px.x(), new_px.y())));
 
+}
+
+TEST_CASE(classic_holes_from_above) {
+  Scene& sc = scene();
+  auto& context = sc.context;
+  auto& renderer = sc.renderer;
+  const brio::BoardMechanism& mechanism = sc.mechanism;
+  const int w = Scene::w, h = Scene::h;
+  const double r = Scene::r;
   // every hole of the classic board, seen from straight above (so that no wall hides one), is a dark opening
   const brio::Maze classic = brio::load_maze_by_name("classic");
   renderer.set_maze(classic.def());
@@ -167,5 +206,6 @@ int main() {
     if (tilt_deg == 0.0)
       brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_holes.png", top);
   }
-  return test::finish("test_view_render");
 }
+
+TEST_MAIN("test_view_render")
