@@ -42,11 +42,15 @@ endfunction()
 brio_add_test(test_physics)
 # the same tests under the fixed 1 ms step (the default is the adaptive scheme, checked against this one)
 brio_add_cases(test_physics_fixed test_physics ${CMAKE_CURRENT_SOURCE_DIR}/test_physics.cpp 0.001 0)
+# the adaptive steps against the fixed one
+brio_add_test(test_adaptive_steps)
 brio_add_test(test_maze_format)
 brio_add_test(test_board_mechanism)
 brio_add_test(test_learning_task)
+brio_add_test(test_area_starts)
 brio_add_test(test_maze_areas)
 target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_area_starts PRIVATE BRIO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 if(BRIO_BUILD_APPS)
   brio_add_shell_cases(test_cli ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:brio_cli>)
@@ -111,6 +115,7 @@ qcon_add_test(test_net)
 # white-box: the net kernels' two widths compared
 target_include_directories(test_net PRIVATE ${PROJECT_SOURCE_DIR}/libqcon/src)
 qcon_add_test(test_qlearning)
+qcon_add_test(test_exploration)
 qcon_add_test(test_committee)
 qcon_add_test(test_agent_file)
 

@@ -1,5 +1,7 @@
-// Physics against mechanics: the rolling law, rest, seams, holes, walls, energy, determinism, servos.
+// Physics against mechanics: the rolling law, rest, seams, holes, walls, energy, determinism, servos (the adaptive
+// steps against the fixed one: test_adaptive_steps.cpp).
 #include "check.hpp"
+#include "physics_fixture.hpp"
 
 #include <brio/brio.hpp>
 
@@ -15,45 +17,7 @@
 
 namespace {
 
-constexpr double deg = std::numbers::pi / 180.0;
-// the physics under test; main() may set another time step (the learning runs' coarser one)
-brio::PhysicsParams physics{};
-const double g = physics.gravity;
-const double r = physics.ball_radius;
-
-// the number of time steps that make up the given simulated time (s)
-std::uint64_t steps_for(double seconds) {
-  return static_cast<std::uint64_t>(std::llround(seconds / physics.time_step));
-}
-
-// one step of the scheme under test (fixed, or adaptive when main() sets a longest step), never past time step end
-brio::Event advance(brio::Simulation& sim, std::uint64_t end) { return sim.step_at_most(end - sim.state().steps); }
-
-brio::MazeDef open_board() {
-  brio::MazeDef d;
-  d.name = "open";
-  d.field = {0.276, 0.231};
-  d.start = {0.138, 0.1155};
-  return d;
-}
-
-// least-squares fit of x(t) = c0 + c1 t + c2 t^2, returns the acceleration 2 c2
-double fitted_acceleration(const std::vector<double>& t, const std::vector<double>& x) {
-  double s[5] = {0, 0, 0, 0, 0}, b[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    double p = 1.0;
-    for (int k = 0; k < 5; ++k) {
-      s[k] += p;
-      if (k < 3) b[k] += p * x[i];
-      p *= t[i];
-    }
-  }
-  Eigen::Matrix3d A;
-  A << s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4];
-  const Eigen::Vector3d c = A.ldlt().solve(Eigen::Vector3d(b[0], b[1], b[2]));
-  return 2.0 * c[2];
-}
-
+using namespace physics_test;
 // 1. a solid sphere rolling without slipping accelerates at 5/7 g sin(theta)
 TEST_CASE(rolling_law) {
   const brio::Maze maze(open_board());
@@ -218,13 +182,6 @@ TEST_CASE(walls_hold_and_bounce) {
       CHECK_NEAR(e, physics.wall_restitution, 0.05);
     }
   }
-}
-
-brio::MazeDef walled_board_without_holes() {
-  brio::MazeDef d = brio::load_maze_by_name("classic").def();
-  d.holes.clear();
-  d.goal.reset();
-  return d;
 }
 
 // 6. with the board held still, the ball's mechanical energy can only decrease; the one gain the contact
@@ -422,177 +379,6 @@ TEST_CASE(failures_are_reported) {
   brio::Simulation to_goal(with_goal, brio::BoardMechanism{}, physics);
   to_goal.reset({{0.1, 0.1155}, {0.3, 0.0}});
   CHECK(to_goal.run_for(2.0) == brio::Event::goal);
-}
-
-// under the adaptive scheme: 1000 short rolls on classic from random places, speeds and tilts end as they do at
-// the fixed step (the same hole, goal or none, and a wall touched or not) in at least 99 % of them; jolted, the
-// commands also move by 0.1 deg about each axis every 50 ms (the learning task's actions, which lift the floor into
-// the ball and make it hop), in at least 98 % (docs/physics.md: the fixed step itself, its start nudged by 1 um,
-// ends alike in about 99 %); both print that nudged reference beside
-void adaptive_matches_fixed(bool jolted) {
-  if (physics.max_steps_per_step() <= 1) return;
-  const brio::Maze maze = brio::load_maze_by_name("classic");
-  brio::PhysicsParams fixed = physics;
-  fixed.max_time_step = 0.0;
-  std::uint64_t seed = 20261215;
-  auto uniform = [&seed] {  // splitmix64
-    std::uint64_t z = (seed += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
-  const brio::Vec2 field = maze.field();
-  // the ball's least distance to a wall or the frame (m, surface to surface)
-  auto wall_gap = [&](const brio::Vec2& p) {
-    double gap = std::min({p.x(), p.y(), field.x() - p.x(), field.y() - p.y()}) - r;
-    for (const brio::Wall& w : maze.walls()) gap = std::min(gap, brio::distance_to_wall(w, p) - r);
-    return gap;
-  };
-  struct Outcome {
-    brio::Event event;
-    int hole;
-    bool touched;
-    std::uint64_t solver_steps;
-  };
-  const std::uint64_t action = steps_for(0.05);
-  auto roll = [&](const brio::PhysicsParams& p, const brio::BallStart& start, double roll_cmd, double pitch_cmd,
-                  std::uint64_t jolts) {
-    brio::Simulation sim(maze, brio::BoardMechanism{}, p);
-    sim.reset(start);
-    sim.command(roll_cmd, pitch_cmd);
-    bool touched = false;
-    for (const auto end = steps_for(1.0); sim.state().steps < end;) {
-      const std::uint64_t next = jolted ? std::min(end, (sim.state().steps / action + 1) * action) : end;
-      if (sim.step_at_most(next - sim.state().steps) != brio::Event::none) break;
-      if (jolted && sim.state().steps == next && next < end) {
-        // one bit of jolts per axis and action: the sign of its 0.1 deg offset
-        const auto k = 2 * (sim.state().steps / action);
-        roll_cmd += ((jolts >> (k % 64)) & 1 ? 0.1 : -0.1) * deg;
-        pitch_cmd += ((jolts >> ((k + 1) % 64)) & 1 ? 0.1 : -0.1) * deg;
-        sim.command(roll_cmd, pitch_cmd);
-      }
-      const auto b = sim.ball();
-      touched = touched || wall_gap({b.position.x(), b.position.y()}) < 1e-4;
-    }
-    return Outcome{sim.state().event, sim.state().hole, touched, sim.solver_steps()};
-  };
-  int nudged_same = 0;
-  int rolls = 0, same = 0, touching = 0, holes = 0;
-  std::uint64_t fixed_steps = 0, adaptive_steps = 0;
-  while (rolls < 1000) {
-    const brio::Vec2 at(r + uniform() * (field.x() - 2 * r), r + uniform() * (field.y() - 2 * r));
-    bool free = wall_gap(at) > 0.0005;
-    for (const brio::Hole& h : maze.holes()) free = free && (at - h.centre).norm() > h.radius + 0.001;
-    if (maze.goal()) free = free && (at - maze.goal()->centre).norm() > maze.goal()->radius;
-    if (!free) continue;
-    const double speed = 0.3 * uniform(), angle = 2.0 * std::numbers::pi * uniform();
-    const brio::BallStart start{at, {speed * std::cos(angle), speed * std::sin(angle)}};
-    const double roll_cmd = (4.0 * uniform() - 2.0) * deg, pitch_cmd = (4.0 * uniform() - 2.0) * deg;
-    const std::uint64_t jolts =
-        jolted ? static_cast<std::uint64_t>(uniform() * 0x1.0p53) * 2048u + static_cast<std::uint64_t>(rolls & 2047)
-               : 0;
-    const Outcome a = roll(fixed, start, roll_cmd, pitch_cmd, jolts);
-    const Outcome b = roll(physics, start, roll_cmd, pitch_cmd, jolts);
-    brio::BallStart nudged = start;
-    nudged.position.x() += 1e-6;
-    const Outcome c = roll(fixed, nudged, roll_cmd, pitch_cmd, jolts);
-    nudged_same += a.event == c.event && a.hole == c.hole && a.touched == c.touched;
-    ++rolls;
-    same += a.event == b.event && a.hole == b.hole && a.touched == b.touched;
-    touching += a.touched;
-    holes += a.event == brio::Event::hole;
-    fixed_steps += a.solver_steps;
-    adaptive_steps += b.solver_steps;
-  }
-  std::printf(
-      "adaptive against fixed%s: %d of %d rolls end alike (%d fall into a hole, %d touch a wall at the fixed step); "
-      "%.2f solver steps per 50 ms action against %.2f; the fixed step nudged by 1 um: %d alike\n",
-      jolted ? " (jolted)" : "", same, rolls, holes, touching,
-      50.0 * static_cast<double>(adaptive_steps) / static_cast<double>(fixed_steps), 50.0, nudged_same);
-  CHECK(same >= (jolted ? 980 : 990));
-  CHECK(adaptive_steps < fixed_steps);
-}
-
-// for 20 starts at rest: how far apart (as a share of the distance the fixed step's ball rolled) the adaptive
-// scheme's ball and the fixed step's end after 2 s on the open floor (classic without walls and holes), the tilt
-// (roll, pitch) of start k jolted by a random 0.1 deg either way about each axis every 50 ms, as the task's actions
-// do (the floor lifted into the ball and dropped from under it): the median and the largest share
-struct GapShares {
-  double median, worst;
-};
-GapShares jolted_gaps(std::uint64_t seed, const std::function<brio::Vec2(int)>& start,
-                      const std::function<std::array<double, 2>(int)>& tilt) {
-  brio::MazeDef open = walled_board_without_holes();
-  open.walls.clear();
-  const brio::Maze maze(open);
-  brio::PhysicsParams fixed = physics;
-  fixed.max_time_step = 0.0;
-  auto bit = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return (seed >> 62) & 1 ? 1 : -1;
-  };
-  std::vector<double> shares;
-  for (int k = 0; k < 20; ++k) {
-    const brio::Vec2 at = start(k);
-    const auto [roll, pitch] = tilt(k);
-    std::vector<int> signs;
-    for (int i = 0; i < 80; ++i) signs.push_back(bit());
-    auto run = [&](const brio::PhysicsParams& p) {
-      brio::Simulation sim(maze, brio::BoardMechanism{}, p);
-      sim.reset({at, {0.0, 0.0}});
-      const std::uint64_t action = steps_for(0.05);
-      for (std::size_t a = 0; a < 40; ++a) {
-        sim.command(roll + signs[2 * a] * 0.1 * deg, pitch + signs[2 * a + 1] * 0.1 * deg);
-        const std::uint64_t end = sim.state().steps + action;
-        while (sim.state().steps < end) sim.step_at_most(end - sim.state().steps);
-      }
-      return sim.ball();
-    };
-    const brio::BallOnBoard f = run(fixed), v = run(physics);
-    shares.push_back((f.position - v.position).norm() / (brio::Vec2(f.position.x(), f.position.y()) - at).norm());
-  }
-  std::sort(shares.begin(), shares.end());
-  return {0.5 * (shares[9] + shares[10]), shares.back()};
-}
-
-// under the adaptive scheme: a jolted ball on the open floor (tilt (0.5, -0.3) deg) ends within 1 % of the distance
-// it rolled from the fixed step's ball
-TEST_CASE(adaptive_rolls_end_as_fixed) { adaptive_matches_fixed(false); }
-
-TEST_CASE(adaptive_jolted_rolls_end_as_fixed) { adaptive_matches_fixed(true); }
-
-TEST_CASE(jolted_ball_follows_fixed) {
-  if (physics.max_steps_per_step() <= 1) return;
-  const auto shares = jolted_gaps(
-      7, [](int k) { return brio::Vec2(0.04 + 0.01 * k, 0.05 + 0.007 * k); },
-      [](int) {
-        return std::array<double, 2>{0.5 * deg, -0.3 * deg};
-      });
-  std::printf(
-      "jolted on the open floor: after 2 s the balls are apart by %.3f %% of the distance rolled in the "
-      "median, %.2f %% at most\n",
-      100.0 * shares.median, 100.0 * shares.worst);
-  CHECK(shares.worst <= 0.01);
-}
-
-// under the adaptive scheme: a jolted ball parked against the frame's wall (pressed into it by a 1 deg pitch) and
-// rolling along it (a 0.3 deg roll either way) ends within 1 % of the distance it rolled from the fixed step's ball,
-// and in the median within 0.1 % (docs/physics.md: long steps for a ball sliding along a wall at up to 5 cm/s, which
-// moved a learning result, gave 0.17 % here; the rules kept give about 0.03 %)
-TEST_CASE(parked_ball_follows_fixed) {
-  if (physics.max_steps_per_step() <= 1) return;
-  const double wall_x = brio::Maze(walled_board_without_holes()).field().x();
-  const auto shares = jolted_gaps(
-      11, [wall_x](int k) { return brio::Vec2(wall_x - r - 0.0005, 0.04 + 0.005 * k); },
-      [](int k) {
-        return std::array<double, 2>{(k % 2 ? 0.3 : -0.3) * deg, 1.0 * deg};
-      });
-  std::printf(
-      "parked against a wall: after 2 s the balls are apart by %.3f %% of the distance rolled in the median, "
-      "%.2f %% at most\n",
-      100.0 * shares.median, 100.0 * shares.worst);
-  CHECK(shares.worst <= 0.01);
-  CHECK(shares.median <= 0.001);
 }
 
 }  // namespace
