@@ -91,6 +91,11 @@ if(BRIO_BUILD_APPS)
   endforeach()
 endif()
 
+# the examples show what they say
+if(BRIO_BUILD_EXAMPLES)
+  brio_add_shell_cases(test_examples ${CMAKE_CURRENT_SOURCE_DIR}/test_examples.sh $<TARGET_FILE_DIR:roll_on_classic>)
+endif()
+
 # the house rules (scripts/check-code-rules.sh): function size, the one thread pool, the seam, no scratch paths;
 # labelled static, so that the sanitizer builds do not run it again
 add_test(NAME test_code_rules COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-code-rules.sh ${CMAKE_BINARY_DIR})
