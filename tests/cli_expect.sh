@@ -16,3 +16,18 @@ expect() {
     fail "'$*': stderr lacks '$phrase': $(head -c 400 "$work/err")"
   fi
 }
+
+# runs the case the script was asked for (case_NAME, with NAME in case_name) and reports it by name: exit 2 for no
+# such case, 1 when a check failed, 0 when all passed
+run_case() {
+  if ! declare -F "case_$case_name" >/dev/null; then
+    echo "$test_name: no such case" >&2
+    exit 2
+  fi
+  "case_$case_name"
+  if [ "$failures" -gt 0 ]; then
+    echo "$test_name: $failures failed" >&2
+    exit 1
+  fi
+  echo "$test_name: passed"
+}

@@ -388,13 +388,4 @@ expect 2 "persistence must be in 1..10000" -- "$brio" train --set explore=epsilo
 expect 0 "" -- "$brio" train --set explore=epsilon-persistent:0.1:50 --trials 2 --steps 20
 }
 
-if ! declare -F "case_$case_name" >/dev/null; then
-  echo "$test_name: no such case" >&2
-  exit 2
-fi
-"case_$case_name"
-if [ "$failures" -gt 0 ]; then
-  echo "$test_name: $failures failed" >&2
-  exit 1
-fi
-echo "$test_name: passed"
+run_case

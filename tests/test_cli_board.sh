@@ -194,13 +194,4 @@ expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --st
 cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the one its seed trains alone"
 }
 
-if ! declare -F "case_$case_name" >/dev/null; then
-  echo "$test_name: no such case" >&2
-  exit 2
-fi
-"case_$case_name"
-if [ "$failures" -gt 0 ]; then
-  echo "$test_name: $failures failed" >&2
-  exit 1
-fi
-echo "$test_name: passed"
+run_case

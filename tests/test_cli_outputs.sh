@@ -187,13 +187,4 @@ case_video_no_shell() {
   [ ! -e pwned ] || fail "the --video name reached a shell"
 }
 
-if ! declare -F "case_$case_name" >/dev/null; then
-  echo "$test_name: no such case" >&2
-  exit 2
-fi
-"case_$case_name"
-if [ "$failures" -gt 0 ]; then
-  echo "$test_name: $failures failed" >&2
-  exit 1
-fi
-echo "$test_name: passed"
+run_case

@@ -18,13 +18,4 @@ case_roll_on_classic() {
     fail "roll_on_classic's ball rolled only ${farthest:-0} mm"
 }
 
-if ! declare -F "case_$case_name" >/dev/null; then
-  echo "$test_name: no such case" >&2
-  exit 2
-fi
-"case_$case_name"
-if [ "$failures" -gt 0 ]; then
-  echo "$test_name: $failures failed" >&2
-  exit 1
-fi
-echo "$test_name: passed"
+run_case

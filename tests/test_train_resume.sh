@@ -105,10 +105,4 @@ expect 2 "--checkpoint $rd/c.ckpt lies inside it" -- "$brio" train --seed 4 --tr
   --checkpoint "$rd/c.ckpt"
 }
 
-if ! declare -F "case_$case_name" >/dev/null; then
-  echo "$test_name: no such case" >&2
-  exit 2
-fi
-"case_$case_name"
-[ "$failures" -eq 0 ] || exit 1
-echo "$test_name: passed"
+run_case
