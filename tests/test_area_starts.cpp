@@ -27,7 +27,7 @@ TEST_CASE(handed_over_starts) {
   brio::TaskConfig config;
   config.area = 0;
   config.random_start = true;
-  const brio::TaskStart h{brio::Vec2(0.04, 0.06), brio::Vec2(0.02, -0.01), 0.01, -0.005};
+  const brio::TaskStart h{brio::Vec2(0.04, 0.06), brio::Vec2(0.02, -0.01), -0.005, 0.01};
   config.handed_over = {h};
   config.handed_over_share = 1.0;
   brio::LearningTask task(maze, mechanism, physics, config);
@@ -128,7 +128,7 @@ TEST_CASE(braking_from_rest) {
       d.start = {0.02, 0.02};
       d.holes = {{from + direction * (rim_at + 0.0075), 0.0075}};
       const brio::ModelPtr model = brio::make_model(brio::Maze(d), mechanism, physics);
-      return brio::keeps_clear_of_holes(*model, config, from, {0.0, 0.0}, pitch, roll, 0.0);
+      return brio::keeps_clear_of_holes(*model, config, from, {0.0, 0.0}, roll, pitch, 0.0);
     };
     CHECK(!keeps(lead - 0.002));
     CHECK(keeps(lag + 0.002));
@@ -155,7 +155,7 @@ TEST_CASE(random_starts_clear_of_holes) {
       const brio::BallOnBoard b = task.simulation().ball();
       const brio::SimState& s = task.simulation().state();
       clear += brio::keeps_clear_of_holes(*model, config, {b.position.x(), b.position.y()},
-                                          {b.velocity.x(), b.velocity.y()}, s.pitch_command, s.roll_command, 0.005);
+                                          {b.velocity.x(), b.velocity.y()}, s.roll_command, s.pitch_command, 0.005);
     }
     return clear;
   };
@@ -226,7 +226,7 @@ TEST_CASE(braking_check_as_defined) {
     const brio::Vec2 v(speed * std::cos(heading), speed * std::sin(heading));
     const double pitch = (6.0 * unit(rng) - 3.0) * deg, roll = (6.0 * unit(rng) - 3.0) * deg;
     const double margin = 0.004 * unit(rng);
-    const bool fast = brio::stops_clear_of_holes(*model, config, p, v, pitch, roll, margin);
+    const bool fast = brio::stops_clear_of_holes(*model, config, p, v, roll, pitch, margin);
     agree += fast == stops_clear_by_definition(*model, config, p, v, pitch, roll, margin);
     clear += fast;
     ++cases;

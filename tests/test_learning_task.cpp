@@ -274,7 +274,9 @@ int controlled_plays(double pitch_sign, int random_percent) {
       const int dp = pitch > s[4] ? 1 : -1, dr = roll > s[5] ? 1 : -1;
       int action = 0;
       for (int a = 0; a < 4; ++a) {
-        if (brio::LearningTask::actions[static_cast<std::size_t>(a)] == std::array<int, 2>{dp, dr}) action = a;
+        if (brio::LearningTask::actions[static_cast<std::size_t>(a)] == brio::ActionOffset{.roll = dr, .pitch = dp}) {
+          action = a;
+        }
       }
       if (static_cast<int>(noise() % 100) < random_percent) action = static_cast<int>(noise() % 4);
       const brio::TaskStep st = task.step(action);

@@ -248,7 +248,7 @@ void HumanGame::restart() {
   progress_.update(sim_.maze().start());
 }
 
-void HumanGame::turn_knobs(double pitch_input, double roll_input, double seconds) {
+void HumanGame::turn_knobs(double roll_input, double pitch_input, double seconds) {
   const BoardMechanism& m = sim_.mechanism();
   pitch_command_ = clamp_to_limits(m.pitch, pitch_command_ + std::clamp(pitch_input, -1.0, 1.0) * knob_speed * seconds);
   roll_command_ = clamp_to_limits(m.roll, roll_command_ + std::clamp(roll_input, -1.0, 1.0) * knob_speed * seconds);

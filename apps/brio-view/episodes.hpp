@@ -97,7 +97,7 @@ public:
   // the ball back at the start, the board level, the clock at 0
   void restart();
   // knob input for the coming interval: each in [-1, 1] (full speed one way or the other)
-  void turn_knobs(double pitch_input, double roll_input, double seconds);
+  void turn_knobs(double roll_input, double pitch_input, double seconds);
   // sets both commands directly (rad; clamped to the joint limits), as a mouse drag does
   void set_command(double roll, double pitch);
   // advances the physics by seconds of real time (whole 1 ms steps, the rest carried over)

@@ -378,7 +378,7 @@ void play_frame(App& a, GLFWwindow* window, double real_dt, double dt, ViewState
   const double roll_in = (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS ? 1.0 : 0.0) -
                          (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS ? 1.0 : 0.0);
   if (!a.paused) {
-    if (pitch_in != 0.0 || roll_in != 0.0) a.game->turn_knobs(pitch_in, roll_in, real_dt);
+    if (pitch_in != 0.0 || roll_in != 0.0) a.game->turn_knobs(roll_in, pitch_in, real_dt);
     const Event before = a.game->simulation().state().event;
     a.game->advance(dt);
     const Event after = a.game->simulation().state().event;

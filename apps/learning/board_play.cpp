@@ -157,7 +157,7 @@ void BoardPlay::take_control(int area) {
   const BallOnBoard b = sim.ball();
   episode_.areas.push_back(area);
   episode_.taken.push_back({Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()),
-                            sim.state().pitch_command, sim.state().roll_command});
+                            sim.state().roll_command, sim.state().pitch_command});
 }
 
 bool BoardPlay::step() {

@@ -138,8 +138,9 @@ qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const 
   qcon::AfterstateConfig a;
   for (const auto& offset : LearningTask::actions) {
     std::vector<double> row(static_cast<std::size_t>(LearningTask::input_count_for(task)), 0.0);
-    row[4] = offset[0] * task.action_step_deg * task.motor_scale;
-    row[5] = offset[1] * task.action_step_deg * task.motor_scale;
+    // the state's motor positions: P1 = pitch (index 4), P2 = roll (index 5), the thesis's order
+    row[4] = offset.pitch * task.action_step_deg * task.motor_scale;
+    row[5] = offset.roll * task.action_step_deg * task.motor_scale;
     a.offsets.push_back(std::move(row));
   }
   a.ranges.push_back(

@@ -242,8 +242,8 @@ bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2
     return false;
   }
   return !config.handover_stop_margin ||
-         stops_clear_of_holes(*sim.model(), config, p, Vec2(b.velocity.x(), b.velocity.y()), sim.state().pitch_command,
-                              sim.state().roll_command, *config.handover_stop_margin);
+         stops_clear_of_holes(*sim.model(), config, p, Vec2(b.velocity.x(), b.velocity.y()), sim.state().roll_command,
+                              sim.state().pitch_command, *config.handover_stop_margin);
 }
 
 bool next_area_takes(const Maze& maze, const TaskConfig& config, int area, const Vec2& p, double r) {
@@ -322,13 +322,13 @@ bool brakes_clear_of_holes(const Model& model, const TaskConfig& config, const V
 
 }  // namespace
 
-bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
-                          double roll, double margin) {
+bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double roll,
+                          double pitch, double margin) {
   return brakes_clear_of_holes(model, config, p, v, pitch, roll, margin, true);
 }
 
-bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
-                          double roll, double margin) {
+bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double roll,
+                          double pitch, double margin) {
   return brakes_clear_of_holes(model, config, p, v, pitch, roll, margin, false);
 }
 
@@ -378,8 +378,8 @@ TaskState LearningTask::reset(std::uint64_t seed) {
         pitch_command_ = clamp_to_limits(mechanism_.pitch, t * (2.0 * uniform() - 1.0));
         roll_command_ = clamp_to_limits(mechanism_.roll, t * (2.0 * uniform() - 1.0));
       }
-      if (!config_.start_stop_margin || keeps_clear_of_holes(*model_, config_, start, start_velocity_, pitch_command_,
-                                                             roll_command_, *config_.start_stop_margin)) {
+      if (!config_.start_stop_margin || keeps_clear_of_holes(*model_, config_, start, start_velocity_, roll_command_,
+                                                             pitch_command_, *config_.start_stop_margin)) {
         break;
       }
       if (attempt == 9999) {
@@ -413,8 +413,8 @@ TaskStep LearningTask::step(int action) {
     const auto& offsets = actions[static_cast<std::size_t>(pending_.front())];
     pending_.pop_front();
     const double step = config_.action_step_deg * std::numbers::pi / 180.0;
-    pitch_command_ = clamp_to_limits(mechanism_.pitch, pitch_command_ + offsets[0] * step);
-    roll_command_ = clamp_to_limits(mechanism_.roll, roll_command_ + offsets[1] * step);
+    pitch_command_ = clamp_to_limits(mechanism_.pitch, pitch_command_ + offsets.pitch * step);
+    roll_command_ = clamp_to_limits(mechanism_.roll, roll_command_ + offsets.roll * step);
     sim_->command(roll_command_, pitch_command_);
   }
   TaskStep out;
@@ -462,8 +462,8 @@ TaskStep LearningTask::step(int action) {
   out.hole = sim_->state().hole;
   if (at_subgoal && config_.handover_check) {
     const BallOnBoard b = sim_->ball();
-    const TaskStart there{Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()), pitch_command_,
-                          roll_command_};
+    const TaskStart there{Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()), roll_command_,
+                          pitch_command_};
     if (!config_.handover_check(there)) out.end = TaskEnd::handover_lost;
   }
   switch (out.end) {

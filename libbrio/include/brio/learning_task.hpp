@@ -94,8 +94,8 @@ inline constexpr double subgoal_line_reach = 0.03;
 struct TaskStart {
   Vec2 position{0.0, 0.0};  ///< ball centre (m, board frame)
   Vec2 velocity{0.0, 0.0};  ///< ball velocity (m/s, board frame)
-  double pitch = 0.0;       ///< pitch command (rad), clamped to the joint's limits
   double roll = 0.0;        ///< roll command (rad), clamped to the joint's limits
+  double pitch = 0.0;       ///< pitch command (rad), clamped to the joint's limits
 };
 
 /// How the task is set up.
@@ -155,18 +155,18 @@ bool next_area_takes(const Maze& maze, const TaskConfig& config, int area, const
 
 /// True when braking by config's actions (every action_period both joints turned by action_step_deg, each against
 /// the ball's velocity along its axis, within the joints' limits, at the servos' rates) stops a ball at p rolling
-/// at v (m, m/s, board frame), the joints commanded to pitch and roll (rad), before its centre comes within margin
+/// at v (m, m/s, board frame), the joints commanded to roll and pitch (rad), before its centre comes within margin
 /// (m) of any hole's rim: the rolling law a = 5/7 g sin(tilt) on each axis (positive pitch towards +x, positive roll
 /// towards -y), rolling resistance left out; a ball that reaches a wall first counts as stopped there.
-bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
-                          double roll, double margin);
+bool stops_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double roll,
+                          double pitch, double margin);
 
 /// True when the braking rule of stops_clear_of_holes, held for its whole horizon of 3 s (not ended once the
 /// velocity turns against v), keeps the centre of a ball at p rolling at v (m, m/s, board frame), the joints
-/// commanded to pitch and roll (rad), at least margin (m) from every hole's rim: a ball at rest on a board tilted
+/// commanded to roll and pitch (rad), at least margin (m) from every hole's rim: a ball at rest on a board tilted
 /// towards a hole is not clear because it has not yet moved.
-bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double pitch,
-                          double roll, double margin);
+bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Vec2& p, const Vec2& v, double roll,
+                          double pitch, double margin);
 
 /// One action's outcome.
 struct TaskStep {
@@ -176,11 +176,20 @@ struct TaskStep {
   int hole = -1;                ///< the hole the ball fell into (0-based), else -1
 };
 
+/// One action: how far it turns each command, in units of TaskConfig::action_step_deg (-1, 0 or 1).
+struct ActionOffset {
+  int roll = 0;   ///< steps of the roll command
+  int pitch = 0;  ///< steps of the pitch command
+  friend bool operator==(const ActionOffset&, const ActionOffset&) = default;
+};
+
 /// The learning problem over one area of a maze; owns its simulation, shares the immutable model.
 class LearningTask {
 public:
-  /// The four actions as (pitch, roll) offsets in units of action_step_deg: (-,+), (-,-), (+,+), (+,-).
-  static constexpr std::array<std::array<int, 2>, 4> actions{{{-1, 1}, {-1, -1}, {1, 1}, {1, -1}}};
+  /// The four actions as offsets of the roll and pitch commands in units of action_step_deg: the thesis's a0 to a3
+  /// (Table 4.3), which it writes as (P1 = pitch, P2 = roll) pairs (-,+), (-,-), (+,+), (+,-).
+  static constexpr std::array<ActionOffset, 4> actions{
+      {{.roll = 1, .pitch = -1}, {.roll = -1, .pitch = -1}, {.roll = 1, .pitch = 1}, {.roll = -1, .pitch = 1}}};
   /// Length of the state s.
   static constexpr int state_size = 6;
   /// Length of the observation: s, followed by the path inputs when config().inputs is path.
