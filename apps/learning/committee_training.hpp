@@ -32,15 +32,15 @@ std::vector<qcon::Region> area_regions(const Maze& maze, const TaskConfig& task)
 // back, and how the committee played
 struct HandoverRound {
   int number = 0;
-  int from = -1;                     // the round whose committee this one retrained (-1 for round 0)
-  std::vector<int> retrained;        // areas (0-based) trained again in this round
-  std::vector<int> reverted;         // of those, the areas whose previous QCON was put back
-  int goals = 0;                     // of handover_episodes episodes
-  double mean_progress = 0.0;        // along the path, as a fraction of its length
-  bool polish = false;               // a polish round: the best committee's worst area alone trained again
-  std::vector<int> candidate_goals;  // polish rounds picking by the board: each seed's run's goals, in seed order
-  double train_seconds = 0.0;        // wall time of the round's training (round 0: the first training), s
-  double play_seconds = 0.0;         // wall time of the round's plays of the board, s
+  int from = -1;                       // the round whose committee this one retrained (-1 for round 0)
+  std::vector<int> retrained{};        // areas (0-based) trained again in this round
+  std::vector<int> reverted{};         // of those, the areas whose previous QCON was put back
+  int goals = 0;                       // of handover_episodes episodes
+  double mean_progress = 0.0;          // along the path, as a fraction of its length
+  bool polish = false;                 // a polish round: the best committee's worst area alone trained again
+  std::vector<int> candidate_goals{};  // polish rounds picking by the board: each seed's run's goals, in seed order
+  double train_seconds = 0.0;          // wall time of the round's training (round 0: the first training), s
+  double play_seconds = 0.0;           // wall time of the round's plays of the board, s
 };
 
 // every area trained: the runs in area order, the committee of their agents, the hand-over rounds' plays and the

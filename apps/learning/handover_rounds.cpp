@@ -83,7 +83,7 @@ HandoverRound one_round(AreaTrainer& t, CommitteeSoFar& c, int number, bool poli
     lost[worst] = true;
   }
   const std::vector<RunResult> before = c.areas;
-  HandoverRound record{number, c.from, {}, {}, 0, 0.0, polish, {}, 0.0, 0.0};
+  HandoverRound record{.number = number, .from = c.from, .polish = polish};
   BoardSummary after;
   lap();
   if (polish && o.polish_pick_board && o.area_seeds > 1) {
@@ -120,7 +120,13 @@ CommitteeSoFar improve_by_rounds(AreaTrainer& t, std::vector<RunResult> first, L
   if (o.handover_rounds + polish_rounds == 0) return c;
   const double first_training = lap();
   c.play = play_and_keep(t, c, 0);
-  c.rounds.push_back({0, -1, {}, {}, c.play.goals, c.play.mean_progress, false, {}, first_training, lap()});
+  const double first_play = lap();
+  c.rounds.push_back({.number = 0,
+                      .from = -1,
+                      .goals = c.play.goals,
+                      .mean_progress = c.play.mean_progress,
+                      .train_seconds = first_training,
+                      .play_seconds = first_play});
   c.best = c.areas;
   c.best_play = c.play;
   for (int number = 1; number <= o.handover_rounds + polish_rounds; ++number) {

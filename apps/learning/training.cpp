@@ -178,12 +178,14 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     return spec.stop_when_learned && spec.measure == Measure::stable && result.stable_learned >= 0;
   };
   const auto counters = [&] {
-    return RunCounters{before.training_actions + env.actions(), before.evaluation_actions + evaluation_env.actions(),
-                       before.solver_warnings + env.task().simulation().solver_warnings() +
-                           evaluation_env.task().simulation().solver_warnings(),
-                       before.physics_steps + static_cast<long long>(env.task().simulation().solver_steps() +
-                                                                     evaluation_env.task().simulation().solver_steps()),
-                       recorder.passing_since()};
+    return RunCounters{.training_actions = before.training_actions + env.actions(),
+                       .evaluation_actions = before.evaluation_actions + evaluation_env.actions(),
+                       .solver_warnings = before.solver_warnings + env.task().simulation().solver_warnings() +
+                                          evaluation_env.task().simulation().solver_warnings(),
+                       .physics_steps = before.physics_steps +
+                                        static_cast<long long>(env.task().simulation().solver_steps() +
+                                                               evaluation_env.task().simulation().solver_steps()),
+                       .passing_since = recorder.passing_since()};
   };
   if (!checkpoints.path.empty()) {
     trainer.checkpoint_every = checkpoints.every;
