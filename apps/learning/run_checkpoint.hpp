@@ -2,8 +2,8 @@
 // a training run's checkpoints (brio train --checkpoint, --resume): what identifies the run, and the run's own
 // progress (its log, curve, measures and counters) kept in them beside qcon's state (docs/learning.md)
 
+#include "run_result.hpp"
 #include "task_record.hpp"
-#include "training.hpp"
 
 #include <qcon/checkpoint_file.hpp>
 
