@@ -109,18 +109,17 @@ TEST_CASE(areas_and_subgoals) {
   CHECK(hand_over_end(0.5 * speed, 90.0) == brio::TaskEnd::left_area);
   CHECK(hand_over_end(1.0, 0.5 * pitch_deg) == brio::TaskEnd::left_area);
   CHECK(hand_over_end(2.0 * speed, 2.0 * pitch_deg) == brio::TaskEnd::subgoal);
-  // a test of the hand-over sees the ball as it reaches the subgoal; turned down, the trial ends as lost, at the
-  // hole's reward
+  // a committee's test of the hand-over sees the ball as it reaches the subgoal (handover_state); turned down, the
+  // trial ends as lost, at the hole's reward (refuse_handover)
   const auto checked_end = [&](bool accept, brio::TaskStart& seen, double& reward) {
-    brio::TaskConfig c = config;
-    c.handover_check = [accept, &seen](const brio::TaskStart& there) {
-      seen = there;
-      return accept;
-    };
-    brio::LearningTask t(maze, mechanism, physics, c);
+    brio::LearningTask t(maze, mechanism, physics, config);
     t.reset(3);
     brio::TaskStep e;
     for (int i = 0; i < 600 && e.end == brio::TaskEnd::none; ++i) e = t.step(i % 2 == 0 ? 2 : 3);
+    if (e.end == brio::TaskEnd::subgoal) {
+      seen = t.handover_state();
+      if (!accept) e = t.refuse_handover(e);
+    }
     reward = e.reward;
     return e.end;
   };
@@ -134,6 +133,12 @@ TEST_CASE(areas_and_subgoals) {
   CHECK(checked_end(true, seen, reward) == brio::TaskEnd::subgoal);
   CHECK_NEAR(reward, 1.0, 0.0);
   CHECK(std::string(brio::to_string(brio::TaskEnd::handover_lost)) == "handover_lost");
+  // only a step that reached the subgoal can be refused
+  {
+    brio::LearningTask t(maze, mechanism, physics, config);
+    t.reset(3);
+    CHECK_THROWS(brio::Error, (void)t.refuse_handover(t.step(0)));
+  }
   // without a subgoal in the way the ball leaves the area
   config.start = brio::Vec2(0.05, 0.03);
   brio::LearningTask off(maze, mechanism, physics, config);

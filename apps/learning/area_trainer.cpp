@@ -39,7 +39,7 @@ RunSpec AreaTrainer::with_check(RunSpec s, const std::vector<RunResult>& areas) 
   RunSpec next = spec_;
   next.task.area = k + 1;
   if (agent_passes(next, after)) {
-    s.task.handover_check = successor_check(model_, next, *after.agent, options_.handover_check_actions);
+    s.handover_check = successor_check(model_, next, *after.agent, options_.handover_check_actions);
   }
   return s;
 }
@@ -56,7 +56,7 @@ RunResult AreaTrainer::train_seed(const RunSpec& base, int j) {
     progress_(std::min(done_, total_), total_);
   });
   if (options_.area_seeds > 1) {
-    LabyrinthEnvironment judge(model_, evaluation_task(s));
+    LabyrinthEnvironment judge(model_, evaluation_task(s), s.handover_check);
     r.seed_successes = fresh_successes(judge, s, *r.agent, area_seed_starts, keep_judging_seed(base.seed));
     r.actions += judge.actions();
     r.physics_steps += static_cast<long long>(judge.task().simulation().solver_steps());

@@ -49,7 +49,6 @@ std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, con
   TaskConfig task = successor.task;
   task.random_start = true;
   task.handed_over_share = 1.0;
-  task.handover_check = nullptr;
   const double radius = successor.physics.ball_radius;
   return [model, task, greedy = qcon::QconAgent(agent), radius, actions](const TaskStart& there) mutable {
     // a ball pressed into a wall (contacts overlap a little) cannot be set down there: not tested, it passes

@@ -84,7 +84,7 @@ private:
   // whether area a's kept run is known (then in results_); asks for its untested runs when they are needed
   bool choose(int k) {
     const auto a = static_cast<std::size_t>(k);
-    if (tested_specs_[a].task.handover_check && !plain_needed_[a]) {
+    if (tested_specs_[a].handover_check && !plain_needed_[a]) {
       if (!tested_pick_[a]) tested_pick_[a] = t_.pick(tested_runs_[a]);
       if (agent_passes(tested_specs_[a], *tested_pick_[a])) {
         results_[a] = std::move(*tested_pick_[a]);
@@ -108,7 +108,7 @@ private:
       ++finished_;
       if (k == 0) return;
       tested_specs_[a - 1] = t_.with_check(t_.area_spec(k - 1, 0, handed_), results_);
-      if (tested_specs_[a - 1].task.handover_check) {
+      if (tested_specs_[a - 1].handover_check) {
         tested_left_[a - 1] = seeds_;
         for (int j = seeds_ - 1; j >= 0; --j) needed_.push_front({k - 1, true, j});
         return;

@@ -4,20 +4,31 @@
 #include <brio/learning_task.hpp>
 #include <qcon/environment.hpp>
 
+#include <functional>
 #include <utility>
 
 namespace brio::learning {
 
+// a committee's test of a hand-over: whether the next area takes the ball in this state (board frame, motor
+// commands); an area's subgoal counts only when it does
+using HandoverCheck = std::function<bool(const TaskStart&)>;
+
 // terminal reason codes: the TaskEnd values
 class LabyrinthEnvironment : public qcon::Environment {
 public:
-  LabyrinthEnvironment(ModelPtr model, const TaskConfig& config) : task_(std::move(model), config) {}
+  // the task of config on model; with check, a ball reaching the area's subgoal in a state check turns down ends
+  // the trial as handover_lost at the hole's reward
+  LabyrinthEnvironment(ModelPtr model, const TaskConfig& config, HandoverCheck check = {})
+      : task_(std::move(model), config), check_(std::move(check)) {}
 
   int state_size() const override { return task_.input_count(); }
   int action_count() const override { return static_cast<int>(LearningTask::actions.size()); }
   Eigen::VectorXd reset(qcon::Rng& rng) override { return vector(task_.reset(rng.next())); }
   qcon::StepResult step(int action) override {
     last_ = task_.step(action);
+    if (check_ && last_.end == TaskEnd::subgoal && !check_(task_.handover_state())) {
+      last_ = task_.refuse_handover(last_);
+    }
     ++actions_;
     return {vector(last_.state), last_.reward, last_.end != TaskEnd::none, static_cast<int>(last_.end)};
   }
@@ -42,6 +53,7 @@ private:
     return v;
   }
   LearningTask task_;
+  HandoverCheck check_;
   TaskStep last_{};
   long long actions_ = 0;
 };

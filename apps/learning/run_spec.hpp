@@ -2,6 +2,8 @@
 // everything one training run needs (maze, task, agent, physics, mechanism, limits, seed), the project's defaults,
 // and the one seeding rule of greedy evaluations
 
+#include "labyrinth_environment.hpp"
+
 #include <brio/board_mechanism.hpp>
 #include <brio/learning_task.hpp>
 #include <brio/model.hpp>
@@ -23,6 +25,7 @@ enum class Measure {
 struct RunSpec {
   std::string maze = "two-holes";  // file or built-in name
   TaskConfig task{};
+  HandoverCheck handover_check;  // committee training: the next area's test of this area's hand-overs (none: all count)
   qcon::QconConfig agent{};
   PhysicsParams physics{};
   std::optional<double> servo_rate;  // servo rate (rad/s) for both joints; unset: the URDF's velocity limits

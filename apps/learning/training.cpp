@@ -130,7 +130,7 @@ void keep_best_candidate(const ModelPtr& model, const RunSpec& spec, std::vector
                          const qcon::QconAgent& agent, long long trials, RunResult& result) {
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.after < b.after; });
   if (candidates.empty() || candidates.back().after != trials) candidates.push_back({0, trials, agent.state()});
-  LabyrinthEnvironment judge_env(model, evaluation_task(spec));
+  LabyrinthEnvironment judge_env(model, evaluation_task(spec), spec.handover_check);
   for (const Candidate& c : candidates) {
     qcon::QconAgent candidate(agent.config(), c.state);
     // a candidate that can no longer draw level with the best so far stops playing
@@ -151,8 +151,8 @@ void keep_best_candidate(const ModelPtr& model, const RunSpec& spec, std::vector
 RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                        const std::function<void(long long)>& progress, const RunCheckpoints& checkpoints) {
   const ModelPtr model = make_run_model(maze, urdf_mechanism, spec);
-  LabyrinthEnvironment env(model, spec.task);
-  LabyrinthEnvironment evaluation_env(model, evaluation_task(spec));
+  LabyrinthEnvironment env(model, spec.task, spec.handover_check);
+  LabyrinthEnvironment evaluation_env(model, evaluation_task(spec), spec.handover_check);
   qcon::QconAgent agent = checkpoints.resume ? checkpoints.resume->agent
                                              : qcon::QconAgent(run_agent_config(spec, model->mechanism()), spec.seed);
   qcon::TrainerConfig trainer = trainer_config(spec, env, maze);

@@ -460,22 +460,18 @@ TaskStep LearningTask::step(int action) {
     case Event::none: out.end = at_subgoal ? TaskEnd::subgoal : left_area ? TaskEnd::left_area : TaskEnd::none; break;
   }
   out.hole = sim_->state().hole;
-  if (at_subgoal && config_.handover_check) {
-    const BallOnBoard b = sim_->ball();
-    const TaskStart there{Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()), roll_command_,
-                          pitch_command_};
-    if (!config_.handover_check(there)) out.end = TaskEnd::handover_lost;
-  }
   switch (out.end) {
-    case TaskEnd::hole:
-    case TaskEnd::handover_lost: out.reward = config_.rewards.hole; break;
+    case TaskEnd::hole: out.reward = config_.rewards.hole; break;
     case TaskEnd::subgoal: out.reward = config_.rewards.subgoal; break;
     case TaskEnd::left_area: out.reward = config_.rewards.left_area; break;
     default: out.reward = config_.rewards.step; break;
   }
   if (stretch_ && config_.rewards.progress != 0.0) {
     const double length = stretch_->second - stretch_->first;
-    if (length > 0.0) out.reward += config_.rewards.progress * step_progress / length;
+    if (length > 0.0) {
+      out.progress_reward = config_.rewards.progress * step_progress / length;
+      out.reward += *out.progress_reward;
+    }
   }
   out.state = true_state();
   if (config_.realism.observation_noise > 0.0) {
@@ -483,6 +479,19 @@ TaskStep LearningTask::step(int action) {
   }
   observe_path_inputs();
   return out;
+}
+
+TaskStart LearningTask::handover_state() const {
+  const BallOnBoard b = sim_->ball();
+  return {Vec2(b.position.x(), b.position.y()), Vec2(b.velocity.x(), b.velocity.y()), roll_command_, pitch_command_};
+}
+
+TaskStep LearningTask::refuse_handover(TaskStep reached) const {
+  if (reached.end != TaskEnd::subgoal) throw Error("task: only a step that reached the subgoal can be refused");
+  reached.end = TaskEnd::handover_lost;
+  reached.reward = config_.rewards.hole;
+  if (reached.progress_reward) reached.reward += *reached.progress_reward;
+  return reached;
 }
 
 }  // namespace brio

@@ -12,7 +12,6 @@
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -61,7 +60,7 @@ enum class TaskEnd {
   left_area,     ///< the ball rolled out of the area
   left_board,    ///< the ball left the board
   unstable,      ///< the simulation became unstable
-  handover_lost  ///< the ball reached the subgoal in a state that TaskConfig::handover_check turned down
+  handover_lost  ///< the ball reached the subgoal in a state the next area turned down (LearningTask::refuse_handover)
 };
 
 /// Lowercase name: "none", "hole", "subgoal", "left_area", "left_board", "unstable", "handover_lost".
@@ -133,9 +132,6 @@ struct TaskConfig {
   bool handover_inside_next = false;
   std::vector<TaskStart> handed_over;  ///< random starts take one of these in handed_over_share of the trials
   double handed_over_share = 0.5;      ///< the share of random starts drawn from handed_over, in [0, 1]
-  /// When set, a ball reaching the area's subgoal is handed over only if this returns true for its state there
-  /// (board frame; the motors' commands); otherwise the trial ends as handover_lost with the hole's reward.
-  std::function<bool(const TaskStart&)> handover_check;
   std::optional<Vec2> start;  ///< fixed start (m, board frame); default: the maze's start, else the area centre
   TaskRewards rewards{};      ///< rewards by outcome
   TaskRealism realism{};      ///< noise, delay, randomised physics (off)
@@ -170,10 +166,11 @@ bool keeps_clear_of_holes(const Model& model, const TaskConfig& config, const Ve
 
 /// One action's outcome.
 struct TaskStep {
-  TaskState state{};            ///< the observed next state
-  double reward = 0.0;          ///< reward of the step
-  TaskEnd end = TaskEnd::none;  ///< why the trial ended, none while it runs
-  int hole = -1;                ///< the hole the ball fell into (0-based), else -1
+  TaskState state{};                      ///< the observed next state
+  double reward = 0.0;                    ///< reward of the step
+  TaskEnd end = TaskEnd::none;            ///< why the trial ended, none while it runs
+  int hole = -1;                          ///< the hole the ball fell into (0-based), else -1
+  std::optional<double> progress_reward;  ///< the part of reward for progress along the area's stretch, when given
 };
 
 /// One action: how far it turns each command, in units of TaskConfig::action_step_deg (-1, 0 or 1).
@@ -209,6 +206,12 @@ public:
   TaskState reset(std::uint64_t seed);
   /// Applies action 0..3 for one action period and returns the outcome.
   TaskStep step(int action);
+  /// The ball (position and velocity, m and m/s, board frame) and the motor commands (rad) as a neighbouring area
+  /// takes them over now.
+  TaskStart handover_state() const;
+  /// A step that reached the subgoal, re-scored as a hand-over the next area turned down: it ends as handover_lost
+  /// at the hole's reward (plus its progress reward). Which hand-overs count is the caller's (a committee's) choice.
+  TaskStep refuse_handover(TaskStep reached) const;
 
   /// The area's rectangle lower and upper corners (m, board frame): the area, or the whole field.
   std::pair<Vec2, Vec2> bounds() const noexcept { return {lo_, hi_}; }
