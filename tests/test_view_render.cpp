@@ -77,10 +77,12 @@ double luma_spread(const brio::view::RgbImage& image) {
 
 }  // namespace
 
-// what every case renders with: the board's mechanism, an offscreen context of 800x600, the HUD font, a renderer
+// the frame's size (pixels) and the ball's radius (m)
+constexpr int w = 800, h = 600;
+constexpr double r = 0.00635;
+
+// what every case renders with: the board's mechanism, an offscreen context of w x h, the HUD font, a renderer
 struct Scene {
-  static constexpr int w = 800, h = 600;
-  static constexpr double r = 0.00635;
   brio::BoardMechanism mechanism = brio::load_board_mechanism(brio::default_board_urdf_path());
   brio::view::OffscreenContext context{w, h};
   brio::view::FontAtlas font = brio::view::load_font_atlas(brio::view::default_font_path(), 16);
@@ -94,19 +96,25 @@ Scene& scene() {
   return s;
 }
 
-TEST_CASE(ball_on_the_corridor) {
-  Scene& sc = scene();
-  auto& context = sc.context;
-  auto& renderer = sc.renderer;
-  const brio::BoardMechanism& mechanism = sc.mechanism;
-  const int w = Scene::w, h = Scene::h;
-  const double r = Scene::r;
-  const brio::Maze corridor = brio::load_maze_by_name("two-holes");
-  renderer.set_maze(corridor.def());
-  brio::view::OrbitCamera camera = brio::view::framing_camera(corridor.field().x(), corridor.field().y());
+// the two holes corridor, set on the renderer and seen at an angle, and an open spot of its floor
+struct Corridor {
+  brio::Maze maze;
+  brio::view::OrbitCamera camera;
+  brio::Vec2 spot;
+};
+
+Corridor corridor_at_an_angle(brio::view::GlRenderer& renderer) {
+  const brio::Maze maze = brio::load_maze_by_name("two-holes");
+  renderer.set_maze(maze.def());
+  brio::view::OrbitCamera camera = brio::view::framing_camera(maze.field().x(), maze.field().y());
   camera.yaw = -1.2;
   camera.elevation = 1.0;
-  const brio::Vec2 spot = open_floor(corridor);
+  return {maze, camera, open_floor(maze)};
+}
+
+TEST_CASE(ball_on_the_corridor) {
+  auto& [mechanism, context, font, renderer] = scene();
+  const auto [corridor, camera, spot] = corridor_at_an_angle(renderer);
   // the ball, level and tilted, on the two holes corridor seen at an angle
   for (const double tilt_deg : {0.0, 2.5}) {
     brio::view::ViewState v;
@@ -138,22 +146,11 @@ TEST_CASE(ball_on_the_corridor) {
     if (tilt_deg > 0.0)
       brio::view::write_png(std::filesystem::temp_directory_path() / "brio_view_render_ball.png", image);
   }
-
 }
 
 TEST_CASE(moved_ball) {
-  Scene& sc = scene();
-  auto& context = sc.context;
-  auto& renderer = sc.renderer;
-  const brio::BoardMechanism& mechanism = sc.mechanism;
-  const int w = Scene::w, h = Scene::h;
-  const double r = Scene::r;
-  const brio::Maze corridor = brio::load_maze_by_name("two-holes");
-  renderer.set_maze(corridor.def());
-  brio::view::OrbitCamera camera = brio::view::framing_camera(corridor.field().x(), corridor.field().y());
-  camera.yaw = -1.2;
-  camera.elevation = 1.0;
-  const brio::Vec2 spot = open_floor(corridor);
+  auto& [mechanism, context, font, renderer] = scene();
+  const auto [corridor, camera, spot] = corridor_at_an_angle(renderer);
   // the ball moved along the corridor: its old place shows floor, its new place steel
   brio::view::ViewState moved;
   moved.ball_radius = r;
@@ -165,16 +162,10 @@ TEST_CASE(moved_ball) {
                       pixel_of(camera, level, {spot.x(), spot.y(), 0.0}, w, h).y())));
   const Eigen::Vector3d new_px = pixel_of(camera, level, moved.ball + Eigen::Vector3d(0, 0, r * 0.5), w, h);
   CHECK(is_steel(patch(image, new_px.x(), new_px.y())));
-
 }
 
 TEST_CASE(classic_holes_from_above) {
-  Scene& sc = scene();
-  auto& context = sc.context;
-  auto& renderer = sc.renderer;
-  const brio::BoardMechanism& mechanism = sc.mechanism;
-  const int w = Scene::w, h = Scene::h;
-  const double r = Scene::r;
+  auto& [mechanism, context, font, renderer] = scene();
   // every hole of the classic board, seen from straight above (so that no wall hides one), is a dark opening
   const brio::Maze classic = brio::load_maze_by_name("classic");
   renderer.set_maze(classic.def());
