@@ -26,7 +26,6 @@ public:
 
   int areas() const noexcept { return areas_; }
   const CommitteeOptions& options() const noexcept { return options_; }
-  const RunSpec& spec() const noexcept { return spec_; }
 
   // the spec area k trains with in round number: a fresh seed each round (so that one unlucky seed does not fail
   // an area every round), the states it was handed (handed[k]) among its starts

@@ -26,8 +26,6 @@ public:
   WorkPool(const WorkPool&) = delete;
   WorkPool& operator=(const WorkPool&) = delete;
 
-  // the number of worker threads
-  int threads() const noexcept { return static_cast<int>(workers_.size()); }
   // queues task behind those submitted before; once a task has thrown, new tasks are dropped
   void submit(Task task);
   // blocks until every submitted task has finished, then rethrows the first exception a task threw (the tasks not

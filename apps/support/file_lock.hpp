@@ -19,9 +19,6 @@ public:
   FileLock(const FileLock&) = delete;
   FileLock& operator=(const FileLock&) = delete;
 
-  // the lock file's path (PATH.lock)
-  const std::string& lock_path() const { return lock_path_; }
-
 private:
   void release() noexcept;
   std::string lock_path_;

@@ -11,11 +11,9 @@
 
 namespace brio::app {
 
-namespace {
-
-// the folder a path's entry lives in ("." for a bare name)
 std::filesystem::path folder_of(const std::string& path) {
-  const auto parent = std::filesystem::path(path).lexically_normal().parent_path();
+  const std::filesystem::path clean = std::filesystem::path(path).lexically_normal();
+  const std::filesystem::path parent = (clean.has_filename() ? clean : clean.parent_path()).parent_path();
   return parent.empty() ? std::filesystem::path(".") : parent;
 }
 
@@ -30,8 +28,6 @@ void require_folder_writable(const std::string& option, const std::string& path,
                      std::strerror(errno) + ")");
   }
 }
-
-}  // namespace
 
 void require_writable_outputs(const std::vector<NamedPath>& outputs) {
   for (const NamedPath& out : outputs) {
@@ -49,12 +45,6 @@ void require_writable_outputs(const std::vector<NamedPath>& outputs) {
                        ": exists and is not a regular file (a FIFO, socket or device); refusing to replace it");
     }
   }
-}
-
-void require_writable_parent(const std::string& option, const std::string& folder) {
-  const std::filesystem::path clean = std::filesystem::path(folder).lexically_normal();
-  const std::filesystem::path named = clean.has_filename() ? clean : clean.parent_path();
-  require_folder_writable(option, folder, named.has_parent_path() ? named.parent_path() : ".");
 }
 
 namespace {

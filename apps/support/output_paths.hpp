@@ -1,6 +1,7 @@
 #pragma once
 // checks of where results will be written, made before any time is spent
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,12 @@ struct NamedPath {
 // called before any time is spent
 void require_writable_outputs(const std::vector<NamedPath>& outputs);
 
-// throws UsageError naming the option unless the folder an output folder is made in exists and is writable
-void require_writable_parent(const std::string& option, const std::string& folder);
+// the folder an entry at path (a file, or a folder with or without a trailing separator) is made in: "." for a bare
+// name
+std::filesystem::path folder_of(const std::string& path);
+
+// throws UsageError naming option and path unless folder exists and is writable (write and search permission)
+void require_folder_writable(const std::string& option, const std::string& path, const std::filesystem::path& folder);
 
 // throws UsageError naming both options when an output is the same file as an input or as another output: the same
 // device and inode for files that exist (links and relative names resolved), the same normalised absolute path for

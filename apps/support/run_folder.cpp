@@ -19,12 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path parent_of(const fs::path& folder) {
-  const fs::path clean = folder.lexically_normal();
-  const fs::path p = (clean.has_filename() ? clean : clean.parent_path()).parent_path();
-  return p.empty() ? fs::path(".") : p;
-}
-
 // a path made absolute and canonical as far as it exists, without a trailing separator
 fs::path canonical_of(const std::string& path) {
   std::error_code ec;
@@ -55,7 +49,7 @@ void sync_path(const fs::path& path) {
 void require_replaceable_folder(const std::string& option, const std::string& folder,
                                 const std::vector<std::string>& names, const std::vector<NamedPath>& keep) {
   std::error_code ec;
-  require_writable_parent(option, folder);
+  require_folder_writable(option, folder, folder_of(folder));
   // the folder is replaced whole: nothing the command reads or writes elsewhere may be it or live in it
   const fs::path whole = canonical_of(folder);
   for (const NamedPath& k : keep) {
@@ -91,8 +85,7 @@ void require_replaceable_folder(const std::string& option, const std::string& fo
 FolderBuilder::FolderBuilder(const std::string& folder) : folder_(folder) {
   const fs::path target = fs::path(folder).lexically_normal();
   const fs::path name = target.has_filename() ? target.filename() : target.parent_path().filename();
-  const fs::path parent = parent_of(folder);
-  where_ = parent / name;
+  where_ = folder_of(folder) / name;
   building_ = temporary_beside(where_);
   std::error_code ec;
   if (!fs::create_directory(building_, ec)) {
@@ -137,7 +130,7 @@ void FolderBuilder::commit() {
       fs::remove_all(old, ec);
       return;
     }
-    // the old folder is now at the temporary name, and the destructor leaves it alone
+    // the old folder is now at the temporary name: removed here, not by the destructor
     committed_ = true;
     sync_path(parent);
     fs::remove_all(building_, ec);
