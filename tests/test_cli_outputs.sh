@@ -34,6 +34,11 @@ case_gnuplot_text() {
   expect 2 "--values: holds a control character" -- \
     "$brio" sweep --param alpha --values $'0.1,x\nsystem "touch pwned"' --runs 1 --trials 1 --plot s.png
   expect 2 "--png: holds a control character" -- "$brio" maze regions easy --png $'r\nsystem "touch pwned".png'
+  # a merge refuses the plot's text before it writes any of its outputs
+  expect 0 "" -- "$brio" sweep --param alpha --values 0.01 --runs 1 --trials 5 --steps 50 --shard 1/1 --csv part.csv
+  expect 2 "--plot: holds a control character" -- "$brio" sweep merge part.csv --csv merged.csv \
+    --plot $'m\nsystem "touch pwned".png'
+  [ ! -e merged.csv ] || fail "a merge refused for its plot wrote its CSV"
   # backquotes and macros are substituted in gnuplot's double-quoted strings, never in its single-quoted ones
   if command -v gnuplot >/dev/null; then
     expect 0 "" -- "$brio" plot --curves curve.csv --png p.png --title 'a `touch pwned` @b'

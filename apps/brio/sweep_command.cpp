@@ -3,7 +3,6 @@
 // for batch schedulers, a journal to resume from, and the merge of shards (docs/cluster.md)
 #include "cli_support.hpp"
 #include "file_lock.hpp"
-#include "gnuplot.hpp"
 #include "run_folder.hpp"
 
 #include "parameters.hpp"
@@ -165,10 +164,7 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   }
   const std::vector<std::string> values = split_values(o.values);
   // the plot, drawn when the runs are done, names the parameter and its values: checked now
-  if (!o.plot.empty()) {
-    app::require_gnuplot_text("--plot", o.plot);
-    for (const std::string& v : values) app::require_gnuplot_text("--values", v);
-  }
+  if (!o.plot.empty()) learning::require_plot_text(o.plot, o.param, values);
   learning::RunSpec base = learning::default_run_spec();
   learning::use_learner(base, learning::learner_from_string(o.learner));
   base.max_trials = o.trials;
@@ -472,6 +468,8 @@ int merge(const MergeOptions& o) {
   if (!o.curves.empty() && !id.curves()) {
     throw UsageError("--curves: the shards kept no curves (run them with --record-curves)");
   }
+  // the plot names the parameter and its values: checked before anything is written, as a sweep does before its runs
+  if (!o.plot.empty()) learning::require_plot_text(o.plot, id.param(), id.values());
   SweepResults results{id, summary_plan(id), {}};
   results.cells = learning::plan_cells(results.plan);
   std::vector<bool> have(results.cells.size(), false);

@@ -109,12 +109,15 @@ nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool
   return table;
 }
 
+void require_plot_text(const std::string& path, const std::string& param, const std::vector<std::string>& values) {
+  app::require_gnuplot_text("--plot", path);
+  app::require_gnuplot_text("--param", param);
+  for (const std::string& v : values) app::require_gnuplot_text("--values", v);
+}
+
 void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
                       long long cap, bool stable) {
   const bool numeric = numeric_axis(summary);
-  app::require_gnuplot_text("--plot", path);
-  app::require_gnuplot_text("--param", param);
-  for (const ValueSummary& v : summary) app::require_gnuplot_text("--values", v.value);
   const auto dir = app::temporary_beside(std::filesystem::temp_directory_path() / "brio-plot");
   std::filesystem::create_directories(dir);
   // a value that is a file (a maze) is labelled by its name alone
