@@ -2,31 +2,37 @@
 # long tests first under ctest -j, for a fresh build has no timings of its own
 set(BRIO_TEST_ENV "BRIO_DATA_DIR=${PROJECT_SOURCE_DIR}/libbrio/data")
 
-# every TEST_CASE(NAME) of source as a ctest of its own, PREFIX.NAME, running `EXECUTABLE --case NAME ARGS...`
-# (tests/check.hpp); the file's cases are read at configure time, and a change to the file configures again
-function(brio_add_cases prefix executable source)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-  file(STRINGS ${source} lines REGEX "^TEST_CASE\\([a-z0-9_]+\\)")
+# the names of file's cases, each the first group of a line matching pattern, into out; read at configure
+# time, and a change to the file configures again
+function(brio_case_names out file pattern)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} lines REGEX "${pattern}")
   if(NOT lines)
-    message(FATAL_ERROR "${source} has no TEST_CASE")
+    message(FATAL_ERROR "${file} has no test case")
   endif()
+  set(names "")
   foreach(line ${lines})
-    string(REGEX REPLACE "^TEST_CASE\\(([a-z0-9_]+)\\).*" "\\1" case "${line}")
+    string(REGEX REPLACE "${pattern}.*" "\\1" name "${line}")
+    list(APPEND names ${name})
+  endforeach()
+  set(${out} ${names} PARENT_SCOPE)
+endfunction()
+
+# every TEST_CASE(NAME) of source as a ctest of its own, PREFIX.NAME, running `EXECUTABLE --case NAME ARGS...`
+# (tests/check.hpp)
+function(brio_add_cases prefix executable source)
+  brio_case_names(cases ${source} "^TEST_CASE\\(([a-z0-9_]+)\\)")
+  foreach(case ${cases})
     add_test(NAME ${prefix}.${case} COMMAND ${executable} --case ${case} ${ARGN})
     set_tests_properties(${prefix}.${case} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   endforeach()
 endfunction()
 
 # every case_NAME() of a shell test as a ctest of its own, PREFIX.NAME, running `bash script ARGS... NAME` (the
-# case is the script's last argument); the script's cases are read at configure time
+# case is the script's last argument; run_case in cli_expect.sh)
 function(brio_add_shell_cases prefix script)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${script})
-  file(STRINGS ${script} lines REGEX "^case_[a-z0-9_]+\\(\\)")
-  if(NOT lines)
-    message(FATAL_ERROR "${script} has no case_NAME()")
-  endif()
-  foreach(line ${lines})
-    string(REGEX REPLACE "^case_([a-z0-9_]+)\\(\\).*" "\\1" case "${line}")
+  brio_case_names(cases ${script} "^case_([a-z0-9_]+)\\(\\)")
+  foreach(case ${cases})
     add_test(NAME ${prefix}.${case} COMMAND bash ${script} ${ARGN} ${case})
     set_tests_properties(${prefix}.${case} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
   endforeach()
