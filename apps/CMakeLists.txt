@@ -12,6 +12,7 @@ brio_enable_warnings(brio_app_support)
 # evaluation and play, the random baseline, sweeps, the parameter table and agents' task records
 add_library(brio_learning STATIC
   learning/run_spec.cpp
+  learning/default_sets.cpp
   learning/parameters.cpp
   learning/training.cpp
   learning/committee_training.cpp

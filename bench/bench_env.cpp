@@ -1,6 +1,7 @@
 // What users wait for: actions per second on one core in the two holes task, under a uniformly random policy and
 // under the default learner's training (with its greedy evaluations), at fixed 1 ms steps and with adaptive steps
 // of up to 10 ms, interleaved; and the solver steps each action takes.
+#include "default_sets.hpp"
 #include "training.hpp"
 
 #include <brio/brio.hpp>

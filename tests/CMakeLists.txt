@@ -67,6 +67,12 @@ if(BRIO_BUILD_APPS)
   add_test(NAME test_committee_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_committee_threads.sh
                                               $<TARGET_FILE:brio_cli>)
   set_tests_properties(test_committee_threads PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
+  # the default set of each kind of task: values read back, a flag changes only its own, help and evidence agree
+  add_executable(test_default_sets test_default_sets.cpp)
+  target_link_libraries(test_default_sets PRIVATE brio_learning)
+  target_compile_definitions(test_default_sets PRIVATE BRIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  brio_enable_warnings(test_default_sets)
+  brio_add_cases(test_default_sets test_default_sets ${CMAKE_CURRENT_SOURCE_DIR}/test_default_sets.cpp)
   # sweeps past one process: shards and journals always, MPI ranks where mpirun and an MPI build are present
   # every reader of user files under seeded mutations: only the project's own errors, never a crash
   add_executable(test_fuzz_parsers test_fuzz_parsers.cpp)

@@ -4,6 +4,7 @@
 #include "board_play.hpp"
 #include "cli_support.hpp"
 #include "committee_training.hpp"
+#include "default_sets.hpp"
 #include "parameters.hpp"
 #include "work_pool.hpp"
 

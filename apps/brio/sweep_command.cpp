@@ -5,6 +5,7 @@
 #include "file_lock.hpp"
 #include "run_folder.hpp"
 
+#include "default_sets.hpp"
 #include "parameters.hpp"
 #include "sweep.hpp"
 #include "sweep_ranks.hpp"
@@ -165,16 +166,13 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   const std::vector<std::string> values = split_values(o.values);
   // the plot, drawn when the runs are done, names the parameter and its values: checked now
   if (!o.plot.empty()) learning::require_plot_text(o.plot, o.param, values);
-  learning::RunSpec base = learning::default_run_spec();
-  learning::use_learner(base, learning::learner_from_string(o.learner));
+  // the default set of the runs' kind of task and learner (as brio train), the settings on top
+  learning::RunSpec base =
+      learning::default_run_spec(learning::task_kind(o.area, false), learning::learner_from_string(o.learner));
   base.max_trials = o.trials;
   base.max_steps = o.steps;
   base.task.area = o.area;
   learning::apply_settings(base, o.settings);
-  // an area's task: the thesis's area rewards and random starts, the subgoal as success (as brio train)
-  learning::use_area_defaults(base, learning::learner_from_string(o.learner), [&o](const std::string& name) {
-    return o.param == name || learning::sets_parameter(o.settings, name);
-  });
   base.measure = learning::measure_from_string(o.measure);
   base.stop_when_learned = !o.keep_going;
   base.curve = !o.curves.empty() || o.record_curves;

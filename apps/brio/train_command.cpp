@@ -2,6 +2,7 @@
 #include "train_options.hpp"
 
 #include "committee_training.hpp"
+#include "default_sets.hpp"
 #include "parameters.hpp"
 #include "run_checkpoint.hpp"
 #include "file_lock.hpp"
@@ -19,7 +20,6 @@
 #include <iostream>
 #include <map>
 #include <optional>
-#include <set>
 #include <nlohmann/json.hpp>
 
 namespace brio::cli {
@@ -27,18 +27,25 @@ namespace {
 
 using learning::RunSpec;
 
-void apply_options(TrainOptions& o, std::set<std::string>& given) {
-  RunSpec& s = o.spec;
-  learning::use_learner(s, learning::learner_from_string(o.learner));
+// the default set of the run's kind of task and learner, with the values typed as flags (--maze, --area, --seed,
+// --trials, --steps, --eval-starts), then each parameter flag and --set on top, each changing its own value only
+void apply_options(TrainOptions& o) {
+  const RunSpec& typed = o.spec;
+  RunSpec defaults = learning::default_run_spec(learning::task_kind(typed.task.area, o.all_areas),
+                                                learning::learner_from_string(o.learner));
+  defaults.maze = typed.maze;
+  defaults.task.area = typed.task.area;
+  defaults.seed = typed.seed;
+  defaults.max_trials = typed.max_trials;
+  defaults.max_steps = typed.max_steps;
+  defaults.evaluation_starts = typed.evaluation_starts;
+  o.spec = std::move(defaults);
   for (const learning::Parameter& p : learning::parameters()) {
     if (p.name == "maze" || o.command->count("--" + p.name) == 0) continue;
-    learning::apply_parameter(s, p.name, o.flags[p.name]);
-    given.insert(p.name);
+    learning::apply_parameter(o.spec, p.name, o.flags[p.name]);
   }
+  RunSpec& s = o.spec;
   if (o.random_start) s.task.random_start = true;
-  for (const learning::Parameter& p : learning::parameters()) {
-    if (learning::sets_parameter(o.settings, p.name)) given.insert(p.name);
-  }
   learning::apply_settings(s, o.settings);
   if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
   if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
@@ -260,8 +267,7 @@ int run_one(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) 
 }
 
 int run(TrainOptions& o) {
-  std::set<std::string> given;
-  apply_options(o, given);
+  apply_options(o);
   const Maze maze = load_maze_by_name(o.spec.maze);
   const BoardMechanism mechanism =
       load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
@@ -272,8 +278,6 @@ int run(TrainOptions& o) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
-  learning::use_area_defaults(o.spec, learning::learner_from_string(o.learner),
-                              [&given](const std::string& name) { return given.count(name) > 0; });
   learning::resolve_inputs(o.spec, maze, o.all_areas);
   if (o.all_areas) return run_all_areas(o, maze, mechanism);
   if (o.random_trials > 0) return run_random_policy(o, maze, mechanism);

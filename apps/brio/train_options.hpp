@@ -6,7 +6,7 @@
 
 #include "board_play.hpp"
 #include "committee_training.hpp"
-#include "run_spec.hpp"
+#include "default_sets.hpp"
 
 #include <brio/board_mechanism.hpp>
 #include <brio/maze.hpp>

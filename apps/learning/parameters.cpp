@@ -7,6 +7,7 @@
 #include <qcon/error.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -67,6 +68,49 @@ qcon::TemperatureSchedule parse_schedule(const std::string& name, const std::str
   return s;
 }
 
+// the shortest text that parses back to v
+std::string number_text(double v) {
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
+}
+
+std::string off_or_number_text(const std::optional<double>& v) { return v ? number_text(*v) : "off"; }
+
+std::string schedule_text(const qcon::TemperatureSchedule& s) {
+  const std::string kind(qcon::to_string(s.kind));
+  if (s.kind == qcon::ScheduleKind::constant) return kind + ":" + number_text(s.start);
+  return kind + ":" + number_text(s.start) + ":" + number_text(s.end) + ":" +
+         number_text(s.kind == qcon::ScheduleKind::linear ? s.step : s.factor);
+}
+
+std::string hidden_text(const std::vector<int>& hidden) {
+  std::string out;
+  for (const int h : hidden) out += (out.empty() ? "" : "x") + std::to_string(h);
+  return out;
+}
+
+std::string replay_text(const qcon::ReplayConfig& r) {
+  if (!r.enabled) return "off";
+  if (r.kind == qcon::ReplayKind::lessons) return std::to_string(r.lessons);
+  return "uniform:" + std::to_string(r.capacity) + ":" + std::to_string(r.updates) +
+         (r.ending_updates > 0 ? ":" + std::to_string(r.ending_updates) : "");
+}
+
+std::string handover_text(const TaskConfig& t) {
+  if (std::isinf(t.handover_speed) && std::isinf(t.handover_tilt_deg)) return "off";
+  return number_text(t.handover_speed) + ":" + number_text(t.handover_tilt_deg);
+}
+
+std::string explore_text(const qcon::QconConfig& a) {
+  const std::string name(qcon::to_string(a.exploration));
+  if (a.exploration == qcon::Exploration::epsilon_greedy) return name + ":" + number_text(a.epsilon);
+  if (a.exploration == qcon::Exploration::epsilon_persistent) {
+    return name + ":" + number_text(a.epsilon) + ":" + std::to_string(a.persistence);
+  }
+  return name;
+}
+
 // "off" or a whole number
 std::optional<int> off_or_count(const std::string& name, const std::string& text) {
   if (text == "off") return std::nullopt;
@@ -78,69 +122,91 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
   std::vector<Parameter> t;
   t.push_back({"alpha", "NUMBER", "-",
                "backprop learning rate (default 0.01; areas 0.04; the thesis learner 0.2, Table 4.3)", "0.5",
-               [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); }});
+               [](RunSpec& s, const std::string& v) { s.agent.learning_rate = number("alpha", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.agent.learning_rate); }});
   t.push_back({"alpha-schedule", "off | linear:START:END:STEP | exponential:START:END:FACTOR", "-",
                "the learning rate per trial instead of alpha, falling from START to END (default off)",
-               "exponential:0.01:0.002:0.995", [](RunSpec& s, const std::string& v) {
+               "exponential:0.01:0.002:0.995",
+               [](RunSpec& s, const std::string& v) {
                  if (v == "off") {
                    s.agent.learning_rate_schedule.reset();
                  } else {
                    s.agent.learning_rate_schedule = parse_schedule("alpha-schedule", v);
                  }
+               },
+               [](const RunSpec& s) -> std::string {
+                 return s.agent.learning_rate_schedule ? schedule_text(*s.agent.learning_rate_schedule) : "off";
                }});
   t.push_back({"hidden", "COUNT", "units", "hidden units of each net (default 40; the thesis learner 10)", "4",
-               [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; }});
+               [](RunSpec& s, const std::string& v) { s.agent.hidden = {whole("hidden", v)}; },
+               [](const RunSpec& s) -> std::string { return hidden_text(s.agent.hidden); }});
   t.push_back({"gamma", "NUMBER", "-", "discount per action (default 0.95; areas 0.985; the thesis learner 0.8)", "0.9",
-               [](RunSpec& s, const std::string& v) { s.agent.discount = number("gamma", v); }});
+               [](RunSpec& s, const std::string& v) { s.agent.discount = number("gamma", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.agent.discount); }});
   t.push_back({"schedule", "linear:START:END:STEP | exponential:START:END:FACTOR | constant:T", "-",
                "Boltzmann temperature, or epsilon-annealed's epsilon, per trial (default exponential:1:0.1:0.91; the "
                "thesis's floor is 0.0002)",
                "linear:1:0.01:0.01",
-               [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule("schedule", v); }});
+               [](RunSpec& s, const std::string& v) { s.agent.schedule = parse_schedule("schedule", v); },
+               [](const RunSpec& s) -> std::string { return schedule_text(s.agent.schedule); }});
   t.push_back({"temperature", "START:END", "-", "the schedule's first and last temperature, keeping its kind and rate",
-               "2:0.05", [](RunSpec& s, const std::string& v) {
+               "2:0.05",
+               [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  if (parts.size() != 2) throw UsageError("temperature: expected START:END, got '" + v + "'");
                  s.agent.schedule.start = number("temperature", parts[0]);
                  s.agent.schedule.end = number("temperature", parts[1]);
+               },
+               [](const RunSpec& s) -> std::string {
+                 return number_text(s.agent.schedule.start) + ":" + number_text(s.agent.schedule.end);
                }});
   t.push_back({"reward", "HOLE/STEP", "-",
                "rewards in a hole and on any other step (default -1/0; areas -0.5/0, +1 at "
                "the subgoal)",
-               "-0.5/0.01", [](RunSpec& s, const std::string& v) {
+               "-0.5/0.01",
+               [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, '/');
                  if (parts.size() != 2) throw UsageError("reward: expected 'HOLE/STEP' (e.g. -1/0), got '" + v + "'");
                  s.task.rewards.hole = number("reward", parts[0]);
                  s.task.rewards.step = number("reward", parts[1]);
+               },
+               [](const RunSpec& s) -> std::string {
+                 return number_text(s.task.rewards.hole) + "/" + number_text(s.task.rewards.step);
                }});
   t.push_back({"progress-reward", "NUMBER", "-",
                "on an area's stretch of path, the reward for coming its whole length forward, paid as the ball goes "
                "(default 0; areas 1)",
-               "0.5",
-               [](RunSpec& s, const std::string& v) { s.task.rewards.progress = number("progress-reward", v); }});
+               "0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.progress = number("progress-reward", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.rewards.progress); }});
   t.push_back({"leave-reward", "NUMBER", "-", "reward for rolling out of an area (default 0; areas -0.5, as a hole)",
-               "-0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.left_area = number("leave-reward", v); }});
-  t.push_back({"activation", "lin | logistic | symmetric | tanh | linear", "-",
-               "hidden unit function (default tanh; the thesis learner lin)", "lin",
-               [](RunSpec& s, const std::string& v) {
-                 const auto a = qcon::activation_from_string(v);
-                 if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
-                 s.agent.hidden_activation = *a;
-               }});
+               "-0.5", [](RunSpec& s, const std::string& v) { s.task.rewards.left_area = number("leave-reward", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.rewards.left_area); }});
+  t.push_back(
+      {"activation", "lin | logistic | symmetric | tanh | linear", "-",
+       "hidden unit function (default tanh; the thesis learner lin)", "lin",
+       [](RunSpec& s, const std::string& v) {
+         const auto a = qcon::activation_from_string(v);
+         if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
+         s.agent.hidden_activation = *a;
+       },
+       [](const RunSpec& s) -> std::string { return std::string(qcon::to_string(s.agent.hidden_activation)); }});
   t.push_back({"period", "SECONDS", "s",
                "time between actions, a whole number of physics steps (default 0.05; areas 0.025)", "0.04",
-               [](RunSpec& s, const std::string& v) { s.task.action_period = number("period", v); }});
+               [](RunSpec& s, const std::string& v) { s.task.action_period = number("period", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.action_period); }});
   t.push_back({"maze", "FILE | NAME", "-", "maze file or built-in name (default two-holes)", "easy",
                [](RunSpec& s, const std::string& v) {
                  if (v.empty()) throw UsageError("maze: expected a file or a built-in name, got ''");
                  s.maze = v;
-               }});
+               },
+               [](const RunSpec& s) -> std::string { return s.maze; }});
   t.push_back(
       {"replay", "off | LESSONS | uniform:CAPACITY:UPDATES[:ENDINGS]", "-",
        "Lin's experience replay of the last LESSONS trials after each trial, or UPDATES updates after each step "
        "on transitions drawn uniformly from the last CAPACITY, then ENDINGS more on transitions drawn from the last "
        "CAPACITY that ended a trial (default uniform:100000:4; areas uniform:100000:64; the thesis learner off)",
-       "5", [](RunSpec& s, const std::string& v) {
+       "5",
+       [](RunSpec& s, const std::string& v) {
          const auto parts = app::split(v, ':');
          if (parts[0] == "uniform") {
            if (parts.size() != 3 && parts.size() != 4) {
@@ -159,59 +225,88 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
          s.agent.replay.kind = qcon::ReplayKind::lessons;
          s.agent.replay.ending_updates = 0;
          if (n) s.agent.replay.lessons = *n;
-       }});
+       },
+       [](const RunSpec& s) -> std::string { return replay_text(s.agent.replay); }});
   t.push_back({"target", "off | UPDATES", "updates",
                "target nets copied every UPDATES updates (default 1000; the thesis learner off)", "100",
                [](RunSpec& s, const std::string& v) {
                  const auto n = off_or_count("target", v);
                  s.agent.target.enabled = n.has_value();
                  if (n) s.agent.target.sync_interval = *n;
+               },
+               [](const RunSpec& s) -> std::string {
+                 return s.agent.target.enabled ? std::to_string(s.agent.target.sync_interval) : "off";
                }});
   t.push_back({"rolling", "NUMBER", "-", "rolling resistance coefficient (default 1e-4)", "0.001",
-               [](RunSpec& s, const std::string& v) { s.physics.rolling_resistance = number("rolling", v); }});
-  t.push_back({"servo", "DEG_PER_S", "deg/s", "servo rate of both joints (default: the URDF's, 60)", "20",
-               [](RunSpec& s, const std::string& v) { s.servo_rate = number("servo", v) * std::numbers::pi / 180.0; }});
+               [](RunSpec& s, const std::string& v) { s.physics.rolling_resistance = number("rolling", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.physics.rolling_resistance); }});
+  t.push_back({"servo", "urdf | DEG_PER_S", "deg/s",
+               "servo rate of both joints; urdf: the URDF's velocity limits, 60 (default urdf)", "20",
+               [](RunSpec& s, const std::string& v) {
+                 if (v == "urdf") {
+                   s.servo_rate.reset();
+                 } else {
+                   s.servo_rate = number("servo", v) * std::numbers::pi / 180.0;
+                 }
+               },
+               [](const RunSpec& s) -> std::string {
+                 return s.servo_rate ? number_text(*s.servo_rate * 180.0 / std::numbers::pi) : "urdf";
+               }});
   t.push_back({"start", "fixed | random", "-",
                "training trials start at the maze's start or anywhere in the area "
                "(default fixed; areas random)",
                "random",
-               [](RunSpec& s, const std::string& v) { s.task.random_start = !either("start", v, "fixed", "random"); }});
+               [](RunSpec& s, const std::string& v) { s.task.random_start = !either("start", v, "fixed", "random"); },
+               [](const RunSpec& s) -> std::string { return std::string(s.task.random_start ? "random" : "fixed"); }});
   t.push_back({"start-speed", "M_PER_S", "m/s",
                "random starts on an area's stretch of path roll along it at a speed uniform in [0, this] (default 0; "
                "areas 0.1)",
-               "0.1", [](RunSpec& s, const std::string& v) { s.task.start_speed = number("start-speed", v); }});
+               "0.1", [](RunSpec& s, const std::string& v) { s.task.start_speed = number("start-speed", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.start_speed); }});
   t.push_back({"start-tilt", "DEG", "deg",
                "random starts begin with each motor at a uniform angle in [-this, this] (default 0; areas 1)", "2",
-               [](RunSpec& s, const std::string& v) { s.task.start_tilt_deg = number("start-tilt", v); }});
+               [](RunSpec& s, const std::string& v) { s.task.start_tilt_deg = number("start-tilt", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.start_tilt_deg); }});
   t.push_back({"start-span", "FRACTION", "-",
                "random starts come from this central fraction of the area's extent, in (0, 1] (default 1; the "
                "evaluations' starts 0.5; on an area's stretch of path, its first fraction)",
-               "0.5", [](RunSpec& s, const std::string& v) { s.task.start_span = number("start-span", v); }});
+               "0.5", [](RunSpec& s, const std::string& v) { s.task.start_span = number("start-span", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.start_span); }});
   t.push_back({"start-offset", "METRES", "m",
                "random starts on an area's stretch of path lie up to this far to either side of it (default 0.004)",
-               "0.002",
-               [](RunSpec& s, const std::string& v) { s.task.path_start_offset = number("start-offset", v); }});
+               "0.002", [](RunSpec& s, const std::string& v) { s.task.path_start_offset = number("start-offset", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.path_start_offset); }});
   t.push_back({"leave-margin", "METRES", "m",
                "a ball has left its area once its centre is this far outside the area's rectangle, and a committee's "
                "agent keeps the ball as far (default 0; areas 0)",
-               "0.003", [](RunSpec& s, const std::string& v) { s.task.leave_margin = number("leave-margin", v); }});
+               "0.003", [](RunSpec& s, const std::string& v) { s.task.leave_margin = number("leave-margin", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.leave_margin); }});
   t.push_back({"wall-hold", "METRES", "m",
                "up to this far beyond a side of its area's rectangle, a ball pressed against a wall or the frame "
                "beyond that side has not left the area, in training and in a committee's play (default 0; areas 0)",
-               "0.003", [](RunSpec& s, const std::string& v) { s.task.wall_hold = number("wall-hold", v); }});
-  t.push_back({"inputs", "thesis | path", "-",
+               "0.003", [](RunSpec& s, const std::string& v) { s.task.wall_hold = number("wall-hold", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.wall_hold); }});
+  t.push_back({"inputs", "thesis | path | auto", "-",
                "what the nets see: the thesis's state (x, y, Vx, Vy, P1, P2), or it and the path inputs of an area's "
-               "stretch (how far along it, the path 2 cm ahead, the nearest hole; docs/learning.md; default thesis; "
-               "areas with a stretch of path: path)",
-               "thesis", [](RunSpec& s, const std::string& v) {
+               "stretch (how far along it, the path 2 cm ahead, the nearest hole; docs/learning.md); auto: path "
+               "where the area (with --all-areas, every area) has a stretch of path, else thesis (default thesis; "
+               "areas auto)",
+               "auto",
+               [](RunSpec& s, const std::string& v) {
+                 s.path_inputs_where_possible = v == "auto";
+                 if (s.path_inputs_where_possible) return;
                  const auto inputs = state_inputs_from_string(v);
-                 if (!inputs) throw UsageError("inputs: expected 'thesis' or 'path', got '" + v + "'");
+                 if (!inputs) throw UsageError("inputs: expected 'thesis', 'path' or 'auto', got '" + v + "'");
                  s.task.inputs = *inputs;
+               },
+               [](const RunSpec& s) -> std::string {
+                 return s.path_inputs_where_possible ? "auto" : std::string(to_string(s.task.inputs));
                }});
   t.push_back({"handover", "off | SPEED:TILT", "m/s:deg",
                "an area's subgoal counts only for a ball at most SPEED fast with both motors within TILT of level, "
                "so that the next area can take it over; a faster or tilted ball rolls on (default off; areas 0.1:1)",
-               "0.1:2", [](RunSpec& s, const std::string& v) {
+               "0.1:2",
+               [](RunSpec& s, const std::string& v) {
                  if (v == "off") {
                    s.task.handover_speed = s.task.handover_tilt_deg = std::numeric_limits<double>::infinity();
                    return;
@@ -220,31 +315,39 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                  if (parts.size() != 2) throw UsageError("handover: expected 'off' or 'SPEED:TILT', got '" + v + "'");
                  s.task.handover_speed = number("handover", parts[0]);
                  s.task.handover_tilt_deg = number("handover", parts[1]);
-               }});
-  t.push_back({"handover-inside", "on | off", "-",
-               "an area's subgoal counts only for a ball inside the next area (its rectangle, the leave margin and "
-               "the wall hold), in training and in a committee's play (default off; areas on)",
-               "on", [](RunSpec& s, const std::string& v) {
-                 s.task.handover_inside_next = either("handover-inside", v, "on", "off");
-               }});
+               },
+               [](const RunSpec& s) -> std::string { return handover_text(s.task); }});
+  t.push_back(
+      {"handover-inside", "on | off", "-",
+       "an area's subgoal counts only for a ball inside the next area (its rectangle, the leave margin and "
+       "the wall hold), in training and in a committee's play (default off; areas on)",
+       "on",
+       [](RunSpec& s, const std::string& v) {
+         s.task.handover_inside_next = either("handover-inside", v, "on", "off");
+       },
+       [](const RunSpec& s) -> std::string { return std::string(s.task.handover_inside_next ? "on" : "off"); }});
   t.push_back(
       {"start-stop", "off | METRES", "m",
        "random starts (not handed-over ones) only where braking by the actions keeps the ball's centre this far from "
        "every hole's rim for 3 s (brio::keeps_clear_of_holes); others are drawn again (default off)",
-       "0.002", [](RunSpec& s, const std::string& v) { s.task.start_stop_margin = number_or_off("start-stop", v); }});
-  t.push_back({"handover-stop", "off | METRES", "m",
-               "an area's subgoal counts only for a ball that braking by the actions stops before its centre comes "
-               "this near a hole's rim (brio::stops_clear_of_holes); one that cannot be stopped in time rolls on "
-               "(default off; areas 0.002)",
-               "0.002", [](RunSpec& s, const std::string& v) {
-                 s.task.handover_stop_margin = number_or_off("handover-stop", v);
-               }});
+       "0.002", [](RunSpec& s, const std::string& v) { s.task.start_stop_margin = number_or_off("start-stop", v); },
+       [](const RunSpec& s) -> std::string { return off_or_number_text(s.task.start_stop_margin); }});
+  t.push_back(
+      {"handover-stop", "off | METRES", "m",
+       "an area's subgoal counts only for a ball that braking by the actions stops before its centre comes "
+       "this near a hole's rim (brio::stops_clear_of_holes); one that cannot be stopped in time rolls on "
+       "(default off; areas 0.002)",
+       "0.002",
+       [](RunSpec& s, const std::string& v) { s.task.handover_stop_margin = number_or_off("handover-stop", v); },
+       [](const RunSpec& s) -> std::string { return off_or_number_text(s.task.handover_stop_margin); }});
   t.push_back({"step", "SECONDS", "s", "physics time step (default 0.001)", "0.002",
-               [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); }});
+               [](RunSpec& s, const std::string& v) { s.physics.time_step = number("step", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.physics.time_step); }});
   t.push_back({"max-step", "SECONDS", "s",
                "longest adaptive physics step, a whole number of steps; each step as long as the ball's speed and "
                "its distance to walls, hole rims and the goal allow (docs/physics.md; default 0.01; 0: fixed steps)",
-               "0.005", [](RunSpec& s, const std::string& v) { s.physics.max_time_step = number("max-step", v); }});
+               "0.005", [](RunSpec& s, const std::string& v) { s.physics.max_time_step = number("max-step", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.physics.max_time_step); }});
   t.push_back({"explore",
                "boltzmann | boltzmann-relative | greedy | epsilon-greedy:EPSILON | epsilon-annealed | "
                "epsilon-persistent:EPSILON:LONGEST",
@@ -254,7 +357,8 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                "schedule's temperature; boltzmann-relative scales it by each state's spread of Q values; "
                "epsilon-annealed takes epsilon from the schedule; epsilon-persistent repeats each random action for "
                "a run of 1 to LONGEST actions, P(n) ~ 1/n^2)",
-               "epsilon-greedy:0.1", [](RunSpec& s, const std::string& v) {
+               "epsilon-greedy:0.1",
+               [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
                  const auto e = qcon::exploration_from_string(parts[0]);
                  const std::size_t fields = !e                                            ? 0u
@@ -270,33 +374,43 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                  s.agent.exploration = *e;
                  if (fields >= 2) s.agent.epsilon = number("explore", parts[1]);
                  if (fields == 3) s.agent.persistence = whole("explore", parts[2]);
-               }});
+               },
+               [](const RunSpec& s) -> std::string { return explore_text(s.agent); }});
   t.push_back({"action-step", "DEGREES", "deg", "how far each action turns each motor (default 0.1, the thesis)", "0.2",
-               [](RunSpec& s, const std::string& v) { s.task.action_step_deg = number("action-step", v); }});
+               [](RunSpec& s, const std::string& v) { s.task.action_step_deg = number("action-step", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.action_step_deg); }});
   t.push_back({"teacher", "K", "trials",
                "every K-th training trial (the 1st, the K+1-th, ...) is played by the path-following rule and learnt "
                "from, as Lin's lessons from a teacher (default 0: none; areas 10)",
-               "3", [](RunSpec& s, const std::string& v) {
+               "3",
+               [](RunSpec& s, const std::string& v) {
                  const int k = whole("teacher", v);
                  if (k < 0 || k > 1000000) throw UsageError("teacher: expected 0 (none) to 1000000, got '" + v + "'");
                  s.teacher_every = k;
-               }});
+               },
+               [](const RunSpec& s) -> std::string { return std::to_string(s.teacher_every); }});
   t.push_back({"motor-scale", "NUMBER", "1/deg",
                "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
-               [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); }});
+               [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.task.motor_scale); }});
   t.push_back({"average", "off | RATE", "-",
                "greedy play (evaluations, the saved agent) follows a running average of the nets, each update "
                "weighted RATE in (0, 1] (Polyak averaging; default 0.000003; areas 0.00001; the thesis learner off)",
-               "0.0001", [](RunSpec& s, const std::string& v) {
+               "0.0001",
+               [](RunSpec& s, const std::string& v) {
                  s.agent.policy_average.enabled = v != "off";
                  if (s.agent.policy_average.enabled) s.agent.policy_average.rate = number("average", v);
+               },
+               [](const RunSpec& s) -> std::string {
+                 return s.agent.policy_average.enabled ? number_text(s.agent.policy_average.rate) : "off";
                }});
   t.push_back(
       {"keep", "last | best:C:N", "-",
        "the run's agent: the one training ends with, or the best of it and the agents of the C best greedy "
        "evaluations, each played again from N fresh starts of the evaluations' kind (brio train --json says the "
        "seed brio eval replays them with; default last)",
-       "best:3:30", [](RunSpec& s, const std::string& v) {
+       "best:3:30",
+       [](RunSpec& s, const std::string& v) {
          if (v == "last") {
            s.keep_candidates = 0;
            return;
@@ -312,21 +426,30 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
          }
          s.keep_candidates = c;
          s.keep_starts = n;
+       },
+       [](const RunSpec& s) -> std::string {
+         return s.keep_candidates == 0
+                    ? "last"
+                    : "best:" + std::to_string(s.keep_candidates) + ":" + std::to_string(s.keep_starts);
        }});
   t.push_back({"advantage", "K", "-",
                "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
-               [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); }});
+               [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); },
+               [](const RunSpec& s) -> std::string { return number_text(s.agent.advantage_scale); }});
   t.push_back({"architecture", "net-per-action | single-net | afterstate", "-",
                "one net per action (the thesis learner), one net with an output per action, or one net valuing the "
-               "state each action commands, the motor positions it sets (default afterstate)",
-               "net-per-action", [](RunSpec& s, const std::string& v) {
+               "state each action commands, the motor positions it sets (default afterstate; the thesis learner "
+               "net-per-action)",
+               "net-per-action",
+               [](RunSpec& s, const std::string& v) {
                  const auto a = qcon::architecture_from_string(v);
                  if (!a) {
                    throw UsageError("architecture: expected 'net-per-action', 'single-net' or 'afterstate', got '" + v +
                                     "'");
                  }
                  s.agent.architecture = *a;
-               }});
+               },
+               [](const RunSpec& s) -> std::string { return std::string(qcon::to_string(s.agent.architecture)); }});
   return t;
 }
 

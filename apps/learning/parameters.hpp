@@ -18,6 +18,8 @@ struct Parameter {
   std::string example;  // a valid value other than the default (docs and tests)
   // parses text into spec; throws UsageError on text that does not parse (ranges are the libraries' to check)
   std::function<void(RunSpec&, const std::string&)> assign;
+  // the parameter's value in spec, as text that assign takes back
+  std::function<std::string(const RunSpec&)> value;
 };
 
 // every parameter, in the order they are listed

@@ -25,6 +25,7 @@ void use_learner(RunSpec& spec, Learner learner) {
   a.schedule.end = 0.1;
   a.schedule.factor = 0.91;
   a.advantage_scale = 1.0;
+  a.epsilon = 0.05;  // epsilon-greedy's; the thesis learner keeps it in its files though it draws by temperature
   a.replay = {};
   a.learning_rate_schedule.reset();
   a.target = {};
@@ -44,7 +45,6 @@ void use_learner(RunSpec& spec, Learner learner) {
   a.discount = 0.95;
   a.hidden_activation = qcon::Activation::tanh;
   a.exploration = qcon::Exploration::epsilon_greedy;
-  a.epsilon = 0.05;
   a.architecture = qcon::Architecture::afterstate;
   a.replay.enabled = true;
   a.replay.kind = qcon::ReplayKind::uniform;
@@ -58,58 +58,9 @@ void use_learner(RunSpec& spec, Learner learner) {
   a.policy_average.rate = 3e-6;
 }
 
-RunSpec default_run_spec() {
-  RunSpec spec;
-  use_learner(spec, Learner::lasting);
-  spec.agent.state_size = LearningTask::state_size;
-  spec.agent.action_count = static_cast<int>(LearningTask::actions.size());
-  spec.task.rewards.hole = -1.0;
-  spec.task.rewards.step = 0.0;
-  return spec;
-}
-
 void require_area(const Maze& maze, int area) {
   if (area >= static_cast<int>(maze.areas().size())) {
     throw app::UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
-  }
-}
-
-void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(const std::string&)>& given) {
-  if (spec.task.area < 0) return;
-  if (!given("reward")) spec.task.rewards.hole = -0.5;
-  if (!given("leave-reward")) spec.task.rewards.left_area = area_leave_reward;
-  if (!given("leave-margin")) spec.task.leave_margin = area_leave_margin;
-  if (!given("wall-hold")) spec.task.wall_hold = area_wall_hold;
-  if (!given("handover-stop")) spec.task.handover_stop_margin = area_handover_stop_margin;
-  if (!given("handover-inside")) spec.task.handover_inside_next = area_handover_inside_next;
-  if (!given("progress-reward")) spec.task.rewards.progress = area_progress_reward;
-  if (!given("start-speed")) spec.task.start_speed = area_start_speed;
-  if (!given("start-tilt")) spec.task.start_tilt_deg = area_start_tilt_deg;
-  if (!given("inputs")) spec.path_inputs_where_possible = true;
-  if (!given("handover")) {
-    spec.task.handover_speed = area_handover_speed;
-    spec.task.handover_tilt_deg = area_handover_tilt_deg;
-  }
-  spec.task.random_start = true;
-  if (learner != Learner::lasting) return;
-  // 16 times the updates per action, at 4 times the rate, exploration in runs of one tilt, and greedy play from nets
-  // averaged at 1e-5 per update (about the last 100 trials' updates at this rate): chosen on classic's areas a1 and
-  // a2, seeds 1-10, and reported on seeds 11-30 (docs/results.md, section S7)
-  if (!given("average")) {
-    spec.agent.policy_average.enabled = true;
-    spec.agent.policy_average.rate = area_average_rate;
-  }
-  // actions every 0.025 s, a discount of 0.985 per action, and every 10th trial a lesson from the path-following
-  // rule: chosen on the format example's areas and reported on seeds 31-50 and classic's a1 (docs/results.md, §S20)
-  if (!given("period")) spec.task.action_period = area_action_period;
-  if (!given("gamma")) spec.agent.discount = area_discount;
-  if (!given("teacher")) spec.teacher_every = area_teacher_every;
-  if (!given("replay")) spec.agent.replay.updates = area_replay_updates;
-  if (!given("alpha")) spec.agent.learning_rate = area_learning_rate;
-  if (!given("explore")) {
-    spec.agent.exploration = qcon::Exploration::epsilon_persistent;
-    spec.agent.epsilon = area_epsilon;
-    spec.agent.persistence = area_persistence;
   }
 }
 

@@ -10,7 +10,6 @@
 #include <qcon/qcon_agent.hpp>
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 
@@ -68,14 +67,9 @@ Learner learner_from_string(const std::string& name);
 // the learner's, leaving every other field of spec alone
 void use_learner(RunSpec& spec, Learner learner);
 
-// the project's defaults: the lasting learner on the thesis's two holes task (docs/learning.md)
-RunSpec default_run_spec();
-
 // throws UsageError naming --area when the maze has no area with index area (-1, the whole field, always exists)
 void require_area(const Maze& maze, int area);
 
-// the thesis's area rewards and random starts when the spec trains an area (hole -0.5 unless the user set one)
-void use_area_defaults(RunSpec& spec, Learner learner, const std::function<bool(const std::string&)>& given);
 // once the maze is known: the path inputs for spec's area (with all_areas: for every area of maze) when
 // path_inputs_where_possible and it has a stretch of path (every one of them has), else the inputs as set
 void resolve_inputs(RunSpec& spec, const Maze& maze, bool all_areas);
@@ -93,41 +87,6 @@ qcon::AfterstateConfig motor_afterstates(const BoardMechanism& mechanism, const 
 // the agent configuration a run of spec trains: its state and action counts, and for the afterstate
 // architecture the model of its actions on the run's mechanism
 qcon::QconConfig run_agent_config(const RunSpec& spec, const BoardMechanism& run_mechanism);
-
-// an area task's random starts (use_area_defaults): how fast they roll along the path (m/s) and how far each motor
-// is tilted (deg) at most. The path-following rule hands over at 0.016 to 0.020 m/s with the motors within 0.5 deg
-// (classic, 3 plays, 78 hand-overs: docs/results.md); learnt areas roll faster and tilt more (section S7)
-inline constexpr double area_start_speed = 0.1;
-inline constexpr double area_start_tilt_deg = 1.0;
-// an area's subgoal takes the ball over only as slow and as level as the next area's starts (use_area_defaults):
-// a learnt area otherwise hands over at up to 0.13 m/s with a motor at 2.5 deg (docs/results.md, section S7)
-inline constexpr double area_handover_speed = area_start_speed;
-inline constexpr double area_handover_tilt_deg = area_start_tilt_deg;
-// an area task's rewards besides the thesis's (-0.5 in a hole, +1 at the subgoal): rolling out of the area is as bad
-// as a hole, and the whole stretch of path is worth 1 on the way (docs/learning.md, "Areas")
-inline constexpr double area_leave_reward = -0.5;
-// how far outside its rectangle an area's ball may roll before it has left the area (m), its region as far in play
-inline constexpr double area_leave_margin = 0.0;
-// how far beyond its rectangle a ball pressed against a wall there is still in its area (m; docs/learning.md):
-// none, as 3 mm did not help classic's committee (docs/results.md, section S11)
-inline constexpr double area_wall_hold = 0.0;
-// how near a hole's rim braking may bring a handed-over ball (m; docs/learning.md, docs/results.md section S12)
-inline constexpr std::optional<double> area_handover_stop_margin = 0.002;
-// whether an area hands the ball over only inside the next area (docs/learning.md, docs/results.md section S12)
-inline constexpr bool area_handover_inside_next = true;
-inline constexpr double area_progress_reward = 1.0;
-// the lasting learner's settings on an area (use_area_defaults): replayed updates per action, the learning rate,
-// persistent exploration's epsilon and longest run of one random action, and the averaged nets' rate per update
-inline constexpr int area_replay_updates = 64;
-inline constexpr double area_learning_rate = 0.04;
-inline constexpr double area_epsilon = 0.05;
-inline constexpr int area_persistence = 100;
-inline constexpr double area_average_rate = 1e-5;
-// the lasting learner's action period (s), discount per action and lessons from the path-following rule (every K-th
-// trial) on an area (docs/results.md, section S20)
-inline constexpr double area_action_period = 0.025;
-inline constexpr double area_discount = 0.985;
-inline constexpr int area_teacher_every = 10;
 
 // the task greedy evaluations play: random starts from the central evaluation_span of the area
 TaskConfig evaluation_task(const RunSpec& spec);

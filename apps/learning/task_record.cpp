@@ -1,5 +1,6 @@
 #include "task_record.hpp"
 
+#include "default_sets.hpp"
 #include "parameters.hpp"
 #include "text_values.hpp"
 #include "usage_error.hpp"

@@ -1,7 +1,7 @@
 // libFuzzer target: the learning parameters' parser (brio sweep/train --set NAME=VALUE, and every --NAME VALUE
 // flag) accepts a setting or refuses it with the apps' UsageError; one input is a list of settings, one per line
 #include "parameters.hpp"
-#include "run_spec.hpp"
+#include "default_sets.hpp"
 #include "usage_error.hpp"
 
 #include <cstddef>
