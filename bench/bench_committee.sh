@@ -3,10 +3,13 @@
 # and on two cores: the first training of the README's retraining command (brio train --all-areas --trials 600
 # --seed 1 --area-seeds 3), without its hand-over and polish rounds, which play the whole board and so need all of
 # its areas.
-# usage: bench/bench_committee.sh BRIO_BINARY [REPEATS]; prints one CSV row per run and a median table
+# usage: bench/bench_committee.sh BRIO_BINARY [REPEATS [TRAIN_OPTIONS...]]; prints one CSV row per run and a median
+# table; TRAIN_OPTIONS (e.g. --set period=0.05) go to every brio train
 set -euo pipefail
-brio=${1:?usage: bench_committee.sh BRIO_BINARY [REPEATS]}
+brio=${1:?usage: bench_committee.sh BRIO_BINARY [REPEATS [TRAIN_OPTIONS...]]}
 repeats=${2:-3}
+shift $(($# < 2 ? $# : 2))
+options=("$@")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 classic=$(dirname "$0")/../libbrio/data/mazes/classic.maze
@@ -20,7 +23,7 @@ for n in 1 2 4 8 "$total"; do
     for jobs in 1 2; do
       start=$(date +%s%N)
       CI=1 "$brio" train --maze "$work/classic-$n.maze" --all-areas --trials 600 --seed 1 --area-seeds 3 \
-        --handover-rounds 0 --jobs "$jobs" --out "$work/c.committee" >/dev/null
+        --handover-rounds 0 --jobs "$jobs" "${options[@]}" --out "$work/c.committee" >/dev/null
       end=$(date +%s%N)
       ms=$(((end - start) / 1000000))
       printf '%s,%s,%s,%d.%03d\n' "$n" "$jobs" "$r" $((ms / 1000)) $((ms % 1000))
