@@ -33,7 +33,8 @@ if has tsan; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j2 --target brio_cli
   # ThreadSanitizer's shadow memory needs the classic address layout on kernels with large mmap randomisation
-  setarch "$(uname -m)" -R ctest --preset tsan -R '^(test_sweep_shards|test_train_resume\..*|test_committee_threads)$'
+  setarch "$(uname -m)" -R ctest --preset tsan -R '^(test_sweep_cluster|test_train_resume|test_committee_threads)\.' \
+    -E '^test_sweep_cluster\.mpi_'
 fi
 
 if has fuzz; then

@@ -64,9 +64,8 @@ if(BRIO_BUILD_APPS)
   set_tests_properties(test_cli.thesis_learner_and_eval test_cli.lasting_learner test_cli.areas_learn
                        PROPERTIES COST 100)
   brio_add_shell_cases(test_cli_board ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_board.sh $<TARGET_FILE:brio_cli>)
-  add_test(NAME test_committee_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_committee_threads.sh
-                                              $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_committee_threads PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600)
+  brio_add_shell_cases(test_committee_threads ${CMAKE_CURRENT_SOURCE_DIR}/test_committee_threads.sh
+                       $<TARGET_FILE:brio_cli>)
   # the default set of each kind of task: values read back, a flag changes only its own, help and evidence agree
   add_executable(test_default_sets test_default_sets.cpp)
   target_link_libraries(test_default_sets PRIVATE brio_learning)
@@ -93,14 +92,16 @@ if(BRIO_BUILD_APPS)
   endif()
   brio_add_shell_cases(test_cli_outputs ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_outputs.sh $<TARGET_FILE:brio_cli>
                        ${BRIO_VIEW_FOR_TESTS})
-  add_test(NAME test_shipped_agents COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shipped_agents.sh $<TARGET_FILE:brio_cli>)
-  set_tests_properties(test_shipped_agents PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
-  foreach(mode shards mpi)
-    add_test(NAME test_sweep_${mode}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cluster.sh $<TARGET_FILE:brio_cli> ${mode}
-                     ${BRIO_MPI_BUILT})
-    set_tests_properties(test_sweep_${mode} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # one case per shipped committee, named by its file's stem in agents.json
+  brio_case_names(agents ${PROJECT_SOURCE_DIR}/apps/agents/agents.json "^ *\"file\": \"([a-z0-9_]+)\\.committee\"")
+  foreach(agent ${agents})
+    add_test(NAME test_shipped_agents.${agent}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shipped_agents.sh $<TARGET_FILE:brio_cli> ${agent})
+    set_tests_properties(test_shipped_agents.${agent} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   endforeach()
+  # the mpi_ cases skip (77) where mpirun or an MPI build is missing
+  brio_add_shell_cases(test_sweep_cluster ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cluster.sh $<TARGET_FILE:brio_cli>
+                       ${BRIO_MPI_BUILT})
 endif()
 
 # the examples show what they say
@@ -158,6 +159,5 @@ endif()
 if(TARGET brio_view_core)
   brio_add_shell_cases(test_view_cli ${CMAKE_CURRENT_SOURCE_DIR}/test_view_cli.sh $<TARGET_FILE:brio_view>
                        $<TARGET_FILE:brio_cli>)
-  add_test(NAME test_view_window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_window.sh $<TARGET_FILE:brio_view>)
-  set_tests_properties(test_view_window PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
+  brio_add_shell_cases(test_view_window ${CMAKE_CURRENT_SOURCE_DIR}/test_view_window.sh $<TARGET_FILE:brio_view>)
 endif()

@@ -1,32 +1,65 @@
 #!/usr/bin/env bash
-# sweeps past one process: shards merged, a killed sweep resumed from its journal, and (mode mpi) mpirun ranks give
-# the same outputs as one threaded sweep; usage: test_sweep_cluster.sh BRIO shards|mpi MPI_BUILT(ON|OFF)
+# sweeps past one process: shards merged, a killed sweep resumed from its journal, and (the mpi_ cases) mpirun ranks
+# give the same outputs as one threaded sweep; one case at a time (test_sweep_cluster.sh BRIO MPI_BUILT(ON|OFF) CASE)
 set -uo pipefail
 brio="$1"
-mode="$2"
-mpi_built="$3"
-test_name=test_sweep_cluster
+mpi_built="$2"
+case_name="$3"
+test_name="test_sweep_cluster.$case_name"
 # shellcheck source=cli_expect.sh
 source "$(dirname "$0")/cli_expect.sh"
 same() { cmp -s "$1" "$2" || fail "$3: $(diff "$1" "$2" | head -5)"; }
 
 # a 2 x 2 sweep, short trials: the reference every other way of running it must reproduce
 sweep=(sweep --param alpha --values 0.01,0.02 --runs 2 --trials 20 --steps 100)
-expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --csv "$work/ref.csv" --summary "$work/ref-summary.csv"
-[ "$(wc -l <"$work/ref.csv")" -eq 5 ] || fail "the reference sweep CSV should hold a header and 4 runs"
-
-if [ "$mode" = shards ]; then
+reference() {
+  expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --csv "$work/ref.csv" --summary "$work/ref-summary.csv"
+  [ "$(wc -l <"$work/ref.csv")" -eq 5 ] || fail "the reference sweep CSV should hold a header and 4 runs"
+}
+# the three parts of the sweep, shards 1/3 to 3/3
+three_parts() {
   for k in 1 2 3; do
     expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --shard "$k/3" --csv "$work/part-$k.csv"
   done
+}
+# mpirun as a container allows it; exits 77 (skipped) where mpirun or an MPI build is missing
+mpi_setup() {
+  if ! command -v mpirun >/dev/null; then
+    echo "$test_name: SKIPPED: mpirun is not installed (scripts/setup-debian.sh installs openmpi-bin)"
+    exit 77
+  fi
+  # under LeakSanitizer (scripts/sanitizer-tests.sh): Open MPI's own leaks are suppressed by library name
+  # (tests/lsan.supp); its plugins stay loaded and the slow unwinder walks its frames, so each stack names them
+  export OMPI_MCA_mca_base_component_disable_dlclose=1
+  [ -z "${ASAN_OPTIONS:-}" ] || export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"
+  mpirun=(mpirun --oversubscribe)
+  [ "$(id -u)" -ne 0 ] || mpirun+=(--allow-run-as-root)
+  # Open MPI in a container: shared memory and loopback only
+  export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_plm_rsh_agent=false
+  if [ "$mpi_built" != ON ]; then
+    expect 2 "this brio was built without MPI" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --csv "$work/x.csv"
+    echo "$test_name: SKIPPED: brio was built without MPI (install libopenmpi-dev and reconfigure)"
+    [ "$failures" -eq 0 ] || exit 1
+    exit 77
+  fi
+}
+
+case_shards_merge_to_one_sweep() {
+  reference
+  three_parts
   expect 0 "" -- "$brio" sweep merge "$work/part-3.csv" "$work/part-1.csv" "$work/part-2.csv" --csv "$work/merged.csv" \
     --summary "$work/merged-summary.csv"
   same "$work/ref.csv" "$work/merged.csv" "three shards merged differ from one sweep's CSV"
   same "$work/ref-summary.csv" "$work/merged-summary.csv" "three shards merged differ from one sweep's summary"
   # each part holds every third run, in order: cells 0 and 3 in part 1
   [ "$(grep -c '^alpha,' "$work/part-1.csv")" -eq 2 ] || fail "shard 1/3 of 4 runs should hold runs 0 and 3"
+}
 
-  # a missing shard is named, and nothing is written
+# a missing, overlapping, foreign, cut or tampered part is named, and nothing is written
+case_merge_refusals() {
+  reference
+  three_parts
+  # a missing shard
   expect 2 "1 of 4 runs are missing: alpha=0.01 run 1 (seed 2) (no part of shard 2/3 was given)" -- \
     "$brio" sweep merge "$work/part-1.csv" "$work/part-3.csv" --csv "$work/never.csv"
   [ ! -e "$work/never.csv" ] || fail "a refused merge wrote its CSV"
@@ -46,6 +79,11 @@ if [ "$mode" = shards ]; then
     "$work/bad-seed-2.csv" "$work/part-3.csv" --csv "$work/never.csv"
   expect 2 "not a brio sweep records file" -- "$brio" sweep merge "$work/ref.csv" --csv "$work/never.csv"
   expect 2 "merge: nothing to write" -- "$brio" sweep merge "$work/part-1.csv"
+}
+
+case_run_folders() {
+  reference
+  three_parts
   # run folders: one sweep's runs and summary as one folder, the same from the merged parts; nothing the sweep reads
   # or writes elsewhere may lie inside it
   expect 0 "" -- "$brio" "${sweep[@]}" --jobs 1 --run-dir "$work/ref-run"
@@ -60,6 +98,9 @@ if [ "$mode" = shards ]; then
     --journal "$work/ref-run/j.csv"
   expect 2 "--shard: --run-dir would cover one shard only" -- "$brio" "${sweep[@]}" --shard 1/2 --csv "$work/x.csv" \
     --run-dir "$work/x-run"
+}
+
+case_shard_refusals() {
   # a shard refuses what would describe only itself, and bad shard texts
   expect 2 "--shard: --summary would cover one shard only" -- "$brio" "${sweep[@]}" --shard 1/2 --csv "$work/x.csv" \
     --summary "$work/y.csv"
@@ -68,7 +109,9 @@ if [ "$mode" = shards ]; then
     expect 2 "--shard: expected K/N" -- "$brio" "${sweep[@]}" --shard "$bad" --csv "$work/x.csv"
   done
   expect 2 "--values: '0.01' is given twice" -- "$brio" sweep --param alpha --values 0.01,0.01 --runs 1 --trials 1
+}
 
+case_shard_curves() {
   # curves kept in the parts merge into the curves of one sweep
   expect 0 "" -- "$brio" "${sweep[@]}" --jobs 2 --curves "$work/ref-curves.csv"
   for k in 1 2; do
@@ -76,9 +119,12 @@ if [ "$mode" = shards ]; then
   done
   expect 0 "" -- "$brio" sweep merge "$work/cpart-1.csv" "$work/cpart-2.csv" --curves "$work/merged-curves.csv"
   same "$work/ref-curves.csv" "$work/merged-curves.csv" "curves merged from shards differ from one sweep's"
+  three_parts
   expect 2 "the shards kept no curves" -- "$brio" sweep merge "$work/part-1.csv" "$work/part-2.csv" \
     "$work/part-3.csv" --curves "$work/never.csv"
+}
 
+case_journal_resume() {
   # a sweep killed with SIGKILL resumes from its journal and ends with the outputs of an uninterrupted one
   long=(sweep --param alpha --values 0.01,0.02 --runs 4 --trials 40 --steps 300 --jobs 1)
   expect 0 "" -- "$brio" "${long[@]}" --csv "$work/long-ref.csv"
@@ -103,27 +149,11 @@ if [ "$mode" = shards ]; then
   # a journal is a records file: merging it alone gives the sweep
   expect 0 "" -- "$brio" sweep merge "$work/journal.csv" --csv "$work/from-journal.csv"
   same "$work/long-ref.csv" "$work/from-journal.csv" "a finished journal merged differs from the sweep's CSV"
-fi
+}
 
-if [ "$mode" = mpi ]; then
-  if ! command -v mpirun >/dev/null; then
-    echo "test_sweep_cluster: SKIPPED: mpirun is not installed (scripts/setup-debian.sh installs openmpi-bin)"
-    exit 77
-  fi
-  # under LeakSanitizer (scripts/sanitizer-tests.sh): Open MPI's own leaks are suppressed by library name
-  # (tests/lsan.supp); its plugins stay loaded and the slow unwinder walks its frames, so each stack names them
-  export OMPI_MCA_mca_base_component_disable_dlclose=1
-  [ -z "${ASAN_OPTIONS:-}" ] || export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"
-  mpirun=(mpirun --oversubscribe)
-  [ "$(id -u)" -ne 0 ] || mpirun+=(--allow-run-as-root)
-  # Open MPI in a container: shared memory and loopback only
-  export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_plm_rsh_agent=false
-  if [ "$mpi_built" != ON ]; then
-    expect 2 "this brio was built without MPI" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --csv "$work/x.csv"
-    echo "test_sweep_cluster: SKIPPED: brio was built without MPI (install libopenmpi-dev and reconfigure)"
-    [ "$failures" -eq 0 ] || exit 1
-    exit 77
-  fi
+case_mpi_ranks() {
+  mpi_setup
+  reference
   expect 0 "" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --jobs 1 --csv "$work/mpi.csv" \
     --summary "$work/mpi-summary.csv" --curves "$work/mpi-curves.csv" --json
   same "$work/ref.csv" "$work/mpi.csv" "2 ranks x 1 thread differ from --jobs 1"
@@ -134,26 +164,36 @@ if [ "$mode" = mpi ]; then
   same "$work/ref-curves.csv" "$work/mpi-curves.csv" "2 ranks' curves differ from --jobs 1's"
   expect 0 "" -- "${mpirun[@]}" -np 3 "$brio" "${sweep[@]}" --jobs 2 --csv "$work/mpi3.csv"
   same "$work/ref.csv" "$work/mpi3.csv" "3 ranks x 2 threads differ from --jobs 1"
+}
+
+case_mpi_shards_merged() {
+  mpi_setup
+  reference
   # ranks and shards together, then merged
   for k in 1 2; do
     expect 0 "" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --jobs 1 --shard "$k/2" --csv "$work/mpart-$k.csv"
   done
   expect 0 "" -- "$brio" sweep merge "$work/mpart-1.csv" "$work/mpart-2.csv" --csv "$work/mpi-merged.csv"
   same "$work/ref.csv" "$work/mpi-merged.csv" "shards run on 2 ranks, merged, differ from --jobs 1"
+}
+
+case_mpi_errors() {
+  mpi_setup
   # bad input is said once (by rank 0) and every rank exits 2; a divergent run ends every rank with exit 1
   expect 2 "alpha=-1" -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 0.2,-1 --runs 1
   [ "$(grep -c 'alpha=-1' "$work/err")" -eq 1 ] || fail "a usage error under mpirun should be printed once"
   expect 1 "alpha=100, seed " -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 100 --runs 2 --trials 50
+}
+
+case_mpi_resume() {
+  mpi_setup
+  reference
   # a resumed sweep on ranks: the journal is rank 0's
   "$brio" "${sweep[@]}" --jobs 1 --shard 1/2 --csv "$work/half.csv" >/dev/null 2>&1
   { head -4 "$work/half.csv" | sed 's/^# shard 1\/2$/# shard 1\/1/'; grep '^alpha,' "$work/half.csv"; } >"$work/mjournal.csv"
   expect 0 "resuming from" -- "${mpirun[@]}" -np 2 "$brio" "${sweep[@]}" --jobs 1 --journal "$work/mjournal.csv" \
     --csv "$work/mpi-resumed.csv"
   same "$work/ref.csv" "$work/mpi-resumed.csv" "a sweep resumed on 2 ranks differs from --jobs 1"
-fi
+}
 
-if [ "$failures" -gt 0 ]; then
-  echo "test_sweep_cluster ($mode): $failures failures" >&2
-  exit 1
-fi
-echo "test_sweep_cluster ($mode): all passed"
+run_case
