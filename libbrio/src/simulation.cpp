@@ -217,27 +217,23 @@ struct Simulation::Impl {
     reset({maze.start(), {0.0, 0.0}}, 0.0, 0.0);
   }
 
+  // the memos below are filled by the stepping code only (never by a const member: a const Simulation may be read
+  // from several threads at once)
+
   // the board's rotation at the state's angles, computed once per pair of angles (a step asks for it three times)
-  const Eigen::Matrix3d& rotation() const {
-    if (state.roll != cached_roll || state.pitch != cached_pitch || !rotation_cached) {
-      cached_rotation = board_rotation(mechanism, state.roll, state.pitch);
-      cached_roll = state.roll;
-      cached_pitch = state.pitch;
-      rotation_cached = true;
-    }
-    return cached_rotation;
+  const Eigen::Matrix3d& rotation() {
+    return rotation_memo.get({state.roll, state.pitch},
+                             [this] { return board_rotation(mechanism, state.roll, state.pitch); });
   }
-  mutable Eigen::Matrix3d cached_rotation = Eigen::Matrix3d::Identity();
-  mutable double cached_roll = 0.0, cached_pitch = 0.0;
-  mutable bool rotation_cached = false;
+  BitsMemo<2, Eigen::Matrix3d> rotation_memo;
 
   // the board's angular velocity (rad/s, world frame) at the state's angle and joint rates, computed once per triple
-  const Eigen::Vector3d& board_rate() const {
+  const Eigen::Vector3d& board_rate() {
     return board_rate_memo.get({state.roll, state.roll_rate, state.pitch_rate}, [this] {
       return board_angular_velocity(mechanism, state.roll, state.roll_rate, state.pitch_rate);
     });
   }
-  mutable BitsMemo<3, Eigen::Vector3d> board_rate_memo;
+  BitsMemo<3, Eigen::Vector3d> board_rate_memo;
 
   BitsKey<4> placed_at;  // roll, pitch and their rates the board body was last placed at
 
@@ -327,7 +323,7 @@ struct Simulation::Impl {
   // longest step that closes no watched gap (wall, hole rim, goal, the floor below a hop) by more than
   // adaptive_fraction of it and carries the ball no farther than adaptive_travel, at its velocity plus twice the
   // steepest board's acceleration
-  int choose_steps(std::uint64_t limit) const {
+  int choose_steps(std::uint64_t limit) {
     const int most = params.max_steps_per_step();
     if (most <= 1 || limit <= 1) return 1;
     if (state.roll != state.roll_command || state.pitch != state.pitch_command) return 1;
@@ -463,20 +459,23 @@ struct Simulation::Impl {
     return n;
   }
 
-  // the ball in the board frame, computed once per state (a step asks for it twice: its event, the next step's size)
-  const BallOnBoard& ball_on_board() const {
+  // the ball in the board frame, given the board's rotation R and angular velocity w
+  BallOnBoard ball_on_board(const Eigen::Matrix3d& R, const Eigen::Vector3d& w) const {
+    const Eigen::Vector3d rel = state.ball_position - pivot;
+    BallOnBoard out;
+    out.position = pivot + R.transpose() * rel;
+    out.velocity = R.transpose() * (state.ball_velocity - w.cross(rel));
+    return out;
+  }
+
+  // the same, computed once per state (a step asks for it twice: its event, the next step's size)
+  const BallOnBoard& ball_on_board() {
     const Eigen::Vector3d &x = state.ball_position, &v = state.ball_velocity;
     return ball_memo.get(
-        {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), state.roll, state.pitch, state.roll_rate, state.pitch_rate}, [&] {
-          const Eigen::Matrix3d& R = rotation();
-          const Eigen::Vector3d rel = x - pivot;
-          BallOnBoard out;
-          out.position = pivot + R.transpose() * rel;
-          out.velocity = R.transpose() * (v - board_rate().cross(rel));
-          return out;
-        });
+        {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), state.roll, state.pitch, state.roll_rate, state.pitch_rate},
+        [&] { return ball_on_board(rotation(), board_rate()); });
   }
-  mutable BitsMemo<10, BallOnBoard> ball_memo;
+  BitsMemo<10, BallOnBoard> ball_memo;
 
   void detect_event() {
     const bool finite = state.ball_position.allFinite() && state.ball_velocity.allFinite() &&
@@ -610,7 +609,11 @@ void Simulation::set_state(const SimState& s) {
   impl_->place_board();
 }
 
-BallOnBoard Simulation::ball() const { return impl_->ball_on_board(); }
+BallOnBoard Simulation::ball() const {
+  const SimState& s = impl_->state;
+  return impl_->ball_on_board(board_rotation(impl_->mechanism, s.roll, s.pitch),
+                              board_angular_velocity(impl_->mechanism, s.roll, s.roll_rate, s.pitch_rate));
+}
 
 double Simulation::ball_energy() const {
   const auto& s = impl_->state;
