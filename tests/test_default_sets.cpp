@@ -140,7 +140,9 @@ TEST_CASE(help_texts_state_the_sets_values) {
 TEST_CASE(choices_cite_evidence_that_exists) {
   const std::filesystem::path root = BRIO_SOURCE_DIR;
   for (const Set& set : sets) {
-    for (const DefaultChoice& c : default_choices(set.kind, set.learner)) {
+    std::vector<DefaultChoice> choices = learner_choices(set.learner);
+    for (const DefaultChoice& c : default_choices(set.kind, set.learner)) choices.push_back(c);
+    for (const DefaultChoice& c : choices) {
       CHECK(find_parameter(c.parameter) != nullptr);
       std::smatch m;
       if (std::regex_search(c.evidence, m, std::regex("study (S?[0-9]+[a-z0-9]*)"))) {
@@ -157,6 +159,33 @@ TEST_CASE(choices_cite_evidence_that_exists) {
                      c.parameter + ": evidence names no study, doc or thesis section: " + c.evidence);
       }
     }
+  }
+}
+
+// the thesis learner is the thesis's Table 4.3 (alpha 0.2, "lambda" 0.8 as its discount, H = 10, Boltzmann
+// selection with T from 1) and §4.1's one net per action, under every kind of task
+TEST_CASE(thesis_learner_is_table_4_3) {
+  for (const TaskKind kind : {TaskKind::two_holes, TaskKind::area, TaskKind::board}) {
+    const qcon::QconConfig a = default_run_spec(kind, Learner::thesis).agent;
+    CHECK_NEAR(a.learning_rate, 0.2, 0.0);
+    CHECK_NEAR(a.discount, 0.8, 0.0);
+    CHECK(a.hidden == std::vector<int>{10});
+    CHECK(a.exploration == qcon::Exploration::boltzmann);
+    CHECK_NEAR(a.schedule.start, 1.0, 0.0);
+    CHECK(a.architecture == qcon::Architecture::net_per_action);
+    CHECK(!a.replay.enabled && !a.target.enabled && !a.policy_average.enabled);
+  }
+}
+
+// a learner's set lays the same agent on any spec: what a run had set before (another learner, a --set) is gone
+TEST_CASE(a_learner_replaces_the_other) {
+  for (const Learner learner : {Learner::lasting, Learner::thesis}) {
+    const Learner other = learner == Learner::lasting ? Learner::thesis : Learner::lasting;
+    RunSpec from_other = default_run_spec(TaskKind::two_holes, other);
+    apply_parameter(from_other, "alpha-schedule", "exponential:0.01:0.002:0.995");
+    use_learner(from_other, learner);
+    const RunSpec direct = default_run_spec(TaskKind::two_holes, learner);
+    CHECK(written(from_other) == written(direct));
   }
 }
 

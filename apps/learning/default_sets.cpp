@@ -10,6 +10,37 @@
 namespace brio::learning {
 namespace {
 
+// what both learners share: the thesis's annealing, raised floor, and plain Q-learning
+const std::vector<DefaultChoice> learner_common_choices = {
+    {"schedule", "exponential:1:0.1:0.91",
+     "thesis §4.2.3, The Temperature T: from 1 by 'a factor 0.09' per trial, read as T <- 0.91 T; the floor 0.1, "
+     "not Table 4.3's 0.0002: study 2, the temperature's floor"},
+    {"advantage", "1", "thesis §4.1: Q-learning"},
+};
+
+// the thesis's learner: its Table 4.3 and Lin's QCON as §4.1 uses it
+const std::vector<DefaultChoice> thesis_learner_choices = {
+    {"alpha", "0.2", "thesis Table 4.3"},
+    {"hidden", "10", "thesis Table 4.3 and Table 4.2"},
+    {"gamma", "0.8", "thesis Table 4.3 and §4.2.3, The Discount Factor"},
+    {"activation", "lin", "thesis §4.2.3, The Activation Function: Lin's variation of the sigmoid"},
+    {"explore", "boltzmann", "thesis Table 4.3: stochastic selection, e^(Q/T)"},
+    {"architecture", "net-per-action", "thesis §4.1: one net per discrete action"},
+};
+
+// the lasting learner, the default: chosen on seeds 1-5 (averaging on 1-10), reported on seeds 11-30
+const std::vector<DefaultChoice> lasting_learner_choices = {
+    {"alpha", "0.01", "study S3: a candidate that mostly lasts"},
+    {"hidden", "40", "study S3"},
+    {"gamma", "0.95", "study S3"},
+    {"activation", "tanh", "study S3"},
+    {"explore", "epsilon-greedy:0.05", "study S3"},
+    {"architecture", "afterstate", "study S3: one net valuing the state each action commands"},
+    {"replay", "uniform:100000:4", "study S3: updates on transitions drawn from the last 100000"},
+    {"target", "1000", "study S3: target nets copied every 1000 updates"},
+    {"average", "0.000003", "study S3, under the rising rule: greedy play from nets averaged over ~140 trials"},
+};
+
 // the thesis's two holes task: -1 in a hole and nothing else (thesis section 4.2.3, "The Reward Function")
 const std::vector<DefaultChoice> two_holes_choices = {
     {"reward", "-1/0", "thesis §4.2.3, the reward function"},
@@ -95,11 +126,23 @@ TaskKind task_kind(int area, bool all_areas) noexcept {
   return area >= 0 ? TaskKind::area : TaskKind::two_holes;
 }
 
+std::vector<DefaultChoice> learner_choices(Learner learner) {
+  std::vector<DefaultChoice> out = learner_common_choices;
+  const auto& own = learner == Learner::thesis ? thesis_learner_choices : lasting_learner_choices;
+  out.insert(out.end(), own.begin(), own.end());
+  return out;
+}
+
 std::vector<DefaultChoice> default_choices(TaskKind kind, Learner learner) {
   if (kind == TaskKind::two_holes) return two_holes_choices;
   std::vector<DefaultChoice> out = area_task_choices;
   if (learner == Learner::lasting) out.insert(out.end(), area_lasting_choices.begin(), area_lasting_choices.end());
   return out;
+}
+
+void use_learner(RunSpec& spec, Learner learner) {
+  reset_learner(spec);
+  for (const DefaultChoice& c : learner_choices(learner)) apply_parameter(spec, c.parameter, c.value);
 }
 
 RunSpec default_run_spec(TaskKind kind, Learner learner) {
@@ -137,6 +180,12 @@ std::string default_sets_help() {
     out += line + "\n";
   }
   out += "Choices of each set, with the evidence they were made on:\n";
+  for (const Learner learner : {Learner::lasting, Learner::thesis}) {
+    out += std::string("  the ") + learner_name(learner) + " learner, under every kind of task:\n";
+    for (const DefaultChoice& d : learner_choices(learner)) {
+      out += "    " + d.parameter + "=" + d.value + "  (" + d.evidence + ")\n";
+    }
+  }
   for (const SetColumn& c : columns()) {
     out += "  " + c.title + ":\n";
     for (const DefaultChoice& d : default_choices(c.kind, c.learner)) {
@@ -169,6 +218,12 @@ std::string default_sets_markdown() {
     out += "\n";
   }
   out += "\n| set | choice | evidence |\n|---|---|---|\n";
+  for (const Learner learner : {Learner::lasting, Learner::thesis}) {
+    for (const DefaultChoice& d : learner_choices(learner)) {
+      out += "| the " + std::string(learner_name(learner)) + " learner | `" + d.parameter + "=" +
+             escaped_cell(d.value) + "` | " + d.evidence + " |\n";
+    }
+  }
   for (const Learner learner : {Learner::lasting, Learner::thesis}) {
     for (const TaskKind kind : {TaskKind::two_holes, TaskKind::area}) {
       for (const DefaultChoice& d : default_choices(kind, learner)) {

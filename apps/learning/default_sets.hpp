@@ -28,6 +28,13 @@ struct DefaultChoice {
   std::string evidence;   // the thesis's section or table, or the study of docs/results/ it was chosen on
 };
 
+// a learner's own set: the annealing both share, then its rate, units, discount, exploration, architecture, replay,
+// target nets and averaging (the thesis's Table 4.3 for the thesis learner, study S3 for the lasting one)
+std::vector<DefaultChoice> learner_choices(Learner learner);
+
+// spec's agent reset (reset_learner) and set to learner's choices, every other field of spec left alone
+void use_learner(RunSpec& spec, Learner learner);
+
 // the choices kind makes on top of the learner's settings (use_learner) and the thesis's two holes rewards; a board
 // trains each of its areas with the area set. Choices that tune the lasting learner are left out for the thesis one
 std::vector<DefaultChoice> default_choices(TaskKind kind, Learner learner);

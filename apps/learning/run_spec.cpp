@@ -1,6 +1,6 @@
 #include "run_spec.hpp"
 
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <algorithm>
 #include <numbers>
@@ -12,55 +12,22 @@ namespace brio::learning {
 Learner learner_from_string(const std::string& name) {
   if (name == "lasting") return Learner::lasting;
   if (name == "thesis") return Learner::thesis;
-  throw app::UsageError("--learner: expected 'lasting' or 'thesis', got '" + name + "'");
+  throw InputError("learner", "expected 'lasting' or 'thesis', got '" + name + "'");
 }
 
-void use_learner(RunSpec& spec, Learner learner) {
+void reset_learner(RunSpec& spec) {
   qcon::QconConfig& a = spec.agent;
   a.output_activation = qcon::Activation::linear;
-  a.schedule.kind = qcon::ScheduleKind::exponential;  // "a factor 0.09": read as T <- 0.91 T per trial
-  a.schedule.start = 1.0;
-  // the thesis's floor is 0.0002; at it most runs lock onto one action for good, at 0.1 all of them pass once
-  // (docs/results.md, "the temperature's floor")
-  a.schedule.end = 0.1;
-  a.schedule.factor = 0.91;
-  a.advantage_scale = 1.0;
   a.epsilon = 0.05;  // epsilon-greedy's; the thesis learner keeps it in its files though it draws by temperature
   a.replay = {};
   a.learning_rate_schedule.reset();
   a.target = {};
   a.policy_average = {};
-  if (learner == Learner::thesis) {
-    a.learning_rate = 0.2;  // thesis Table 4.3
-    a.hidden = {10};
-    a.discount = 0.8;
-    a.hidden_activation = qcon::Activation::lin;
-    a.exploration = qcon::Exploration::boltzmann;
-    a.architecture = qcon::Architecture::net_per_action;
-    return;
-  }
-  // chosen on seeds 1-5 and reported on seeds 11-30 (docs/results.md, section S3)
-  a.learning_rate = 0.01;
-  a.hidden = {40};
-  a.discount = 0.95;
-  a.hidden_activation = qcon::Activation::tanh;
-  a.exploration = qcon::Exploration::epsilon_greedy;
-  a.architecture = qcon::Architecture::afterstate;
-  a.replay.enabled = true;
-  a.replay.kind = qcon::ReplayKind::uniform;
-  a.replay.capacity = 100000;
-  a.replay.updates = 4;
-  a.target.enabled = true;
-  a.target.sync_interval = 1000;
-  // greedy play from nets averaged over about the last 140 trials' updates: chosen on seeds 1-10 and reported on
-  // seeds 11-30 (docs/results.md, section S3, "under the rising rule")
-  a.policy_average.enabled = true;
-  a.policy_average.rate = 3e-6;
 }
 
 void require_area(const Maze& maze, int area) {
   if (area >= static_cast<int>(maze.areas().size())) {
-    throw app::UsageError("--area: maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
+    throw InputError("area", "maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) + " areas");
   }
 }
 
@@ -121,7 +88,7 @@ const char* to_string(Measure measure) noexcept { return measure == Measure::sta
 Measure measure_from_string(const std::string& name) {
   if (name == "stable") return Measure::stable;
   if (name == "first-pass") return Measure::first_pass;
-  throw app::UsageError("--measure: expected 'first-pass' or 'stable', got '" + name + "'");
+  throw InputError("measure", "expected 'first-pass' or 'stable', got '" + name + "'");
 }
 
 bool full_evaluations(const RunSpec& spec) { return spec.curve || spec.measure == Measure::stable; }

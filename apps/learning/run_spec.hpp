@@ -48,7 +48,7 @@ struct RunSpec {
 
 // "first-pass" or "stable" (the CLI's --measure and the task record)
 const char* to_string(Measure measure) noexcept;
-// the measure named name; throws UsageError naming --measure otherwise
+// the measure named name; throws InputError naming --measure otherwise
 Measure measure_from_string(const std::string& name);
 
 // true when greedy evaluations run from the first trials, all starts played (a curve, or the stable measure)
@@ -60,14 +60,15 @@ enum class Learner {
   thesis,   // the thesis's Table 4.3: one net per action, Lin's units, online updates, annealed Boltzmann
 };
 
-// the learner named name ("lasting" or "thesis"); throws UsageError naming --learner otherwise
+// the learner named name ("lasting" or "thesis"); throws InputError naming --learner otherwise
 Learner learner_from_string(const std::string& name);
 
-// sets the agent's learning settings (rate, units, discount, exploration, architecture, replay, target nets) to
-// the learner's, leaving every other field of spec alone
-void use_learner(RunSpec& spec, Learner learner);
+// the agent's fields no parameter sets (a linear output, epsilon 0.05) and its optional parts (replay, a learning
+// rate schedule, target nets, averaging) back to their unset state, the ground a learner's default set is laid on
+// (default_sets.hpp); every other field of spec is left alone
+void reset_learner(RunSpec& spec);
 
-// throws UsageError naming --area when the maze has no area with index area (-1, the whole field, always exists)
+// throws InputError naming --area when the maze has no area with index area (-1, the whole field, always exists)
 void require_area(const Maze& maze, int area);
 
 // once the maze is known: the path inputs for spec's area (with all_areas: for every area of maze) when
