@@ -11,6 +11,7 @@ brio_enable_warnings(brio_app_support)
 # the learning layer, the one place where libbrio and libqcon meet: the labyrinth environment, training, greedy
 # evaluation and play, the random baseline, sweeps, the parameter table and agents' task records
 add_library(brio_learning STATIC
+  learning/learning_errors.cpp
   learning/run_spec.cpp
   learning/default_sets.cpp
   learning/parameters.cpp
@@ -39,6 +40,7 @@ brio_enable_warnings(brio_learning)
 add_executable(brio_cli
   brio/main.cpp
   brio/cli_support.cpp
+  brio/learning_error_names.cpp
   brio/maze_command.cpp
   brio/maze_regions_command.cpp
   brio/play_command.cpp

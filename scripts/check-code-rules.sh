@@ -3,7 +3,9 @@
 #   1. no function is over 120 lines (clang-tidy's readability-function-size; a data table says so with NOLINT);
 #   2. std::thread appears only in the one thread pool (apps/learning/work_pool.*);
 #   3. the seam: no app file outside apps/learning includes both libraries;
-#   4. no committed JSON or CSV records a scratch path of the machine it ran on (/tmp/...).
+#   4. no committed JSON or CSV records a scratch path of the machine it ran on (/tmp/...);
+#   5. the learning layer throws its own errors (learning_errors.hpp), not the front ends' UsageError, and its
+#      messages name no flag: a front end names each input by its flag (learning::named_by).
 # usage: check-code-rules.sh BUILD_DIR (a configured build with compile_commands.json)
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -43,6 +45,15 @@ done < <(git ls-files 'apps/*.cpp' 'apps/*.hpp' | grep -v '^apps/learning/')
 while read -r file; do
   fail "$file records a scratch path (/tmp/...): write paths relative to the repository"
 done < <(git ls-files '*.json' '*.csv' | xargs grep -l '"/tmp/\|,/tmp/' 2>/dev/null)
+
+while read -r file; do
+  fail "$file: the learning layer throws learning::InputError, not the front ends' UsageError"
+done < <(git ls-files 'apps/learning/*' | xargs grep -l 'UsageError\|usage_error\.hpp')
+# an error built with a flag in its text (help texts and the default tables name flags: they are what brio
+# parameters shows)
+while read -r hit; do
+  fail "$hit: an error of the learning layer names a flag; throw learning::InputError with the input's name"
+done < <(git ls-files 'apps/learning/*.cpp' | xargs grep -n -A2 'Error(' | grep -e '--[a-z]')
 
 if [ "$failures" -gt 0 ]; then
   echo "check-code-rules: $failures failed" >&2

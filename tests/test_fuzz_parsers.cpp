@@ -14,6 +14,7 @@
 
 #include "sweep_records.hpp"
 #include "task_record.hpp"
+#include "learning_errors.hpp"
 #include "usage_error.hpp"
 #ifdef BRIO_FUZZ_TRACES
 #include "episodes.hpp"
@@ -115,6 +116,9 @@ void fuzz(const std::string& name, const std::vector<std::string>& seeds, int ro
     } catch (const qcon::Error& e) {
       ++refused;
       if (std::string(e.what()).empty()) unexpected = "an empty qcon::Error";
+    } catch (const brio::learning::InputError& e) {
+      ++refused;
+      if (std::string(e.what()).empty()) unexpected = "an empty learning::InputError";
     } catch (const brio::app::UsageError& e) {
       ++refused;
       if (std::string(e.what()).empty()) unexpected = "an empty UsageError";
@@ -163,13 +167,11 @@ TEST_CASE(mazes) {
     mazes.push_back(file_text(data / "mazes" / (std::string(m) + ".maze")));
   mazes.push_back(file_text(std::filesystem::path(BRIO_TEST_DATA_DIR) / "two-areas.maze"));
   fuzz("maze", mazes, rounds, [](const std::string& t) { (void)brio::parse_maze(t, "fuzz.maze"); });
-
 }
 
 TEST_CASE(urdfs) {
   const std::string urdf = file_text(brio::default_board_urdf_path());
   fuzz("urdf", {urdf}, rounds / 4, [](const std::string& t) { (void)brio::parse_board_urdf(t, "fuzz.urdf"); });
-
 }
 
 TEST_CASE(agents_and_committees) {
@@ -192,7 +194,6 @@ TEST_CASE(agents_and_committees) {
   fuzz("agent", agents, rounds, [](const std::string& t) { (void)qcon::parse_agent_file(t, "fuzz.qcon"); });
   fuzz("committee", {qcon::format_committee(qcon::Committee({a}, {all}, -1))}, rounds / 2,
        [](const std::string& t) { (void)qcon::parse_committee_file(t, "fuzz.qcon"); });
-
 }
 
 TEST_CASE(checkpoints) {
@@ -228,7 +229,6 @@ TEST_CASE(checkpoints) {
     }
     (void)qcon::parse_checkpoint(input, "fuzz.ckpt");
   });
-
 }
 
 TEST_CASE(sweep_records) {
@@ -248,7 +248,6 @@ TEST_CASE(sweep_records) {
     (void)brio::learning::read_records(records_file, (t.size() & 1) != 0);
   });
   std::filesystem::remove(records_file);
-
 }
 
 #ifdef BRIO_FUZZ_TRACES

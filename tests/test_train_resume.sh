@@ -63,7 +63,7 @@ expect 2 "the checkpoint is of another run: brio.agent" -- "$brio" "${run[@]}" -
   --resume "$k" --out "$work/never.qcon"
 expect 2 "brio.seed is '2' there and '3' here" -- "$brio" train --seed 3 --trials 120 --steps 200 --keep-going \
   --curve "$work/c.csv" --resume "$k" --out "$work/never.qcon"
-expect 2 "trials, so --trials 8 leaves none to run" -- "$brio" train --seed 2 --trials 8 --steps 200 --keep-going \
+expect 2 "trials, so a budget of 8 trials leaves none to run" -- "$brio" train --seed 2 --trials 8 --steps 200 --keep-going \
   --curve "$work/c.csv" --resume "$k"
 expect 2 "--checkpoint-every: needs --checkpoint F" -- "$brio" "${run[@]}" --checkpoint-every 3
 expect 2 "--checkpoint-every: expected 1 to 1000000 trials" -- "$brio" "${run[@]}" --checkpoint "$work/c" \

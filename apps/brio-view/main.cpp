@@ -5,6 +5,7 @@
 #include "window_app.hpp"
 
 #include "exit_codes.hpp"
+#include "learning_errors.hpp"
 
 #include <brio/version.hpp>
 
@@ -12,6 +13,18 @@
 
 #include <cstdio>
 #include <sstream>
+
+namespace {
+
+// the learning layer's inputs by the flag of brio-view that gives each, and what a user does next
+constexpr brio::learning::InputName flag_names[] = {
+    {"area", "--area", ""},
+    {"setting", "--set", ""},
+    {"committee record", "--agent", ""},
+    {"recorded maze", "--agent", "pass --maze to play it on this maze anyway"},
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using brio::view::UsageError;
@@ -68,6 +81,7 @@ int main(int argc, char** argv) {
   app.add_option("--quit-after", o.quit_after, "window: close after this many seconds")
       ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--report", o.report, "window: write a JSON report (frames, motor angles, events) when it closes");
+  brio::app::require_decimal_numbers(app);
   return brio::app::run_main(
       "brio-view", app,
       [&] {
@@ -115,8 +129,12 @@ int main(int argc, char** argv) {
           }
           o.camera = {v[0], v[1], v[2]};
         }
-        const brio::view::ViewSession session = brio::view::load_session(o);
-        return o.offscreen ? brio::view::run_offscreen(session, o) : brio::view::run_window(session, o);
+        try {
+          const brio::view::ViewSession session = brio::view::load_session(o);
+          return o.offscreen ? brio::view::run_offscreen(session, o) : brio::view::run_window(session, o);
+        } catch (const brio::learning::InputError& e) {
+          throw UsageError(brio::learning::named_by(e, flag_names));
+        }
       },
       "run 'brio-view --help' for usage");
 }

@@ -37,4 +37,15 @@ void Progress::finish() {
   std::fprintf(stderr, "\n");
 }
 
+void refuse_unknown_command(const CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string given = argv[1];
+  std::string known;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == given) return;
+    known += (known.empty() ? "" : ", ") + command->get_name();
+  }
+  throw UsageError("unknown command '" + given + "' (known: " + known + ")");
+}
+
 }  // namespace brio::cli

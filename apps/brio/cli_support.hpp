@@ -42,6 +42,10 @@ private:
   std::int64_t last_draw_ms_ = -1000;
 };
 
+// refuses a first argument that is neither an option nor one of app's commands, naming the commands (CLI11 alone
+// says only that a subcommand is required)
+void refuse_unknown_command(const CLI::App& app, int argc, const char* const* argv);
+
 void add_maze_commands(CLI::App& app, int& exit_code);
 void add_maze_regions_command(CLI::App& maze, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);

@@ -1,5 +1,6 @@
 // brio: the headless command line (maze checks, simulation, training, evaluation, sweeps).
 #include "cli_support.hpp"
+#include "learning_error_names.hpp"
 
 #include <brio/version.hpp>
 
@@ -16,12 +17,18 @@ int main(int argc, char** argv) {
   brio::cli::add_sweep_command(app, exit_code);
   brio::cli::add_parameters_command(app, exit_code);
   brio::cli::add_plot_command(app, exit_code);
+  brio::app::require_decimal_numbers(app);
   return brio::app::run_main(
       "brio", app,
       [&] {
-        brio::app::refuse_empty_arguments(argc, argv);
-        app.parse(argc, argv);
-        return exit_code;
+        try {
+          brio::app::refuse_empty_arguments(argc, argv);
+          brio::cli::refuse_unknown_command(app, argc, argv);
+          app.parse(argc, argv);
+          return exit_code;
+        } catch (...) {
+          std::rethrow_exception(brio::cli::named_by_flag(std::current_exception()));
+        }
       },
       "run 'brio --help' or 'brio COMMAND --help' for usage");
 }

@@ -3,6 +3,8 @@
 // for batch schedulers, a journal to resume from, and the merge of shards (docs/cluster.md)
 #include "cli_support.hpp"
 #include "file_lock.hpp"
+#include "gnuplot.hpp"
+#include "learning_error_names.hpp"
 #include "run_folder.hpp"
 
 #include "default_sets.hpp"
@@ -47,6 +49,14 @@ struct MergeOptions {
   std::string csv, summary, plot, curves, run_dir;
   bool json = false;
 };
+
+// the plot's path, the parameter and its values can be drawn by gnuplot (no control characters); checked before the
+// runs, and before any output of them is written
+void require_plot_text(const std::string& path, const std::string& param, const std::vector<std::string>& values) {
+  app::require_gnuplot_text("--plot", path);
+  app::require_gnuplot_text("--param", param);
+  for (const std::string& v : values) app::require_gnuplot_text("--values", v);
+}
 
 std::vector<std::string> split_values(const std::string& text) {
   const std::vector<std::string> out = split(text, ',');
@@ -165,13 +175,18 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   }
   const std::vector<std::string> values = split_values(o.values);
   // the plot, drawn when the runs are done, names the parameter and its values: checked now
-  if (!o.plot.empty()) learning::require_plot_text(o.plot, o.param, values);
+  if (!o.plot.empty()) require_plot_text(o.plot, o.param, values);
   // the default set of the runs' kind of task and learner (as brio train), the settings on top
   learning::RunSpec base =
       learning::default_run_spec(learning::task_kind(o.area, false), learning::learner_from_string(o.learner));
   base.max_trials = o.trials;
   base.max_steps = o.steps;
   base.task.area = o.area;
+  for (const std::string& kv : o.settings) {
+    if (kv.rfind(o.param + "=", 0) == 0) {
+      throw UsageError("--set " + kv + ": " + o.param + " is the swept parameter; its values come from --values");
+    }
+  }
   learning::apply_settings(base, o.settings);
   base.measure = learning::measure_from_string(o.measure);
   base.stop_when_learned = !o.keep_going;
@@ -270,7 +285,7 @@ std::optional<PreparedSweep> prepare_on_ranks(const SweepOptions& o, learning::S
   const bool root_ok = ranks.broadcast(failure ? 0 : 1) != 0;
   if (!ranks.all(!failure)) {
     // mpirun ends the job when a rank exits with an error: every rank waits until the message is out
-    code = failure && (ranks.root() || root_ok) ? app::report_error("brio", failure) : exit_bad_input;
+    code = failure && (ranks.root() || root_ok) ? app::report_error("brio", named_by_flag(failure)) : exit_bad_input;
     ranks.barrier();
     return std::nullopt;
   }
@@ -326,7 +341,7 @@ int run_on_ranks(const SweepOptions& o, learning::SweepRanks& ranks, PreparedSwe
     try {
       learning::throw_run_failure(*run_failure);
     } catch (...) {
-      code = app::report_error("brio", std::current_exception());
+      code = app::report_error("brio", named_by_flag(std::current_exception()));
     }
   }
   ranks.barrier();
@@ -467,7 +482,7 @@ int merge(const MergeOptions& o) {
     throw UsageError("--curves: the shards kept no curves (run them with --record-curves)");
   }
   // the plot names the parameter and its values: checked before anything is written, as a sweep does before its runs
-  if (!o.plot.empty()) learning::require_plot_text(o.plot, id.param(), id.values());
+  if (!o.plot.empty()) require_plot_text(o.plot, id.param(), id.values());
   SweepResults results{id, summary_plan(id), {}};
   results.cells = learning::plan_cells(results.plan);
   std::vector<bool> have(results.cells.size(), false);

@@ -18,21 +18,6 @@
 namespace brio::cli {
 namespace {
 
-// throws UsageError naming the flag of the first committee option out of its range
-void require_valid(const learning::CommitteeOptions& options) {
-  static const std::map<std::string, std::string> flags{{"handover_rounds", "--handover-rounds"},
-                                                        {"polish_rounds", "--polish-rounds"},
-                                                        {"area_seeds", "--area-seeds"},
-                                                        {"handover_check_actions", "--handover-check-actions"},
-                                                        {"play_actions", "--handover-play-actions"}};
-  try {
-    learning::validate(options);
-  } catch (const learning::CommitteeOptionError& e) {
-    const auto flag = flags.find(e.field);
-    throw UsageError((flag != flags.end() ? flag->second : e.field) + ": " + e.expectation);
-  }
-}
-
 // the refusals of options a committee does not take, and the output checks, before any time is spent
 void require_committee_command(const TrainOptions& o, const Maze& maze) {
   for (const auto& [option, given] :
@@ -276,7 +261,7 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                                            .polish_rounds = o.polish_rounds,
                                            .rounds_from_best = o.handover_from == "best",
                                            .polish_pick_board = o.polish_pick == "board"};
-  require_valid(options);
+  learning::validate(options);
   const auto start = std::chrono::steady_clock::now();
   const TrainedCommittees trained = train_committees(o, maze, mechanism, options);
   o.spec.seed = trained.seed;

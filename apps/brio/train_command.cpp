@@ -2,6 +2,7 @@
 #include "train_options.hpp"
 
 #include "committee_training.hpp"
+#include "learning_errors.hpp"
 #include "default_sets.hpp"
 #include "parameters.hpp"
 #include "run_checkpoint.hpp"
@@ -62,6 +63,13 @@ void apply_options(TrainOptions& o) {
   if (o.random_trials > 0 && (!o.checkpoint.empty() || !o.resume.empty())) {
     throw UsageError("--random-policy: learns nothing, so it takes no --checkpoint or --resume");
   }
+  for (const auto& [option, path] :
+       {std::pair{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--run-dir", o.run_dir}}) {
+    if (o.random_trials > 0 && !path.empty()) {
+      throw UsageError("--random-policy: learns nothing, so it takes no " + std::string(option) +
+                       " (it prints its counts, or --json)");
+    }
+  }
   if (s.keep_candidates > 0 && (!o.checkpoint.empty() || !o.resume.empty())) {
     throw UsageError(
         "keep=best: its candidate agents are not kept in checkpoints, so it takes no --checkpoint or "
@@ -100,7 +108,7 @@ void require_checkpoint_free(const std::string& path, const std::string& resume,
     // the identity alone: a finished run's checkpoint is still this run's
     learning::require_same_run(saved->metadata, identity, path, saved->progress.trials,
                                std::max(max_trials, saved->progress.trials + 1));
-  } catch (const UsageError&) {
+  } catch (const learning::InputError&) {
     throw UsageError(refused + "holds the checkpoint of another run (at trial " +
                      std::to_string(saved->progress.trials) + ")" + ask);
   }

@@ -4,7 +4,7 @@
 #include "committee_stages.hpp"
 #include "labyrinth_environment.hpp"
 #include "parameters.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
@@ -64,7 +64,7 @@ std::function<bool(const TaskStart&)> successor_check(const ModelPtr& model, con
 
 void validate(const CommitteeOptions& o) {
   const auto require = [](bool ok, const char* field, const char* expected) {
-    if (!ok) throw CommitteeOptionError(field, expected);
+    if (!ok) throw InputError(field, expected);
   };
   require(o.handover_rounds >= 0, "handover_rounds", "expected 0 or more");
   require(o.polish_rounds >= 0 && o.polish_rounds <= 100, "polish_rounds", "expected 0 to 100");
@@ -112,13 +112,13 @@ bool is_committee_file(const std::filesystem::path& path) {
 
 ReplayCommittee load_replay_committee(const std::filesystem::path& path, const ReplayOverrides& overrides) {
   if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::committee) {
-    throw app::UsageError(path.string() +
-                          ": one QCON agent, not a committee; play it on its own area with brio eval, or train a "
-                          "committee with brio train --all-areas");
+    throw InputError("committee", path.string() + ": one QCON agent, not a committee");
   }
   qcon::CommitteeFile file = qcon::load_committee_file(path);
   const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());
-  if (!record) throw app::UsageError(path.string() + ": a committee without a brio task record: its board is unknown");
+  if (!record)
+    throw InputError("committee record",
+                     path.string() + ": a committee without a brio task record: its board is unknown");
   ReplayCommittee out{std::move(file.committee), record->spec, nullptr, {}};
   BoardMechanism mechanism = record->mechanism;
   if (overrides.maze) out.spec.maze = *overrides.maze;
@@ -131,7 +131,7 @@ ReplayCommittee load_replay_committee(const std::filesystem::path& path, const R
     const std::string what = path.string() + ": the maze '" + out.spec.maze + "' (" + maze.name() + ", hash " +
                              maze_hash(maze) + ") is not the one the committee was trained on ('" + record->maze_name +
                              "', hash " + record->maze_hash + ")";
-    if (!overrides.maze) throw app::UsageError(what + "; pass --maze to play it on this maze anyway");
+    if (!overrides.maze) throw InputError("recorded maze", what);
     out.warnings.push_back(what + ": playing on it as asked");
   }
   if (out.spec.servo_rate != recorded_servo || !overrides.urdf.empty()) {

@@ -79,15 +79,8 @@ struct CommitteeOptions {
                                    // not the one the area's own fresh starts favour
 };
 
-// a CommitteeOptions field out of its range: the field's name and what it expects (the front end names its flag)
-struct CommitteeOptionError : std::invalid_argument {
-  CommitteeOptionError(std::string field_name, const std::string& expected)
-      : std::invalid_argument(field_name + ": " + expected), field(std::move(field_name)), expectation(expected) {}
-  std::string field;        // e.g. "polish_rounds"
-  std::string expectation;  // e.g. "expected 0 to 100"
-};
-
-// throws CommitteeOptionError for the first field of options out of its range
+// throws InputError for the first field of options out of its range, its input the field's name
+// ("polish_rounds") and its detail what it expects ("expected 0 to 100"); the front end names its flag
 void validate(const CommitteeOptions& options);
 
 // trains one QCON per area of maze under spec (its task.area ignored), jobs areas at a time (with area_seeds K > 1,
@@ -133,7 +126,7 @@ struct ReplayCommittee {
 // whether path holds a committee (brio train --all-areas) rather than one agent; throws as qcon's readers do
 bool is_committee_file(const std::filesystem::path& path);
 
-// loads a committee file written by save_trained_committee; refuses (UsageError) a single agent, a file without a
+// loads a committee file written by save_trained_committee; refuses (InputError) a single agent, a file without a
 // task record, and a maze that is not the recorded one (unless overrides.maze asks for it)
 ReplayCommittee load_replay_committee(const std::filesystem::path& path, const ReplayOverrides& overrides);
 

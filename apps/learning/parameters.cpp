@@ -1,7 +1,7 @@
 #include "parameters.hpp"
 
 #include "text_values.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <brio/error.hpp>
 #include <qcon/error.hpp>
@@ -16,11 +16,9 @@
 namespace brio::learning {
 namespace {
 
-using app::UsageError;
-
 double number(const std::string& name, const std::string& text) {
   const auto v = app::parse_finite(text);
-  if (!v) throw UsageError(name + ": '" + text + "' is not a finite number");
+  if (!v) throw InputError(name, "'" + text + "' is not a finite number");
   return *v;
 }
 
@@ -32,14 +30,13 @@ std::optional<double> number_or_off(const std::string& name, const std::string& 
 
 // true for yes, false for no; anything else refused, naming both
 bool either(const std::string& name, const std::string& text, const std::string& yes, const std::string& no) {
-  if (text != yes && text != no)
-    throw UsageError(name + ": expected '" + yes + "' or '" + no + "', got '" + text + "'");
+  if (text != yes && text != no) throw InputError(name, "expected '" + yes + "' or '" + no + "', got '" + text + "'");
   return text == yes;
 }
 
 int whole(const std::string& name, const std::string& text) {
   const double v = number(name, text);
-  if (v != std::floor(v) || std::abs(v) > 1e9) throw UsageError(name + ": '" + text + "' is not a whole number");
+  if (v != std::floor(v) || std::abs(v) > 1e9) throw InputError(name, "'" + text + "' is not a whole number");
   return static_cast<int>(v);
 }
 
@@ -47,15 +44,15 @@ qcon::TemperatureSchedule parse_schedule(const std::string& name, const std::str
   const auto parts = app::split(text, ':');
   qcon::TemperatureSchedule s;
   const auto kind = qcon::schedule_from_string(parts[0]);
-  if (!kind) throw UsageError(name + ": unknown kind '" + parts[0] + "' (linear, exponential or constant)");
+  if (!kind) throw InputError(name, "unknown kind '" + parts[0] + "' (linear, exponential or constant)");
   s.kind = *kind;
   if (s.kind == qcon::ScheduleKind::constant) {
-    if (parts.size() != 2) throw UsageError(name + ": expected 'constant:T', got '" + text + "'");
+    if (parts.size() != 2) throw InputError(name, "expected 'constant:T', got '" + text + "'");
     s.start = s.end = number(name, parts[1]);
     return s;
   }
   if (parts.size() != 4) {
-    throw UsageError(name + ": expected 'linear:START:END:STEP' or 'exponential:START:END:FACTOR', got '" + text + "'");
+    throw InputError(name, "expected 'linear:START:END:STEP' or 'exponential:START:END:FACTOR', got '" + text + "'");
   }
   s.start = number(name, parts[1]);
   s.end = number(name, parts[2]);
@@ -153,7 +150,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                "2:0.05",
                [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, ':');
-                 if (parts.size() != 2) throw UsageError("temperature: expected START:END, got '" + v + "'");
+                 if (parts.size() != 2) throw InputError("temperature", "expected START:END, got '" + v + "'");
                  s.agent.schedule.start = number("temperature", parts[0]);
                  s.agent.schedule.end = number("temperature", parts[1]);
                },
@@ -166,7 +163,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                "-0.5/0.01",
                [](RunSpec& s, const std::string& v) {
                  const auto parts = app::split(v, '/');
-                 if (parts.size() != 2) throw UsageError("reward: expected 'HOLE/STEP' (e.g. -1/0), got '" + v + "'");
+                 if (parts.size() != 2) throw InputError("reward", "expected 'HOLE/STEP' (e.g. -1/0), got '" + v + "'");
                  s.task.rewards.hole = number("reward", parts[0]);
                  s.task.rewards.step = number("reward", parts[1]);
                },
@@ -186,7 +183,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
        "hidden unit function (default tanh; the thesis learner lin)", "lin",
        [](RunSpec& s, const std::string& v) {
          const auto a = qcon::activation_from_string(v);
-         if (!a) throw UsageError("activation: unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
+         if (!a) throw InputError("activation", "unknown '" + v + "' (lin, logistic, symmetric, tanh, linear)");
          s.agent.hidden_activation = *a;
        },
        [](const RunSpec& s) -> std::string { return std::string(qcon::to_string(s.agent.hidden_activation)); }});
@@ -196,7 +193,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                [](const RunSpec& s) -> std::string { return number_text(s.task.action_period); }});
   t.push_back({"maze", "FILE | NAME", "-", "maze file or built-in name (default two-holes)", "easy",
                [](RunSpec& s, const std::string& v) {
-                 if (v.empty()) throw UsageError("maze: expected a file or a built-in name, got ''");
+                 if (v.empty()) throw InputError("maze", "expected a file or a built-in name, got ''");
                  s.maze = v;
                },
                [](const RunSpec& s) -> std::string { return s.maze; }});
@@ -210,8 +207,9 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
          const auto parts = app::split(v, ':');
          if (parts[0] == "uniform") {
            if (parts.size() != 3 && parts.size() != 4) {
-             throw UsageError(
-                 "replay: expected 'uniform:CAPACITY:UPDATES' or 'uniform:CAPACITY:UPDATES:ENDINGS', got '" + v + "'");
+             throw InputError(
+                 "replay",
+                 "expected 'uniform:CAPACITY:UPDATES' or 'uniform:CAPACITY:UPDATES:ENDINGS', got '" + v + "'");
            }
            s.agent.replay.enabled = true;
            s.agent.replay.kind = qcon::ReplayKind::uniform;
@@ -296,7 +294,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                  s.path_inputs_where_possible = v == "auto";
                  if (s.path_inputs_where_possible) return;
                  const auto inputs = state_inputs_from_string(v);
-                 if (!inputs) throw UsageError("inputs: expected 'thesis', 'path' or 'auto', got '" + v + "'");
+                 if (!inputs) throw InputError("inputs", "expected 'thesis', 'path' or 'auto', got '" + v + "'");
                  s.task.inputs = *inputs;
                },
                [](const RunSpec& s) -> std::string {
@@ -312,7 +310,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                    return;
                  }
                  const auto parts = app::split(v, ':');
-                 if (parts.size() != 2) throw UsageError("handover: expected 'off' or 'SPEED:TILT', got '" + v + "'");
+                 if (parts.size() != 2) throw InputError("handover", "expected 'off' or 'SPEED:TILT', got '" + v + "'");
                  s.task.handover_speed = number("handover", parts[0]);
                  s.task.handover_tilt_deg = number("handover", parts[1]);
                },
@@ -366,10 +364,10 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                                             : *e == qcon::Exploration::epsilon_persistent ? 3u
                                                                                           : 1u;
                  if (!e || parts.size() != fields) {
-                   throw UsageError(
-                       "explore: expected 'boltzmann', 'boltzmann-relative', 'greedy', 'epsilon-greedy:EPSILON', "
-                       "'epsilon-annealed' or 'epsilon-persistent:EPSILON:LONGEST', got '" +
-                       v + "'");
+                   throw InputError("explore",
+                                    "expected 'boltzmann', 'boltzmann-relative', 'greedy', 'epsilon-greedy:EPSILON', "
+                                    "'epsilon-annealed' or 'epsilon-persistent:EPSILON:LONGEST', got '" +
+                                        v + "'");
                  }
                  s.agent.exploration = *e;
                  if (fields >= 2) s.agent.epsilon = number("explore", parts[1]);
@@ -385,7 +383,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                "3",
                [](RunSpec& s, const std::string& v) {
                  const int k = whole("teacher", v);
-                 if (k < 0 || k > 1000000) throw UsageError("teacher: expected 0 (none) to 1000000, got '" + v + "'");
+                 if (k < 0 || k > 1000000) throw InputError("teacher", "expected 0 (none) to 1000000, got '" + v + "'");
                  s.teacher_every = k;
                },
                [](const RunSpec& s) -> std::string { return std::to_string(s.teacher_every); }});
@@ -417,12 +415,12 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
          }
          const auto parts = app::split(v, ':');
          if (parts.size() != 3 || parts[0] != "best") {
-           throw UsageError("keep: expected 'last' or 'best:C:N', got '" + v + "'");
+           throw InputError("keep", "expected 'last' or 'best:C:N', got '" + v + "'");
          }
          const int c = whole("keep", parts[1]);
          const int n = whole("keep", parts[2]);
          if (c < 1 || c > 100 || n < 1 || n > 10000) {
-           throw UsageError("keep: expected 1 to 100 candidates and 1 to 10000 starts, got '" + v + "'");
+           throw InputError("keep", "expected 1 to 100 candidates and 1 to 10000 starts, got '" + v + "'");
          }
          s.keep_candidates = c;
          s.keep_starts = n;
@@ -433,8 +431,8 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                     : "best:" + std::to_string(s.keep_candidates) + ":" + std::to_string(s.keep_starts);
        }});
   t.push_back({"advantage", "K", "-",
-               "advantage learning: action gaps widened by 1/K, in (0, 1] (default 1: Q-learning, the thesis)", "0.2",
-               [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); },
+               "advantage learning: action gaps widened by 1/K, in [0.001, 1] (default 1: Q-learning, the thesis)",
+               "0.2", [](RunSpec& s, const std::string& v) { s.agent.advantage_scale = number("advantage", v); },
                [](const RunSpec& s) -> std::string { return number_text(s.agent.advantage_scale); }});
   t.push_back({"architecture", "net-per-action | single-net | afterstate", "-",
                "one net per action (the thesis learner), one net with an output per action, or one net valuing the "
@@ -444,8 +442,8 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                [](RunSpec& s, const std::string& v) {
                  const auto a = qcon::architecture_from_string(v);
                  if (!a) {
-                   throw UsageError("architecture: expected 'net-per-action', 'single-net' or 'afterstate', got '" + v +
-                                    "'");
+                   throw InputError("architecture",
+                                    "expected 'net-per-action', 'single-net' or 'afterstate', got '" + v + "'");
                  }
                  s.agent.architecture = *a;
                },
@@ -483,15 +481,15 @@ void validate_spec(const RunSpec& spec) {
 
 void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value) {
   const Parameter* p = find_parameter(name);
-  if (!p) throw UsageError("unknown parameter '" + name + "' (known: " + parameter_names() + ")");
+  if (!p) throw InputError("", "unknown parameter '" + name + "' (known: " + parameter_names() + ")");
   RunSpec next = spec;
   p->assign(next, value);
   try {
     validate_spec(next);
   } catch (const brio::Error& e) {
-    throw UsageError(name + "=" + value + ": " + e.what());
+    throw InputError(name + "=" + value, e.what());
   } catch (const qcon::Error& e) {
-    throw UsageError(name + "=" + value + ": " + e.what());
+    throw InputError(name + "=" + value, e.what());
   }
   spec = std::move(next);
 }
@@ -499,7 +497,7 @@ void apply_parameter(RunSpec& spec, const std::string& name, const std::string& 
 void apply_settings(RunSpec& spec, const std::vector<std::string>& settings) {
   for (const std::string& kv : settings) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--set: expected NAME=VALUE, got '" + kv + "'");
+    if (eq == std::string::npos) throw InputError("setting", "expected NAME=VALUE, got '" + kv + "'");
     apply_parameter(spec, kv.substr(0, eq), kv.substr(eq + 1));
   }
 }

@@ -16,7 +16,7 @@ struct Parameter {
   std::string unit;     // SI or "-" for none
   std::string help;     // one sentence, with the default
   std::string example;  // a valid value other than the default (docs and tests)
-  // parses text into spec; throws UsageError on text that does not parse (ranges are the libraries' to check)
+  // parses text into spec; throws InputError on text that does not parse (ranges are the libraries' to check)
   std::function<void(RunSpec&, const std::string&)> assign;
   // the parameter's value in spec, as text that assign takes back
   std::function<std::string(const RunSpec&)> value;
@@ -29,7 +29,7 @@ const Parameter* find_parameter(const std::string& name);
 // the names, comma-separated
 std::string parameter_names();
 
-// parses value into spec and validates the result with the libraries' own checks; throws UsageError naming the
+// parses value into spec and validates the result with the libraries' own checks; throws InputError naming the
 // parameter and the value on bad text, an unknown name, or a value a library refuses
 void apply_parameter(RunSpec& spec, const std::string& name, const std::string& value);
 // applies NAME=VALUE pairs (the --set options) in order

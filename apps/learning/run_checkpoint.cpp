@@ -1,6 +1,6 @@
 #include "run_checkpoint.hpp"
 
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <qcon/agent_file.hpp>
 
@@ -9,8 +9,6 @@
 
 namespace brio::learning {
 namespace {
-
-using app::UsageError;
 
 // the configuration part of an agent's text (everything before its schedule position and nets)
 std::string config_text(const qcon::QconConfig& config) {
@@ -44,8 +42,8 @@ public:
     if (row_.size() != n) fail("has " + std::to_string(row_.size()) + " values, expected " + std::to_string(n));
   }
   [[noreturn]] void fail(const std::string& what) const {
-    throw UsageError(source_ + ": checkpoint payload row " + std::to_string(index_ + 1) + " (" +
-                     (row_.empty() ? std::string("empty") : row_[0]) + ") " + what);
+    throw InputError("", source_ + ": checkpoint payload row " + std::to_string(index_ + 1) + " (" +
+                             (row_.empty() ? std::string("empty") : row_[0]) + ") " + what);
   }
 
 private:
@@ -70,19 +68,21 @@ void require_same_run(const qcon::AgentMetadata& saved, const qcon::AgentMetadat
     if (key == "brio.run.max_trials") continue;
     const auto it = there.find(key);
     if (it == there.end()) {
-      throw UsageError("--resume " + source + ": the checkpoint does not record '" + key +
-                       "' (not a brio train checkpoint?)");
+      throw InputError("checkpoint",
+                       source + ": the checkpoint does not record '" + key + "' (not a brio train checkpoint?)");
     }
     if (it->second != value) {
       const bool long_text = value.find('\n') != std::string::npos;
-      throw UsageError("--resume " + source + ": the checkpoint is of another run: " + key +
-                       (long_text ? " differs" : " is '" + it->second + "' there and '" + value + "' here") +
-                       "; resume with the options the run was started with");
+      throw InputError("checkpoint",
+                       source + ": the checkpoint is of another run: " + key +
+                           (long_text ? " differs" : " is '" + it->second + "' there and '" + value + "' here") +
+                           "; resume with the options the run was started with");
     }
   }
   if (trials_done >= max_trials) {
-    throw UsageError("--resume " + source + ": the checkpoint has done " + std::to_string(trials_done) +
-                     " trials, so --trials " + std::to_string(max_trials) + " leaves none to run");
+    throw InputError("checkpoint", source + ": the checkpoint has done " + std::to_string(trials_done) +
+                                       " trials, so a budget of " + std::to_string(max_trials) +
+                                       " trials leaves none to run");
   }
 }
 
@@ -162,7 +162,8 @@ void restore_progress(const qcon::CheckpointPayload& payload, const std::string&
       in.fail("is of an unknown kind");
     }
   }
-  if (!counted) throw UsageError(source + ": the checkpoint holds no brio run progress (not a brio train checkpoint?)");
+  if (!counted)
+    throw InputError("", source + ": the checkpoint holds no brio run progress (not a brio train checkpoint?)");
 }
 
 }  // namespace brio::learning

@@ -15,7 +15,7 @@ namespace brio::learning {
 // resumes only a run with the same identity
 qcon::AgentMetadata checkpoint_identity(const TaskRecord& record, const qcon::QconConfig& agent_config);
 
-// throws UsageError naming source and the first field in which saved (a checkpoint's) and now (this command's)
+// throws InputError naming source and the first field in which saved (a checkpoint's) and now (this command's)
 // differ; the trial cap may differ but must leave trials to run after the checkpoint's trials_done
 void require_same_run(const qcon::AgentMetadata& saved, const qcon::AgentMetadata& now, const std::string& source,
                       long long trials_done, long long max_trials);
@@ -31,7 +31,7 @@ struct RunCounters {
 
 // the run's progress as checkpoint rows
 qcon::CheckpointPayload progress_payload(const RunResult& result, const RunCounters& counters);
-// the progress back from rows progress_payload made; throws UsageError naming source and the row otherwise
+// the progress back from rows progress_payload made; throws InputError naming source and the row otherwise
 void restore_progress(const qcon::CheckpointPayload& payload, const std::string& source, RunResult& result,
                       RunCounters& counters);
 

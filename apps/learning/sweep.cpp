@@ -2,7 +2,7 @@
 
 #include "labyrinth_environment.hpp"
 #include "parameters.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 #include "work_pool.hpp"
 
 #include <brio/data_files.hpp>
@@ -18,7 +18,7 @@ namespace brio::learning {
 SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& values, int runs, std::uint64_t seed,
                      const RunSpec& base, const BoardMechanism& mechanism) {
   if (!find_parameter(param)) {
-    throw app::UsageError("unknown parameter '" + param + "' (known: " + parameter_names() + ")");
+    throw InputError("", "unknown parameter '" + param + "' (known: " + parameter_names() + ")");
   }
   SweepPlan plan{param, values, runs, seed, {}, {}, mechanism};
   for (const std::string& v : values) {
@@ -37,7 +37,7 @@ SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& v
       const LearningTask probe(make_run_model(plan.mazes.at(plan.specs[i].maze), mechanism, plan.specs[i]),
                                plan.specs[i].task);
     } catch (const brio::Error& e) {
-      throw app::UsageError(param + "=" + values[i] + ": " + e.what());
+      throw InputError(param + "=" + values[i], e.what());
     }
   }
   return plan;
@@ -73,11 +73,11 @@ RunResult run_cell(const SweepPlan& plan, std::size_t k) {
 RunFailure run_failure(const SweepPlan& plan, std::size_t k, const std::exception& e) {
   const SweepCell cell = plan_cell(plan, k);
   return {plan.param + "=" + cell.value + ", seed " + std::to_string(cell.seed) + ": " + e.what(),
-          dynamic_cast<const app::InstabilityError*>(&e) != nullptr};
+          dynamic_cast<const InstabilityError*>(&e) != nullptr};
 }
 
 void throw_run_failure(const RunFailure& failure) {
-  if (failure.unstable) throw app::InstabilityError("sweep: a run failed: " + failure.message);
+  if (failure.unstable) throw InstabilityError("sweep: a run failed: " + failure.message);
   throw brio::Error("sweep: a run failed: " + failure.message);
 }
 

@@ -31,7 +31,7 @@ struct SweepCell {
   RunResult result;
 };
 
-// checks every value, loads every maze and builds every task once before any run; throws UsageError naming
+// checks every value, loads every maze and builds every task once before any run; throws InputError naming
 // PARAM=VALUE for a value that is bad alone or clashes with the rest of the task
 SweepPlan plan_sweep(const std::string& param, const std::vector<std::string>& values, int runs, std::uint64_t seed,
                      const RunSpec& base, const BoardMechanism& mechanism);

@@ -27,7 +27,7 @@ bool built_with_mpi();
 
 class SweepRanks {
 public:
-  // joins the MPI job when launched as one of several ranks; throws UsageError when launched so by a brio built
+  // joins the MPI job when launched as one of several ranks; throws InputError when launched so by a brio built
   // without MPI (each rank would run the whole sweep and write the same files)
   SweepRanks();
   ~SweepRanks();

@@ -1,7 +1,7 @@
 // SweepRanks for a brio built without MPI: always this process alone
 #include "sweep_ranks.hpp"
 
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <cstdlib>
 
@@ -11,9 +11,9 @@ bool built_with_mpi() { return false; }
 
 SweepRanks::SweepRanks() {
   if (launched_as_mpi_ranks()) {
-    throw app::UsageError(
-        "started as one of several MPI ranks, but this brio was built without MPI: every rank would run the whole "
-        "sweep and write the same files; install libopenmpi-dev and rebuild (docs/cluster.md), or use --shard K/N");
+    throw InputError("ranks",
+                     "started as one of several MPI ranks, but this brio was built without MPI: every rank would run "
+                     "the whole sweep and write the same files; install libopenmpi-dev and rebuild (docs/cluster.md)");
   }
 }
 

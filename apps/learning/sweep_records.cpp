@@ -4,7 +4,7 @@
 #include "sweep_report.hpp"
 #include "task_record.hpp"
 #include "text_values.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <brio/error.hpp>
 
@@ -50,7 +50,7 @@ struct Place {
   const std::filesystem::path& path;
   int line;
   [[noreturn]] void fail(const std::string& what) const {
-    throw app::UsageError(path.string() + ":" + std::to_string(line) + ": " + what);
+    throw InputError("", path.string() + ":" + std::to_string(line) + ": " + what);
   }
 };
 
@@ -110,7 +110,7 @@ Shard parse_shard(const std::string& text) {
   const auto k = parts.size() == 2 ? whole<int>(parts[0]) : std::nullopt;
   const auto n = parts.size() == 2 ? whole<int>(parts[1]) : std::nullopt;
   if (!k || !n || *n < 1 || *n > 100000 || *k < 1 || *k > *n) {
-    throw app::UsageError("--shard: expected K/N with 1 <= K <= N <= 100000 (shard K of N), got '" + text + "'");
+    throw InputError("shard", "expected K/N with 1 <= K <= N <= 100000 (shard K of N), got '" + text + "'");
   }
   return {*k, *n};
 }
@@ -236,7 +236,7 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
       if (line.rfind("# shard ", 0) != 0) place.fail("expected '# shard K/N'");
       try {
         file.shard = parse_shard(line.substr(8));
-      } catch (const app::UsageError& e) {
+      } catch (const InputError& e) {
         place.fail(e.what());
       }
     } else if (line_no == 4) {
@@ -269,7 +269,7 @@ void start_journal(const std::filesystem::path& path, const SweepIdentity& id, c
   }
   std::error_code ec;
   std::filesystem::resize_file(path, complete_bytes, ec);
-  if (ec) throw brio::Error("--journal " + path.string() + ": cannot cut off its torn last row: " + ec.message());
+  if (ec) throw brio::Error("journal " + path.string() + ": cannot cut off its torn last row: " + ec.message());
 }
 
 }  // namespace brio::learning

@@ -19,7 +19,7 @@ struct Shard {
   bool holds(std::size_t cell) const { return static_cast<int>(cell % static_cast<std::size_t>(count)) == index - 1; }
 };
 
-// parses "K/N" (1 <= K <= N <= 100000); throws UsageError naming --shard
+// parses "K/N" (1 <= K <= N <= 100000); throws InputError naming --shard
 Shard parse_shard(const std::string& text);
 
 // what a sweep's results depend on: param, values, runs, seed, trials, steps, area, settings, measure, learner,
@@ -35,7 +35,7 @@ struct SweepIdentity {
   bool curves() const { return plan.at("curves").get<bool>(); }
 };
 
-// FNV-1a 64 of a file's bytes as 16 hex digits; throws UsageError naming the path when it cannot be read
+// FNV-1a 64 of a file's bytes as 16 hex digits; throws InputError naming the path when it cannot be read
 std::string file_hash(const std::filesystem::path& path);
 
 // the first field in which two plans differ, described for a message ("values: [..] against [..]"); empty if equal
@@ -53,7 +53,7 @@ struct RecordedRun {
   SweepCell result;
 };
 
-// one records row (no newline) checked against the plan; throws UsageError naming path, line and field
+// one records row (no newline) checked against the plan; throws InputError naming path, line and field
 RecordedRun parse_record_row(const SweepIdentity& id, const std::string& row, const std::filesystem::path& path,
                              int line);
 
@@ -65,7 +65,7 @@ struct RecordsFile {
 };
 
 // reads a records file, checking every row against the plan it names; a last line without its newline is dropped
-// when torn_tail_allowed (a journal whose writer was killed) and refused otherwise; throws UsageError naming the
+// when torn_tail_allowed (a journal whose writer was killed) and refused otherwise; throws InputError naming the
 // file, line and field
 RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allowed);
 

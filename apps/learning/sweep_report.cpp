@@ -3,7 +3,7 @@
 #include "file_io.hpp"
 #include "gnuplot.hpp"
 #include "text_values.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -109,12 +109,6 @@ nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool
   return table;
 }
 
-void require_plot_text(const std::string& path, const std::string& param, const std::vector<std::string>& values) {
-  app::require_gnuplot_text("--plot", path);
-  app::require_gnuplot_text("--param", param);
-  for (const std::string& v : values) app::require_gnuplot_text("--values", v);
-}
-
 void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
                       long long cap, bool stable) {
   const bool numeric = numeric_axis(summary);
@@ -176,7 +170,7 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
                                : "") +
             "\n";
   app::write_file_atomically(dir / "plot.gp", script);
-  app::finish_gnuplot_png(dir, temp_png, path, "--plot");
+  app::finish_gnuplot_png(dir, temp_png, path, "the sweep plot " + path);
 }
 
 }  // namespace brio::learning

@@ -21,11 +21,8 @@ std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool sta
 nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool stable);
 // the runs' learning curves averaged per value and evaluation trial (columns in docs/learning.md)
 std::string sweep_curves_csv(const std::vector<CurveSummary>& curves);
-// throws UsageError unless the plot's path, the parameter and its values can be drawn by gnuplot (no control
-// characters: app::require_gnuplot_text); called before the runs, and before any output of them is written
-void require_plot_text(const std::string& path, const std::string& param, const std::vector<std::string>& values);
 // a PNG of both measures (mean +- sd) against the parameter, drawn by gnuplot and moved into place when complete;
-// its text is checked by require_plot_text first; throws UsageError when gnuplot fails
+// its text is checked by the front end first (app::require_gnuplot_text); throws when gnuplot fails
 void write_sweep_plot(const std::string& path, const std::string& param, const std::vector<ValueSummary>& summary,
                       long long cap, bool stable);
 

@@ -3,7 +3,7 @@
 #include "default_sets.hpp"
 #include "parameters.hpp"
 #include "text_values.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
@@ -18,8 +18,6 @@
 
 namespace brio::learning {
 namespace {
-
-using app::UsageError;
 
 std::string exact(double v) {
   char b[40];
@@ -288,9 +286,9 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   for (const Field& f : fields(r, seed, servo, has_servo, has_start, start, agent_text)) {
     const auto it = values.find(f.key);
     if (it == values.end() && f.added_later) continue;
-    if (it == values.end()) throw UsageError(source + ": the task record lacks '" + f.key + "' (damaged file?)");
+    if (it == values.end()) throw InputError("", source + ": the task record lacks '" + f.key + "' (damaged file?)");
     if (!f.set(it->second)) {
-      throw UsageError(source + ": the task record's '" + f.key + "' has the invalid value '" + it->second + "'");
+      throw InputError("", source + ": the task record's '" + f.key + "' has the invalid value '" + it->second + "'");
     }
   }
   r.spec.seed = seed;
@@ -305,9 +303,7 @@ void save_trained_agent(const std::filesystem::path& path, const qcon::QconAgent
 
 ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOverrides& overrides) {
   if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) {
-    throw UsageError(path.string() +
-                     ": a committee file; this plays single QCON agents (brio play plays a committee from start to "
-                     "goal)");
+    throw InputError("agent", path.string() + ": a committee file, not a single QCON agent");
   }
   qcon::AgentFile file = qcon::load_agent_file(path);
   const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());
@@ -333,12 +329,12 @@ ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOve
     const std::string what = path.string() + ": the maze '" + out.spec.maze + "' (" + maze.name() + ", hash " +
                              maze_hash(maze) + ") is not the one the agent was trained on ('" + record->maze_name +
                              "', hash " + record->maze_hash + ")";
-    if (!overrides.maze) throw UsageError(what + "; pass --maze to play it on this maze anyway");
+    if (!overrides.maze) throw InputError("recorded maze", what);
     out.warnings.push_back(what + ": playing on it as asked");
   }
   if (out.spec.task.area >= static_cast<int>(maze.areas().size())) {
-    throw UsageError("--area " + std::to_string(out.spec.task.area) + ": maze '" + maze.name() + "' has " +
-                     std::to_string(maze.areas().size()) + " areas (0-based)");
+    throw InputError("area", std::to_string(out.spec.task.area) + ": maze '" + maze.name() + "' has " +
+                                 std::to_string(maze.areas().size()) + " areas (0-based)");
   }
   // the recorded mechanism already carries its servo rate; a --set servo= override replaces it
   if (out.spec.servo_rate != recorded_servo || !overrides.urdf.empty() || !record) {

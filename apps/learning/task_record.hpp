@@ -34,7 +34,7 @@ TaskRecord make_task_record(const RunSpec& spec, const Maze& maze, const BoardMe
 
 // the record as agent metadata (keys "brio.*", values exact)
 qcon::AgentMetadata to_metadata(const TaskRecord& record);
-// the record back from metadata; nullopt when the metadata holds no brio record; throws UsageError naming source
+// the record back from metadata; nullopt when the metadata holds no brio record; throws InputError naming source
 // and the key when it holds a broken one
 std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, const std::string& source);
 
@@ -58,7 +58,7 @@ struct ReplayAgent {
   std::vector<std::string> warnings;  // e.g. an old file whose task is unknown
 };
 
-// loads a single-agent file for replay; refuses (UsageError) a committee, an agent whose recorded maze no longer
+// loads a single-agent file for replay; refuses (InputError) a committee, an agent whose recorded maze no longer
 // matches its hash, and overrides the agent cannot play under
 ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOverrides& overrides);
 

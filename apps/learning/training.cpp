@@ -3,7 +3,7 @@
 #include "labyrinth_environment.hpp"
 #include "run_checkpoint.hpp"
 
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <brio/path_follower.hpp>
 #include <qcon/error.hpp>
@@ -199,9 +199,9 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   } catch (const qcon::Divergence& e) {
     char alpha[32];
     std::snprintf(alpha, sizeof alpha, "%g", spec.agent.learning_rate);
-    throw app::InstabilityError(std::string(e.what()) + " in trial " + std::to_string(result.rows.size() + 1) +
-                                " of seed " + std::to_string(spec.seed) + " (learning rate alpha " + alpha +
-                                "; a lower --alpha, or advantage closer to 1, keeps it finite)");
+    throw InstabilityError(std::string(e.what()) + " in trial " + std::to_string(result.rows.size() + 1) + " of seed " +
+                           std::to_string(spec.seed) + " (learning rate alpha " + alpha +
+                           "; a lower alpha, or an advantage closer to 1, keeps it finite)");
   }
   result.trials = summary.trials;
   result.first_full_trial = summary.first_success_trial;

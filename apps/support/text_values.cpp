@@ -15,6 +15,12 @@ std::optional<double> parse_finite(const std::string& text) {
   return v;
 }
 
+std::string shortest_text(double x) {
+  char text[64];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, x);
+  return ec == std::errc() ? std::string(text, end) : std::string("?");
+}
+
 CLI::Validator seed_validator() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -26,6 +32,28 @@ CLI::Validator seed_validator() {
         return {};
       },
       "SEED");
+}
+
+void require_decimal_numbers(CLI::App& app) {
+  const CLI::Validator whole(
+      [](std::string& text) -> std::string {
+        const std::size_t digits = text.rfind('-', 0) == 0 ? 1 : 0;
+        if (text.size() > digits && text.find_first_not_of("0123456789", digits) == std::string::npos) return {};
+        return "expected a whole decimal number, got '" + text + "'";
+      },
+      "");
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        if (parse_finite(text)) return {};
+        return "expected a finite decimal number, got '" + text + "'";
+      },
+      "");
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) option->check(whole);
+    if (type.rfind("FLOAT", 0) == 0) option->check(finite);
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*sub);
 }
 
 void refuse_empty_arguments(int argc, const char* const* argv) {

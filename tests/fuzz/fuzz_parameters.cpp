@@ -2,7 +2,7 @@
 // flag) accepts a setting or refuses it with the apps' UsageError; one input is a list of settings, one per line
 #include "parameters.hpp"
 #include "default_sets.hpp"
-#include "usage_error.hpp"
+#include "learning_errors.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   brio::learning::RunSpec spec = brio::learning::default_run_spec();
   try {
     brio::learning::apply_settings(spec, settings);
-  } catch (const brio::app::UsageError&) {
-  }
+  } catch (const brio::learning::InputError&) {}
   return 0;
 }
