@@ -52,7 +52,7 @@ expect 2 "--seconds" -- "$brio" sim --maze classic --tilt 0,1 --seconds -1
 expect 2 "--seconds" -- "$brio" sim --maze classic --tilt 0,1
 expect 2 "overlaps" -- "$brio" sim --maze classic --tilt 0,1 --start 0.001,0.1 --seconds 1
 expect 2 "" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --urdf "$work/missing.urdf"
-expect 2 "" -- "$brio" frobnicate
+expect 2 "unknown command 'frobnicate' (known: maze, sim, train, eval, play, sweep, parameters, plot)" -- "$brio" frobnicate
 
 # a trace into a folder that does not exist fails and writes nothing
 expect 2 "" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/none/trace.csv"
@@ -386,6 +386,32 @@ expect 2 "explore=epsilon-greedy:1.5: qcon config: epsilon must be in [0, 1]" --
 expect 2 "epsilon-persistent:EPSILON:LONGEST', got 'epsilon-persistent:0.1'" -- "$brio" train --set explore=epsilon-persistent:0.1 --trials 1
 expect 2 "persistence must be in 1..10000" -- "$brio" train --set explore=epsilon-persistent:0.1:0 --trials 1
 expect 0 "" -- "$brio" train --set explore=epsilon-persistent:0.1:50 --trials 2 --steps 20
+}
+
+# typed options read numbers as --set does: decimal only (CLI11 alone reads 0x10 as 16), finite; a swept parameter
+# is not --set too; the random baseline writes no agent, log or curve, so it takes none of their options
+case_options_mean_what_they_say() {
+for bad in 0x10 0b11 0o7 1e1 +5; do
+  expect 2 "--trials: expected a whole decimal number, got '$bad'" -- "$brio" train --trials "$bad"
+done
+for bad in nan inf 0x1p3; do
+  expect 2 "expected a finite decimal number, got '$bad'" -- "$brio" sim --maze classic --seconds "$bad"
+done
+expect 2 "--set alpha=0.5: alpha is the swept parameter" -- "$brio" sweep --param alpha --values 0.1,0.2 --runs 1 \
+  --set alpha=0.5
+for option in --out --log --curve; do
+  expect 2 "--random-policy: learns nothing, so it takes no $option" -- "$brio" train --random-policy 5 \
+    "$option" "$work/never"
+  [ ! -e "$work/never" ] || fail "train --random-policy $option wrote its file"
+done
+expect 2 "--random-policy: learns nothing, so it takes no --run-dir" -- "$brio" train --random-policy 5 \
+  --run-dir "$work/never-run"
+expect 0 "" -- "$brio" train --trials 2 --steps 20 --seed 12
+# the value that failed, as given, beside limits printed as they are
+expect 2 "--tilt: 3.0000001 deg is outside the roll limits [-3, 3] deg" -- "$brio" sim --maze classic \
+  --tilt 3.0000001,0 --seconds 1
+# an advantage so small that 1/K overflows is a bad value (exit 2), not a divergence found after the work
+expect 2 "advantage_scale must be in [0.001, 1]" -- "$brio" train --set advantage=1e-320 --trials 5
 }
 
 run_case

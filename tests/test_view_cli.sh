@@ -45,6 +45,18 @@ expect_error "broken.qcon" --offscreen --png "$work/x.png" --agent "$work/broken
 [ ! -e "$work/frames" ] || fail "a failed run left the frames folder behind"
 }
 
+# numbers are finite and decimal, and a still ball lies on the field
+case_bad_numbers() {
+expect_error "--fps: expected a finite decimal number, got 'nan'" --offscreen --trace "$work/t.csv" \
+  --frames "$work/f" --fps nan
+expect_error "--seconds: expected a finite decimal number, got 'nan'" --offscreen --trace "$work/t.csv" \
+  --frames "$work/f" --seconds nan
+expect_error "expected a whole decimal number, got '0x40'" --offscreen --png "$work/x.png" --max-actions 0x40
+expect_error "--ball: (1" --offscreen --png "$work/x.png" --ball 1e308,0.1
+expect_error "puts the ball off the playing field" --offscreen --png "$work/x.png" --ball 0.001,0.1
+[ ! -e "$work/x.png" ] || fail "a refused still frame wrote x.png"
+}
+
 case_still_frames() {
 # a still frame of each built-in board
 for maze in classic medium easy two-holes; do

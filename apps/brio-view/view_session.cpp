@@ -1,5 +1,7 @@
 #include "view_session.hpp"
 
+#include "text_values.hpp"
+
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
 
@@ -92,6 +94,14 @@ ViewState still_view(const ViewSession& session, const ViewOptions& options) {
   ViewState v;
   const double r = session.physics.ball_radius;
   const Vec2 p = options.ball.value_or(session.maze->start());
+  const Vec2 field = session.maze->field();
+  if (p.x() < r || p.y() < r || p.x() > field.x() - r || p.y() > field.y() - r) {
+    using app::shortest_text;
+    throw UsageError("--ball: (" + shortest_text(p.x()) + ", " + shortest_text(p.y()) + ") m puts the ball off " +
+                     "the playing field (its centre must lie in [" + shortest_text(r) + ", " +
+                     shortest_text(field.x() - r) + "] x [" + shortest_text(r) + ", " + shortest_text(field.y() - r) +
+                     "] m)");
+  }
   v.ball = Eigen::Vector3d(p.x(), p.y(), r);
   v.ball_radius = r;
   if (options.tilt_deg) {

@@ -32,8 +32,8 @@ struct SimOptions {
 
 void check_tilt(const TiltJoint& joint, double angle_deg) {
   if (angle_deg * deg < joint.lower - 1e-12 || angle_deg * deg > joint.upper + 1e-12) {
-    throw UsageError("--tilt: " + std::to_string(angle_deg) + " deg is outside the " + joint.name + " limits [" +
-                     std::to_string(joint.lower / deg) + ", " + std::to_string(joint.upper / deg) + "] deg");
+    throw UsageError("--tilt: " + app::shortest_text(angle_deg) + " deg is outside the " + joint.name + " limits [" +
+                     app::shortest_text(joint.lower / deg) + ", " + app::shortest_text(joint.upper / deg) + "] deg");
   }
 }
 

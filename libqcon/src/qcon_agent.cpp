@@ -54,8 +54,9 @@ void QconConfig::validate() const {
   replay.validate();
   if (target.sync_interval < 1) throw Error("qcon config: target sync_interval must be >= 1");
   if (double_q && !target.enabled) throw Error("qcon config: double Q-learning needs target nets (target.enabled)");
-  if (!std::isfinite(advantage_scale) || advantage_scale <= 0.0 || advantage_scale > 1.0) {
-    throw Error("qcon config: advantage_scale must be in (0, 1]");
+  // below 1e-3 the gaps, widened by 1/K, would overflow the nets' outputs instead of teaching them
+  if (!std::isfinite(advantage_scale) || advantage_scale < 1e-3 || advantage_scale > 1.0) {
+    throw Error("qcon config: advantage_scale must be in [0.001, 1]");
   }
   if (!std::isfinite(policy_average.rate) || policy_average.rate <= 0.0 || policy_average.rate > 1.0) {
     throw Error("qcon config: policy_average rate must be in (0, 1]");

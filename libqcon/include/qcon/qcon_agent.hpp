@@ -80,7 +80,7 @@ struct QconConfig {
   TargetNetConfig target{};        ///< target nets (off)
   bool double_q = false;           ///< Double Q-learning (van Hasselt et al. 2016); needs target
   /// Advantage learning (Baird 1995) when below 1: the target of Q(s, a) is V(s) + (r + gamma V(s') - V(s)) / k with
-  /// V = max_a Q, which widens the gaps between actions by 1/k; 1 is Q-learning (the thesis). In (0, 1].
+  /// V = max_a Q, which widens the gaps between actions by 1/k; 1 is Q-learning (the thesis). In [0.001, 1].
   double advantage_scale = 1.0;
   PolicyAverageConfig policy_average{};  ///< the averaged nets greedy play follows (off)
 
