@@ -315,7 +315,36 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["seed"] == 1844
 # a learner that diverges is an unstable run (exit 1) that says so and names the learning rate, not bad input
 expect 1 "learning diverged" -- "$brio" train --alpha 100 --trials 50
 grep -q "alpha 100" "$work/err" || fail "the divergence message does not name the learning rate: $(cat "$work/err")"
-expect 1 "alpha=100, seed 1" -- "$brio" sweep --param alpha --values 100 --runs 1 --trials 50
+# in a sweep a diverged run is a result: its row says in which trial and after how many updates, the summary counts
+# it, the text says so, the plot marks it, and the sweep goes on (exit 0); --fail-on-divergence stops it (exit 1)
+expect 0 "" -- "$brio" sweep --param alpha --values 0.01,100 --runs 2 --trials 30 --steps 100 --csv "$work/div.csv" \
+  --summary "$work/div-summary.csv" --plot "$work/div.png"
+grep -q "2 run(s) diverged" "$work/out" || fail "the sweep's text does not count the diverged runs: $(cat "$work/out")"
+python3 - "$work/div.csv" "$work/div-summary.csv" <<'PY' || fail "the diverged runs are not recorded as such"
+import csv, sys
+runs = list(csv.DictReader(open(sys.argv[1])))
+summary = {r["value"]: r for r in csv.DictReader(open(sys.argv[2]))}
+assert len(runs) == 4, runs
+for r in runs:
+    if r["value"] == "100":
+        # alpha 100 overflows within its first trials: the trial it diverged in ends the run
+        t = int(r["diverged_trial"])
+        assert 1 <= t <= 30 and r["trials"] == r["diverged_trial"] and int(r["diverged_updates"]) >= 1, r
+        assert r["greedy_learned_trial"] == "" and r["stable_learned_trial"] == "", r
+    else:
+        assert r["diverged_trial"] == "" and r["diverged_updates"] == "", r
+assert summary["100"]["diverged"] == "2" and summary["0.01"]["diverged"] == "0", summary
+# never having learnt, both count as the cap
+assert float(summary["100"]["stable_mean"]) == 30.0, summary["100"]
+PY
+[ -s "$work/div.png" ] || fail "the plot of a sweep with diverged runs was not written"
+expect 1 "alpha=100, seed 1" -- "$brio" sweep --param alpha --values 100 --runs 1 --trials 50 --fail-on-divergence
+# a sweep without a diverged run writes the columns it always wrote
+expect 0 "" -- "$brio" sweep --param alpha --values 0.01 --runs 1 --trials 5 --steps 50 --csv "$work/calm.csv" \
+  --summary "$work/calm-summary.csv"
+head -1 "$work/calm.csv" | grep -qx "param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps,stable_learned_trial" ||
+  fail "a calm sweep's runs CSV has other columns: $(head -1 "$work/calm.csv")"
+! grep -q diverged "$work/calm-summary.csv" || fail "a calm sweep's summary counts diverged runs"
 }
 
 case_outputs_not_inputs() {

@@ -33,6 +33,10 @@ mpi_setup() {
   export OMPI_MCA_mca_base_component_disable_dlclose=1
   [ -z "${ASAN_OPTIONS:-}" ] || export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"
   mpirun=(mpirun --oversubscribe)
+  # ... but LeakSanitizer's stop-the-world tracer itself crashes now and then at a rank's exit ("Tracer caught
+  # signal 11", google/sanitizers#1353; once in the CI of 2026-12-21, -np 3 --jobs 2): the ranks run without the
+  # leak check, the rest of ASan and UBSan on; the sweep's own code is leak-checked by the cases without ranks
+  [ -z "${ASAN_OPTIONS:-}" ] || mpirun+=(-x "ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0")
   [ "$(id -u)" -ne 0 ] || mpirun+=(--allow-run-as-root)
   # Open MPI in a container: shared memory and loopback only
   export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_plm_rsh_agent=false
@@ -124,6 +128,36 @@ case_shard_curves() {
     "$work/part-3.csv" --curves "$work/never.csv"
 }
 
+# diverged runs travel through shard parts and journals as rows of their own: merged, or resumed, they give the
+# sweep's CSV; a journal of format 1 (before the diverged columns) is resumed and written again in format 2
+case_diverged_runs_in_records() {
+  diverging=(sweep --param alpha --values 0.01,100 --runs 2 --trials 20 --steps 100 --jobs 1)
+  expect 0 "" -- "$brio" "${diverging[@]}" --csv "$work/div-ref.csv" --summary "$work/div-ref-summary.csv"
+  grep -q '^alpha,100,.*,[0-9][0-9]*,[0-9][0-9]*$' "$work/div-ref.csv" || fail "no diverged row in the reference"
+  for k in 1 2; do
+    expect 0 "" -- "$brio" "${diverging[@]}" --shard "$k/2" --csv "$work/dpart-$k.csv"
+  done
+  expect 0 "" -- "$brio" sweep merge "$work/dpart-1.csv" "$work/dpart-2.csv" --csv "$work/div-merged.csv" \
+    --summary "$work/div-merged-summary.csv"
+  same "$work/div-ref.csv" "$work/div-merged.csv" "merged parts with diverged runs differ from one sweep"
+  same "$work/div-ref-summary.csv" "$work/div-merged-summary.csv" "their summary differs"
+  # a row whose diverged fields disagree is refused with its place
+  sed 's/^\(alpha,100,0,1,.*\),\([0-9]*\),\([0-9]*\)$/\1,,\3/' "$work/dpart-1.csv" >"$work/bad-div.csv"
+  expect 2 "fields 'diverged_trial' and 'diverged_updates': both or neither" -- "$brio" sweep merge \
+    "$work/bad-div.csv" "$work/dpart-2.csv" --csv "$work/never.csv"
+  # a format 1 journal (no diverged columns) of the calm half: resumed, completed, in today's format
+  calm=(sweep --param alpha --values 0.01,0.02 --runs 2 --trials 20 --steps 100 --jobs 1)
+  expect 0 "" -- "$brio" "${calm[@]}" --csv "$work/calm-ref.csv"
+  expect 0 "" -- "$brio" "${calm[@]}" --shard 1/2 --csv "$work/calm-half.csv"
+  { echo "# brio sweep records 1"; sed -n 2p "$work/calm-half.csv"; echo "# shard 1/1"
+    sed -n 4p "$work/calm-half.csv" | sed 's/,diverged_trial,diverged_updates//'
+    grep '^alpha,' "$work/calm-half.csv" | sed 's/,,$//'; } >"$work/old-journal.csv"
+  expect 0 "resuming from" -- "$brio" "${calm[@]}" --journal "$work/old-journal.csv" --csv "$work/calm-resumed.csv"
+  same "$work/calm-ref.csv" "$work/calm-resumed.csv" "a resumed format 1 journal gives another CSV"
+  head -1 "$work/old-journal.csv" | grep -qx "# brio sweep records 2" || fail "the resumed journal kept format 1"
+  [ "$(grep -c '^alpha,' "$work/old-journal.csv")" -eq 4 ] || fail "the resumed journal should hold all 4 runs"
+}
+
 case_journal_resume() {
   # a sweep killed with SIGKILL resumes from its journal and ends with the outputs of an uninterrupted one
   long=(sweep --param alpha --values 0.01,0.02 --runs 4 --trials 40 --steps 300 --jobs 1)
@@ -179,10 +213,16 @@ case_mpi_shards_merged() {
 
 case_mpi_errors() {
   mpi_setup
-  # bad input is said once (by rank 0) and every rank exits 2; a divergent run ends every rank with exit 1
+  # bad input is said once (by rank 0) and every rank exits 2; with --fail-on-divergence a divergent run ends every
+  # rank with exit 1, without it the diverged runs are rows as on one process
   expect 2 "alpha=-1" -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 0.2,-1 --runs 1
   [ "$(grep -c 'alpha=-1' "$work/err")" -eq 1 ] || fail "a usage error under mpirun should be printed once"
-  expect 1 "alpha=100, seed " -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 100 --runs 2 --trials 50
+  expect 1 "alpha=100, seed " -- "${mpirun[@]}" -np 2 "$brio" sweep --param alpha --values 100 --runs 2 --trials 50 \
+    --fail-on-divergence
+  diverging=(sweep --param alpha --values 0.01,100 --runs 2 --trials 20 --steps 100)
+  expect 0 "" -- "$brio" "${diverging[@]}" --jobs 1 --csv "$work/div-ref.csv"
+  expect 0 "" -- "${mpirun[@]}" -np 2 "$brio" "${diverging[@]}" --jobs 1 --csv "$work/div-mpi.csv"
+  same "$work/div-ref.csv" "$work/div-mpi.csv" "diverged runs on 2 ranks differ from one process's"
 }
 
 case_mpi_resume() {

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <numeric>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -41,6 +42,7 @@ struct SweepOptions {
   int area = -1;
   bool record_curves = false;
   bool keep_going = false;
+  bool fail_on_divergence = false;
   bool json = false;
 };
 
@@ -133,7 +135,17 @@ void print_summary_table(const SweepResults& r, const std::vector<learning::Valu
     std::printf("%-24s %8.1f +- %-7.1f (%2d/%d)  %8.1f +- %-7.1f (%2d/%d)", v.value.c_str(), v.first_full.mean,
                 v.first_full.sd, v.first_full.learnt, v.runs, v.greedy.mean, v.greedy.sd, v.greedy.learnt, v.runs);
     if (stable) std::printf("  stable %8.1f +- %-7.1f (%2d/%d)", v.stable.mean, v.stable.sd, v.stable.learnt, v.runs);
+    if (v.diverged > 0) std::printf("  %d diverged", v.diverged);
     std::printf("\n");
+  }
+  const int diverged = std::accumulate(summary.begin(), summary.end(), 0,
+                                       [](int n, const learning::ValueSummary& v) { return n + v.diverged; });
+  if (diverged > 0) {
+    std::printf(
+        "%d run(s) diverged (the learner's values went non-finite): they count as never having learnt what "
+        "they had not, and the runs CSV gives each one's trial and updates (diverged_trial, "
+        "diverged_updates)\n",
+        diverged);
   }
 }
 
@@ -190,6 +202,7 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   learning::apply_settings(base, o.settings);
   base.measure = learning::measure_from_string(o.measure);
   base.stop_when_learned = !o.keep_going;
+  base.divergence_is_outcome = !o.fail_on_divergence;
   base.curve = !o.curves.empty() || o.record_curves;
   const std::filesystem::path urdf = o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf);
   const BoardMechanism mechanism = load_board_mechanism(urdf);
@@ -537,6 +550,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--measure", o.measure, "stable (default) or first-pass: what learnt means (docs/learning.md)");
   c->add_option("--learner", o.learner,
                 "lasting (default) or thesis: the learning settings --set and --param start from (docs/learning.md)");
+  c->add_flag("--fail-on-divergence", o.fail_on_divergence,
+              "stop the sweep with exit 1 at the first run whose learner diverges (by default such a run is recorded "
+              "as diverged, in the runs CSV's diverged_trial column and the summary's count, and the sweep goes on)");
   c->add_flag("--keep-going", o.keep_going,
               "train every run to the trial cap even after it has learnt (curves over the whole budget, as the "
               "thesis's Figures 4.7 and 4.8)");

@@ -41,7 +41,9 @@ struct RunResult {
   long long first_full_trial = -1;  // the first training trial that succeeded (1-based), -1 if none
   long long greedy_learned = -1;    // first pass: trials after which the greedy policy succeeded from every start
   long long stable_learned = -1;    // stable: the learnt trial of docs/learning.md, -1 if not met
-  long long trials = 0;             // trials run
+  long long trials = 0;             // trials run (the trial it diverged in, for a diverged run)
+  long long diverged_trial = -1;    // spec.divergence_is_outcome: the trial whose update went non-finite, -1 if none
+  long long diverged_updates = -1;  // and the learner's updates by then, replays included
   long long actions = 0;            // actions taken in training and evaluation
   long long physics_steps = 0;      // physics steps taken
   unsigned long long solver_warnings = 0;  // ODE solver messages during the run (it recovers from them)

@@ -34,7 +34,9 @@ struct RunSpec {
   int evaluation_starts = 10;        // greedy plays per evaluation, from random starts in the area
   double evaluation_span = 0.5;      // the evaluation starts come from this central fraction of the area
   std::uint64_t seed = 1;
-  bool stop_when_learned = true;  // stop once the run has learnt by its measure
+  bool stop_when_learned = true;       // stop once the run has learnt by its measure
+  bool divergence_is_outcome = false;  // a learner that diverges ends the run as a result (RunResult::diverged_trial),
+                                       // not with an InstabilityError (sweeps)
   Measure measure = Measure::stable;
   int stable_pass = 9;      // stable: successes of evaluation_starts an evaluation needs
   int stable_window = 200;  // stable: trials after the learnt one whose every evaluation must pass

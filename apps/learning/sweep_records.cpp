@@ -17,7 +17,8 @@
 namespace brio::learning {
 namespace {
 
-constexpr const char* format_line = "# brio sweep records 1";
+// the first line of a records file of format k
+std::string format_line(int k) { return "# brio sweep records " + std::to_string(k); }
 
 // a whole number of a records field, or nullopt
 template <class Int>
@@ -131,20 +132,21 @@ std::string plan_difference(const nlohmann::json& a, const nlohmann::json& b) {
 }
 
 std::string records_header(const SweepIdentity& id, const Shard& shard) {
-  return std::string(format_line) + "\n# plan " + id.plan.dump() + "\n# shard " + std::to_string(shard.index) + "/" +
-         std::to_string(shard.count) + "\n" + sweep_runs_columns(id.stable()) + (id.curves() ? ",curve\n" : "\n");
+  return format_line(records_format) + "\n# plan " + id.plan.dump() + "\n# shard " + std::to_string(shard.index) + "/" +
+         std::to_string(shard.count) + "\n" + sweep_runs_columns(id.stable(), true) + (id.curves() ? ",curve\n" : "\n");
 }
 
 std::string record_row(const SweepIdentity& id, const SweepCell& cell) {
-  return sweep_run_row(id.param(), cell, id.stable()) + (id.curves() ? "," + encode_curve(cell.result.curve) : "") +
-         "\n";
+  return sweep_run_row(id.param(), cell, id.stable(), true) +
+         (id.curves() ? "," + encode_curve(cell.result.curve) : "") + "\n";
 }
 
 RecordedRun parse_record_row(const SweepIdentity& id, const std::string& line, const std::filesystem::path& path,
-                             int line_no) {
+                             int line_no, int format) {
   const Place place{path, line_no};
   const std::vector<std::string> f = app::split(line, ',');
-  const std::size_t expected = 9 + (id.stable() ? 1 : 0) + (id.curves() ? 1 : 0);
+  const bool diverged_columns = format >= 2;
+  const std::size_t expected = 9 + (diverged_columns ? 2 : 0) + (id.stable() ? 1 : 0) + (id.curves() ? 1 : 0);
   if (f.size() != expected) {
     place.fail("expected " + std::to_string(expected) + " fields, got " + std::to_string(f.size()));
   }
@@ -193,6 +195,24 @@ RecordedRun parse_record_row(const SweepIdentity& id, const std::string& line, c
   r.result.result.actions = count(7, "actions");
   r.result.result.physics_steps = count(8, "physics_steps");
   if (id.stable()) r.result.result.stable_learned = learnt(9, "stable_learned_trial");
+  // a diverged run: the trial it diverged in (its trials) and the updates by then; both empty otherwise
+  const std::size_t d = id.stable() ? 10 : 9;
+  if (!diverged_columns) {
+    if (id.curves()) r.result.result.curve = decode_curve(f.back(), place);
+    return r;
+  }
+  if (f[d].empty() != f[d + 1].empty()) {
+    place.fail("fields 'diverged_trial' and 'diverged_updates': both or neither, got '" + f[d] + "' and '" + f[d + 1] +
+               "'");
+  }
+  if (!f[d].empty()) {
+    r.result.result.diverged_trial = learnt(d, "diverged_trial");
+    r.result.result.diverged_updates = count(d + 1, "diverged_updates");
+    if (r.result.result.diverged_trial != r.result.result.trials) {
+      place.fail("field 'diverged_trial': a diverged run ends in the trial it diverged in (" + f[6] + "), got '" +
+                 f[d] + "'");
+    }
+  }
   if (id.curves()) r.result.result.curve = decode_curve(f.back(), place);
   return r;
 }
@@ -215,8 +235,11 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
     const std::string line = text.substr(at, end - at);
     at = end + 1;
     if (line_no == 1) {
-      if (line != format_line)
-        place.fail("not a brio sweep records file (expected '" + std::string(format_line) + "')");
+      if (line == format_line(1)) {
+        file.format = 1;
+      } else if (line != format_line(records_format)) {
+        place.fail("not a brio sweep records file (expected '" + format_line(records_format) + "')");
+      }
     } else if (line_no == 2) {
       if (line.rfind("# plan ", 0) != 0) place.fail("expected '# plan {...}'");
       try {
@@ -240,10 +263,10 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
         place.fail(e.what());
       }
     } else if (line_no == 4) {
-      columns = sweep_runs_columns(file.id.stable()) + (file.id.curves() ? ",curve" : "");
+      columns = sweep_runs_columns(file.id.stable(), file.format >= 2) + (file.id.curves() ? ",curve" : "");
       if (line != columns) place.fail("expected the columns '" + columns + "'");
     } else {
-      RecordedRun r = parse_record_row(file.id, line, path, line_no);
+      RecordedRun r = parse_record_row(file.id, line, path, line_no, file.format);
       const std::string& f1 = r.result.value;
       const std::string f2 = std::to_string(r.result.run);
       if (!file.shard.holds(r.cell)) {
@@ -265,6 +288,13 @@ void start_journal(const std::filesystem::path& path, const SweepIdentity& id, c
                    std::size_t complete_bytes) {
   if (!exists) {
     write_file_atomically(path, records_header(id, shard));
+    return;
+  }
+  const RecordsFile old = read_records(path, true);
+  if (old.format < records_format) {
+    std::string text = records_header(id, shard);
+    for (const RecordedRun& r : old.runs) text += record_row(id, r.result);
+    write_file_atomically(path, text);
     return;
   }
   std::error_code ec;

@@ -53,11 +53,16 @@ struct RecordedRun {
   SweepCell result;
 };
 
-// one records row (no newline) checked against the plan; throws InputError naming path, line and field
+// the records format brio writes: 2 (format 1, read still, has no diverged_trial and diverged_updates columns)
+inline constexpr int records_format = 2;
+
+// one records row (no newline) of a file of format (1 or 2) checked against the plan; throws InputError naming
+// path, line and field
 RecordedRun parse_record_row(const SweepIdentity& id, const std::string& row, const std::filesystem::path& path,
-                             int line);
+                             int line, int format = records_format);
 
 struct RecordsFile {
+  int format = records_format;  // of its first line
   SweepIdentity id;
   Shard shard;
   std::vector<RecordedRun> runs;   // in file order
@@ -71,7 +76,8 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
 
 // makes path ready for appending finished runs (brio::append_file_durably, one records row each): a new journal is
 // created with the header (atomically); an existing one is cut to its complete_bytes, dropping a row torn by a
-// killed writer; throws brio::Error naming the file
+// killed writer, and one of format 1 is written again in today's format first (its rows kept, atomically); throws
+// brio::Error naming the file
 void start_journal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard, bool exists,
                    std::size_t complete_bytes);
 

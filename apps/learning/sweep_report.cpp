@@ -39,23 +39,31 @@ std::string stats_cells(const Stats& st) {
 
 }  // namespace
 
-std::string sweep_runs_columns(bool stable) {
+std::string sweep_runs_columns(bool stable, bool diverged) {
   return std::string("param,value,run,seed,first_full_trial,greedy_learned_trial,trials,actions,physics_steps") +
-         (stable ? ",stable_learned_trial" : "");
+         (stable ? ",stable_learned_trial" : "") + (diverged ? ",diverged_trial,diverged_updates" : "");
 }
 
-std::string sweep_run_row(const std::string& param, const SweepCell& c, bool stable) {
+std::string sweep_run_row(const std::string& param, const SweepCell& c, bool stable, bool diverged) {
   const RunResult& r = c.result;
+  const auto when = [](long long t) { return t > 0 ? std::to_string(t) : std::string(); };
   return param + "," + c.value + "," + std::to_string(c.run) + "," + std::to_string(c.seed) + "," +
-         (r.first_full_trial > 0 ? std::to_string(r.first_full_trial) : "") + "," +
-         (r.greedy_learned > 0 ? std::to_string(r.greedy_learned) : "") + "," + std::to_string(r.trials) + "," +
+         when(r.first_full_trial) + "," + when(r.greedy_learned) + "," + std::to_string(r.trials) + "," +
          std::to_string(r.actions) + "," + std::to_string(r.physics_steps) +
-         (stable ? "," + (r.stable_learned > 0 ? std::to_string(r.stable_learned) : std::string()) : std::string());
+         (stable ? "," + when(r.stable_learned) : std::string()) +
+         (diverged ? "," + when(r.diverged_trial) + "," +
+                         (r.diverged_updates >= 0 ? std::to_string(r.diverged_updates) : std::string())
+                   : std::string());
+}
+
+bool any_diverged(const std::vector<SweepCell>& cells) {
+  return std::any_of(cells.begin(), cells.end(), [](const SweepCell& c) { return c.result.diverged_trial > 0; });
 }
 
 std::string sweep_runs_csv(const std::string& param, const std::vector<SweepCell>& cells, bool stable) {
-  std::string csv = sweep_runs_columns(stable) + "\n";
-  for (const SweepCell& c : cells) csv += sweep_run_row(param, c, stable) + "\n";
+  const bool diverged = any_diverged(cells);
+  std::string csv = sweep_runs_columns(stable, diverged) + "\n";
+  for (const SweepCell& c : cells) csv += sweep_run_row(param, c, stable, diverged) + "\n";
   return csv;
 }
 
@@ -78,10 +86,13 @@ std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool sta
       std::string(
           "value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
           "greedy_sd,greedy_median") +
-      (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median\n" : "\n");
+      (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median" : "");
+  const bool diverged =
+      std::any_of(summary.begin(), summary.end(), [](const ValueSummary& v) { return v.diverged > 0; });
+  out += diverged ? ",diverged\n" : "\n";
   for (const ValueSummary& v : summary) {
     out += v.value + "," + std::to_string(v.runs) + stats_cells(v.first_full) + stats_cells(v.greedy) +
-           (stable ? stats_cells(v.stable) : std::string()) + "\n";
+           (stable ? stats_cells(v.stable) : std::string()) + (diverged ? "," + std::to_string(v.diverged) : "") + "\n";
   }
   return out;
 }
@@ -106,6 +117,10 @@ nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool
       table[i]["stable"] = {{"learnt", st.learnt}, {"mean", st.mean}, {"sd", st.sd}, {"median", st.median}};
     }
   }
+  // diverged runs are counted where any run diverged (a sweep without one writes what it always wrote)
+  if (std::any_of(summary.begin(), summary.end(), [](const ValueSummary& v) { return v.diverged > 0; })) {
+    for (std::size_t i = 0; i < summary.size(); ++i) table[i]["diverged"] = summary[i].diverged;
+  }
   return table;
 }
 
@@ -120,6 +135,8 @@ void write_sweep_plot(const std::string& path, const std::string& param, const s
     const std::string& v = summary[i].value;
     labels.push_back(v.find('/') != std::string::npos || v.ends_with(".maze") ? std::filesystem::path(v).stem().string()
                                                                               : v);
+    // a value with diverged runs says so under its point (they count as the cap, never having learnt)
+    if (summary[i].diverged > 0) labels.back() += " (" + std::to_string(summary[i].diverged) + " diverged)";
     char x[32];
     std::snprintf(x, sizeof x, "%.17g", numeric ? *app::parse_finite(v) : static_cast<double>(i));
     xs.push_back(x);

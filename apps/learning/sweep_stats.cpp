@@ -27,13 +27,15 @@ std::vector<ValueSummary> summarise(const SweepPlan& plan, const std::vector<Swe
   std::vector<ValueSummary> out;
   for (std::size_t i = 0; i < plan.values.size(); ++i) {
     std::vector<long long> a, b, c;
+    int diverged = 0;
     for (int r = 0; r < plan.runs; ++r) {
       const RunResult& res = cells[i * static_cast<std::size_t>(plan.runs) + static_cast<std::size_t>(r)].result;
       a.push_back(res.first_full_trial);
       b.push_back(res.greedy_learned);
       c.push_back(res.stable_learned);
+      if (res.diverged_trial > 0) ++diverged;
     }
-    out.push_back({plan.values[i], plan.runs, stats_of(a, cap), stats_of(b, cap), stats_of(c, cap)});
+    out.push_back({plan.values[i], plan.runs, stats_of(a, cap), stats_of(b, cap), stats_of(c, cap), diverged});
   }
   return out;
 }

@@ -21,7 +21,8 @@ struct ValueSummary {
   int runs = 0;
   Stats first_full;
   Stats greedy;
-  Stats stable;  // the stable measure (meaningful when the runs used it)
+  Stats stable;      // the stable measure (meaningful when the runs used it)
+  int diverged = 0;  // runs whose learner diverged (they count as never having met a measure they had not met)
 };
 
 std::vector<ValueSummary> summarise(const SweepPlan& plan, const std::vector<SweepCell>& cells, long long cap);

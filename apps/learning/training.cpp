@@ -78,6 +78,9 @@ public:
       : spec_(spec), result_(result), passing_since_(passing_since) {}
 
   long long passing_since() const noexcept { return passing_since_; }
+  // the trainer's two measures as this run's trials and evaluations met them (what a diverged run had reached)
+  long long first_success() const noexcept { return first_success_; }
+  long long all_passed_after() const noexcept { return all_passed_after_; }
   std::vector<Candidate>& candidates() noexcept { return candidates_; }
 
   void trial(const qcon::TrialInfo& info) {
@@ -88,10 +91,14 @@ public:
     row.total_reward = info.total_reward;
     row.temperature = info.temperature;
     result_.rows.push_back(row);
+    if (first_success_ < 0 && task_success(spec_, info)) first_success_ = row.trial;
   }
 
   void evaluation(const qcon::EvaluationInfo& e, const qcon::QconAgent& agent) {
     result_.rows.back().evaluation = e.passed;
+    if (all_passed_after_ < 0 && !e.plays.empty() && e.passed == static_cast<int>(e.plays.size())) {
+      all_passed_after_ = e.after_trials;
+    }
     result_.last_evaluation = e.plays;
     result_.curve.push_back(curve_point(spec_, e));
     if (spec_.keep_candidates > 0) keep_candidate(e, agent);
@@ -122,6 +129,8 @@ private:
   RunResult& result_;
   long long passing_since_;  // the stable measure: the start of the current run of passing evaluations
   std::vector<Candidate> candidates_;
+  long long first_success_ = -1;
+  long long all_passed_after_ = -1;
 };
 
 // keep=best: every candidate and the final agent play the same fresh starts; the most successful is kept in
@@ -144,6 +153,23 @@ void keep_best_candidate(const ModelPtr& model, const RunSpec& spec, std::vector
   }
   result.actions += judge_env.actions();
   result.physics_steps += static_cast<long long>(judge_env.task().simulation().solver_steps());
+}
+
+// a run whose learner diverged, as a result: the trial it diverged in, the updates by then, what it had learnt
+// before (its measures as recorded) and its counters; no agent
+RunResult diverged_result(RunResult result, const RunRecorder& recorder, const qcon::QconAgent& agent,
+                          const RunCounters& done) {
+  result.diverged_trial = static_cast<long long>(result.rows.size()) + 1;
+  result.diverged_updates = agent.state().updates;
+  result.trials = result.diverged_trial;
+  // a resumed run's measures from before its checkpoint stand
+  if (result.first_full_trial < 0) result.first_full_trial = recorder.first_success();
+  if (result.greedy_learned < 0) result.greedy_learned = recorder.all_passed_after();
+  result.actions = done.training_actions + done.evaluation_actions;
+  result.physics_steps = done.physics_steps;
+  result.solver_warnings = done.solver_warnings;
+  result.agent.reset();
+  return result;
 }
 
 }  // namespace
@@ -197,6 +223,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   try {
     summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
   } catch (const qcon::Divergence& e) {
+    if (spec.divergence_is_outcome) return diverged_result(std::move(result), recorder, agent, counters());
     char alpha[32];
     std::snprintf(alpha, sizeof alpha, "%g", spec.agent.learning_rate);
     throw InstabilityError(std::string(e.what()) + " in trial " + std::to_string(result.rows.size() + 1) + " of seed " +
