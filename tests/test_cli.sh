@@ -387,6 +387,13 @@ expect 0 "" -- "$brio" train --maze "$work/mine.maze" --seed 1 --trials 3 --out 
 sed -i 's/^name .*/name changed/' "$work/mine.maze"
 expect 2 "is not the one the agent was trained on" -- "$brio" eval --agent "$work/mine.qcon" --starts 1
 expect 0 "playing on it as asked" -- "$brio" eval --agent "$work/mine.qcon" --maze "$work/mine.maze" --starts 1
+# an area agent played on a maze without its area: the file's record is named, not an --area never given
+expect 0 "" -- "$brio" train --maze classic --area 5 --seed 1 --trials 2 --steps 20 --out "$work/a5.qcon"
+expect 2 "a5.qcon: the area it was trained on is not there: maze 'two-holes' has 0 areas (0-based), no area 5; pass --area K" -- \
+  "$brio" eval --agent "$work/a5.qcon" --maze two-holes --starts 1
+! grep -q -- "--area 5" "$work/err" || fail "the refusal blames an --area that was never given: $(cat "$work/err")"
+expect 2 "--area: maze 'two-holes' has 0 areas (0-based), no area 3" -- "$brio" eval --agent "$work/a5.qcon" \
+  --maze two-holes --area 3 --starts 1
 # an agent file of format 1 has no task record: it still plays, with a warning
 sed -e 's/^qcon-agent 3$/qcon-agent 1/' -e '/^metadata /d' -e '/^meta /d' -e '/^checksum /d' "$work/agent1.qcon" >"$work/old.qcon"
 expect 0 "its task is unknown" -- "$brio" eval --agent "$work/old.qcon" --starts 1

@@ -22,6 +22,7 @@ constexpr brio::learning::InputName flag_names[] = {
     {"setting", "--set", ""},
     {"committee record", "--agent", ""},
     {"recorded maze", "--agent", "pass --maze to play it on this maze anyway"},
+    {"recorded area", "--agent", "pass --area K to play it on another area"},
 };
 
 }  // namespace

@@ -19,6 +19,7 @@ constexpr learning::InputName flag_names[] = {
     {"committee record", "--agent", ""},
     {"agent", "--agent", "brio eval plays single QCON agents, brio play a committee from start to goal"},
     {"recorded maze", "--agent", "pass --maze to play it on this maze anyway"},
+    {"recorded area", "--agent", "pass --area K to play it on another area"},
     {"ranks", "", "or run the sweep in parts with --shard K/N"},
     {"handover_rounds", "--handover-rounds", ""},
     {"polish_rounds", "--polish-rounds", ""},

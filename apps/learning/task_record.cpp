@@ -333,8 +333,11 @@ ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOve
     out.warnings.push_back(what + ": playing on it as asked");
   }
   if (out.spec.task.area >= static_cast<int>(maze.areas().size())) {
-    throw InputError("area", std::to_string(out.spec.task.area) + ": maze '" + maze.name() + "' has " +
-                                 std::to_string(maze.areas().size()) + " areas (0-based)");
+    const std::string what = "maze '" + maze.name() + "' has " + std::to_string(maze.areas().size()) +
+                             " areas (0-based), no area " + std::to_string(out.spec.task.area);
+    // an area asked for is the asker's; a recorded one is the file's
+    if (overrides.area) throw InputError("area", what);
+    throw InputError("recorded area", path.string() + ": the area it was trained on is not there: " + what);
   }
   // the recorded mechanism already carries its servo rate; a --set servo= override replaces it
   if (out.spec.servo_rate != recorded_servo || !overrides.urdf.empty() || !record) {
