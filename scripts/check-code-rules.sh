@@ -53,7 +53,8 @@ done < <(git ls-files 'apps/learning/*' | xargs grep -l 'UsageError\|usage_error
 # parameters shows)
 while read -r hit; do
   fail "$hit: an error of the learning layer names a flag; throw learning::InputError with the input's name"
-done < <(git ls-files 'apps/learning/*.cpp' | xargs grep -n -A2 'Error(' | grep -e '--[a-z]')
+done < <(git ls-files 'apps/learning/*.cpp' | xargs grep -n -A2 'Error(' | grep -Ev '^[^ ]+[-:][0-9]+[-:][[:space:]]*//' |
+  grep -e '--[a-z]')
 
 if [ "$failures" -gt 0 ]; then
   echo "check-code-rules: $failures failed" >&2
