@@ -160,7 +160,30 @@ struct PreparedSweep {
   std::optional<app::FileLock> journal_lock;  // held while the sweep appends to --journal
   bool journal_exists = false;
   std::size_t journal_bytes = 0;
+  int journal_format = learning::records_format;
 };
+
+// the runs an existing --journal already holds, into p's cells and have (the journal's plan and shard must be p's)
+void resume_from_journal(const SweepOptions& o, PreparedSweep& p, std::vector<bool>& have) {
+  const learning::RecordsFile journal = learning::read_records(o.journal, true);
+  if (const std::string d = learning::plan_difference(journal.id.plan, p.id.plan); !d.empty()) {
+    throw UsageError("--journal " + o.journal + ": it records another sweep (" + d +
+                     "); give a new file, or the command that started it");
+  }
+  if (journal.shard.index != p.shard.index || journal.shard.count != p.shard.count) {
+    throw UsageError("--journal " + o.journal + ": it records shard " + std::to_string(journal.shard.index) + "/" +
+                     std::to_string(journal.shard.count) + ", not " + std::to_string(p.shard.index) + "/" +
+                     std::to_string(p.shard.count));
+  }
+  for (const learning::RecordedRun& r : journal.runs) {
+    p.cells[r.cell].result = r.result.result;
+    have[r.cell] = true;
+    ++p.resumed;
+  }
+  p.journal_exists = true;
+  p.journal_bytes = journal.complete_bytes;
+  p.journal_format = journal.format;
+}
 
 PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   if (o.param.empty()) throw UsageError("--param is required (or run 'brio sweep merge')");
@@ -259,25 +282,7 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   std::vector<bool> have(p.cells.size(), false);
   // held until the sweep ends: a second sweep on the same journal is refused before it reads it
   if (writes_outputs && !o.journal.empty()) p.journal_lock.emplace("--journal", o.journal);
-  if (writes_outputs && !o.journal.empty() && std::filesystem::exists(o.journal)) {
-    const learning::RecordsFile journal = learning::read_records(o.journal, true);
-    if (const std::string d = learning::plan_difference(journal.id.plan, p.id.plan); !d.empty()) {
-      throw UsageError("--journal " + o.journal + ": it records another sweep (" + d +
-                       "); give a new file, or the command that started it");
-    }
-    if (journal.shard.index != p.shard.index || journal.shard.count != p.shard.count) {
-      throw UsageError("--journal " + o.journal + ": it records shard " + std::to_string(journal.shard.index) + "/" +
-                       std::to_string(journal.shard.count) + ", not " + std::to_string(p.shard.index) + "/" +
-                       std::to_string(p.shard.count));
-    }
-    for (const learning::RecordedRun& r : journal.runs) {
-      p.cells[r.cell].result = r.result.result;
-      have[r.cell] = true;
-      ++p.resumed;
-    }
-    p.journal_exists = true;
-    p.journal_bytes = journal.complete_bytes;
-  }
+  if (writes_outputs && !o.journal.empty() && std::filesystem::exists(o.journal)) resume_from_journal(o, p, have);
   for (std::size_t k = 0; k < p.cells.size(); ++k) {
     if (p.shard.holds(k) && !have[k]) p.todo.push_back(k);
   }
@@ -319,7 +324,7 @@ std::optional<PreparedSweep> prepare_on_ranks(const SweepOptions& o, learning::S
 int run_on_ranks(const SweepOptions& o, learning::SweepRanks& ranks, PreparedSweep& p) {
   const bool journal = ranks.root() && !o.journal.empty();
   if (journal) {
-    learning::start_journal(o.journal, p.id, p.shard, p.journal_exists, p.journal_bytes);
+    learning::start_journal(o.journal, p.id, p.shard, p.journal_exists, p.journal_bytes, p.journal_format);
     if (p.resumed > 0 && !o.json) {
       std::fprintf(stderr, "sweep: resuming from %s: %zu runs already done, %zu to run\n", o.journal.c_str(), p.resumed,
                    p.todo.size());

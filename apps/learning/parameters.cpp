@@ -7,7 +7,6 @@
 #include <qcon/error.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -66,11 +65,7 @@ qcon::TemperatureSchedule parse_schedule(const std::string& name, const std::str
 }
 
 // the shortest text that parses back to v
-std::string number_text(double v) {
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, v);
-  return std::string(b, r.ptr);
-}
+std::string number_text(double v) { return app::shortest_text(v); }
 
 std::string off_or_number_text(const std::optional<double>& v) { return v ? number_text(*v) : "off"; }
 

@@ -1,6 +1,7 @@
 #include "run_checkpoint.hpp"
 
 #include "learning_errors.hpp"
+#include "text_values.hpp"
 
 #include <qcon/agent_file.hpp>
 
@@ -18,11 +19,7 @@ std::string config_text(const qcon::QconConfig& config) {
   return text.substr(from + 1, to - from);
 }
 
-std::string real(double v) {
-  char b[40];
-  const auto [end, ec] = std::to_chars(b, b + sizeof b, v);
-  return std::string(b, ec == std::errc() ? end : b);
-}
+std::string real(double v) { return app::shortest_text(v); }
 
 // reads the token at index of a row as T (a whole number or a double), naming the row otherwise
 class RowReader {

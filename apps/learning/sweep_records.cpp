@@ -197,15 +197,11 @@ RecordedRun parse_record_row(const SweepIdentity& id, const std::string& line, c
   if (id.stable()) r.result.result.stable_learned = learnt(9, "stable_learned_trial");
   // a diverged run: the trial it diverged in (its trials) and the updates by then; both empty otherwise
   const std::size_t d = id.stable() ? 10 : 9;
-  if (!diverged_columns) {
-    if (id.curves()) r.result.result.curve = decode_curve(f.back(), place);
-    return r;
-  }
-  if (f[d].empty() != f[d + 1].empty()) {
+  if (diverged_columns && f[d].empty() != f[d + 1].empty()) {
     place.fail("fields 'diverged_trial' and 'diverged_updates': both or neither, got '" + f[d] + "' and '" + f[d + 1] +
                "'");
   }
-  if (!f[d].empty()) {
+  if (diverged_columns && !f[d].empty()) {
     r.result.result.diverged_trial = learnt(d, "diverged_trial");
     r.result.result.diverged_updates = count(d + 1, "diverged_updates");
     if (r.result.result.diverged_trial != r.result.result.trials) {
@@ -285,13 +281,13 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
 }
 
 void start_journal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard, bool exists,
-                   std::size_t complete_bytes) {
+                   std::size_t complete_bytes, int format) {
   if (!exists) {
     write_file_atomically(path, records_header(id, shard));
     return;
   }
-  const RecordsFile old = read_records(path, true);
-  if (old.format < records_format) {
+  if (format < records_format) {
+    const RecordsFile old = read_records(path, true);
     std::string text = records_header(id, shard);
     for (const RecordedRun& r : old.runs) text += record_row(id, r.result);
     write_file_atomically(path, text);

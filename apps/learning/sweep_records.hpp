@@ -76,9 +76,9 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
 
 // makes path ready for appending finished runs (brio::append_file_durably, one records row each): a new journal is
 // created with the header (atomically); an existing one is cut to its complete_bytes, dropping a row torn by a
-// killed writer, and one of format 1 is written again in today's format first (its rows kept, atomically); throws
+// killed writer, and one of format 1 (as read_records found it) is written again in today's format first (its rows kept, atomically); throws
 // brio::Error naming the file
 void start_journal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard, bool exists,
-                   std::size_t complete_bytes);
+                   std::size_t complete_bytes, int format);
 
 }  // namespace brio::learning

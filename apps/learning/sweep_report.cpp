@@ -30,6 +30,11 @@ bool numeric_axis(const std::vector<ValueSummary>& summary) {
   return numeric;
 }
 
+// whether any value had a diverged run: then the summary CSV and JSON count them
+bool any_diverged(const std::vector<ValueSummary>& summary) {
+  return std::any_of(summary.begin(), summary.end(), [](const ValueSummary& v) { return v.diverged > 0; });
+}
+
 // ",LEARNT,MEAN,SD,MEDIAN" of one measure, as the summary CSV writes it
 std::string stats_cells(const Stats& st) {
   char cells[120];
@@ -87,8 +92,7 @@ std::string sweep_summary_csv(const std::vector<ValueSummary>& summary, bool sta
           "value,runs,first_full_learnt,first_full_mean,first_full_sd,first_full_median,greedy_learnt,greedy_mean,"
           "greedy_sd,greedy_median") +
       (stable ? ",stable_learnt,stable_mean,stable_sd,stable_median" : "");
-  const bool diverged =
-      std::any_of(summary.begin(), summary.end(), [](const ValueSummary& v) { return v.diverged > 0; });
+  const bool diverged = any_diverged(summary);
   out += diverged ? ",diverged\n" : "\n";
   for (const ValueSummary& v : summary) {
     out += v.value + "," + std::to_string(v.runs) + stats_cells(v.first_full) + stats_cells(v.greedy) +
@@ -118,7 +122,7 @@ nlohmann::json sweep_summary_json(const std::vector<ValueSummary>& summary, bool
     }
   }
   // diverged runs are counted where any run diverged (a sweep without one writes what it always wrote)
-  if (std::any_of(summary.begin(), summary.end(), [](const ValueSummary& v) { return v.diverged > 0; })) {
+  if (any_diverged(summary)) {
     for (std::size_t i = 0; i < summary.size(); ++i) table[i]["diverged"] = summary[i].diverged;
   }
   return table;

@@ -155,6 +155,13 @@ void keep_best_candidate(const ModelPtr& model, const RunSpec& spec, std::vector
   result.physics_steps += static_cast<long long>(judge_env.task().simulation().solver_steps());
 }
 
+// the run's counters into its result: actions (training and evaluation), solver steps and warnings
+void take_counters(RunResult& result, const RunCounters& done) {
+  result.actions = done.training_actions + done.evaluation_actions;
+  result.physics_steps = done.physics_steps;
+  result.solver_warnings = done.solver_warnings;
+}
+
 // a run whose learner diverged, as a result: the trial it diverged in, the updates by then, what it had learnt
 // before (its measures as recorded) and its counters; no agent
 RunResult diverged_result(RunResult result, const RunRecorder& recorder, const qcon::QconAgent& agent,
@@ -165,9 +172,7 @@ RunResult diverged_result(RunResult result, const RunRecorder& recorder, const q
   // a resumed run's measures from before its checkpoint stand
   if (result.first_full_trial < 0) result.first_full_trial = recorder.first_success();
   if (result.greedy_learned < 0) result.greedy_learned = recorder.all_passed_after();
-  result.actions = done.training_actions + done.evaluation_actions;
-  result.physics_steps = done.physics_steps;
-  result.solver_warnings = done.solver_warnings;
+  take_counters(result, done);
   result.agent.reset();
   return result;
 }
@@ -233,10 +238,7 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   result.trials = summary.trials;
   result.first_full_trial = summary.first_success_trial;
   result.greedy_learned = summary.all_passed_after;
-  const RunCounters done = counters();
-  result.actions = done.training_actions + done.evaluation_actions;
-  result.physics_steps = done.physics_steps;
-  result.solver_warnings = done.solver_warnings;
+  take_counters(result, counters());
   if (spec.keep_candidates > 0) {
     keep_best_candidate(model, spec, std::move(recorder.candidates()), agent, summary.trials, result);
     return result;
