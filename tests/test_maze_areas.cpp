@@ -51,7 +51,8 @@ TEST_CASE(path_geometry) {
 }
 
 // a straight corridor along y = 0.05 between walls at y = 0.03 and y = 0.07 (inner faces 0.0325 and 0.0675),
-// holes in it at the given x, and one hole behind the lower wall at x = 0.1 that the ball cannot reach
+// holes in it at the given x beside the path (y = 0.058: a path may not run over a hole), and one hole behind the
+// lower wall at x = 0.1 that the ball cannot reach
 brio::MazeDef corridor(const std::vector<double>& hole_x, bool gap_in_lower_wall = false) {
   brio::MazeDef d;
   d.name = "corridor";
@@ -63,7 +64,7 @@ brio::MazeDef corridor(const std::vector<double>& hole_x, bool gap_in_lower_wall
     d.walls.push_back({{0.0, 0.03}, {0.3, 0.03}, 0.005, 0.012});
   }
   d.walls.push_back({{0.0, 0.07}, {0.3, 0.07}, 0.005, 0.012});
-  for (double x : hole_x) d.holes.push_back({{x, 0.05}, 0.0075});
+  for (double x : hole_x) d.holes.push_back({{x, 0.058}, 0.0075});
   d.holes.push_back({{0.1, 0.012}, 0.0075});
   d.start = {0.01, 0.05};
   d.goal = brio::Goal{{0.29, 0.05}, 0.01};

@@ -94,7 +94,7 @@ TEST_CASE(bad_inputs_are_located) {
   // beside the frame or a wall (the simulation's ball radius), and a field smaller than the ball
   expect_error("brio-maze 1\nname t\nfield 0.2 0.1\nstart 0.003 0.05\n", 4, "leaves no room for the ball");
   expect_error(header + "wall 0.105 0.0 0.105 0.1\n", 4, "it overlaps wall 1");
-  expect_error("brio-maze 1\nname t\nfield 0.002 0.002\nstart 0.001 0.001\n", 4, "overlaps the frame");
+  expect_error("brio-maze 1\nname t\nfield 0.002 0.002\nstart 0.001 0.001\n", 3, "the field must hold the ball");
   CHECK(brio::parse_maze(header + "wall 0.11 0.0 0.11 0.1\n", "ok.maze").walls().size() == 1);
   // syntax and structure
   expect_error("", 1, "empty");
@@ -138,6 +138,33 @@ TEST_CASE(bad_inputs_are_located) {
     CHECK(std::string(e.what()).find("too many holes") != std::string::npos);
   }
   expect_error(std::string("brio-maze 1\nname t\0x\n", 21), 2, "NUL");
+}
+
+// sizes below what is physically a labyrinth (the hostile run's 1e-320 m walls let the ball through), points the
+// ball is meant to reach inside holes or walls, and a path through a wall or over a hole are refused where they are
+TEST_CASE(physical_bounds_and_paths) {
+  // a wall lower than BRIO's ball's radius (6.35 mm) lets it roll over; the frame is a wall too
+  expect_error(header + "wall 0.15 0.0 0.15 0.05 0.005 1e-320\n", 5, "wall height 1e-320 m is below 0.00635 m");
+  expect_error(header + "wall 0.15 0.0 0.15 0.05 0.005 0.006\n", 5, "lets it roll over");
+  CHECK(brio::parse_maze(header + "wall 0.15 0.0 0.15 0.05 0.005 0.00635\n", "ok.maze").walls().size() == 1);
+  expect_error(header + "frame 0.01 0.003\n", 5, "frame height 0.003 m is below 0.00635 m");
+  expect_error(header + "wall 0.15 0.0 0.15 0.05 0.0001 0.012\n", 5, "wall thickness 1e-04 m is below 5e-04 m");
+  expect_error(header + "hole 0.05 0.05 0.0005\n", 5, "hole radius 5e-04 m is below 0.001 m");
+  expect_error(header + "goal 0.18 0.05 1e-9\n", 5, "goal radius 1e-09 m is below 0.001 m");
+  // an area's subgoal or entry in a hole or a wall: the area cannot be finished, or lies inside the wall
+  const std::string holed = header + "hole 0.05 0.05\nwall 0.15 0.0 0.15 0.06\n";
+  expect_error(holed + "area a 0.0 0.0 0.1 0.1 0.05 0.05\n", 7, "area 'a': subgoal (0.05, 0.05) lies inside hole 1");
+  expect_error(holed + "area a 0.14 0.0 0.16 0.05 0.15 0.02\n", 7, "subgoal (0.15, 0.02) lies inside wall 1");
+  expect_error(holed + "area a 0.0 0.0 0.1 0.1 0.02 0.02 0.05 0.05\n", 7,
+               "area 'a': entry (0.05, 0.05) lies inside hole 1");
+  // the path between waypoints: through a wall, or over a hole, is refused on the line of the segment's end
+  expect_error(holed + "path 0.1 0.02\npath 0.19 0.02\n", 8,
+               "path segment from (0.1, 0.02) to (0.19, 0.02) crosses wall 1");
+  expect_error(holed + "path 0.02 0.05\npath 0.1 0.05\n", 8, "runs over hole 1");
+  // beside a hole, around a wall's end and along a wall's face is a path
+  const brio::Maze ok = brio::parse_maze(
+      holed + "path 0.02 0.02\npath 0.1 0.02\npath 0.1 0.09\npath 0.19 0.09\npath 0.19 0.02\n", "ok.maze");
+  CHECK(ok.path().size() == 5);
 }
 
 TEST_CASE(model_validation) {

@@ -2,6 +2,7 @@
 
 #include "brio/error.hpp"
 #include "file_io.hpp"
+#include "number_text.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -30,6 +31,30 @@ public:
 
 std::mutex console_mutex;
 
+// what is wrong with a joint, in the URDF's terms (empty: nothing); the URDF reader and validate_mechanism share it
+std::string joint_problem(const TiltJoint& j) {
+  if (!j.axis.allFinite() || std::abs(j.axis.norm() - 1.0) > 1e-9) return "<axis> must be a unit vector";
+  if (std::abs(j.axis.z()) > 1e-6) return "<axis> must be horizontal (z = 0) to tilt the board";
+  if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || !(j.lower <= 0.0 && 0.0 <= j.upper) ||
+      !(j.lower < j.upper)) {
+    return "<limit lower upper> must be finite with lower <= 0 <= upper and lower < upper";
+  }
+  if (j.upper > max_tilt || j.lower < -max_tilt) return "limits beyond +-0.5 rad (28.6 deg) are not a labyrinth";
+  if (!std::isfinite(j.max_velocity) || j.max_velocity <= 0.0 || j.max_velocity > max_servo_rate) {
+    return "<limit velocity> (the servo rate, rad/s) must be in (0, " + detail::number_text(max_servo_rate) +
+           "], got " + detail::number_text(j.max_velocity);
+  }
+  return {};
+}
+
+// what is wrong with the two joints together and the pivot (empty: nothing)
+std::string mechanism_problem(const BoardMechanism& m) {
+  if (std::abs(m.roll.axis.dot(m.pitch.axis)) > 0.999)
+    return "the axes of joints 'roll' and 'pitch' must not be parallel";
+  if (!m.pivot.allFinite() || m.pivot.norm() > 1.0) return "joint origins must be finite and within 1 m";
+  return {};
+}
+
 [[noreturn]] void fail(const std::string& source, const std::string& what) {
   throw ParseError(source + ": error: " + what, source, 0, 0);
 }
@@ -51,20 +76,10 @@ TiltJoint read_joint(const urdf::ModelInterface& model, const std::string& name,
   const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
   if (!axis.allFinite() || axis.norm() < 1e-9) fail(source, where + ": <axis> must be a non-zero vector");
   out.axis = axis.normalized();
-  if (std::abs(out.axis.z()) > 1e-6) fail(source, where + ": <axis> must be horizontal (z = 0) to tilt the board");
   out.lower = joint->limits->lower;
   out.upper = joint->limits->upper;
   out.max_velocity = joint->limits->velocity;
-  if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || !(out.lower <= 0.0 && 0.0 <= out.upper) ||
-      !(out.lower < out.upper)) {
-    fail(source, where + ": <limit lower upper> must be finite with lower <= 0 <= upper and lower < upper");
-  }
-  if (out.upper > max_tilt || out.lower < -max_tilt) {
-    fail(source, where + ": limits beyond +-0.5 rad (28.6 deg) are not a labyrinth");
-  }
-  if (!std::isfinite(out.max_velocity) || out.max_velocity <= 0.0) {
-    fail(source, where + ": <limit velocity> (the servo rate, rad/s) must be greater than zero");
-  }
+  if (const std::string problem = joint_problem(out); !problem.empty()) fail(source, where + ": " + problem);
   return out;
 }
 
@@ -94,16 +109,13 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
   BoardMechanism out;
   out.roll = read_joint(*model, "roll", source);
   out.pitch = read_joint(*model, "pitch", source);
-  if (std::abs(out.roll.axis.dot(out.pitch.axis)) > 0.999) {
-    fail(source, "the axes of joints 'roll' and 'pitch' must not be parallel");
-  }
   const auto roll = model->getJoint("roll");
   const auto pitch = model->getJoint("pitch");
   if (roll->child_link_name != pitch->parent_link_name) {
     fail(source, "joint 'pitch' must hang from the child link of joint 'roll' (" + roll->child_link_name + ")");
   }
   out.pivot = origin_of(*model, "roll") + origin_of(*model, "pitch");
-  if (!out.pivot.allFinite() || out.pivot.norm() > 1.0) fail(source, "joint origins must be finite and within 1 m");
+  if (const std::string problem = mechanism_problem(out); !problem.empty()) fail(source, problem);
   return out;
 }
 
@@ -111,26 +123,15 @@ BoardMechanism load_board_mechanism(const std::filesystem::path& path) {
   return parse_board_urdf(detail::read_file(path, max_urdf_bytes), path.string());
 }
 
-namespace {
-
-void check_joint(const TiltJoint& j) {
-  if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper) {
-    throw Error("mechanism: joint '" + j.name + "' needs finite limits with lower <= upper");
-  }
-  if (!std::isfinite(j.max_velocity) || j.max_velocity <= 0.0) {
-    throw Error("mechanism: joint '" + j.name + "' needs a finite servo rate > 0 rad/s");
-  }
-  if (!j.axis.allFinite() || std::abs(j.axis.norm() - 1.0) > 1e-9) {
-    throw Error("mechanism: joint '" + j.name + "' needs a unit axis");
-  }
-}
-
-}  // namespace
-
 void validate_mechanism(const BoardMechanism& mechanism) {
-  check_joint(mechanism.roll);
-  check_joint(mechanism.pitch);
-  if (!mechanism.pivot.allFinite()) throw Error("mechanism: the pivot must be finite");
+  for (const TiltJoint* j : {&mechanism.roll, &mechanism.pitch}) {
+    if (const std::string problem = joint_problem(*j); !problem.empty()) {
+      throw Error("mechanism: joint '" + j->name + "': " + problem);
+    }
+  }
+  if (const std::string problem = mechanism_problem(mechanism); !problem.empty()) {
+    throw Error("mechanism: " + problem);
+  }
 }
 
 double clamp_to_limits(const TiltJoint& joint, double angle) { return std::clamp(angle, joint.lower, joint.upper); }

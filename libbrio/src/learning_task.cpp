@@ -2,6 +2,7 @@
 
 #include "brio/error.hpp"
 #include "brio/maze_areas.hpp"
+#include "number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,8 +102,9 @@ void TaskConfig::validate() const {
   for (double r : {rewards.hole, rewards.subgoal, rewards.left_area, rewards.step, rewards.progress}) {
     if (!finite(r)) throw Error("task: rewards must be finite");
   }
-  if (!finite(realism.observation_noise) || realism.observation_noise < 0.0) {
-    throw Error("task: observation_noise must be >= 0");
+  // the state values are scaled to about [-1, 1]: noise of 10 already drowns every one of them
+  if (!finite(realism.observation_noise) || realism.observation_noise < 0.0 || realism.observation_noise > 10.0) {
+    throw Error("task: observation_noise must be in [0, 10]");
   }
   if (realism.action_delay < 0 || realism.action_delay > 100) throw Error("task: action_delay must be 0 to 100");
   if (!finite(realism.friction_spread) || realism.friction_spread < 0.0 || realism.friction_spread >= 1.0) {
@@ -155,8 +157,8 @@ LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
   const double ratio = config_.action_period / physics_.time_step;
   substeps_ = static_cast<int>(std::llround(ratio));
   if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6 * ratio) {
-    throw Error("task: action_period " + std::to_string(config_.action_period) +
-                " s is not a whole number of physics steps of " + std::to_string(physics_.time_step) + " s");
+    throw Error("task: action_period " + detail::number_text(config_.action_period) +
+                " s is not a whole number of physics steps of " + detail::number_text(physics_.time_step) + " s");
   }
   if (config_.inputs == StateInputs::path && !stretch_) {
     throw Error("task: inputs=path needs an area on the maze's path (an area with an entry, on a maze with a path)");
@@ -384,7 +386,7 @@ TaskState LearningTask::reset(std::uint64_t seed) {
       }
       if (attempt == 9999) {
         throw Error("task: found no random start in area " + std::to_string(config_.area) + " that braking keeps " +
-                    std::to_string(*config_.start_stop_margin) +
+                    detail::number_text(*config_.start_stop_margin) +
                     " m clear of the holes' rims after 10000 tries (start_stop_margin)");
       }
     }

@@ -2,12 +2,12 @@
 
 #include "brio/error.hpp"
 #include "brio/physics_params.hpp"
+#include "number_text.hpp"
 #include "wall_offset.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
 namespace brio {
 namespace {
@@ -17,11 +17,7 @@ constexpr double edge_slack = 1e-9;
 
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-std::string str(const Vec2& v) {
-  std::ostringstream out;
-  out << "(" << v.x() << ", " << v.y() << ")";
-  return out.str();
-}
+std::string str(const Vec2& v) { return detail::point_text(v); }
 
 bool inside_field(const Vec2& p, const Vec2& field) {
   return p.x() >= -edge_slack && p.y() >= -edge_slack && p.x() <= field.x() + edge_slack &&
@@ -36,15 +32,66 @@ public:
   std::vector<MazeProblem> problems;
 };
 
-void check_positive(ProblemList& out, MazeElement element, std::size_t index, const char* what, double value,
-                    double upper) {
+// a length in [lower, upper] (m); lower says why nothing shorter is meaningful
+struct LengthBounds {
+  double lower;
+  double upper;
+  const char* why_lower;
+};
+
+void check_length(ProblemList& out, MazeElement element, std::size_t index, const char* what, double value,
+                  const LengthBounds& bounds) {
   if (!std::isfinite(value)) {
     out.add(element, index, std::string(what) + " must be a finite number");
   } else if (value <= 0.0) {
-    out.add(element, index, std::string(what) + " must be greater than zero, got " + std::to_string(value));
-  } else if (value > upper) {
-    out.add(element, index, std::string(what) + " is absurdly large: " + std::to_string(value) + " m");
+    out.add(element, index, std::string(what) + " must be greater than zero, got " + detail::number_text(value));
+  } else if (value < bounds.lower) {
+    out.add(element, index,
+            std::string(what) + " " + detail::number_text(value) + " m is below " + detail::number_text(bounds.lower) +
+                " m: " + bounds.why_lower);
+  } else if (value > bounds.upper) {
+    out.add(element, index, std::string(what) + " is absurdly large: " + detail::number_text(value) + " m");
   }
+}
+
+// the physical lower bounds of a maze's sizes, from BRIO's ball (PhysicsParams' default radius, 6.35 mm)
+constexpr double ball_radius = PhysicsParams{}.ball_radius;
+constexpr LengthBounds field_side{4.0 * ball_radius, MazeLimits::max_field, "the field must hold the ball (4 radii)"};
+constexpr LengthBounds wall_height{ball_radius, 1.0, "a wall lower than the ball's radius lets it roll over"};
+constexpr LengthBounds wall_thickness{0.0005, 1.0, "a wall thinner than 0.5 mm is no labyrinth wall (BRIO's are 5 mm)"};
+constexpr LengthBounds hole_radius{0.001, 0.5, "a hole under 1 mm in radius takes no ball (BRIO's are 7.5-9.5 mm)"};
+constexpr LengthBounds goal_radius{0.001, 1.0, "a goal under 1 mm in radius is a point the ball never covers"};
+
+// whether the segment from p to q passes through the inside of the wall's footprint (touching a face is not)
+bool segment_crosses_wall(const Wall& wall, const Vec2& p, const Vec2& q) {
+  const Vec2 span = wall.b - wall.a;
+  const double length = span.norm();
+  const Vec2 unit = span / length;
+  const Vec2 normal(-unit.y(), unit.x());
+  constexpr double slack = 1e-9;
+  // the segment in the wall's frame, clipped against the box [0, length] x [-t/2, t/2] (Liang-Barsky)
+  const Vec2 d = q - p;
+  const double u0 = (p - wall.a).dot(unit), du = d.dot(unit);
+  const double v0 = (p - wall.a).dot(normal), dv = d.dot(normal);
+  double enter = 0.0, leave = 1.0;
+  const auto clip = [&](double start, double delta, double lo, double hi) {
+    if (std::abs(delta) < 1e-15) return start > lo && start < hi;
+    double t0 = (lo - start) / delta, t1 = (hi - start) / delta;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    return enter < leave;
+  };
+  const double half = wall.thickness / 2.0;
+  return clip(u0, du, slack, length - slack) && clip(v0, dv, -half + slack, half - slack);
+}
+
+// the distance (m) from c to the segment from p to q
+double distance_to_segment(const Vec2& c, const Vec2& p, const Vec2& q) {
+  const Vec2 d = q - p;
+  const double length2 = d.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((c - p).dot(d) / length2, 0.0, 1.0) : 0.0;
+  return (p + t * d - c).norm();
 }
 
 }  // namespace
@@ -80,10 +127,10 @@ bool check_outline(ProblemList& out, const MazeDef& def) {
   } else if (def.name.find_first_of(" \t\r\n") != std::string::npos) {
     out.add(MazeElement::name, 0, "name must not contain spaces");
   }
-  check_positive(out, MazeElement::field, 0, "field width", field.x(), MazeLimits::max_field);
-  check_positive(out, MazeElement::field, 0, "field depth", field.y(), MazeLimits::max_field);
-  check_positive(out, MazeElement::frame, 0, "frame thickness", def.frame.thickness, 1.0);
-  check_positive(out, MazeElement::frame, 0, "frame height", def.frame.height, 1.0);
+  check_length(out, MazeElement::field, 0, "field width", field.x(), field_side);
+  check_length(out, MazeElement::field, 0, "field depth", field.y(), field_side);
+  check_length(out, MazeElement::frame, 0, "frame thickness", def.frame.thickness, wall_thickness);
+  check_length(out, MazeElement::frame, 0, "frame height", def.frame.height, wall_height);
   const auto limit = [&](std::size_t count, std::size_t max, MazeElement element, const char* what) {
     if (count > max) out.add(element, max, std::string("too many ") + what + " (limit " + std::to_string(max) + ")");
   };
@@ -104,8 +151,8 @@ std::vector<bool> check_walls(ProblemList& out, const MazeDef& def, bool field_o
       continue;
     }
     const std::size_t before = out.problems.size();
-    check_positive(out, MazeElement::wall, i, "wall thickness", w.thickness, 1.0);
-    check_positive(out, MazeElement::wall, i, "wall height", w.height, 1.0);
+    check_length(out, MazeElement::wall, i, "wall thickness", w.thickness, wall_thickness);
+    check_length(out, MazeElement::wall, i, "wall height", w.height, wall_height);
     if ((w.b - w.a).norm() < 1e-6) {
       out.add(MazeElement::wall, i, "wall has zero length: both ends are " + str(w.a));
     }
@@ -134,7 +181,7 @@ std::vector<bool> check_holes(ProblemList& out, const MazeDef& def, bool field_o
       continue;
     }
     const std::size_t before = out.problems.size();
-    check_positive(out, MazeElement::hole, i, "hole radius", h.radius, 0.5);
+    check_length(out, MazeElement::hole, i, "hole radius", h.radius, hole_radius);
     if (out.problems.size() != before) continue;
     hole_ok[i] = true;
     if (field_ok &&
@@ -194,11 +241,11 @@ struct PointChecks {
   // simulation demands
   void start() const {
     free_point(MazeElement::start, 0, "start", def.start);
-    const double ball = PhysicsParams{}.ball_radius;
+    const double ball = ball_radius;
     const Vec2& s = def.start;
     if (!finite(s) || !field_ok || !inside_field(s, def.field)) return;
     const std::string no_room =
-        "start " + str(s) + " leaves no room for the ball (radius " + std::to_string(ball) + " m): it overlaps ";
+        "start " + str(s) + " leaves no room for the ball (radius " + detail::number_text(ball) + " m): it overlaps ";
     if (s.x() < ball || s.y() < ball || s.x() > def.field.x() - ball || s.y() > def.field.y() - ball) {
       out.add(MazeElement::start, 0, no_room + "the frame of the playing field");
       return;
@@ -214,14 +261,38 @@ struct PointChecks {
   }
 };
 
-// the path's waypoints: finite and inside the field
-void check_path(ProblemList& out, const MazeDef& def, bool field_ok) {
-  for (std::size_t i = 0; i < def.path.size() && i < MazeLimits::max_path; ++i) {
+// the path's waypoints: finite and inside the field; its segments cross no sound wall and pass over no sound hole
+void check_path(const PointChecks& points) {
+  ProblemList& out = points.out;
+  const MazeDef& def = points.def;
+  const std::size_t n = std::min(def.path.size(), MazeLimits::max_path);
+  std::vector<bool> point_ok(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec2& p = def.path[i];
     if (!finite(p)) {
       out.add(MazeElement::path, i, "path waypoint must be finite numbers");
-    } else if (field_ok && !inside_field(p, def.field)) {
+    } else if (points.field_ok && !inside_field(p, def.field)) {
       out.add(MazeElement::path, i, "path waypoint " + str(p) + " lies outside the playing field");
+    } else {
+      point_ok[i] = true;
+    }
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!point_ok[i - 1] || !point_ok[i]) continue;
+    const Vec2& p = def.path[i - 1];
+    const Vec2& q = def.path[i];
+    const std::string segment = "path segment from " + str(p) + " to " + str(q);
+    for (std::size_t j = 0; j < def.walls.size(); ++j) {
+      if (points.wall_ok[j] && segment_crosses_wall(def.walls[j], p, q)) {
+        out.add(MazeElement::path, i, segment + " crosses wall " + std::to_string(j + 1));
+        break;
+      }
+    }
+    for (std::size_t j = 0; j < def.holes.size(); ++j) {
+      if (points.hole_ok[j] && distance_to_segment(def.holes[j].centre, p, q) < def.holes[j].radius) {
+        out.add(MazeElement::path, i, segment + " runs over hole " + std::to_string(j + 1));
+        break;
+      }
     }
   }
 }
@@ -232,7 +303,11 @@ bool in_box(const Vec2& p, const Vec2& lo, const Vec2& hi) {
 }
 
 // every area: a one-word name used once, finite ordered corners inside the field, its subgoal and entry inside it
-void check_areas(ProblemList& out, const MazeDef& def, bool field_ok) {
+// and clear of holes and walls (so no area lies wholly inside a wall)
+void check_areas(const PointChecks& points) {
+  ProblemList& out = points.out;
+  const MazeDef& def = points.def;
+  const bool field_ok = points.field_ok;
   std::set<std::string> area_names;
   for (std::size_t i = 0; i < def.areas.size() && i < MazeLimits::max_areas; ++i) {
     const Area& a = def.areas[i];
@@ -254,9 +329,13 @@ void check_areas(ProblemList& out, const MazeDef& def, bool field_ok) {
     }
     if (!in_box(a.subgoal, a.min, a.max)) {
       out.add(MazeElement::area, i, "subgoal " + str(a.subgoal) + " lies outside area '" + a.name + "'");
+    } else {
+      points.free_point(MazeElement::area, i, "area '" + a.name + "': subgoal", a.subgoal);
     }
     if (a.entry && !in_box(*a.entry, a.min, a.max)) {
       out.add(MazeElement::area, i, "entry " + str(*a.entry) + " lies outside area '" + a.name + "'");
+    } else if (a.entry) {
+      points.free_point(MazeElement::area, i, "area '" + a.name + "': entry", *a.entry);
     }
   }
 }
@@ -272,10 +351,10 @@ std::vector<MazeProblem> find_maze_problems(const MazeDef& def) {
   points.start();
   if (def.goal) {
     points.free_point(MazeElement::goal, 0, "goal", def.goal->centre);
-    check_positive(out, MazeElement::goal, 0, "goal radius", def.goal->radius, 1.0);
+    check_length(out, MazeElement::goal, 0, "goal radius", def.goal->radius, goal_radius);
   }
-  check_path(out, def, field_ok);
-  check_areas(out, def, field_ok);
+  check_path(points);
+  check_areas(points);
   return std::move(out.problems);
 }
 

@@ -3,6 +3,7 @@
 #include "brio/error.hpp"
 #include "brio/file_output.hpp"
 #include "file_io.hpp"
+#include "number_text.hpp"
 
 #include <array>
 #include <charconv>
@@ -341,12 +342,7 @@ private:
   std::vector<int> wall_lines_, hole_lines_, path_lines_, area_lines_;
 };
 
-// shortest text that reads back as the same double
-std::string num(double v) {
-  std::array<char, 32> buffer{};
-  const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return ec == std::errc() ? std::string(buffer.data(), ptr) : std::string("nan");
-}
+std::string num(double v) { return detail::number_text(v); }
 
 template <class T, class Key>
 Key most_common(const std::vector<T>& items, Key (*key)(const T&), Key fallback) {

@@ -1,6 +1,7 @@
 #include "brio/physics_params.hpp"
 
 #include "brio/error.hpp"
+#include "number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +14,8 @@ namespace {
 void require(const char* field, double value, double lo, double hi, bool lo_open) {
   const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
   if (!ok) {
-    throw Error(std::string("physics parameter ") + field + " = " + std::to_string(value) + " is out of range " +
-                (lo_open ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw Error(std::string("physics parameter ") + field + " = " + detail::number_text(value) + " is out of range " +
+                (lo_open ? "(" : "[") + detail::number_text(lo) + ", " + detail::number_text(hi) + "]");
   }
 }
 
@@ -22,12 +23,18 @@ void require(const char* field, double value, double lo, double hi, bool lo_open
 
 void PhysicsParams::validate() const {
   require("gravity", gravity, 0.0, 100.0, true);
+  // the finest step bounds the solver's work: at most 1 / min_time_step solver steps per simulated second
+  if (std::isfinite(time_step) && time_step > 0.0 && time_step < min_time_step) {
+    throw Error("physics parameter time_step = " + detail::number_text(time_step) + " s is finer than " +
+                detail::number_text(min_time_step) + " s, the bound of " +
+                std::to_string(std::llround(1.0 / min_time_step)) + " solver steps per simulated second");
+  }
   require("time_step", time_step, 0.0, 0.02, true);
   const double ratio = max_time_step / time_step;
   if (max_time_step != 0.0 &&
       (!(max_time_step >= time_step && max_time_step <= 0.02) || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)) {
-    throw Error("physics parameter max_time_step = " + std::to_string(max_time_step) +
-                " is not a whole number of steps of time_step = " + std::to_string(time_step) +
+    throw Error("physics parameter max_time_step = " + detail::number_text(max_time_step) +
+                " is not a whole number of steps of time_step = " + detail::number_text(time_step) +
                 " up to 0.02 s (0 selects fixed steps)");
   }
   require("ball_radius", ball_radius, 0.0, 0.05, true);

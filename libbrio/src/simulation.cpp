@@ -2,6 +2,7 @@
 
 #include "brio/error.hpp"
 #include "holed_floor.hpp"
+#include "number_text.hpp"
 #include "nearby_index.hpp"
 #include "ode_handles.hpp"
 #include "ode_runtime.hpp"
@@ -408,23 +409,21 @@ struct Simulation::Impl {
     }
     for (std::size_t i = 0; i < maze.walls().size(); ++i) {
       if (distance_to_wall(maze.walls()[i], start.position) < params.ball_radius) {
-        throw Error("a ball of radius " + std::to_string(params.ball_radius) + " m at (" +
-                    std::to_string(start.position.x()) + ", " + std::to_string(start.position.y()) +
-                    ") overlaps wall " + std::to_string(i + 1));
+        throw Error("a ball of radius " + detail::number_text(params.ball_radius) + " m at " +
+                    detail::point_text(start.position) + " overlaps wall " + std::to_string(i + 1));
       }
     }
     for (std::size_t i = 0; i < maze.holes().size(); ++i) {
       if ((start.position - maze.holes()[i].centre).norm() <= maze.holes()[i].radius) {
-        throw Error("a ball at (" + std::to_string(start.position.x()) + ", " + std::to_string(start.position.y()) +
-                    ") lies inside hole " + std::to_string(i + 1));
+        throw Error("a ball at " + detail::point_text(start.position) + " lies inside hole " + std::to_string(i + 1));
       }
     }
     const Vec2 f = maze.field();
     const double r = params.ball_radius;
     if (start.position.x() < r || start.position.y() < r || start.position.x() > f.x() - r ||
         start.position.y() > f.y() - r) {
-      throw Error("a ball of radius " + std::to_string(r) + " m at (" + std::to_string(start.position.x()) + ", " +
-                  std::to_string(start.position.y()) + ") overlaps the frame of the playing field");
+      throw Error("a ball of radius " + detail::number_text(r) + " m at " + detail::point_text(start.position) +
+                  " overlaps the frame of the playing field");
     }
     state = SimState{};
     state.roll = state.roll_command = clamp_to_limits(mechanism.roll, roll);

@@ -7,6 +7,10 @@
 
 namespace brio {
 
+/// The fastest servo rate a mechanism may have (rad/s): the whole +-0.5 rad range in 10 ms; CyberRunner's
+/// XL330-M077-T turns at most 383 rev/min = 40 rad/s (its datasheet, no load).
+constexpr double max_servo_rate = 100.0;
+
 /// One motorised revolute joint of the board.
 struct TiltJoint {
   std::string name;                          ///< joint name in the URDF ("roll" or "pitch")
@@ -30,8 +34,9 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
 /// Reads a URDF file (see parse_board_urdf).
 BoardMechanism load_board_mechanism(const std::filesystem::path& path);
 
-/// Throws brio::Error naming the joint whose axis is not a unit vector, whose limits are not finite with lower <=
-/// upper, or whose servo rate is not finite and > 0 rad/s.
+/// Throws brio::Error naming what the URDF reader would refuse: a joint whose axis is not a horizontal unit vector,
+/// whose limits are not finite with lower <= 0 <= upper inside +-0.5 rad, or whose servo rate is not in (0, 100]
+/// rad/s; parallel axes; a pivot not finite or beyond 1 m.
 void validate_mechanism(const BoardMechanism& mechanism);
 
 /// The command clamped into the joint's limits (rad).

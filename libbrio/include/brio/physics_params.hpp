@@ -21,6 +21,9 @@ struct PhysicsParams {
   double surface_layer = 1e-5;       ///< penetration depth allowed without correction (m), stops resting jitter
   double max_speed = 5.0;            ///< ball speeds above this (m/s) are reported as an unstable state
 
+  /// The finest time_step validate() accepts (s): at most 100000 solver steps per simulated second.
+  static constexpr double min_time_step = 1e-5;
+
   /// Throws brio::Error naming the first field that is not finite or out of its physical range.
   void validate() const;
   /// How many steps of time_step the longest adaptive step spans (1: the fixed scheme).
