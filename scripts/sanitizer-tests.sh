@@ -39,11 +39,11 @@ fi
 
 if has fuzz; then
   cmake --preset fuzz >/dev/null
-  targets=(fuzz_maze fuzz_agent fuzz_parameters fuzz_trace)
+  targets=(fuzz_maze fuzz_agent fuzz_parameters fuzz_records fuzz_trace)
   cmake --build --preset fuzz -j2 --target "${targets[@]}"
   corpus="$root/build/fuzz/corpus"
   rm -rf "$corpus"
-  mkdir -p "$corpus"/{maze,agent,parameters,trace}
+  mkdir -p "$corpus"/{maze,agent,parameters,records,trace}
   cp libbrio/data/mazes/*.maze tests/data/*.maze "$corpus/maze/"
   # brio's own outputs as seeds: an agent, a checkpoint (each behind its reader's selector byte) and a trace
   brio=build/default/apps/brio
@@ -57,6 +57,14 @@ if has fuzz; then
   { printf '\2'; cat "$seeds/a.qcon"; } >"$corpus/agent/agent-rechecksummed"
   { printf '\3'; cat "$seeds/c.ckpt"; } >"$corpus/agent/checkpoint"
   "$brio" sim --maze two-holes --tilt 1,2 --seconds 1 --trace "$corpus/trace/sim.csv" >/dev/null
+  # a journal and a shard part, each as it is and with its checks made to match after mutation
+  sweep=(sweep --param alpha --values 0.01,0.02 --runs 2 --trials 3 --steps 30 --jobs 1)
+  "$brio" "${sweep[@]}" --journal "$seeds/j.csv" >/dev/null
+  "$brio" "${sweep[@]}" --shard 1/2 --csv "$seeds/p.csv" >/dev/null
+  for f in j p; do
+    { printf '\0'; cat "$seeds/$f.csv"; } >"$corpus/records/$f"
+    { printf '\3'; cat "$seeds/$f.csv"; } >"$corpus/records/$f-rechecked"
+  done
   "$brio" parameters --examples >"$corpus/parameters/examples"
   for t in "${targets[@]}"; do
     name="${t#fuzz_}"

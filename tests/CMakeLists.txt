@@ -72,6 +72,11 @@ if(BRIO_BUILD_APPS)
   target_compile_definitions(test_default_sets PRIVATE BRIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   brio_enable_warnings(test_default_sets)
   brio_add_cases(test_default_sets test_default_sets ${CMAKE_CURRENT_SOURCE_DIR}/test_default_sets.cpp)
+  # a task record's values keep their flags', the URDF's and the physics' bounds behind a valid checksum
+  add_executable(test_task_record test_task_record.cpp)
+  target_link_libraries(test_task_record PRIVATE brio_learning)
+  brio_enable_warnings(test_task_record)
+  brio_add_cases(test_task_record test_task_record ${CMAKE_CURRENT_SOURCE_DIR}/test_task_record.cpp)
   # sweeps past one process: shards and journals always, MPI ranks where mpirun and an MPI build are present
   # every reader of user files under seeded mutations: only the project's own errors, never a crash
   add_executable(test_fuzz_parsers test_fuzz_parsers.cpp)
@@ -99,6 +104,21 @@ if(BRIO_BUILD_APPS)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shipped_agents.sh $<TARGET_FILE:brio_cli> ${agent})
     set_tests_properties(test_shipped_agents.${agent} PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   endforeach()
+  # a disk that fills up: a preloaded library makes writes under one folder fail with ENOSPC after a budget
+  enable_language(C)
+  add_library(brio_test_full_disk MODULE full_disk.c)
+  target_link_libraries(brio_test_full_disk PRIVATE ${CMAKE_DL_LIBS})
+  brio_add_shell_cases(test_full_disk ${CMAKE_CURRENT_SOURCE_DIR}/test_full_disk.sh $<TARGET_FILE:brio_cli>
+                       $<TARGET_FILE:brio_test_full_disk>)
+  # the hostile run (scripts/hostile-run.sh): mutated files, hostile values and colliding outputs, all refused or
+  # accepted, none crashing, hanging or losing data
+  set(BRIO_VIEW_FOR_HOSTILE_RUN "none")
+  if(TARGET brio_view)
+    set(BRIO_VIEW_FOR_HOSTILE_RUN $<TARGET_FILE:brio_view>)
+  endif()
+  add_test(NAME test_hostile_run COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hostile-run.sh --brio $<TARGET_FILE:brio_cli>
+                                         --view ${BRIO_VIEW_FOR_HOSTILE_RUN} --per-kind 40 --budget 240)
+  set_tests_properties(test_hostile_run PROPERTIES ENVIRONMENT "${BRIO_TEST_ENV}" TIMEOUT 300)
   # the mpi_ cases skip (77) where mpirun or an MPI build is missing
   brio_add_shell_cases(test_sweep_cluster ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cluster.sh $<TARGET_FILE:brio_cli>
                        ${BRIO_MPI_BUILT})

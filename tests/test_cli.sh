@@ -178,7 +178,7 @@ python3 -c 'import sys; sys.exit(0 if open(sys.argv[1]).read() in open(sys.argv[
   fail "docs/cli.md does not hold the parameter table as 'brio parameters --markdown' prints it"
 # a library's refusal names the parameter and the value
 expect 2 "rolling=0.5: physics parameter rolling_resistance" -- "$brio" train --set rolling=0.5 --trials 1
-expect 2 "servo=0: mechanism" -- "$brio" train --set servo=0 --trials 1
+expect 2 "servo: expected 'urdf' or a rate in (0, " -- "$brio" train --set servo=0 --trials 1
 expect 2 "--alpha: expected a value, got ''" -- "$brio" train --alpha '' --trials 1
 expect 2 "--trace: expected a value, got ''" -- "$brio" sim --maze classic --tilt 0,1 --seconds 0.1 --trace ''
 expect 2 "--out: expected a value, got ''" -- "$brio" train --trials 1 --out=
@@ -245,6 +245,20 @@ expect 2 "keep=best: its candidate agents are not kept in checkpoints" -- "$brio
 expect 0 "" -- "$brio" plot --curves "$work/area-curve.csv" --png "$work/area-curve.png"
 [ -s "$work/area-curve.png" ] || fail "brio plot wrote no PNG"
 expect 2 "not a learning curve" -- "$brio" plot --curves "$work/area-log.csv" --png "$work/x.png"
+# every column of a curve is checked, not only the four the plot draws
+curve_row() {  # curve_row N SED: the curve with its row N changed by SED
+  sed "$1s/$2/" "$work/area-curve.csv" >"$work/bad-curve.csv"
+}
+curve_row 2 '^\([0-9]*\),\([0-9]*\),/\1,0,'
+expect 2 "bad-curve.csv:2: column 'starts': expected a number in [1, 1e+05], got '0'" -- "$brio" plot \
+  --curves "$work/bad-curve.csv" --png "$work/x.png"
+curve_row 2 ',[^,]*$/,nan'
+expect 2 "bad-curve.csv:2: column 'other_mean_steps': expected a number in [0, 1e+06], got 'nan'" -- "$brio" plot \
+  --curves "$work/bad-curve.csv" --png "$work/x.png"
+curve_row 3 '^[0-9]*,/1,'
+expect 2 "bad-curve.csv:3: column 'trial': the trials of a series must rise" -- "$brio" plot \
+  --curves "$work/bad-curve.csv" --png "$work/x.png"
+[ ! -e "$work/x.png" ] || fail "a refused plot wrote its PNG"
 }
 
 # passing_seed: the first of seeds 1 to 3 whose run (brio train ARGS --seed S --json) meets the Python CONDITION on
@@ -422,6 +436,21 @@ expect 2 "explore=epsilon-greedy:1.5: qcon config: epsilon must be in [0, 1]" --
 expect 2 "epsilon-persistent:EPSILON:LONGEST', got 'epsilon-persistent:0.1'" -- "$brio" train --set explore=epsilon-persistent:0.1 --trials 1
 expect 2 "persistence must be in 1..10000" -- "$brio" train --set explore=epsilon-persistent:0.1:0 --trials 1
 expect 0 "" -- "$brio" train --set explore=epsilon-persistent:0.1:50 --trials 2 --steps 20
+# the physics' bound on solver work (at most 100000 solver steps per simulated second) and the servo's (100 rad/s)
+expect 2 "step=1e-9: physics parameter time_step = 1e-09 s is finer than 1e-05 s, the bound of 100000 solver steps" \
+  -- "$brio" train --set step=1e-9 --trials 1
+expect 2 "--servo: expected 'urdf' or a rate in (0, 5729.5779513082325] deg/s (100 rad/s), got '1e9'" -- \
+  "$brio" train --servo 1e9 --trials 1
+expect 2 "servo: expected 'urdf' or a rate in" -- "$brio" sweep --param servo --values 60,-1 --runs 1
+expect 0 "" -- "$brio" train --servo 5000 --trials 1 --steps 20
+# a parameter's flag is named as the user typed it, with the value a library refused
+expect 2 "--advantage 1e308: qcon config: advantage_scale must be in [0.001, 1]" -- "$brio" train --advantage 1e308 \
+  --trials 1
+expect 2 "--alpha: '-inf' is not a finite number" -- "$brio" train --alpha -inf --trials 1
+# the stable measure needs 9 successes per evaluation: fewer starts could never meet it
+expect 2 "--eval-starts: the stable measure needs 9 successes per evaluation" -- "$brio" train --eval-starts 5 --trials 1
+expect 0 "" -- "$brio" train --eval-starts 5 --measure first-pass --trials 1 --steps 20
+expect 2 "--trials: expected 1 to 1000000, got 0" -- "$brio" train --trials 0
 }
 
 # typed options read numbers as --set does: decimal only (CLI11 alone reads 0x10 as 16), finite; a swept parameter

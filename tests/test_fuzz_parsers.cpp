@@ -12,6 +12,8 @@
 #include <brio/maze_format.hpp>
 #include <qcon/qcon.hpp>
 
+#include "default_sets.hpp"
+#include "run_checkpoint.hpp"
 #include "sweep_records.hpp"
 #include "task_record.hpp"
 #include "learning_errors.hpp"
@@ -155,6 +157,39 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
 }
 
+// the text with its last line "checksum fnv1a-64 H" made to match the bytes before it (when it has one)
+std::string resealed(const std::string& text) {
+  const auto last = text.rfind("checksum fnv1a-64 ");
+  if (last == std::string::npos) return text;
+  const std::string body = text.substr(0, last);
+  return body + "checksum fnv1a-64 " + brio::learning::fnv1a64_hex(body) + "\n";
+}
+
+// a records file of format 3 with every row's check made to match its plan line and row (when the plan parses)
+std::string records_resealed(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t end = text.find('\n', at);
+    lines.push_back(text.substr(at, end == std::string::npos ? std::string::npos : end - at));
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  if (lines.size() < 5 || lines[1].rfind("# plan ", 0) != 0) return text;
+  brio::learning::SweepIdentity id;
+  id.plan = nlohmann::json::parse(lines[1].substr(7), nullptr, false);
+  if (id.plan.is_discarded()) return text;
+  std::string out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string line = lines[i];
+    const auto comma = line.rfind(',');
+    if (i >= 4 && comma != std::string::npos)
+      line = line.substr(0, comma) + "," + brio::learning::record_check(id, line.substr(0, comma));
+    out += line + (i + 1 < lines.size() ? "\n" : "");
+  }
+  return out;
+}
+
 }  // namespace
 
 // mutations per seed and reader (the executable's argument; 4000 by default)
@@ -231,6 +266,53 @@ TEST_CASE(checkpoints) {
   });
 }
 
+// brio's own checkpoint rows behind a valid checksum: every counter and index range-checked (issue 41)
+TEST_CASE(brio_checkpoints) {
+  using namespace brio::learning;
+  RunResult r;
+  RunCounters counters;
+  for (int t = 1; t <= 3; ++t) {
+    r.rows.push_back({t, 30 + t, brio::TaskEnd::hole, -1.0, 0.9, -1});
+    counters.training_actions += 30 + t;
+  }
+  r.curve.push_back({3, 10, 6, 30.5, 4, 600.0, 0, 0.0});
+  r.last_evaluation.push_back({0, 29, -1.0, true, 1});
+  counters.evaluation_actions = 2000;
+  counters.physics_steps = 40000;
+  qcon::QconConfig c;
+  c.state_size = 3;
+  c.action_count = 2;
+  c.hidden = {4};
+  qcon::QconAgent agent(c, 3);
+  for (int t = 0; t < 3; ++t) agent.end_trial();
+  const std::string text =
+      qcon::format_checkpoint({3, 96, 1, -1, {1, 2, 3, 4}}, agent, {{"brio.seed", "3"}}, progress_payload(r, counters));
+  fuzz("brio-ckpt", {text}, rounds, [](const std::string& t) {
+    const qcon::TrainingCheckpoint k = qcon::parse_checkpoint((t.size() & 3) != 0 ? resealed(t) : t, "fuzz.ckpt");
+    RunResult back;
+    RunCounters back_counters;
+    restore_progress(k.payload, "fuzz.ckpt", back, back_counters);
+  });
+}
+
+// agent files with brio's task record behind a valid checksum: every recorded value checked as its flag's
+TEST_CASE(task_records) {
+  using namespace brio::learning;
+  const RunSpec spec = default_run_spec(TaskKind::two_holes, Learner::lasting);
+  const brio::Maze maze = brio::load_maze_by_name(spec.maze);
+  const brio::BoardMechanism mechanism = brio::load_board_mechanism(brio::default_board_urdf_path());
+  qcon::QconConfig c;
+  c.state_size = 3;
+  c.action_count = 2;
+  c.hidden = {2};
+  const std::string text =
+      qcon::format_agent(qcon::QconAgent(c, 1), to_metadata(make_task_record(spec, maze, mechanism)));
+  fuzz("record", {text}, rounds, [](const std::string& t) {
+    const qcon::AgentFile file = qcon::parse_agent_file((t.size() & 3) != 0 ? resealed(t) : t, "fuzz.qcon");
+    (void)from_metadata(file.metadata, "fuzz.qcon");
+  });
+}
+
 TEST_CASE(sweep_records) {
   const std::string records =
       "# brio sweep records 1\n"
@@ -242,9 +324,22 @@ TEST_CASE(sweep_records) {
       "curve\n"
       "alpha,0.01,0,1,8,10,40,31191,1559550,,10:10:0:0:10:600:0:0;20:10:1:23.399999999999999:9:600:0:0\n"
       "alpha,0.01,1,2,9,10,40,36516,1825800,,\n";
+  // today's format: a row's check behind it, made to match for three mutations in four so they reach the rows
+  brio::learning::SweepIdentity id;
+  id.plan = nlohmann::json::parse(
+      "{\"area\":-1,\"brio\":\"0.1.0\",\"curves\":false,\"learner\":\"lasting\",\"mazes\":{\"two-holes\":"
+      "\"92988437be745417\"},\"measure\":\"stable\",\"param\":\"alpha\",\"runs\":2,\"seed\":1,\"settings\":[],"
+      "\"steps\":600,\"trials\":40,\"urdf\":\"14ea3c753644b6ce\",\"values\":[\"0.01\",\"0.02\"]}");
+  std::string journal = brio::learning::records_header(id, {1, 1});
+  for (const char* row : {"alpha,0.01,0,1,8,10,40,31191,1559550,,,", "alpha,0.02,1,2,3,,7,316,15800,,7,912"}) {
+    journal += std::string(row) + "," + brio::learning::record_check(id, row) + "\n";
+  }
+  std::string part = brio::learning::records_header(id, {2, 3});
+  part += std::string("alpha,0.01,1,2,9,10,40,36516,1825800,,,") + "," +
+          brio::learning::record_check(id, "alpha,0.01,1,2,9,10,40,36516,1825800,,,") + "\n";
   const auto records_file = scratch("records.csv");
-  fuzz("records", {records}, rounds, [&](const std::string& t) {
-    write_file(records_file, t);
+  fuzz("records", {records, journal, part}, rounds, [&](const std::string& t) {
+    write_file(records_file, (t.size() & 3) != 0 ? records_resealed(t) : t);
     (void)brio::learning::read_records(records_file, (t.size() & 1) != 0);
   });
   std::filesystem::remove(records_file);

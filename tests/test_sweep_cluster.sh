@@ -9,6 +9,7 @@ test_name="test_sweep_cluster.$case_name"
 # shellcheck source=cli_expect.sh
 source "$(dirname "$0")/cli_expect.sh"
 same() { cmp -s "$1" "$2" || fail "$3: $(diff "$1" "$2" | head -5)"; }
+reseal=(python3 "$(dirname "$0")/reseal_checksum.py")
 
 # a 2 x 2 sweep, short trials: the reference every other way of running it must reproduce
 sweep=(sweep --param alpha --values 0.01,0.02 --runs 2 --trials 20 --steps 100)
@@ -78,9 +79,16 @@ case_merge_refusals() {
   head -c -1 "$work/part-2.csv" >"$work/cut-2.csv"
   expect 2 "cut-2.csv:5: the last line has no newline" -- "$brio" sweep merge "$work/part-1.csv" "$work/cut-2.csv" \
     "$work/part-3.csv" --csv "$work/never.csv"
+  # one more action in a row (the hostile run's edit): refused by the row's check, never merged into other outputs
+  awk -F, -v OFS=, 'NR == 5 { $8 = $8 + 1 } 1' "$work/part-2.csv" >"$work/more-actions-2.csv"
+  expect 2 "more-actions-2.csv:5: field 'check': the row hashes to" -- "$brio" sweep merge "$work/part-1.csv" \
+    "$work/more-actions-2.csv" "$work/part-3.csv" --csv "$work/never.csv"
+  # behind a check made to match, the row is still checked against the plan
   sed 's/^alpha,0.01,1,2,/alpha,0.01,1,7,/' "$work/part-2.csv" >"$work/bad-seed-2.csv"
+  "${reseal[@]}" "$work/bad-seed-2.csv"
   expect 2 "bad-seed-2.csv:5: field 'seed': run 1 has seed 2" -- "$brio" sweep merge "$work/part-1.csv" \
     "$work/bad-seed-2.csv" "$work/part-3.csv" --csv "$work/never.csv"
+  [ ! -e "$work/never.csv" ] || fail "a refused merge wrote its CSV"
   expect 2 "not a brio sweep records file" -- "$brio" sweep merge "$work/ref.csv" --csv "$work/never.csv"
   expect 2 "merge: nothing to write" -- "$brio" sweep merge "$work/part-1.csv"
 }
@@ -129,7 +137,8 @@ case_shard_curves() {
 }
 
 # diverged runs travel through shard parts and journals as rows of their own: merged, or resumed, they give the
-# sweep's CSV; a journal of format 1 (before the diverged columns) is resumed and written again in format 2
+# sweep's CSV; journals of formats 1 (before the diverged columns) and 2 (before the checks) are resumed and written
+# again in format 3
 case_diverged_runs_in_records() {
   diverging=(sweep --param alpha --values 0.01,100 --runs 2 --trials 20 --steps 100 --jobs 1)
   expect 0 "" -- "$brio" "${diverging[@]}" --csv "$work/div-ref.csv" --summary "$work/div-ref-summary.csv"
@@ -141,21 +150,30 @@ case_diverged_runs_in_records() {
     --summary "$work/div-merged-summary.csv"
   same "$work/div-ref.csv" "$work/div-merged.csv" "merged parts with diverged runs differ from one sweep"
   same "$work/div-ref-summary.csv" "$work/div-merged-summary.csv" "their summary differs"
-  # a row whose diverged fields disagree is refused with its place
-  sed 's/^\(alpha,100,0,1,.*\),\([0-9]*\),\([0-9]*\)$/\1,,\3/' "$work/dpart-1.csv" >"$work/bad-div.csv"
+  # a row whose diverged fields disagree (its check made to match) is refused with its place
+  sed 's/^\(alpha,100,0,1,.*\),\([0-9]*\),\([0-9]*\),\([0-9a-f]*\)$/\1,,\3,\4/' "$work/dpart-1.csv" >"$work/bad-div.csv"
+  "${reseal[@]}" "$work/bad-div.csv"
   expect 2 "fields 'diverged_trial' and 'diverged_updates': both or neither" -- "$brio" sweep merge \
     "$work/bad-div.csv" "$work/dpart-2.csv" --csv "$work/never.csv"
-  # a format 1 journal (no diverged columns) of the calm half: resumed, completed, in today's format
+  # a format 1 journal (no diverged columns, no checks) and a format 2 one (no checks) of the calm half: resumed,
+  # completed, in today's format
   calm=(sweep --param alpha --values 0.01,0.02 --runs 2 --trials 20 --steps 100 --jobs 1)
   expect 0 "" -- "$brio" "${calm[@]}" --csv "$work/calm-ref.csv"
   expect 0 "" -- "$brio" "${calm[@]}" --shard 1/2 --csv "$work/calm-half.csv"
   { echo "# brio sweep records 1"; sed -n 2p "$work/calm-half.csv"; echo "# shard 1/1"
-    sed -n 4p "$work/calm-half.csv" | sed 's/,diverged_trial,diverged_updates//'
-    grep '^alpha,' "$work/calm-half.csv" | sed 's/,,$//'; } >"$work/old-journal.csv"
-  expect 0 "resuming from" -- "$brio" "${calm[@]}" --journal "$work/old-journal.csv" --csv "$work/calm-resumed.csv"
-  same "$work/calm-ref.csv" "$work/calm-resumed.csv" "a resumed format 1 journal gives another CSV"
-  head -1 "$work/old-journal.csv" | grep -qx "# brio sweep records 2" || fail "the resumed journal kept format 1"
-  [ "$(grep -c '^alpha,' "$work/old-journal.csv")" -eq 4 ] || fail "the resumed journal should hold all 4 runs"
+    sed -n 4p "$work/calm-half.csv" | sed 's/,diverged_trial,diverged_updates,check$//'
+    grep '^alpha,' "$work/calm-half.csv" | sed 's/,,,[0-9a-f]*$//'; } >"$work/old-journal-1.csv"
+  { echo "# brio sweep records 2"; sed -n 2p "$work/calm-half.csv"; echo "# shard 1/1"
+    sed -n 4p "$work/calm-half.csv" | sed 's/,check$//'
+    grep '^alpha,' "$work/calm-half.csv" | sed 's/,[0-9a-f]*$//'; } >"$work/old-journal-2.csv"
+  for k in 1 2; do
+    expect 0 "resuming from" -- "$brio" "${calm[@]}" --journal "$work/old-journal-$k.csv" --csv "$work/calm-$k.csv"
+    same "$work/calm-ref.csv" "$work/calm-$k.csv" "a resumed format $k journal gives another CSV"
+    head -1 "$work/old-journal-$k.csv" | grep -qx "# brio sweep records 3" || fail "the resumed journal kept format $k"
+    [ "$(grep -c '^alpha,' "$work/old-journal-$k.csv")" -eq 4 ] || fail "the resumed journal should hold all 4 runs"
+    expect 0 "" -- "$brio" sweep merge "$work/old-journal-$k.csv" --csv "$work/calm-merged-$k.csv"
+    same "$work/calm-ref.csv" "$work/calm-merged-$k.csv" "the rewritten format $k journal merges into another CSV"
+  done
 }
 
 case_journal_resume() {
@@ -177,6 +195,11 @@ case_journal_resume() {
   expect 0 "resuming from" -- "$brio" "${long[@]}" --journal "$work/journal.csv" --csv "$work/long.csv"
   same "$work/long-ref.csv" "$work/long.csv" "a resumed sweep's CSV differs from an uninterrupted one's"
   [ "$(grep -c '^alpha,' "$work/journal.csv")" -eq 8 ] || fail "the journal should end with all 8 runs"
+  # a journal row changed after it was written is refused by its check when the sweep resumes
+  awk -F, -v OFS=, 'NR == 6 { $8 = $8 + 1 } 1' "$work/journal.csv" >"$work/tampered-journal.csv"
+  expect 2 "tampered-journal.csv:6: field 'check': the row hashes to" -- "$brio" "${long[@]}" \
+    --journal "$work/tampered-journal.csv" --csv "$work/never.csv"
+  [ ! -e "$work/never.csv" ] || fail "a sweep on a tampered journal wrote its CSV"
   expect 2 "it records another sweep (runs: 4 against 3)" -- "$brio" sweep --param alpha --values 0.01,0.02 --runs 3 \
     --trials 40 --steps 300 --journal "$work/journal.csv"
   expect 2 "name the same file" -- "$brio" "${long[@]}" --journal "$work/j2.csv" --csv "$work/j2.csv"

@@ -80,6 +80,40 @@ expect 2 "cut short" -- "$brio" "${run[@]}" --resume "$work/cut.ckpt"
 [ ! -e "$work/never.qcon" ] || fail "a refused resume wrote its agent"
 }
 
+# a crafted checkpoint whose checksum matches (tests/reseal_checksum.py) reaches the range checks behind it: every
+# counter and index read back lies in what a run can reach and agrees with the rows it sums; a file larger than a
+# checkpoint of the run can be is refused before it is read
+case_crafted_checkpoints() {
+k="$work/k.ckpt"
+expect 0 "" -- "$brio" train --seed 2 --trials 16 --steps 200 --keep-going --curve "$work/k-curve.csv" \
+  --checkpoint "$k" --checkpoint-every 8
+resume=(train --seed 2 --trials 40 --steps 200 --keep-going --curve "$work/k-curve.csv" --out "$work/never.qcon")
+crafted() {  # crafted NAME SED-EXPRESSION PHRASE
+  sed "$2" "$k" >"$work/$1.ckpt"
+  cmp -s "$k" "$work/$1.ckpt" && fail "$1: the edit '$2' changed nothing"
+  python3 "$(dirname "$0")/reseal_checksum.py" "$work/$1.ckpt"
+  expect 2 "$1.ckpt: checkpoint payload row $3" -- "$brio" "${resume[@]}" --resume "$work/$1.ckpt"
+}
+# the hostile run's counters -5: the resumed run reported 595 actions instead of 694
+crafted negative 's/^row counters [0-9]*/row counters -5/' "1 (counters) value -5 is below 0"
+crafted more-actions 's/^row counters \([0-9]*\)/row counters 1\1/' "1 (counters) count 1"
+crafted few-steps 's/^row counters \(.*\) [0-9]*$/row counters \1 3/' "1 (counters) count fewer solver steps (3)"
+crafted late-pass 's/^row counters \([0-9]*\) \([0-9]*\) \([0-9]*\) -1 /row counters \1 \2 \3 99 /' \
+  "1 (counters) name a trial after the 16 trials"
+crafted end 's/^row trial 3 \([0-9]*\) [0-9]* /row trial 3 \1 12 /' "4 (trial) value 12 is above"
+crafted temperature 's/^row trial 2 \([0-9]*\) \([0-9]*\) \([^ ]*\) [^ ]* /row trial 2 \1 \2 \3 nan /' \
+  "3 (trial) value nan is not a number"
+crafted curve 's/^row curve \([0-9]*\) 10 \([0-9]*\)/row curve \1 10 1\2/' "18 (curve) value 110 is above 10"
+crafted play 's/^row play 3 [0-9]*/row play 3 -2/' "22 (play) value -2 is below 0"
+# a sparse 1.5 GB file: refused by its size before any byte is read (the hostile run met std::bad_alloc)
+truncate -s 1500M "$work/huge.ckpt"
+expect 2 "--resume $work/huge.ckpt: 1572864000 bytes, more than a checkpoint of this run can hold" -- \
+  "$brio" "${resume[@]}" --resume "$work/huge.ckpt"
+[ ! -e "$work/never.qcon" ] || fail "a refused resume wrote its agent"
+# the checkpoint as written still resumes
+expect 0 "" -- "$brio" "${resume[@]/never.qcon/resumed.qcon}" --resume "$k"
+}
+
 case_run_folder() {
 reference_run
 # a run folder: the agent, log, curve and result of one run, replaced whole by the next run, never a folder

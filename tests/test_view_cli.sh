@@ -39,6 +39,14 @@ expect_error "the header must be" --offscreen --png "$work/x.png" --trace "$work
 printf 'time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event\n0,0.1,0.1,0.00635,0,0,0,90,0,none\n' >"$work/roll90.csv"
 expect_error "roll90.csv:2:8: error: column 'roll_deg': 90 is outside the roll joint's limits" --offscreen \
   --png "$work/x.png" --trace "$work/roll90.csv"
+# a trace that starts late, or whose ball jumps 0.23 m in 10 ms (23 m/s, the limit is 5 m/s)
+header='time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,roll_deg,pitch_deg,event'
+printf '%s\n0.5,0.1,0.1,0.00635,0,0,0,0,0,none\n' "$header" >"$work/late.csv"
+expect_error "late.csv:2:1: error: column 'time_s': a trace starts at 0 s (brio sim's first row), got 0.5" \
+  --offscreen --png "$work/x.png" --trace "$work/late.csv"
+printf '%s\n0,0.02,0.1,0.00635,0,0,0,0,0,none\n0.01,0.25,0.1,0.00635,0,0,0,0,0,none\n' "$header" >"$work/jump.csv"
+expect_error "jump.csv:3:2: error: the ball moves 0.23 m in 0.01 s since the previous row, faster than the" \
+  --offscreen --png "$work/x.png" --trace "$work/jump.csv"
 printf 'qcon-agent 1\nkind qcon\nagent\nstate-size 6\n' >"$work/broken.qcon"
 expect_error "broken.qcon" --offscreen --png "$work/x.png" --agent "$work/broken.qcon"
 [ ! -e "$work/x.png" ] || fail "a failed run left x.png behind"

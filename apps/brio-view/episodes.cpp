@@ -183,8 +183,23 @@ TraceReplay::TraceReplay(const std::filesystem::path& file, const TraceBounds& b
       }
     };
     if (v[0] < 0.0) fail(1, "column 'time_s': " + cells[0] + " is negative");
+    if (rows_.empty() && v[0] != 0.0)
+      fail(1, "column 'time_s': a trace starts at 0 s (brio sim's first row), got " + cells[0]);
     if (!rows_.empty() && v[0] <= rows_.back().time)
       fail(1, "column 'time_s': " + cells[0] + " does not come after the previous row's time");
+    // between two rows the ball moves no faster than the simulation's limit (an unstable run's last row excepted)
+    if (!rows_.empty() && event != "unstable") {
+      const Row& b = rows_.back();
+      const double travel = std::hypot(v[1] - b.x, v[2] - b.y, v[3] - b.z);
+      const double reach = bounds.max_speed * (v[0] - b.time) * (1 + 1e-6) + 1e-6;
+      if (travel > reach) {
+        fail(2, "the ball moves " + brio::app::shortest_text(travel) + " m in " +
+                    brio::app::shortest_text(v[0] - b.time) +
+                    " s since the previous row, faster than the "
+                    "simulation's limit of " +
+                    brio::app::shortest_text(bounds.max_speed) + " m/s");
+      }
+    }
     beyond(7, bounds.roll.lower * deg, bounds.roll.upper * deg, "the roll joint's limits");
     beyond(8, bounds.pitch.lower * deg, bounds.pitch.upper * deg, "the pitch joint's limits");
     if (event == "none" || event == "goal") {
@@ -194,8 +209,8 @@ TraceReplay::TraceReplay(const std::filesystem::path& file, const TraceBounds& b
       beyond(3, 0.0, 0.1, "the running ball's height (0 to 0.1 m above the floor)");
       const double speed = std::hypot(v[4], v[5], v[6]);
       if (speed > bounds.max_speed * (1 + 1e-6)) {
-        fail(5, "the ball's speed " + std::to_string(speed) + " m/s is above the simulation's limit of " +
-                    std::to_string(bounds.max_speed) + " m/s");
+        fail(5, "the ball's speed " + brio::app::shortest_text(speed) + " m/s is above the simulation's limit of " +
+                    brio::app::shortest_text(bounds.max_speed) + " m/s");
       }
     } else {
       // the row of the event: at most one step beyond the running region

@@ -72,7 +72,8 @@ class TraceReplay {
 public:
   // reads the file and checks every row against the bounds: the ball inside the running region (on the board,
   // above the floor, below the speed limit) until the last row, which may hold the event that ended the run, joint
-  // angles within their limits, times from 0 and increasing; throws brio::ParseError naming file, line and column
+  // angles within their limits, times from 0 and increasing, the ball moving between rows no faster than the speed
+  // limit (but into an unstable end); throws brio::ParseError naming file, line and column
   TraceReplay(const std::filesystem::path& file, const TraceBounds& bounds);
   // the state at time t (s), between the recorded rows
   ViewState view_at(double t, double ball_radius) const;

@@ -7,6 +7,7 @@
 #include "file_io.hpp"
 #include "output_paths.hpp"
 #include "run_folder.hpp"
+#include "text_values.hpp"
 #include "play_log.hpp"
 #include "video_writer.hpp"
 
@@ -97,7 +98,7 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
       // step the source up to the requested time
       bool any = false;
       for (double t = 0.0; t <= o.at + 1e-9; t += 1.0 / o.fps) any = (*source)(t, v, h) || any;
-      if (!any) throw UsageError("--at " + std::to_string(o.at) + ": nothing to show at that time");
+      if (!any) throw UsageError("--at " + app::shortest_text(o.at) + ": nothing to show at that time");
     }
     write_png(o.png, render(v, h));
     std::printf("wrote %s (%dx%d, %s)\n", o.png.c_str(), o.width, o.height, context.renderer());

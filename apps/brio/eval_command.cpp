@@ -30,9 +30,6 @@ struct EvalOptions {
 
 int run(const EvalOptions& o) {
   if (o.starts < 1 || o.starts > 100000) throw UsageError("--starts: expected 1 to 100000");
-  if (o.command->count("--steps") && (o.steps < 1 || o.steps > 1000000)) {
-    throw UsageError("--steps: expected 1 to 1000000");
-  }
   learning::ReplayOverrides overrides;
   if (o.command->count("--maze")) overrides.maze = o.maze;
   if (o.command->count("--area")) overrides.area = o.area;
@@ -42,6 +39,7 @@ int run(const EvalOptions& o) {
   for (const std::string& w : a.warnings) std::cerr << "brio: warning: " << w << "\n";
   if (o.command->count("--seed")) a.spec.seed = o.seed;
   if (o.command->count("--steps")) a.spec.max_steps = o.steps;
+  learning::validate_run_limits(a.spec);
   require_writable_outputs({{"--log", o.log}});
   require_distinct_files(
       {{"--agent", o.agent}, {"--maze", resolve_maze_path(a.spec.maze).string()}, {"--urdf", o.urdf}},

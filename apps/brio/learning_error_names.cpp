@@ -9,6 +9,9 @@ namespace {
 // the learning layer's inputs, the flag of brio that gives each (empty: none) and what a user does next
 constexpr learning::InputName flag_names[] = {
     {"learner", "--learner", ""},
+    {"trials", "--trials", ""},
+    {"steps", "--steps", ""},
+    {"evaluation starts", "--eval-starts", ""},
     {"measure", "--measure", ""},
     {"area", "--area", ""},
     {"shard", "--shard", ""},

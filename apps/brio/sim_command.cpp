@@ -49,7 +49,7 @@ void append_row(std::string& csv, const Simulation& sim) {
 
 int run(const SimOptions& o) {
   if (!(o.seconds > 0.0) || o.seconds > max_seconds) {
-    throw UsageError("--seconds: must be greater than 0 and at most " + std::to_string(max_seconds));
+    throw UsageError("--seconds: must be greater than 0 and at most " + app::shortest_text(max_seconds));
   }
   if (!(o.trace_interval > 0.0) || !std::isfinite(o.trace_interval)) {
     throw UsageError("--trace-interval: must be a positive number of seconds");

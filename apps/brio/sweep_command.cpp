@@ -190,8 +190,6 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   if (o.values.empty()) throw UsageError("--values is required");
   if (o.runs < 1 || o.runs > 10000) throw UsageError("--runs: expected 1 to 10000");
   if (o.jobs < 0 || o.jobs > 1024) throw UsageError("--jobs: expected 0 (all cores) to 1024");
-  if (o.trials < 1 || o.trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
-  if (o.steps < 1 || o.steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
   if (!learning::find_parameter(o.param)) {
     throw UsageError("unknown parameter '" + o.param + "' (known: " + learning::parameter_names() + ")");
   }
@@ -216,6 +214,7 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
       learning::default_run_spec(learning::task_kind(o.area, false), learning::learner_from_string(o.learner));
   base.max_trials = o.trials;
   base.max_steps = o.steps;
+  learning::validate_run_limits(base);
   base.task.area = o.area;
   for (const std::string& kv : o.settings) {
     if (kv.rfind(o.param + "=", 0) == 0) {
@@ -454,19 +453,28 @@ std::string missing_runs(const learning::SweepIdentity& id, const std::vector<bo
 }
 
 // which shards gave no part at all, when every part is a shard of the same N; else the likely causes
-std::string missing_shards(const std::vector<learning::RecordsFile>& files) {
+std::string missing_shards(const std::vector<learning::RecordsFile>& files, const std::vector<std::string>& parts) {
   const int n = files.front().shard.count;
   std::vector<bool> given(static_cast<std::size_t>(n) + 1, false);
-  for (const auto& f : files) {
-    if (f.shard.count != n) return " (a shard not given, or not finished)";
-    given[static_cast<std::size_t>(f.shard.index)] = true;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const learning::Shard& shard = files[i].shard;
+    if (shard.count != n) {
+      return " (" + parts.front() + " is shard " + std::to_string(files.front().shard.index) + "/" + std::to_string(n) +
+             " but " + parts[i] + " is " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+             ": a shard not given, or not finished)";
+    }
+    given[static_cast<std::size_t>(shard.index)] = true;
   }
   std::string absent;
   for (int k = 1; k <= n; ++k) {
     if (!given[static_cast<std::size_t>(k)])
       absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
   }
-  if (absent.empty()) return " (a journal of a sweep that has not finished)";
+  if (absent.empty()) {
+    std::string names;
+    for (const std::string& part : parts) names += (names.empty() ? "" : ", ") + part;
+    return " (" + names + ": the records of a sweep that has not finished)";
+  }
   return " (no part of shard " + absent + " was given)";
 }
 
@@ -519,7 +527,7 @@ int merge(const MergeOptions& o) {
     }
   }
   if (std::find(have.begin(), have.end(), false) != have.end()) {
-    throw UsageError("merge: " + missing_runs(id, have) + missing_shards(files));
+    throw UsageError("merge: " + missing_runs(id, have) + missing_shards(files, o.parts));
   }
   const auto summary = write_outputs(results, o.csv, o.summary, o.curves, o.plot, o.run_dir);
   if (o.json) {

@@ -43,14 +43,18 @@ void apply_options(TrainOptions& o) {
   o.spec = std::move(defaults);
   for (const learning::Parameter& p : learning::parameters()) {
     if (p.name == "maze" || o.command->count("--" + p.name) == 0) continue;
-    learning::apply_parameter(o.spec, p.name, o.flags[p.name]);
+    const std::string& value = o.flags[p.name];
+    try {
+      learning::apply_parameter(o.spec, p.name, value);
+    } catch (const learning::InputError& e) {
+      // named by the flag the user typed; a refusal of the parse quotes the value already
+      throw UsageError("--" + p.name + (e.input() == p.name ? "" : " " + value) + ": " + e.detail());
+    }
   }
   RunSpec& s = o.spec;
   if (o.random_start) s.task.random_start = true;
   learning::apply_settings(s, o.settings);
-  if (s.max_trials < 1 || s.max_trials > 1000000) throw UsageError("--trials: expected 1 to 1000000");
-  if (s.max_steps < 1 || s.max_steps > 1000000) throw UsageError("--steps: expected 1 to 1000000");
-  if (s.evaluation_starts < 1 || s.evaluation_starts > 1000) throw UsageError("--eval-starts: expected 1 to 1000");
+  learning::validate_run_limits(s);
   if (o.checkpoint_every < 1 || o.checkpoint_every > 1000000) {
     throw UsageError("--checkpoint-every: expected 1 to 1000000 trials");
   }
@@ -80,13 +84,26 @@ void apply_options(TrainOptions& o) {
   }
   s.stop_when_learned = !o.keep_going;
   s.measure = learning::measure_from_string(o.measure);
+  if (s.measure == learning::Measure::stable && s.evaluation_starts < s.stable_pass) {
+    throw UsageError("--eval-starts: the stable measure needs " + std::to_string(s.stable_pass) +
+                     " successes per evaluation, so at least as many starts (or --measure first-pass)");
+  }
   s.curve = !o.curve.empty();
 }
 
-// a checkpoint file: a regular file, bounded, parsed with file and line in every error
-qcon::TrainingCheckpoint load_checkpoint_file(const std::string& path) {
+// a checkpoint file: a regular file no larger than a checkpoint of this run can be, parsed with file and line in
+// every error
+qcon::TrainingCheckpoint load_checkpoint_file(const std::string& path, const learning::RunSpec& spec,
+                                              const qcon::QconConfig& agent) {
   if (!std::filesystem::exists(path)) throw UsageError("--resume " + path + ": no such checkpoint file");
-  return qcon::parse_checkpoint(app::read_text_file(path, qcon::max_checkpoint_file_bytes), path);
+  const std::size_t bound = learning::checkpoint_bytes_bound(spec, agent);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > bound) {
+    throw UsageError("--resume " + path + ": " + std::to_string(size) + " bytes, more than a checkpoint of this run " +
+                     "can hold (" + std::to_string(bound) + " bytes at most); not a checkpoint of this run");
+  }
+  return qcon::parse_checkpoint(app::read_text_file(path, bound), path);
 }
 
 // throws UsageError unless --checkpoint path may be written: absent, or the file --resume continues; a checkpoint
@@ -239,7 +256,7 @@ int run_one(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) 
   }
   std::optional<qcon::TrainingCheckpoint> resumed;
   if (!o.resume.empty()) {
-    resumed.emplace(load_checkpoint_file(o.resume));
+    resumed.emplace(load_checkpoint_file(o.resume, o.spec, learning::run_agent_config(o.spec, record.mechanism)));
     learning::require_same_run(resumed->metadata, checkpoints.identity, o.resume, resumed->progress.trials,
                                o.spec.max_trials);
     learning::require_same_run(learning::checkpoint_identity(record, resumed->agent.config()), checkpoints.identity,
@@ -364,7 +381,8 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--set", o.settings, "NAME=VALUE for any parameter below (repeatable)");
   c->add_option("--trials", o.spec.max_trials, "trial cap (default 1000)");
   c->add_option("--steps", o.spec.max_steps, "actions per trial before it is cut off (default 600)");
-  c->add_option("--eval-starts", o.spec.evaluation_starts, "greedy evaluation starts (default 10)");
+  c->add_option("--eval-starts", o.spec.evaluation_starts,
+                "greedy evaluation starts (default 10; at least 9 with --measure stable)");
   c->add_flag("--random-start", o.random_start, "start training trials anywhere in the area (as --start random)");
   c->add_flag("--keep-going", o.keep_going, "train to the trial cap even after the greedy policy has learnt");
   c->add_option("--measure", o.measure,

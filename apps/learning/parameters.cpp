@@ -239,7 +239,13 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                  if (v == "urdf") {
                    s.servo_rate.reset();
                  } else {
-                   s.servo_rate = number("servo", v) * std::numbers::pi / 180.0;
+                   const double deg = number("servo", v);
+                   const double top = max_servo_rate * 180.0 / std::numbers::pi;
+                   if (!(deg > 0.0 && deg <= top)) {
+                     throw InputError("servo", "expected 'urdf' or a rate in (0, " + number_text(top) + "] deg/s (" +
+                                                   number_text(max_servo_rate) + " rad/s), got '" + v + "'");
+                   }
+                   s.servo_rate = deg * std::numbers::pi / 180.0;
                  }
                },
                [](const RunSpec& s) -> std::string {
@@ -467,6 +473,7 @@ std::string parameter_names() {
 }
 
 void validate_spec(const RunSpec& spec) {
+  validate_run_limits(spec);
   // the afterstate model comes from the run's mechanism; the default one stands in for it here
   run_agent_config(spec, BoardMechanism{}).validate();
   spec.task.validate();

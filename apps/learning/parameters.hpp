@@ -36,7 +36,8 @@ void apply_parameter(RunSpec& spec, const std::string& name, const std::string& 
 void apply_settings(RunSpec& spec, const std::vector<std::string>& settings);
 // true when one of the NAME=VALUE pairs sets the parameter called name
 bool sets_parameter(const std::vector<std::string>& settings, const std::string& name);
-// the libraries' checks of a spec's agent, task, physics and servo rate; throws their brio::Error or qcon::Error
+// the run's limits (validate_run_limits, InputError) and the libraries' checks of a spec's agent, task, physics and
+// servo rate (their brio::Error or qcon::Error)
 void validate_spec(const RunSpec& spec);
 
 // NAME=EXAMPLE per line: one valid, non-default setting of every parameter

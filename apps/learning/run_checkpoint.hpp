@@ -29,6 +29,10 @@ struct RunCounters {
   long long passing_since = -1;  // the stable measure: the first evaluation of the current passing run, -1 if none
 };
 
+// the most bytes a checkpoint of a run of spec with agent can take: qcon's part and the progress rows of max_trials
+// trials with their curve and last evaluation, and the metadata
+std::size_t checkpoint_bytes_bound(const RunSpec& spec, const qcon::QconConfig& agent);
+
 // the run's progress as checkpoint rows
 qcon::CheckpointPayload progress_payload(const RunResult& result, const RunCounters& counters);
 // the progress back from rows progress_payload made; throws InputError naming source and the row otherwise

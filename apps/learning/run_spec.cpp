@@ -1,6 +1,7 @@
 #include "run_spec.hpp"
 
 #include "learning_errors.hpp"
+#include "text_values.hpp"
 
 #include <algorithm>
 #include <numbers>
@@ -23,6 +24,33 @@ void reset_learner(RunSpec& spec) {
   a.learning_rate_schedule.reset();
   a.target = {};
   a.policy_average = {};
+}
+
+namespace {
+
+template <class T>
+void require_count(const char* input, T value, T lo, T hi) {
+  if (value < lo || value > hi) {
+    throw InputError(input,
+                     "expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void validate_run_limits(const RunSpec& spec) {
+  using L = RunLimits;
+  require_count("trials", spec.max_trials, 1LL, L::max_trials);
+  require_count("steps", spec.max_steps, 1, L::max_steps);
+  require_count("evaluation starts", spec.evaluation_starts, 1, L::max_evaluation_starts);
+  require_count("evaluate every", spec.evaluate_every, 1, L::max_evaluate_every);
+  if (!(spec.evaluation_span > 0.0 && spec.evaluation_span <= 1.0)) {
+    throw InputError("evaluation span", "expected a share in (0, 1], got " + app::shortest_text(spec.evaluation_span));
+  }
+  require_count("stable pass", spec.stable_pass, 0, L::max_evaluation_starts);
+  require_count("stable window", spec.stable_window, 0, L::max_stable_window);
+  require_count("keep", spec.keep_candidates, 0, L::max_keep_candidates);
+  require_count("keep", spec.keep_starts, 1, L::max_keep_starts);
 }
 
 void require_area(const Maze& maze, int area) {

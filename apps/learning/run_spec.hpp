@@ -70,6 +70,21 @@ Learner learner_from_string(const std::string& name);
 // (default_sets.hpp); every other field of spec is left alone
 void reset_learner(RunSpec& spec);
 
+// the bounds of a run's counts: what brio train's flags accept and what a task record may hold
+struct RunLimits {
+  static constexpr long long max_trials = 1000000;
+  static constexpr int max_steps = 1000000;
+  static constexpr int max_evaluation_starts = 1000;
+  static constexpr int max_evaluate_every = 1000000;
+  static constexpr int max_stable_window = 1000000;
+  static constexpr int max_keep_candidates = 100;
+  static constexpr int max_keep_starts = 10000;
+};
+
+// throws InputError naming the count ("trials", "steps", "evaluation starts", "evaluate every", "evaluation span",
+// "stable pass", "stable window", "keep") that is outside RunLimits
+void validate_run_limits(const RunSpec& spec);
+
 // throws InputError naming --area when the maze has no area with index area (-1, the whole field, always exists)
 void require_area(const Maze& maze, int area);
 

@@ -133,17 +133,42 @@ std::string plan_difference(const nlohmann::json& a, const nlohmann::json& b) {
 
 std::string records_header(const SweepIdentity& id, const Shard& shard) {
   return format_line(records_format) + "\n# plan " + id.plan.dump() + "\n# shard " + std::to_string(shard.index) + "/" +
-         std::to_string(shard.count) + "\n" + sweep_runs_columns(id.stable(), true) + (id.curves() ? ",curve\n" : "\n");
+         std::to_string(shard.count) + "\n" + records_columns(id, records_format) + "\n";
+}
+
+std::string records_columns(const SweepIdentity& id, int format) {
+  return sweep_runs_columns(id.stable(), format >= 2) + (id.curves() ? ",curve" : "") + (format >= 3 ? ",check" : "");
+}
+
+std::string record_check(const SweepIdentity& id, std::string_view row) {
+  return fnv1a64_hex("# plan " + id.plan.dump() + "\n" + std::string(row));
 }
 
 std::string record_row(const SweepIdentity& id, const SweepCell& cell) {
-  return sweep_run_row(id.param(), cell, id.stable(), true) +
-         (id.curves() ? "," + encode_curve(cell.result.curve) : "") + "\n";
+  const std::string row =
+      sweep_run_row(id.param(), cell, id.stable(), true) + (id.curves() ? "," + encode_curve(cell.result.curve) : "");
+  return row + "," + record_check(id, row) + "\n";
 }
 
-RecordedRun parse_record_row(const SweepIdentity& id, const std::string& line, const std::filesystem::path& path,
-                             int line_no, int format) {
+RecordedRun parse_record_row(const SweepIdentity& id, const std::string& checked_line,
+                             const std::filesystem::path& path, int line_no, int format) {
   const Place place{path, line_no};
+  std::string line = checked_line;
+  if (format >= 3) {
+    // the last field is the row's check: FNV-1a 64 of the plan line and the row before it
+    const auto comma = line.rfind(',');
+    const std::string written = comma == std::string::npos ? std::string() : line.substr(comma + 1);
+    if (comma == std::string::npos || written.size() != 16 ||
+        written.find_first_not_of("0123456789abcdef") != std::string::npos) {
+      place.fail("field 'check': expected 16 hex digits at the end of the row, got '" + written + "'");
+    }
+    line.resize(comma);
+    const std::string actual = record_check(id, line);
+    if (actual != written) {
+      place.fail("field 'check': the row hashes to " + actual + ", not " + written +
+                 ": it was changed after it was written (or belongs to another sweep's plan)");
+    }
+  }
   const std::vector<std::string> f = app::split(line, ',');
   const bool diverged_columns = format >= 2;
   const std::size_t expected = 9 + (diverged_columns ? 2 : 0) + (id.stable() ? 1 : 0) + (id.curves() ? 1 : 0);
@@ -231,8 +256,8 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
     const std::string line = text.substr(at, end - at);
     at = end + 1;
     if (line_no == 1) {
-      if (line == format_line(1)) {
-        file.format = 1;
+      if (line == format_line(1) || line == format_line(2)) {
+        file.format = line == format_line(1) ? 1 : 2;
       } else if (line != format_line(records_format)) {
         place.fail("not a brio sweep records file (expected '" + format_line(records_format) + "')");
       }
@@ -259,7 +284,7 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
         place.fail(e.what());
       }
     } else if (line_no == 4) {
-      columns = sweep_runs_columns(file.id.stable(), file.format >= 2) + (file.id.curves() ? ",curve" : "");
+      columns = records_columns(file.id, file.format);
       if (line != columns) place.fail("expected the columns '" + columns + "'");
     } else {
       RecordedRun r = parse_record_row(file.id, line, path, line_no, file.format);

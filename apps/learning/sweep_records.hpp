@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace brio::learning {
@@ -43,7 +44,11 @@ std::string plan_difference(const nlohmann::json& a, const nlohmann::json& b);
 
 // the records header: three comment lines (format, plan, shard) and the CSV column line
 std::string records_header(const SweepIdentity& id, const Shard& shard);
-// one run as a records row: the runs CSV's row, then its learning curve when the plan has curves
+// the column line of a records file of format (1 to 3): the runs CSV's columns, curve with curves, check from 3
+std::string records_columns(const SweepIdentity& id, int format);
+// a row's check: FNV-1a 64 (16 hex digits) of the plan line and the row's text before its check
+std::string record_check(const SweepIdentity& id, std::string_view row);
+// one run as a records row: the runs CSV's row, then its learning curve when the plan has curves, then its check
 std::string record_row(const SweepIdentity& id, const SweepCell& cell);
 
 // one run read back from a records file
@@ -53,11 +58,12 @@ struct RecordedRun {
   SweepCell result;
 };
 
-// the records format brio writes: 2 (format 1, read still, has no diverged_trial and diverged_updates columns)
-inline constexpr int records_format = 2;
+// the records format brio writes: 3; formats 1 (no diverged_trial and diverged_updates columns) and 2 (no check
+// column), read still, are written again in format 3 when a journal of theirs is resumed
+inline constexpr int records_format = 3;
 
-// one records row (no newline) of a file of format (1 or 2) checked against the plan; throws InputError naming
-// path, line and field
+// one records row (no newline) of a file of format (1 to 3) checked against its check and the plan; throws
+// InputError naming path, line and field
 RecordedRun parse_record_row(const SweepIdentity& id, const std::string& row, const std::filesystem::path& path,
                              int line, int format = records_format);
 
@@ -76,8 +82,8 @@ RecordsFile read_records(const std::filesystem::path& path, bool torn_tail_allow
 
 // makes path ready for appending finished runs (brio::append_file_durably, one records row each): a new journal is
 // created with the header (atomically); an existing one is cut to its complete_bytes, dropping a row torn by a
-// killed writer, and one of format 1 (as read_records found it) is written again in today's format first (its rows kept, atomically); throws
-// brio::Error naming the file
+// killed writer, and one of an older format (as read_records found it) is written again in format 3 first (its rows
+// kept, atomically); throws brio::Error naming the file
 void start_journal(const std::filesystem::path& path, const SweepIdentity& id, const Shard& shard, bool exists,
                    std::size_t complete_bytes, int format);
 

@@ -6,8 +6,10 @@
 #include "learning_errors.hpp"
 
 #include <brio/data_files.hpp>
+#include <brio/error.hpp>
 #include <brio/maze_format.hpp>
 #include <brio/version.hpp>
+#include <qcon/error.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -294,6 +296,20 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   r.spec.seed = seed;
   r.spec.servo_rate = has_servo ? std::optional<double>(servo) : std::nullopt;
   r.spec.task.start = has_start ? std::optional<Vec2>(start) : std::nullopt;
+  // a record's values pass the checks the flags, the URDF and PhysicsParams pass, with the same bounds
+  const auto refuse = [&source](const std::string& what) {
+    throw InputError("", source + ": the task record holds a value its flag or file would refuse: " + what);
+  };
+  try {
+    validate_spec(r.spec);
+    validate_mechanism(r.mechanism);
+  } catch (const InputError& e) {
+    refuse(e.input() + ": " + e.detail());
+  } catch (const brio::Error& e) {
+    refuse(e.what());
+  } catch (const qcon::Error& e) {
+    refuse(e.what());
+  }
   return r;
 }
 

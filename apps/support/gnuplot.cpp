@@ -2,6 +2,8 @@
 
 #include "usage_error.hpp"
 
+#include <fstream>
+#include <iterator>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +22,17 @@ int run_gnuplot(const std::string& script) {
   int status = 0;
   if (::waitpid(pid, &status, 0) < 0) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// whether the file is a whole PNG: the signature first and the IEND chunk last (gnuplot exits 0 when a full disk
+// leaves its picture empty or cut short)
+bool whole_png(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const std::string signature("\x89PNG\r\n\x1a\n", 8);
+  static const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() >= signature.size() + iend.size() && bytes.compare(0, signature.size(), signature) == 0 &&
+         bytes.compare(bytes.size() - iend.size(), iend.size(), iend) == 0;
 }
 
 }  // namespace
@@ -49,6 +62,10 @@ void finish_gnuplot_png(const std::filesystem::path& dir, const std::filesystem:
   if (rc != 0 || !std::filesystem::exists(temp_png)) {
     std::filesystem::remove(temp_png, ec);
     throw UsageError(option + ": gnuplot failed (is the Debian package gnuplot-nox installed?)");
+  }
+  if (!whole_png(temp_png)) {
+    std::filesystem::remove(temp_png, ec);
+    throw UsageError(path + ": gnuplot could not write the whole picture (is the disk full?); nothing was replaced");
   }
   std::filesystem::rename(temp_png, path, ec);
   if (ec) {

@@ -187,6 +187,31 @@ TrainingCheckpoint parse_checkpoint(std::string_view text, const std::string& so
   return {p, std::move(agent), std::move(metadata), std::move(payload)};
 }
 
+std::size_t checkpoint_bytes_bound(const QconConfig& config, long long max_lesson_steps) {
+  // a number takes at most 24 characters written exactly (sign, 17 digits, point, exponent) and a separator: 32
+  constexpr double number = 32.0;
+  const double inputs = config.state_size + 64.0;  // an afterstate net's inputs and a margin
+  double weights = 0.0, fan_in = inputs;
+  for (const int h : config.hidden) {
+    weights += (fan_in + 1.0) * h;
+    fan_in = h;
+  }
+  weights += fan_in + 1.0;
+  const double nets = std::max(1, config.action_count);
+  // every weight of the net, its target and its average, and a prefix per layer line
+  const double net_bytes = 3.0 * nets * (weights * number + 64.0 * (static_cast<double>(config.hidden.size()) + 1.0));
+  const double step = 16.0 + (3.0 + 2.0 * config.state_size) * number;
+  const ReplayConfig& r = config.replay;
+  double memories = 0.0;
+  if (r.enabled && r.kind == ReplayKind::uniform) memories = 2.0 * std::max(r.capacity, 0) * step;  // and endings
+  if (r.enabled && r.kind == ReplayKind::lessons) {
+    memories = std::max(r.lessons, 0) * static_cast<double>(std::max(max_lesson_steps, 0LL)) * step;
+  }
+  const double bound = (1 << 20) + net_bytes + memories;
+  return bound >= static_cast<double>(max_checkpoint_file_bytes) ? max_checkpoint_file_bytes
+                                                                 : static_cast<std::size_t>(bound);
+}
+
 void save_checkpoint(const std::filesystem::path& path, const TrainerProgress& progress, const QconAgent& agent,
                      const AgentMetadata& metadata, const CheckpointPayload& payload) {
   detail::write_atomically(path, format_checkpoint(progress, agent, metadata, payload));

@@ -1,5 +1,8 @@
 // libFuzzer target: qcon's readers of agent, committee and checkpoint files accept an input or refuse it with
-// qcon::Error; the first byte picks the reader, and for checkpoints a fresh checksum lets mutations reach the content
+// qcon::Error; the first byte picks the reader, and a fresh checksum lets mutations reach the content: an agent's
+// brio task record (every value checked as its flag's) and a checkpoint's brio progress rows (range-checked)
+#include "learning_errors.hpp"
+#include "run_checkpoint.hpp"
 #include "task_record.hpp"
 
 #include <qcon/agent_file.hpp>
@@ -29,10 +32,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (data[0] % 4) {
       case 0: (void)qcon::parse_agent_file(text, "fuzz.qcon"); break;
       case 1: (void)qcon::parse_committee_file(text, "fuzz.qcon"); break;
-      case 2: (void)qcon::parse_agent_file(rechecksummed(text), "fuzz.qcon"); break;
-      default: (void)qcon::parse_checkpoint(rechecksummed(text), "fuzz.ckpt"); break;
+      case 2: {
+        const qcon::AgentFile file = qcon::parse_agent_file(rechecksummed(text), "fuzz.qcon");
+        (void)brio::learning::from_metadata(file.metadata, "fuzz.qcon");
+        break;
+      }
+      default: {
+        const qcon::TrainingCheckpoint k = qcon::parse_checkpoint(rechecksummed(text), "fuzz.ckpt");
+        brio::learning::RunResult result;
+        brio::learning::RunCounters counters;
+        brio::learning::restore_progress(k.payload, "fuzz.ckpt", result, counters);
+        break;
+      }
     }
   } catch (const qcon::Error&) {
-  }
+  } catch (const brio::learning::InputError&) {}
   return 0;
 }

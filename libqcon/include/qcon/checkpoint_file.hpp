@@ -19,6 +19,11 @@ inline constexpr int checkpoint_format_version = 1;
 /// Largest checkpoint file accepted (bytes): a full replay memory of 10^7 transitions fits.
 inline constexpr std::size_t max_checkpoint_file_bytes = std::size_t{8} << 30;
 
+/// The most bytes the qcon part of a checkpoint of an agent with config can take (bytes): nets, target and averaged
+/// nets, replay memories full, lessons of at most max_lesson_steps transitions each; the application's payload and
+/// metadata are its own to add. A reader bounds a file by it before reading, so a huge file is refused, not parsed.
+std::size_t checkpoint_bytes_bound(const QconConfig& config, long long max_lesson_steps);
+
 /// What an application keeps of its own progress in a checkpoint (its log rows, its measures): rows of tokens, each
 /// token any text; qcon keeps them in order and never reads them.
 using CheckpointPayload = std::vector<std::vector<std::string>>;
