@@ -361,6 +361,30 @@ head -1 "$work/calm.csv" | grep -qx "param,value,run,seed,first_full_trial,greed
 ! grep -q diverged "$work/calm-summary.csv" || fail "a calm sweep's summary counts diverged runs"
 }
 
+# a run that does not learn within its cap is a result: exit 0, "not learnt", and its best evaluation, which the
+# trial log's greedy column shows too (the most plays passed, the first such evaluation on a tie)
+case_not_learnt_reports_best() {
+expect 0 "" -- "$brio" train --trials 40 --steps 300 --log "$work/short.csv" --json
+python3 - "$work/out" "$work/short.csv" <<'PY' || fail "--json's best_evaluation is not the trial log's best evaluation"
+import csv, json, sys
+d = json.load(open(sys.argv[1]))
+rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["greedy_full_of_starts"] != ""]
+best = max(rows, key=lambda r: (int(r["greedy_full_of_starts"]), -int(r["trial"])))
+assert d["stable_learned_trial"] is None, d
+assert d["best_evaluation"] == {"after_trials": int(best["trial"]), "successes": int(best["greedy_full_of_starts"]),
+                                "starts": 10}, (d["best_evaluation"], best)
+PY
+best=$(python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["best_evaluation"]
+print(b["successes"], "of 10 starts after trial", b["after_trials"])' "$work/out")
+# the same run as text
+expect 0 "" -- "$brio" train --trials 40 --steps 300
+grep -qx "stable: not learnt within 40 trials; best evaluation: $best" "$work/out" ||
+  fail "the text does not say 'not learnt' with the best evaluation ($best): $(tail -2 "$work/out")"
+expect 0 "" -- "$brio" train --trials 3 --steps 300 --measure first-pass
+grep -q "^first-pass: not learnt within 3 trials; no greedy evaluation ran" "$work/out" ||
+  fail "a first-pass run without evaluations does not say so: $(tail -2 "$work/out")"
+}
+
 case_outputs_not_inputs() {
 # an output that is an input, or another output, is refused before anything is written (compared by device and
 # inode, so a link or another spelling of the path is caught too), and the input is left as it was

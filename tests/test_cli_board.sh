@@ -84,6 +84,15 @@ assert all(r[i]["from"] == max(range(i), key=key) and len(r[i]["retrained"]) == 
            for i in range(1, len(r)) if r[i]["polish"]), r
 assert [x["polish"] for x in r] == [False, False, True][:len(r)], r
 assert d["polish_pick"] == "area" and all(x["candidate_goals"] == [] for x in r), r
+# the kept committee's own plays are the kept round's; the weak areas are exactly those whose last evaluation passed
+# fewer than 9 of 10 or that lost a ball they took in those plays (listed in area order)
+k = d["kept_play"]
+assert k["round"] == d["kept_round"] and k["goals"] == r[d["kept_round"]]["goals"] and k["episodes"] == 100, k
+short = {a["area"] for a in d["areas"] if a["last_evaluation_successes"] * 10 < 9 * a["last_evaluation_starts"]}
+weak = d["weak_areas"]
+assert [w["area"] for w in weak] == sorted(w["area"] for w in weak), weak
+assert short <= {w["area"] for w in weak}, (short, weak)
+assert all(w["area"] in short or 0 < w["lost"] <= w["took"] for w in weak), weak
 PY
 grep -q '^kind committee' "$work/c1.qcon" || fail "train --all-areas did not write a committee file"
 expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json

@@ -142,11 +142,26 @@ nlohmann::json committee_json(const TrainOptions& o, const Maze& maze, const Tra
     actions += run.areas[k].actions;
     steps += run.areas[k].physics_steps;
   }
+  nlohmann::json weak = nlohmann::json::array();
+  for (const learning::WeakArea& w : learning::weak_areas(run, o.spec)) {
+    weak.push_back({{"area", w.area},
+                    {"name", maze.areas()[static_cast<std::size_t>(w.area)].name},
+                    {"took", w.took},
+                    {"lost", w.lost},
+                    {"last_evaluation_successes", w.evaluation_successes},
+                    {"last_evaluation_starts", w.evaluation_starts}});
+  }
   nlohmann::json j;
   j["maze"] = maze.name();
   j["seed"] = o.spec.seed;
   j["committee"] = o.out;
   j["areas"] = areas;
+  j["kept_play"] = run.kept_play.episodes > 0 ? nlohmann::json{{"round", run.kept_round},
+                                                               {"episodes", run.kept_play.episodes},
+                                                               {"goals", run.kept_play.goals},
+                                                               {"mean_progress", run.kept_play.mean_progress}}
+                                              : nlohmann::json(nullptr);
+  j["weak_areas"] = weak;
   j["actions"] = actions;
   j["physics_steps"] = steps;
   j["jobs"] = jobs;
@@ -227,6 +242,32 @@ void print_areas(const TrainOptions& o, const Maze& maze, const learning::Commit
   }
 }
 
+// the kept committee's own plays and the areas that are weak in it
+void print_verdict(const TrainOptions& o, const Maze& maze, const learning::CommitteeRun& run) {
+  const learning::BoardSummary& play = run.kept_play;
+  if (play.episodes > 0) {
+    std::printf("kept committee (round %d): %d of %d of its own episodes to the goal, mean progress %.1f %%\n",
+                run.kept_round, play.goals, play.episodes, 100.0 * play.mean_progress);
+  } else {
+    std::printf("kept committee: no hand-over rounds, so it played no episodes of its own (brio play judges it)\n");
+  }
+  const std::vector<learning::WeakArea> weak = learning::weak_areas(run, o.spec);
+  if (weak.empty()) {
+    std::printf("weak areas: none (each passed on every ball it took and %d or more of %d of its last evaluation)\n",
+                o.spec.stable_pass, o.spec.evaluation_starts);
+    return;
+  }
+  std::string list;
+  for (const learning::WeakArea& w : weak) {
+    list += (list.empty() ? "" : "; ") + std::to_string(w.area) + " (" +
+            maze.areas()[static_cast<std::size_t>(w.area)].name + "): ";
+    if (play.episodes > 0)
+      list += "lost " + std::to_string(w.lost) + " of " + std::to_string(w.took) + " balls it took, ";
+    list += "last evaluation " + std::to_string(w.evaluation_successes) + " of " + std::to_string(w.evaluation_starts);
+  }
+  std::printf("weak areas: %s\n", list.c_str());
+}
+
 // what brio train --all-areas prints as text
 void print_committee(const TrainOptions& o, const Maze& maze, const TrainedCommittees& t, int jobs, double seconds) {
   const learning::CommitteeRun& run = t.kept;
@@ -239,6 +280,7 @@ void print_committee(const TrainOptions& o, const Maze& maze, const TrainedCommi
   }
   print_rounds(maze, run);
   print_areas(o, maze, run);
+  print_verdict(o, maze, run);
   long long actions = 0, steps = 0;
   for (const learning::RunResult& r : run.areas) {
     actions += r.actions;

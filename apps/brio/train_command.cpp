@@ -189,6 +189,11 @@ nlohmann::json result_json(const TrainOptions& o, const Maze& maze, const learni
                      {"reward", p.total_reward}});
   }
   j["last_evaluation"] = plays;
+  const auto best = learning::best_evaluation(r);
+  j["best_evaluation"] = best ? nlohmann::json{{"after_trials", best->after_trials},
+                                               {"successes", best->passed},
+                                               {"starts", o.spec.evaluation_starts}}
+                              : nlohmann::json(nullptr);
   if (r.kept_successes >= 0) {
     j["kept"] = {{"after_trials", r.kept_after},
                  {"successes", r.kept_successes},
@@ -203,6 +208,15 @@ nlohmann::json result_json(const TrainOptions& o, const Maze& maze, const learni
   if (!o.log.empty()) j["log"] = o.log;
   if (!o.run_dir.empty()) j["run_dir"] = o.run_dir;
   return j;
+}
+
+// "best evaluation: 8 of 10 starts after trial 340", or that none ran
+std::string best_evaluation_text(const TrainOptions& o, const learning::RunResult& r) {
+  const auto best = learning::best_evaluation(r);
+  if (!best) return "no greedy evaluation ran (none runs before a trial lasts, with --measure first-pass)";
+  return "best evaluation: " + std::to_string(best->passed) + " of " + std::to_string(o.spec.evaluation_starts) +
+         " starts" + (o.spec.measure == learning::Measure::first_pass ? " before the first failure" : "") +
+         " after trial " + std::to_string(best->after_trials);
 }
 
 // what brio train prints as text
@@ -227,8 +241,10 @@ void print_result(const TrainOptions& o, const Maze& maze, const learning::RunRe
       std::printf("stable: learnt at trial %lld (every evaluation of the next %d trials passed %d of %d)\n",
                   r.stable_learned, o.spec.stable_window, o.spec.stable_pass, o.spec.evaluation_starts);
     } else {
-      std::printf("stable: not learnt within %lld trials\n", r.trials);
+      std::printf("stable: not learnt within %lld trials; %s\n", r.trials, best_evaluation_text(o, r).c_str());
     }
+  } else if (r.greedy_learned <= 0) {
+    std::printf("first-pass: not learnt within %lld trials; %s\n", r.trials, best_evaluation_text(o, r).c_str());
   }
   if (r.kept_successes >= 0) {
     std::printf("kept: the agent after trial %lld, %s from %d of %d fresh starts\n", r.kept_after, success,

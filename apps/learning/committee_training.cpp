@@ -86,7 +86,27 @@ CommitteeRun train_committee(const Maze& maze, const BoardMechanism& urdf_mechan
   std::vector<qcon::QconAgent> agents;
   for (auto& r : c.areas) agents.push_back(std::move(*r.agent));
   qcon::Committee committee = trainer.committee_of(std::move(agents));
-  return {std::move(c.areas), std::move(committee), std::move(c.rounds), c.kept_round};
+  return {std::move(c.areas), std::move(committee), std::move(c.rounds), c.kept_round, std::move(c.best_play)};
+}
+
+std::vector<WeakArea> weak_areas(const CommitteeRun& run, const RunSpec& spec) {
+  std::vector<WeakArea> weak;
+  const BoardSummary& play = run.kept_play;
+  for (std::size_t k = 0; k < run.areas.size(); ++k) {
+    RunSpec area = spec;
+    area.task.area = static_cast<int>(k);
+    WeakArea w{static_cast<int>(k), 0, 0, last_evaluation_successes(area, run.areas[k]),
+               static_cast<int>(run.areas[k].last_evaluation.size())};
+    if (k < play.area_entered.size()) {
+      w.took = play.area_entered[k];
+      w.lost = play.area_entered[k] - play.area_passed[k];
+    }
+    // the stable measure's share: stable_pass of evaluation_starts
+    const bool evaluation_short = static_cast<long long>(w.evaluation_successes) * spec.evaluation_starts <
+                                  static_cast<long long>(spec.stable_pass) * w.evaluation_starts;
+    if (w.lost > 0 || evaluation_short) weak.push_back(w);
+  }
+  return weak;
 }
 
 BoardSummary judge_committee(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,

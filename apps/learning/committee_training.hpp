@@ -50,7 +50,20 @@ struct CommitteeRun {
   qcon::Committee committee;
   std::vector<HandoverRound> rounds;
   int kept_round = 0;
+  BoardSummary kept_play;  // the kept round's handover_episodes plays of the board (none without rounds)
 };
+
+// an area that is weak in the committee: it lost balls it took in the kept committee's plays, or its last greedy
+// evaluation passed fewer than the stable measure's share
+struct WeakArea {
+  int area = 0;
+  int took = 0;  // of the kept play's episodes, those in which it took control of the ball
+  int lost = 0;  // of those, the ones it did not pass on through its subgoal
+  int evaluation_successes = 0;
+  int evaluation_starts = 0;
+};
+// the weak areas of run, in area order (spec: the committee's spec, for the success of an area's plays)
+std::vector<WeakArea> weak_areas(const CommitteeRun& run, const RunSpec& spec);
 
 // whole-board episodes each hand-over round plays to find where the committee loses the ball
 inline constexpr int handover_episodes = 100;

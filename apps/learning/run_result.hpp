@@ -20,7 +20,8 @@ struct TrialRow {
   TaskEnd end = TaskEnd::none;  // none when cut off at max_steps
   double total_reward = 0.0;
   double temperature = 0.0;
-  int evaluation = -1;  // greedy plays that lasted max_steps before the first that did not, -1 when none ran
+  int evaluation = -1;  // the greedy evaluation after this trial: plays that succeeded (with the first-pass measure,
+                        // before the first that did not), -1 when none ran
 };
 
 // one greedy evaluation of a run: how its plays ended (success: lasted the trial, or reached the subgoal in an area)

@@ -267,6 +267,15 @@ int last_evaluation_successes(const RunSpec& spec, const RunResult& result) {
                                         [&spec](const qcon::TrialInfo& play) { return task_success(spec, play); }));
 }
 
+std::optional<BestEvaluation> best_evaluation(const RunResult& result) {
+  std::optional<BestEvaluation> best;
+  for (const TrialRow& row : result.rows) {
+    if (row.evaluation >= 0 && (!best || row.evaluation > best->passed))
+      best = BestEvaluation{row.trial, row.evaluation};
+  }
+  return best;
+}
+
 bool agent_passes(const RunSpec& spec, const RunResult& result) {
   if (result.kept_successes < 0) return last_evaluation_successes(spec, result) >= spec.stable_pass;
   return static_cast<long long>(result.kept_successes) * spec.evaluation_starts >=

@@ -38,6 +38,13 @@ int last_evaluation_successes(const RunSpec& spec, const RunResult& result);
 // evaluation_seed(seed); it stops once it can no longer reach at_least (the count then falls short of it)
 int fresh_successes(LabyrinthEnvironment& env, const RunSpec& spec, qcon::QconAgent& agent, int starts,
                     std::uint64_t seed, int at_least = 0);
+// the run's best greedy evaluation: the most plays passed (the first such evaluation on a tie) and the trials after
+// which it ran; none when no evaluation ran
+struct BestEvaluation {
+  long long after_trials = 0;
+  int passed = 0;  // successes of the evaluation's starts (with the first-pass measure: before the first failure)
+};
+std::optional<BestEvaluation> best_evaluation(const RunResult& result);
 // whether result's agent passes as the stable measure's evaluations do (stable_pass of evaluation_starts): its last
 // evaluation, or with keep=best the same share of its keep_starts fresh plays
 bool agent_passes(const RunSpec& spec, const RunResult& result);
