@@ -255,15 +255,8 @@ TEST_CASE(checkpoints) {
     checkpoints.push_back(qcon::format_checkpoint({2, 6, 1, -1, {1, 2, 3, 4}}, learner, {{"brio.seed", "3"}},
                                                   {{"counters", "1", "2"}, {"trial", "1", "600", "0"}}));
   }
-  fuzz("checkpoint", checkpoints, rounds, [](const std::string& t) {
-    std::string input = t;
-    const auto last = input.rfind("checksum fnv1a-64 ");
-    if ((t.size() & 1) != 0 && last != std::string::npos) {
-      input = input.substr(0, last);
-      input += "checksum fnv1a-64 " + brio::learning::fnv1a64_hex(input) + "\n";
-    }
-    (void)qcon::parse_checkpoint(input, "fuzz.ckpt");
-  });
+  fuzz("checkpoint", checkpoints, rounds,
+       [](const std::string& t) { (void)qcon::parse_checkpoint((t.size() & 1) != 0 ? resealed(t) : t, "fuzz.ckpt"); });
 }
 
 // brio's own checkpoint rows behind a valid checksum: every counter and index range-checked (issue 41)
