@@ -21,7 +21,9 @@ add_library(brio_learning STATIC
   learning/first_training.cpp
   learning/handover_rounds.cpp
   learning/work_pool.cpp
+  learning/gym_environment.cpp
   learning/board_play.cpp
+  learning/board_play_report.cpp
   learning/run_checkpoint.cpp
   learning/task_record.cpp
   learning/greedy_play.cpp
@@ -36,6 +38,8 @@ target_link_libraries(brio_learning PUBLIC brio_app_support brio::brio qcon::qco
 find_package(Threads REQUIRED)
 target_link_libraries(brio_learning PRIVATE Threads::Threads)
 brio_enable_warnings(brio_learning)
+# position-independent, so that the Python module (a shared object) links the learning layer
+set_target_properties(brio_app_support brio_learning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(brio_cli
   brio/main.cpp
@@ -78,3 +82,9 @@ option(BRIO_BUILD_VIEWER "Build brio-view when its libraries are found" ON)
 if(BRIO_BUILD_VIEWER)
   add_subdirectory(brio-view)
 endif()
+
+# the Python module, after the viewer's folder so that it finds the offscreen renderer (brio_render) there
+add_subdirectory(python)
+set(BRIO_PYTHON_BUILT ${BRIO_PYTHON_BUILT} PARENT_SCOPE)
+set(BRIO_PYTHON_EXECUTABLE ${BRIO_PYTHON_EXECUTABLE} PARENT_SCOPE)
+set(BRIO_PYTHON_PATH ${BRIO_PYTHON_PATH} PARENT_SCOPE)

@@ -19,6 +19,7 @@ configure_file(src/data_locations.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/private/da
 
 add_library(brio
   src/board_mechanism.cpp
+  src/board_task.cpp
   src/data_files.cpp
   src/file_io.cpp
   src/holed_floor.cpp

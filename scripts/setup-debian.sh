@@ -9,7 +9,9 @@ packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeig
   # brio-view: OpenGL through GLFW and EGL with Mesa's software renderer, FreeType and DejaVu for the HUD, PNGs
   libgl-dev libegl-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri libglfw3-dev libfreetype-dev fonts-dejavu-core libpng-dev
   # its tests and videos: a virtual X server, synthetic input, and the video encoder
-  xvfb xdotool ffmpeg)
+  xvfb xdotool ffmpeg
+  # the Python module (docs/python.md): Debian's Python with its headers, NumPy and pybind11
+  python3-dev python3-numpy pybind11-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
-cmake --preset default
+cmake --preset default -DBRIO_PYTHON=ON
 cmake --build --preset default -j2
 ctest --preset default
 bash scripts/sanitizer-tests.sh

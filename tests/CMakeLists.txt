@@ -53,6 +53,7 @@ brio_add_test(test_adaptive_steps)
 brio_add_test(test_maze_format)
 brio_add_test(test_board_mechanism)
 brio_add_test(test_learning_task)
+brio_add_test(test_board_task)
 brio_add_test(test_area_starts)
 brio_add_test(test_maze_areas)
 target_compile_definitions(test_learning_task PRIVATE BRIO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -127,6 +128,25 @@ endif()
 # the examples show what they say
 if(BRIO_BUILD_EXAMPLES)
   brio_add_shell_cases(test_examples ${CMAKE_CURRENT_SOURCE_DIR}/test_examples.sh $<TARGET_FILE_DIR:roll_on_classic>)
+endif()
+
+# the Python module (docs/python.md): every test_NAME of a tests/python file as a ctest case, PREFIX.NAME, run by the
+# Python the module was built for, importing it from the build tree; the Gymnasium test with its stand-in module
+if(BRIO_PYTHON_BUILT)
+  function(brio_add_python_cases prefix file pythonpath)
+    brio_case_names(cases ${file} "^def test_([a-z0-9_]+)\\(\\)")
+    foreach(case ${cases})
+      add_test(NAME ${prefix}.${case} COMMAND ${BRIO_PYTHON_EXECUTABLE} ${file} --case ${case})
+      set_tests_properties(${prefix}.${case} PROPERTIES TIMEOUT 300 ENVIRONMENT
+        "${BRIO_TEST_ENV};PYTHONPATH=${pythonpath};BRIO_CLI=$<TARGET_FILE:brio_cli>;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  endfunction()
+  set(python_tests ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  foreach(name envs vector agents bad_input training)
+    brio_add_python_cases(test_python_${name} ${python_tests}/test_python_${name}.py "${BRIO_PYTHON_PATH}:${python_tests}")
+  endforeach()
+  brio_add_python_cases(test_python_gymnasium ${python_tests}/test_python_gymnasium.py
+                        "${python_tests}/stub:${BRIO_PYTHON_PATH}:${python_tests}")
 endif()
 
 # the house rules (scripts/check-code-rules.sh): function size, the one thread pool, the seam, no scratch paths;

@@ -32,19 +32,6 @@ std::string format(const char* f, double a, double b2) {
 
 }  // namespace
 
-ViewState view_of(const Simulation& sim, int active_area) {
-  const SimState& s = sim.state();
-  ViewState v;
-  v.roll = s.roll;
-  v.pitch = s.pitch;
-  v.ball = sim.ball().position;
-  const Eigen::Matrix3d r = board_rotation(sim.mechanism(), s.roll, s.pitch);
-  v.ball_orientation = Eigen::Quaterniond(r.transpose() * s.ball_orientation.toRotationMatrix());
-  v.ball_radius = sim.params().ball_radius;
-  v.active_area = active_area;
-  return v;
-}
-
 ViewState blend(const ViewState& a, const ViewState& b, double t) {
   ViewState v = b;
   v.roll = a.roll + (b.roll - a.roll) * t;

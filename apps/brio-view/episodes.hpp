@@ -3,6 +3,7 @@
 // with the arrow keys or the mouse; each gives the frame's ViewState and HUD
 
 #include <brio/maze_path.hpp>
+#include "board_frames.hpp"
 #include "view_state.hpp"
 
 #include "board_play.hpp"
@@ -20,8 +21,6 @@
 
 namespace brio::view {
 
-// the view of a simulation's state: board angles and the ball in the board frame
-ViewState view_of(const Simulation& sim, int active_area);
 // a state between two (t in [0, 1]): angles and position linear, orientation spherical
 ViewState blend(const ViewState& a, const ViewState& b, double t);
 

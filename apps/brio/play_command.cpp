@@ -2,6 +2,7 @@
 // the path-following rule; per episode how it ended and how far along the path it came, over episodes the success
 // rate, the times to the goal, the holes that catch the ball and each area's record.
 #include "board_play.hpp"
+#include "board_play_report.hpp"
 #include "cli_support.hpp"
 #include "committee_training.hpp"
 #include "default_sets.hpp"
@@ -34,44 +35,6 @@ struct PlayOptions {
   CLI::App* command = nullptr;
 };
 
-const char* end_name(const learning::BoardEpisode& e) {
-  switch (e.end) {
-    case TaskEnd::subgoal: return "goal";
-    case TaskEnd::hole: return "hole";
-    case TaskEnd::none: return "timeout";
-    default: return to_string(e.end);
-  }
-}
-
-// who plays: the committee of --agent (with its recorded board) or the path-following rule
-struct Player {
-  learning::RunSpec spec;
-  ModelPtr model;
-  std::optional<qcon::Committee> committee;
-  std::vector<std::string> warnings;
-};
-
-Player load_player(const PlayOptions& o) {
-  Player p;
-  if (!o.agent.empty()) {
-    learning::ReplayOverrides overrides;
-    if (!o.maze.empty()) overrides.maze = o.maze;
-    overrides.settings = o.settings;
-    learning::ReplayCommittee c = learning::load_replay_committee(o.agent, overrides);
-    p.spec = c.spec;
-    p.model = c.model;
-    p.committee = std::move(c.committee);
-    p.warnings = c.warnings;
-    return p;
-  }
-  p.spec = learning::default_run_spec();
-  p.spec.maze = o.maze.empty() ? "classic" : o.maze;
-  learning::apply_settings(p.spec, o.settings);
-  const Maze maze = load_maze_by_name(p.spec.maze);
-  p.model = learning::make_run_model(maze, load_board_mechanism(default_board_urdf_path()), p.spec);
-  return p;
-}
-
 // one row of --trace: the action that was just played (columns in docs/cli.md)
 std::string trace_row(const learning::BoardPlay& play) {
   char row[400];
@@ -84,50 +47,8 @@ std::string trace_row(const learning::BoardPlay& play) {
   return row;
 }
 
-// the summary of the episodes as brio play --json prints it
-nlohmann::json summary_json(const PlayOptions& o, const Player& p, const learning::BoardSummary& s,
-                            const std::vector<learning::BoardEpisode>& episodes, int areas) {
-  nlohmann::json j;
-  j["maze"] = p.model->maze().name();
-  j["player"] = p.committee ? "committee" : "follow-path";
-  if (!o.agent.empty()) j["agent"] = o.agent;
-  j["seed"] = o.seed;
-  j["episodes"] = s.episodes;
-  j["goals"] = s.goals;
-  j["success_rate"] = s.success_rate;
-  j["mean_goal_time_s"] = s.goals ? nlohmann::json(s.mean_goal_time_s) : nlohmann::json(nullptr);
-  j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
-  j["mean_progress"] = s.mean_progress;
-  j["timeouts"] = s.timeouts;
-  j["other_ends"] = s.other_ends;
-  nlohmann::json holes = nlohmann::json::array();
-  for (const auto& [hole, count] : s.holes) holes.push_back({{"hole", hole + 1}, {"episodes", count}});
-  j["holes"] = holes;
-  nlohmann::json per_area = nlohmann::json::array();
-  for (int a = 0; a < areas; ++a) {
-    const auto k = static_cast<std::size_t>(a);
-    per_area.push_back(
-        {{"area", a},
-         {"name", p.model->maze().areas()[k].name},
-         {"entered", s.area_entered[k]},
-         {"passed", s.area_passed[k]},
-         {"pass_rate", s.area_entered[k] ? nlohmann::json(static_cast<double>(s.area_passed[k]) / s.area_entered[k])
-                                         : nlohmann::json(nullptr)}});
-  }
-  j["areas"] = per_area;
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& e : episodes) {
-    list.push_back({{"end", end_name(e)},
-                    {"hole", e.hole >= 0 ? nlohmann::json(e.hole + 1) : nlohmann::json(nullptr)},
-                    {"time_s", e.time_s},
-                    {"progress", e.progress}});
-  }
-  j["episode_list"] = list;
-  return j;
-}
-
 // the summary as text
-void print_summary(const PlayOptions& o, const Player& p, const learning::BoardSummary& s, int areas) {
+void print_summary(const PlayOptions& o, const learning::BoardPlayer& p, const learning::BoardSummary& s, int areas) {
   std::printf("%s on %s: %d of %d episodes reached the goal (%.1f %%)", p.committee ? "committee" : "path following",
               p.model->maze().name().c_str(), s.goals, s.episodes, 100.0 * s.success_rate);
   if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
@@ -154,7 +75,7 @@ int run(const PlayOptions& o) {
   }
   require_writable_outputs({{"--trace", o.trace}});
   if (!o.agent.empty()) require_distinct_files({{"--agent", o.agent}}, {{"--trace", o.trace}});
-  const Player player = load_player(o);
+  const learning::BoardPlayer player = learning::load_board_player(o.agent, o.maze, o.settings);
   // the maze played is an input too: the one --maze names, or the one recorded in the committee file
   require_distinct_files({{o.maze.empty() && !o.agent.empty() ? "the maze recorded in --agent" : "--maze",
                            resolve_maze_path(player.spec.maze).string()}},
@@ -188,7 +109,7 @@ int run(const PlayOptions& o) {
     write_file_atomically(o.trace, trace);
   }
   if (o.json) {
-    std::cout << summary_json(o, player, s, episodes, areas).dump(2) << "\n";
+    std::cout << learning::board_play_json(player, o.agent, o.seed, s, episodes).dump(2) << "\n";
   } else {
     print_summary(o, player, s, areas);
   }

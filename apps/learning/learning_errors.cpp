@@ -1,5 +1,8 @@
 #include "learning_errors.hpp"
 
+#include <brio/error.hpp>
+#include <qcon/error.hpp>
+
 #include <utility>
 
 namespace brio::learning {
@@ -17,6 +20,10 @@ std::string named_by(const InputError& e, std::span<const InputName> names) {
     return text;
   }
   return e.what();
+}
+
+bool is_bad_input(const std::exception& e) noexcept {
+  return dynamic_cast<const InputError*>(&e) || dynamic_cast<const Error*>(&e) || dynamic_cast<const qcon::Error*>(&e);
 }
 
 }  // namespace brio::learning

@@ -35,6 +35,10 @@ struct InputName {
 /// parameter's name, as --set, --param and brio parameters spell it, or a file's place)
 std::string named_by(const InputError& e, std::span<const InputName> names);
 
+/// true for the errors bad input raises: InputError and the libraries' brio::Error (a maze file's ParseError
+/// among them) and qcon::Error, so that a front end that cannot include both libraries tells them apart
+bool is_bad_input(const std::exception& e) noexcept;
+
 /// a run that became unstable (a learner or a simulation that diverged); what() names the run and a remedy
 struct InstabilityError : std::runtime_error {
   using std::runtime_error::runtime_error;

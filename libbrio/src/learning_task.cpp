@@ -3,6 +3,7 @@
 #include "brio/error.hpp"
 #include "brio/maze_areas.hpp"
 #include "number_text.hpp"
+#include "splitmix.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -167,13 +168,7 @@ LearningTask::LearningTask(ModelPtr model, const TaskConfig& config)
 }
 
 // splitmix64: the per-trial generator of random starts and realism draws (seeded by reset)
-double LearningTask::uniform() {
-  std::uint64_t z = (random_state_ += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
-}
+double LearningTask::uniform() { return detail::splitmix_uniform(random_state_); }
 
 double LearningTask::gaussian() {
   // Box-Muller from two uniforms; 1 - u keeps the logarithm finite
@@ -228,6 +223,35 @@ TaskState LearningTask::true_state() const {
   const double deg = 180.0 / std::numbers::pi * config_.motor_scale;
   return {k * (b.position.x() - c.x()), k * (b.position.y() - c.y()), k * b.velocity.x(),
           k * b.velocity.y(),           sim_->state().pitch * deg,    sim_->state().roll * deg};
+}
+
+std::pair<std::vector<double>, std::vector<double>> LearningTask::observation_bounds() const {
+  const auto n = static_cast<std::size_t>(input_count());
+  if (config_.realism.observation_noise > 0.0) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {std::vector<double>(n, -inf), std::vector<double>(n, inf)};
+  }
+  const double k = config_.state_scale;
+  const double v = k * physics_.max_speed;
+  const double deg = 180.0 / std::numbers::pi * config_.motor_scale;
+  const Vec2 c = centre();
+  const Vec2 field = maze_.field();
+  std::vector<double> lo{k * (-board_margin - c.x()),  k * (-board_margin - c.y()), -v, -v,
+                         mechanism_.pitch.lower * deg, mechanism_.roll.lower * deg};
+  std::vector<double> hi{k * (field.x() + board_margin - c.x()),
+                         k * (field.y() + board_margin - c.y()),
+                         v,
+                         v,
+                         mechanism_.pitch.upper * deg,
+                         mechanism_.roll.upper * deg};
+  if (config_.inputs == StateInputs::path) {
+    // f along the stretch, the path ahead anywhere on the field, the nearest hole within its reach
+    const double far_x = k * (field.x() + 2.0 * board_margin), far_y = k * (field.y() + 2.0 * board_margin);
+    const double h = k * hole_input_reach;
+    lo.insert(lo.end(), {0.0, -far_x, -far_y, -h, -h});
+    hi.insert(hi.end(), {1.0, far_x, far_y, h, h});
+  }
+  return {lo, hi};
 }
 
 bool reaches_subgoal(const TaskConfig& config, const Simulation& sim, const Vec2& subgoal, bool past_stretch_end) {

@@ -60,4 +60,24 @@ double PhysicsParams::ball_mass() const noexcept {
   return ball_density * 4.0 / 3.0 * std::numbers::pi * ball_radius * ball_radius * ball_radius;
 }
 
+double time_step_dividing(double period, double max_step) {
+  if (!std::isfinite(period) || period <= 0.0 || !std::isfinite(max_step) || max_step <= 0.0) {
+    throw Error("time step: the period " + detail::number_text(period) + " s and the longest step " +
+                detail::number_text(max_step) + " s must be finite and positive");
+  }
+  // the ratio rounded first, so that a period already a whole number of steps (up to rounding) keeps its count
+  const double ratio = period / max_step;
+  const double steps = std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio ? std::round(ratio) : std::ceil(ratio);
+  return period / std::max(1.0, steps);
+}
+
+PhysicsParams with_steps_dividing(PhysicsParams physics, double period) {
+  const double step = time_step_dividing(period, physics.time_step);
+  if (physics.max_time_step > 0.0) {
+    physics.max_time_step = step * std::max(1.0, std::floor(physics.max_time_step / step * (1.0 + 1e-12)));
+  }
+  physics.time_step = step;
+  return physics;
+}
+
 }  // namespace brio

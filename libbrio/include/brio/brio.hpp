@@ -2,6 +2,7 @@
 /// @file brio.hpp  Umbrella header: the whole public API of libbrio.
 
 #include <brio/board_mechanism.hpp>
+#include <brio/board_task.hpp>
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
 #include <brio/file_output.hpp>

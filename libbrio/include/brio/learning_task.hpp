@@ -52,6 +52,10 @@ inline constexpr double hole_input_reach = 0.05;
 PathInputs path_inputs(const Maze& maze, const MazePath& path, std::pair<double, double> stretch, double along,
                        const Vec2& p, double scale);
 
+/// How far beyond the field's edges (m) a ball's centre may be observed: the simulation ends an episode once the
+/// ball is beyond the frame's side, and one step at the top speed covers at most 5 cm more.
+inline constexpr double board_margin = 0.1;
+
 /// Why a step ended a trial.
 enum class TaskEnd {
   none,          ///< still running
@@ -229,6 +233,10 @@ public:
   int steps_per_action() const noexcept { return substeps_; }
   /// The configuration.
   const TaskConfig& config() const noexcept { return config_; }
+  /// The lowest and highest value of each observed value (input_count() of them, in the observation's order and
+  /// scale): positions on the field (and board_margin beyond it), speeds up to PhysicsParams::max_speed, the motors
+  /// within their limits, the path inputs' ranges; all infinite when observation noise is on.
+  std::pair<std::vector<double>, std::vector<double>> observation_bounds() const;
   /// The state of the ball and motors now, without noise.
   TaskState true_state() const;
   /// The path inputs observed with the last reset or step (with their noise), when config().inputs is path.

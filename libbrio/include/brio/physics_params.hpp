@@ -32,4 +32,14 @@ struct PhysicsParams {
   double ball_mass() const noexcept;
 };
 
+/// The longest time step (s) at most max_step that divides period into whole steps: period / ceil(period /
+/// max_step), so that 1/55 s gets 19 steps of 0.957 ms under the default 1 ms. Throws brio::Error unless both are
+/// finite and positive.
+double time_step_dividing(double period, double max_step);
+
+/// physics with its time_step made the longest at most its own that divides period (s), and its max_time_step the
+/// largest whole multiple of the new step at most its own (0, fixed steps, stays 0), so that actions of period are
+/// whole steps; throws brio::Error as time_step_dividing does.
+PhysicsParams with_steps_dividing(PhysicsParams physics, double period);
+
 }  // namespace brio

@@ -1,0 +1,225 @@
+// The whole-board task (CyberRunner's): control periods that are whole physics steps, the rate commands against
+// the servo's rate, the ball's acceleration against the rolling law, the progress reward adding up to the path
+// travelled, a full start-to-goal play of classic that is never called a shortcut, the two shortcut rules, the
+// discrete actions equal to the thesis task's, and bad commands.
+#include "check.hpp"
+
+#include <brio/brio.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+// the default physics, its time steps made to divide period (s)
+brio::ModelPtr model_of(const brio::Maze& maze, double period) {
+  return brio::make_model(maze, brio::BoardMechanism{}, brio::with_steps_dividing(brio::PhysicsParams{}, period));
+}
+
+// a board with a wall across its middle, a path round the wall's right end and a gap at its left end: rolling
+// straight up through the gap reaches the path's last stretch and the goal without following the path
+brio::Maze u_turn_maze() {
+  brio::MazeDef d;
+  d.name = "u-turn";
+  d.field = {0.25, 0.16};
+  d.walls.push_back({{0.08, 0.08}, {0.19, 0.08}, 0.005, 0.012});
+  d.start = {0.05, 0.04};
+  d.path = {{0.05, 0.04}, {0.22, 0.04}, {0.22, 0.12}, {0.05, 0.12}};
+  d.goal = brio::Goal{{0.05, 0.12}, 0.01};
+  return brio::Maze(d);
+}
+
+template <typename F>
+bool throws_with(F&& f, const std::string& phrase) {
+  try {
+    f();
+  } catch (const brio::Error& e) {
+    if (std::string(e.what()).find(phrase) != std::string::npos) return true;
+    std::fprintf(stderr, "message: %s\n", e.what());
+  }
+  return false;
+}
+
+TEST_CASE(time_steps_divide_the_period) {
+  CHECK_NEAR(brio::time_step_dividing(1.0 / 55.0, 0.001), 1.0 / (55.0 * 19.0), 1e-15);
+  CHECK(brio::time_step_dividing(0.05, 0.001) == 0.05 / 50.0);
+  CHECK(brio::time_step_dividing(0.0005, 0.001) == 0.0005);
+  CHECK(throws_with([] { (void)brio::time_step_dividing(0.0, 0.001); }, "finite and positive"));
+  CHECK(throws_with([] { (void)brio::time_step_dividing(0.01, NAN); }, "finite and positive"));
+  const brio::Maze classic = brio::load_maze_by_name("classic");
+  brio::BoardTaskConfig config;  // 55 Hz
+  // 1/55 s is not a whole number of 1 ms steps: refused, with the step that would divide it
+  CHECK(throws_with([&] { brio::BoardTask(brio::make_model(classic, brio::BoardMechanism{}), config); },
+                    "not a whole number of physics"));
+  brio::BoardTask task(model_of(classic, config.control_period), config);
+  CHECK(task.steps_per_action() == 19);
+  // the adaptive scheme's longest step stays a whole number of the new steps (10 of them: 9.57 ms)
+  CHECK_NEAR(task.model()->physics().max_time_step, 10.0 / (55.0 * 19.0), 1e-15);
+  task.reset(1);
+  for (int i = 0; i < 55; ++i) (void)task.step(0.0, 0.0);
+  CHECK_NEAR(task.simulation().state().time, 1.0, 1e-9);
+}
+
+TEST_CASE(rate_commands_turn_the_board_at_the_servo_rate) {
+  const brio::Maze maze = u_turn_maze();
+  brio::BoardTaskConfig config;
+  config.start_noise = 0.0;
+  brio::BoardTask task(model_of(maze, config.control_period), config);
+  task.reset(3);
+  const brio::TiltJoint& pitch = task.model()->mechanism().pitch;
+  // half the servo's rate (30 deg/s) for one period: the command and the joint move 30/55 deg; the roll stays
+  (void)task.step(0.5, 0.0);
+  const double turn = 0.5 * pitch.max_velocity * config.control_period;
+  CHECK_NEAR(task.simulation().state().pitch_command, turn, 1e-12);
+  CHECK_NEAR(task.simulation().state().pitch, turn, 1e-9);
+  CHECK_NEAR(task.simulation().state().roll, 0.0, 1e-12);
+  // full rate backwards: the joint reaches the -3 deg limit after 3 deg / (60 deg/s) = 50 ms more and stays there
+  for (int i = 0; i < 6; ++i) (void)task.step(-1.0, 0.0);
+  CHECK_NEAR(task.simulation().state().pitch, pitch.lower, 1e-9);
+  double obs[brio::board_cyberrunner_size];
+  task.observe(obs);
+  CHECK_NEAR(obs[4], pitch.lower, 1e-9);
+  CHECK_NEAR(obs[0], task.simulation().ball().position.x(), 1e-15);
+}
+
+TEST_CASE(the_ball_rolls_by_the_rolling_law) {
+  // on the open lower corridor, tilted +x at the 3 deg limit: a = 5/7 g sin(3 deg) = 0.367 m/s^2 once the board is
+  // there (rolling resistance takes a little off)
+  const brio::Maze maze = u_turn_maze();
+  brio::BoardTaskConfig config;
+  config.start_noise = 0.0;
+  brio::BoardTask task(model_of(maze, config.control_period), config);
+  task.reset(1);
+  for (int i = 0; i < 4; ++i) (void)task.step(1.0, 0.0);  // 3 deg reached within 50 ms
+  CHECK_NEAR(task.simulation().state().pitch, 3.0 * deg, 1e-9);
+  const double v0 = task.simulation().ball().velocity.x();
+  for (int i = 0; i < 11; ++i) (void)task.step(0.0, 0.0);  // 0.2 s at full tilt
+  const double a = (task.simulation().ball().velocity.x() - v0) / (11.0 * config.control_period);
+  const double law = 5.0 / 7.0 * 9.81 * std::sin(3.0 * deg);
+  CHECK(a > 0.9 * law);
+  CHECK(a < 1.01 * law);
+}
+
+TEST_CASE(progress_rewards_add_up_to_the_path_travelled) {
+  const brio::Maze maze = u_turn_maze();
+  brio::BoardTaskConfig config;
+  config.start_noise = 0.0;
+  brio::BoardTask task(model_of(maze, config.control_period), config);
+  task.reset(1);
+  const double from = task.along();
+  double total = 0.0;
+  brio::BoardStep st;
+  // right along the corridor: 3 deg within 3 periods, then held there (a rate of 0) for 0.7 s
+  for (int i = 0; i < 40 && !task.ended(); ++i) {
+    st = task.step(i < 3 ? 1.0 : 0.0, 0.0);
+    total += st.reward;
+  }
+  CHECK(task.along() > from + 0.02);
+  CHECK_NEAR(total, config.progress_reward * (task.along() - from), 1e-9);
+  CHECK_NEAR(task.progress(), task.along() / task.path().length(), 1e-12);
+}
+
+TEST_CASE(classic_played_along_its_path_is_no_shortcut) {
+  // the path-following rule's play of classic, action by action in the thesis task and in the board task at the
+  // thesis's 50 ms with its discrete actions: the same ball, and the whole path without a jump the rule calls a
+  // shortcut (every action moves the path point by less than 0.057 m), to the goal
+  const brio::Maze maze = brio::load_maze_by_name("classic");
+  const brio::ModelPtr model = model_of(maze, 0.05);
+  brio::TaskConfig thesis;
+  brio::LearningTask reference(model, thesis);
+  brio::BoardTaskConfig config;
+  config.control_period = thesis.action_period;
+  config.actions = brio::BoardActions::discrete;
+  config.observation = brio::BoardObservation::thesis;
+  config.start_noise = 0.0;
+  config.max_steps = 4800;
+  brio::BoardTask task(model, config);
+  brio::TaskState s = reference.reset(1);
+  task.reset(1);
+  double largest = 0.0;
+  double obs[brio::board_thesis_size];
+  brio::BoardStep st;
+  while (!task.ended()) {
+    const int action = brio::follow_path(reference, maze, s);
+    s = reference.step(action).state;
+    st = task.step(action);
+    largest = std::max(largest, st.advance);
+    task.observe(obs);
+    for (int k = 0; k < brio::board_thesis_size; ++k) CHECK(obs[k] == s[static_cast<std::size_t>(k)]);
+  }
+  std::printf("classic by the path rule: %s after %d actions (%.2f s), largest advance %.4f m\n",
+              brio::to_string(task.end()), task.steps(), task.simulation().state().time, largest);
+  CHECK(task.end() == brio::BoardEnd::goal);
+  CHECK(largest < config.shortcut_jump);
+  CHECK(task.progress() > 0.97);
+}
+
+TEST_CASE(shortcuts_end_the_episode) {
+  const brio::Maze maze = u_turn_maze();
+  brio::BoardTaskConfig config;
+  config.start_noise = 0.0;
+  // rolling straight up (roll negative sends the ball to +y) through the gap at the wall's left end
+  auto roll_up = [&](brio::BoardTaskConfig c) {
+    brio::BoardTask task(model_of(maze, c.control_period), c);
+    task.reset(1);
+    brio::BoardStep st;
+    double total = 0.0;
+    while (!task.ended()) {
+      st = task.step(0.0, -1.0);
+      total += st.reward;
+    }
+    return std::make_pair(st, total);
+  };
+  // seen from a path point that may move 0.5 m ahead in one step: the jump to the last stretch (0.42 m ahead)
+  brio::BoardTaskConfig wide = config;
+  wide.path_reach = 0.5;
+  const auto [jump, jump_total] = roll_up(wide);
+  CHECK(jump.end == brio::BoardEnd::shortcut);
+  CHECK(jump.advance > 0.3);
+  CHECK(jump.reward == 0.0);
+  CHECK(jump_total < 5.0);  // the jump is not paid for
+  // under the default reach the jump is out of sight, and the goal, reached 0.4 m short of its path point, is
+  const auto [goal, goal_total] = roll_up(config);
+  CHECK(goal.end == brio::BoardEnd::shortcut);
+  CHECK(goal_total < 5.0);
+  CHECK(goal.terminated());
+}
+
+TEST_CASE(bad_commands_are_refused) {
+  const brio::Maze maze = u_turn_maze();
+  brio::BoardTaskConfig config;
+  const brio::ModelPtr model = model_of(maze, config.control_period);
+  brio::BoardTask task(model, config);
+  task.reset(1);
+  CHECK(throws_with([&] { (void)task.step(1.5, 0.0); }, "must be in [-1, 1], got 1.5"));
+  CHECK(throws_with([&] { (void)task.step(0.0, NAN); }, "got nan"));
+  CHECK(throws_with([&] { (void)task.step(2); }, "takes rate commands"));
+  brio::BoardTaskConfig c = config;
+  c.max_steps = 2;
+  brio::BoardTask short_task(model, c);
+  short_task.reset(1);
+  (void)short_task.step(0.0, 0.0);
+  const brio::BoardStep last = short_task.step(0.0, 0.0);
+  CHECK(last.end == brio::BoardEnd::timeout);
+  CHECK(last.truncated() && !last.terminated());
+  CHECK(throws_with([&] { (void)short_task.step(0.0, 0.0); }, "reset before the next step"));
+  c = config;
+  c.shortcut_jump = -1.0;
+  CHECK(throws_with([&] { brio::BoardTask(model, c); }, "shortcut_jump"));
+  c = config;
+  c.path_reach = 0.01;
+  CHECK(throws_with([&] { brio::BoardTask(model, c); }, "path_reach"));
+  brio::MazeDef no_path;
+  no_path.name = "open";
+  no_path.start = {0.1, 0.1};
+  CHECK(throws_with([&] { brio::BoardTask(brio::make_model(brio::Maze(no_path), brio::BoardMechanism{}), config); },
+                    "no marked path"));
+}
+
+}  // namespace
+
+TEST_MAIN("test_board_task")
