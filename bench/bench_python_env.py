@@ -50,8 +50,9 @@ def vector_rate(env_id, kwargs, n, steps):
     vec = brio.make_vec(env_id, n, **kwargs)
     discrete = vec._core.env(0).discrete
     calls = max(1, steps // n)
-    rows = actions_for(discrete, calls + n)
-    batches = [np.array(rows[c:c + n]) for c in range(calls)]
+    # every environment plays the single environment's cycle: call c gives each of them action c
+    rows = actions_for(discrete, calls)
+    batches = [np.array([rows[c]] * n) for c in range(calls)]
     rates = []
     for _ in range(5):
         vec.reset(seed=1)

@@ -137,12 +137,12 @@ if(BRIO_PYTHON_BUILT)
     brio_case_names(cases ${file} "^def test_([a-z0-9_]+)\\(\\)")
     foreach(case ${cases})
       add_test(NAME ${prefix}.${case} COMMAND ${BRIO_PYTHON_EXECUTABLE} ${file} --case ${case})
-      set_tests_properties(${prefix}.${case} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      set_tests_properties(${prefix}.${case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT
         "${BRIO_TEST_ENV};PYTHONPATH=${pythonpath};BRIO_CLI=$<TARGET_FILE:brio_cli>;PYTHONDONTWRITEBYTECODE=1")
     endforeach()
   endfunction()
   set(python_tests ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  foreach(name envs vector agents bad_input training)
+  foreach(name envs vector agents bad_input training examples)
     brio_add_python_cases(test_python_${name} ${python_tests}/test_python_${name}.py "${BRIO_PYTHON_PATH}:${python_tests}")
   endforeach()
   brio_add_python_cases(test_python_gymnasium ${python_tests}/test_python_gymnasium.py

@@ -25,6 +25,7 @@ std::string setting_name(const std::string& setting) { return setting.substr(0, 
 GymEnvironment::GymEnvironment(const GymSpec& spec) {
   const BoardMechanism urdf = load_board_mechanism(default_board_urdf_path());
   if (spec.task == GymTask::board) {
+    if (spec.evaluation) throw InputError("evaluation", "the board has one start; evaluation starts are for areas");
     for (const std::string& s : spec.settings) {
       if (!board_settings.contains(setting_name(s))) {
         throw InputError(setting_name(s), "the board task takes only servo, rolling, step and max-step settings");
@@ -65,6 +66,7 @@ GymEnvironment::GymEnvironment(const GymSpec& spec) {
   const Maze maze = load_maze_by_name(spec_.maze);
   require_area(maze, spec_.task.area);
   resolve_inputs(spec_, maze, false);
+  if (spec.evaluation) spec_.task = evaluation_task(spec_);
   model_ = make_run_model(maze, urdf, spec_);
   set_up_task();
 }

@@ -36,6 +36,7 @@ struct GymSpec {
   std::vector<std::string> settings;     // NAME=VALUE
   BoardTaskConfig board{};               // the board's task (GymTask::board)
   std::optional<int> max_episode_steps;  // actions before truncation; unset: the run's max_steps, the board's own
+  bool evaluation = false;  // two holes and areas: the greedy evaluations' starts (evaluation_task), not training's
 };
 
 // one step's outcome besides the observation

@@ -59,8 +59,9 @@ GymTask task_named(const std::string& name) {
 GymSpec make_spec(const std::string& task, const std::string& maze, int area, const std::vector<std::string>& settings,
                   const std::string& observation, const std::string& actions, double control_period,
                   double path_point_spacing, double progress_reward, double hole_reward, double goal_reward,
-                  double shortcut_jump, double start_noise, std::optional<int> max_episode_steps) {
+                  double shortcut_jump, double start_noise, std::optional<int> max_episode_steps, bool evaluation) {
   GymSpec spec;
+  spec.evaluation = evaluation;
   spec.task = task_named(task);
   spec.maze = maze;
   spec.area = area;
@@ -197,15 +198,15 @@ void bind_environment(py::module_& m) {
                        const std::vector<std::string>& settings, const std::string& observation,
                        const std::string& actions, double control_period, double path_point_spacing,
                        double progress_reward, double hole_reward, double goal_reward, double shortcut_jump,
-                       double start_noise, std::optional<int> max_episode_steps) {
-             return std::make_unique<GymEnvironment>(
-                 make_spec(task, maze, area, settings, observation, actions, control_period, path_point_spacing,
-                           progress_reward, hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps));
+                       double start_noise, std::optional<int> max_episode_steps, bool evaluation) {
+             return std::make_unique<GymEnvironment>(make_spec(
+                 task, maze, area, settings, observation, actions, control_period, path_point_spacing, progress_reward,
+                 hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps, evaluation));
            }),
            py::arg("task"), py::arg("maze"), py::arg("area"), py::arg("settings"), py::arg("observation"),
            py::arg("actions"), py::arg("control_period"), py::arg("path_point_spacing"), py::arg("progress_reward"),
            py::arg("hole_reward"), py::arg("goal_reward"), py::arg("shortcut_jump"), py::arg("start_noise"),
-           py::arg("max_episode_steps"))
+           py::arg("max_episode_steps"), py::arg("evaluation"))
       .def_property_readonly("observation_size", &GymEnvironment::observation_size)
       .def_property_readonly("discrete", &GymEnvironment::discrete)
       .def_property_readonly("action_count", &GymEnvironment::action_count)
@@ -251,16 +252,18 @@ void bind_vector_environment(py::module_& m) {
                        const std::vector<std::string>& settings, const std::string& observation,
                        const std::string& actions, double control_period, double path_point_spacing,
                        double progress_reward, double hole_reward, double goal_reward, double shortcut_jump,
-                       double start_noise, std::optional<int> max_episode_steps, int count, int threads) {
+                       double start_noise, std::optional<int> max_episode_steps, bool evaluation, int count,
+                       int threads) {
              return std::make_unique<GymVectorEnvironment>(
                  make_spec(task, maze, area, settings, observation, actions, control_period, path_point_spacing,
-                           progress_reward, hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps),
+                           progress_reward, hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps,
+                           evaluation),
                  count, threads);
            }),
            py::arg("task"), py::arg("maze"), py::arg("area"), py::arg("settings"), py::arg("observation"),
            py::arg("actions"), py::arg("control_period"), py::arg("path_point_spacing"), py::arg("progress_reward"),
            py::arg("hole_reward"), py::arg("goal_reward"), py::arg("shortcut_jump"), py::arg("start_noise"),
-           py::arg("max_episode_steps"), py::arg("count"), py::arg("threads"))
+           py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("count"), py::arg("threads"))
       .def_property_readonly("count", &GymVectorEnvironment::count)
       .def(
           "env", [](const GymVectorEnvironment& v, int i) -> const GymEnvironment& { return v.env(i); },

@@ -6,12 +6,17 @@ import sys
 import traceback
 
 
+class Skip(Exception):
+    """Raised by a case that cannot run here (a missing optional package): the case exits 77, which ctest reports
+    as skipped, with the reason printed."""
+
+
 def run(namespace):
     """Runs the case named by --case (or every case) of the calling file's namespace; exits 1 on a failure."""
     cases = {k[5:]: v for k, v in namespace.items() if k.startswith("test_") and callable(v)}
     args = sys.argv[1:]
     chosen = [args[args.index("--case") + 1]] if "--case" in args else list(cases)
-    failed = 0
+    failed = skipped = 0
     for name in chosen:
         if name not in cases:
             print(f"no case {name!r}; cases: {', '.join(cases)}", file=sys.stderr)
@@ -19,11 +24,14 @@ def run(namespace):
         try:
             cases[name]()
             print(f"{name}: passed")
+        except Skip as e:
+            skipped += 1
+            print(f"{name}: skipped: {e}", file=sys.stderr)
         except Exception:
             failed += 1
             traceback.print_exc()
             print(f"{name}: FAILED", file=sys.stderr)
-    sys.exit(1 if failed else 0)
+    sys.exit(1 if failed else 77 if skipped == len(chosen) else 0)
 
 
 def raises(kind, phrase, f, *args, **kwargs):

@@ -66,6 +66,12 @@ def _count(name, value):
     return int(value)
 
 
+def _flag(name, value):
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name}: expected True or False, got {type(value).__name__}")
+    return bool(value)
+
+
 def check_seed(seed, name="seed"):
     """None, or a whole number 0 to 2**64 - 1 (a TypeError or ValueError naming the argument otherwise)."""
     if seed is None:
@@ -156,16 +162,17 @@ class LabyrinthEnv(_EnvBase):
 class TwoHolesEnv(LabyrinthEnv):
     """The thesis's two holes task (section 4.2): keep the ball out of both holes for max_episode_steps actions
     (600), the 6-value state (x, y, Vx, Vy, P1, P2), four relative motor actions. parameters are brio parameters'
-    NAME=VALUE settings as keywords (servo=20, period=0.025, start_speed=0.1: '-' spelt '_')."""
+    NAME=VALUE settings as keywords (servo=20, period=0.025, start_speed=0.1: '-' spelt '_'); evaluation=True
+    starts episodes where the trainer's greedy evaluations start (random, in the central half of the field)."""
 
     def __init__(self, *, render_mode=None, render_size=(480, 400), **kwargs):
         super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size)
 
     @staticmethod
-    def core_args(*, maze=None, max_episode_steps=None, **parameters):
+    def core_args(*, maze=None, max_episode_steps=None, evaluation=False, **parameters):
         """The native environment's arguments for these keyword arguments."""
         return ("two-holes", _maze_text(maze), 0, _settings(parameters), "thesis", "discrete", 0.05, 0.02, 0.0, 0.0,
-                0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps))
+                0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps), _flag("evaluation", evaluation))
 
 
 class AreaEnv(LabyrinthEnv):
@@ -176,10 +183,11 @@ class AreaEnv(LabyrinthEnv):
         super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size)
 
     @staticmethod
-    def core_args(*, maze=None, area=0, max_episode_steps=None, **parameters):
+    def core_args(*, maze=None, area=0, max_episode_steps=None, evaluation=False, **parameters):
         """The native environment's arguments for these keyword arguments."""
         return ("area", _maze_text(maze), _count("area", area), _settings(parameters), "thesis", "discrete", 0.05,
-                0.02, 0.0, 0.0, 0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps))
+                0.02, 0.0, 0.0, 0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps),
+                _flag("evaluation", evaluation))
 
 
 class BoardEnv(LabyrinthEnv):
@@ -209,7 +217,7 @@ class BoardEnv(LabyrinthEnv):
                 _real("path_point_spacing", path_point_spacing), _real("progress_reward", progress_reward),
                 _real("hole_reward", hole_reward), _real("goal_reward", goal_reward),
                 _real("shortcut_jump", shortcut_jump), _real("start_noise", start_noise),
-                _count("max_episode_steps", max_episode_steps))
+                _count("max_episode_steps", max_episode_steps), False)
 
 
 ENVIRONMENTS = {"brio/TwoHoles-v0": TwoHolesEnv, "brio/Area-v0": AreaEnv, "brio/Board-v0": BoardEnv}
