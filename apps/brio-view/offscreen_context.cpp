@@ -77,6 +77,9 @@ OffscreenContext::OffscreenContext(int width, int height) : width_(width), heigh
 }
 
 OffscreenContext::~OffscreenContext() {
+  // its own objects deleted in its own context, which another context may have replaced as the current one; the
+  // display stays initialised for the process's other contexts (eglTerminate would end them all)
+  eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteFramebuffers(1, &resolve_framebuffer_);
   glDeleteRenderbuffers(1, &colour_);
@@ -84,10 +87,11 @@ OffscreenContext::~OffscreenContext() {
   glDeleteRenderbuffers(1, &resolve_colour_);
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);
-  eglTerminate(display_);
 }
 
 void OffscreenContext::bind() {
+  // several contexts may live in one process (the Python module's environments): this one made current first
+  if (eglGetCurrentContext() != context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glViewport(0, 0, width_, height_);
 }

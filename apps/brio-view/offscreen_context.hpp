@@ -16,7 +16,7 @@ public:
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
-  // binds the framebuffer for drawing
+  // makes the context current on this thread (several may live in one process) and binds its framebuffer
   void bind();
   // resolves the multisampled image and returns width*height*3 bytes, rows from the top
   std::vector<std::uint8_t> read_rgb();

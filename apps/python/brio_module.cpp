@@ -460,6 +460,11 @@ void bind_renderer(py::module_& m) {
         auto* pixels = new std::vector<std::uint8_t>(r.frame(e.simulation()));
         py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<std::uint8_t>*>(p); });
         return py::array_t<std::uint8_t>({r.height(), r.width(), 3}, pixels->data(), owner);
+      })
+      .def("patch", [](brio::view::BoardFrames& r, const GymEnvironment& e, double span) {
+        auto* pixels = new std::vector<std::uint8_t>(r.patch_around_ball(e.simulation(), span));
+        py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<std::uint8_t>*>(p); });
+        return py::array_t<std::uint8_t>({r.height(), r.width()}, pixels->data(), owner);
       });
 #else
   m.attr("has_renderer") = false;

@@ -110,6 +110,26 @@ def test_rendering_gives_rgb_frames():
     raises(TypeError, "render_size", brio.make, "brio/Board-v0", render_mode="rgb_array", render_size=(10.5, 3))
 
 
+def test_image_patch_around_the_ball():
+    # a 64 x 64 greyscale picture of 6 cm of the board from straight above the ball: the steel ball's highlight
+    # (near white) is at the centre, not at the edges; on every built-in board with a path, each environment with
+    # a renderer of its own, one made while another is alive and after others were dropped
+    keep = brio.make("brio/Board-v0", image_patch=True)
+    for maze in ("classic", "easy", "medium"):
+        env = brio.make("brio/Board-v0", maze=maze, image_patch=True)
+        obs, _ = env.reset(seed=1)
+        for _ in range(40):
+            obs, *_ = env.step(np.array([0.5, -0.5]))
+        image = obs["image"]
+        assert image.shape == (64, 64) and image.dtype == np.uint8 and env.observation_space.contains(obs)
+        assert obs["state"].shape == (17,)
+        edges = np.concatenate([image[:8].ravel(), image[-8:].ravel(), image[:, :8].ravel(), image[:, -8:].ravel()])
+        assert image[24:40, 24:40].max() >= 240 and edges.max() < 240, (maze, image[24:40, 24:40].max(), edges.max())
+    assert keep.reset(seed=2)[0]["image"][24:40, 24:40].max() >= 240
+    raises(ValueError, "image_patch", brio.make_vec, "brio/Board-v0", 2, image_patch=True)
+    raises(ValueError, "patch_span", brio.make, "brio/Board-v0", image_patch=True, patch_span=1.0)
+
+
 def test_close_twice_is_harmless():
     env = brio.make("brio/Board-v0")
     env.reset(seed=1)

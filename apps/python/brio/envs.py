@@ -67,6 +67,7 @@ def _count(name, value):
 
 
 def _flag(name, value):
+    """A bool (Python's or NumPy's), else a TypeError naming the argument."""
     if not isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name}: expected True or False, got {type(value).__name__}")
     return bool(value)
@@ -88,7 +89,7 @@ class LabyrinthEnv(_EnvBase):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
 
-    def __init__(self, core, render_mode=None, render_size=(480, 400)):
+    def __init__(self, core, render_mode=None, render_size=(480, 400), image_patch=False, patch_span=0.06):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
         if (not isinstance(render_size, (tuple, list)) or len(render_size) != 2
@@ -108,6 +109,22 @@ class LabyrinthEnv(_EnvBase):
         else:
             self.action_space = _spaces.Box(-1.0, 1.0, shape=(core.action_size,), dtype=np.float64)
         self.spec = None
+        # the observation with a greyscale picture of the board around the ball, from straight above
+        self._patch = None
+        if _flag("image_patch", image_patch):
+            span = _real("patch_span", patch_span)
+            if not 0.01 <= span <= 0.3:
+                raise ValueError(f"patch_span: expected 0.01 to 0.3 m, got {span!r}")
+            from . import render as _render
+            self._patch = _render.Renderer(core, 64, 64)
+            self._patch_span = span
+            self.observation_space = _spaces.Dict({"state": self.observation_space,
+                                                   "image": _spaces.Box(0, 255, shape=(64, 64), dtype=np.uint8)})
+
+    def _observe(self, obs):
+        if self._patch is None:
+            return obs
+        return {"state": obs, "image": self._patch.patch(self._patch_span)}
 
     @property
     def max_episode_steps(self):
@@ -130,14 +147,14 @@ class LabyrinthEnv(_EnvBase):
         if _gym is not None:
             super().reset(seed=seed)
         obs = self._core.reset(seed)
-        return obs, {"end": "none", "hole": -1, "steps": 0, "time": 0.0}
+        return self._observe(obs), {"end": "none", "hole": -1, "steps": 0, "time": 0.0}
 
     def step(self, action):
         """One action for one control period: (observation, reward, terminated, truncated, info)."""
         obs, reward, terminated, truncated, end, hole = self._core.step(action)
         core = self._core
-        return obs, reward, terminated, truncated, {"end": end, "hole": hole, "steps": core.episode_steps,
-                                                    "time": core.time, "progress": core.progress}
+        info = {"end": end, "hole": hole, "steps": core.episode_steps, "time": core.time, "progress": core.progress}
+        return self._observe(obs), reward, terminated, truncated, info
 
     def render(self):
         """The board now as an HxWx3 uint8 array (render_mode 'rgb_array', render_size (width, height) pixels),
@@ -165,8 +182,9 @@ class TwoHolesEnv(LabyrinthEnv):
     NAME=VALUE settings as keywords (servo=20, period=0.025, start_speed=0.1: '-' spelt '_'); evaluation=True
     starts episodes where the trainer's greedy evaluations start (random, in the central half of the field)."""
 
-    def __init__(self, *, render_mode=None, render_size=(480, 400), **kwargs):
-        super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size)
+    def __init__(self, *, render_mode=None, render_size=(480, 400), image_patch=False, patch_span=0.06, **kwargs):
+        super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size, image_patch,
+                         patch_span)
 
     @staticmethod
     def core_args(*, maze=None, max_episode_steps=None, evaluation=False, **parameters):
@@ -179,8 +197,9 @@ class AreaEnv(LabyrinthEnv):
     """One area of a maze (default classic's area 0) as brio train --area trains it: random starts along its stretch
     of path, its subgoal, the area set's rewards and inputs (the path inputs where it has a stretch of path)."""
 
-    def __init__(self, *, render_mode=None, render_size=(480, 400), **kwargs):
-        super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size)
+    def __init__(self, *, render_mode=None, render_size=(480, 400), image_patch=False, patch_span=0.06, **kwargs):
+        super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size, image_patch,
+                         patch_span)
 
     @staticmethod
     def core_args(*, maze=None, area=0, max_episode_steps=None, evaluation=False, **parameters):
@@ -199,8 +218,9 @@ class BoardEnv(LabyrinthEnv):
     path; a step whose path point jumps more than shortcut_jump (m) ahead ends the episode as a shortcut.
     servo, rolling, step and max_step set the physics and mechanism as in brio parameters."""
 
-    def __init__(self, *, render_mode=None, render_size=(480, 400), **kwargs):
-        super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size)
+    def __init__(self, *, render_mode=None, render_size=(480, 400), image_patch=False, patch_span=0.06, **kwargs):
+        super().__init__(_brio.Environment(*self.core_args(**kwargs)), render_mode, render_size, image_patch,
+                         patch_span)
 
     @staticmethod
     def core_args(*, maze=None, observation="cyberrunner", actions="rate", control_rate=55.0,

@@ -17,3 +17,8 @@ class Renderer:
     def frame(self):
         """The board now: an array of height x width x 3 uint8 (RGB, the top row first)."""
         return self._renderer.frame(self._core)
+
+    def patch(self, span):
+        """span x span metres of the board around the ball from straight above: height x width uint8 luminance,
+        image right along the board's +x, up along +y."""
+        return self._renderer.patch(self._core, float(span))

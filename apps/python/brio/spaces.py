@@ -117,3 +117,37 @@ class MultiDiscrete(Space):
 
     def __eq__(self, other):
         return isinstance(other, MultiDiscrete) and np.array_equal(self.nvec, other.nvec)
+
+
+class Dict(Space):
+    """Named spaces: a value is a dict with a value of each (the observation with its image patch)."""
+
+    def __init__(self, spaces, seed=None):
+        self.spaces = dict(spaces)
+        super().__init__((), object, seed)
+
+    def seed(self, seed=None):
+        """Reseeds each named space (None: 0) in order."""
+        seed = 0 if seed is None else seed
+        for k, space in enumerate(getattr(self, "spaces", {}).values()):
+            space.seed(seed + k)
+        return [seed]
+
+    def __getitem__(self, key):
+        return self.spaces[key]
+
+    def sample(self):
+        """A value of each space."""
+        return {k: space.sample() for k, space in self.spaces.items()}
+
+    def contains(self, x):
+        """True for a dict with exactly these keys, each value in its space."""
+        return (isinstance(x, dict) and set(x) == set(self.spaces)
+                and all(space.contains(x[k]) for k, space in self.spaces.items()))
+
+    def __repr__(self):
+        return "Dict(" + ", ".join(f"{k}: {v!r}" for k, v in self.spaces.items()) + ")"
+
+    def __eq__(self, other):
+        return isinstance(other, Dict) and self.spaces == other.spaces
+

@@ -26,6 +26,11 @@ class VectorEnv:
             raise ValueError(f"num_envs: expected 1 to 65536, got {num_envs}")
         if not 0 <= threads <= 1024:
             raise ValueError(f"threads: expected 0 (every core) to 1024, got {threads}")
+        for name in ("image_patch", "render_mode"):
+            if kwargs.get(name):
+                raise ValueError(f"{name}: the vector environment steps on threads without the renderer; "
+                                 "render or take image patches from single environments")
+            kwargs.pop(name, None)
         self._core = _brio.VectorEnvironment(*env_class.core_args(**kwargs), int(num_envs), int(threads))
         self.num_envs = int(num_envs)
         first = env_class.__new__(env_class)
