@@ -335,6 +335,50 @@ void bind_play(py::module_& m) {
       py::arg("max_actions"), py::arg("settings"), py::arg("jobs"));
 }
 
+// a committee (or the path-following rule) playing a board action by action: brio.CommitteePlay's native part
+void bind_committee_play(py::module_& m) {
+  py::class_<BoardPlay>(m, "CommitteePlay")
+      .def(py::init([](const std::string& agent, const std::string& maze, std::uint64_t seed, double start_noise,
+                       int max_actions, const std::vector<std::string>& settings) {
+             if (!(start_noise >= 0.0 && start_noise <= 0.1)) {
+               throw InputError("start_noise", "expected 0 to 0.1 m, got " + std::to_string(start_noise));
+             }
+             if (max_actions < 1 || max_actions > 1000000) {
+               throw InputError("max_actions", "expected 1 to 1000000, got " + std::to_string(max_actions));
+             }
+             const BoardPlayer player = load_board_player(agent, maze, settings);
+             if (player.model->maze().path().size() < 2 || !player.model->maze().goal()) {
+               throw InputError("maze", "maze '" + player.model->maze().name() + "' has no marked path and goal");
+             }
+             BoardPlayConfig config;
+             config.seed = seed;
+             config.start_noise = start_noise;
+             config.max_actions = max_actions;
+             return std::make_unique<BoardPlay>(player.model, player.spec, player.committee, config);
+           }),
+           py::arg("agent"), py::arg("maze"), py::arg("seed"), py::arg("start_noise"), py::arg("max_actions"),
+           py::arg("settings"))
+      .def("begin", py::overload_cast<>(&BoardPlay::begin))
+      .def("step", &BoardPlay::step)
+      .def_property_readonly("ended", &BoardPlay::ended)
+      .def_property_readonly("episode_number", &BoardPlay::episode_number)
+      .def_property_readonly("area", &BoardPlay::active_area)
+      .def_property_readonly("action", &BoardPlay::chosen_action)
+      .def_property_readonly("q_values", &BoardPlay::q_values)
+      .def_property_readonly("actions", [](const BoardPlay& p) { return p.episode().actions; })
+      .def_property_readonly("time", [](const BoardPlay& p) { return p.episode().time_s; })
+      .def_property_readonly("progress", [](const BoardPlay& p) { return p.episode().progress; })
+      .def_property_readonly("end", [](const BoardPlay& p) { return std::string(board_end_name(p.episode())); })
+      .def_property_readonly("hole",
+                             [](const BoardPlay& p) { return p.episode().hole >= 0 ? p.episode().hole + 1 : -1; })
+      .def_property_readonly("ball_state", [](const BoardPlay& p) {
+        const brio::Simulation& sim = p.task().simulation();
+        const brio::BallOnBoard b = sim.ball();
+        return std::array<double, 6>{b.position.x(), b.position.y(),    b.velocity.x(),
+                                     b.velocity.y(), sim.state().pitch, sim.state().roll};
+      });
+}
+
 // agent files: brio.Agent's native part
 void bind_agents(py::module_& m) {
   py::class_<ReplayAgent>(m, "Agent")
@@ -456,11 +500,12 @@ void bind_renderer(py::module_& m) {
                                                               height);
            }),
            py::arg("environment"), py::arg("width"), py::arg("height"))
-      .def("frame", [](brio::view::BoardFrames& r, const GymEnvironment& e) {
-        auto* pixels = new std::vector<std::uint8_t>(r.frame(e.simulation()));
-        py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<std::uint8_t>*>(p); });
-        return py::array_t<std::uint8_t>({r.height(), r.width(), 3}, pixels->data(), owner);
-      })
+      .def("frame",
+           [](brio::view::BoardFrames& r, const GymEnvironment& e) {
+             auto* pixels = new std::vector<std::uint8_t>(r.frame(e.simulation()));
+             py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<std::uint8_t>*>(p); });
+             return py::array_t<std::uint8_t>({r.height(), r.width(), 3}, pixels->data(), owner);
+           })
       .def("patch", [](brio::view::BoardFrames& r, const GymEnvironment& e, double span) {
         auto* pixels = new std::vector<std::uint8_t>(r.patch_around_ball(e.simulation(), span));
         py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<std::uint8_t>*>(p); });
@@ -495,6 +540,7 @@ PYBIND11_MODULE(_brio, m) {
   bind_vector_environment(m);
   bind_play(m);
   bind_agents(m);
+  bind_committee_play(m);
   bind_training(m);
   bind_renderer(m);
 }

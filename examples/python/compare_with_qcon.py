@@ -62,8 +62,10 @@ def main():
     rows = []
     for seed in seeds_of(args.seeds):
         q = qcon_row(seed, args.area, args.maze)
-        dqn_args = dqn.parser().parse_args(["--seed", str(seed)] + ([] if args.area is None else
-                                           ["--area", str(args.area), "--maze", args.maze or "classic"]) + ["--json"])
+        # DQN discounts as QCON's default set for the task does (two holes 0.95, areas 0.985)
+        area_args = [] if args.area is None else ["--area", str(args.area), "--maze", args.maze or "classic",
+                                                  "--gamma", "0.985"]
+        dqn_args = dqn.parser().parse_args(["--seed", str(seed)] + area_args + ["--json"])
         d = dqn.run(dqn_args)
         for r in (q, d):
             rows.append({"learner": r["learner"], "task": task, "area": "" if args.area is None else args.area,

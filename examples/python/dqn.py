@@ -160,7 +160,7 @@ def parser():
     p.add_argument("--batch", type=int, default=64)
     p.add_argument("--replay", type=int, default=100000)
     p.add_argument("--update-every", type=int, default=8, help="environment steps between update rounds")
-    p.add_argument("--updates", type=int, default=1, help="updates per round")
+    p.add_argument("--updates", type=int, default=8, help="updates per round (8: one per transition of 8 environments)")
     p.add_argument("--target-every", type=int, default=1000, help="updates between target net copies")
     p.add_argument("--epsilon-end", type=float, default=0.05)
     p.add_argument("--epsilon-trials", type=float, default=100, help="trials over which epsilon falls to its end")

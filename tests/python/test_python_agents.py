@@ -30,6 +30,24 @@ def test_committee_play_equals_the_cli():
     assert mine["goals"] >= 3, mine
 
 
+def test_committee_acts_step_by_step_as_brio_play():
+    # action by action, the committee's episodes end where brio play's do, after the same time; every action is
+    # the greedy one of the area in charge
+    committee = os.path.join(ROOT, "apps", "agents", "easy.committee")
+    report = brio.play(committee, episodes=3, seed=7)
+    play = brio.CommitteePlay(committee, seed=7)
+    for k, expected in enumerate(report["episode_list"]):
+        if k:
+            play.begin()
+        assert play.episode_number == k + 1
+        areas = set()
+        while play.step():
+            areas.add(play.area)
+            assert play.action == int(np.argmax(play.q_values))
+        assert (play.end, play.time, play.progress) == (expected["end"], expected["time_s"], expected["progress"])
+        assert len(areas) > 1 and len(play.ball_state) == 6
+
+
 def test_path_rule_play_equals_the_cli():
     mine = brio.play(maze="easy", episodes=2, seed=3, jobs=1)
     assert mine == cli_play("--follow-path", "--maze", "easy", "--episodes", "2", "--seed", "3")

@@ -63,6 +63,34 @@ class Agent:
         return _brio.evaluation_seed(self.seed if seed is None else seed)
 
 
+class CommitteePlay:
+    """A committee file (brio train --all-areas) playing its board start to goal action by action, as brio play
+    plays each episode: the area in charge, its QCON's Q values and greedy action, the ball. With agent None, the
+    path-following rule. Episode k starts where brio play --seed seed starts its episode k."""
+
+    def __init__(self, agent=None, *, maze=None, seed=1, start_noise=0.001, max_actions=4800, **settings):
+        seed = _envs.check_seed(seed)
+        if seed is None:
+            raise TypeError("seed: expected an integer, got None")
+        if isinstance(max_actions, bool) or not isinstance(max_actions, numbers.Integral):
+            raise TypeError(f"max_actions: expected an integer, got {type(max_actions).__name__}")
+        self._core = _brio.CommitteePlay("" if agent is None else _path("agent", agent), _envs._maze_text(maze),
+                                         seed, _envs._real("start_noise", start_noise), int(max_actions),
+                                         _envs._settings(settings))
+
+    def step(self):
+        """Takes the next action (the area in charge, then its greedy action); False once the episode has ended."""
+        return self._core.step()
+
+    def begin(self):
+        """Starts the next episode (the first is begun on construction)."""
+        self._core.begin()
+
+    def __getattr__(self, name):
+        # ended, episode_number, area, action, q_values, actions, time, progress, end, hole, ball_state
+        return getattr(self._core, name)
+
+
 def load_agent(path, **settings):
     """The agent in path (brio train --out); settings override recorded ones as brio eval --set does."""
     return Agent(path, **settings)
