@@ -59,9 +59,11 @@ GymTask task_named(const std::string& name) {
 GymSpec make_spec(const std::string& task, const std::string& maze, int area, const std::vector<std::string>& settings,
                   const std::string& observation, const std::string& actions, double control_period,
                   double path_point_spacing, double progress_reward, double hole_reward, double goal_reward,
-                  double shortcut_jump, double start_noise, std::optional<int> max_episode_steps, bool evaluation) {
+                  double shortcut_jump, double start_noise, std::optional<int> max_episode_steps, bool evaluation,
+                  const std::string& urdf) {
   GymSpec spec;
   spec.evaluation = evaluation;
+  spec.urdf = urdf;
   spec.task = task_named(task);
   spec.maze = maze;
   spec.area = area;
@@ -198,15 +200,16 @@ void bind_environment(py::module_& m) {
                        const std::vector<std::string>& settings, const std::string& observation,
                        const std::string& actions, double control_period, double path_point_spacing,
                        double progress_reward, double hole_reward, double goal_reward, double shortcut_jump,
-                       double start_noise, std::optional<int> max_episode_steps, bool evaluation) {
+                       double start_noise, std::optional<int> max_episode_steps, bool evaluation,
+                       const std::string& urdf) {
              return std::make_unique<GymEnvironment>(make_spec(
                  task, maze, area, settings, observation, actions, control_period, path_point_spacing, progress_reward,
-                 hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps, evaluation));
+                 hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps, evaluation, urdf));
            }),
            py::arg("task"), py::arg("maze"), py::arg("area"), py::arg("settings"), py::arg("observation"),
            py::arg("actions"), py::arg("control_period"), py::arg("path_point_spacing"), py::arg("progress_reward"),
            py::arg("hole_reward"), py::arg("goal_reward"), py::arg("shortcut_jump"), py::arg("start_noise"),
-           py::arg("max_episode_steps"), py::arg("evaluation"))
+           py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("urdf"))
       .def_property_readonly("observation_size", &GymEnvironment::observation_size)
       .def_property_readonly("discrete", &GymEnvironment::discrete)
       .def_property_readonly("action_count", &GymEnvironment::action_count)
@@ -252,18 +255,18 @@ void bind_vector_environment(py::module_& m) {
                        const std::vector<std::string>& settings, const std::string& observation,
                        const std::string& actions, double control_period, double path_point_spacing,
                        double progress_reward, double hole_reward, double goal_reward, double shortcut_jump,
-                       double start_noise, std::optional<int> max_episode_steps, bool evaluation, int count,
-                       int threads) {
+                       double start_noise, std::optional<int> max_episode_steps, bool evaluation,
+                       const std::string& urdf, int count, int threads) {
              return std::make_unique<GymVectorEnvironment>(
                  make_spec(task, maze, area, settings, observation, actions, control_period, path_point_spacing,
                            progress_reward, hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps,
-                           evaluation),
+                           evaluation, urdf),
                  count, threads);
            }),
            py::arg("task"), py::arg("maze"), py::arg("area"), py::arg("settings"), py::arg("observation"),
            py::arg("actions"), py::arg("control_period"), py::arg("path_point_spacing"), py::arg("progress_reward"),
            py::arg("hole_reward"), py::arg("goal_reward"), py::arg("shortcut_jump"), py::arg("start_noise"),
-           py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("count"), py::arg("threads"))
+           py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("urdf"), py::arg("count"), py::arg("threads"))
       .def_property_readonly("count", &GymVectorEnvironment::count)
       .def(
           "env", [](const GymVectorEnvironment& v, int i) -> const GymEnvironment& { return v.env(i); },

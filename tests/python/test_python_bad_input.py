@@ -75,6 +75,8 @@ def test_ids_mazes_and_keywords():
     raises(ValueError, "shortcut_jump", brio.make, "brio/Board-v0", shortcut_jump=-1.0)
     raises(ValueError, "max_episode_steps", brio.make, "brio/Board-v0", max_episode_steps=0)
     raises(ValueError, "render_mode", brio.make, "brio/Board-v0", render_mode="human")
+    raises(ValueError, "no-such.urdf", brio.make, "brio/Board-v0", urdf="no-such.urdf")
+    raises(TypeError, "urdf: expected a file path", brio.make, "brio/TwoHoles-v0", urdf=3)
     raises(ValueError, "areas: the board task takes only", brio.make, "brio/Board-v0", areas=2)
     env = brio.make("brio/TwoHoles-v0")
     raises(ValueError, "seed: expected 0 to 2**64 - 1, got -1", env.reset, seed=-1)

@@ -130,6 +130,14 @@ def test_image_patch_around_the_ball():
     raises(ValueError, "patch_span", brio.make, "brio/Board-v0", image_patch=True, patch_span=1.0)
 
 
+def test_mechanism_file_keyword():
+    # the shipped URDF named explicitly gives the default environment, bit for bit
+    import os
+    urdf = os.path.join(os.environ["BRIO_DATA_DIR"], "brio_board.urdf")
+    for env_id in ("brio/TwoHoles-v0", "brio/Board-v0"):
+        same(trajectory(brio.make(env_id), 3, 200, 1), trajectory(brio.make(env_id, urdf=urdf), 3, 200, 1))
+
+
 def test_close_twice_is_harmless():
     env = brio.make("brio/Board-v0")
     env.reset(seed=1)

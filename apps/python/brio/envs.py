@@ -52,6 +52,14 @@ def _maze_text(maze):
     raise TypeError(f"maze: expected a built-in name or a file path, got {type(maze).__name__}")
 
 
+def _file_text(name, value):
+    if value is None:
+        return ""
+    if isinstance(value, (str, os.PathLike)):
+        return os.fspath(value)
+    raise TypeError(f"{name}: expected a file path, got {type(value).__name__}")
+
+
 def _real(name, value):
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name}: expected a number, got {type(value).__name__}")
@@ -187,10 +195,11 @@ class TwoHolesEnv(LabyrinthEnv):
                          patch_span)
 
     @staticmethod
-    def core_args(*, maze=None, max_episode_steps=None, evaluation=False, **parameters):
+    def core_args(*, maze=None, max_episode_steps=None, evaluation=False, urdf=None, **parameters):
         """The native environment's arguments for these keyword arguments."""
         return ("two-holes", _maze_text(maze), 0, _settings(parameters), "thesis", "discrete", 0.05, 0.02, 0.0, 0.0,
-                0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps), _flag("evaluation", evaluation))
+                0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps), _flag("evaluation", evaluation),
+                _file_text("urdf", urdf))
 
 
 class AreaEnv(LabyrinthEnv):
@@ -202,11 +211,11 @@ class AreaEnv(LabyrinthEnv):
                          patch_span)
 
     @staticmethod
-    def core_args(*, maze=None, area=0, max_episode_steps=None, evaluation=False, **parameters):
+    def core_args(*, maze=None, area=0, max_episode_steps=None, evaluation=False, urdf=None, **parameters):
         """The native environment's arguments for these keyword arguments."""
         return ("area", _maze_text(maze), _count("area", area), _settings(parameters), "thesis", "discrete", 0.05,
                 0.02, 0.0, 0.0, 0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps),
-                _flag("evaluation", evaluation))
+                _flag("evaluation", evaluation), _file_text("urdf", urdf))
 
 
 class BoardEnv(LabyrinthEnv):
@@ -225,7 +234,7 @@ class BoardEnv(LabyrinthEnv):
     @staticmethod
     def core_args(*, maze=None, observation="cyberrunner", actions="rate", control_rate=55.0,
                   max_episode_steps=None, path_point_spacing=0.02, progress_reward=100.0, hole_reward=0.0,
-                  goal_reward=0.0, shortcut_jump=0.057, start_noise=0.001, **parameters):
+                  goal_reward=0.0, shortcut_jump=0.057, start_noise=0.001, urdf=None, **parameters):
         """The native environment's arguments for these keyword arguments."""
         rate = _real("control_rate", control_rate)
         if not (math.isfinite(rate) and 0.1 <= rate <= 10000.0):
@@ -237,7 +246,7 @@ class BoardEnv(LabyrinthEnv):
                 _real("path_point_spacing", path_point_spacing), _real("progress_reward", progress_reward),
                 _real("hole_reward", hole_reward), _real("goal_reward", goal_reward),
                 _real("shortcut_jump", shortcut_jump), _real("start_noise", start_noise),
-                _count("max_episode_steps", max_episode_steps), False)
+                _count("max_episode_steps", max_episode_steps), False, _file_text("urdf", urdf))
 
 
 ENVIRONMENTS = {"brio/TwoHoles-v0": TwoHolesEnv, "brio/Area-v0": AreaEnv, "brio/Board-v0": BoardEnv}
