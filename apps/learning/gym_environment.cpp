@@ -107,11 +107,9 @@ GymStep GymEnvironment::step(const double* action, double* obs) {
                                            : "step after the episode ended: call reset() first");
   }
   GymStep out;
+  if (const auto problem = action_problem(action)) throw InputError("action", *problem);
   if (discrete_) {
     const double a = action[0];
-    if (!(a >= 0.0 && a <= 3.0) || a != std::floor(a)) {
-      throw InputError("action", "expected a whole number 0 to 3, got " + app::shortest_text(a));
-    }
     if (board_) {
       const BoardStep st = board_->step(static_cast<int>(a));
       out = {st.reward, st.terminated(), st.truncated(), to_string(st.end), st.hole};
@@ -121,12 +119,6 @@ GymStep GymEnvironment::step(const double* action, double* obs) {
       write_task_observation(st.state, obs);
     }
   } else {
-    for (int k = 0; k < 2; ++k) {
-      if (!(action[k] >= -1.0 && action[k] <= 1.0)) {
-        throw InputError("action", "expected rate commands in [-1, 1], got " + app::shortest_text(action[k]) +
-                                       " at index " + std::to_string(k));
-      }
-    }
     const BoardStep st = board_->step(action[0], action[1]);
     out = {st.reward, st.terminated(), st.truncated(), to_string(st.end), st.hole};
   }
@@ -138,6 +130,22 @@ GymStep GymEnvironment::step(const double* action, double* obs) {
   needs_reset_ = out.terminated || out.truncated;
   if (board_) board_->observe(obs);
   return out;
+}
+
+std::optional<std::string> GymEnvironment::action_problem(const double* action) const {
+  if (discrete_) {
+    const double a = action[0];
+    if (!(a >= 0.0 && a <= 3.0) || a != std::floor(a))
+      return "expected a whole number 0 to 3, got " + app::shortest_text(a);
+    return std::nullopt;
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (!(action[k] >= -1.0 && action[k] <= 1.0)) {
+      return "expected rate commands in [-1, 1], got " + app::shortest_text(action[k]) + " at index " +
+             std::to_string(k);
+    }
+  }
+  return std::nullopt;
 }
 
 void GymEnvironment::write_task_observation(const TaskState& s, double* obs) const {
@@ -187,14 +195,8 @@ void GymVectorEnvironment::step(const double* actions, double* obs, double* rewa
   const auto m = static_cast<std::size_t>(envs_.front()->action_size());
   // every action checked first, so that a bad one steps no environment
   for (std::size_t i = 0; i < count; ++i) {
-    for (std::size_t k = 0; k < m; ++k) {
-      const double a = actions[i * m + k];
-      const bool ok = envs_[i]->discrete() ? a >= 0.0 && a <= 3.0 && a == std::floor(a) : a >= -1.0 && a <= 1.0;
-      if (!ok) {
-        throw InputError("actions", "environment " + std::to_string(i) + ": expected " +
-                                        (envs_[i]->discrete() ? "a whole number 0 to 3" : "rate commands in [-1, 1]") +
-                                        ", got " + app::shortest_text(a));
-      }
+    if (const auto problem = envs_[i]->action_problem(actions + i * m)) {
+      throw InputError("actions", "environment " + std::to_string(i) + ": " + *problem);
     }
   }
   steps.resize(count);

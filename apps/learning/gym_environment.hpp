@@ -74,6 +74,8 @@ public:
   // one action (discrete: action[0] is the index, a whole number); throws InputError ("action") on a value out of
   // range and on a step after the episode ended without a reset
   GymStep step(const double* action, double* obs);
+  // what is wrong with an action (action_size() values) for step, or nullopt when nothing is
+  std::optional<std::string> action_problem(const double* action) const;
   // true between an episode's end and the next reset
   bool needs_reset() const noexcept { return needs_reset_; }
   // actions taken this episode

@@ -301,6 +301,28 @@ void bind_vector_environment(py::module_& m) {
       });
 }
 
+// who plays and how, for brio.play and brio.CommitteePlay: the player of agent (or the path rule) on a maze with a
+// path and goal, the episodes' seed, start noise and cut-off checked
+std::pair<BoardPlayer, BoardPlayConfig> board_play_setup(const std::string& agent, const std::string& maze,
+                                                         std::uint64_t seed, double start_noise, int max_actions,
+                                                         const std::vector<std::string>& settings) {
+  if (!(start_noise >= 0.0 && start_noise <= 0.1)) {
+    throw InputError("start_noise", "expected 0 to 0.1 m, got " + std::to_string(start_noise));
+  }
+  if (max_actions < 1 || max_actions > 1000000) {
+    throw InputError("max_actions", "expected 1 to 1000000, got " + std::to_string(max_actions));
+  }
+  BoardPlayer player = load_board_player(agent, maze, settings);
+  if (player.model->maze().path().size() < 2 || !player.model->maze().goal()) {
+    throw InputError("maze", "maze '" + player.model->maze().name() + "' has no marked path and goal to play to");
+  }
+  BoardPlayConfig config;
+  config.seed = seed;
+  config.start_noise = start_noise;
+  config.max_actions = max_actions;
+  return {std::move(player), config};
+}
+
 // whole-board play: brio.play
 void bind_play(py::module_& m) {
   m.def(
@@ -310,22 +332,9 @@ void bind_play(py::module_& m) {
         if (episodes < 1 || episodes > 100000) {
           throw InputError("episodes", "expected 1 to 100000, got " + std::to_string(episodes));
         }
-        if (!(start_noise >= 0.0 && start_noise <= 0.1)) {
-          throw InputError("start_noise", "expected 0 to 0.1 m, got " + std::to_string(start_noise));
-        }
-        if (max_actions < 1 || max_actions > 1000000) {
-          throw InputError("max_actions", "expected 1 to 1000000, got " + std::to_string(max_actions));
-        }
         if (jobs < 0 || jobs > 1024)
           throw InputError("jobs", "expected 0 (every core) to 1024, got " + std::to_string(jobs));
-        const BoardPlayer player = load_board_player(agent, maze, settings);
-        if (player.model->maze().path().size() < 2 || !player.model->maze().goal()) {
-          throw InputError("maze", "maze '" + player.model->maze().name() + "' has no marked path and goal to play to");
-        }
-        BoardPlayConfig config;
-        config.seed = seed;
-        config.start_noise = start_noise;
-        config.max_actions = max_actions;
+        const auto [player, config] = board_play_setup(agent, maze, seed, start_noise, max_actions, settings);
         std::vector<BoardEpisode> played;
         {
           py::gil_scoped_release release;
@@ -343,20 +352,7 @@ void bind_committee_play(py::module_& m) {
   py::class_<BoardPlay>(m, "CommitteePlay")
       .def(py::init([](const std::string& agent, const std::string& maze, std::uint64_t seed, double start_noise,
                        int max_actions, const std::vector<std::string>& settings) {
-             if (!(start_noise >= 0.0 && start_noise <= 0.1)) {
-               throw InputError("start_noise", "expected 0 to 0.1 m, got " + std::to_string(start_noise));
-             }
-             if (max_actions < 1 || max_actions > 1000000) {
-               throw InputError("max_actions", "expected 1 to 1000000, got " + std::to_string(max_actions));
-             }
-             const BoardPlayer player = load_board_player(agent, maze, settings);
-             if (player.model->maze().path().size() < 2 || !player.model->maze().goal()) {
-               throw InputError("maze", "maze '" + player.model->maze().name() + "' has no marked path and goal");
-             }
-             BoardPlayConfig config;
-             config.seed = seed;
-             config.start_noise = start_noise;
-             config.max_actions = max_actions;
+             const auto [player, config] = board_play_setup(agent, maze, seed, start_noise, max_actions, settings);
              return std::make_unique<BoardPlay>(player.model, player.spec, player.committee, config);
            }),
            py::arg("agent"), py::arg("maze"), py::arg("seed"), py::arg("start_noise"), py::arg("max_actions"),

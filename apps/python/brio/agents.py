@@ -3,16 +3,13 @@ whole board with a committee file (brio train --all-areas) or the path-following
 
 import json
 import numbers
-import os
 
 from . import _brio
 from . import envs as _envs
 
 
 def _path(name, value):
-    if isinstance(value, (str, os.PathLike)):
-        return os.fspath(value)
-    raise TypeError(f"{name}: expected a file path, got {type(value).__name__}")
+    return _envs._file_text(name, value, required=True)
 
 
 class Agent:

@@ -44,20 +44,17 @@ def _settings(parameters):
     return [_setting_text(k, v) for k, v in parameters.items()]
 
 
-def _maze_text(maze):
-    if maze is None:
-        return ""
-    if isinstance(maze, (str, os.PathLike)):
-        return os.fspath(maze)
-    raise TypeError(f"maze: expected a built-in name or a file path, got {type(maze).__name__}")
-
-
-def _file_text(name, value):
-    if value is None:
+def _file_text(name, value, what="a file path", required=False):
+    """A path (str or os.PathLike) as text; None as "" unless required; a TypeError naming the argument otherwise."""
+    if value is None and not required:
         return ""
     if isinstance(value, (str, os.PathLike)):
         return os.fspath(value)
-    raise TypeError(f"{name}: expected a file path, got {type(value).__name__}")
+    raise TypeError(f"{name}: expected {what}, got {type(value).__name__}")
+
+
+def _maze_text(maze):
+    return _file_text("maze", maze, "a built-in name or a file path")
 
 
 def _real(name, value):
