@@ -73,6 +73,12 @@ if(BRIO_BUILD_APPS)
   target_compile_definitions(test_default_sets PRIVATE BRIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   brio_enable_warnings(test_default_sets)
   brio_add_cases(test_default_sets test_default_sets ${CMAKE_CURRENT_SOURCE_DIR}/test_default_sets.cpp)
+  # whole-board play: shortcuts are not goals, the areas' times add up to the time to the goal
+  add_executable(test_board_play test_board_play.cpp)
+  target_link_libraries(test_board_play PRIVATE brio_learning)
+  target_compile_definitions(test_board_play PRIVATE BRIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  brio_enable_warnings(test_board_play)
+  brio_add_cases(test_board_play test_board_play ${CMAKE_CURRENT_SOURCE_DIR}/test_board_play.cpp)
   # a task record's values keep their flags', the URDF's and the physics' bounds behind a valid checksum
   add_executable(test_task_record test_task_record.cpp)
   target_link_libraries(test_task_record PRIVATE brio_learning)

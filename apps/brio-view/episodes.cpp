@@ -4,6 +4,7 @@
 
 #include <brio/error.hpp>
 #include "file_io.hpp"
+#include "board_records.hpp"
 #include "play_log.hpp"
 
 #include <Eigen/Geometry>
@@ -28,6 +29,15 @@ std::string format(const char* f, double a, double b2) {
   char b[96];
   std::snprintf(b, sizeof b, f, a, b2);
   return b;
+}
+
+// the board's records beside the clock, e.g. "record: human 15.41 s, CyberRunner 14.48 s"
+void add_record_line(HudInfo& h, const std::string& maze) {
+  std::string line;
+  for (const learning::RecordTime& r : learning::known_records(maze)) {
+    line += (line.empty() ? "to beat: " : ", ") + std::string(r.who) + format(" %.2f s", r.seconds);
+  }
+  if (!line.empty()) h.lines.push_back(line);
 }
 
 }  // namespace
@@ -79,10 +89,13 @@ HudInfo AgentEpisode::board_hud() const {
   h.lines.push_back("episode " + std::to_string(board_->episode_number()) + "   action " + std::to_string(e.actions) +
                     " / " + std::to_string(board_->config().max_actions));
   h.lines.push_back(format("time %6.2f s   path %5.1f %%", s.time, 100.0 * e.progress));
+  add_record_line(h, maze.name());
   h.lines.push_back(format("motors  P1 %+5.2f deg  P2 %+5.2f deg", s.pitch * deg, s.roll * deg));
   h.q_values = board_->q_values();
   h.chosen_action = board_->chosen_action();
-  if (e.end == TaskEnd::hole) {
+  if (e.shortcut) {
+    h.banner = "shortcut: not a goal";
+  } else if (e.end == TaskEnd::hole) {
     h.banner = "hole " + std::to_string(e.hole + 1);
   } else if (e.end == TaskEnd::subgoal) {
     h.banner = format("goal! %.2f s", e.time_s);
@@ -282,6 +295,7 @@ HudInfo HumanGame::hud() const {
   const SimState& s = sim_.state();
   h.lines.push_back("play " + sim_.maze().name());
   h.lines.push_back(format("time %6.2f s", s.time));
+  add_record_line(h, sim_.maze().name());
   h.lines.push_back(format("path %5.1f %% of %.0f cm", 100.0 * progress_.best(), 100.0 * progress_.length()));
   h.lines.push_back(format("knobs  pitch %+5.2f deg  roll %+5.2f deg", s.pitch * deg, s.roll * deg));
   if (s.event == Event::hole) {

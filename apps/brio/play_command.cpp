@@ -3,6 +3,7 @@
 // rate, the times to the goal, the holes that catch the ball and each area's record.
 #include "board_play.hpp"
 #include "board_play_report.hpp"
+#include "board_records.hpp"
 #include "cli_support.hpp"
 #include "committee_training.hpp"
 #include "default_sets.hpp"
@@ -52,8 +53,15 @@ void print_summary(const PlayOptions& o, const learning::BoardPlayer& p, const l
   std::printf("%s on %s: %d of %d episodes reached the goal (%.1f %%)", p.committee ? "committee" : "path following",
               p.model->maze().name().c_str(), s.goals, s.episodes, 100.0 * s.success_rate);
   if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
-  std::printf("\nmean progress along the path %.1f %%; %d cut off after %d actions, %d off the board or unstable\n",
+  const auto records = learning::known_records(p.model->maze().name());
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    std::printf("%s%s %.2f s", k == 0 ? " (" : ", ", records[k].who, records[k].seconds);
+  }
+  if (!records.empty()) std::printf(")");
+  std::printf("\nmean progress along the path %.1f %%; %d cut off after %d actions, %d off the board or unstable",
               100.0 * s.mean_progress, s.timeouts, o.max_actions, s.other_ends);
+  std::printf("; %d shortcuts (a path point %.3f m ahead in one action: not goals)\n", s.shortcuts,
+              learning::BoardPlayConfig{}.shortcut.jump);
   if (!s.holes.empty()) {
     std::printf("holes that caught the ball:");
     for (std::size_t k = 0; k < s.holes.size() && k < 8; ++k) {
@@ -64,8 +72,9 @@ void print_summary(const PlayOptions& o, const learning::BoardPlayer& p, const l
   for (int a = 0; a < areas; ++a) {
     const auto k = static_cast<std::size_t>(a);
     if (s.area_entered[k] == 0) continue;
-    std::printf("  area %-3d %-6s passed %3d of %3d (%.0f %%)\n", a, p.model->maze().areas()[k].name.c_str(),
-                s.area_passed[k], s.area_entered[k], 100.0 * s.area_passed[k] / s.area_entered[k]);
+    std::printf("  area %-3d %-6s passed %3d of %3d (%3.0f %%), %6.2f s in control\n", a,
+                p.model->maze().areas()[k].name.c_str(), s.area_passed[k], s.area_entered[k],
+                100.0 * s.area_passed[k] / s.area_entered[k], s.area_mean_time_s[k]);
   }
 }
 

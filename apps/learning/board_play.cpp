@@ -22,7 +22,10 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
       committee_(std::move(committee)),
       config_(config),
       noise_(config.seed),
-      progress_(MazePath(model_->maze().path())) {
+      progress_(MazePath(model_->maze().path())),
+      tracker_(MazePath(model_->maze().path()),
+               model_->maze().goal() ? MazePath(model_->maze().path()).nearest(model_->maze().goal()->centre) : 0.0,
+               config.shortcut) {
   // the committee's QCONs see what they were trained on; the whole field itself has no stretch of path
   inputs_ = spec_.task.inputs;
   spec_.task.area = -1;
@@ -101,7 +104,9 @@ void BoardPlay::begin(const EpisodeStart& from, int number) {
   state_ = task_->reset(from.reset_seed);
   progress_.reset();
   progress_.update(start);
+  tracker_.reset(start);
   episode_ = BoardEpisode{};
+  if (committee_) episode_.area_time_s.assign(model_->maze().areas().size(), 0.0);
   ended_ = false;
   area_ = committee_ ? 0 : -1;
   if (committee_) take_control(0);
@@ -178,7 +183,12 @@ bool BoardPlay::step() {
   const auto p = task_->simulation().ball().position;
   episode_.progress = progress_.update({p.x(), p.y()});
   episode_.time_s = episode_.actions * spec_.task.action_period;
-  if (st.end != TaskEnd::none || episode_.actions >= config_.max_actions) {
+  if (committee_) episode_.area_time_s[static_cast<std::size_t>(area_)] += spec_.task.action_period;
+  episode_.shortcut = tracker_.update({p.x(), p.y()}, st.end == TaskEnd::subgoal).shortcut;
+  if (episode_.shortcut) {
+    episode_.end = TaskEnd::none;
+    ended_ = true;
+  } else if (st.end != TaskEnd::none || episode_.actions >= config_.max_actions) {
     episode_.end = st.end;
     episode_.hole = st.hole;
     if (st.end == TaskEnd::subgoal) {
@@ -225,11 +235,14 @@ BoardSummary summarise(const std::vector<BoardEpisode>& episodes, int areas) {
   s.episodes = static_cast<int>(episodes.size());
   s.area_entered.assign(static_cast<std::size_t>(std::max(areas, 0)), 0);
   s.area_passed.assign(s.area_entered.size(), 0);
+  s.area_mean_time_s.assign(s.area_entered.size(), 0.0);
   std::map<int, int> holes;
   double time_sum = 0.0, progress_sum = 0.0;
   for (const BoardEpisode& e : episodes) {
     progress_sum += e.progress;
-    if (e.end == TaskEnd::subgoal) {
+    if (e.shortcut) {
+      ++s.shortcuts;
+    } else if (e.end == TaskEnd::subgoal) {
       ++s.goals;
       time_sum += e.time_s;
       s.best_goal_time_s = s.goals == 1 ? e.time_s : std::min(s.best_goal_time_s, e.time_s);
@@ -250,7 +263,11 @@ BoardSummary summarise(const std::vector<BoardEpisode>& episodes, int areas) {
     for (std::size_t a = 0; a < entered.size(); ++a) {
       s.area_entered[a] += entered[a] ? 1 : 0;
       s.area_passed[a] += passed[a] ? 1 : 0;
+      if (a < e.area_time_s.size()) s.area_mean_time_s[a] += e.area_time_s[a];
     }
+  }
+  for (std::size_t a = 0; a < s.area_mean_time_s.size(); ++a) {
+    if (s.area_entered[a] > 0) s.area_mean_time_s[a] /= s.area_entered[a];
   }
   if (s.episodes > 0) {
     s.success_rate = static_cast<double>(s.goals) / s.episodes;

@@ -25,18 +25,22 @@ struct BoardPlayConfig {
   double start_noise = 0.001;  // standard deviation of the start position along each axis (m)
   int max_actions = 4800;      // actions before an episode is cut off (4800 at 50 ms: 240 s; classic's committee
                                // takes about 63 s, docs/results.md section S12)
+  ShortcutRule shortcut;       // an action whose path point jumps more than shortcut.jump ahead ends the episode as
+                               // a shortcut (CyberRunner's 0.057 m, per action whatever the action period)
 };
 
 // one start-to-goal episode
 struct BoardEpisode {
-  TaskEnd end = TaskEnd::none;   // subgoal: the goal was reached; none: cut off at max_actions
-  int hole = -1;                 // the hole it ended in (0-based), -1 if none
-  int actions = 0;               // actions taken
-  double time_s = 0.0;           // simulated time to the end (s)
-  double progress = 0.0;         // the farthest point reached along the path, as a fraction of its length
-  std::vector<int> areas;        // the areas that took control, in order (committee plays)
-  std::vector<TaskStart> taken;  // the ball and motor commands as each of them took control
-  std::vector<int> passed;       // the areas left through their subgoal (the last: through the goal)
+  TaskEnd end = TaskEnd::none;      // subgoal: the goal was reached; none: cut off at max_actions or a shortcut
+  bool shortcut = false;            // ended by a shortcut (config.shortcut): not a success, whatever came after
+  int hole = -1;                    // the hole it ended in (0-based), -1 if none
+  int actions = 0;                  // actions taken
+  double time_s = 0.0;              // simulated time to the end (s)
+  double progress = 0.0;            // the farthest point reached along the path, as a fraction of its length
+  std::vector<int> areas;           // the areas that took control, in order (committee plays)
+  std::vector<TaskStart> taken;     // the ball and motor commands as each of them took control
+  std::vector<int> passed;          // the areas left through their subgoal (the last: through the goal)
+  std::vector<double> area_time_s;  // per area of the maze: simulated time it was in control (s; committee plays)
 };
 
 // where an episode starts: the ball's position on the board (m, board frame) and the seed of its reset
@@ -90,6 +94,7 @@ private:
   qcon::Rng noise_;
   std::unique_ptr<LearningTask> task_;
   PathProgress progress_;
+  PathTracker tracker_;                // the shortcut rule's path point
   std::vector<double> subgoal_along_;  // arc length (m) of each area's subgoal along the path
   std::vector<std::optional<std::pair<double, double>>> stretches_;  // each area's stretch of path (m)
   StateInputs inputs_ = StateInputs::thesis;                         // what the committee's QCONs see
@@ -123,7 +128,9 @@ struct BoardSummary {
   std::vector<std::pair<int, int>> holes;  // (hole, episodes it ended), most first
   std::vector<int> area_entered;           // per area: episodes in which it took control
   std::vector<int> area_passed;            // per area: episodes in which the ball left it through its subgoal
+  std::vector<double> area_mean_time_s;    // per area: mean time in control over the episodes it entered (s)
   int timeouts = 0;
+  int shortcuts = 0;   // episodes ended by a shortcut
   int other_ends = 0;  // off the board or unstable
 };
 BoardSummary summarise(const std::vector<BoardEpisode>& episodes, int areas);

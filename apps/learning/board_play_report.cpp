@@ -31,6 +31,7 @@ BoardPlayer load_board_player(const std::string& agent, const std::string& maze,
 }
 
 const char* board_end_name(const BoardEpisode& episode) {
+  if (episode.shortcut) return "shortcut";
   switch (episode.end) {
     case TaskEnd::subgoal: return "goal";
     case TaskEnd::hole: return "hole";
@@ -54,6 +55,8 @@ nlohmann::json board_play_json(const BoardPlayer& player, const std::string& age
   j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
   j["mean_progress"] = s.mean_progress;
   j["timeouts"] = s.timeouts;
+  j["shortcuts"] = s.shortcuts;
+  j["shortcut_jump_m"] = BoardPlayConfig{}.shortcut.jump;
   j["other_ends"] = s.other_ends;
   nlohmann::json holes = nlohmann::json::array();
   for (const auto& [hole, count] : s.holes) holes.push_back({{"hole", hole + 1}, {"episodes", count}});
@@ -67,7 +70,8 @@ nlohmann::json board_play_json(const BoardPlayer& player, const std::string& age
          {"entered", s.area_entered[k]},
          {"passed", s.area_passed[k]},
          {"pass_rate", s.area_entered[k] ? nlohmann::json(static_cast<double>(s.area_passed[k]) / s.area_entered[k])
-                                         : nlohmann::json(nullptr)}});
+                                         : nlohmann::json(nullptr)},
+         {"mean_time_s", s.area_entered[k] ? nlohmann::json(s.area_mean_time_s[k]) : nlohmann::json(nullptr)}});
   }
   j["areas"] = per_area;
   nlohmann::json list = nlohmann::json::array();

@@ -51,11 +51,7 @@ void BoardTaskConfig::validate() const {
   if (!in(progress_reward, -1e6, 1e6)) throw Error("board task: progress_reward must be in [-1e6, 1e6] per m");
   if (!in(hole_reward, -1e6, 1e6)) throw Error("board task: hole_reward must be in [-1e6, 1e6]");
   if (!in(goal_reward, -1e6, 1e6)) throw Error("board task: goal_reward must be in [-1e6, 1e6]");
-  if (!in(shortcut_jump, 1e-4, 10.0)) throw Error("board task: shortcut_jump must be in [0.0001, 10] m");
-  if (!in(path_reach, shortcut_jump, 10.0)) {
-    throw Error("board task: path_reach must be in [shortcut_jump, 10] m, so that a shortcut can be seen");
-  }
-  if (!in(path_back, 0.0, 1.0)) throw Error("board task: path_back must be in [0, 1] m");
+  ShortcutRule{shortcut_jump, path_reach, path_back}.validate("board task");
   if (!in(start_noise, 0.0, 0.1)) throw Error("board task: start_noise must be in [0, 0.1] m");
   if (max_steps < 1 || max_steps > 100000000) throw Error("board task: max_steps must be 1 to 100000000");
 }
@@ -77,7 +73,8 @@ BoardTask::BoardTask(ModelPtr model, const BoardTaskConfig& config)
                 detail::number_text(time_step_dividing(config_.control_period, dt)) +
                 " s divides it (with_steps_dividing)");
   }
-  goal_along_ = path_.nearest(maze.goal()->centre);
+  tracker_.emplace(path_, path_.nearest(maze.goal()->centre),
+                   ShortcutRule{config_.shortcut_jump, config_.path_reach, config_.path_back});
   sim_ = std::make_unique<Simulation>(model_);
 }
 
@@ -134,7 +131,7 @@ void BoardTask::reset(std::uint64_t seed) {
   ball.position = start;
   sim_->reset(ball);
   roll_command_ = pitch_command_ = 0.0;
-  along_ = best_ = path_.nearest(start, 0.0, config_.path_reach);
+  tracker_->reset(start);
   steps_ = 0;
   end_ = BoardEnd::none;
 }
@@ -182,18 +179,11 @@ BoardStep BoardTask::advance() {
   ++steps_;
   BoardStep out;
   const BallOnBoard b = sim_->ball();
-  // the ball's path point, searched a little behind and up to path_reach ahead: a jump past shortcut_jump is a
-  // shortcut (the ball came to a later stretch of path without rolling along it)
-  const double was = along_;
-  const double now = path_.nearest(Vec2(b.position.x(), b.position.y()), std::max(0.0, along_ - config_.path_back),
-                                   std::min(path_.length(), along_ + config_.path_reach));
-  out.advance = now - was;
-  // a goal reached far short of its own path point came there another way: a shortcut too
-  if (out.advance > config_.shortcut_jump || (event == Event::goal && goal_along_ - now > config_.shortcut_jump)) {
+  const PathMove move = tracker_->update(Vec2(b.position.x(), b.position.y()), event == Event::goal);
+  out.advance = move.advance;
+  if (move.shortcut) {
     out.end = BoardEnd::shortcut;
   } else {
-    along_ = now;
-    best_ = std::max(best_, along_);
     out.reward = config_.progress_reward * out.advance;
     switch (event) {
       case Event::hole: out.end = BoardEnd::hole; break;
@@ -228,7 +218,7 @@ void BoardTask::observe(double* out) const {
   const double v[6] = {b.position.x(), b.position.y(), b.velocity.x(), b.velocity.y(), s.pitch, s.roll};
   out = std::copy(std::begin(v), std::end(v), out);
   for (int k = 1; k <= board_path_points; ++k) {
-    const Vec2 p = path_.point_at(along_ + k * config_.path_point_spacing);
+    const Vec2 p = path_.point_at(tracker_->along() + k * config_.path_point_spacing);
     *out++ = p.x() - b.position.x();
     *out++ = p.y() - b.position.y();
   }

@@ -1,5 +1,7 @@
 #include "brio/maze_path.hpp"
 
+#include "brio/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -78,6 +80,37 @@ double PathProgress::update(const Vec2& ball) {
   current_ = path_.nearest(ball, current_ - window_, current_ + window_);
   best_ = std::max(best_, current_);
   return best();
+}
+
+void ShortcutRule::validate(const std::string& what) const {
+  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!in(jump, 1e-4, 10.0)) throw Error(what + ": shortcut_jump must be in [0.0001, 10] m");
+  if (!in(reach, jump, 10.0)) {
+    throw Error(what + ": path_reach must be in [shortcut_jump, 10] m, so that a shortcut can be seen");
+  }
+  if (!in(back, 0.0, 1.0)) throw Error(what + ": path_back must be in [0, 1] m");
+}
+
+PathTracker::PathTracker(MazePath path, double goal_along, const ShortcutRule& rule)
+    : path_(std::move(path)), goal_along_(goal_along), rule_(rule) {
+  rule_.validate("path tracker");
+}
+
+void PathTracker::reset(const Vec2& start) { along_ = best_ = path_.nearest(start, 0.0, rule_.reach); }
+
+PathMove PathTracker::update(const Vec2& ball, bool reached_goal) {
+  // the path point, searched a little behind and up to reach ahead: a jump past the rule's jump is a shortcut (the
+  // ball came to a later stretch of path without rolling along it), and so is a goal reached far short of its point
+  const double now =
+      path_.nearest(ball, std::max(0.0, along_ - rule_.back), std::min(path_.length(), along_ + rule_.reach));
+  PathMove m;
+  m.advance = now - along_;
+  m.shortcut = m.advance > rule_.jump || (reached_goal && goal_along_ - now > rule_.jump);
+  if (!m.shortcut) {
+    along_ = now;
+    best_ = std::max(best_, along_);
+  }
+  return m;
 }
 
 }  // namespace brio

@@ -119,9 +119,9 @@ public:
   /// Steps taken this episode.
   int steps() const noexcept { return steps_; }
   /// The ball's path point as arc length (m) along the marked path.
-  double along() const noexcept { return along_; }
+  double along() const noexcept { return tracker_->along(); }
   /// The farthest path point reached this episode as a fraction of the path's length.
-  double progress() const noexcept { return best_ / path_.length(); }
+  double progress() const noexcept { return tracker_->best() / path_.length(); }
   /// Physics time steps per action.
   int steps_per_action() const noexcept { return substeps_; }
   /// The marked path.
@@ -145,9 +145,7 @@ private:
   std::uint64_t random_state_ = 0;
   double roll_command_ = 0.0;
   double pitch_command_ = 0.0;
-  double along_ = 0.0;
-  double best_ = 0.0;
-  double goal_along_ = 0.0;
+  std::optional<PathTracker> tracker_;
   int steps_ = 0;
   BoardEnd end_ = BoardEnd::timeout;
 };

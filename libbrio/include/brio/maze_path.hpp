@@ -5,6 +5,7 @@
 #include <brio/maze.hpp>
 
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -61,6 +62,49 @@ private:
   MazePath path_;
   double window_;
   double current_ = 0.0;
+  double best_ = 0.0;
+};
+
+/// The rule that tells a run along the path from a shortcut (CyberRunner, Bi and D'Andrea 2024: 0.057 m at 55 Hz).
+struct ShortcutRule {
+  double jump = 0.057;  ///< a step whose path point moves more than this far ahead (m) is a shortcut
+  double reach = 0.2;   ///< the path point is searched up to this far ahead of the last one (m), at least jump
+  double back = 0.03;   ///< and up to this far behind it (m)
+  /// Throws brio::Error naming the first field out of range (what names the owner, such as "board task").
+  void validate(const std::string& what) const;
+};
+
+/// One step of the ball's path point: how far it moved and whether that was a shortcut.
+struct PathMove {
+  double advance = 0.0;   ///< arc length (m) the path point moved (negative back); its would-be move for a shortcut
+  bool shortcut = false;  ///< it jumped more than the rule's jump ahead, or the goal was reached that far short of
+                          ///< the goal's path point
+};
+
+/// The ball's path point followed step by step within the rule's search window, judging each step by the rule.
+class PathTracker {
+public:
+  /// For path, whose goal lies at arc length goal_along (m); throws brio::Error on a bad rule.
+  PathTracker(MazePath path, double goal_along, const ShortcutRule& rule);
+  /// Starts at the path point nearest start (m, board frame), within the first reach of the path.
+  void reset(const Vec2& start);
+  /// Takes the ball's position after a step (m, board frame) and whether it reached the goal in it; a shortcut
+  /// leaves the path point where it was.
+  PathMove update(const Vec2& ball, bool reached_goal);
+  /// The path point's arc length (m).
+  double along() const noexcept { return along_; }
+  /// The farthest path point so far (m).
+  double best() const noexcept { return best_; }
+  /// The path.
+  const MazePath& path() const noexcept { return path_; }
+  /// The rule.
+  const ShortcutRule& rule() const noexcept { return rule_; }
+
+private:
+  MazePath path_;
+  double goal_along_;
+  ShortcutRule rule_;
+  double along_ = 0.0;
   double best_ = 0.0;
 };
 
