@@ -8,6 +8,8 @@ include(CMakePackageConfigHelpers)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+# brio's URDF extension (<brio_servo>) is read with the XML parser urdfdom itself uses
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 
@@ -49,7 +51,7 @@ target_include_directories(brio
     ${CMAKE_CURRENT_BINARY_DIR}/private)
 target_link_libraries(brio
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::ODE urdfdom::urdfdom_model)
+  PRIVATE PkgConfig::ODE PkgConfig::TINYXML urdfdom::urdfdom_model)
 brio_enable_warnings(brio)
 
 install(TARGETS brio EXPORT brioTargets
@@ -60,7 +62,7 @@ install(TARGETS brio EXPORT brioTargets
 install(DIRECTORY include/brio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${BRIO_GENERATED_INCLUDE}/brio/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brio)
 install(DIRECTORY data/mazes DESTINATION ${CMAKE_INSTALL_DATADIR}/brio)
-install(FILES data/brio_board.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/brio)
+install(FILES data/brio_board.urdf data/brio_board_real.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/brio)
 
 set(BRIO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/brio)
 install(EXPORT brioTargets NAMESPACE brio:: DESTINATION ${BRIO_CMAKE_DIR})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # installs the Debian 12 packages brio needs; does nothing when all are present.
 set -euo pipefail
-packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeigen3-dev liburdfdom-dev libcli11-dev nlohmann-json3-dev
+packages=(build-essential cmake pkg-config python3 gnuplot-nox libode-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libcli11-dev nlohmann-json3-dev
   # brio sweep over MPI ranks (mpirun) and its test
   libopenmpi-dev openmpi-bin
   # the libFuzzer targets (scripts/sanitizer-tests.sh): clang and its fuzzer runtime; the code rules' clang-tidy

@@ -52,6 +52,13 @@ expect 2 "--seconds" -- "$brio" sim --maze classic --tilt 0,1 --seconds -1
 expect 2 "--seconds" -- "$brio" sim --maze classic --tilt 0,1
 expect 2 "overlaps" -- "$brio" sim --maze classic --tilt 0,1 --start 0.001,0.1 --seconds 1
 expect 2 "" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --urdf "$work/missing.urdf"
+expect 2 "fast: error: no such file, and not a built-in mechanism (built-ins: thesis, real)" -- \
+  "$brio" sim --maze classic --tilt 0,1 --seconds 1 --urdf fast
+# the real board tilts beyond the thesis's 3 degrees; a servo acceleration of 0 is refused with its file and line
+expect 0 "" -- "$brio" sim --maze classic --tilt 0,5 --seconds 0.1 --urdf real
+sed 's/acceleration="100"/acceleration="0"/' "$BRIO_DATA_DIR/brio_board_real.urdf" >"$work/stuck.urdf"
+expect 2 "stuck.urdf:24: error: joint 'roll': <brio_servo acceleration> (rad/s^2) must be a number in (0, 100000], got '0'" -- \
+  "$brio" sim --maze classic --tilt 0,1 --seconds 1 --urdf "$work/stuck.urdf"
 expect 2 "unknown command 'frobnicate' (known: maze, sim, train, eval, play, sweep, parameters, plot)" -- "$brio" frobnicate
 
 # a trace into a folder that does not exist fails and writes nothing

@@ -98,4 +98,37 @@ TEST_CASE(the_mechanism_keeps_the_urdfs_bounds) {
   expect_refused("brio.mechanism.pivot.z", "5", "joint origins must be finite and within 1 m");
 }
 
+TEST_CASE(a_servos_acceleration_is_recorded) {
+  const RunSpec spec = default_run_spec(TaskKind::two_holes, Learner::lasting);
+  const brio::Maze maze = brio::load_maze_by_name(spec.maze);
+  // the thesis's instant servo writes no acceleration (records stay as they were); the real board's does
+  const brio::BoardMechanism thesis = brio::load_board_mechanism(brio::default_board_urdf_path());
+  bool written = false;
+  for (const auto& [k, v] : to_metadata(make_task_record(spec, maze, thesis))) {
+    written = written || k.find("max_acceleration") != std::string::npos;
+  }
+  CHECK(!written);
+  const brio::BoardMechanism real = brio::load_board_mechanism(brio::resolve_mechanism_path("real"));
+  const qcon::AgentMetadata metadata = to_metadata(make_task_record(spec, maze, real));
+  const auto back = from_metadata(metadata, "real.qcon");
+  CHECK(back.has_value());
+  CHECK_NEAR(back->mechanism.roll.max_acceleration, 100.0, 0.0);
+  CHECK_NEAR(back->mechanism.pitch.max_acceleration, 100.0, 0.0);
+  CHECK_NEAR(back->mechanism.pitch.upper, real.pitch.upper, 0.0);
+  // a crafted zero acceleration is refused as the URDF would refuse it
+  qcon::AgentMetadata crafted = metadata;
+  for (auto& [k, v] : crafted) {
+    if (k == "brio.mechanism.roll.max_acceleration") v = "0";
+  }
+  std::string error;
+  try {
+    (void)from_metadata(crafted, "crafted.qcon");
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  std::printf("%s\n", error.c_str());
+  CHECK(error.find("crafted.qcon: the task record holds a value") != std::string::npos);
+  CHECK(error.find("<brio_servo acceleration> (rad/s^2) must be in (0, 100000], got 0") != std::string::npos);
+}
+
 TEST_MAIN("test_task_record")

@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("brio-view ") + brio::version());
   std::string tilt, ball, camera, size;
   app.add_option("--maze", o.maze, "maze file or built-in name (default classic; two-holes with --agent)");
-  app.add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
+  app.add_option("--urdf", o.urdf,
+                 "board mechanism: a URDF file, or thesis (the default: +-3 deg, 60 deg/s) or real (the real board: "
+                 "+-8 deg, XL330-M077-T servos; docs/physics.md)");
   app.add_option("--agent", o.agent, "watch this QCON agent file play (brio train --out)");
   app.add_option("--trace", o.trace, "replay a trace CSV (brio sim --trace)");
   app.add_flag("--play", o.play, "play with the arrow keys or the mouse");

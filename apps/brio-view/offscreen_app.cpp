@@ -42,8 +42,10 @@ int run_offscreen(const ViewSession& session, const ViewOptions& o) {
   }
   if (!o.log.empty() && o.agent.empty()) throw UsageError("--log needs --agent");
   brio::app::require_writable_outputs({{"--png", o.png}, {"--video", o.video}, {"--log", o.log}});
-  const std::vector<brio::app::NamedPath> inputs{
-      {"--maze", session.maze_file.string()}, {"--agent", o.agent}, {"--trace", o.trace}, {"--urdf", o.urdf}};
+  const std::vector<brio::app::NamedPath> inputs{{"--maze", session.maze_file.string()},
+                                                 {"--agent", o.agent},
+                                                 {"--trace", o.trace},
+                                                 {"--urdf", app::mechanism_input(o.urdf)}};
   brio::app::require_distinct_files(inputs,
                                     {{"--png", o.png}, {"--video", o.video}, {"--frames", o.frames}, {"--log", o.log}});
   // --frames is a folder of this command's frames, replaced whole: absent, or holding only frames of an earlier run

@@ -58,8 +58,7 @@ ViewSession load_session(const ViewOptions& options) {
   const std::string name = !options.maze.empty() ? options.maze : "classic";
   s.maze_file = resolve_maze_path(name);
   s.maze = std::make_unique<Maze>(load_maze(s.maze_file));
-  s.mechanism =
-      load_board_mechanism(options.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(options.urdf));
+  s.mechanism = load_board_mechanism(resolve_mechanism_path(options.urdf));
   if (!options.settings.empty()) throw UsageError("--set: only with --agent (it overrides the agent's recorded task)");
   s.model = make_model(*s.maze, s.mechanism, s.physics);
   if (options.area >= static_cast<int>(s.maze->areas().size())) {

@@ -464,7 +464,7 @@ int run_window(const ViewSession& session, const ViewOptions& options) {
   brio::app::require_distinct_files({{"--maze", session.maze_file.string()},
                                      {"--agent", options.agent},
                                      {"--trace", options.trace},
-                                     {"--urdf", options.urdf}},
+                                     {"--urdf", app::mechanism_input(options.urdf)}},
                                     {{"--report", options.report}});
   App a(session, options);
   load_mode(a, session, options);

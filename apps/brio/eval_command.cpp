@@ -41,9 +41,10 @@ int run(const EvalOptions& o) {
   if (o.command->count("--steps")) a.spec.max_steps = o.steps;
   learning::validate_run_limits(a.spec);
   require_writable_outputs({{"--log", o.log}});
-  require_distinct_files(
-      {{"--agent", o.agent}, {"--maze", resolve_maze_path(a.spec.maze).string()}, {"--urdf", o.urdf}},
-      {{"--log", o.log}});
+  require_distinct_files({{"--agent", o.agent},
+                          {"--maze", resolve_maze_path(a.spec.maze).string()},
+                          {"--urdf", app::mechanism_input(o.urdf)}},
+                         {{"--log", o.log}});
   const bool area_task = a.spec.task.area >= 0;
   learning::GreedyPlay play(a.model, a.spec, std::move(a.agent));
   std::map<std::string, int> outcomes{{"lasted", 0},  {"hole", 0},       {"subgoal", 0}, {"left_area", 0},
@@ -116,7 +117,7 @@ void add_eval_command(CLI::App& app, int& exit_code) {
       ->check(brio::app::seed_validator());
   c->add_option("--steps", o.steps, "actions per play before it is cut off (default: the recorded, 600)");
   c->add_option("--set", o.settings, "NAME=VALUE to override a recorded setting (repeatable)");
-  c->add_option("--urdf", o.urdf, "board mechanism URDF instead of the recorded mechanism");
+  c->add_option("--urdf", o.urdf, "board mechanism instead of the recorded one: a URDF file, thesis or real");
   c->add_option("--log", o.log, "write every action of every play here (CSV, columns in docs/cli.md)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->footer(learning::parameters_help());

@@ -56,10 +56,10 @@ int run(const SimOptions& o) {
   }
   const auto maze_path = resolve_maze_path(o.maze);
   require_writable_outputs({{"--trace", o.trace}});
-  require_distinct_files({{"--maze", maze_path.string()}, {"--urdf", o.urdf}}, {{"--trace", o.trace}});
+  require_distinct_files({{"--maze", maze_path.string()}, {"--urdf", app::mechanism_input(o.urdf)}},
+                         {{"--trace", o.trace}});
   const Maze maze = load_maze(maze_path);
-  const BoardMechanism mechanism =
-      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  const BoardMechanism mechanism = load_board_mechanism(resolve_mechanism_path(o.urdf));
   const auto tilt = parse_pair(o.tilt, "--tilt");
   check_tilt(mechanism.roll, tilt[0]);
   check_tilt(mechanism.pitch, tilt[1]);
@@ -138,7 +138,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   sim->add_option("--seconds", o.seconds, "simulated time limit in seconds")->required();
   sim->add_option("--trace", o.trace, "write a CSV trace here (columns in docs/cli.md)");
   sim->add_option("--trace-interval", o.trace_interval, "seconds between trace rows (default 0.01)");
-  sim->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
+  sim->add_option("--urdf", o.urdf,
+                  "board mechanism: a URDF file, or thesis (the default: +-3 deg, 60 deg/s) or real (the real board: "
+                  "+-8 deg, XL330-M077-T servos; docs/physics.md)");
   sim->add_flag("--json", o.json, "print one JSON object instead of text");
   sim->callback([&exit_code] { exit_code = run(o); });
 }

@@ -226,7 +226,7 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
   base.stop_when_learned = !o.keep_going;
   base.divergence_is_outcome = !o.fail_on_divergence;
   base.curve = !o.curves.empty() || o.record_curves;
-  const std::filesystem::path urdf = o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf);
+  const std::filesystem::path urdf = resolve_mechanism_path(o.urdf);
   const BoardMechanism mechanism = load_board_mechanism(urdf);
   if (o.area < -1) throw UsageError("--area: expected an area index >= 0");
   p.plan = learning::plan_sweep(o.param, values, o.runs, o.seed, base, mechanism);
@@ -257,7 +257,7 @@ PreparedSweep prepare(const SweepOptions& o, bool writes_outputs) {
                               {"--plot", o.plot},
                               {"--curves", o.curves},
                               {"--journal", o.journal}});
-    std::vector<app::NamedPath> inputs{{"--urdf", o.urdf}};
+    std::vector<app::NamedPath> inputs{{"--urdf", app::mechanism_input(o.urdf)}};
     for (const auto& [name, maze] : p.plan.mazes) {
       inputs.push_back({o.param == "maze" ? "--values" : "--set maze", resolve_maze_path(name).string()});
     }
@@ -581,7 +581,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--run-dir", o.run_dir,
                 "write runs.csv, summary.csv, result.json (and curves.csv with --curves) into this folder, all or "
                 "none (it replaces a folder an earlier --run-dir wrote, and nothing else)");
-  c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
+  c->add_option("--urdf", o.urdf,
+                "board mechanism: a URDF file, or thesis (the default: +-3 deg, 60 deg/s) or real (the real board: +-8 "
+                "deg, XL330-M077-T servos; docs/physics.md)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->footer(learning::parameters_help());
 

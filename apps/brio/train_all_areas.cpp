@@ -35,7 +35,9 @@ void require_committee_command(const TrainOptions& o, const Maze& maze) {
     throw UsageError("--all-areas: maze '" + maze.name() + "' has no areas (brio maze regions M --out M2 adds them)");
   }
   require_writable_outputs({{"--out", o.out}});
-  require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}}, {{"--out", o.out}});
+  require_distinct_files(
+      {{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", app::mechanism_input(o.urdf)}},
+      {{"--out", o.out}});
 }
 
 // one committee judged on its own whole-board episodes (--committees K)

@@ -156,7 +156,7 @@ void require_run_outputs(const TrainOptions& o, const std::string& checkpoint) {
   if (!o.run_dir.empty()) {
     app::require_replaceable_folder("--run-dir", o.run_dir, {"agent.qcon", "log.csv", "curve.csv", "result.json"},
                                     {{"--maze", resolve_maze_path(o.spec.maze).string()},
-                                     {"--urdf", o.urdf},
+                                     {"--urdf", app::mechanism_input(o.urdf)},
                                      {"--resume", o.resume},
                                      {"--checkpoint", o.checkpoint},
                                      {"--out", o.out},
@@ -164,8 +164,9 @@ void require_run_outputs(const TrainOptions& o, const std::string& checkpoint) {
                                      {"--curve", o.curve}});
   }
   require_writable_outputs({{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", checkpoint}});
-  require_distinct_files({{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", o.urdf}},
-                         {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", o.checkpoint}});
+  require_distinct_files(
+      {{"--maze", resolve_maze_path(o.spec.maze).string()}, {"--urdf", app::mechanism_input(o.urdf)}},
+      {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}, {"--checkpoint", o.checkpoint}});
   require_distinct_files({{"--resume", o.resume}}, {{"--out", o.out}, {"--log", o.log}, {"--curve", o.curve}});
 }
 
@@ -310,8 +311,7 @@ int run_one(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism) 
 int run(TrainOptions& o) {
   apply_options(o);
   const Maze maze = load_maze_by_name(o.spec.maze);
-  const BoardMechanism mechanism =
-      load_board_mechanism(o.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(o.urdf));
+  const BoardMechanism mechanism = load_board_mechanism(resolve_mechanism_path(o.urdf));
   learning::require_area(maze, o.spec.task.area);
   for (const char* option :
        {"--handover-rounds", "--handover-check", "--handover-check-actions", "--handover-play-actions",
@@ -421,7 +421,9 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_option("--resume", o.resume,
                 "continue the run saved in this checkpoint (the same options; --trials may be larger); it goes on "
                 "checkpointing there unless --checkpoint names another file");
-  c->add_option("--urdf", o.urdf, "board mechanism URDF (default: the shipped brio_board.urdf)");
+  c->add_option("--urdf", o.urdf,
+                "board mechanism: a URDF file, or thesis (the default: +-3 deg, 60 deg/s) or real (the real board: +-8 "
+                "deg, XL330-M077-T servos; docs/physics.md)");
   c->add_option("--random-policy", o.random_trials,
                 "run this many trials of a uniformly random policy instead of learning (the task's baseline)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");

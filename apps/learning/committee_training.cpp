@@ -142,7 +142,7 @@ ReplayCommittee load_replay_committee(const std::filesystem::path& path, const R
   ReplayCommittee out{std::move(file.committee), record->spec, nullptr, {}};
   BoardMechanism mechanism = record->mechanism;
   if (overrides.maze) out.spec.maze = *overrides.maze;
-  if (!overrides.urdf.empty()) mechanism = load_board_mechanism(overrides.urdf);
+  if (!overrides.urdf.empty()) mechanism = load_board_mechanism(resolve_mechanism_path(overrides.urdf));
   const std::optional<double> recorded_servo = out.spec.servo_rate;
   apply_settings(out.spec, overrides.settings);
   out.spec.task.area = -1;

@@ -23,8 +23,7 @@ std::string setting_name(const std::string& setting) { return setting.substr(0, 
 }  // namespace
 
 GymEnvironment::GymEnvironment(const GymSpec& spec) {
-  const BoardMechanism urdf =
-      load_board_mechanism(spec.urdf.empty() ? default_board_urdf_path() : std::filesystem::path(spec.urdf));
+  const BoardMechanism urdf = load_board_mechanism(resolve_mechanism_path(spec.urdf));
   if (spec.task == GymTask::board) {
     if (spec.evaluation) throw InputError("evaluation", "the board has one start; evaluation starts are for areas");
     for (const std::string& s : spec.settings) {

@@ -37,7 +37,7 @@ struct GymSpec {
   BoardTaskConfig board{};               // the board's task (GymTask::board)
   std::optional<int> max_episode_steps;  // actions before truncation; unset: the run's max_steps, the board's own
   bool evaluation = false;  // two holes and areas: the greedy evaluations' starts (evaluation_task), not training's
-  std::string urdf;         // the board mechanism's URDF file; empty: the shipped one (brio_board.urdf)
+  std::string urdf;         // the board mechanism: a URDF file or a built-in name (thesis, real); empty: thesis
 };
 
 // one step's outcome besides the observation

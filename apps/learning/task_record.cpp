@@ -121,7 +121,11 @@ Field joint(std::vector<Field>& out, const std::string& prefix, TiltJoint& j) {
   out.push_back(real(prefix + ".axis.z", j.axis.z()));
   out.push_back(real(prefix + ".lower", j.lower));
   out.push_back(real(prefix + ".upper", j.upper));
-  return real(prefix + ".max_velocity", j.max_velocity);
+  out.push_back(real(prefix + ".max_velocity", j.max_velocity));
+  // written only for a servo of finite acceleration: records without it had (and read back as) an instant one
+  Field acceleration = later(limit(prefix + ".max_acceleration", j.max_acceleration));
+  acceleration.omitted = [&j] { return std::isinf(j.max_acceleration); };
+  return acceleration;
 }
 
 // every field of a record; the same list writes and reads, so they cannot drift apart
@@ -337,7 +341,7 @@ ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOve
   out.spec.agent = out.agent.config();
   if (overrides.maze) out.spec.maze = *overrides.maze;
   if (overrides.area) out.spec.task.area = *overrides.area;
-  if (!overrides.urdf.empty()) mechanism = load_board_mechanism(overrides.urdf);
+  if (!overrides.urdf.empty()) mechanism = load_board_mechanism(resolve_mechanism_path(overrides.urdf));
   const std::optional<double> recorded_servo = out.spec.servo_rate;
   apply_settings(out.spec, overrides.settings);
   const Maze maze = load_maze_by_name(out.spec.maze);

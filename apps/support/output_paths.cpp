@@ -2,6 +2,8 @@
 
 #include "usage_error.hpp"
 
+#include <brio/data_files.hpp>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -99,6 +101,10 @@ void require_distinct_files(const std::vector<NamedPath>& inputs, const std::vec
     }
     seen_outputs.emplace_back(&out, id);
   }
+}
+
+std::string mechanism_input(const std::string& urdf) {
+  return urdf.empty() ? std::string() : resolve_mechanism_path(urdf).string();
 }
 
 }  // namespace brio::app

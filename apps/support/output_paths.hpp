@@ -30,4 +30,8 @@ void require_folder_writable(const std::string& option, const std::string& path,
 // outputs that do not exist yet; called before anything is written
 void require_distinct_files(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
 
+// the file a --urdf argument reads (a built-in mechanism's shipped URDF, or the file itself), empty when not given;
+// throws brio::Error for a name that is neither
+std::string mechanism_input(const std::string& urdf);
+
 }  // namespace brio::app

@@ -6,9 +6,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <console_bridge/console.h>
 #include <mutex>
+#include <optional>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace brio {
@@ -44,6 +47,11 @@ std::string joint_problem(const TiltJoint& j) {
     return "<limit velocity> (the servo rate, rad/s) must be in (0, " + detail::number_text(max_servo_rate) +
            "], got " + detail::number_text(j.max_velocity);
   }
+  if (!std::isinf(j.max_acceleration) && !(j.max_acceleration > 0.0 && j.max_acceleration <= max_servo_acceleration)) {
+    return "<brio_servo acceleration> (rad/s^2) must be in (0, " +
+           std::to_string(static_cast<long long>(max_servo_acceleration)) + "], got " +
+           detail::number_text(j.max_acceleration);
+  }
   return {};
 }
 
@@ -57,6 +65,41 @@ std::string mechanism_problem(const BoardMechanism& m) {
 
 [[noreturn]] void fail(const std::string& source, const std::string& what) {
   throw ParseError(source + ": error: " + what, source, 0, 0);
+}
+
+[[noreturn]] void fail_at(const std::string& source, int line, const std::string& what) {
+  throw ParseError(source + ":" + std::to_string(line) + ": error: " + what, source, line, 0);
+}
+
+// brio's extension of URDF, which has no acceleration limits: <brio_servo acceleration="A"/> inside joint name gives
+// its servo's acceleration (rad/s^2); none: the rate is reached at once
+std::optional<double> read_servo_acceleration(const std::string& xml, const std::string& name,
+                                              const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.RootElement();
+  if (!robot) return std::nullopt;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* joint_name = j->Attribute("name");
+    if (!joint_name || name != joint_name) continue;
+    const TiXmlElement* servo = j->FirstChildElement("brio_servo");
+    if (!servo) return std::nullopt;
+    const std::string where = "joint '" + name + "': <brio_servo";
+    if (servo->NextSiblingElement("brio_servo")) fail_at(source, servo->Row(), where + "> is given twice");
+    const char* text = servo->Attribute("acceleration");
+    if (!text) fail_at(source, servo->Row(), where + "> needs an acceleration attribute (rad/s^2)");
+    const std::string t(text);
+    double a = 0.0;
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), a);
+    if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(a) || a <= 0.0 ||
+        a > max_servo_acceleration) {
+      fail_at(source, servo->Row(),
+              where + " acceleration> (rad/s^2) must be a number in (0, " +
+                  std::to_string(static_cast<long long>(max_servo_acceleration)) + "], got '" + t + "'");
+    }
+    return a;
+  }
+  return std::nullopt;
 }
 
 TiltJoint read_joint(const urdf::ModelInterface& model, const std::string& name, const std::string& source) {
@@ -109,6 +152,9 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
   BoardMechanism out;
   out.roll = read_joint(*model, "roll", source);
   out.pitch = read_joint(*model, "pitch", source);
+  for (TiltJoint* j : {&out.roll, &out.pitch}) {
+    if (const auto a = read_servo_acceleration(xml, j->name, source)) j->max_acceleration = *a;
+  }
   const auto roll = model->getJoint("roll");
   const auto pitch = model->getJoint("pitch");
   if (roll->child_link_name != pitch->parent_link_name) {
@@ -142,6 +188,36 @@ double servo_advance(const TiltJoint& joint, double angle, double command, doubl
   // within rounding of one step's reach the servo arrives exactly, so repeated steps do not fall short by ulps
   if (std::abs(target - angle) <= reach * (1.0 + 1e-9)) return target;
   return angle + std::clamp(target - angle, -reach, reach);
+}
+
+ServoMotion servo_move(const TiltJoint& joint, double angle, double rate, double command, double dt) {
+  if (std::isinf(joint.max_acceleration)) {
+    const double next = servo_advance(joint, angle, command, dt);
+    return {next, (next - angle) / dt};
+  }
+  const double target = clamp_to_limits(joint, command);
+  const double gap = target - angle;
+  // at its command it holds (arriving, it slowed to within one or two steps' change of rate)
+  if (gap == 0.0) return {target, 0.0};
+  // the fastest rate from which braking by a dt a step (each step moving by its new rate times dt) still stops at
+  // the target, r^2 / 2a + r dt / 2 = |gap|, reached within this step's change of rate
+  const double a = joint.max_acceleration;
+  const double brake = a * dt / 2.0;
+  const double stopping =
+      std::copysign(std::min(joint.max_velocity, std::sqrt(brake * brake + 2.0 * a * std::abs(gap)) - brake), gap);
+  const double next_rate = rate + std::clamp(stopping - rate, -a * dt, a * dt);
+  // a step that would carry it past the target while slowing towards it lands on the target
+  if (std::signbit(next_rate) == std::signbit(gap) && std::abs(next_rate * dt) >= std::abs(gap) &&
+      std::abs(stopping) <= std::abs(next_rate)) {
+    return {target, gap / dt};
+  }
+  double next = angle + next_rate * dt;
+  // the joint's end stops hold it
+  if (next < joint.lower || next > joint.upper) {
+    next = clamp_to_limits(joint, next);
+    return {next, (next - angle) / dt};
+  }
+  return {next, next_rate};
 }
 
 Eigen::Matrix3d board_rotation(const BoardMechanism& m, double roll, double pitch) {

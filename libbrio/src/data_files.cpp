@@ -58,4 +58,17 @@ Maze load_maze_by_name(const std::string& path_or_name) { return load_maze(resol
 
 std::filesystem::path default_board_urdf_path() { return data_directory() / "brio_board.urdf"; }
 
+const std::vector<std::string>& builtin_mechanism_names() {
+  static const std::vector<std::string> names{"thesis", "real"};
+  return names;
+}
+
+std::filesystem::path resolve_mechanism_path(const std::string& path_or_name) {
+  if (path_or_name.empty() || path_or_name == "thesis") return default_board_urdf_path();
+  std::error_code ec;
+  if (std::filesystem::exists(path_or_name, ec) || std::filesystem::is_symlink(path_or_name, ec)) return path_or_name;
+  if (path_or_name == "real") return data_directory() / "brio_board_real.urdf";
+  throw Error(path_or_name + ": error: no such file, and not a built-in mechanism (built-ins: thesis, real)");
+}
+
 }  // namespace brio

@@ -507,10 +507,10 @@ struct Simulation::Impl {
     const SimState before = state;
     const double dt = n * params.time_step;
     if (n != softness_steps) set_contact_softness(n);
-    const double roll_next = servo_advance(mechanism.roll, state.roll, state.roll_command, dt);
-    const double pitch_next = servo_advance(mechanism.pitch, state.pitch, state.pitch_command, dt);
-    state.roll_rate = (roll_next - state.roll) / dt;
-    state.pitch_rate = (pitch_next - state.pitch) / dt;
+    const ServoMotion roll_next = servo_move(mechanism.roll, state.roll, state.roll_rate, state.roll_command, dt);
+    const ServoMotion pitch_next = servo_move(mechanism.pitch, state.pitch, state.pitch_rate, state.pitch_command, dt);
+    state.roll_rate = roll_next.rate;
+    state.pitch_rate = pitch_next.rate;
     place_board();
     if (board_turns()) {
       dBodyEnable(board);
@@ -542,8 +542,8 @@ struct Simulation::Impl {
       const Eigen::Vector3d back = 0.5 * (dt - params.time_step) * (vec(v) - before.ball_velocity);
       dBodySetPosition(ball, x[0] - back.x(), x[1] - back.y(), x[2] - back.z());
     }
-    state.roll = roll_next;
-    state.pitch = pitch_next;
+    state.roll = roll_next.angle;
+    state.pitch = pitch_next.angle;
     state.steps = before.steps + static_cast<std::uint64_t>(n);
     state.time = static_cast<double>(state.steps) * params.time_step;
     read_ball();

@@ -25,4 +25,12 @@ Maze load_maze_by_name(const std::string& path_or_name);
 /// The path of the shipped board mechanism description (share/brio/brio_board.urdf).
 std::filesystem::path default_board_urdf_path();
 
+/// Names of the shipped mechanisms, in a fixed order: thesis (the default), real.
+const std::vector<std::string>& builtin_mechanism_names();
+
+/// The URDF a mechanism argument refers to: empty for the default (thesis), an existing path is a path, otherwise a
+/// built-in name (thesis: brio_board.urdf, the thesis's +-3 deg; real: brio_board_real.urdf, the real board's
+/// range and servos); throws brio::Error naming the argument otherwise.
+std::filesystem::path resolve_mechanism_path(const std::string& path_or_name);
+
 }  // namespace brio
