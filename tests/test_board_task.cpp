@@ -6,6 +6,7 @@
 
 #include <brio/brio.hpp>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -187,6 +188,39 @@ TEST_CASE(shortcuts_end_the_episode) {
   CHECK(goal.end == brio::BoardEnd::shortcut);
   CHECK(goal_total < 5.0);
   CHECK(goal.terminated());
+}
+
+TEST_CASE(a_snapshot_replays_bit_for_bit) {
+  const brio::Maze classic = brio::load_maze_by_name("classic");
+  brio::BoardTaskConfig config;
+  brio::BoardTask task(model_of(classic, config.control_period), config);
+  task.reset(3);
+  // commands that swing both ways, so the servos start and stop and the adaptive steps change length
+  auto command = [](int k) { return std::array<double, 2>{std::sin(0.37 * k), std::cos(0.23 * k)}; };
+  for (int k = 0; k < 60; ++k) (void)task.step(0.3 * command(k)[0], 0.3 * command(k)[1]);
+  const brio::BoardTaskSnapshot there = task.snapshot();
+  auto play_on = [&] {
+    std::vector<double> seen;
+    std::vector<double> obs(static_cast<std::size_t>(task.observation_size()));
+    for (int k = 60; k < 160 && !task.ended(); ++k) {
+      const brio::BoardStep st = task.step(0.3 * command(k)[0], 0.3 * command(k)[1]);
+      task.observe(obs.data());
+      seen.insert(seen.end(), obs.begin(), obs.end());
+      seen.push_back(st.reward);
+      seen.push_back(static_cast<double>(st.end));
+    }
+    seen.push_back(static_cast<double>(task.simulation().state().steps));
+    return seen;
+  };
+  const std::vector<double> first = play_on();
+  // elsewhere in between: a rollout that tilts hard one way
+  task.restore(there);
+  for (int k = 0; k < 40 && !task.ended(); ++k) (void)task.step(1.0, -1.0);
+  task.restore(there);
+  const std::vector<double> again = play_on();
+  CHECK(first.size() > 100 * static_cast<std::size_t>(task.observation_size()));
+  CHECK(first == again);  // every value bit for bit
+  CHECK(task.steps() == 160);
 }
 
 TEST_CASE(bad_commands_are_refused) {

@@ -200,6 +200,19 @@ BoardStep BoardTask::advance() {
   return out;
 }
 
+BoardTaskSnapshot BoardTask::snapshot() const {
+  return {sim_->state(), roll_command_, pitch_command_, tracker_->along(), tracker_->best(), steps_, end_};
+}
+
+void BoardTask::restore(const BoardTaskSnapshot& snapshot) {
+  sim_->set_state(snapshot.simulation);
+  roll_command_ = snapshot.roll_command;
+  pitch_command_ = snapshot.pitch_command;
+  tracker_->restore(snapshot.along, snapshot.best);
+  steps_ = snapshot.steps;
+  end_ = snapshot.end;
+}
+
 void BoardTask::observe(double* out) const {
   const BallOnBoard b = sim_->ball();
   const SimState& s = sim_->state();

@@ -86,6 +86,17 @@ struct BoardStep {
   bool truncated() const noexcept { return end == BoardEnd::timeout; }
 };
 
+/// Everything an episode of a BoardTask is at one moment, to return to (a planner's rollouts start from it).
+struct BoardTaskSnapshot {
+  SimState simulation;            ///< the simulation's complete state
+  double roll_command = 0.0;      ///< the roll command (rad)
+  double pitch_command = 0.0;     ///< the pitch command (rad)
+  double along = 0.0;             ///< the path point (m of arc length)
+  double best = 0.0;              ///< the farthest path point (m)
+  int steps = 0;                  ///< steps taken
+  BoardEnd end = BoardEnd::none;  ///< how the episode has ended (none while it runs)
+};
+
 /// The whole board as one episode from the maze's start to its goal; owns its simulation, shares the model.
 class BoardTask {
 public:
@@ -111,6 +122,10 @@ public:
   BoardStep step(double pitch_rate, double roll_rate);
   /// Writes the observation now into out (observation_size() values).
   void observe(double* out) const;
+  /// The episode as it is now.
+  BoardTaskSnapshot snapshot() const;
+  /// Returns to a snapshot of this task's episodes; the steps that follow are bit for bit those that followed it.
+  void restore(const BoardTaskSnapshot& snapshot);
 
   /// True once a step ended the episode (reset starts the next).
   bool ended() const noexcept { return end_ != BoardEnd::none; }

@@ -91,6 +91,11 @@ public:
   /// Takes the ball's position after a step (m, board frame) and whether it reached the goal in it; a shortcut
   /// leaves the path point where it was.
   PathMove update(const Vec2& ball, bool reached_goal);
+  /// Puts the path point at along and the farthest one at best (m of arc length), as a snapshot had them.
+  void restore(double along, double best) noexcept {
+    along_ = along;
+    best_ = best;
+  }
   /// The path point's arc length (m).
   double along() const noexcept { return along_; }
   /// The farthest path point so far (m).
