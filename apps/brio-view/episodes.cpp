@@ -31,13 +31,10 @@ std::string format(const char* f, double a, double b2) {
   return b;
 }
 
-// the board's records beside the clock, e.g. "record: human 15.41 s, CyberRunner 14.48 s"
+// the board's records beside the clock: "to beat: human record 15.41 s, CyberRunner 14.48 s"
 void add_record_line(HudInfo& h, const std::string& maze) {
-  std::string line;
-  for (const learning::RecordTime& r : learning::known_records(maze)) {
-    line += (line.empty() ? "to beat: " : ", ") + std::string(r.who) + format(" %.2f s", r.seconds);
-  }
-  if (!line.empty()) h.lines.push_back(line);
+  if (const std::string records = learning::records_text(maze); !records.empty())
+    h.lines.push_back("to beat: " + records);
 }
 
 }  // namespace

@@ -53,11 +53,9 @@ void print_summary(const PlayOptions& o, const learning::BoardPlayer& p, const l
   std::printf("%s on %s: %d of %d episodes reached the goal (%.1f %%)", p.committee ? "committee" : "path following",
               p.model->maze().name().c_str(), s.goals, s.episodes, 100.0 * s.success_rate);
   if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
-  const auto records = learning::known_records(p.model->maze().name());
-  for (std::size_t k = 0; k < records.size(); ++k) {
-    std::printf("%s%s %.2f s", k == 0 ? " (" : ", ", records[k].who, records[k].seconds);
+  if (const std::string records = learning::records_text(p.model->maze().name()); !records.empty()) {
+    std::printf(" (%s)", records.c_str());
   }
-  if (!records.empty()) std::printf(")");
   std::printf("\nmean progress along the path %.1f %%; %d cut off after %d actions, %d off the board or unstable",
               100.0 * s.mean_progress, s.timeouts, o.max_actions, s.other_ends);
   std::printf("; %d shortcuts (a path point %.3f m ahead in one action: not goals)\n", s.shortcuts,

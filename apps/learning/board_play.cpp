@@ -23,9 +23,7 @@ BoardPlay::BoardPlay(ModelPtr model, const RunSpec& spec, std::optional<qcon::Co
       config_(config),
       noise_(config.seed),
       progress_(MazePath(model_->maze().path())),
-      tracker_(MazePath(model_->maze().path()),
-               model_->maze().goal() ? MazePath(model_->maze().path()).nearest(model_->maze().goal()->centre) : 0.0,
-               config.shortcut) {
+      tracker_(model_->maze(), config.shortcut) {
   // the committee's QCONs see what they were trained on; the whole field itself has no stretch of path
   inputs_ = spec_.task.inputs;
   spec_.task.area = -1;

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <console_bridge/console.h>
 #include <mutex>
-#include <optional>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -71,20 +70,22 @@ std::string mechanism_problem(const BoardMechanism& m) {
   throw ParseError(source + ":" + std::to_string(line) + ": error: " + what, source, line, 0);
 }
 
-// brio's extension of URDF, which has no acceleration limits: <brio_servo acceleration="A"/> inside joint name gives
-// its servo's acceleration (rad/s^2); none: the rate is reached at once
-std::optional<double> read_servo_acceleration(const std::string& xml, const std::string& name,
-                                              const std::string& source) {
+// brio's extension of URDF, which has no acceleration limits: <brio_servo acceleration="A"/> inside a joint gives
+// its servo's acceleration (rad/s^2); none: the rate is reached at once. Read into the joints of m that it names.
+void read_servo_accelerations(const std::string& xml, const std::string& source, BoardMechanism& m) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   const TiXmlElement* robot = doc.RootElement();
-  if (!robot) return std::nullopt;
+  if (!robot) return;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const char* joint_name = j->Attribute("name");
-    if (!joint_name || name != joint_name) continue;
-    const TiXmlElement* servo = j->FirstChildElement("brio_servo");
-    if (!servo) return std::nullopt;
-    const std::string where = "joint '" + name + "': <brio_servo";
+    TiltJoint* joint = !joint_name                  ? nullptr
+                       : m.roll.name == joint_name  ? &m.roll
+                       : m.pitch.name == joint_name ? &m.pitch
+                                                    : nullptr;
+    const TiXmlElement* servo = joint ? j->FirstChildElement("brio_servo") : nullptr;
+    if (!servo) continue;
+    const std::string where = "joint '" + joint->name + "': <brio_servo";
     if (servo->NextSiblingElement("brio_servo")) fail_at(source, servo->Row(), where + "> is given twice");
     const char* text = servo->Attribute("acceleration");
     if (!text) fail_at(source, servo->Row(), where + "> needs an acceleration attribute (rad/s^2)");
@@ -97,9 +98,8 @@ std::optional<double> read_servo_acceleration(const std::string& xml, const std:
               where + " acceleration> (rad/s^2) must be a number in (0, " +
                   std::to_string(static_cast<long long>(max_servo_acceleration)) + "], got '" + t + "'");
     }
-    return a;
+    joint->max_acceleration = a;
   }
-  return std::nullopt;
 }
 
 TiltJoint read_joint(const urdf::ModelInterface& model, const std::string& name, const std::string& source) {
@@ -152,9 +152,7 @@ BoardMechanism parse_board_urdf(const std::string& xml, const std::string& sourc
   BoardMechanism out;
   out.roll = read_joint(*model, "roll", source);
   out.pitch = read_joint(*model, "pitch", source);
-  for (TiltJoint* j : {&out.roll, &out.pitch}) {
-    if (const auto a = read_servo_acceleration(xml, j->name, source)) j->max_acceleration = *a;
-  }
+  read_servo_accelerations(xml, source, out);
   const auto roll = model->getJoint("roll");
   const auto pitch = model->getJoint("pitch");
   if (roll->child_link_name != pitch->parent_link_name) {

@@ -73,8 +73,7 @@ BoardTask::BoardTask(ModelPtr model, const BoardTaskConfig& config)
                 detail::number_text(time_step_dividing(config_.control_period, dt)) +
                 " s divides it (with_steps_dividing)");
   }
-  tracker_.emplace(path_, path_.nearest(maze.goal()->centre),
-                   ShortcutRule{config_.shortcut_jump, config_.path_reach, config_.path_back});
+  tracker_.emplace(maze, ShortcutRule{config_.shortcut_jump, config_.path_reach, config_.path_back});
   sim_ = std::make_unique<Simulation>(model_);
 }
 

@@ -91,9 +91,9 @@ void ShortcutRule::validate(const std::string& what) const {
   if (!in(back, 0.0, 1.0)) throw Error(what + ": path_back must be in [0, 1] m");
 }
 
-PathTracker::PathTracker(MazePath path, double goal_along, const ShortcutRule& rule)
-    : path_(std::move(path)), goal_along_(goal_along), rule_(rule) {
+PathTracker::PathTracker(const Maze& maze, const ShortcutRule& rule) : path_(maze.path()), rule_(rule) {
   rule_.validate("path tracker");
+  goal_along_ = maze.goal() ? path_.nearest(maze.goal()->centre) : 0.0;
 }
 
 void PathTracker::reset(const Vec2& start) { along_ = best_ = path_.nearest(start, 0.0, rule_.reach); }

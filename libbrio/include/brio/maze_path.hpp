@@ -84,8 +84,8 @@ struct PathMove {
 /// The ball's path point followed step by step within the rule's search window, judging each step by the rule.
 class PathTracker {
 public:
-  /// For path, whose goal lies at arc length goal_along (m); throws brio::Error on a bad rule.
-  PathTracker(MazePath path, double goal_along, const ShortcutRule& rule);
+  /// For maze's marked path, its goal at the path point nearest the goal's centre; throws brio::Error on a bad rule.
+  PathTracker(const Maze& maze, const ShortcutRule& rule);
   /// Starts at the path point nearest start (m, board frame), within the first reach of the path.
   void reset(const Vec2& start);
   /// Takes the ball's position after a step (m, board frame) and whether it reached the goal in it; a shortcut
@@ -107,7 +107,7 @@ public:
 
 private:
   MazePath path_;
-  double goal_along_;
+  double goal_along_ = 0.0;
   ShortcutRule rule_;
   double along_ = 0.0;
   double best_ = 0.0;
