@@ -24,12 +24,14 @@ brio_bin=./build/default/apps/brio
 #            hand-over rounds
 #   pre-s20  the lasting learner's area runs get the area set of before section S20: actions every 0.05 s,
 #            gamma 0.95, no lessons from the path-following rule
+#   pre-s23  the lasting learner's two holes runs average the nets from the initial ones and never restart
+#            (average=0.000003 restart=off; a command that sweeps either parameter keeps its own)
 #   now      today's default sets
 # The area studies between sections S7 and S12 (S8 to S11) trained before the hand-over rules of S12 became the area
 # set and are not pinned to it: their committees differ from the ones those sections report (their commands, at the
 # commits they name, give them).
 era_pins() {
-  local era=$1 command=$2 areas=0 thesis=0 all=0 measure=0 a
+  local era=$1 command=$2 areas=0 thesis=0 all=0 measure=0 a previous="" swept=""
   shift 2
   for a in "$@"; do
     case "$a" in
@@ -38,6 +40,8 @@ era_pins() {
     --measure) measure=1 ;;
     esac
     [ "$a" = --all-areas ] && all=1
+    [ "$previous" = --param ] && swept=$a
+    previous=$a
   done
   case "$era" in
   now) return 0 ;;
@@ -48,7 +52,7 @@ era_pins() {
       [ "$measure" = 1 ] || printf '%s\n' --measure first-pass
     fi
     ;;
-  fixed | pre-s7 | pre-s20) ;;
+  fixed | pre-s7 | pre-s20 | pre-s23) ;;
   *)
     echo "era: unknown era '$era'" >&2
     return 2
@@ -56,6 +60,11 @@ era_pins() {
   esac
   if [ "$command" = play ] && { [ "$era" = thesis ] || [ "$era" = fixed ]; }; then printf '%s\n' --set max-step=0; fi
   [ "$command" = train ] || [ "$command" = sweep ] || return 0
+  if [ "$areas" = 0 ] && [ "$thesis" = 0 ]; then
+    [ "$swept" = average ] || printf '%s\n' --set average=0.000003
+    [ "$swept" = restart ] || printf '%s\n' --set restart=off
+  fi
+  [ "$era" != pre-s23 ] || return 0
   if [ "$areas" = 1 ] && [ "$thesis" = 0 ]; then printf '%s\n' --set period=0.05 --set gamma=0.95 --set teacher=0; fi
   [ "$era" != pre-s20 ] || return 0
   [ "$era" = pre-s7 ] || printf '%s\n' --set max-step=0 --set average=off
@@ -894,6 +903,29 @@ section_S20_1() {
 }
 
 # the sections: name, what it reproduces; each runs its parts in the order the studies ran them
+# section S23 (2026-12-21, issue "any seed"): the two holes defaults of before and after, their two changes alone,
+# and restarts after 60 and 200 trials, on the choice seeds 1-30; the chosen defaults on the fresh block 1001-1020,
+# each stable run trained again to its learnt trial + 100 and played from 50 fresh starts (seeds 900000 + seed)
+section_S23_1() {
+  local d=docs/results/two-holes/s23 seed learnt
+  mkdir -p "$d"
+  local c=(--runs 30 --seed 1 --trials 1000)
+  era now sweep --param restart --values off,100 --set average=0.000003 "${c[@]}" --csv "$d/choice-cold-runs.csv" \
+    --summary "$d/choice-cold.csv"
+  era now sweep --param restart --values off,60,100,200 "${c[@]}" --csv "$d/choice-corrected-runs.csv" \
+    --summary "$d/choice-corrected.csv"
+  era now sweep --param restart --values 100 --runs 20 --seed 1001 --trials 1000 --csv "$d/fresh-runs.csv" \
+    --summary "$d/fresh.csv"
+  echo "seed,learnt_trial,trained_to,eval_starts,eval_successes" >"$d/fresh-lasting.csv"
+  tail -n +2 "$d/fresh-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
+    era now train --seed "$seed" --trials $((learnt + 100)) --keep-going --out "$d/a.qcon" >/dev/null
+    era now eval --agent "$d/a.qcon" --starts 50 --seed $((900000 + seed)) --json |
+      python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']}\")" \
+        >>"$d/fresh-lasting.csv"
+  done
+  rm -f "$d/a.qcon"
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -924,8 +956,9 @@ sections=(
   "S17|the format example's areas under twelve settings"
   "S18|sixteen polish rounds that pick by the board"
   "S20|areas that learn on 10 of 10 seeds; the shipped classic committee"
+  "S23|two holes on any seed: bias-corrected averaging and restarts (seeds 1-30, fresh block 1001-1020)"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do

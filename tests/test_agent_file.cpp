@@ -110,6 +110,9 @@ std::vector<qcon::QconConfig> configs() {
   d.policy_average.enabled = true;  // greedy play from the averaged nets, which the file must keep
   d.policy_average.rate = 0.01;
   out.push_back(d);
+  qcon::QconConfig e = d;  // the bias-corrected average: a fourth value on its line
+  e.policy_average.corrected = true;
+  out.push_back(e);
   return out;
 }
 
@@ -120,6 +123,7 @@ TEST_CASE(agents_round_trip) {
     qcon::QconAgent loaded = qcon::parse_agent(text, "memory");
     CHECK(same_state(agent, loaded));
     CHECK(qcon::format_agent(loaded) == text);
+    CHECK(loaded.config().policy_average.corrected == c.policy_average.corrected);
     CHECK(loaded.config().hidden == c.hidden && loaded.config().architecture == c.architecture &&
           loaded.config().double_q == c.double_q && loaded.config().slope == c.slope);
     CHECK(loaded.config().afterstate.offsets == c.afterstate.offsets &&
@@ -232,6 +236,13 @@ TEST_CASE(bad_files_are_refused) {
   // without ending updates the line keeps its three values, as every file written before them
   CHECK(good.find("\nreplay-kind lessons 100000 4\n") != std::string::npos);
   CHECK(after.find("\nreplay-kind uniform 77 3 2\n") != std::string::npos);
+  const std::string corrected = qcon::format_agent(trained_agent(configs().back(), 2));
+  CHECK(corrected.find("\npolicy-average on 0.01 corrected\n") != std::string::npos);
+  CHECK(after.find("\npolicy-average on 0.01\n") != std::string::npos);  // uncorrected: two values, as before
+  expect_error(replace_line("\n" + corrected, "policy-average", "policy-average on 0.01 biased").substr(1),
+               "expected 'corrected' after the rate");
+  expect_error(replace_line("\n" + corrected, "policy-average", "policy-average on 0.01 corrected x").substr(1),
+               "2 or 3 values");
   expect_error(replace_line("\n" + good, "persistence", "persistence 0").substr(1), "persistence");
   const std::string persistent = qcon::format_agent(trained_agent(configs()[1], 2));
   expect_error(replace_line("\n" + persistent, "persistence", "").substr(1), "persistence");

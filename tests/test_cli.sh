@@ -392,6 +392,25 @@ grep -q "^first-pass: not learnt within 3 trials; no greedy evaluation ran" "$wo
   fail "a first-pass run without evaluations does not say so: $(tail -2 "$work/out")"
 }
 
+case_stalled_seed_restarts() {
+# seed 9 is one of the choice seeds that never reached the stable measure (docs/results.md §S21: its greedy policy
+# passed 4 of 10 starts from trial 10 to 380, then none to the cap): with averaging from the initial nets and no
+# restarts it has not learnt by trial 400; the defaults (bias-corrected averaging, a restart after 100 trials
+# without a passing evaluation, §S23) start it again at trial 100 and it reaches the stable measure within the cap
+expect 0 "" -- "$brio" train --seed 9 --trials 400 --set average=0.000003 --set restart=off --json
+python3 -c 'import json,sys; d = json.load(open(sys.argv[1]))
+assert d["stable_learned_trial"] is None and "restarts" not in d, d
+assert d["best_evaluation"]["successes"] < 9, d["best_evaluation"]' "$work/out" ||
+  fail "seed 9 learnt without the fix, or its best evaluation passed: $(grep -A4 best_evaluation "$work/out" | tr -d ' \n')"
+expect 0 "" -- "$brio" train --seed 9 --json
+python3 -c 'import json,sys; d = json.load(open(sys.argv[1]))
+assert d["stable_learned_trial"] is not None, d
+# no evaluation of the first attempt passed, so it started again after exactly 100 trials
+assert d["restarts"] and d["restarts"][0] == 100, d["restarts"]
+assert d["stable_learned_trial"] > d["restarts"][-1], d' "$work/out" ||
+  fail "seed 9 under the defaults: $(grep -E 'stable_learned|restarts' -A2 "$work/out" | tr -d ' \n')"
+}
+
 case_outputs_not_inputs() {
 # an output that is an input, or another output, is refused before anything is written (compared by device and
 # inode, so a link or another spelling of the path is caught too), and the input is left as it was

@@ -49,7 +49,11 @@ bool same_value(const std::string& a, const std::string& b) {
   if (a == b) return true;
   const auto x = brio::app::parse_finite(a);
   const auto y = brio::app::parse_finite(b);
-  return x && y && *x == *y;
+  if (x && y) return *x == *y;
+  // KIND:NUMBER (corrected:0.000003 against corrected:3e-06)
+  const auto ka = a.rfind(':'), kb = b.rfind(':');
+  return ka != std::string::npos && kb != std::string::npos && a.substr(0, ka) == b.substr(0, kb) &&
+         same_value(a.substr(ka + 1), b.substr(kb + 1));
 }
 
 // the value a help text states after label ("default", "areas", "the thesis learner"), its trailing punctuation cut

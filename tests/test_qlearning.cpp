@@ -406,6 +406,44 @@ TEST_CASE(policy_average_follows_the_nets) {
   }
 }
 
+// the bias-corrected average is the exponentially weighted mean of the nets after each update: after n updates
+// sum_k (1 - r)^(n - k) w_k / sum_k (1 - r)^(n - k), the initial nets weighing nothing (the first update's nets are
+// the average), where the uncorrected one still holds (1 - r)^n of them
+TEST_CASE(corrected_policy_average_forgets_the_initial_nets) {
+  qcon::QconConfig c = plane_afterstate_config();
+  c.policy_average.enabled = true;
+  c.policy_average.rate = 0.3;
+  c.policy_average.corrected = true;
+  c.replay.enabled = false;  // one update per transition
+  qcon::QconConfig uncorrected = c;
+  uncorrected.policy_average.corrected = false;
+  qcon::QconAgent a(c, 5), b(uncorrected, 5);
+  const qcon::NetParams initial = a.state().nets[0];
+  qcon::Rng draws(3);
+  std::vector<qcon::NetParams> nets;
+  for (int n = 1; n <= 6; ++n) {
+    Eigen::VectorXd s(2), next(2);
+    s << draws.uniform(-1, 1), draws.uniform(-1, 1);
+    next << draws.uniform(-1, 1), draws.uniform(-1, 1);
+    const qcon::Transition t{s, n % 4, draws.uniform(-1, 0), next, false};
+    a.learn(t);
+    b.learn(t);
+    nets.push_back(a.state().nets[0]);
+    double worst = 0.0, weights = 0.0;
+    for (int k = 1; k <= n; ++k) weights += std::pow(0.7, n - k);
+    for (std::size_t l = 0; l < initial.weights.size(); ++l) {
+      Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(initial.weights[l].rows(), initial.weights[l].cols());
+      for (int k = 1; k <= n; ++k)
+        mean += std::pow(0.7, n - k) / weights * nets[static_cast<std::size_t>(k - 1)].weights[l];
+      worst = std::max(worst, (a.state().averaged_nets[0].weights[l] - mean).cwiseAbs().maxCoeff());
+      // uncorrected: (1 - r)^n of the initial nets are left
+      const Eigen::MatrixXd left = b.state().averaged_nets[0].weights[l] - (1.0 - std::pow(0.7, n)) * mean;
+      CHECK((left - std::pow(0.7, n) * initial.weights[l]).cwiseAbs().maxCoeff() <= 1e-12);
+    }
+    CHECK(worst <= 1e-12);
+  }
+}
+
 // a teacher's actions replace the learner's choices in the trials it takes: a teacher that plays action 2 in even
 // trials is seen in every step of those, the odd trials are the learner's own choices, and an action out of range
 // is refused

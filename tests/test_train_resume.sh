@@ -51,6 +51,47 @@ same "$work/ref-counts" "$work/a-counts" "the resumed run counts other actions: 
 ls -A "$work" | grep -q '\.part\.' && fail "temporary files left behind: $(ls -A "$work" | grep '\.part\.')"
 }
 
+case_restarts_resumed() {
+# a run that starts again with fresh nets after every 10 trials without a passing evaluation (seed 2 at 200 actions
+# and 300 trials: after trials 10, 20, ... while no attempt passes within its 10 trials), killed once its
+# checkpoint is past the fourth restart and resumed, restarts where the run never killed does and ends with its
+# agent, log and curve byte for byte: the restarts and the current attempt's start are in the checkpoint; a run
+# saved at its cap and resumed with a higher one restarts at once, as the longer run did
+local r=(train --seed 2 --trials 300 --steps 200 --keep-going --set restart=10)
+expect 0 "" -- "$brio" "${r[@]}" --out "$work/ref.qcon" --log "$work/ref.csv" --curve "$work/ref-curve.csv" --json
+python3 -c 'import json,sys; d = json.load(open(sys.argv[1])); r = d["restarts"]
+# every restart 10 trials after the last (no attempt passing within 10 trials), some after trial 50
+assert len(r) >= 6 and r[0] == 10 and r[-1] > 50, r
+print("restarted with fresh nets after trials " + ", ".join(map(str, r)) + " ")' "$work/out" >"$work/ref-restarts" ||
+  fail "seed 2 did not restart after trial 10 and again after trial 50: $(grep -A3 restarts "$work/out" | tr -d ' \n')"
+k="$work/k.ckpt"
+"$brio" "${r[@]}" --checkpoint "$k" --checkpoint-every 5 --curve "$work/k-curve.csv" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+  at=$(sed -n 's/^trainer \([0-9]*\) .*/\1/p' "$k" 2>/dev/null)
+  [ -n "$at" ] && [ "$at" -ge 45 ] && break
+  sleep 0.02
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+at=$(sed -n 's/^trainer \([0-9]*\) .*/\1/p' "$k")
+[ -n "$at" ] && [ "$at" -ge 45 ] || fail "no checkpoint past trial 45 was written within 12 s"
+echo "$test_name: killed with the checkpoint at trial $at"
+expect 0 "" -- "$brio" "${r[@]}" --resume "$k" --out "$work/a.qcon" --log "$work/a.csv" --curve "$work/a-curve.csv"
+grep -qF "$(cat "$work/ref-restarts")" "$work/out" ||
+  fail "the resumed run does not report the restarts of the run never killed: $(grep restarted "$work/out")"
+same "$work/ref.qcon" "$work/a.qcon" "the resumed run's agent differs from the uninterrupted run's"
+same "$work/ref.csv" "$work/a.csv" "the resumed run's log differs: $(diff "$work/ref.csv" "$work/a.csv" | head -4)"
+same "$work/ref-curve.csv" "$work/a-curve.csv" "the resumed run's curve differs"
+# saved at a cap of 30 (the restart after trial 30 would leave no trial), resumed to 300: the same run
+local short=("${r[@]/300/30}")
+expect 0 "" -- "$brio" "${short[@]}" --checkpoint "$work/s.ckpt" --checkpoint-every 30 --curve "$work/s-curve.csv"
+expect 0 "" -- "$brio" "${r[@]}" --resume "$work/s.ckpt" --out "$work/s.qcon" --log "$work/s.csv" \
+  --curve "$work/s-curve.csv"
+same "$work/ref.qcon" "$work/s.qcon" "a run saved at its cap of 30 and resumed to 300 ends with another agent"
+same "$work/ref.csv" "$work/s.csv" "a run saved at its cap of 30 and resumed to 300 has another log"
+}
+
 case_refusals() {
 # a checkpoint of the run with --curve, at trial 16
 k="$work/k.ckpt"
@@ -103,7 +144,7 @@ crafted late-pass 's/^row counters \([0-9]*\) \([0-9]*\) \([0-9]*\) -1 /row coun
 crafted end 's/^row trial 3 \([0-9]*\) [0-9]* /row trial 3 \1 12 /' "4 (trial) value 12 is above"
 crafted temperature 's/^row trial 2 \([0-9]*\) \([0-9]*\) \([^ ]*\) [^ ]* /row trial 2 \1 \2 \3 nan /' \
   "3 (trial) value nan is not a number"
-crafted curve 's/^row curve \([0-9]*\) 10 \([0-9]*\)/row curve \1 10 1\2/' "18 (curve) value 110 is above 10"
+crafted curve 's/^row curve \([0-9]*\) 10 [0-9]*/row curve \1 10 99/' "18 (curve) value 99 is above 10"
 crafted play 's/^row play 3 [0-9]*/row play 3 -2/' "22 (play) value -2 is below 0"
 # a sparse 1.5 GB file: refused by its size before any byte is read (the hostile run met std::bad_alloc)
 truncate -s 1500M "$work/huge.ckpt"

@@ -195,6 +195,7 @@ nlohmann::json result_json(const TrainOptions& o, const Maze& maze, const learni
                                                {"successes", best->passed},
                                                {"starts", o.spec.evaluation_starts}}
                               : nlohmann::json(nullptr);
+  if (o.spec.restart_after > 0) j["restarts"] = r.restarts;
   if (r.kept_successes >= 0) {
     j["kept"] = {{"after_trials", r.kept_after},
                  {"successes", r.kept_successes},
@@ -236,6 +237,12 @@ void print_result(const TrainOptions& o, const Maze& maze, const learning::RunRe
                 o.spec.evaluation_starts, r.greedy_learned);
   } else {
     std::printf("the greedy policy never %s from all %d starts\n", success, o.spec.evaluation_starts);
+  }
+  if (!r.restarts.empty()) {
+    std::string after;
+    for (const long long t : r.restarts) after += (after.empty() ? "" : ", ") + std::to_string(t);
+    std::printf("restarted with fresh nets after trials %s (no evaluation passed %d of %d for %d trials)\n",
+                after.c_str(), o.spec.stable_pass, o.spec.evaluation_starts, o.spec.restart_after);
   }
   if (o.spec.measure == learning::Measure::stable) {
     if (r.stable_learned > 0) {

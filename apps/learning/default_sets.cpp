@@ -38,7 +38,10 @@ const std::vector<DefaultChoice> lasting_learner_choices = {
     {"architecture", "afterstate", "study S3: one net valuing the state each action commands"},
     {"replay", "uniform:100000:4", "study S3: updates on transitions drawn from the last 100000"},
     {"target", "1000", "study S3: target nets copied every 1000 updates"},
-    {"average", "0.000003", "study S3, under the rising rule: greedy play from nets averaged over ~140 trials"},
+    {"average", "corrected:0.000003",
+     "study S3, under the rising rule: greedy play from nets averaged over ~140 trials; bias-corrected in study "
+     "S23, so that it does not follow the initial nets for hundreds of trials"},
+    {"restart", "100", "study S23: a run whose evaluations have not passed for 100 trials starts again"},
 };
 
 // the thesis's two holes task: -1 in a hole and nothing else (thesis section 4.2.3, "The Reward Function")
@@ -68,6 +71,7 @@ const std::vector<DefaultChoice> area_lasting_choices = {
     {"alpha", "0.04", "study S7: 4 times the rate, on classic's a1 and a2, seeds 1-10"},
     {"explore", "epsilon-persistent:0.05:100", "study S7: exploration in runs of one tilt"},
     {"average", "0.00001", "study S7: greedy play from nets averaged over about the last 100 trials"},
+    {"restart", "off", "study S23: chosen on two holes; the committee's areas train as the shipped agents did"},
     {"period", "0.025", "study S20: chosen on the format example's areas, reported on seeds 31-50"},
     {"gamma", "0.985", "study S20: chosen on the format example's areas, reported on seeds 31-50"},
     {"teacher", "10", "study S20: a lesson from the path-following rule every 10th trial"},

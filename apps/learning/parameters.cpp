@@ -392,17 +392,41 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); },
                [](const RunSpec& s) -> std::string { return number_text(s.task.motor_scale); }});
-  t.push_back({"average", "off | RATE", "-",
+  t.push_back({"average", "off | RATE | corrected:RATE", "-",
                "greedy play (evaluations, the saved agent) follows a running average of the nets, each update "
-               "weighted RATE in (0, 1] (Polyak averaging; default 0.000003; areas 0.00001; the thesis learner off)",
+               "weighted RATE in (0, 1] (Polyak averaging), from the initial nets or, corrected, bias-corrected as "
+               "Adam's moments so that the initial nets weigh nothing (default corrected:0.000003; areas 0.00001; the "
+               "thesis learner off)",
                "0.0001",
                [](RunSpec& s, const std::string& v) {
                  s.agent.policy_average.enabled = v != "off";
-                 if (s.agent.policy_average.enabled) s.agent.policy_average.rate = number("average", v);
+                 s.agent.policy_average.corrected = v.starts_with("corrected:");
+                 if (s.agent.policy_average.enabled) {
+                   s.agent.policy_average.rate = number("average", s.agent.policy_average.corrected ? v.substr(10) : v);
+                 }
                },
                [](const RunSpec& s) -> std::string {
-                 return s.agent.policy_average.enabled ? number_text(s.agent.policy_average.rate) : "off";
+                 if (!s.agent.policy_average.enabled) return "off";
+                 return (s.agent.policy_average.corrected ? "corrected:" : "") +
+                        number_text(s.agent.policy_average.rate);
                }});
+  t.push_back(
+      {"restart", "off | TRIALS", "trials",
+       "when no greedy evaluation has passed (9 of 10; with --measure first-pass, all) for TRIALS trials "
+       "since the run or its last restart began or since its last passing evaluation, the run starts again "
+       "with fresh nets, replay and exploration, its trials counting on towards the cap (default 100; "
+       "areas off; the thesis learner off)",
+       "300",
+       [](RunSpec& s, const std::string& v) {
+         if (v == "off") {
+           s.restart_after = 0;
+           return;
+         }
+         const int k = whole("restart", v);
+         if (k < 1 || k > 1000000) throw InputError("restart", "expected off or 1 to 1000000 trials, got '" + v + "'");
+         s.restart_after = k;
+       },
+       [](const RunSpec& s) -> std::string { return s.restart_after == 0 ? "off" : std::to_string(s.restart_after); }});
   t.push_back(
       {"keep", "last | best:C:N", "-",
        "the run's agent: the one training ends with, or the best of it and the agents of the C best greedy "

@@ -129,6 +129,7 @@ qcon::CheckpointPayload progress_payload(const RunResult& r, const RunCounters& 
                  real(k.hole_mean_steps), std::to_string(k.success_plays), real(k.success_mean_steps),
                  std::to_string(k.other_plays), real(k.other_mean_steps)});
   }
+  for (const long long trial : r.restarts) p.push_back({"restart", std::to_string(trial)});
   for (const qcon::TrialInfo& play : r.last_evaluation) {
     p.push_back({"play", std::to_string(play.trial), std::to_string(play.steps), real(play.total_reward),
                  play.terminal ? "1" : "0", std::to_string(play.reason)});
@@ -187,6 +188,11 @@ void restore_progress(const qcon::CheckpointPayload& payload, const std::string&
       }
       if (!r.curve.empty() && k.trial <= r.curve.back().trial) in.fail("is out of order");
       r.curve.push_back(k);
+    } else if (kind == "restart") {
+      in.expect_size(2);
+      const long long after = in.get<long long>(1, 1LL, static_cast<long long>(r.rows.size()));
+      if (!r.restarts.empty() && after <= r.restarts.back()) in.fail("is out of order");
+      r.restarts.push_back(after);
     } else if (kind == "play") {
       in.expect_size(6);
       qcon::TrialInfo play;

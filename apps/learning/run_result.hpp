@@ -51,6 +51,7 @@ struct RunResult {
   std::vector<TrialRow> rows;
   std::vector<qcon::TrialInfo> last_evaluation;  // the plays of the last greedy evaluation, in start order
   std::vector<CurvePoint> curve;                 // every greedy evaluation, in order
+  std::vector<long long> restarts;               // spec.restart_after: the trials after which the run began again
   std::optional<qcon::QconAgent> agent;          // the run's agent (spec.keep_candidates: the best candidate)
   long long kept_after = -1;  // keep=best: the trials after which the kept agent was taken (-1: keep=last)
   int kept_successes = -1;    // keep=best: its successes in spec.keep_starts fresh greedy plays (-1: keep=last)

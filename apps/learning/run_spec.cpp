@@ -24,6 +24,7 @@ void reset_learner(RunSpec& spec) {
   a.learning_rate_schedule.reset();
   a.target = {};
   a.policy_average = {};
+  spec.restart_after = 0;
 }
 
 namespace {
@@ -50,6 +51,7 @@ void validate_run_limits(const RunSpec& spec) {
   require_count("stable pass", spec.stable_pass, 0, L::max_evaluation_starts);
   require_count("stable window", spec.stable_window, 0, L::max_stable_window);
   require_count("keep", spec.keep_candidates, 0, L::max_keep_candidates);
+  require_count("restart", spec.restart_after, 0, static_cast<int>(L::max_trials));
   require_count("keep", spec.keep_starts, 1, L::max_keep_starts);
 }
 

@@ -40,6 +40,10 @@ struct RunSpec {
   Measure measure = Measure::stable;
   int stable_pass = 9;      // stable: successes of evaluation_starts an evaluation needs
   int stable_window = 200;  // stable: trials after the learnt one whose every evaluation must pass
+  int restart_after = 0;    // when no evaluation has passed (stable: stable_pass plays; first pass: all) for this many
+                            // trials (counted from the start, the last restart or the last passing evaluation), start
+                            // again with fresh nets, replay and exploration from seeds derived from seed, the trials
+                            // counting on; 0: never
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
   int teacher_every = 0;    // every K-th training trial (1st, K+1-th, ...) is played by brio::follow_path; 0: none
   bool path_inputs_where_possible = false;  // resolve_inputs gives inputs=path to areas with a stretch of path
@@ -65,8 +69,8 @@ enum class Learner {
 // the learner named name ("lasting" or "thesis"); throws InputError naming --learner otherwise
 Learner learner_from_string(const std::string& name);
 
-// the agent's fields no parameter sets (a linear output, epsilon 0.05) and its optional parts (replay, a learning
-// rate schedule, target nets, averaging) back to their unset state, the ground a learner's default set is laid on
+// the agent's fields no parameter sets (a linear output, epsilon 0.05), its optional parts (replay, a learning
+// rate schedule, target nets, averaging) and the run's restarts back to their unset state, the ground a learner's default set is laid on
 // (default_sets.hpp); every other field of spec is left alone
 void reset_learner(RunSpec& spec);
 

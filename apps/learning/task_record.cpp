@@ -155,6 +155,7 @@ std::vector<Field> fields(TaskRecord& r, std::uint64_t& seed, double& servo, boo
   f.push_back(flag("brio.run.curve", s.curve));
   f.push_back(later(whole("brio.run.keep_candidates", s.keep_candidates)));
   f.push_back(later(whole("brio.run.keep_starts", s.keep_starts)));
+  f.push_back(later(whole("brio.run.restart_after", s.restart_after)));
   f.push_back(flag("brio.run.servo", has_servo));
   f.push_back(real("brio.run.servo_rate", servo));
   TaskConfig& t = s.task;
@@ -284,6 +285,8 @@ std::optional<TaskRecord> from_metadata(const qcon::AgentMetadata& metadata, con
   r.spec.task.leave_margin = 0.0;
   // ... and from before the wall hold: a ball against a wall beyond the rectangle had left
   r.spec.task.wall_hold = 0.0;
+  // ... and from before restarts: their runs never started again
+  r.spec.restart_after = 0;
   std::uint64_t seed = 0;
   double servo = 0.0;
   bool has_servo = false, has_start = false;

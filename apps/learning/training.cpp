@@ -74,14 +74,38 @@ struct Candidate {
 // what a run records as it trains: the trial log, the curve, the stable measure and keep=best's candidates
 class RunRecorder {
 public:
+  // a resumed run's current attempt began at its last restart; its last passing evaluation is read off its rows
   RunRecorder(const RunSpec& spec, RunResult& result, long long passing_since)
-      : spec_(spec), result_(result), passing_since_(passing_since) {}
+      : spec_(spec),
+        result_(result),
+        passing_since_(passing_since),
+        attempt_start_(result.restarts.empty() ? 0 : result.restarts.back()) {
+    for (const TrialRow& row : result.rows) {
+      if (row.trial > attempt_start_ && row.evaluation >= pass_count()) last_pass_ = row.trial;
+    }
+  }
 
   long long passing_since() const noexcept { return passing_since_; }
   // the trainer's two measures as this run's trials and evaluations met them (what a diverged run had reached)
   long long first_success() const noexcept { return first_success_; }
   long long all_passed_after() const noexcept { return all_passed_after_; }
   std::vector<Candidate>& candidates() noexcept { return candidates_; }
+
+  // restart=TRIALS: after trials_done trials, whether the current attempt has gone that long without a passing
+  // evaluation and a trial is left to start again in (the cap decides nothing else, so a longer run of the same
+  // seed begins as the shorter one did)
+  bool stalled(long long trials_done) const noexcept {
+    const bool stable = spec_.measure == Measure::stable;
+    if (spec_.restart_after <= 0 || result_.stable_learned >= 0 || (!stable && all_passed_after_ >= 0)) return false;
+    const long long since = std::max(attempt_start_, last_pass_);
+    return trials_done - since >= spec_.restart_after && trials_done < spec_.max_trials;
+  }
+
+  void restart(long long trials_done) {
+    result_.restarts.push_back(trials_done);
+    attempt_start_ = trials_done;
+    passing_since_ = -1;
+  }
 
   void trial(const qcon::TrialInfo& info) {
     TrialRow row;
@@ -102,6 +126,7 @@ public:
     result_.last_evaluation = e.plays;
     result_.curve.push_back(curve_point(spec_, e));
     if (spec_.keep_candidates > 0) keep_candidate(e, agent);
+    if (e.passed >= pass_count()) last_pass_ = e.after_trials;
     if (spec_.measure == Measure::stable && result_.stable_learned < 0) {
       if (e.passed < spec_.stable_pass) {
         passing_since_ = -1;
@@ -113,6 +138,11 @@ public:
   }
 
 private:
+  // the plays an evaluation passes with: stable_pass, or every start with the first-pass measure
+  int pass_count() const noexcept {
+    return spec_.measure == Measure::stable ? spec_.stable_pass : spec_.evaluation_starts;
+  }
+
   // the agent's state is copied only when it takes a place among the candidates
   void keep_candidate(const qcon::EvaluationInfo& e, const qcon::QconAgent& agent) {
     if (static_cast<int>(candidates_.size()) < spec_.keep_candidates) {
@@ -128,6 +158,8 @@ private:
   const RunSpec& spec_;
   RunResult& result_;
   long long passing_since_;  // the stable measure: the start of the current run of passing evaluations
+  long long attempt_start_;  // restart=: the trials before the current attempt began
+  long long last_pass_ = 0;  // restart=: the trials before the attempt's last passing evaluation (0: none yet)
   std::vector<Candidate> candidates_;
   long long first_success_ = -1;
   long long all_passed_after_ = -1;
@@ -197,6 +229,12 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
       before.physics_steps = (before.training_actions + before.evaluation_actions) * env.task().steps_per_action();
     }
     trainer.resume = checkpoints.resume->progress;
+    const long long attempt_start = result.restarts.empty() ? 0 : result.restarts.back();
+    if (trainer.resume->learner_start != attempt_start) {
+      throw InputError("", checkpoints.resume_path + ": the checkpoint's learner began after trial " +
+                               std::to_string(trainer.resume->learner_start) + " but its last restart was after " +
+                               std::to_string(attempt_start) + " (a checkpoint of two moments)");
+    }
   }
   RunRecorder recorder(spec, result, before.passing_since);
   qcon::TrainerCallbacks callbacks;
@@ -205,8 +243,11 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
     if (progress) progress(result.rows.back().trial);
   };
   callbacks.on_evaluation = [&](const qcon::EvaluationInfo& e) { recorder.evaluation(e, agent); };
-  callbacks.stop = [&](const qcon::TrialInfo&) {
-    return spec.stop_when_learned && spec.measure == Measure::stable && result.stable_learned >= 0;
+  bool restarting = false;
+  callbacks.stop = [&](const qcon::TrialInfo& info) {
+    if (spec.stop_when_learned && spec.measure == Measure::stable && result.stable_learned >= 0) return true;
+    restarting = recorder.stalled(info.trial + 1);
+    return restarting;
   };
   const auto counters = [&] {
     return RunCounters{.training_actions = before.training_actions + env.actions(),
@@ -224,9 +265,25 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
       qcon::save_checkpoint(checkpoints.path, p, agent, checkpoints.identity, progress_payload(result, counters()));
     };
   }
+  // a stalled attempt: fresh nets and a fresh stream of starts and exploration, the trials and the evaluation
+  // starts going on as they were
+  const auto start_again = [&](const qcon::TrainerProgress& done) {
+    recorder.restart(done.trials);
+    const std::uint64_t seed = restart_seed(spec.seed, static_cast<int>(result.restarts.size()));
+    agent = qcon::QconAgent(run_agent_config(spec, model->mechanism()), seed);
+    trainer.resume = qcon::TrainerProgress{
+        done.trials, done.steps, done.first_success_trial, done.all_passed_after, qcon::Rng(seed).state(), done.trials};
+  };
+  // a run resumed with a higher cap than it was saved at may be due a restart at once
+  if (trainer.resume && recorder.stalled(trainer.resume->trials)) start_again(*trainer.resume);
   qcon::TrainingSummary summary;
   try {
     summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
+    while (restarting) {
+      restarting = false;
+      start_again({summary.trials, summary.steps, summary.first_success_trial, summary.all_passed_after, {}, 0});
+      summary = qcon::train(env, agent, trainer, callbacks, &evaluation_env);
+    }
   } catch (const qcon::Divergence& e) {
     if (spec.divergence_is_outcome) return diverged_result(std::move(result), recorder, agent, counters());
     char alpha[32];
@@ -245,6 +302,10 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   result.agent.emplace(std::move(agent));
   return result;
+}
+
+std::uint64_t restart_seed(std::uint64_t seed, int restart) noexcept {
+  return seed + static_cast<std::uint64_t>(restart) * 0xBF58476D1CE4E5B9ull;
 }
 
 int fresh_successes(LabyrinthEnvironment& env, const RunSpec& spec, qcon::QconAgent& agent, int starts,

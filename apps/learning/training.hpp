@@ -30,6 +30,9 @@ struct RunCheckpoints {
 RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                        const std::function<void(long long)>& progress = {}, const RunCheckpoints& checkpoints = {});
 
+// the seed of a run's restart-th restart (restart=): its nets, starts and exploration
+std::uint64_t restart_seed(std::uint64_t seed, int restart) noexcept;
+
 // whether a play or trial of spec's task succeeded: it lasted max_steps (whole field) or reached the subgoal (area)
 bool task_success(const RunSpec& spec, const qcon::TrialInfo& play);
 // how many plays of result's last greedy evaluation succeeded under spec's task

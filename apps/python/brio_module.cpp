@@ -446,6 +446,7 @@ void bind_training(py::module_& m) {
             best ? py::object(py::dict(py::arg("after_trials") = best->after_trials,
                                        py::arg("successes") = best->passed, py::arg("starts") = spec.evaluation_starts))
                  : py::object(py::none());
+        if (spec.restart_after > 0) d["restarts"] = py::cast(r.restarts);
         d["actions"] = r.actions;
         d["physics_steps"] = r.physics_steps;
         if (!out.empty()) d["agent"] = out;

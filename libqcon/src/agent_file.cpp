@@ -125,7 +125,10 @@ void detail::put_agent(std::ostringstream& out, const QconAgent& agent) {
   out << "target " << (c.target.enabled ? "on" : "off") << ' ' << c.target.sync_interval << '\n';
   out << "double-q " << (c.double_q ? "on" : "off") << '\n';
   out << "advantage-scale " << exact(c.advantage_scale) << '\n';
-  out << "policy-average " << (c.policy_average.enabled ? "on" : "off") << ' ' << exact(c.policy_average.rate) << '\n';
+  out << "policy-average " << (c.policy_average.enabled ? "on" : "off") << ' ' << exact(c.policy_average.rate);
+  // written since the bias correction was added, and only when it is on
+  if (c.policy_average.corrected) out << " corrected";
+  out << '\n';
   out << "trial " << agent.state().trial << '\n';
   out << "updates " << agent.state().updates << '\n';
   put_nets(out, "net", agent.state().nets);
@@ -260,6 +263,24 @@ NetParams read_net(TextReader& in, const char* keyword, std::size_t index, const
   return p;
 }
 
+// "policy-average on|off RATE [corrected]": the bias correction is written only when on
+PolicyAverageConfig read_policy_average(TextReader& in) {
+  const Line& a = in.expect("policy-average");
+  if (a.tokens.size() != 3 && a.tokens.size() != 4) {
+    in.fail(a.number, "'policy-average' takes 2 or 3 values, got " + std::to_string(a.tokens.size() - 1));
+  }
+  PolicyAverageConfig p;
+  p.enabled = read_switch(in, a, 1, "policy-average");
+  p.rate = in.number(a, 2, "policy-average rate");
+  if (a.tokens.size() == 4) {
+    if (a.tokens[3] != "corrected") {
+      in.fail(a.number, "policy-average: expected 'corrected' after the rate, got '" + std::string(a.tokens[3]) + "'");
+    }
+    p.corrected = true;
+  }
+  return p;
+}
+
 }  // namespace
 
 QconAgent detail::read_agent(TextReader& in) {
@@ -350,11 +371,7 @@ QconAgent detail::read_agent(TextReader& in) {
   if (in.next_is("advantage-scale"))
     c.advantage_scale = in.number(in.expect("advantage-scale", 1), 1, "advantage-scale");
   // written since policy averaging was added (2026-12-15); absent: off
-  if (in.next_is("policy-average")) {
-    const Line& a = in.expect("policy-average", 2);
-    c.policy_average.enabled = read_switch(in, a, 1, "policy-average");
-    c.policy_average.rate = in.number(a, 2, "policy-average rate");
-  }
+  if (in.next_is("policy-average")) c.policy_average = read_policy_average(in);
   try {
     c.validate();
   } catch (const Error& e) {

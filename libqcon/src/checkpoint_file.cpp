@@ -93,15 +93,19 @@ void check_whole(std::string_view text, const std::string& source) {
 
 std::string format_checkpoint(const TrainerProgress& p, const QconAgent& agent, const AgentMetadata& metadata,
                               const CheckpointPayload& payload) {
-  if (p.trials != agent.state().trial) {
-    throw Error("checkpoint: the trainer has done " + std::to_string(p.trials) + " trials but the agent " +
+  if (p.learner_start < 0 || p.learner_start > p.trials || p.trials - p.learner_start != agent.state().trial) {
+    throw Error("checkpoint: the trainer has done " + std::to_string(p.trials) + " trials, " +
+                std::to_string(p.trials - p.learner_start) + " of them with this learner, but the agent " +
                 std::to_string(agent.state().trial));
   }
   const QconMemory memory = agent.memory();
   std::ostringstream out;
   out << "qcon-checkpoint " << checkpoint_format_version << "\n# docs/agent-format.md\n";
   out << detail::metadata_lines(metadata);
-  out << "trainer " << p.trials << ' ' << p.steps << ' ' << p.first_success_trial << ' ' << p.all_passed_after << '\n';
+  out << "trainer " << p.trials << ' ' << p.steps << ' ' << p.first_success_trial << ' ' << p.all_passed_after;
+  // written since learners could start again within a run, and only when this one did
+  if (p.learner_start > 0) out << ' ' << p.learner_start;
+  out << '\n';
   put_words(out, "trainer-rng", p.rng);
   detail::put_agent(out, agent);
   put_words(out, "replay-rng", memory.replay_rng);
@@ -136,17 +140,21 @@ TrainingCheckpoint parse_checkpoint(std::string_view text, const std::string& so
   }
   AgentMetadata metadata = detail::read_metadata(in);
   TrainerProgress p;
-  const Line& t = in.expect("trainer", 4);
+  const Line& t = in.expect("trainer");
+  if (t.tokens.size() != 5 && t.tokens.size() != 6) {
+    in.fail(t.number, "'trainer' takes 4 or 5 values, got " + std::to_string(t.tokens.size() - 1));
+  }
   p.trials = in.integer(t, 1, "trainer trials", 0, max_ll);
   p.steps = in.integer(t, 2, "trainer steps", 0, max_ll);
   p.first_success_trial = in.integer(t, 3, "trainer first success trial", -1, p.trials);
   p.all_passed_after = in.integer(t, 4, "trainer all passed after", -1, p.trials);
+  if (t.tokens.size() == 6) p.learner_start = in.integer(t, 5, "trainer learner start", 1, p.trials);
   p.rng = read_words(in, "trainer-rng");
   const int agent_line = in.last().number + 1;
   QconAgent agent = detail::read_agent(in);
-  if (agent.state().trial != p.trials) {
+  if (agent.state().trial != p.trials - p.learner_start) {
     in.fail(agent_line, "the agent has ended " + std::to_string(agent.state().trial) + " trials, the trainer " +
-                            std::to_string(p.trials) + " (a checkpoint of two moments)");
+                            std::to_string(p.trials - p.learner_start) + " with it (a checkpoint of two moments)");
   }
   const QconConfig& c = agent.config();
   QconMemory m;

@@ -296,7 +296,12 @@ double QconAgent::learn_one(const Transition& t) {
   }
   ++state_.updates;
   if (config_.policy_average.enabled) {
-    const double rate = config_.policy_average.rate;
+    double rate = config_.policy_average.rate;
+    // bias correction: divided by the weight the updates so far carry, 1 - (1 - rate)^updates
+    if (config_.policy_average.corrected) {
+      rate /= -std::expm1(static_cast<double>(state_.updates) * std::log1p(-rate));
+      rate = std::min(rate, 1.0);
+    }
     for (std::size_t n = 0; n < state_.nets.size(); ++n) {
       NetParams& average = state_.averaged_nets[n];
       const NetParams& now = state_.nets[n];

@@ -18,6 +18,9 @@ void TrainerConfig::validate() const {
   if (resume && (resume->trials < 0 || resume->trials >= trials || resume->steps < 0)) {
     throw Error("trainer: the resume point's trials must be 0 to " + std::to_string(trials - 1));
   }
+  if (resume && (resume->learner_start < 0 || resume->learner_start > resume->trials)) {
+    throw Error("trainer: the resume point's learner start must be 0 to its trials");
+  }
   evaluation.validate();
 }
 
@@ -88,6 +91,7 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
   Rng rng(config.seed);
   TrainingSummary summary;
   long long first_trial = 0;
+  const long long learner_start = config.resume ? config.resume->learner_start : 0;
   if (config.resume) {
     const TrainerProgress& p = *config.resume;
     rng.set_state(p.rng);
@@ -148,8 +152,8 @@ TrainingSummary train(Environment& env, Learner& learner, const TrainerConfig& c
     if (ev.stop_when_all_pass && summary.all_passed_after > 0) break;
     if (callbacks.stop && callbacks.stop(info)) break;
     if (config.checkpoint_every > 0 && (trial + 1) % config.checkpoint_every == 0 && callbacks.on_checkpoint) {
-      callbacks.on_checkpoint(
-          {summary.trials, summary.steps, summary.first_success_trial, summary.all_passed_after, rng.state()});
+      callbacks.on_checkpoint({summary.trials, summary.steps, summary.first_success_trial, summary.all_passed_after,
+                               rng.state(), learner_start});
     }
   }
   return summary;

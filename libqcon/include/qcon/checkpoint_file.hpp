@@ -37,7 +37,8 @@ struct TrainingCheckpoint {
 };
 
 /// The checkpoint of a run at progress (between trials) as text: every number exact, a checksum last; throws
-/// qcon::Error when the agent's trial count is not the progress's or a net cannot be saved.
+/// qcon::Error when the agent's trial count is not the progress's (its trials since its learner_start) or a net
+/// cannot be saved.
 std::string format_checkpoint(const TrainerProgress& progress, const QconAgent& agent, const AgentMetadata& metadata,
                               const CheckpointPayload& payload);
 /// Parses a checkpoint; throws qcon::Error "SOURCE:LINE: error: ..." (truncated, corrupt, wrong version or shape).

@@ -54,6 +54,10 @@ struct TargetNetConfig {
 struct PolicyAverageConfig {
   bool enabled = false;  ///< greedy() and q_values() read the averaged nets instead of the nets being trained
   double rate = 1e-4;    ///< weight of each update's nets in the average, in (0, 1] (1: the nets themselves)
+  /// Bias-corrected (as Adam's moments): the n-th update weighs rate / (1 - (1 - rate)^n), so the average is the
+  /// exponentially weighted mean of the nets training produced, the initial nets weighing nothing; false: the
+  /// average starts at the initial nets and forgets them at rate per update.
+  bool corrected = false;
 };
 
 /// Everything that defines a QCON agent; defaults are the thesis's configuration.

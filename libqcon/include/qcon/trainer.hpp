@@ -39,6 +39,8 @@ struct TrainerProgress {
   long long first_success_trial = -1;  ///< as TrainingSummary's, -1 if none yet
   long long all_passed_after = -1;     ///< as TrainingSummary's, -1 if none yet
   std::array<std::uint64_t, 4> rng{};  ///< the state of the generator of starts and exploration
+  long long learner_start = 0;  ///< the trial the learner began after (a restart within the run: a fresh learner),
+                                ///< so it has ended trials - learner_start trials
 };
 
 /// How long and how to train.
