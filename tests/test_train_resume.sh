@@ -67,7 +67,8 @@ print("restarted with fresh nets after trials " + ", ".join(map(str, r)) + " ")'
 k="$work/k.ckpt"
 "$brio" "${r[@]}" --checkpoint "$k" --checkpoint-every 5 --curve "$work/k-curve.csv" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 600); do
+# (within 120 s: sanitizer builds run many times slower)
+for _ in $(seq 6000); do
   at=$(sed -n 's/^trainer \([0-9]*\) .*/\1/p' "$k" 2>/dev/null)
   [ -n "$at" ] && [ "$at" -ge 45 ] && break
   sleep 0.02
@@ -75,7 +76,7 @@ done
 kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 at=$(sed -n 's/^trainer \([0-9]*\) .*/\1/p' "$k")
-[ -n "$at" ] && [ "$at" -ge 45 ] || fail "no checkpoint past trial 45 was written within 12 s"
+[ -n "$at" ] && [ "$at" -ge 45 ] || fail "no checkpoint past trial 45 was written within 120 s"
 echo "$test_name: killed with the checkpoint at trial $at"
 expect 0 "" -- "$brio" "${r[@]}" --resume "$k" --out "$work/a.qcon" --log "$work/a.csv" --curve "$work/a-curve.csv"
 grep -qF "$(cat "$work/ref-restarts")" "$work/out" ||
