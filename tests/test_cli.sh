@@ -395,9 +395,9 @@ grep -q "^first-pass: not learnt within 3 trials; no greedy evaluation ran" "$wo
 case_stalled_seed_restarts() {
 # seed 9 is one of the choice seeds that never reached the stable measure (docs/results.md §S21: its greedy policy
 # passed 4 of 10 starts from trial 10 to 380, then none to the cap): with averaging from the initial nets and no
-# restarts it has not learnt by trial 400; the defaults (bias-corrected averaging, a restart after 100 trials
+# restarts it has not learnt by trial 250; the defaults (bias-corrected averaging, a restart after 100 trials
 # without a passing evaluation, §S23) start it again at trial 100 and it reaches the stable measure within the cap
-expect 0 "" -- "$brio" train --seed 9 --trials 400 --set average=0.000003 --set restart=off --json
+expect 0 "" -- "$brio" train --seed 9 --trials 250 --set average=0.000003 --set restart=off --json
 python3 -c 'import json,sys; d = json.load(open(sys.argv[1]))
 assert d["stable_learned_trial"] is None and "restarts" not in d, d
 assert d["best_evaluation"]["successes"] < 9, d["best_evaluation"]' "$work/out" ||

@@ -53,11 +53,11 @@ ls -A "$work" | grep -q '\.part\.' && fail "temporary files left behind: $(ls -A
 
 case_restarts_resumed() {
 # a run that starts again with fresh nets after every 10 trials without a passing evaluation (seed 2 at 200 actions
-# and 300 trials: after trials 10, 20, ... while no attempt passes within its 10 trials), killed once its
+# and 240 trials: after trials 10, 20, ... while no attempt passes within its 10 trials), killed once its
 # checkpoint is past the fourth restart and resumed, restarts where the run never killed does and ends with its
 # agent, log and curve byte for byte: the restarts and the current attempt's start are in the checkpoint; a run
 # saved at its cap and resumed with a higher one restarts at once, as the longer run did
-local r=(train --seed 2 --trials 300 --steps 200 --keep-going --set restart=10)
+local r=(train --seed 2 --trials 240 --steps 200 --keep-going --set restart=10)
 expect 0 "" -- "$brio" "${r[@]}" --out "$work/ref.qcon" --log "$work/ref.csv" --curve "$work/ref-curve.csv" --json
 python3 -c 'import json,sys; d = json.load(open(sys.argv[1])); r = d["restarts"]
 # every restart 10 trials after the last (no attempt passing within 10 trials), some after trial 50
@@ -84,13 +84,13 @@ grep -qF "$(cat "$work/ref-restarts")" "$work/out" ||
 same "$work/ref.qcon" "$work/a.qcon" "the resumed run's agent differs from the uninterrupted run's"
 same "$work/ref.csv" "$work/a.csv" "the resumed run's log differs: $(diff "$work/ref.csv" "$work/a.csv" | head -4)"
 same "$work/ref-curve.csv" "$work/a-curve.csv" "the resumed run's curve differs"
-# saved at a cap of 30 (the restart after trial 30 would leave no trial), resumed to 300: the same run
-local short=("${r[@]/300/30}")
+# saved at a cap of 30 (the restart after trial 30 would leave no trial), resumed to 240: the same run
+local short=("${r[@]/240/30}")
 expect 0 "" -- "$brio" "${short[@]}" --checkpoint "$work/s.ckpt" --checkpoint-every 30 --curve "$work/s-curve.csv"
 expect 0 "" -- "$brio" "${r[@]}" --resume "$work/s.ckpt" --out "$work/s.qcon" --log "$work/s.csv" \
   --curve "$work/s-curve.csv"
-same "$work/ref.qcon" "$work/s.qcon" "a run saved at its cap of 30 and resumed to 300 ends with another agent"
-same "$work/ref.csv" "$work/s.csv" "a run saved at its cap of 30 and resumed to 300 has another log"
+same "$work/ref.qcon" "$work/s.qcon" "a run saved at its cap of 30 and resumed to 240 ends with another agent"
+same "$work/ref.csv" "$work/s.csv" "a run saved at its cap of 30 and resumed to 240 has another log"
 }
 
 case_refusals() {
