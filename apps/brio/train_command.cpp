@@ -242,7 +242,7 @@ void print_result(const TrainOptions& o, const Maze& maze, const learning::RunRe
     std::string after;
     for (const long long t : r.restarts) after += (after.empty() ? "" : ", ") + std::to_string(t);
     std::printf("restarted with fresh nets after trials %s (no evaluation passed %d of %d for %d trials)\n",
-                after.c_str(), o.spec.stable_pass, o.spec.evaluation_starts, o.spec.restart_after);
+                after.c_str(), learning::evaluation_pass_count(o.spec), o.spec.evaluation_starts, o.spec.restart_after);
   }
   if (o.spec.measure == learning::Measure::stable) {
     if (r.stable_learned > 0) {

@@ -11,6 +11,8 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <string_view>
 
 namespace brio::learning {
 namespace {
@@ -399,10 +401,12 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                "thesis learner off)",
                "0.0001",
                [](RunSpec& s, const std::string& v) {
+                 constexpr std::string_view corrected = "corrected:";
                  s.agent.policy_average.enabled = v != "off";
-                 s.agent.policy_average.corrected = v.starts_with("corrected:");
+                 s.agent.policy_average.corrected = v.starts_with(corrected);
                  if (s.agent.policy_average.enabled) {
-                   s.agent.policy_average.rate = number("average", s.agent.policy_average.corrected ? v.substr(10) : v);
+                   s.agent.policy_average.rate =
+                       number("average", s.agent.policy_average.corrected ? v.substr(corrected.size()) : v);
                  }
                },
                [](const RunSpec& s) -> std::string {

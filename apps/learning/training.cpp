@@ -81,9 +81,12 @@ public:
         passing_since_(passing_since),
         attempt_start_(result.restarts.empty() ? 0 : result.restarts.back()) {
     for (const TrialRow& row : result.rows) {
-      if (row.trial > attempt_start_ && row.evaluation >= pass_count()) last_pass_ = row.trial;
+      if (row.trial > attempt_start_ && row.evaluation >= evaluation_pass_count(spec)) last_pass_ = row.trial;
+      if (all_passed_after_ < 0 && row.evaluation >= spec.evaluation_starts) all_passed_after_ = row.trial;
     }
   }
+
+  long long attempt_start() const noexcept { return attempt_start_; }
 
   long long passing_since() const noexcept { return passing_since_; }
   // the trainer's two measures as this run's trials and evaluations met them (what a diverged run had reached)
@@ -126,7 +129,7 @@ public:
     result_.last_evaluation = e.plays;
     result_.curve.push_back(curve_point(spec_, e));
     if (spec_.keep_candidates > 0) keep_candidate(e, agent);
-    if (e.passed >= pass_count()) last_pass_ = e.after_trials;
+    if (e.passed >= evaluation_pass_count(spec_)) last_pass_ = e.after_trials;
     if (spec_.measure == Measure::stable && result_.stable_learned < 0) {
       if (e.passed < spec_.stable_pass) {
         passing_since_ = -1;
@@ -138,11 +141,6 @@ public:
   }
 
 private:
-  // the plays an evaluation passes with: stable_pass, or every start with the first-pass measure
-  int pass_count() const noexcept {
-    return spec_.measure == Measure::stable ? spec_.stable_pass : spec_.evaluation_starts;
-  }
-
   // the agent's state is copied only when it takes a place among the candidates
   void keep_candidate(const qcon::EvaluationInfo& e, const qcon::QconAgent& agent) {
     if (static_cast<int>(candidates_.size()) < spec_.keep_candidates) {
@@ -229,14 +227,13 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
       before.physics_steps = (before.training_actions + before.evaluation_actions) * env.task().steps_per_action();
     }
     trainer.resume = checkpoints.resume->progress;
-    const long long attempt_start = result.restarts.empty() ? 0 : result.restarts.back();
-    if (trainer.resume->learner_start != attempt_start) {
-      throw InputError("", checkpoints.resume_path + ": the checkpoint's learner began after trial " +
-                               std::to_string(trainer.resume->learner_start) + " but its last restart was after " +
-                               std::to_string(attempt_start) + " (a checkpoint of two moments)");
-    }
   }
   RunRecorder recorder(spec, result, before.passing_since);
+  if (trainer.resume && trainer.resume->learner_start != recorder.attempt_start()) {
+    throw InputError("", checkpoints.resume_path + ": the checkpoint's learner began after trial " +
+                             std::to_string(trainer.resume->learner_start) + " but its last restart was after " +
+                             std::to_string(recorder.attempt_start()) + " (a checkpoint of two moments)");
+  }
   qcon::TrainerCallbacks callbacks;
   callbacks.on_trial = [&](const qcon::TrialInfo& info) {
     recorder.trial(info);
@@ -302,6 +299,10 @@ RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, c
   }
   result.agent.emplace(std::move(agent));
   return result;
+}
+
+int evaluation_pass_count(const RunSpec& spec) noexcept {
+  return spec.measure == Measure::stable ? spec.stable_pass : spec.evaluation_starts;
 }
 
 std::uint64_t restart_seed(std::uint64_t seed, int restart) noexcept {

@@ -30,6 +30,9 @@ struct RunCheckpoints {
 RunResult run_training(const Maze& maze, const BoardMechanism& urdf_mechanism, const RunSpec& spec,
                        const std::function<void(long long)>& progress = {}, const RunCheckpoints& checkpoints = {});
 
+// the successes of its starts an evaluation passes with: stable_pass, or every start with the first-pass measure
+int evaluation_pass_count(const RunSpec& spec) noexcept;
+
 // the seed of a run's restart-th restart (restart=): its nets, starts and exploration
 std::uint64_t restart_seed(std::uint64_t seed, int restart) noexcept;
 
