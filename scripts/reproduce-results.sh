@@ -26,6 +26,8 @@ brio_bin=./build/default/apps/brio
 #            gamma 0.95, no lessons from the path-following rule
 #   pre-s23  the lasting learner's two holes runs average the nets from the initial ones and never restart
 #            (average=0.000003 restart=off; a command that sweeps either parameter keeps its own)
+#   pre-s25  runs that train areas start anywhere the area's draw puts them, savable or not (start-stop=off; a
+#            command that sweeps it keeps its own)
 #   now      today's default sets
 # The area studies between sections S7 and S12 (S8 to S11) trained before the hand-over rules of S12 became the area
 # set and are not pinned to it: their committees differ from the ones those sections report (their commands, at the
@@ -52,7 +54,7 @@ era_pins() {
       [ "$measure" = 1 ] || printf '%s\n' --measure first-pass
     fi
     ;;
-  fixed | pre-s7 | pre-s20 | pre-s23) ;;
+  fixed | pre-s7 | pre-s20 | pre-s23 | pre-s25) ;;
   *)
     echo "era: unknown era '$era'" >&2
     return 2
@@ -60,6 +62,8 @@ era_pins() {
   esac
   if [ "$command" = play ] && { [ "$era" = thesis ] || [ "$era" = fixed ]; }; then printf '%s\n' --set max-step=0; fi
   [ "$command" = train ] || [ "$command" = sweep ] || return 0
+  if [ "$areas" = 1 ] && [ "$swept" != start-stop ]; then printf '%s\n' --set start-stop=off; fi
+  [ "$era" != pre-s25 ] || return 0
   if [ "$areas" = 0 ] && [ "$thesis" = 0 ]; then
     [ "$swept" = average ] || printf '%s\n' --set average=0.000003
     [ "$swept" = restart ] || printf '%s\n' --set restart=off
@@ -890,7 +894,7 @@ section_S20_1() {
   # the committees of these areas (seed 1's is the shipped apps/agents/classic.committee), each played on fresh seeds;
   # (the brio binary itself, not the pinning wrapper: these train under the area defaults of this section)
   for seed in 1 2; do
-    era now train --maze classic --all-areas --trials 600 --seed "$seed" --area-seeds 3 \
+    era pre-s25 train --maze classic --all-areas --trials 600 --seed "$seed" --area-seeds 3 \
       --out "$s20/committee/classic-s$seed.committee" --json >"$s20/committee/classic-s$seed.json"
   done
   for play in 1 7 8 21 22 23 24 25 31 32 33 34 35; do
@@ -910,20 +914,69 @@ section_S23_1() {
   local d=docs/results/two-holes/s23 seed learnt
   mkdir -p "$d"
   local c=(--runs 30 --seed 1 --trials 1000)
-  era now sweep --param restart --values off,100 --set average=0.000003 "${c[@]}" --csv "$d/choice-cold-runs.csv" \
+  era pre-s25 sweep --param restart --values off,100 --set average=0.000003 "${c[@]}" --csv "$d/choice-cold-runs.csv" \
     --summary "$d/choice-cold.csv"
-  era now sweep --param restart --values off,60,100,200 "${c[@]}" --csv "$d/choice-corrected-runs.csv" \
+  era pre-s25 sweep --param restart --values off,60,100,200 "${c[@]}" --csv "$d/choice-corrected-runs.csv" \
     --summary "$d/choice-corrected.csv"
-  era now sweep --param restart --values 100 --runs 20 --seed 1001 --trials 1000 --csv "$d/fresh-runs.csv" \
+  era pre-s25 sweep --param restart --values 100 --runs 20 --seed 1001 --trials 1000 --csv "$d/fresh-runs.csv" \
     --summary "$d/fresh.csv"
   echo "seed,learnt_trial,trained_to,eval_starts,eval_successes" >"$d/fresh-lasting.csv"
   tail -n +2 "$d/fresh-runs.csv" | awk -F, '$10 != "" {print $4, $10}' | while read -r seed learnt; do
-    era now train --seed "$seed" --trials $((learnt + 100)) --keep-going --out "$d/a.qcon" >/dev/null
-    era now eval --agent "$d/a.qcon" --starts 50 --seed $((900000 + seed)) --json |
+    era pre-s25 train --seed "$seed" --trials $((learnt + 100)) --keep-going --out "$d/a.qcon" >/dev/null
+    era pre-s25 eval --agent "$d/a.qcon" --starts 50 --seed $((900000 + seed)) --json |
       python3 -c "import json, sys; e = json.load(sys.stdin); print(f\"$seed,$learnt,$((learnt + 100)),{e['starts']},{e['successes']}\")" \
         >>"$d/fresh-lasting.csv"
   done
   rm -f "$d/a.qcon"
+}
+
+# section S24 (2026-12-21, issue "any seed"): classic's a2 under the area defaults of its day, with restarts, with its
+# rectangle reaching the frame (the pocket with hole 1 inside it), and as a three-hole cut of the whole board
+section_S24_1() {
+  local d=docs/results/areas/s24 c=(--runs 10 --seed 1 --trials 500)
+  era pre-s25 sweep --param restart --values off,100 --set maze=classic --area 1 "${c[@]}" --csv "$d/a2-defaults-runs.csv"
+  era pre-s25 sweep --param restart --values off --set maze=$d/classic-a2-pocket.maze --area 1 "${c[@]}" \
+    --csv "$d/a2-pocket-runs.csv"
+  "$brio_bin" maze regions classic --max-holes 3 --out "$st/classic-three-holes.maze" >/dev/null
+  era pre-s25 sweep --param restart --values off --set maze="$st/classic-three-holes.maze" --area 1 "${c[@]}" \
+    --csv "$d/a2-three-hole-cut-runs.csv"
+  rm -f "$st/classic-three-holes.maze"
+}
+
+# section S25 (2026-12-21, issue "any seed"): starts that braking keeps 5 mm clear of holes on classic's a1 and a2 and
+# the format example's areas (choice seeds 1-30), then the area defaults with it on the fresh block 2001-2010; the
+# shipped committees trained again under them and played; the default committee command on the fresh block 5001-5010
+section_S25_1() {
+  local d=docs/results/areas/s25 m s seed c=(--trials 500 --param start-stop)
+  era now sweep "${c[@]}" --values off,0.002,0.005 --set maze=classic --area 1 --runs 10 --seed 1 \
+    --csv "$d/a2-s1-10-runs.csv" --summary "$d/a2-s1-10.csv"
+  era now sweep "${c[@]}" --values off,0.005 --set maze=classic --area 1 --runs 20 --seed 11 \
+    --csv "$d/a2-s11-30-runs.csv" --summary "$d/a2-s11-30.csv"
+  era now sweep "${c[@]}" --values off,0.005 --set maze=classic --area 0 --runs 30 --seed 1 \
+    --csv "$d/a1-s1-30-runs.csv" --summary "$d/a1-s1-30.csv"
+  for a in 0 1; do
+    era now sweep "${c[@]}" --values off,0.005 --set maze=tests/data/two-areas-entries.maze --area $a --runs 10 \
+      --seed 1 --csv "$d/format-a$a-runs.csv" --summary "$d/format-a$a.csv"
+    era now sweep "${c[@]}" --values 0.005 --set maze=classic --area $a --runs 10 --seed 2001 \
+      --csv "$d/a$((a + 1))-2001-2010-runs.csv" --summary "$d/a$((a + 1))-2001-2010.csv"
+  done
+  # the shipped committees (apps/agents/agents.json gives each one's command and plays)
+  for m in classic:1:--area-seeds:3 medium:2:--area-seeds:3 easy:1; do
+    IFS=: read -r name seed extra <<<"$m"
+    era now train --maze "$name" --all-areas --trials 600 --seed "$seed" ${extra//:/ } --out "$st/$name.committee" >/dev/null
+    cmp "$st/$name.committee" "apps/agents/$name.committee"
+    rm "$st/$name.committee"
+  done
+  echo "maze,seed,train_seconds,episodes,goals,mean_goal_time_s,weak_areas" >"$d/committees-5001-5010.csv"
+  for seed in 5001 5002 5003 5004 5005 5006 5007 5008 5009 5010; do
+    for m in classic medium easy; do
+      era now train --maze $m --all-areas --trials 600 --seed $seed --area-seeds 3 --out "$st/c.committee" --json >"$st/c.json"
+      era now play --agent "$st/c.committee" --episodes 100 --seed 1 --json >"$st/p.json"
+      python3 -c "import json, sys; t = json.load(open(sys.argv[1])); p = json.load(open(sys.argv[2])); print(f\"$m,$seed,{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{p['mean_goal_time_s']:.2f},{' '.join(w['name'] for w in t['weak_areas'])}\")" \
+        "$st/c.json" "$st/p.json" >>"$d/committees-5001-5010.csv"
+    done
+  done
+  rm -f "$st/c.committee" "$st/c.json" "$st/p.json"
 }
 
 sections=(
@@ -957,8 +1010,10 @@ sections=(
   "S18|sixteen polish rounds that pick by the board"
   "S20|areas that learn on 10 of 10 seeds; the shipped classic committee"
   "S23|two holes on any seed: bias-corrected averaging and restarts (seeds 1-30, fresh block 1001-1020)"
+  "S24|classic's a2: the pocket beside its rectangle (choice seeds 1-10)"
+  "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5010)"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do

@@ -4,6 +4,7 @@
 #include "check.hpp"
 
 #include <brio/brio.hpp>
+#include <brio/maze_areas.hpp>
 
 #include <algorithm>
 #include <array>
@@ -171,6 +172,58 @@ TEST_CASE(random_starts_clear_of_holes) {
   CHECK(a.reset(77) == b.reset(77));
   c.start_stop_margin = 0.2;
   CHECK_THROWS(brio::Error, brio::LearningTask(model, c));
+}
+
+// classic's a2 turns down off its top corridor, whose dead end holds hole 1 at (0.011, 0.216): a ball at the turn
+// (0.034, 0.218) rolling left at the hand-over's 0.1 m/s needs v^2 / (2 5/7 g sin 3 deg) = 13.6 mm to stop even at
+// the joints' full 3 deg at once, more than the 10.5 mm to 5 mm from that hole's rim, so braking cannot keep it
+// clear; at rest there, it stays clear. Such starts are a good share of a2's, nearly all rolling left, and the
+// start filter draws them again
+TEST_CASE(classic_a2_starts_that_roll_into_the_dead_end) {
+  const brio::Maze classic = brio::load_maze_by_name("classic");
+  brio::MazeDef def = classic.def();
+  def.areas = brio::compute_areas(classic);
+  const brio::ModelPtr model = brio::make_model(brio::Maze(def), mechanism, physics);
+  brio::TaskConfig c;
+  c.action_period = 0.025;
+  const double margin = 0.005, v = 0.1, g = physics.gravity;
+  const brio::Hole& hole1 = model->maze().holes().front();
+  const brio::Vec2 turn(0.034, 0.218);
+  CHECK((hole1.centre - brio::Vec2(0.011, 0.216)).norm() < 1e-9);
+  const double room = turn.x() - (hole1.centre.x() + hole1.radius + margin);
+  const double stop_at_3_deg = v * v / (2.0 * 5.0 / 7.0 * g * std::sin(3.0 * std::numbers::pi / 180.0));
+  std::printf("a2's turn: %.1f mm to 5 mm from hole 1's rim, %.1f mm to stop from 0.1 m/s at 3 deg\n", 1e3 * room,
+              1e3 * stop_at_3_deg);
+  CHECK(stop_at_3_deg > room);
+  CHECK(!brio::keeps_clear_of_holes(*model, c, turn, {-v, 0.0}, 0.0, 0.0, margin));
+  CHECK(brio::keeps_clear_of_holes(*model, c, turn, {0.0, 0.0}, 0.0, 0.0, margin));
+  c.area = 1;
+  c.random_start = true;
+  c.start_speed = v;
+  c.start_tilt_deg = 1.0;
+  const auto count = [&](const brio::TaskConfig& config, int& leftwards) {
+    brio::LearningTask task(model, config);
+    int kept = 0;
+    leftwards = 0;
+    for (int i = 0; i < 300; ++i) {
+      task.reset(static_cast<std::uint64_t>(3000 + i));
+      const brio::BallOnBoard b = task.simulation().ball();
+      const brio::SimState& s = task.simulation().state();
+      const bool k =
+          brio::keeps_clear_of_holes(*model, config, {b.position.x(), b.position.y()}, {b.velocity.x(), b.velocity.y()},
+                                     s.roll_command, s.pitch_command, margin);
+      kept += k;
+      leftwards += !k && b.velocity.x() < 0.0;
+    }
+    return kept;
+  };
+  int leftwards = 0;
+  const int kept = count(c, leftwards);
+  std::printf("a2's random starts kept 5 mm clear: %d of 300; of the others %d roll left\n", kept, leftwards);
+  CHECK(kept < 270);
+  CHECK(leftwards >= 0.7 * (300 - kept));
+  c.start_stop_margin = margin;
+  CHECK(count(c, leftwards) == 300);
 }
 
 // the braking check (which watches only the holes and walls whose gap can have closed) answers as its definition:

@@ -62,6 +62,8 @@ const std::vector<DefaultChoice> area_task_choices = {
     {"handover", "0.1:1", "study S7: a subgoal counts only as slow and level as the next area's starts"},
     {"handover-inside", "on", "study S12: a subgoal counts only inside the next area"},
     {"handover-stop", "0.002", "study S12: a subgoal counts only for a ball that braking stops clear of holes"},
+    {"start-stop", "0.005",
+     "study S25: random starts only where braking keeps the ball clear of holes, as a hand-over's; classic's a2"},
     {"inputs", "auto", "study S7: the path inputs, chosen on seeds 1-10"},
 };
 

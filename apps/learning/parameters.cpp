@@ -330,7 +330,7 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
   t.push_back(
       {"start-stop", "off | METRES", "m",
        "random starts (not handed-over ones) only where braking by the actions keeps the ball's centre this far from "
-       "every hole's rim for 3 s (brio::keeps_clear_of_holes); others are drawn again (default off)",
+       "every hole's rim for 3 s (brio::keeps_clear_of_holes); others are drawn again (default off; areas 0.005)",
        "0.002", [](RunSpec& s, const std::string& v) { s.task.start_stop_margin = number_or_off("start-stop", v); },
        [](const RunSpec& s) -> std::string { return off_or_number_text(s.task.start_stop_margin); }});
   t.push_back(
