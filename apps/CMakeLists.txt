@@ -48,6 +48,7 @@ add_executable(brio_cli
   brio/maze_command.cpp
   brio/maze_regions_command.cpp
   brio/play_command.cpp
+  brio/plan_command.cpp
   brio/sim_command.cpp
   brio/sweep_command.cpp
   brio/train_command.cpp

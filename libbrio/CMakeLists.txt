@@ -29,6 +29,7 @@ add_library(brio
   src/maze_areas.cpp
   src/maze_path.cpp
   src/path_follower.cpp
+  src/path_speed_planner.cpp
   src/maze.cpp
   src/maze_format.cpp
   src/model.cpp

@@ -979,6 +979,19 @@ section_S25_1() {
   rm -f "$st/c.committee" "$st/c.json" "$st/p.json"
 }
 
+# section S26 (2026-12-21, issue "fast play"): the path-speed planner on classic, medium and easy with both
+# mechanisms, its defaults and its settings searched on the model, 10 episodes each
+section_S26_1() {
+  local d=docs/results/planner/s26 m u
+  mkdir -p "$d"
+  for m in classic medium easy; do
+    for u in thesis real; do
+      "$brio_bin" plan --maze $m --urdf $u --episodes 10 --json >"$d/$m-$u-defaults.json"
+      "$brio_bin" plan --maze $m --urdf $u --episodes 10 --search --json >"$d/$m-$u-search.json"
+    done
+  done
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1012,8 +1025,9 @@ sections=(
   "S23|two holes on any seed: bias-corrected averaging and restarts (seeds 1-30, fresh block 1001-1020)"
   "S24|classic's a2: the pocket beside its rectangle (choice seeds 1-10)"
   "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5010)"
+  "S26|the path-speed planner on three boards and both mechanisms"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do

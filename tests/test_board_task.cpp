@@ -257,3 +257,56 @@ TEST_CASE(bad_commands_are_refused) {
 }  // namespace
 
 TEST_MAIN("test_board_task")
+
+// the floors of a path by the rolling law: an L of 0.3 m and 0.4 m at 3 deg, a = 5/7 g sin 3 deg
+TEST_CASE(path_time_floors_by_the_rolling_law) {
+  const double g = 9.81, a = 5.0 / 7.0 * g * std::sin(3.0 * deg);
+  const brio::PathTimeFloors f = brio::path_time_floors({{0.0, 0.0}, {0.3, 0.0}, {0.3, 0.4}}, g, 3.0 * deg);
+  // rest to rest on each leg: half the leg accelerating, half braking, 2 sqrt(l / a)
+  CHECK(std::abs(f.stop_at_corners - (2.0 * std::sqrt(0.3 / a) + 2.0 * std::sqrt(0.4 / a))) < 1e-12);
+  CHECK(std::abs(f.wall_at_corners - (std::sqrt(0.6 / a) + std::sqrt(0.8 / a))) < 1e-12);
+  CHECK(std::abs(f.straight - 2.0 * std::sqrt(0.7 / a)) < 1e-12);
+  CHECK(f.wall_at_corners < f.stop_at_corners);
+  CHECK(std::isinf(brio::path_time_floors({{0.0, 0.0}, {0.3, 0.0}}, g, 0.0).straight));
+}
+
+// the planner's speed profile brakes into each corner at braking times the rolling law's deceleration (v^2 falls by
+// 2 a per metre), is corner_speed at the corner and never above top_speed; it plays the u-turn to its goal along the
+// path, no shortcut; bad settings are refused by name
+TEST_CASE(path_speed_planner_brakes_by_the_rolling_law) {
+  const brio::BoardTaskConfig c;
+  brio::BoardTask task(model_of(u_turn_maze(), c.control_period), c);
+  task.reset(3);
+  brio::PathSpeedPlannerConfig p;
+  p.braking = 0.5;
+  p.corner_speed = 0.05;
+  p.top_speed = 0.4;
+  const brio::PathSpeedPlanner planner(task, p);
+  CHECK(planner.corners().size() == 3);  // two corners of the u-turn and the path's end
+  CHECK(std::abs(planner.corners()[0] - 0.17) < 1e-12 && std::abs(planner.corners()[1] - 0.25) < 1e-12);
+  const double a = 0.5 * 5.0 / 7.0 * brio::PhysicsParams{}.gravity * std::sin(3.0 * deg);
+  const double corner = planner.corners()[0];
+  CHECK(std::abs(planner.speed_at(corner) - 0.05) < 1e-12);
+  for (double before : {0.001, 0.01, 0.05}) {
+    const double v = planner.speed_at(corner - before);
+    CHECK(std::abs(v * v - (0.05 * 0.05 + 2.0 * a * before)) < 1e-9);
+  }
+  CHECK(std::abs(planner.speed_at(0.0) - std::min(0.4, std::sqrt(0.05 * 0.05 + 2.0 * a * corner))) < 1e-9);
+  while (!task.ended()) {
+    const auto u = planner.act(task);
+    CHECK(std::abs(u[0]) <= 1.0 && std::abs(u[1]) <= 1.0);
+    task.step(u[0], u[1]);
+  }
+  std::printf("planner on the u-turn: %s after %.2f s\n", brio::to_string(task.end()), task.steps() * c.control_period);
+  CHECK(task.end() == brio::BoardEnd::goal);
+  brio::PathSpeedPlannerConfig bad = p;
+  bad.braking = 0.0;
+  CHECK(throws_with([&] { brio::PathSpeedPlanner(task, bad); }, "braking"));
+  bad = p;
+  bad.top_speed = 0.01;
+  CHECK(throws_with([&] { brio::PathSpeedPlanner(task, bad); }, "top_speed"));
+  brio::BoardTaskConfig discrete = c;
+  discrete.actions = brio::BoardActions::discrete;
+  brio::BoardTask other(model_of(u_turn_maze(), c.control_period), discrete);
+  CHECK(throws_with([&] { brio::PathSpeedPlanner(other, p); }, "rate commands"));
+}

@@ -59,7 +59,7 @@ expect 0 "" -- "$brio" sim --maze classic --tilt 0,5 --seconds 0.1 --urdf real
 sed 's/acceleration="100"/acceleration="0"/' "$BRIO_DATA_DIR/brio_board_real.urdf" >"$work/stuck.urdf"
 expect 2 "stuck.urdf:24: error: joint 'roll': <brio_servo acceleration> (rad/s^2) must be a number in (0, 100000], got '0'" -- \
   "$brio" sim --maze classic --tilt 0,1 --seconds 1 --urdf "$work/stuck.urdf"
-expect 2 "unknown command 'frobnicate' (known: maze, sim, train, eval, play, sweep, parameters, plot)" -- "$brio" frobnicate
+expect 2 "unknown command 'frobnicate' (known: maze, sim, train, eval, play, plan, sweep, parameters, plot)" -- "$brio" frobnicate
 
 # a trace into a folder that does not exist fails and writes nothing
 expect 2 "" -- "$brio" sim --maze classic --tilt 0,1 --seconds 1 --trace "$work/none/trace.csv"

@@ -203,4 +203,39 @@ expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --st
 cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the one its seed trains alone"
 }
 
+case_planner_plays_to_the_goal() {
+# the path-speed planner reaches easy's goal from every start, no faster than the rolling law allows: from rest at
+# most 3 deg, 5/7 g sin 3 deg, over the straight line from start to goal; the same seed plays the same episodes
+expect 0 "" -- "$brio" plan --maze easy --episodes 3 --json
+cp "$work/out" "$work/plan1.json"
+python3 - "$work/out" "$(dirname "$0")/../libbrio/data/mazes/easy.maze" <<'PY' || fail "brio plan did not play easy to its goal within the physics"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+start = goal = None
+for line in open(sys.argv[2]):
+    w = line.split()
+    if w and w[0] == "start":
+        start = (float(w[1]), float(w[2]))
+    if w and w[0] == "goal":
+        goal = (float(w[1]), float(w[2]))
+a = 5 / 7 * 9.81 * math.sin(math.radians(3))
+floor = math.sqrt(2 * math.dist(start, goal) / a)
+assert d["goals"] == 3 and d["shortcuts"] == 0, d
+assert all(e["end"] == "goal" for e in d["per_episode"]), d["per_episode"]
+assert d["best_goal_time_s"] > floor, (d["best_goal_time_s"], floor)
+assert d["mechanism"]["tilt_limit_deg"] == 3.0 and d["control_rate_hz"] == 55.0
+assert d["floors"]["stop_at_corners_s"] > d["floors"]["wall_at_corners_s"] > 0
+PY
+expect 0 "" -- "$brio" plan --maze easy --episodes 3 --json
+cmp -s "$work/out" "$work/plan1.json" || fail "brio plan: the same seed played other episodes"
+expect 0 "" -- "$brio" plan --maze easy --episodes 1 --urdf real
+grep -q "real mechanism: +-8.00 deg" "$work/out" || fail "brio plan --urdf real did not play the real mechanism"
+expect 2 "--braking: braking must be in [0.01, 1]" -- "$brio" plan --maze easy --braking 0
+expect 2 "--top-speed: top_speed must be" -- "$brio" plan --maze easy --corner-speed 1 --top-speed 0.5
+expect 2 "--lead: lead must be in [0, 0.2] m" -- "$brio" plan --maze easy --lead -1
+expect 2 "--episodes" -- "$brio" plan --maze easy --episodes 0
+expect 2 "has no marked path and goal" -- "$brio" plan --maze two-holes
+expect 2 "not a built-in mechanism" -- "$brio" plan --maze easy --urdf "$work/none.urdf"
+}
+
 run_case

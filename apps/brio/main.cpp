@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   brio::cli::add_train_command(app, exit_code);
   brio::cli::add_eval_command(app, exit_code);
   brio::cli::add_play_command(app, exit_code);
+  brio::cli::add_plan_command(app, exit_code);
   brio::cli::add_sweep_command(app, exit_code);
   brio::cli::add_parameters_command(app, exit_code);
   brio::cli::add_plot_command(app, exit_code);

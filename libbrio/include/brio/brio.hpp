@@ -11,6 +11,7 @@
 #include <brio/maze_format.hpp>
 #include <brio/model.hpp>
 #include <brio/path_follower.hpp>
+#include <brio/path_speed_planner.hpp>
 #include <brio/physics_params.hpp>
 #include <brio/simulation.hpp>
 #include <brio/version.hpp>

@@ -1,0 +1,336 @@
+// brio plan: a whole board from its start to its goal by the path-speed planner (brio::PathSpeedPlanner), which
+// knows the model: per episode how it ended and when, over episodes the goals, the times, the shortcuts and holes,
+// beside the analytic floors of the path and the records on the real board; --search picks the planner's settings
+// by playing the model with each of a grid of them.
+#include "board_records.hpp"
+#include "cli_support.hpp"
+
+#include <brio/data_files.hpp>
+#include <brio/error.hpp>
+#include <brio/maze_format.hpp>
+#include <brio/model.hpp>
+#include <brio/path_speed_planner.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+namespace brio::cli {
+namespace {
+
+struct PlanOptions {
+  std::string maze = "classic";
+  std::string urdf;
+  int episodes = 10;
+  std::uint64_t seed = 1;
+  double start_noise = 0.001;
+  double control_rate = 55.0;
+  PathSpeedPlannerConfig planner;
+  bool search = false;
+  int search_episodes = 5;
+  bool json = false;
+};
+
+// one episode's end
+struct PlannedEpisode {
+  BoardEnd end = BoardEnd::none;
+  double time_s = 0.0;
+  double progress = 0.0;
+  int hole = -1;
+};
+
+struct PlanSummary {
+  int goals = 0, shortcuts = 0, holes = 0, timeouts = 0, other = 0;
+  double mean_goal_time_s = 0.0, best_goal_time_s = 0.0;
+  std::map<int, int> by_hole;  // 1-based hole number: balls it caught
+};
+
+BoardTaskConfig task_config(const PlanOptions& o) {
+  BoardTaskConfig c;
+  c.control_period = 1.0 / o.control_rate;
+  c.start_noise = o.start_noise;
+  c.validate();
+  return c;
+}
+
+// episodes first, first + 1, ... : the seed of episode k is seed + k
+std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c, const PathSpeedPlannerConfig& p,
+                                 std::uint64_t seed, int episodes, Progress* progress) {
+  std::vector<PlannedEpisode> out;
+  BoardTask task(model, c);
+  for (int k = 0; k < episodes; ++k) {
+    task.reset(seed + static_cast<std::uint64_t>(k));
+    const PathSpeedPlanner planner(task, p);
+    PlannedEpisode e;
+    while (!task.ended()) {
+      const auto u = planner.act(task);
+      const BoardStep st = task.step(u[0], u[1]);
+      if (st.hole >= 0) e.hole = st.hole;
+    }
+    e.end = task.end();
+    e.time_s = task.steps() * c.control_period;
+    e.progress = task.progress();
+    out.push_back(e);
+    if (progress) progress->update(static_cast<double>(k + 1) / episodes);
+  }
+  return out;
+}
+
+PlanSummary summarise(const std::vector<PlannedEpisode>& episodes) {
+  PlanSummary s;
+  double total = 0.0;
+  for (const PlannedEpisode& e : episodes) {
+    switch (e.end) {
+      case BoardEnd::goal:
+        if (s.goals == 0 || e.time_s < s.best_goal_time_s) s.best_goal_time_s = e.time_s;
+        ++s.goals;
+        total += e.time_s;
+        break;
+      case BoardEnd::shortcut: ++s.shortcuts; break;
+      case BoardEnd::hole:
+        ++s.holes;
+        ++s.by_hole[e.hole + 1];
+        break;
+      case BoardEnd::timeout: ++s.timeouts; break;
+      default: ++s.other; break;
+    }
+  }
+  if (s.goals) s.mean_goal_time_s = total / s.goals;
+  return s;
+}
+
+// the grid --search plays: each setting from search_episodes starts (seeds 1000000 + seed + k, none of the reported
+// episodes' seeds); the fastest mean time among the settings that reach the goal from every start wins
+struct SearchResult {
+  PathSpeedPlannerConfig best;
+  int settings = 0, reaching_all = 0;
+  double best_mean_s = 0.0;
+};
+
+SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanOptions& o, double joint_deg,
+                    Progress& progress) {
+  std::vector<double> tilts{0.0};
+  for (double t : {4.0, 5.0, 6.0}) {
+    if (t < joint_deg - 1e-9) tilts.push_back(t);
+  }
+  SearchResult r;
+  const std::vector<double> brakings{0.5, 0.7, 0.9, 1.0}, corners{0.03, 0.06, 0.1}, leads{0.01, 0.02, 0.03},
+      gains{8.0, 12.0};
+  const double total =
+      static_cast<double>(tilts.size() * brakings.size() * corners.size() * leads.size() * gains.size());
+  for (double tilt : tilts) {
+    for (double braking : brakings) {
+      for (double corner : corners) {
+        for (double lead : leads) {
+          for (double gain : gains) {
+            PathSpeedPlannerConfig p = o.planner;
+            p.tilt_limit_deg = tilt;
+            p.braking = braking;
+            p.corner_speed = corner;
+            p.lead = lead;
+            p.gain = gain;
+            p.top_speed = std::max(p.top_speed, corner);
+            const PlanSummary s = summarise(play(model, c, p, 1000000 + o.seed, o.search_episodes, nullptr));
+            ++r.settings;
+            progress.update(r.settings / total);
+            if (s.goals < o.search_episodes) continue;
+            ++r.reaching_all;
+            if (r.reaching_all == 1 || s.mean_goal_time_s < r.best_mean_s) {
+              r.best = p;
+              r.best_mean_s = s.mean_goal_time_s;
+            }
+          }
+        }
+      }
+    }
+  }
+  return r;
+}
+
+nlohmann::json planner_json(const PathSpeedPlannerConfig& p) {
+  return {{"braking", p.braking},
+          {"corner_speed_m_s", p.corner_speed},
+          {"top_speed_m_s", p.top_speed},
+          {"lead_m", p.lead},
+          {"gain_per_s", p.gain},
+          {"tilt_limit_deg", p.tilt_limit_deg},
+          {"corner_angle_deg", p.corner_angle_deg}};
+}
+
+// the planner's refusal, naming the option that set the field
+void validate_planner_options(const PathSpeedPlannerConfig& p) {
+  try {
+    p.validate();
+  } catch (const brio::Error& e) {
+    std::string what = e.what();
+    const std::pair<const char*, const char*> flags[] = {{"braking", "--braking"},
+                                                         {"corner_speed", "--corner-speed"},
+                                                         {"top_speed", "--top-speed"},
+                                                         {"lead", "--lead"},
+                                                         {"gain", "--gain"},
+                                                         {"tilt_limit_deg", "--tilt-limit"},
+                                                         {"corner_angle_deg", "--corner-angle"}};
+    for (const auto& [field, flag] : flags) {
+      const std::string head = std::string("planner: ") + field + " ";
+      if (what.rfind(head, 0) == 0) throw UsageError(std::string(flag) + ": " + what.substr(9));
+    }
+    throw UsageError(what);
+  }
+}
+
+int run(PlanOptions o) {
+  validate_planner_options(o.planner);
+  const auto maze_path = resolve_maze_path(o.maze);
+  const Maze maze = load_maze(maze_path);
+  if (maze.path().size() < 2 || !maze.goal()) {
+    throw UsageError("--maze: maze '" + maze.name() + "' has no marked path and goal to play to");
+  }
+  const BoardMechanism mechanism = load_board_mechanism(resolve_mechanism_path(o.urdf));
+  const BoardTaskConfig c = task_config(o);
+  const ModelPtr model = make_model(maze, mechanism, with_steps_dividing(PhysicsParams{}, c.control_period));
+  const double deg = 180.0 / 3.141592653589793;
+  const double joint_deg =
+      deg * std::min({mechanism.pitch.upper, -mechanism.pitch.lower, mechanism.roll.upper, -mechanism.roll.lower});
+  Progress progress(o.search ? "plan (search)" : "plan", show_progress(o.json));
+  SearchResult found;
+  if (o.search) {
+    found = search(model, c, o, joint_deg, progress);
+    progress.finish();
+    if (found.reaching_all == 0) {
+      throw UsageError("--search: no setting of the grid reached the goal of '" + maze.name() + "' from all " +
+                       std::to_string(o.search_episodes) + " search starts");
+    }
+    o.planner = found.best;
+  }
+  Progress playing("plan", show_progress(o.json));
+  const std::vector<PlannedEpisode> episodes = play(model, c, o.planner, o.seed, o.episodes, &playing);
+  playing.finish();
+  const PlanSummary s = summarise(episodes);
+  const double used_deg = o.planner.tilt_limit_deg > 0.0 ? std::min(o.planner.tilt_limit_deg, joint_deg) : joint_deg;
+  const PathTimeFloors floors = path_time_floors(maze.path(), model->physics().gravity, used_deg / deg);
+  const PathTimeFloors joint_floors = path_time_floors(maze.path(), model->physics().gravity, joint_deg / deg);
+  const std::string mech_name = o.urdf.empty() ? "thesis" : o.urdf;
+  if (o.json) {
+    nlohmann::json j;
+    j["maze"] = maze.name();
+    j["mechanism"] = {{"urdf", mech_name},
+                      {"tilt_limit_deg", joint_deg},
+                      {"rate_deg_s", mechanism.pitch.max_velocity * deg},
+                      {"acceleration_deg_s2", std::isfinite(mechanism.pitch.max_acceleration)
+                                                  ? nlohmann::json(mechanism.pitch.max_acceleration * deg)
+                                                  : nlohmann::json("infinite")}};
+    j["control_rate_hz"] = o.control_rate;
+    j["planner"] = planner_json(o.planner);
+    j["search"] = o.search ? nlohmann::json{{"settings", found.settings},
+                                            {"reaching_all", found.reaching_all},
+                                            {"episodes_each", o.search_episodes},
+                                            {"best_mean_s", found.best_mean_s}}
+                           : nlohmann::json(nullptr);
+    j["seed"] = o.seed;
+    j["episodes"] = o.episodes;
+    j["goals"] = s.goals;
+    j["mean_goal_time_s"] = s.goals ? nlohmann::json(s.mean_goal_time_s) : nlohmann::json(nullptr);
+    j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
+    j["shortcuts"] = s.shortcuts;
+    j["holes"] = s.holes;
+    j["timeouts"] = s.timeouts;
+    j["other_ends"] = s.other;
+    nlohmann::json caught = nlohmann::json::object();
+    for (const auto& [h, n] : s.by_hole) caught[std::to_string(h)] = n;
+    j["holes_caught"] = caught;
+    auto floors_json = [](const PathTimeFloors& f, double tilt) {
+      return nlohmann::json{{"tilt_deg", tilt},
+                            {"stop_at_corners_s", f.stop_at_corners},
+                            {"wall_at_corners_s", f.wall_at_corners},
+                            {"straight_s", f.straight}};
+    };
+    j["floors"] = floors_json(joint_floors, joint_deg);
+    j["floors_at_planner_tilt"] = floors_json(floors, used_deg);
+    nlohmann::json records = nlohmann::json::array();
+    for (const auto& r : learning::known_records(maze.name())) {
+      records.push_back({{"who", r.who}, {"seconds", r.seconds}, {"source", r.source}});
+    }
+    j["records"] = records;
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t k = 0; k < episodes.size(); ++k) {
+      list.push_back({{"episode", k + 1},
+                      {"end", to_string(episodes[k].end)},
+                      {"time_s", episodes[k].time_s},
+                      {"progress", episodes[k].progress}});
+    }
+    j["per_episode"] = list;
+    std::cout << j.dump(2) << "\n";
+    return exit_ok;
+  }
+  std::printf(
+      "planner on %s (%s mechanism: +-%.2f deg, %.1f deg/s; actions at %.0f Hz): %d of %d episodes reached "
+      "the goal",
+      maze.name().c_str(), mech_name.c_str(), joint_deg, mechanism.pitch.max_velocity * deg, o.control_rate, s.goals,
+      o.episodes);
+  if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
+  if (const std::string records = learning::records_text(maze.name()); !records.empty()) {
+    std::printf(" (%s)", records.c_str());
+  }
+  std::printf("\n%d shortcuts (a path point %.3f m ahead in one step: not goals), %d holes, %d cut off, %d other\n",
+              s.shortcuts, c.shortcut_jump, s.holes, s.timeouts, s.other);
+  if (!s.by_hole.empty()) {
+    std::printf("holes that caught the ball:");
+    for (const auto& [h, n] : s.by_hole) std::printf(" %d (%d)", h, n);
+    std::printf("\n");
+  }
+  std::printf(
+      "floors of the path at +-%.2f deg (5/7 g sin tilt): stopping at every corner %.1f s, into a wall at every "
+      "corner %.1f s, all of it as one straight line from rest to rest %.1f s\n",
+      joint_deg, joint_floors.stop_at_corners, joint_floors.wall_at_corners, joint_floors.straight);
+  std::printf("planner: braking %g, corner speed %g m/s, top speed %g m/s, lead %g m, gain %g 1/s, tilt %s",
+              o.planner.braking, o.planner.corner_speed, o.planner.top_speed, o.planner.lead, o.planner.gain,
+              o.planner.tilt_limit_deg > 0.0 ? (app::shortest_text(o.planner.tilt_limit_deg) + " deg").c_str()
+                                             : "the mechanism's");
+  if (o.search) {
+    std::printf("; chosen by --search among %d settings (%d reached the goal from all %d search starts)",
+                found.settings, found.reaching_all, o.search_episodes);
+  }
+  std::printf("\n");
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  static PlanOptions o;
+  auto* c = app.add_subcommand("plan",
+                               "Play a whole board from start to goal with the path-speed planner, which knows the "
+                               "model: the fastest play brio knows the physics allows (docs/planning.md)");
+  c->add_option("--maze", o.maze, "maze file or built-in name (default classic)");
+  c->add_option("--urdf", o.urdf,
+                "board mechanism: a URDF file, or thesis (the default: +-3 deg, 60 deg/s) or real (the real board: "
+                "+-8 deg, XL330-M077-T servos; docs/physics.md)");
+  c->add_option("--episodes", o.episodes, "episodes to play (default 10)")->check(CLI::Range(1, 100000));
+  c->add_option("--seed", o.seed, "seed of the start noise of episode 1; episode k uses seed + k - 1 (default 1)")
+      ->check(app::seed_validator());
+  c->add_option("--start-noise", o.start_noise, "standard deviation of the start along each axis (m, default 0.001)")
+      ->check(CLI::Range(0.0, 0.1));
+  c->add_option("--control-rate", o.control_rate,
+                "actions per second (default 55, CyberRunner's; the physics step is made to divide its period)")
+      ->check(CLI::Range(1.0, 1000.0));
+  c->add_option("--braking", o.planner.braking,
+                "brake into corners at this fraction of the rolling law's most at the tilt used (default 1)");
+  c->add_option("--corner-speed", o.planner.corner_speed, "speed allowed at a corner of the path (m/s, default 0.06)");
+  c->add_option("--top-speed", o.planner.top_speed, "speed never exceeded (m/s, default 0.6)");
+  c->add_option("--lead", o.planner.lead, "steer at the path point this far ahead (m, default 0.03)");
+  c->add_option("--gain", o.planner.gain, "acceleration per m/s of velocity error (1/s, default 8)");
+  c->add_option("--tilt-limit", o.planner.tilt_limit_deg, "most tilt used (deg; default 0: the mechanism's)");
+  c->add_option("--corner-angle", o.planner.corner_angle_deg,
+                "a path waypoint turning by more than this is a corner (deg, default 20)");
+  c->add_flag("--search", o.search,
+              "first choose braking, corner speed, lead, gain and tilt from a grid by playing each (docs/planning.md)");
+  c->add_option("--search-episodes", o.search_episodes, "starts each setting of --search plays (default 5)")
+      ->check(CLI::Range(1, 1000));
+  c->add_flag("--json", o.json, "print one JSON object instead of text");
+  c->callback([&exit_code] { exit_code = run(o); });
+}
+
+}  // namespace brio::cli

@@ -1,0 +1,57 @@
+#pragma once
+/// @file path_speed_planner.hpp  A fast play of a whole board that knows the model: a speed profile along the marked
+/// path, braking by the rolling law into each corner, tracked by tilt-rate commands; and the analytic floors on the
+/// time to the goal that bound any play of a path.
+
+#include <brio/board_task.hpp>
+
+#include <array>
+#include <vector>
+
+namespace brio {
+
+/// How the planner plays: its speed profile and its tracking.
+struct PathSpeedPlannerConfig {
+  double braking = 1.0;          ///< braking into a corner at this fraction of the rolling law's most at tilt_limit
+  double corner_speed = 0.06;    ///< speed allowed at a corner of the path (m/s)
+  double top_speed = 0.6;        ///< speed never exceeded (m/s)
+  double lead = 0.03;            ///< the ball is steered at the path point this far ahead of its own (m)
+  double gain = 8.0;             ///< acceleration commanded per m/s of velocity error (1/s)
+  double tilt_limit_deg = 0.0;   ///< most tilt used (deg); 0: the mechanism's own limit
+  double corner_angle_deg = 20;  ///< a path waypoint whose direction turns by more than this is a corner (deg)
+  /// Throws brio::Error naming the first invalid field.
+  void validate() const;
+};
+
+/// Plays a BoardTask (rate commands) from its state each control period; holds only the path's corners.
+class PathSpeedPlanner {
+public:
+  /// Throws brio::Error on a bad config or a task that does not take rate commands.
+  PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config);
+  /// The rate commands (pitch, roll; each in [-1, 1]) for the task's state now.
+  std::array<double, 2> act(const BoardTask& task) const;
+  /// The speed the profile allows at arc length s (m/s).
+  double speed_at(double s) const;
+  /// Arc lengths of the path's corners (m), ascending, the path's end last.
+  const std::vector<double>& corners() const noexcept { return corners_; }
+  /// The tilt used (rad).
+  double tilt_limit() const noexcept { return tilt_limit_; }
+
+private:
+  PathSpeedPlannerConfig config_;
+  std::vector<double> corners_;
+  double tilt_limit_ = 0.0;
+  double deceleration_ = 0.0;
+};
+
+/// Estimates of the time (s) to roll a path tilted at most tilt (rad), by the rolling law a = 5/7 g sin(tilt).
+struct PathTimeFloors {
+  double stop_at_corners = 0.0;  ///< every segment from rest to rest: 2 sqrt(l / a) each
+  double wall_at_corners = 0.0;  ///< every segment from rest, accelerating into a wall at its end: sqrt(2 l / a) each
+  double straight = 0.0;         ///< the whole length L as one straight line from rest to rest: 2 sqrt(L / a)
+};
+
+/// The floors of path (m, board frame) at gravity (m/s^2) and tilt (rad); infinite for a tilt of 0.
+PathTimeFloors path_time_floors(const std::vector<Vec2>& path, double gravity, double tilt);
+
+}  // namespace brio

@@ -1,0 +1,91 @@
+#include "brio/path_speed_planner.hpp"
+
+#include "brio/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace brio {
+
+void PathSpeedPlannerConfig::validate() const {
+  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!in(braking, 0.01, 1.0)) throw Error("planner: braking must be in [0.01, 1] of the rolling law's most");
+  if (!in(corner_speed, 0.0, 2.0)) throw Error("planner: corner_speed must be in [0, 2] m/s");
+  if (!in(top_speed, 0.001, 5.0) || top_speed < corner_speed) {
+    throw Error("planner: top_speed must be in [0.001, 5] m/s and at least corner_speed");
+  }
+  if (!in(lead, 0.0, 0.2)) throw Error("planner: lead must be in [0, 0.2] m");
+  if (!in(gain, 0.1, 1000.0)) throw Error("planner: gain must be in [0.1, 1000] 1/s");
+  if (!in(tilt_limit_deg, 0.0, 45.0))
+    throw Error("planner: tilt_limit_deg must be in [0, 45] deg (0: the mechanism's)");
+  if (!in(corner_angle_deg, 0.0, 180.0)) throw Error("planner: corner_angle_deg must be in [0, 180] deg");
+}
+
+PathSpeedPlanner::PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config) : config_(config) {
+  config_.validate();
+  if (task.config().actions != BoardActions::rate) throw Error("planner: the task must take rate commands");
+  const BoardMechanism& m = task.model()->mechanism();
+  const double joint = std::min({m.pitch.upper, -m.pitch.lower, m.roll.upper, -m.roll.lower});
+  const double deg = std::numbers::pi / 180.0;
+  tilt_limit_ = config_.tilt_limit_deg > 0.0 ? std::min(joint, config_.tilt_limit_deg * deg) : joint;
+  deceleration_ = config_.braking * 5.0 / 7.0 * task.model()->physics().gravity * std::sin(tilt_limit_);
+  const auto& p = task.path().points();
+  const double turn = std::cos(config_.corner_angle_deg * deg);
+  double s = 0.0;
+  for (std::size_t k = 1; k + 1 < p.size(); ++k) {
+    s += (p[k] - p[k - 1]).norm();
+    const Vec2 a = p[k] - p[k - 1], b = p[k + 1] - p[k];
+    if (a.norm() > 0.0 && b.norm() > 0.0 && a.normalized().dot(b.normalized()) < turn) corners_.push_back(s);
+  }
+  corners_.push_back(task.path().length());
+}
+
+double PathSpeedPlanner::speed_at(double s) const {
+  const auto next = std::lower_bound(corners_.begin(), corners_.end(), s);
+  const double to_corner = next == corners_.end() ? 0.0 : std::max(0.0, *next - s);
+  const double v = config_.corner_speed;
+  return std::min(config_.top_speed, std::sqrt(v * v + 2.0 * deceleration_ * to_corner));
+}
+
+std::array<double, 2> PathSpeedPlanner::act(const BoardTask& task) const {
+  const BallOnBoard b = task.simulation().ball();
+  const Vec2 p(b.position.x(), b.position.y()), v(b.velocity.x(), b.velocity.y());
+  const double s = task.along();
+  // towards the path point lead ahead, at the profile's speed
+  Vec2 towards = task.path().point_at(s + config_.lead) - p;
+  const double n = towards.norm();
+  towards = n > 1e-6 ? Vec2(towards / n) : task.path().tangent_at(s);
+  const Vec2 wanted = config_.gain * (speed_at(s) * towards - v);
+  // the tilt that rolls the ball at that acceleration (positive pitch towards +x, positive roll towards -y)
+  const double k = 5.0 / 7.0 * task.model()->physics().gravity;
+  const double pitch = std::clamp(std::asin(std::clamp(wanted.x() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_);
+  const double roll = std::clamp(-std::asin(std::clamp(wanted.y() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_);
+  // rate commands that bring each joint's command there within one control period, as far as its servo allows
+  const SimState& now = task.simulation().state();
+  const BoardMechanism& m = task.model()->mechanism();
+  const double dt = task.config().control_period;
+  return {std::clamp((pitch - now.pitch_command) / (m.pitch.max_velocity * dt), -1.0, 1.0),
+          std::clamp((roll - now.roll_command) / (m.roll.max_velocity * dt), -1.0, 1.0)};
+}
+
+PathTimeFloors path_time_floors(const std::vector<Vec2>& path, double gravity, double tilt) {
+  const double a = 5.0 / 7.0 * gravity * std::sin(tilt);
+  if (!(a > 0.0)) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {inf, inf, inf};
+  }
+  PathTimeFloors f;
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double l = (path[k] - path[k - 1]).norm();
+    length += l;
+    f.stop_at_corners += 2.0 * std::sqrt(l / a);
+    f.wall_at_corners += std::sqrt(2.0 * l / a);
+  }
+  f.straight = 2.0 * std::sqrt(length / a);
+  return f;
+}
+
+}  // namespace brio
