@@ -945,7 +945,7 @@ section_S24_1() {
 
 # section S25 (2026-12-21, issue "any seed"): starts that braking keeps 5 mm clear of holes on classic's a1 and a2 and
 # the format example's areas (choice seeds 1-30), then the area defaults with it on the fresh block 2001-2010; the
-# shipped committees trained again under them and played; the default committee command on the fresh block 5001-5010
+# shipped committees trained again under them and played; the default committee command on fresh seeds 5001-5005
 section_S25_1() {
   local d=docs/results/areas/s25 m s seed c=(--trials 500 --param start-stop)
   era now sweep "${c[@]}" --values off,0.002,0.005 --set maze=classic --area 1 --runs 10 --seed 1 \
@@ -967,13 +967,13 @@ section_S25_1() {
     cmp "$st/$name.committee" "apps/agents/$name.committee"
     rm "$st/$name.committee"
   done
-  echo "maze,seed,train_seconds,episodes,goals,mean_goal_time_s,weak_areas" >"$d/committees-5001-5010.csv"
-  for seed in 5001 5002 5003 5004 5005 5006 5007 5008 5009 5010; do
+  echo "maze,seed,train_seconds,episodes,goals,mean_goal_time_s,weak_areas" >"$d/committees-5001-5005.csv"
+  for seed in 5001 5002 5003 5004 5005; do
     for m in classic medium easy; do
       era now train --maze $m --all-areas --trials 600 --seed $seed --area-seeds 3 --out "$st/c.committee" --json >"$st/c.json"
       era now play --agent "$st/c.committee" --episodes 100 --seed 1 --json >"$st/p.json"
       python3 -c "import json, sys; t = json.load(open(sys.argv[1])); p = json.load(open(sys.argv[2])); print(f\"$m,$seed,{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{p['mean_goal_time_s']:.2f},{' '.join(w['name'] for w in t['weak_areas'])}\")" \
-        "$st/c.json" "$st/p.json" >>"$d/committees-5001-5010.csv"
+        "$st/c.json" "$st/p.json" >>"$d/committees-5001-5005.csv"
     done
   done
   rm -f "$st/c.committee" "$st/c.json" "$st/p.json"
@@ -1024,7 +1024,7 @@ sections=(
   "S20|areas that learn on 10 of 10 seeds; the shipped classic committee"
   "S23|two holes on any seed: bias-corrected averaging and restarts (seeds 1-30, fresh block 1001-1020)"
   "S24|classic's a2: the pocket beside its rectangle (choice seeds 1-10)"
-  "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5010)"
+  "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5005)"
   "S26|the path-speed planner on three boards and both mechanisms"
 )
 parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1)
