@@ -61,9 +61,9 @@ std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c
                                  std::uint64_t seed, int episodes, Progress* progress) {
   std::vector<PlannedEpisode> out;
   BoardTask task(model, c);
+  const PathSpeedPlanner planner(task, p);
   for (int k = 0; k < episodes; ++k) {
     task.reset(seed + static_cast<std::uint64_t>(k));
-    const PathSpeedPlanner planner(task, p);
     PlannedEpisode e;
     while (!task.ended()) {
       const auto u = planner.act(task);
@@ -116,16 +116,13 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
   for (double t : {4.0, 5.0, 6.0}) {
     if (t < joint_deg - 1e-9) tilts.push_back(t);
   }
-  SearchResult r;
-  const std::vector<double> brakings{0.5, 0.7, 0.9, 1.0}, corners{0.03, 0.06, 0.1}, leads{0.01, 0.02, 0.03},
-      gains{8.0, 12.0};
-  const double total =
-      static_cast<double>(tilts.size() * brakings.size() * corners.size() * leads.size() * gains.size());
+  // the grid in the order it is played: tilt, braking, corner speed, lead, gain, the last varying fastest
+  std::vector<PathSpeedPlannerConfig> grid;
   for (double tilt : tilts) {
-    for (double braking : brakings) {
-      for (double corner : corners) {
-        for (double lead : leads) {
-          for (double gain : gains) {
+    for (double braking : {0.5, 0.7, 0.9, 1.0}) {
+      for (double corner : {0.03, 0.06, 0.1}) {
+        for (double lead : {0.01, 0.02, 0.03}) {
+          for (double gain : {8.0, 12.0}) {
             PathSpeedPlannerConfig p = o.planner;
             p.tilt_limit_deg = tilt;
             p.braking = braking;
@@ -133,18 +130,22 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
             p.lead = lead;
             p.gain = gain;
             p.top_speed = std::max(p.top_speed, corner);
-            const PlanSummary s = summarise(play(model, c, p, 1000000 + o.seed, o.search_episodes, nullptr));
-            ++r.settings;
-            progress.update(r.settings / total);
-            if (s.goals < o.search_episodes) continue;
-            ++r.reaching_all;
-            if (r.reaching_all == 1 || s.mean_goal_time_s < r.best_mean_s) {
-              r.best = p;
-              r.best_mean_s = s.mean_goal_time_s;
-            }
+            grid.push_back(p);
           }
         }
       }
+    }
+  }
+  SearchResult r;
+  for (const PathSpeedPlannerConfig& p : grid) {
+    const PlanSummary s = summarise(play(model, c, p, 1000000 + o.seed, o.search_episodes, nullptr));
+    ++r.settings;
+    progress.update(static_cast<double>(r.settings) / static_cast<double>(grid.size()));
+    if (s.goals < o.search_episodes) continue;
+    ++r.reaching_all;
+    if (r.reaching_all == 1 || s.mean_goal_time_s < r.best_mean_s) {
+      r.best = p;
+      r.best_mean_s = s.mean_goal_time_s;
     }
   }
   return r;
@@ -192,11 +193,10 @@ int run(PlanOptions o) {
   const BoardTaskConfig c = task_config(o);
   const ModelPtr model = make_model(maze, mechanism, with_steps_dividing(PhysicsParams{}, c.control_period));
   const double deg = 180.0 / 3.141592653589793;
-  const double joint_deg =
-      deg * std::min({mechanism.pitch.upper, -mechanism.pitch.lower, mechanism.roll.upper, -mechanism.roll.lower});
-  Progress progress(o.search ? "plan (search)" : "plan", show_progress(o.json));
+  const double joint_deg = deg * planner_tilt_limit(mechanism, PathSpeedPlannerConfig{});
   SearchResult found;
   if (o.search) {
+    Progress progress("plan (search)", show_progress(o.json));
     found = search(model, c, o, joint_deg, progress);
     progress.finish();
     if (found.reaching_all == 0) {
@@ -209,6 +209,7 @@ int run(PlanOptions o) {
   const std::vector<PlannedEpisode> episodes = play(model, c, o.planner, o.seed, o.episodes, &playing);
   playing.finish();
   const PlanSummary s = summarise(episodes);
+  // the planner's tilt in degrees as given (planner_tilt_limit's rule, without a round trip through radians)
   const double used_deg = o.planner.tilt_limit_deg > 0.0 ? std::min(o.planner.tilt_limit_deg, joint_deg) : joint_deg;
   const PathTimeFloors floors = path_time_floors(maze.path(), model->physics().gravity, used_deg / deg);
   const PathTimeFloors joint_floors = path_time_floors(maze.path(), model->physics().gravity, joint_deg / deg);

@@ -23,13 +23,16 @@ void PathSpeedPlannerConfig::validate() const {
   if (!in(corner_angle_deg, 0.0, 180.0)) throw Error("planner: corner_angle_deg must be in [0, 180] deg");
 }
 
+double planner_tilt_limit(const BoardMechanism& m, const PathSpeedPlannerConfig& config) {
+  const double joint = std::min({m.pitch.upper, -m.pitch.lower, m.roll.upper, -m.roll.lower});
+  return config.tilt_limit_deg > 0.0 ? std::min(joint, config.tilt_limit_deg * (std::numbers::pi / 180.0)) : joint;
+}
+
 PathSpeedPlanner::PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config) : config_(config) {
   config_.validate();
   if (task.config().actions != BoardActions::rate) throw Error("planner: the task must take rate commands");
-  const BoardMechanism& m = task.model()->mechanism();
-  const double joint = std::min({m.pitch.upper, -m.pitch.lower, m.roll.upper, -m.roll.lower});
+  tilt_limit_ = planner_tilt_limit(task.model()->mechanism(), config_);
   const double deg = std::numbers::pi / 180.0;
-  tilt_limit_ = config_.tilt_limit_deg > 0.0 ? std::min(joint, config_.tilt_limit_deg * deg) : joint;
   deceleration_ = config_.braking * 5.0 / 7.0 * task.model()->physics().gravity * std::sin(tilt_limit_);
   const auto& p = task.path().points();
   const double turn = std::cos(config_.corner_angle_deg * deg);

@@ -23,6 +23,10 @@ struct PathSpeedPlannerConfig {
   void validate() const;
 };
 
+/// The tilt (rad) the planner uses on mechanism: the least of its joints' limits either way, or config's
+/// tilt_limit_deg where that is set and less.
+double planner_tilt_limit(const BoardMechanism& mechanism, const PathSpeedPlannerConfig& config);
+
 /// Plays a BoardTask (rate commands) from its state each control period; holds only the path's corners.
 class PathSpeedPlanner {
 public:
