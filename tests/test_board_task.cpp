@@ -305,8 +305,51 @@ TEST_CASE(path_speed_planner_brakes_by_the_rolling_law) {
   bad = p;
   bad.top_speed = 0.01;
   CHECK(throws_with([&] { brio::PathSpeedPlanner(task, bad); }, "top_speed"));
-  brio::BoardTaskConfig discrete = c;
-  discrete.actions = brio::BoardActions::discrete;
-  brio::BoardTask other(model_of(u_turn_maze(), c.control_period), discrete);
-  CHECK(throws_with([&] { brio::PathSpeedPlanner(other, p); }, "rate commands"));
+  bad = p;
+  bad.reaction = -1.0;
+  CHECK(throws_with([&] { brio::PathSpeedPlanner(task, bad); }, "reaction"));
+  CHECK(throws_with([&] { (void)planner.act_discrete(task); }, "discrete"));
+}
+
+// with the thesis's discrete actions (0.1 deg per 25 ms) the tilt takes 2 x 3 / 0.1 periods, 1.5 s, to swing from
+// one limit to the other; a reaction of R swings brakes that much earlier: the speed u allowed d before a corner
+// rolls u R 1.5 s on and then brakes to corner_speed at the rolling law's rate, u t + (u^2 - v^2) / 2a = d (and
+// where that u is below corner_speed, corner_speed, which needs no braking); the
+// planner acting by those actions plays the u-turn to its goal, and each action turns both motors towards its tilt
+TEST_CASE(path_speed_planner_brakes_early_for_slow_discrete_actions) {
+  brio::BoardTaskConfig c;
+  c.control_period = 0.025;
+  c.actions = brio::BoardActions::discrete;
+  brio::BoardTask task(model_of(u_turn_maze(), c.control_period), c);
+  task.reset(3);
+  brio::PathSpeedPlannerConfig p;
+  p.braking = 0.5;
+  p.corner_speed = 0.05;
+  p.reaction = 0.5;
+  const brio::PathSpeedPlanner planner(task, p);
+  const double a = 0.5 * 5.0 / 7.0 * brio::PhysicsParams{}.gravity * std::sin(3.0 * deg);
+  const double t = 0.5 * (2.0 * 3.0 / 0.1) * 0.025;
+  const double corner = planner.corners()[0];
+  CHECK(std::abs(planner.speed_at(corner) - 0.05) < 1e-12);
+  CHECK(std::abs(planner.speed_at(corner - 0.005) - 0.05) < 1e-12);
+  for (double before : {0.06, 0.08, 0.12}) {
+    const double u = planner.speed_at(corner - before);
+    CHECK(std::abs(u * t + (u * u - 0.05 * 0.05) / (2.0 * a) - before) < 1e-9);
+  }
+  brio::PathSpeedPlannerConfig at_once = p;
+  at_once.reaction = 0.0;
+  CHECK(brio::PathSpeedPlanner(task, at_once).speed_at(corner - 0.08) > planner.speed_at(corner - 0.08) + 0.01);
+  while (!task.ended()) {
+    const double pitch = task.simulation().state().pitch_command;
+    const int action = planner.act_discrete(task);
+    CHECK(action >= 0 && action <= 3);
+    task.step(action);
+    // the command moved one step (or stayed at its limit)
+    const double moved = std::abs(task.simulation().state().pitch_command - pitch);
+    CHECK(std::abs(moved - 0.1 * deg) < 1e-12 || moved < 1e-12);
+  }
+  std::printf("planner by discrete actions on the u-turn: %s after %.2f s\n", brio::to_string(task.end()),
+              task.steps() * c.control_period);
+  CHECK(task.end() == brio::BoardEnd::goal);
+  CHECK(throws_with([&] { (void)planner.act(task); }, "rate commands"));
 }

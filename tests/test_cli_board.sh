@@ -206,20 +206,25 @@ cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the on
 case_planner_plays_to_the_goal() {
 # the path-speed planner reaches easy's goal from every start, no faster than the rolling law allows: from rest at
 # most 3 deg, 5/7 g sin 3 deg, over the straight line from start to goal; the same seed plays the same episodes
-expect 0 "" -- "$brio" plan --maze easy --episodes 3 --json
-cp "$work/out" "$work/plan1.json"
-python3 - "$work/out" "$(dirname "$0")/../libbrio/data/mazes/easy.maze" <<'PY' || fail "brio plan did not play easy to its goal within the physics"
-import json, math, sys
-d = json.load(open(sys.argv[1]))
-start = goal = None
-for line in open(sys.argv[2]):
+local dist
+dist=$(python3 - "$(dirname "$0")/../libbrio/data/mazes/easy.maze" <<'PY'
+import math, sys
+for line in open(sys.argv[1]):
     w = line.split()
     if w and w[0] == "start":
         start = (float(w[1]), float(w[2]))
     if w and w[0] == "goal":
         goal = (float(w[1]), float(w[2]))
+print(math.dist(start, goal))
+PY
+)
+expect 0 "" -- "$brio" plan --maze easy --episodes 3 --json
+cp "$work/out" "$work/plan1.json"
+python3 - "$work/out" "$dist" <<'PY' || fail "brio plan did not play easy to its goal within the physics"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
 a = 5 / 7 * 9.81 * math.sin(math.radians(3))
-floor = math.sqrt(2 * math.dist(start, goal) / a)
+floor = math.sqrt(2 * float(sys.argv[2]) / a)
 assert d["goals"] == 3 and d["shortcuts"] == 0, d
 assert all(e["end"] == "goal" for e in d["per_episode"]), d["per_episode"]
 assert d["best_goal_time_s"] > floor, (d["best_goal_time_s"], floor)
@@ -230,6 +235,24 @@ expect 0 "" -- "$brio" plan --maze easy --episodes 3 --json
 cmp -s "$work/out" "$work/plan1.json" || fail "brio plan: the same seed played other episodes"
 expect 0 "" -- "$brio" plan --maze easy --episodes 1 --urdf real
 grep -q "real mechanism: +-8.00 deg" "$work/out" || fail "brio plan --urdf real did not play the real mechanism"
+# by the thesis's four actions (0.1 deg per 25 ms, as the areas' QCONs act) the tilt turns at most 4 deg/s on each
+# joint: the ball's acceleration then changes by at most sqrt(2) 5/7 g 4 deg/s per second, so from rest it needs
+# at least (6 d / j)^(1/3) to cover the start-goal distance d, besides sqrt(2 d / a)
+expect 0 "" -- "$brio" plan --maze easy --episodes 1 --actions discrete --control-rate 40 --braking 0.9 \
+  --corner-speed 0.1 --lead 0.02 --json
+python3 - "$work/out" "$dist" <<'PY' || fail "brio plan --actions discrete did not play easy to its goal within the physics"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+dist = float(sys.argv[2])
+a = 5 / 7 * 9.81 * math.sin(math.radians(3))
+j = math.sqrt(2) * 5 / 7 * 9.81 * math.radians(0.1 / 0.025)
+floor = max(math.sqrt(2 * dist / a), (6 * dist / j) ** (1 / 3))
+assert d["actions"] == "discrete" and d["action_step_deg"] == 0.1 and d["control_rate_hz"] == 40.0, d
+assert d["per_episode"][0]["end"] == "goal", d["per_episode"]
+assert d["best_goal_time_s"] > floor, (d["best_goal_time_s"], floor)
+PY
+expect 2 "--actions" -- "$brio" plan --maze easy --actions continuous
+expect 2 "--reaction: reaction must be in [0, 10]" -- "$brio" plan --maze easy --reaction -1
 expect 2 "--braking: braking must be in [0.01, 1]" -- "$brio" plan --maze easy --braking 0
 expect 2 "--top-speed: top_speed must be" -- "$brio" plan --maze easy --corner-speed 1 --top-speed 0.5
 expect 2 "--lead: lead must be in [0, 0.2] m" -- "$brio" plan --maze easy --lead -1

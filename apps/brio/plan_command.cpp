@@ -28,6 +28,8 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double start_noise = 0.001;
   double control_rate = 55.0;
+  std::string actions = "rate";
+  double action_step = 0.1;
   PathSpeedPlannerConfig planner;
   bool search = false;
   int search_episodes = 5;
@@ -52,6 +54,8 @@ BoardTaskConfig task_config(const PlanOptions& o) {
   BoardTaskConfig c;
   c.control_period = 1.0 / o.control_rate;
   c.start_noise = o.start_noise;
+  c.actions = o.actions == "discrete" ? BoardActions::discrete : BoardActions::rate;
+  c.action_step_deg = o.action_step;
   c.validate();
   return c;
 }
@@ -66,8 +70,13 @@ std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c
     task.reset(seed + static_cast<std::uint64_t>(k));
     PlannedEpisode e;
     while (!task.ended()) {
-      const auto u = planner.act(task);
-      const BoardStep st = task.step(u[0], u[1]);
+      BoardStep st;
+      if (c.actions == BoardActions::discrete) {
+        st = task.step(planner.act_discrete(task));
+      } else {
+        const auto u = planner.act(task);
+        st = task.step(u[0], u[1]);
+      }
       if (st.hole >= 0) e.hole = st.hole;
     }
     e.end = task.end();
@@ -116,21 +125,33 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
   for (double t : {4.0, 5.0, 6.0}) {
     if (t < joint_deg - 1e-9) tilts.push_back(t);
   }
-  // the grid in the order it is played: tilt, braking, corner speed, lead, gain, the last varying fastest
+  // the grid in the order it is played: reaction, tilt, braking, corner speed, lead, gain, the last varying fastest;
+  // discrete actions turn the tilt slowly (a swing of 1.5 s at the thesis's 0.1 deg per 25 ms), so their grid also
+  // brakes early and more gently and takes corners faster
+  const bool discrete = c.actions == BoardActions::discrete;
+  const std::vector<double> reactions =
+      discrete ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{o.planner.reaction};
+  const std::vector<double> brakings =
+      discrete ? std::vector<double>{0.3, 0.5, 0.7, 1.0} : std::vector<double>{0.5, 0.7, 0.9, 1.0};
+  const std::vector<double> corners =
+      discrete ? std::vector<double>{0.03, 0.06, 0.1, 0.15} : std::vector<double>{0.03, 0.06, 0.1};
   std::vector<PathSpeedPlannerConfig> grid;
-  for (double tilt : tilts) {
-    for (double braking : {0.5, 0.7, 0.9, 1.0}) {
-      for (double corner : {0.03, 0.06, 0.1}) {
-        for (double lead : {0.01, 0.02, 0.03}) {
-          for (double gain : {8.0, 12.0}) {
-            PathSpeedPlannerConfig p = o.planner;
-            p.tilt_limit_deg = tilt;
-            p.braking = braking;
-            p.corner_speed = corner;
-            p.lead = lead;
-            p.gain = gain;
-            p.top_speed = std::max(p.top_speed, corner);
-            grid.push_back(p);
+  for (double reaction : reactions) {
+    for (double tilt : tilts) {
+      for (double braking : brakings) {
+        for (double corner : corners) {
+          for (double lead : {0.01, 0.02, 0.03}) {
+            for (double gain : {8.0, 12.0}) {
+              PathSpeedPlannerConfig p = o.planner;
+              p.tilt_limit_deg = tilt;
+              p.braking = braking;
+              p.corner_speed = corner;
+              p.lead = lead;
+              p.gain = gain;
+              p.reaction = reaction;
+              p.top_speed = std::max(p.top_speed, corner);
+              grid.push_back(p);
+            }
           }
         }
       }
@@ -158,7 +179,8 @@ nlohmann::json planner_json(const PathSpeedPlannerConfig& p) {
           {"lead_m", p.lead},
           {"gain_per_s", p.gain},
           {"tilt_limit_deg", p.tilt_limit_deg},
-          {"corner_angle_deg", p.corner_angle_deg}};
+          {"corner_angle_deg", p.corner_angle_deg},
+          {"reaction", p.reaction}};
 }
 
 // the planner's refusal, naming the option that set the field
@@ -173,7 +195,8 @@ void validate_planner_options(const PathSpeedPlannerConfig& p) {
                                                          {"lead", "--lead"},
                                                          {"gain", "--gain"},
                                                          {"tilt_limit_deg", "--tilt-limit"},
-                                                         {"corner_angle_deg", "--corner-angle"}};
+                                                         {"corner_angle_deg", "--corner-angle"},
+                                                         {"reaction", "--reaction"}};
     for (const auto& [field, flag] : flags) {
       const std::string head = std::string("planner: ") + field + " ";
       if (what.rfind(head, 0) == 0) throw UsageError(std::string(flag) + ": " + what.substr(9));
@@ -224,6 +247,9 @@ int run(PlanOptions o) {
                                                   ? nlohmann::json(mechanism.pitch.max_acceleration * deg)
                                                   : nlohmann::json("infinite")}};
     j["control_rate_hz"] = o.control_rate;
+    j["actions"] = o.actions;
+    j["action_step_deg"] =
+        c.actions == BoardActions::discrete ? nlohmann::json(o.action_step) : nlohmann::json(nullptr);
     j["planner"] = planner_json(o.planner);
     j["search"] = o.search ? nlohmann::json{{"settings", found.settings},
                                             {"reaching_all", found.reaching_all},
@@ -266,11 +292,12 @@ int run(PlanOptions o) {
     std::cout << j.dump(2) << "\n";
     return exit_ok;
   }
-  std::printf(
-      "planner on %s (%s mechanism: +-%.2f deg, %.1f deg/s; actions at %.0f Hz): %d of %d episodes reached "
-      "the goal",
-      maze.name().c_str(), mech_name.c_str(), joint_deg, mechanism.pitch.max_velocity * deg, o.control_rate, s.goals,
-      o.episodes);
+  const std::string how = c.actions == BoardActions::discrete
+                              ? "the thesis's four actions of " + app::shortest_text(o.action_step) + " deg"
+                              : std::string("rate commands");
+  std::printf("planner on %s (%s mechanism: +-%.2f deg, %.1f deg/s; %s at %.0f Hz): %d of %d episodes reached the goal",
+              maze.name().c_str(), mech_name.c_str(), joint_deg, mechanism.pitch.max_velocity * deg, how.c_str(),
+              o.control_rate, s.goals, o.episodes);
   if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
   if (const std::string records = learning::records_text(maze.name()); !records.empty()) {
     std::printf(" (%s)", records.c_str());
@@ -286,10 +313,12 @@ int run(PlanOptions o) {
       "floors of the path at +-%.2f deg (5/7 g sin tilt): stopping at every corner %.1f s, into a wall at every "
       "corner %.1f s, all of it as one straight line from rest to rest %.1f s\n",
       joint_deg, joint_floors.stop_at_corners, joint_floors.wall_at_corners, joint_floors.straight);
-  std::printf("planner: braking %g, corner speed %g m/s, top speed %g m/s, lead %g m, gain %g 1/s, tilt %s",
-              o.planner.braking, o.planner.corner_speed, o.planner.top_speed, o.planner.lead, o.planner.gain,
-              o.planner.tilt_limit_deg > 0.0 ? (app::shortest_text(o.planner.tilt_limit_deg) + " deg").c_str()
-                                             : "the mechanism's");
+  std::printf(
+      "planner: braking %g, reaction %g, corner speed %g m/s, top speed %g m/s, lead %g m, gain %g 1/s, tilt %s",
+      o.planner.braking, o.planner.reaction, o.planner.corner_speed, o.planner.top_speed, o.planner.lead,
+      o.planner.gain,
+      o.planner.tilt_limit_deg > 0.0 ? (app::shortest_text(o.planner.tilt_limit_deg) + " deg").c_str()
+                                     : "the mechanism's");
   if (o.search) {
     std::printf("; chosen by --search among %d settings (%d reached the goal from all %d search starts)",
                 found.settings, found.reaching_all, o.search_episodes);
@@ -317,6 +346,14 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   c->add_option("--control-rate", o.control_rate,
                 "actions per second (default 55, CyberRunner's; the physics step is made to divide its period)")
       ->check(CLI::Range(1.0, 1000.0));
+  c->add_option("--actions", o.actions,
+                "rate (two tilt-rate commands, as CyberRunner's; the default) or discrete (the thesis's four actions, "
+                "each turning both motor commands by --action-step, as the areas' QCONs act)")
+      ->check(CLI::IsMember({"rate", "discrete"}));
+  c->add_option("--action-step", o.action_step,
+                "with --actions discrete: each action's turn of each motor (deg, "
+                "default 0.1, the thesis's)")
+      ->check(CLI::Range(0.001, 10.0));
   c->add_option("--braking", o.planner.braking,
                 "brake into corners at this fraction of the rolling law's most at the tilt used (default 1)");
   c->add_option("--corner-speed", o.planner.corner_speed, "speed allowed at a corner of the path (m/s, default 0.06)");
@@ -326,8 +363,12 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   c->add_option("--tilt-limit", o.planner.tilt_limit_deg, "most tilt used (deg; default 0: the mechanism's)");
   c->add_option("--corner-angle", o.planner.corner_angle_deg,
                 "a path waypoint turning by more than this is a corner (deg, default 20)");
+  c->add_option("--reaction", o.planner.reaction,
+                "brake this many swings of the tilt early (a swing: the commands' time from one tilt limit to the "
+                "other; default 0)");
   c->add_flag("--search", o.search,
-              "first choose braking, corner speed, lead, gain and tilt from a grid by playing each (docs/planning.md)");
+              "first choose braking, corner speed, lead, gain and tilt (and with discrete actions the reaction) from a "
+              "grid by playing each (docs/planning.md)");
   c->add_option("--search-episodes", o.search_episodes, "starts each setting of --search plays (default 5)")
       ->check(CLI::Range(1, 1000));
   c->add_flag("--json", o.json, "print one JSON object instead of text");

@@ -21,6 +21,7 @@ void PathSpeedPlannerConfig::validate() const {
   if (!in(tilt_limit_deg, 0.0, 45.0))
     throw Error("planner: tilt_limit_deg must be in [0, 45] deg (0: the mechanism's)");
   if (!in(corner_angle_deg, 0.0, 180.0)) throw Error("planner: corner_angle_deg must be in [0, 180] deg");
+  if (!in(reaction, 0.0, 10.0)) throw Error("planner: reaction must be in [0, 10] swings of the tilt");
 }
 
 double planner_tilt_limit(const BoardMechanism& m, const PathSpeedPlannerConfig& config) {
@@ -30,10 +31,15 @@ double planner_tilt_limit(const BoardMechanism& m, const PathSpeedPlannerConfig&
 
 PathSpeedPlanner::PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config) : config_(config) {
   config_.validate();
-  if (task.config().actions != BoardActions::rate) throw Error("planner: the task must take rate commands");
   tilt_limit_ = planner_tilt_limit(task.model()->mechanism(), config_);
   const double deg = std::numbers::pi / 180.0;
   deceleration_ = config_.braking * 5.0 / 7.0 * task.model()->physics().gravity * std::sin(tilt_limit_);
+  // the commands' fastest turn of the tilt: the servo's rate, or one discrete step per control period
+  const BoardMechanism& m = task.model()->mechanism();
+  const double rate = task.config().actions == BoardActions::discrete
+                          ? task.config().action_step_deg * deg / task.config().control_period
+                          : std::min(m.pitch.max_velocity, m.roll.max_velocity);
+  swing_s_ = 2.0 * tilt_limit_ / rate;
   const auto& p = task.path().points();
   const double turn = std::cos(config_.corner_angle_deg * deg);
   double s = 0.0;
@@ -49,10 +55,14 @@ double PathSpeedPlanner::speed_at(double s) const {
   const auto next = std::lower_bound(corners_.begin(), corners_.end(), s);
   const double to_corner = next == corners_.end() ? 0.0 : std::max(0.0, *next - s);
   const double v = config_.corner_speed;
-  return std::min(config_.top_speed, std::sqrt(v * v + 2.0 * deceleration_ * to_corner));
+  // the speed that brakes to v within to_corner after rolling on for the reaction time, u t + (u^2 - v^2) / 2a;
+  // never below v, which needs no braking
+  const double ta = deceleration_ * config_.reaction * swing_s_;
+  const double u = -ta + std::sqrt(ta * ta + v * v + 2.0 * deceleration_ * to_corner);
+  return std::min(config_.top_speed, std::max(v, u));
 }
 
-std::array<double, 2> PathSpeedPlanner::act(const BoardTask& task) const {
+std::array<double, 2> PathSpeedPlanner::wanted_tilt(const BoardTask& task) const {
   const BallOnBoard b = task.simulation().ball();
   const Vec2 p(b.position.x(), b.position.y()), v(b.velocity.x(), b.velocity.y());
   const double s = task.along();
@@ -63,14 +73,32 @@ std::array<double, 2> PathSpeedPlanner::act(const BoardTask& task) const {
   const Vec2 wanted = config_.gain * (speed_at(s) * towards - v);
   // the tilt that rolls the ball at that acceleration (positive pitch towards +x, positive roll towards -y)
   const double k = 5.0 / 7.0 * task.model()->physics().gravity;
-  const double pitch = std::clamp(std::asin(std::clamp(wanted.x() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_);
-  const double roll = std::clamp(-std::asin(std::clamp(wanted.y() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_);
+  return {std::clamp(std::asin(std::clamp(wanted.x() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_),
+          std::clamp(-std::asin(std::clamp(wanted.y() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_)};
+}
+
+std::array<double, 2> PathSpeedPlanner::act(const BoardTask& task) const {
+  if (task.config().actions != BoardActions::rate)
+    throw Error("planner: act needs a task of rate commands, not discrete actions");
+  const auto [pitch, roll] = wanted_tilt(task);
   // rate commands that bring each joint's command there within one control period, as far as its servo allows
   const SimState& now = task.simulation().state();
   const BoardMechanism& m = task.model()->mechanism();
   const double dt = task.config().control_period;
   return {std::clamp((pitch - now.pitch_command) / (m.pitch.max_velocity * dt), -1.0, 1.0),
           std::clamp((roll - now.roll_command) / (m.roll.max_velocity * dt), -1.0, 1.0)};
+}
+
+int PathSpeedPlanner::act_discrete(const BoardTask& task) const {
+  if (task.config().actions != BoardActions::discrete) {
+    throw Error("planner: act_discrete needs a task of discrete actions");
+  }
+  const auto [pitch, roll] = wanted_tilt(task);
+  const SimState& now = task.simulation().state();
+  // the thesis's a0 to a3 turn (pitch, roll) by (-,+), (-,-), (+,+), (+,-): each motor towards its wanted tilt
+  const bool pitch_up = pitch >= now.pitch_command;
+  const bool roll_up = roll >= now.roll_command;
+  return pitch_up ? (roll_up ? 2 : 3) : (roll_up ? 0 : 1);
 }
 
 PathTimeFloors path_time_floors(const std::vector<Vec2>& path, double gravity, double tilt) {

@@ -19,6 +19,10 @@ struct PathSpeedPlannerConfig {
   double gain = 8.0;             ///< acceleration commanded per m/s of velocity error (1/s)
   double tilt_limit_deg = 0.0;   ///< most tilt used (deg); 0: the mechanism's own limit
   double corner_angle_deg = 20;  ///< a path waypoint whose direction turns by more than this is a corner (deg)
+  /// Braking begins this many swings of the tilt early: a swing is the time the commands take to turn the tilt from
+  /// one limit to the other (the servo's rate, or one action_step_deg per period for discrete actions), so the ball
+  /// rolls on v times that before the brake bites; 0: the tilt turns at once.
+  double reaction = 0.0;
   /// Throws brio::Error naming the first invalid field.
   void validate() const;
 };
@@ -27,13 +31,17 @@ struct PathSpeedPlannerConfig {
 /// tilt_limit_deg where that is set and less.
 double planner_tilt_limit(const BoardMechanism& mechanism, const PathSpeedPlannerConfig& config);
 
-/// Plays a BoardTask (rate commands) from its state each control period; holds only the path's corners.
+/// Plays a BoardTask from its state each control period, by rate commands or by the thesis's four discrete
+/// actions; holds only the path's corners.
 class PathSpeedPlanner {
 public:
-  /// Throws brio::Error on a bad config or a task that does not take rate commands.
+  /// Throws brio::Error on a bad config.
   PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config);
-  /// The rate commands (pitch, roll; each in [-1, 1]) for the task's state now.
+  /// The rate commands (pitch, roll; each in [-1, 1]) for the task's state now; throws on a discrete task.
   std::array<double, 2> act(const BoardTask& task) const;
+  /// The discrete action (0 to 3, BoardTask::step(int)) whose turn of each motor command goes towards the tilt the
+  /// planner wants now; throws on a rate task.
+  int act_discrete(const BoardTask& task) const;
   /// The speed the profile allows at arc length s (m/s).
   double speed_at(double s) const;
   /// Arc lengths of the path's corners (m), ascending, the path's end last.
@@ -42,10 +50,14 @@ public:
   double tilt_limit() const noexcept { return tilt_limit_; }
 
 private:
+  // the (pitch, roll) tilt (rad) that rolls the ball towards the profile's velocity now
+  std::array<double, 2> wanted_tilt(const BoardTask& task) const;
+
   PathSpeedPlannerConfig config_;
   std::vector<double> corners_;
   double tilt_limit_ = 0.0;
   double deceleration_ = 0.0;
+  double swing_s_ = 0.0;  // time to turn the tilt from one limit to the other (s)
 };
 
 /// Estimates of the time (s) to roll a path tilted at most tilt (rad), by the rolling law a = 5/7 g sin(tilt).
