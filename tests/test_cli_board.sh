@@ -64,7 +64,7 @@ case_handover_rounds_and_play() {
 cut_maze
 # every round of retraining plays the board 100 times (the slow part of these runs): one round and one polish round here, none below
 # (the same committee on 1 and 2 threads: test_committee_threads.sh)
-expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --polish-rounds 1 --handover-play-actions 200 --jobs 1 --out "$work/c1.qcon" --json
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-rounds 1 --polish-rounds 1 --speed-rounds 1 --handover-play-actions 200 --jobs 1 --out "$work/c1.qcon" --json
 # one play per round (0: after the first training); the committee kept is the round with the most goals, then progress
 python3 - "$work/out" <<'PY' || fail "train --all-areas --json does not list the hand-over rounds' plays and the kept one"
 import json, sys
@@ -73,8 +73,17 @@ r = d["handover_round_plays"]
 assert [x["round"] for x in r] == list(range(len(r))) and 1 <= len(r) <= 3, r
 assert r[0]["retrained"] == [] and all(set(x["reverted"]) <= set(x["retrained"]) for x in r), r
 assert all(x["episodes"] == 100 and 0 <= x["goals"] <= 100 and 0 <= x["mean_progress"] <= 1 for x in r), r
-best = max(range(len(r)), key=lambda i: (r[i]["goals"], r[i]["mean_progress"], -i))
-assert d["kept_round"] == best and d["handover_play_actions"] == 200, (d["kept_round"], r)
+# a speed round runs only once the best committee so far reached the goal in all 100 episodes (rare in so short a
+# training), retrains one area, and is kept only with no fewer goals
+plain = [i for i in range(len(r)) if not r[i]["speed"]]
+best = max(plain, key=lambda i: (r[i]["goals"], r[i]["mean_progress"], -i))
+assert d["speed_rounds"] == 1 and sum(x["speed"] for x in r) <= 1, r
+for i in range(len(r)):
+    if r[i]["speed"]:
+        assert r[best]["goals"] == 100 and r[i]["from"] == best and len(r[i]["retrained"]) == 1, r
+        assert r[i]["reverted"] == r[i]["retrained"] or r[i]["goals"] == 100, r
+speed_kept = [i for i in range(len(r)) if r[i]["speed"] and not r[i]["reverted"]]
+assert d["kept_round"] == (speed_kept[-1] if speed_kept else best) and d["handover_play_actions"] == 200, (d["kept_round"], r)
 # every hand-over round starts from the round before it (--handover-from last, the default); a polish round from
 # the best round before it, and it retrains one area, put back by no local test
 key = lambda i: (r[i]["goals"], r[i]["mean_progress"], -i)
@@ -82,7 +91,7 @@ assert d["handover_from"] == "last" and d["polish_rounds"] == 1 and r[0]["from"]
 assert all(r[i]["from"] == i - 1 for i in range(1, len(r)) if not r[i]["polish"]), r
 assert all(r[i]["from"] == max(range(i), key=key) and len(r[i]["retrained"]) == 1 and r[i]["reverted"] == []
            for i in range(1, len(r)) if r[i]["polish"]), r
-assert [x["polish"] for x in r] == [False, False, True][:len(r)], r
+assert [x["polish"] for x in r if not x["speed"]] == [False, False, True][:len(plain)], r
 assert d["polish_pick"] == "area" and all(x["candidate_goals"] == [] for x in r), r
 # the kept committee's own plays are the kept round's; the weak areas are exactly those whose last evaluation passed
 # fewer than 9 of 10 or that lost a ball they took in those plays (listed in area order)
@@ -126,6 +135,8 @@ expect 2 "--handover-play-actions: expected 1 to 1000000" -- "$brio" train --maz
 expect 2 "--handover-play-actions: only with --all-areas" -- "$brio" train --handover-play-actions 5 --trials 1
 expect 2 "--handover-from: only with --all-areas" -- "$brio" train --handover-from last --trials 1
 expect 2 "--polish-rounds: only with --all-areas" -- "$brio" train --polish-rounds 2 --trials 1
+expect 2 "--speed-rounds: only with --all-areas" -- "$brio" train --speed-rounds 2 --trials 1
+expect 2 "--speed-rounds" -- "$brio" train --maze "$work/cut.maze" --all-areas --speed-rounds 101 --out "$work/c0.qcon"
 expect 2 "--handover-from" -- "$brio" train --maze "$work/cut.maze" --all-areas --handover-from worst --out "$work/c0.qcon"
 expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 3 --steps 40 --handover-check off --handover-rounds 0 --out "$work/c3.qcon" --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["handover_check"] is False, d' "$work/out" \

@@ -26,6 +26,7 @@ constexpr learning::InputName flag_names[] = {
     {"ranks", "", "or run the sweep in parts with --shard K/N"},
     {"handover_rounds", "--handover-rounds", ""},
     {"polish_rounds", "--polish-rounds", ""},
+    {"speed_rounds", "--speed-rounds", ""},
     {"area_seeds", "--area-seeds", ""},
     {"handover_check_actions", "--handover-check-actions", ""},
     {"play_actions", "--handover-play-actions", ""},

@@ -123,6 +123,7 @@ nlohmann::json round_json(const learning::HandoverRound& r) {
   return {{"round", r.number},
           {"from", r.from < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.from)},
           {"polish", r.polish},
+          {"speed", r.speed},
           {"retrained", r.retrained},
           {"reverted", r.reverted},
           {"goals", r.goals},
@@ -175,6 +176,7 @@ nlohmann::json committee_json(const TrainOptions& o, const Maze& maze, const Tra
   j["handover_from"] = o.handover_from;
   j["polish_rounds"] = o.polish_rounds;
   j["polish_pick"] = o.polish_pick;
+  j["speed_rounds"] = o.speed_rounds;
   if (o.committees > 1) {
     nlohmann::json judged = nlohmann::json::array();
     for (const JudgedCommittee& c : t.judged) {
@@ -210,8 +212,11 @@ void print_rounds(const Maze& maze, const learning::CommitteeRun& run) {
                                  : (r.from + 1 == r.number ? "" : "from round " + std::to_string(r.from) + ", ") +
                                        "trained again " + names + candidates;
     std::printf("%s round %d: %s; %d of %d episodes to the goal, mean progress %.1f %%%s\n",
-                r.polish ? "polish" : "hand-over", r.number, what.c_str(), r.goals, learning::handover_episodes,
-                100.0 * r.mean_progress, r.number == run.kept_round ? " (kept)" : "");
+                r.speed    ? "speed"
+                : r.polish ? "polish"
+                           : "hand-over",
+                r.number, what.c_str(), r.goals, learning::handover_episodes, 100.0 * r.mean_progress,
+                r.number == run.kept_round ? " (kept)" : "");
   }
 }
 
@@ -304,7 +309,8 @@ int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mecha
                                            .play_actions = o.handover_play_actions,
                                            .polish_rounds = o.polish_rounds,
                                            .rounds_from_best = o.handover_from == "best",
-                                           .polish_pick_board = o.polish_pick == "board"};
+                                           .polish_pick_board = o.polish_pick == "board",
+                                           .speed_rounds = o.speed_rounds};
   learning::validate(options);
   const auto start = std::chrono::steady_clock::now();
   const TrainedCommittees trained = train_committees(o, maze, mechanism, options);

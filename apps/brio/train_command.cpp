@@ -322,7 +322,7 @@ int run(TrainOptions& o) {
   learning::require_area(maze, o.spec.task.area);
   for (const char* option :
        {"--handover-rounds", "--handover-check", "--handover-check-actions", "--handover-play-actions",
-        "--handover-from", "--polish-rounds", "--polish-pick", "--committees", "--area-seeds"}) {
+        "--handover-from", "--polish-rounds", "--polish-pick", "--speed-rounds", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
   if (o.all_areas) o.spec.task.area = 0;
@@ -363,6 +363,14 @@ void add_train_command(CLI::App& app, int& exit_code) {
                 "balls in the best committee's play, keeping the committee it makes if it reaches the goal more often "
                 "(default " +
                     std::to_string(learning::CommitteeOptions{}.polish_rounds) + "; none when --handover-rounds is 0)")
+      ->check(CLI::Range(0, 100));
+  c->add_option(
+       "--speed-rounds", o.speed_rounds,
+       "with --all-areas: after the polish rounds, while the best committee reaches the goal in every "
+       "episode of its play, rounds that each retrain only its slowest area (the longest mean time in control) "
+       "and keep the committee it makes if it loses no goal and its mean time to the goal is less, both played "
+       "on the same episodes (default " +
+           std::to_string(learning::CommitteeOptions{}.speed_rounds) + "; docs/results.md section S27)")
       ->check(CLI::Range(0, 100));
   c->add_option("--polish-pick", o.polish_pick,
                 "with --all-areas and --area-seeds above 1: which of a polish round's seed runs is kept: area, the "

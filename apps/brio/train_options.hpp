@@ -34,6 +34,7 @@ struct TrainOptions {
   std::string handover_check = "on";
   std::string handover_from = "last";
   int polish_rounds = learning::CommitteeOptions{}.polish_rounds;
+  int speed_rounds = learning::CommitteeOptions{}.speed_rounds;
   std::string polish_pick = learning::CommitteeOptions{}.polish_pick_board ? "board" : "area";
   int committees = 1;
   int area_seeds = 1;

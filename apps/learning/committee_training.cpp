@@ -68,6 +68,7 @@ void validate(const CommitteeOptions& o) {
   };
   require(o.handover_rounds >= 0, "handover_rounds", "expected 0 or more");
   require(o.polish_rounds >= 0 && o.polish_rounds <= 100, "polish_rounds", "expected 0 to 100");
+  require(o.speed_rounds >= 0 && o.speed_rounds <= 100, "speed_rounds", "expected 0 to 100");
   require(o.area_seeds >= 1 && o.area_seeds <= 100, "area_seeds", "expected 1 to 100");
   require(o.handover_check_actions >= 1 && o.handover_check_actions <= 100000, "handover_check_actions",
           "expected 1 to 100000");

@@ -38,6 +38,7 @@ struct HandoverRound {
   int goals = 0;                       // of handover_episodes episodes
   double mean_progress = 0.0;          // along the path, as a fraction of its length
   bool polish = false;                 // a polish round: the best committee's worst area alone trained again
+  bool speed = false;                  // a speed round: the best committee's slowest area alone trained again
   std::vector<int> candidate_goals{};  // polish rounds picking by the board: each seed's run's goals, in seed order
   double train_seconds = 0.0;          // wall time of the round's training (round 0: the first training), s
   double play_seconds = 0.0;           // wall time of the round's plays of the board, s
@@ -90,6 +91,8 @@ struct CommitteeOptions {
   bool rounds_from_best = false;   // each round retrains the best committee so far, not the last (section S15)
   bool polish_pick_board = false;  // with area_seeds > 1: a polish round keeps the seed whose committee plays best,
                                    // not the one the area's own fresh starts favour
+  int speed_rounds = 0;  // after those, once every judged episode reaches the goal: the slowest area retrained alone,
+                         // kept when the board then loses no goal and is faster (docs/results.md section S27)
 };
 
 // throws InputError for the first field of options out of its range, its input the field's name

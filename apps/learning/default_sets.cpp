@@ -104,6 +104,7 @@ std::vector<DefaultChoice> board_choices() {
   return {
       {"--handover-rounds", std::to_string(o.handover_rounds), "study S13: rounds that play to 240 s, the best kept"},
       {"--polish-rounds", std::to_string(o.polish_rounds), "study S15: the weakest area retrained alone"},
+      {"--speed-rounds", std::to_string(o.speed_rounds), "study S27: off, a choice-seed screen only"},
       {"--handover-check", o.check_handovers ? "on" : "off", "study S8: hand-overs checked by the next area"},
       {"--handover-check-actions", std::to_string(o.handover_check_actions),
        "study S8: 1 s of the next policy; 120 actions did worse in study S11"},

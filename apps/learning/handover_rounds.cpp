@@ -108,6 +108,56 @@ HandoverRound one_round(AreaTrainer& t, CommitteeSoFar& c, int number, bool poli
   return record;
 }
 
+// the area of the best committee that held the ball longest on average among those not in skip (-1 when none)
+int slowest_area(const BoardSummary& s, const std::vector<bool>& skip) {
+  int slowest = -1;
+  for (std::size_t k = 0; k < s.area_mean_time_s.size(); ++k) {
+    if (skip[k] || s.area_entered[k] == 0) continue;
+    if (slowest < 0 || s.area_mean_time_s[k] > s.area_mean_time_s[static_cast<std::size_t>(slowest)]) {
+      slowest = static_cast<int>(k);
+    }
+  }
+  return slowest;
+}
+
+// speed rounds, while the best committee reaches the goal in every judged episode: its slowest area not yet tried
+// since the last kept round is trained again, and the board played by both committees on the same episodes; the new
+// one is kept when it loses no goal and its mean time to the goal is less
+void speed_rounds(AreaTrainer& t, CommitteeSoFar& c, Lap& lap) {
+  std::vector<bool> tried(static_cast<std::size_t>(t.areas()), false);
+  for (int r = 0; r < t.options().speed_rounds; ++r) {
+    if (c.best_play.goals < c.best_play.episodes) return;
+    const int slow = slowest_area(c.best_play, tried);
+    if (slow < 0) return;
+    tried[static_cast<std::size_t>(slow)] = true;
+    const int number = static_cast<int>(c.rounds.size());
+    c.areas = c.best;
+    HandoverRound record{.number = number, .from = c.kept_round, .retrained = {slow}, .speed = true};
+    lap();
+    std::vector<bool> train(tried.size(), false);
+    train[static_cast<std::size_t>(slow)] = true;
+    retrain(t, c, number, train);
+    record.train_seconds = lap();
+    const std::uint64_t seed = static_cast<std::uint64_t>(number) * 2 - 1;
+    const BoardSummary before = summarise(t.play(c.best, seed), t.areas());
+    const std::vector<BoardEpisode> episodes = t.play(c.areas, seed);
+    const BoardSummary after = summarise(episodes, t.areas());
+    record.play_seconds = lap();
+    record.goals = after.goals;
+    record.mean_progress = after.mean_progress;
+    if (after.goals >= before.goals && after.mean_goal_time_s < before.mean_goal_time_s) {
+      t.keep_handed(episodes, c.handed);
+      c.best = c.areas;
+      c.best_play = after;
+      c.kept_round = number;
+      tried.assign(tried.size(), false);
+    } else {
+      record.reverted.push_back(slow);
+    }
+    c.rounds.push_back(std::move(record));
+  }
+}
+
 }  // namespace
 
 CommitteeSoFar improve_by_rounds(AreaTrainer& t, std::vector<RunResult> first, Lap& lap) {
@@ -150,6 +200,7 @@ CommitteeSoFar improve_by_rounds(AreaTrainer& t, std::vector<RunResult> first, L
     }
     c.rounds.push_back(std::move(record));
   }
+  speed_rounds(t, c, lap);
   c.areas = std::move(c.best);
   return c;
 }
