@@ -81,7 +81,9 @@ assert d["speed_rounds"] == 1 and sum(x["speed"] for x in r) <= 1, r
 for i in range(len(r)):
     if r[i]["speed"]:
         assert r[best]["goals"] == 100 and r[i]["from"] == best and len(r[i]["retrained"]) == 1, r
-        assert r[i]["reverted"] == r[i]["retrained"] or r[i]["goals"] == 100, r
+        old, new = r[i]["candidate_goals"]
+        slow, fast = r[i]["candidate_mean_goal_time_s"]
+        assert r[i]["goals"] == new and (r[i]["reverted"] == r[i]["retrained"]) == (new < old or fast >= slow), r
 speed_kept = [i for i in range(len(r)) if r[i]["speed"] and not r[i]["reverted"]]
 assert d["kept_round"] == (speed_kept[-1] if speed_kept else best) and d["handover_play_actions"] == 200, (d["kept_round"], r)
 # every hand-over round starts from the round before it (--handover-from last, the default); a polish round from
@@ -92,7 +94,7 @@ assert all(r[i]["from"] == i - 1 for i in range(1, len(r)) if not r[i]["polish"]
 assert all(r[i]["from"] == max(range(i), key=key) and len(r[i]["retrained"]) == 1 and r[i]["reverted"] == []
            for i in range(1, len(r)) if r[i]["polish"]), r
 assert [x["polish"] for x in r if not x["speed"]] == [False, False, True][:len(plain)], r
-assert d["polish_pick"] == "area" and all(x["candidate_goals"] == [] for x in r), r
+assert d["polish_pick"] == "area" and all(x["candidate_goals"] == [] for x in r if not x["speed"]), r
 # the kept committee's own plays are the kept round's; the weak areas are exactly those whose last evaluation passed
 # fewer than 9 of 10 or that lost a ball they took in those plays (listed in area order)
 k = d["kept_play"]
@@ -110,6 +112,33 @@ python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["episodes"
 cp "$work/out" "$work/play1.json"
 expect 0 "" -- "$brio" play --agent "$work/c1.qcon" --episodes 3 --max-actions 40 --json
 cmp -s "$work/out" "$work/play1.json" || fail "two plays of the same committee and seed differ"
+}
+
+case_speed_rounds() {
+cut_maze
+# --speed-rounds: this first training reaches the goal in all 100 episodes, so both speed rounds run; each retrains
+# one area of the kept committee, plays old and new on the same episodes, and keeps the new one exactly when it
+# reaches the goal no less often there and faster; an area is not tried twice without a gain between
+expect 0 "" -- "$brio" train --maze "$work/cut.maze" --all-areas --trials 200 --seed 1 --handover-rounds 2 --polish-rounds 1 --speed-rounds 2 --jobs 1 --out "$work/cs.qcon" --json
+python3 - "$work/out" <<'PY' || fail "train --speed-rounds does not keep exactly the faster, no less safe committees"
+import json, sys
+d = json.load(open(sys.argv[1]))
+r = d["handover_round_plays"]
+speed = [x for x in r if x["speed"]]
+assert d["speed_rounds"] == 2 and r[0]["goals"] == 100 and len(speed) == 2, r
+kept = 0
+for x in speed:
+    old, new = x["candidate_goals"]
+    slow, fast = x["candidate_mean_goal_time_s"]
+    assert x["from"] == kept and len(x["retrained"]) == 1 and x["goals"] == new, x
+    better = new >= old and fast < slow
+    assert (x["reverted"] == []) == better, x
+    if better:
+        kept = x["round"]
+if not any(x["reverted"] == [] for x in speed):
+    assert speed[0]["retrained"] != speed[1]["retrained"], speed
+assert d["kept_round"] == kept, (d["kept_round"], r)
+PY
 }
 
 case_polish_pick_board() {
@@ -264,6 +293,7 @@ assert d["best_goal_time_s"] > floor, (d["best_goal_time_s"], floor)
 PY
 expect 2 "--actions" -- "$brio" plan --maze easy --actions continuous
 expect 2 "--reaction: reaction must be in [0, 10]" -- "$brio" plan --maze easy --reaction -1
+expect 2 "--top-speed: below every corner speed --search tries" -- "$brio" plan --maze easy --search --corner-speed 0.01 --top-speed 0.02
 expect 2 "--braking: braking must be in [0.01, 1]" -- "$brio" plan --maze easy --braking 0
 expect 2 "--top-speed: top_speed must be" -- "$brio" plan --maze easy --corner-speed 1 --top-speed 0.5
 expect 2 "--lead: lead must be in [0, 0.2] m" -- "$brio" plan --maze easy --lead -1

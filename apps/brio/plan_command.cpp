@@ -140,6 +140,8 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
     for (double tilt : tilts) {
       for (double braking : brakings) {
         for (double corner : corners) {
+          // a corner speed above the user's --top-speed is not searched (the top speed is never raised)
+          if (corner > o.planner.top_speed) continue;
           for (double lead : {0.01, 0.02, 0.03}) {
             for (double gain : {8.0, 12.0}) {
               PathSpeedPlannerConfig p = o.planner;
@@ -149,7 +151,6 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
               p.lead = lead;
               p.gain = gain;
               p.reaction = reaction;
-              p.top_speed = std::max(p.top_speed, corner);
               grid.push_back(p);
             }
           }
@@ -157,6 +158,7 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
       }
     }
   }
+  if (grid.empty()) throw UsageError("--top-speed: below every corner speed --search tries (0.03 m/s and up)");
   SearchResult r;
   for (const PathSpeedPlannerConfig& p : grid) {
     const PlanSummary s = summarise(play(model, c, p, 1000000 + o.seed, o.search_episodes, nullptr));

@@ -128,6 +128,7 @@ nlohmann::json round_json(const learning::HandoverRound& r) {
           {"reverted", r.reverted},
           {"goals", r.goals},
           {"candidate_goals", r.candidate_goals},
+          {"candidate_mean_goal_time_s", r.candidate_mean_goal_time_s},
           {"episodes", learning::handover_episodes},
           {"mean_progress", r.mean_progress},
           {"train_seconds", r.train_seconds},

@@ -366,7 +366,7 @@ void add_train_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 100));
   c->add_option(
        "--speed-rounds", o.speed_rounds,
-       "with --all-areas: after the polish rounds, while the best committee reaches the goal in every "
+       "with --all-areas: after the polish rounds, if the best committee reached the goal in every "
        "episode of its play, rounds that each retrain only its slowest area (the longest mean time in control) "
        "and keep the committee it makes if it loses no goal and its mean time to the goal is less, both played "
        "on the same episodes (default " +

@@ -39,9 +39,11 @@ struct HandoverRound {
   double mean_progress = 0.0;          // along the path, as a fraction of its length
   bool polish = false;                 // a polish round: the best committee's worst area alone trained again
   bool speed = false;                  // a speed round: the best committee's slowest area alone trained again
-  std::vector<int> candidate_goals{};  // polish rounds picking by the board: each seed's run's goals, in seed order
-  double train_seconds = 0.0;          // wall time of the round's training (round 0: the first training), s
-  double play_seconds = 0.0;           // wall time of the round's plays of the board, s
+  std::vector<int> candidate_goals{};  // polish rounds picking by the board: each seed's run's goals, in seed order;
+                                       // speed rounds: the old and the new committee's goals on the same episodes
+  std::vector<double> candidate_mean_goal_time_s{};  // speed rounds: their mean times to the goal there (s)
+  double train_seconds = 0.0;  // wall time of the round's training (round 0: the first training), s
+  double play_seconds = 0.0;   // wall time of the round's plays of the board, s
 };
 
 // every area trained: the runs in area order, the committee of their agents, the hand-over rounds' plays and the
@@ -91,7 +93,7 @@ struct CommitteeOptions {
   bool rounds_from_best = false;   // each round retrains the best committee so far, not the last (section S15)
   bool polish_pick_board = false;  // with area_seeds > 1: a polish round keeps the seed whose committee plays best,
                                    // not the one the area's own fresh starts favour
-  int speed_rounds = 0;  // after those, once every judged episode reaches the goal: the slowest area retrained alone,
+  int speed_rounds = 0;  // after those, if every judged episode reached the goal: the slowest area retrained alone,
                          // kept when the board then loses no goal and is faster (docs/results.md section S27)
 };
 

@@ -120,13 +120,13 @@ int slowest_area(const BoardSummary& s, const std::vector<bool>& skip) {
   return slowest;
 }
 
-// speed rounds, while the best committee reaches the goal in every judged episode: its slowest area not yet tried
+// speed rounds, when the best committee reached the goal in every judged episode: its slowest area not yet tried
 // since the last kept round is trained again, and the board played by both committees on the same episodes; the new
-// one is kept when it loses no goal and its mean time to the goal is less
+// one is kept when it reaches the goal no less often there and its mean time to the goal is less
 void speed_rounds(AreaTrainer& t, CommitteeSoFar& c, Lap& lap) {
+  if (c.best_play.goals < c.best_play.episodes) return;
   std::vector<bool> tried(static_cast<std::size_t>(t.areas()), false);
   for (int r = 0; r < t.options().speed_rounds; ++r) {
-    if (c.best_play.goals < c.best_play.episodes) return;
     const int slow = slowest_area(c.best_play, tried);
     if (slow < 0) return;
     tried[static_cast<std::size_t>(slow)] = true;
@@ -145,6 +145,8 @@ void speed_rounds(AreaTrainer& t, CommitteeSoFar& c, Lap& lap) {
     record.play_seconds = lap();
     record.goals = after.goals;
     record.mean_progress = after.mean_progress;
+    record.candidate_goals = {before.goals, after.goals};
+    record.candidate_mean_goal_time_s = {before.mean_goal_time_s, after.mean_goal_time_s};
     if (after.goals >= before.goals && after.mean_goal_time_s < before.mean_goal_time_s) {
       t.keep_handed(episodes, c.handed);
       c.best = c.areas;
