@@ -992,6 +992,59 @@ section_S26_1() {
   done
 }
 
+# section S27 (2026-12-21, issue "fast play"): the planner by the committee's own discrete actions at five action
+# steps, and committees trained with larger action steps and faster hand-overs (choice seeds 1-3, play seed 77)
+section_S27_1() {
+  local d=docs/results/planner/s27 m st
+  mkdir -p "$d"
+  for st in 0.1 0.2 0.3 0.5 1; do
+    for m in classic easy; do
+      "$brio_bin" plan --maze $m --actions discrete --action-step $st --control-rate 40 --episodes 10 --search \
+        --search-episodes 10 --json >"$d/$m-thesis-discrete-$st-search.json"
+    done
+  done
+}
+
+section_S27_2() {
+  local d=docs/results/fast/s27 st row board seed name sets
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  echo "board,seed,setting,action_step_deg,handover,start_speed_m_s,start_tilt_deg,speed_rounds,train_wall_s,episodes,goals,mean_goal_time_s,best_goal_time_s,holes,timeouts" >"$d/committees.csv"
+  echo "board,seed,setting,area,entered,passed,mean_time_s" >"$d/committee-areas.csv"
+  # board seed name action-step handover start-speed start-tilt speed-rounds
+  for row in "easy 1 base 0.1 0.1:1 0.1 1 0" "easy 1 step0.2 0.2 0.1:1 0.1 1 0" "easy 1 step0.3 0.3 0.1:1 0.1 1 0" \
+    "easy 1 ho0.2 0.1 0.2:2 0.2 2 0" "easy 1 ho0.25 0.1 0.25:3 0.25 3 0" "easy 1 step0.3-ho0.15 0.3 0.15:2 0.15 2 0" \
+    "easy 1 step0.3-ho0.25 0.3 0.25:3 0.25 3 0" "easy 1 step0.3-ho0.4 0.3 0.4:3 0.4 3 0" \
+    "easy 1 step0.5-ho0.25 0.5 0.25:3 0.25 3 0" "easy 1 step0.3-ho0.25-speed8 0.3 0.25:3 0.25 3 8" "easy 2 base 0.1 0.1:1 0.1 1 0" "easy 2 step0.3-ho0.25 0.3 0.25:3 0.25 3 0" \
+    "easy 3 base 0.1 0.1:1 0.1 1 0" "easy 3 step0.3-ho0.25 0.3 0.25:3 0.25 3 0" \
+    "classic 1 base 0.1 0.1:1 0.1 1 0" "classic 1 step0.3 0.3 0.1:1 0.1 1 0" "classic 1 step0.5 0.5 0.1:1 0.1 1 0" \
+    "classic 1 step0.3-ho0.15 0.3 0.15:2 0.15 2 0" "classic 1 step0.3-ho0.25 0.3 0.25:3 0.25 3 0" \
+    "classic 2 step0.3-ho0.25 0.3 0.25:3 0.25 3 0" \
+    "classic 1 step0.3-speed12 0.3 0.1:1 0.1 1 12"; do
+    read -r board seed name step handover speed tilt rounds <<<"$row"
+    sets=(--set "action-step=$step" --set "handover=$handover" --set "start-speed=$speed" --set "start-tilt=$tilt")
+    local more=(--speed-rounds "$rounds")
+    [ "$board" = classic ] && more+=(--area-seeds 3)
+    era now train --maze $board --all-areas --trials 600 --seed $seed "${more[@]}" "${sets[@]}" --jobs 2 \
+      --out "$st/c.committee" --json >"$st/t.json"
+    "$brio_bin" play --agent "$st/c.committee" --episodes 100 --seed 77 --json >"$st/p.json"
+    python3 - "$st/t.json" "$st/p.json" "$board,$seed,$name,$step,$handover,$speed,$tilt,$rounds" "$d" <<'PY'
+import json, sys
+t, p, head, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
+holes = " ".join(f"{h['hole']}:{h['episodes']}" for h in p["holes"])
+mean = f"{p['mean_goal_time_s']:.2f}" if p["goals"] else ""
+best = f"{p['best_goal_time_s']:.3f}" if p["goals"] else ""
+with open(f"{d}/committees.csv", "a") as f:
+    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']}\n")
+b, s, n = head.split(",")[:3]
+with open(f"{d}/committee-areas.csv", "a") as f:
+    for a in p["areas"]:
+        f.write(f"{b},{s},{n},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
+PY
+  done
+  rm -rf "$st"
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1026,8 +1079,9 @@ sections=(
   "S24|classic's a2: the pocket beside its rectangle (choice seeds 1-10)"
   "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5005)"
   "S26|the path-speed planner on three boards and both mechanisms"
+  "S27|the planner by the committee's own actions; committees with larger steps and faster hand-overs"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do
