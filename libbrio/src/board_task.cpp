@@ -140,13 +140,12 @@ BoardStep BoardTask::step(int action) {
     throw Error("board task: this task takes rate commands (two values), not a discrete action");
   }
   if (action < 0 || action > 3) throw Error("board task: action must be 0 to 3, got " + std::to_string(action));
-  // the thesis's a0 to a3 (Table 4.3) as (pitch, roll) steps: (-,+), (-,-), (+,+), (+,-)
-  static constexpr std::array<std::array<int, 2>, 4> offsets{{{-1, 1}, {-1, -1}, {1, 1}, {1, -1}}};
   if (ended()) throw Error("board task: the episode has ended; reset before the next step");
   const double step = config_.action_step_deg * std::numbers::pi / 180.0;
-  const auto& o = offsets[static_cast<std::size_t>(action)];
-  pitch_command_ = clamp_to_limits(model_->mechanism().pitch, pitch_command_ + o[0] * step);
-  roll_command_ = clamp_to_limits(model_->mechanism().roll, roll_command_ + o[1] * step);
+  // the thesis's a0 to a3 (Table 4.3), those of the area task
+  const ActionOffset& o = LearningTask::actions[static_cast<std::size_t>(action)];
+  pitch_command_ = clamp_to_limits(model_->mechanism().pitch, pitch_command_ + o.pitch * step);
+  roll_command_ = clamp_to_limits(model_->mechanism().roll, roll_command_ + o.roll * step);
   return advance();
 }
 

@@ -41,11 +41,7 @@ int steer_towards(const LearningTask& task, const TaskState& s, const Vec2& aim,
   const double m = task.config().motor_scale;
   const double pitch = std::clamp(3.0 * dx, -max_tilt_deg, max_tilt_deg) * m;
   const double roll = std::clamp(-3.0 * dy, -max_tilt_deg, max_tilt_deg) * m;
-  const int dp = pitch > s[4] ? 1 : -1, dr = roll > s[5] ? 1 : -1;
-  for (std::size_t a = 0; a < LearningTask::actions.size(); ++a) {
-    if (LearningTask::actions[a] == ActionOffset{.roll = dr, .pitch = dp}) return static_cast<int>(a);
-  }
-  return 0;
+  return LearningTask::action_towards(roll > s[5] ? 1 : -1, pitch > s[4] ? 1 : -1);
 }
 
 int follow_path(const LearningTask& task, const Maze& maze, const TaskState& s, double lookahead) {

@@ -1,6 +1,7 @@
 #include "brio/path_speed_planner.hpp"
 
 #include "brio/error.hpp"
+#include "brio/learning_task.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -95,10 +96,8 @@ int PathSpeedPlanner::act_discrete(const BoardTask& task) const {
   }
   const auto [pitch, roll] = wanted_tilt(task);
   const SimState& now = task.simulation().state();
-  // the thesis's a0 to a3 turn (pitch, roll) by (-,+), (-,-), (+,+), (+,-): each motor towards its wanted tilt
-  const bool pitch_up = pitch >= now.pitch_command;
-  const bool roll_up = roll >= now.roll_command;
-  return pitch_up ? (roll_up ? 2 : 3) : (roll_up ? 0 : 1);
+  // the thesis's action that turns each motor towards its wanted tilt
+  return LearningTask::action_towards(roll >= now.roll_command ? 1 : -1, pitch >= now.pitch_command ? 1 : -1);
 }
 
 PathTimeFloors path_time_floors(const std::vector<Vec2>& path, double gravity, double tilt) {

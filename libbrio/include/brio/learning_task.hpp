@@ -191,6 +191,11 @@ public:
   /// (Table 4.3), which it writes as (P1 = pitch, P2 = roll) pairs (-,+), (-,-), (+,+), (+,-).
   static constexpr std::array<ActionOffset, 4> actions{
       {{.roll = 1, .pitch = -1}, {.roll = -1, .pitch = -1}, {.roll = 1, .pitch = 1}, {.roll = -1, .pitch = 1}}};
+  /// The index into actions of the action turning the roll command by roll and the pitch command by pitch steps
+  /// (each 1 or -1; any other value counts as -1).
+  static constexpr int action_towards(int roll, int pitch) noexcept {
+    return (pitch == 1 ? 2 : 0) + (roll == 1 ? 0 : 1);
+  }
   /// Length of the state s.
   static constexpr int state_size = 6;
   /// Length of the observation: s, followed by the path inputs when config().inputs is path.
@@ -269,5 +274,14 @@ private:
   std::deque<int> pending_;                          // actions chosen but not yet applied (realism.action_delay)
   double pitch_command_ = 0.0, roll_command_ = 0.0;  // rad
 };
+
+// action_towards agrees with the table of actions
+static_assert([] {
+  for (int a = 0; a < 4; ++a) {
+    const ActionOffset& o = LearningTask::actions[static_cast<std::size_t>(a)];
+    if (LearningTask::action_towards(o.roll, o.pitch) != a) return false;
+  }
+  return true;
+}());
 
 }  // namespace brio
