@@ -30,6 +30,7 @@ add_library(brio
   src/maze_path.cpp
   src/path_follower.cpp
   src/path_speed_planner.cpp
+  src/rollout_planner.cpp
   src/maze.cpp
   src/maze_format.cpp
   src/model.cpp

@@ -1045,6 +1045,34 @@ PY
   rm -rf "$st"
 }
 
+# section S28 (2026-12-22, issue "fast play"): the rollout planner (--rollouts) beside the path-speed planner alone,
+# classic, medium and easy with both mechanisms, after --search, on play seeds 301-310; how classic on the real
+# board moves with the tilt range and the servo acceleration (the mechanisms in docs/results/planner/s28/urdf); both
+# by the committee's own discrete actions on easy and classic
+section_S28_1() {
+  local d=docs/results/planner/s28 m u v
+  mkdir -p "$d"
+  for m in classic medium easy; do
+    for u in thesis real; do
+      "$brio_bin" plan --maze $m --urdf $u --episodes 10 --seed 301 --search --json >"$d/$m-$u-alone.json"
+      "$brio_bin" plan --maze $m --urdf $u --episodes 10 --seed 301 --search --rollouts --json >"$d/$m-$u-rollouts.json"
+    done
+  done
+  for v in real-6deg real-11deg real-acc30; do
+    "$brio_bin" plan --maze classic --urdf "$d/urdf/$v.urdf" --episodes 10 --seed 301 --search --rollouts --json \
+      >"$d/classic-$v-rollouts.json"
+  done
+  # at 1000 rad/s^2 no setting of the search's grid reaches the goal from all its starts: the 8 deg board's is given
+  "$brio_bin" plan --maze classic --urdf "$d/urdf/real-acc1000.urdf" --braking 0.7 --lead 0.02 --gain 8 \
+    --tilt-limit 5 --episodes 10 --seed 301 --rollouts --json >"$d/classic-real-acc1000-rollouts.json"
+  for m in easy classic; do
+    "$brio_bin" plan --maze $m --actions discrete --control-rate 40 --episodes 10 --seed 301 --search \
+      --search-episodes 10 --json >"$d/$m-thesis-discrete-alone.json"
+    "$brio_bin" plan --maze $m --actions discrete --control-rate 40 --episodes 10 --seed 301 --search \
+      --search-episodes 10 --rollouts --json >"$d/$m-thesis-discrete-rollouts.json"
+  done
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1080,8 +1108,9 @@ sections=(
   "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5005)"
   "S26|the path-speed planner on three boards and both mechanisms"
   "S27|the planner by the committee's own actions; committees with larger steps and faster hand-overs"
+  "S28|the rollout planner on three boards and both mechanisms; the real board's assumptions"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do

@@ -353,3 +353,92 @@ TEST_CASE(path_speed_planner_brakes_early_for_slow_discrete_actions) {
   CHECK(task.end() == brio::BoardEnd::goal);
   CHECK(throws_with([&] { (void)planner.act(task); }, "rate commands"));
 }
+
+// the state a task is in, bit for bit: the simulation's, the commands, the path point, the steps
+bool same_state(const brio::BoardTaskSnapshot& a, const brio::BoardTaskSnapshot& b) {
+  const brio::SimState &s = a.simulation, &t = b.simulation;
+  return s.time == t.time && s.steps == t.steps && s.ball_position == t.ball_position &&
+         s.ball_orientation.coeffs() == t.ball_orientation.coeffs() && s.ball_velocity == t.ball_velocity &&
+         s.ball_angular_velocity == t.ball_angular_velocity && s.roll == t.roll && s.pitch == t.pitch &&
+         s.roll_command == t.roll_command && s.pitch_command == t.pitch_command && s.roll_rate == t.roll_rate &&
+         s.pitch_rate == t.pitch_rate && a.roll_command == b.roll_command && a.pitch_command == b.pitch_command &&
+         a.along == b.along && a.best == b.best && a.steps == b.steps && a.end == b.end;
+}
+
+// steps to the goal of the u-turn from seed 3 by act (a planner's), or -1 where the ball does not get there
+template <typename Act>
+int steps_to_goal(brio::BoardTask& task, Act&& act) {
+  task.reset(3);
+  while (!task.ended()) {
+    const auto u = act(task);
+    task.step(u[0], u[1]);
+  }
+  return task.end() == brio::BoardEnd::goal ? task.steps() : -1;
+}
+
+// the rollout planner plays its candidates ahead and puts the task back bit for bit, so the episode it plays is the
+// one its choices make, the same each time; on the u-turn it takes the goal sooner than its base setting alone, as
+// a rollout choice that always keeps the base among its candidates should, and never by a shortcut
+TEST_CASE(rollout_planner_restores_the_task_and_beats_its_base) {
+  const brio::BoardTaskConfig c;
+  brio::BoardTask task(model_of(u_turn_maze(), c.control_period), c);
+  brio::PathSpeedPlannerConfig base;
+  base.corner_speed = 0.03;
+  const brio::PathSpeedPlanner alone(task, base);
+  const int base_steps = steps_to_goal(task, [&](brio::BoardTask& t) { return alone.act(t); });
+  CHECK(base_steps > 0);
+  brio::RolloutPlanner ahead(task, base, brio::rollout_candidates(base), brio::RolloutPlannerConfig{});
+  bool restored = true;
+  const int steps = steps_to_goal(task, [&](brio::BoardTask& t) {
+    const brio::BoardTaskSnapshot before = t.snapshot();
+    const auto u = ahead.act(t);
+    restored = restored && same_state(before, t.snapshot());
+    return u;
+  });
+  std::printf("rollouts on the u-turn: %d steps against the base's %d; %lld steps played ahead\n", steps, base_steps,
+              static_cast<long long>(ahead.rollout_steps()));
+  CHECK(restored);
+  CHECK(steps > 0 && steps < base_steps);
+  CHECK(ahead.rollout_steps() > steps);
+  brio::RolloutPlanner again(task, base, brio::rollout_candidates(base), brio::RolloutPlannerConfig{});
+  CHECK(steps_to_goal(task, [&](brio::BoardTask& t) { return again.act(t); }) == steps);
+  // the candidates: the base first, corners faster, never above the top speed
+  const auto candidates = brio::rollout_candidates(base);
+  CHECK(candidates.size() == 11 && candidates[0].corner_speed == base.corner_speed);
+  base.top_speed = 0.12;
+  for (const auto& k : brio::rollout_candidates(base)) CHECK(k.corner_speed <= 0.12);
+  brio::RolloutPlannerConfig bad;
+  bad.horizon_s = 0.0;
+  CHECK(throws_with([&] { brio::RolloutPlanner(task, base, candidates, bad); }, "horizon_s"));
+  bad = {};
+  bad.max_off_path = NAN;
+  CHECK(throws_with([&] { brio::RolloutPlanner(task, base, candidates, bad); }, "max_off_path"));
+  CHECK(throws_with([&] { brio::RolloutPlanner(task, base, {}, brio::RolloutPlannerConfig{}); }, "candidate"));
+}
+
+// a rollout whose ball has a wall between it and its path point is in the corridor beside the route, lost however
+// far along it gets: with a wall between the start and the path every candidate is refused at once, without it
+// none is
+TEST_CASE(rollout_planner_refuses_a_ball_beside_its_route) {
+  auto maze_with = [](bool wall) {
+    brio::MazeDef d;
+    d.name = "beside";
+    d.field = {0.25, 0.16};
+    if (wall) d.walls.push_back({{0.02, 0.05}, {0.2, 0.05}, 0.005, 0.012});
+    d.start = {0.05, 0.064};
+    d.path = {{0.03, 0.04}, {0.22, 0.04}};
+    d.goal = brio::Goal{{0.22, 0.04}, 0.01};
+    return brio::Maze(d);
+  };
+  brio::BoardTaskConfig c;
+  c.start_noise = 0.0;
+  for (bool wall : {false, true}) {
+    brio::BoardTask task(model_of(maze_with(wall), c.control_period), c);
+    task.reset(1);
+    const brio::PathSpeedPlannerConfig base;
+    brio::RolloutPlanner ahead(task, base, brio::rollout_candidates(base), brio::RolloutPlannerConfig{});
+    const auto u = ahead.act(task);
+    CHECK(std::abs(u[0]) <= 1.0 && std::abs(u[1]) <= 1.0);
+    CHECK(ahead.unsafe_choices() == (wall ? 1 : 0));
+  }
+}

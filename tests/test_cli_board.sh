@@ -245,7 +245,8 @@ cmp -s "$work/c4.qcon" "$work/c5.qcon" || fail "the kept committee is not the on
 
 case_planner_plays_to_the_goal() {
 # the path-speed planner reaches easy's goal from every start, no faster than the rolling law allows: from rest at
-# most 3 deg, 5/7 g sin 3 deg, over the straight line from start to goal; the same seed plays the same episodes
+# most 3 deg, 5/7 g sin 3 deg, over the straight line from start to goal; the same seed plays the same episodes;
+# with --rollouts it gets there sooner
 local dist
 dist=$(python3 - "$(dirname "$0")/../libbrio/data/mazes/easy.maze" <<'PY'
 import math, sys
@@ -291,6 +292,25 @@ assert d["actions"] == "discrete" and d["action_step_deg"] == 0.1 and d["control
 assert d["per_episode"][0]["end"] == "goal", d["per_episode"]
 assert d["best_goal_time_s"] > floor, (d["best_goal_time_s"], floor)
 PY
+# looking ahead by rollouts on the model: the same start to the goal sooner than the planner's own setting alone,
+# never by a shortcut, and within the rolling law's straight-line bound
+expect 0 "" -- "$brio" plan --maze easy --episodes 1 --json
+cp "$work/out" "$work/alone.json"
+expect 0 "" -- "$brio" plan --maze easy --episodes 1 --rollouts --json
+python3 - "$work/out" "$work/alone.json" "$dist" <<'PY' || fail "brio plan --rollouts did not beat the planner alone on easy"
+import json, math, sys
+d, alone = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+a = 5 / 7 * 9.81 * math.sin(math.radians(3))
+assert d["per_episode"][0]["end"] == "goal" and d["shortcuts"] == 0, d["per_episode"]
+assert alone["per_episode"][0]["end"] == "goal", alone["per_episode"]
+assert math.sqrt(2 * float(sys.argv[3]) / a) < d["best_goal_time_s"] < alone["best_goal_time_s"], (d, alone)
+r = d["rollouts"]
+assert r["horizon_s"] == 0.8 and r["tail_s"] == 1.0 and r["replan_s"] == 0.05 and r["candidates"] == 11, r
+assert r["rollout_steps_per_step"] > 1 and alone["rollouts"] is None, (r, alone["rollouts"])
+PY
+expect 2 "--horizon: horizon_s must be in [0.001, 60] s" -- "$brio" plan --maze easy --rollouts --horizon 0
+expect 2 "--replan: replan_s must be in [0, 60] s" -- "$brio" plan --maze easy --rollouts --replan -1
+expect 2 "--tail" -- "$brio" plan --maze easy --rollouts --tail nan
 expect 2 "--actions" -- "$brio" plan --maze easy --actions continuous
 expect 2 "--reaction: reaction must be in [0, 10]" -- "$brio" plan --maze easy --reaction -1
 expect 2 "--top-speed: below every corner speed --search tries" -- "$brio" plan --maze easy --search --corner-speed 0.01 --top-speed 0.02

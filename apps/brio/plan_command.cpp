@@ -10,12 +10,14 @@
 #include <brio/maze_format.hpp>
 #include <brio/model.hpp>
 #include <brio/path_speed_planner.hpp>
+#include <brio/rollout_planner.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 namespace brio::cli {
@@ -33,12 +35,17 @@ struct PlanOptions {
   PathSpeedPlannerConfig planner;
   bool search = false;
   int search_episodes = 5;
+  bool rollouts = false;
+  RolloutPlannerConfig rollout;
   bool json = false;
 };
 
 // one episode's end
 struct PlannedEpisode {
   BoardEnd end = BoardEnd::none;
+  int steps = 0;
+  std::int64_t rollout_steps = 0;
+  int unsafe_choices = 0;
   double time_s = 0.0;
   double progress = 0.0;
   int hole = -1;
@@ -46,6 +53,8 @@ struct PlannedEpisode {
 
 struct PlanSummary {
   int goals = 0, shortcuts = 0, holes = 0, timeouts = 0, other = 0;
+  std::int64_t steps = 0, rollout_steps = 0;  // control steps played, and played ahead in rollouts
+  int unsafe_choices = 0;                     // rollout choices that found no candidate keeping the ball
   double mean_goal_time_s = 0.0, best_goal_time_s = 0.0;
   std::map<int, int> by_hole;  // 1-based hole number: balls it caught
 };
@@ -60,18 +69,29 @@ BoardTaskConfig task_config(const PlanOptions& o) {
   return c;
 }
 
-// episodes first, first + 1, ... : the seed of episode k is seed + k
+// episodes first, first + 1, ... : the seed of episode k is seed + k; by the rollout planner over p when rollouts
 std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c, const PathSpeedPlannerConfig& p,
-                                 std::uint64_t seed, int episodes, Progress* progress) {
+                                 const RolloutPlannerConfig* rollouts, std::uint64_t seed, int episodes,
+                                 Progress* progress) {
   std::vector<PlannedEpisode> out;
   BoardTask task(model, c);
   const PathSpeedPlanner planner(task, p);
+  const bool discrete = c.actions == BoardActions::discrete;
   for (int k = 0; k < episodes; ++k) {
     task.reset(seed + static_cast<std::uint64_t>(k));
     PlannedEpisode e;
+    std::optional<RolloutPlanner> ahead;
+    if (rollouts) ahead.emplace(task, p, rollout_candidates(p), *rollouts);
     while (!task.ended()) {
       BoardStep st;
-      if (c.actions == BoardActions::discrete) {
+      if (ahead) {
+        if (discrete) {
+          st = task.step(ahead->act_discrete(task));
+        } else {
+          const auto u = ahead->act(task);
+          st = task.step(u[0], u[1]);
+        }
+      } else if (discrete) {
         st = task.step(planner.act_discrete(task));
       } else {
         const auto u = planner.act(task);
@@ -79,6 +99,11 @@ std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c
       }
       if (st.hole >= 0) e.hole = st.hole;
     }
+    if (ahead) {
+      e.rollout_steps = ahead->rollout_steps();
+      e.unsafe_choices = ahead->unsafe_choices();
+    }
+    e.steps = task.steps();
     e.end = task.end();
     e.time_s = task.steps() * c.control_period;
     e.progress = task.progress();
@@ -92,6 +117,9 @@ PlanSummary summarise(const std::vector<PlannedEpisode>& episodes) {
   PlanSummary s;
   double total = 0.0;
   for (const PlannedEpisode& e : episodes) {
+    s.steps += e.steps;
+    s.rollout_steps += e.rollout_steps;
+    s.unsafe_choices += e.unsafe_choices;
     switch (e.end) {
       case BoardEnd::goal:
         if (s.goals == 0 || e.time_s < s.best_goal_time_s) s.best_goal_time_s = e.time_s;
@@ -161,7 +189,7 @@ SearchResult search(const ModelPtr& model, const BoardTaskConfig& c, const PlanO
   if (grid.empty()) throw UsageError("--top-speed: below every corner speed --search tries (0.03 m/s and up)");
   SearchResult r;
   for (const PathSpeedPlannerConfig& p : grid) {
-    const PlanSummary s = summarise(play(model, c, p, 1000000 + o.seed, o.search_episodes, nullptr));
+    const PlanSummary s = summarise(play(model, c, p, nullptr, 1000000 + o.seed, o.search_episodes, nullptr));
     ++r.settings;
     progress.update(static_cast<double>(r.settings) / static_cast<double>(grid.size()));
     if (s.goals < o.search_episodes) continue;
@@ -207,101 +235,111 @@ void validate_planner_options(const PathSpeedPlannerConfig& p) {
   }
 }
 
-int run(PlanOptions o) {
-  validate_planner_options(o.planner);
-  const auto maze_path = resolve_maze_path(o.maze);
-  const Maze maze = load_maze(maze_path);
-  if (maze.path().size() < 2 || !maze.goal()) {
-    throw UsageError("--maze: maze '" + maze.name() + "' has no marked path and goal to play to");
+// the rollout planner's refusal, naming the option that set the field
+void validate_rollout_options(const RolloutPlannerConfig& r) {
+  try {
+    r.validate();
+  } catch (const brio::Error& e) {
+    std::string what = e.what();
+    const std::pair<const char*, const char*> flags[] = {
+        {"horizon_s", "--horizon"}, {"tail_s", "--tail"}, {"replan_s", "--replan"}};
+    for (const auto& [field, flag] : flags) {
+      const std::string head = std::string("rollout planner: ") + field + " ";
+      if (what.rfind(head, 0) == 0) throw UsageError(std::string(flag) + ": " + what.substr(17));
+    }
+    throw UsageError(what);
   }
-  const BoardMechanism mechanism = load_board_mechanism(resolve_mechanism_path(o.urdf));
-  const BoardTaskConfig c = task_config(o);
-  const ModelPtr model = make_model(maze, mechanism, with_steps_dividing(PhysicsParams{}, c.control_period));
-  const double deg = 180.0 / 3.141592653589793;
-  const double joint_deg = deg * planner_tilt_limit(mechanism, PathSpeedPlannerConfig{});
+}
+
+// what a plan played, for printing
+struct PlanOutcome {
+  std::string maze, mech_name;
+  BoardMechanism mechanism;
+  BoardTaskConfig c;
+  double joint_deg = 0.0, used_deg = 0.0;
+  PathTimeFloors floors, joint_floors;
   SearchResult found;
-  if (o.search) {
-    Progress progress("plan (search)", show_progress(o.json));
-    found = search(model, c, o, joint_deg, progress);
-    progress.finish();
-    if (found.reaching_all == 0) {
-      throw UsageError("--search: no setting of the grid reached the goal of '" + maze.name() + "' from all " +
-                       std::to_string(o.search_episodes) + " search starts");
-    }
-    o.planner = found.best;
+  PlanSummary s;
+  std::vector<PlannedEpisode> episodes;
+};
+
+// the plan as one JSON object on stdout (docs/cli.md lists its keys)
+void print_json(const PlanOptions& o, const PlanOutcome& r) {
+  const auto& [maze_name, mech_name, mechanism, c, joint_deg, used_deg, floors, joint_floors, found, s, episodes] = r;
+  const double deg = 180.0 / 3.141592653589793;
+  nlohmann::json j;
+  j["maze"] = maze_name;
+  j["mechanism"] = {{"urdf", mech_name},
+                    {"tilt_limit_deg", joint_deg},
+                    {"rate_deg_s", mechanism.pitch.max_velocity * deg},
+                    {"acceleration_deg_s2", std::isfinite(mechanism.pitch.max_acceleration)
+                                                ? nlohmann::json(mechanism.pitch.max_acceleration * deg)
+                                                : nlohmann::json("infinite")}};
+  j["control_rate_hz"] = o.control_rate;
+  j["actions"] = o.actions;
+  j["action_step_deg"] = c.actions == BoardActions::discrete ? nlohmann::json(o.action_step) : nlohmann::json(nullptr);
+  j["planner"] = planner_json(o.planner);
+  j["search"] = o.search ? nlohmann::json{{"settings", found.settings},
+                                          {"reaching_all", found.reaching_all},
+                                          {"episodes_each", o.search_episodes},
+                                          {"best_mean_s", found.best_mean_s}}
+                         : nlohmann::json(nullptr);
+  j["rollouts"] = o.rollouts ? nlohmann::json{{"horizon_s", o.rollout.horizon_s},
+                                              {"tail_s", o.rollout.tail_s},
+                                              {"replan_s", o.rollout.replan_s},
+                                              {"candidates", rollout_candidates(o.planner).size()},
+                                              {"rollout_steps_per_step",
+                                               static_cast<double>(s.rollout_steps) / static_cast<double>(s.steps)},
+                                              {"unsafe_choices", s.unsafe_choices}}
+                             : nlohmann::json(nullptr);
+  j["seed"] = o.seed;
+  j["episodes"] = o.episodes;
+  j["goals"] = s.goals;
+  j["mean_goal_time_s"] = s.goals ? nlohmann::json(s.mean_goal_time_s) : nlohmann::json(nullptr);
+  j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
+  j["shortcuts"] = s.shortcuts;
+  j["holes"] = s.holes;
+  j["timeouts"] = s.timeouts;
+  j["other_ends"] = s.other;
+  nlohmann::json caught = nlohmann::json::object();
+  for (const auto& [h, n] : s.by_hole) caught[std::to_string(h)] = n;
+  j["holes_caught"] = caught;
+  auto floors_json = [](const PathTimeFloors& f, double tilt) {
+    return nlohmann::json{{"tilt_deg", tilt},
+                          {"stop_at_corners_s", f.stop_at_corners},
+                          {"wall_at_corners_s", f.wall_at_corners},
+                          {"straight_s", f.straight}};
+  };
+  j["floors"] = floors_json(joint_floors, joint_deg);
+  j["floors_at_planner_tilt"] = floors_json(floors, used_deg);
+  nlohmann::json records = nlohmann::json::array();
+  for (const auto& rec : learning::known_records(maze_name)) {
+    records.push_back({{"who", rec.who}, {"seconds", rec.seconds}, {"source", rec.source}});
   }
-  Progress playing("plan", show_progress(o.json));
-  const std::vector<PlannedEpisode> episodes = play(model, c, o.planner, o.seed, o.episodes, &playing);
-  playing.finish();
-  const PlanSummary s = summarise(episodes);
-  // the planner's tilt in degrees as given (planner_tilt_limit's rule, without a round trip through radians)
-  const double used_deg = o.planner.tilt_limit_deg > 0.0 ? std::min(o.planner.tilt_limit_deg, joint_deg) : joint_deg;
-  const PathTimeFloors floors = path_time_floors(maze.path(), model->physics().gravity, used_deg / deg);
-  const PathTimeFloors joint_floors = path_time_floors(maze.path(), model->physics().gravity, joint_deg / deg);
-  const std::string mech_name = o.urdf.empty() ? "thesis" : o.urdf;
-  if (o.json) {
-    nlohmann::json j;
-    j["maze"] = maze.name();
-    j["mechanism"] = {{"urdf", mech_name},
-                      {"tilt_limit_deg", joint_deg},
-                      {"rate_deg_s", mechanism.pitch.max_velocity * deg},
-                      {"acceleration_deg_s2", std::isfinite(mechanism.pitch.max_acceleration)
-                                                  ? nlohmann::json(mechanism.pitch.max_acceleration * deg)
-                                                  : nlohmann::json("infinite")}};
-    j["control_rate_hz"] = o.control_rate;
-    j["actions"] = o.actions;
-    j["action_step_deg"] =
-        c.actions == BoardActions::discrete ? nlohmann::json(o.action_step) : nlohmann::json(nullptr);
-    j["planner"] = planner_json(o.planner);
-    j["search"] = o.search ? nlohmann::json{{"settings", found.settings},
-                                            {"reaching_all", found.reaching_all},
-                                            {"episodes_each", o.search_episodes},
-                                            {"best_mean_s", found.best_mean_s}}
-                           : nlohmann::json(nullptr);
-    j["seed"] = o.seed;
-    j["episodes"] = o.episodes;
-    j["goals"] = s.goals;
-    j["mean_goal_time_s"] = s.goals ? nlohmann::json(s.mean_goal_time_s) : nlohmann::json(nullptr);
-    j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
-    j["shortcuts"] = s.shortcuts;
-    j["holes"] = s.holes;
-    j["timeouts"] = s.timeouts;
-    j["other_ends"] = s.other;
-    nlohmann::json caught = nlohmann::json::object();
-    for (const auto& [h, n] : s.by_hole) caught[std::to_string(h)] = n;
-    j["holes_caught"] = caught;
-    auto floors_json = [](const PathTimeFloors& f, double tilt) {
-      return nlohmann::json{{"tilt_deg", tilt},
-                            {"stop_at_corners_s", f.stop_at_corners},
-                            {"wall_at_corners_s", f.wall_at_corners},
-                            {"straight_s", f.straight}};
-    };
-    j["floors"] = floors_json(joint_floors, joint_deg);
-    j["floors_at_planner_tilt"] = floors_json(floors, used_deg);
-    nlohmann::json records = nlohmann::json::array();
-    for (const auto& r : learning::known_records(maze.name())) {
-      records.push_back({{"who", r.who}, {"seconds", r.seconds}, {"source", r.source}});
-    }
-    j["records"] = records;
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t k = 0; k < episodes.size(); ++k) {
-      list.push_back({{"episode", k + 1},
-                      {"end", to_string(episodes[k].end)},
-                      {"time_s", episodes[k].time_s},
-                      {"progress", episodes[k].progress}});
-    }
-    j["per_episode"] = list;
-    std::cout << j.dump(2) << "\n";
-    return exit_ok;
+  j["records"] = records;
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t k = 0; k < episodes.size(); ++k) {
+    list.push_back({{"episode", k + 1},
+                    {"end", to_string(episodes[k].end)},
+                    {"time_s", episodes[k].time_s},
+                    {"progress", episodes[k].progress}});
   }
+  j["per_episode"] = list;
+  std::cout << j.dump(2) << "\n";
+}
+
+// the plan as lines of text on stdout
+void print_text(const PlanOptions& o, const PlanOutcome& r) {
+  const auto& [maze_name, mech_name, mechanism, c, joint_deg, used_deg, floors, joint_floors, found, s, episodes] = r;
+  const double deg = 180.0 / 3.141592653589793;
   const std::string how = c.actions == BoardActions::discrete
                               ? "the thesis's four actions of " + app::shortest_text(o.action_step) + " deg"
                               : std::string("rate commands");
   std::printf("planner on %s (%s mechanism: +-%.2f deg, %.1f deg/s; %s at %.0f Hz): %d of %d episodes reached the goal",
-              maze.name().c_str(), mech_name.c_str(), joint_deg, mechanism.pitch.max_velocity * deg, how.c_str(),
+              maze_name.c_str(), mech_name.c_str(), joint_deg, mechanism.pitch.max_velocity * deg, how.c_str(),
               o.control_rate, s.goals, o.episodes);
   if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
-  if (const std::string records = learning::records_text(maze.name()); !records.empty()) {
+  if (const std::string records = learning::records_text(maze_name); !records.empty()) {
     std::printf(" (%s)", records.c_str());
   }
   std::printf("\n%d shortcuts (a path point %.3f m ahead in one step: not goals), %d holes, %d cut off, %d other\n",
@@ -326,6 +364,59 @@ int run(PlanOptions o) {
                 found.settings, found.reaching_all, o.search_episodes);
   }
   std::printf("\n");
+  if (o.rollouts) {
+    std::printf(
+        "rollouts: every %g s the best of %zu settings played %g s ahead (and survived %g s of the one above), "
+        "%.1f rollout steps per step; %d choices found none that kept the ball\n",
+        o.rollout.replan_s, rollout_candidates(o.planner).size(), o.rollout.horizon_s, o.rollout.tail_s,
+        static_cast<double>(s.rollout_steps) / static_cast<double>(s.steps), s.unsafe_choices);
+  }
+}
+
+int run(PlanOptions o) {
+  validate_planner_options(o.planner);
+  validate_rollout_options(o.rollout);
+  const auto maze_path = resolve_maze_path(o.maze);
+  const Maze maze = load_maze(maze_path);
+  if (maze.path().size() < 2 || !maze.goal()) {
+    throw UsageError("--maze: maze '" + maze.name() + "' has no marked path and goal to play to");
+  }
+  const BoardMechanism mechanism = load_board_mechanism(resolve_mechanism_path(o.urdf));
+  const BoardTaskConfig c = task_config(o);
+  const ModelPtr model = make_model(maze, mechanism, with_steps_dividing(PhysicsParams{}, c.control_period));
+  const double deg = 180.0 / 3.141592653589793;
+  const double joint_deg = deg * planner_tilt_limit(mechanism, PathSpeedPlannerConfig{});
+  SearchResult found;
+  if (o.search) {
+    Progress progress("plan (search)", show_progress(o.json));
+    found = search(model, c, o, joint_deg, progress);
+    progress.finish();
+    if (found.reaching_all == 0) {
+      throw UsageError("--search: no setting of the grid reached the goal of '" + maze.name() + "' from all " +
+                       std::to_string(o.search_episodes) + " search starts");
+    }
+    o.planner = found.best;
+  }
+  Progress playing("plan", show_progress(o.json));
+  const std::vector<PlannedEpisode> episodes =
+      play(model, c, o.planner, o.rollouts ? &o.rollout : nullptr, o.seed, o.episodes, &playing);
+  playing.finish();
+  const PlanSummary s = summarise(episodes);
+  // the planner's tilt in degrees as given (planner_tilt_limit's rule, without a round trip through radians)
+  const double used_deg = o.planner.tilt_limit_deg > 0.0 ? std::min(o.planner.tilt_limit_deg, joint_deg) : joint_deg;
+  const PathTimeFloors floors = path_time_floors(maze.path(), model->physics().gravity, used_deg / deg);
+  const PathTimeFloors joint_floors = path_time_floors(maze.path(), model->physics().gravity, joint_deg / deg);
+  const PlanOutcome r{maze.name(), o.urdf.empty() ? "thesis" : o.urdf,
+                      mechanism,   c,
+                      joint_deg,   used_deg,
+                      floors,      joint_floors,
+                      found,       s,
+                      episodes};
+  if (o.json) {
+    print_json(o, r);
+  } else {
+    print_text(o, r);
+  }
   return exit_ok;
 }
 
@@ -373,6 +464,16 @@ void add_plan_command(CLI::App& app, int& exit_code) {
               "grid by playing each (docs/planning.md)");
   c->add_option("--search-episodes", o.search_episodes, "starts each setting of --search plays (default 5)")
       ->check(CLI::Range(1, 1000));
+  c->add_flag("--rollouts", o.rollouts,
+              "look ahead on the model: every --replan seconds play settings around the planner's own (corner speeds "
+              "up to 0.45 m/s, two leads) --horizon seconds ahead and follow the one that gets farthest and keeps "
+              "the ball through a --tail of the planner's own (docs/planning.md)");
+  c->add_option("--horizon", o.rollout.horizon_s,
+                "with --rollouts: seconds each setting is played ahead (default 0.8)");
+  c->add_option("--tail", o.rollout.tail_s,
+                "with --rollouts: seconds of the planner's own setting after the horizon that must keep the ball "
+                "(default 1)");
+  c->add_option("--replan", o.rollout.replan_s, "with --rollouts: seconds between choices (default 0.05)");
   c->add_flag("--json", o.json, "print one JSON object instead of text");
   c->callback([&exit_code] { exit_code = run(o); });
 }

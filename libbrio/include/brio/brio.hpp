@@ -12,6 +12,7 @@
 #include <brio/model.hpp>
 #include <brio/path_follower.hpp>
 #include <brio/path_speed_planner.hpp>
+#include <brio/rollout_planner.hpp>
 #include <brio/physics_params.hpp>
 #include <brio/simulation.hpp>
 #include <brio/version.hpp>
