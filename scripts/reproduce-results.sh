@@ -1073,6 +1073,39 @@ section_S28_1() {
   done
 }
 
+# the first real-board committees on easy (choice seed 1, play seed 77; part 2 of S28): train, play 100 episodes
+section_S28_2() {
+  local d=docs/results/fast/s28 st row name step handover speed tilt alpha start wall sets
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  echo "board,mechanism,seed,setting,action_step_deg,handover,start_speed_m_s,start_tilt_deg,alpha,train_wall_s,episodes,goals,mean_goal_time_s,best_goal_time_s,holes,shortcuts,timeouts,outcome" >"$st/rows.csv"
+  for row in base:0.1:0.1:1:0.1:1:0.04 s03:0.3:0.1:1:0.1:1:0.04 s03ho25a02:0.3:0.25:3:0.25:3:0.02 \
+    s05ho25a02:0.5:0.25:3:0.25:3:0.02 s05ho40a02:0.5:0.4:5:0.4:5:0.02 s03ho25:0.3:0.25:3:0.25:3:0.04 \
+    s05ho25:0.5:0.25:3:0.25:3:0.04 s10ho25:1:0.25:3:0.25:3:0.04; do
+    IFS=: read -r name step h1 h2 speed tilt alpha <<<"$row"
+    handover="$h1:$h2"
+    sets=(--set "action-step=$step" --set "handover=$handover" --set "start-speed=$speed" --set "start-tilt=$tilt"
+      --set "alpha=$alpha")
+    start=$(date +%s.%N)
+    if "$brio_bin" train --maze easy --all-areas --trials 600 --seed 1 --urdf real "${sets[@]}" --jobs 1 \
+      --out "$st/$name.committee" --json >"$st/$name.train.json" 2>"$st/$name.train.err"; then
+      wall=$(python3 -c "import sys; print(round(float(sys.argv[2]) - float(sys.argv[1])))" "$start" "$(date +%s.%N)")
+      "$brio_bin" play --agent "$st/$name.committee" --episodes 100 --seed 77 --json >"$st/$name.play.json"
+      python3 - "$st/$name.play.json" "$name,$step,$handover,$speed,$tilt,$alpha,$wall" >>"$st/rows.csv" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+holes = ";".join(str(h) for h in j["holes"])
+print(f"easy,real,1,{sys.argv[2]},{j['episodes']},{j['goals']},{j['mean_goal_time_s']:.2f},"
+      f"{j['best_goal_time_s']:.3f},{holes},{j['shortcuts']},{j['timeouts']},trained")
+PY
+    else
+      echo "easy,real,1,$name,$step,$handover,$speed,$tilt,$alpha,,,,,,,,,diverged" >>"$st/rows.csv"
+    fi
+  done
+  mv "$st/rows.csv" "$d/real-board-committees.csv"
+  rm -rf "$st"
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1108,9 +1141,9 @@ sections=(
   "S25|area starts that braking keeps clear of holes (seeds 1-30; fresh blocks 2001-2010, 5001-5005)"
   "S26|the path-speed planner on three boards and both mechanisms"
   "S27|the planner by the committee's own actions; committees with larger steps and faster hand-overs"
-  "S28|the rollout planner on three boards and both mechanisms; the real board's assumptions"
+  "S28|the rollout planner on three boards and both mechanisms; the real board's assumptions; real-board committees"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do
