@@ -1073,33 +1073,37 @@ section_S28_1() {
   done
 }
 
-# the first real-board committees on easy (choice seed 1, play seed 77; part 2 of S28): train, play 100 episodes
+# the first real-board committees on easy and classic (choice seed 1, play seed 77; part 2 of S28): train, play
+# 100 episodes
 section_S28_2() {
-  local d=docs/results/fast/s28 st row name step handover speed tilt alpha start wall sets
+  local d=docs/results/fast/s28 st row name step handover speed tilt alpha start wall sets board more h1 h2
   st=$(mktemp -d)
   mkdir -p "$d"
   echo "board,mechanism,seed,setting,action_step_deg,handover,start_speed_m_s,start_tilt_deg,alpha,train_wall_s,episodes,goals,mean_goal_time_s,best_goal_time_s,holes,shortcuts,timeouts,outcome" >"$st/rows.csv"
   for row in base:0.1:0.1:1:0.1:1:0.04 s03:0.3:0.1:1:0.1:1:0.04 s03ho25a02:0.3:0.25:3:0.25:3:0.02 \
     s05ho25a02:0.5:0.25:3:0.25:3:0.02 s05ho40a02:0.5:0.4:5:0.4:5:0.02 s03ho25:0.3:0.25:3:0.25:3:0.04 \
-    s05ho25:0.5:0.25:3:0.25:3:0.04 s10ho25:1:0.25:3:0.25:3:0.04; do
+    s05ho25:0.5:0.25:3:0.25:3:0.04 s10ho25:1:0.25:3:0.25:3:0.04 cbase:0.1:0.1:1:0.1:1:0.04 \
+    cs03a02:0.3:0.1:1:0.1:1:0.02; do
     IFS=: read -r name step h1 h2 speed tilt alpha <<<"$row"
     handover="$h1:$h2"
     sets=(--set "action-step=$step" --set "handover=$handover" --set "start-speed=$speed" --set "start-tilt=$tilt"
       --set "alpha=$alpha")
     start=$(date +%s.%N)
-    if "$brio_bin" train --maze easy --all-areas --trials 600 --seed 1 --urdf real "${sets[@]}" --jobs 1 \
-      --out "$st/$name.committee" --json >"$st/$name.train.json" 2>"$st/$name.train.err"; then
+    board=easy more=()
+    if [[ $name == c* ]]; then board=classic more=(--area-seeds 3); fi
+    if "$brio_bin" train --maze $board --all-areas --trials 600 --seed 1 "${more[@]}" --urdf real "${sets[@]}" \
+      --jobs 1 --out "$st/$name.committee" --json >"$st/$name.train.json" 2>"$st/$name.train.err"; then
       wall=$(python3 -c "import sys; print(round(float(sys.argv[2]) - float(sys.argv[1])))" "$start" "$(date +%s.%N)")
       "$brio_bin" play --agent "$st/$name.committee" --episodes 100 --seed 77 --json >"$st/$name.play.json"
       python3 - "$st/$name.play.json" "$name,$step,$handover,$speed,$tilt,$alpha,$wall" >>"$st/rows.csv" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 holes = ";".join(str(h) for h in j["holes"])
-print(f"easy,real,1,{sys.argv[2]},{j['episodes']},{j['goals']},{j['mean_goal_time_s']:.2f},"
+print(f"{j['maze']},real,1,{sys.argv[2]},{j['episodes']},{j['goals']},{j['mean_goal_time_s']:.2f},"
       f"{j['best_goal_time_s']:.3f},{holes},{j['shortcuts']},{j['timeouts']},trained")
 PY
     else
-      echo "easy,real,1,$name,$step,$handover,$speed,$tilt,$alpha,,,,,,,,,diverged" >>"$st/rows.csv"
+      echo "$board,real,1,$name,$step,$handover,$speed,$tilt,$alpha,,,,,,,,,diverged" >>"$st/rows.csv"
     fi
   done
   mv "$st/rows.csv" "$d/real-board-committees.csv"
