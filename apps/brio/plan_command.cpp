@@ -466,8 +466,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1000));
   c->add_flag("--rollouts", o.rollouts,
               "look ahead on the model: every --replan seconds play settings around the planner's own (corner speeds "
-              "up to 0.45 m/s, two leads) --horizon seconds ahead and follow the one that gets farthest and keeps "
-              "the ball through a --tail of the planner's own (docs/planning.md)");
+              "up to 0.45 m/s, a lead of 0.05 m, the mechanism's whole tilt) --horizon seconds ahead and follow the "
+              "one that gets farthest and keeps the ball on the marked route through a --tail of the planner's own "
+              "(docs/planning.md)");
   c->add_option("--horizon", o.rollout.horizon_s,
                 "with --rollouts: seconds each setting is played ahead (default 0.8)");
   c->add_option("--tail", o.rollout.tail_s,
