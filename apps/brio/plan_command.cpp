@@ -76,27 +76,13 @@ std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c
   std::vector<PlannedEpisode> out;
   BoardTask task(model, c);
   const PathSpeedPlanner planner(task, p);
-  const bool discrete = c.actions == BoardActions::discrete;
   for (int k = 0; k < episodes; ++k) {
     task.reset(seed + static_cast<std::uint64_t>(k));
     PlannedEpisode e;
     std::optional<RolloutPlanner> ahead;
     if (rollouts) ahead.emplace(task, p, rollout_candidates(p), *rollouts);
     while (!task.ended()) {
-      BoardStep st;
-      if (ahead) {
-        if (discrete) {
-          st = task.step(ahead->act_discrete(task));
-        } else {
-          const auto u = ahead->act(task);
-          st = task.step(u[0], u[1]);
-        }
-      } else if (discrete) {
-        st = task.step(planner.act_discrete(task));
-      } else {
-        const auto u = planner.act(task);
-        st = task.step(u[0], u[1]);
-      }
+      const BoardStep st = ahead ? ahead->step(task) : planner.step(task);
       if (st.hole >= 0) e.hole = st.hole;
     }
     if (ahead) {

@@ -100,6 +100,12 @@ int PathSpeedPlanner::act_discrete(const BoardTask& task) const {
   return LearningTask::action_towards(roll >= now.roll_command ? 1 : -1, pitch >= now.pitch_command ? 1 : -1);
 }
 
+BoardStep PathSpeedPlanner::step(BoardTask& task) const {
+  if (task.config().actions == BoardActions::discrete) return task.step(act_discrete(task));
+  const auto u = act(task);
+  return task.step(u[0], u[1]);
+}
+
 PathTimeFloors path_time_floors(const std::vector<Vec2>& path, double gravity, double tilt) {
   const double a = 5.0 / 7.0 * gravity * std::sin(tilt);
   if (!(a > 0.0)) {

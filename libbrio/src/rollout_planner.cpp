@@ -66,17 +66,11 @@ RolloutPlanner::RolloutPlanner(const BoardTask& task, const PathSpeedPlannerConf
   replan_steps_ = std::max(1, steps(config_.replan_s));
 }
 
-BoardStep RolloutPlanner::step_by(const PathSpeedPlanner& p, BoardTask& task) {
-  if (task.config().actions == BoardActions::discrete) return task.step(p.act_discrete(task));
-  const auto u = p.act(task);
-  return task.step(u[0], u[1]);
-}
-
 std::pair<int, bool> RolloutPlanner::play_ahead(const PathSpeedPlanner& p, BoardTask& task, int steps) const {
   const double most = config_.max_off_path * config_.max_off_path;
   for (int k = 0; k < steps; ++k) {
     if (task.ended()) return {k, task.end() == BoardEnd::goal};
-    step_by(p, task);
+    p.step(task);
     // off the route: far from its path point, or a wall between the two (a corridor beside the path's)
     const auto b = task.simulation().ball().position;
     const Vec2 ball(b.x(), b.y()), on_path = task.path().point_at(task.along());
@@ -158,6 +152,12 @@ int RolloutPlanner::act_discrete(BoardTask& task) {
     throw Error("rollout planner: act_discrete needs a task of discrete actions");
   if (due(task)) choose(task);
   return planners_[static_cast<std::size_t>(chosen_) + 1].act_discrete(task);
+}
+
+BoardStep RolloutPlanner::step(BoardTask& task) {
+  if (task.config().actions == BoardActions::discrete) return task.step(act_discrete(task));
+  const auto u = act(task);
+  return task.step(u[0], u[1]);
 }
 
 }  // namespace brio

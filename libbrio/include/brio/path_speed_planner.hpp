@@ -42,6 +42,8 @@ public:
   /// The discrete action (0 to 3, BoardTask::step(int)) whose turn of each motor command goes towards the tilt the
   /// planner wants now; throws on a rate task.
   int act_discrete(const BoardTask& task) const;
+  /// One control step of task by the planner: act's rate commands or act_discrete's action, as task acts.
+  BoardStep step(BoardTask& task) const;
   /// The speed the profile allows at arc length s (m/s).
   double speed_at(double s) const;
   /// Arc lengths of the path's corners (m), ascending, the path's end last.

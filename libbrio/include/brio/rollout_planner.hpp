@@ -42,6 +42,8 @@ public:
   std::array<double, 2> act(BoardTask& task);
   /// The discrete action (0 to 3) for task's state now, chosen as act chooses; throws on a rate task.
   int act_discrete(BoardTask& task);
+  /// One control step of task by the planner: act's rate commands or act_discrete's action, as task acts.
+  BoardStep step(BoardTask& task);
   /// The candidate followed now (an index into the candidate list; 0 is base).
   int chosen() const noexcept { return chosen_; }
   /// Control steps played in rollouts since construction (the planner's cost).
@@ -54,8 +56,6 @@ private:
   void choose(BoardTask& task);
   // true when a choice is due at task's step now
   bool due(const BoardTask& task) const;
-  // one control step of task by planner p
-  static BoardStep step_by(const PathSpeedPlanner& p, BoardTask& task);
   // plays up to steps control steps of task by p, stopping where the episode ends or the ball leaves the route;
   // returns the steps played and whether the ball is still on course (not ended other than at the goal)
   std::pair<int, bool> play_ahead(const PathSpeedPlanner& p, BoardTask& task, int steps) const;
