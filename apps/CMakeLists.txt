@@ -26,6 +26,7 @@ add_library(brio_learning STATIC
   learning/board_play_report.cpp
   learning/run_checkpoint.cpp
   learning/task_record.cpp
+  learning/whole_board.cpp
   learning/greedy_play.cpp
   learning/play_log.cpp
   learning/sweep.cpp
@@ -53,6 +54,7 @@ add_executable(brio_cli
   brio/sweep_command.cpp
   brio/train_command.cpp
   brio/train_all_areas.cpp
+  brio/train_whole_board.cpp
   brio/eval_command.cpp
   brio/parameters_command.cpp
   brio/plot_command.cpp)

@@ -79,6 +79,11 @@ if(BRIO_BUILD_APPS)
   target_compile_definitions(test_board_play PRIVATE BRIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   brio_enable_warnings(test_board_play)
   brio_add_cases(test_board_play test_board_play ${CMAKE_CURRENT_SOURCE_DIR}/test_board_play.cpp)
+  # the flat learner's whole-board task: the progress reward, the scaled observation, the board task's record
+  add_executable(test_whole_board test_whole_board.cpp)
+  target_link_libraries(test_whole_board PRIVATE brio_learning)
+  brio_enable_warnings(test_whole_board)
+  brio_add_cases(test_whole_board test_whole_board ${CMAKE_CURRENT_SOURCE_DIR}/test_whole_board.cpp)
   # a task record's values keep their flags', the URDF's and the physics' bounds behind a valid checksum
   add_executable(test_task_record test_task_record.cpp)
   target_link_libraries(test_task_record PRIVATE brio_learning)

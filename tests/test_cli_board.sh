@@ -322,4 +322,49 @@ expect 2 "has no marked path and goal" -- "$brio" plan --maze two-holes
 expect 2 "not a built-in mechanism" -- "$brio" plan --maze easy --urdf "$work/none.urdf"
 }
 
+case_whole_board_learner() {
+# the flat learner: one QCON over the whole board, written with its board task and played by brio play under it;
+# the same seed trains the same agent; the commands that play areas refuse it, and brio train refuses what it
+# does not take
+expect 0 "" -- "$brio" train --whole-board --maze easy --trials 4 --steps 300 --seed 3 --out "$work/flat.qcon" --json
+python3 - "$work/out" <<'PY' || fail "brio train --whole-board did not report its run"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["whole_board"] is True and d["trials"] == 4 and d["max_steps"] == 300, d
+assert 4 <= d["actions"] <= 4 * 300 and abs(d["played_s"] - 0.025 * d["actions"]) < 1e-9, d
+assert d["control_period_s"] == 0.025 and d["action_step_deg"] == 0.1 and d["evaluations"] == [], d
+assert 0.0 < d["best_trial_progress"] < 1.0, d
+PY
+grep -q "^brio.board.control_period" "$work/flat.qcon" || grep -q "brio.board.control_period" "$work/flat.qcon" \
+  || fail "the whole-board agent lacks its board task"
+expect 0 "" -- "$brio" train --whole-board --maze easy --trials 4 --steps 300 --seed 3 --out "$work/flat2.qcon"
+cmp -s "$work/flat.qcon" "$work/flat2.qcon" || fail "the same seed trained another whole-board agent"
+grep -q "whole board of easy, seed 3: 4 trials" "$work/out" || fail "brio train --whole-board text: $(cat "$work/out")"
+expect 0 "" -- "$brio" play --agent "$work/flat.qcon" --episodes 3 --max-actions 400 --seed 5 --json
+python3 - "$work/out" <<'PY' || fail "brio play did not play the whole-board agent"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["player"] == "whole-board" and d["maze"] == "easy" and d["episodes"] == 3, d
+ends = [e["end"] for e in d["episode_list"]]
+assert len(ends) == 3 and d["goals"] == ends.count("goal") and d["timeouts"] == ends.count("timeout"), d
+assert all(e["time_s"] <= 400 * 0.025 + 1e-9 for e in d["episode_list"]), d
+PY
+expect 0 "" -- "$brio" play --agent "$work/flat.qcon" --episodes 1 --max-actions 400
+grep -q "whole-board agent on easy" "$work/out" || fail "brio play text: $(cat "$work/out")"
+expect 2 "a whole-board agent" -- "$brio" eval --agent "$work/flat.qcon"
+expect 2 "--trace: not for a whole-board agent" -- "$brio" play --agent "$work/flat.qcon" --trace "$work/t.csv"
+expect 2 "--set: not for a whole-board agent" -- "$brio" play --agent "$work/flat.qcon" --set alpha=0.1
+expect 0 "is not the one the agent was trained on ('easy'" -- "$brio" play --agent "$work/flat.qcon" --maze medium \
+  --episodes 1 --max-actions 10
+expect 2 "--all-areas: not with --whole-board" -- "$brio" train --whole-board --all-areas --maze easy --out "$work/x.qcon"
+expect 2 "--learner: not with --whole-board" -- "$brio" train --whole-board --learner thesis --maze easy --out "$work/x.qcon"
+expect 2 "--log: not with --whole-board" -- "$brio" train --whole-board --maze easy --log "$work/x.csv"
+expect 2 "has no marked path and goal" -- "$brio" train --whole-board --maze two-holes --out "$work/x.qcon"
+[ ! -e "$work/x.qcon" ] || fail "a refused brio train --whole-board wrote its agent"
+# a learner that diverges stops with exit 1 and writes nothing
+expect 1 "(learning diverged) in trial 1 of seed 1" -- "$brio" train --whole-board --maze easy --trials 30 --steps 300 \
+  --set alpha=5 --out "$work/x.qcon"
+[ ! -e "$work/x.qcon" ] || fail "a diverged brio train --whole-board wrote its agent"
+}
+
 run_case

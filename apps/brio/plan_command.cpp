@@ -4,6 +4,7 @@
 // by playing the model with each of a grid of them.
 #include "board_records.hpp"
 #include "cli_support.hpp"
+#include "whole_board.hpp"
 
 #include <brio/data_files.hpp>
 #include <brio/error.hpp>
@@ -40,23 +41,15 @@ struct PlanOptions {
   bool json = false;
 };
 
-// one episode's end
-struct PlannedEpisode {
-  BoardEnd end = BoardEnd::none;
-  int steps = 0;
+// one episode's end, and what its rollouts cost
+struct PlannedEpisode : learning::WholeBoardEpisode {
   std::int64_t rollout_steps = 0;
   int unsafe_choices = 0;
-  double time_s = 0.0;
-  double progress = 0.0;
-  int hole = -1;
 };
 
-struct PlanSummary {
-  int goals = 0, shortcuts = 0, holes = 0, timeouts = 0, other = 0;
+struct PlanSummary : learning::WholeBoardSummary {
   std::int64_t steps = 0, rollout_steps = 0;  // control steps played, and played ahead in rollouts
   int unsafe_choices = 0;                     // rollout choices that found no candidate keeping the ball
-  double mean_goal_time_s = 0.0, best_goal_time_s = 0.0;
-  std::map<int, int> by_hole;  // 1-based hole number: balls it caught
 };
 
 BoardTaskConfig task_config(const PlanOptions& o) {
@@ -101,27 +94,13 @@ std::vector<PlannedEpisode> play(const ModelPtr& model, const BoardTaskConfig& c
 
 PlanSummary summarise(const std::vector<PlannedEpisode>& episodes) {
   PlanSummary s;
-  double total = 0.0;
+  static_cast<learning::WholeBoardSummary&>(s) =
+      learning::summarise(std::vector<learning::WholeBoardEpisode>(episodes.begin(), episodes.end()));
   for (const PlannedEpisode& e : episodes) {
     s.steps += e.steps;
     s.rollout_steps += e.rollout_steps;
     s.unsafe_choices += e.unsafe_choices;
-    switch (e.end) {
-      case BoardEnd::goal:
-        if (s.goals == 0 || e.time_s < s.best_goal_time_s) s.best_goal_time_s = e.time_s;
-        ++s.goals;
-        total += e.time_s;
-        break;
-      case BoardEnd::shortcut: ++s.shortcuts; break;
-      case BoardEnd::hole:
-        ++s.holes;
-        ++s.by_hole[e.hole + 1];
-        break;
-      case BoardEnd::timeout: ++s.timeouts; break;
-      default: ++s.other; break;
-    }
   }
-  if (s.goals) s.mean_goal_time_s = total / s.goals;
   return s;
 }
 

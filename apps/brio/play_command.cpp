@@ -8,6 +8,7 @@
 #include "committee_training.hpp"
 #include "default_sets.hpp"
 #include "parameters.hpp"
+#include "whole_board.hpp"
 #include "work_pool.hpp"
 
 #include <brio/data_files.hpp>
@@ -15,6 +16,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -76,7 +79,79 @@ void print_summary(const PlayOptions& o, const learning::BoardPlayer& p, const l
   }
 }
 
+// a whole-board agent (brio train --whole-board) played greedily on its recorded board task, episode k from start
+// seed seed + k - 1
+int play_whole_board_agent(const PlayOptions& o) {
+  for (const auto& [option, given] :
+       {std::pair<const char*, bool>{"--set", !o.settings.empty()}, {"--trace", !o.trace.empty()}}) {
+    if (given) throw UsageError(std::string(option) + ": not for a whole-board agent (brio train --whole-board)");
+  }
+  learning::ReplayWholeBoard r =
+      learning::load_replay_whole_board(o.agent, o.maze.empty() ? std::nullopt : std::optional<std::string>(o.maze));
+  for (const auto& w : r.warnings) std::fprintf(stderr, "brio: warning: %s\n", w.c_str());
+  BoardTaskConfig task = r.task;
+  task.start_noise = o.start_noise;
+  if (o.command->count("--max-actions") > 0) task.max_steps = o.max_actions;
+  Progress progress("play", show_progress(o.json));
+  const std::vector<learning::WholeBoardEpisode> episodes =
+      learning::play_whole_board(r.model, task, r.agent, o.seed, o.episodes,
+                                 [&](int finished) { progress.update(static_cast<double>(finished) / o.episodes); });
+  progress.finish();
+  const learning::WholeBoardSummary s = learning::summarise(episodes);
+  const std::string maze = r.model->maze().name();
+  if (o.json) {
+    nlohmann::json j;
+    j["maze"] = maze;
+    j["player"] = "whole-board";
+    j["agent"] = o.agent;
+    j["seed"] = o.seed;
+    j["episodes"] = s.episodes;
+    j["goals"] = s.goals;
+    j["success_rate"] = static_cast<double>(s.goals) / s.episodes;
+    j["mean_goal_time_s"] = s.goals ? nlohmann::json(s.mean_goal_time_s) : nlohmann::json(nullptr);
+    j["best_goal_time_s"] = s.goals ? nlohmann::json(s.best_goal_time_s) : nlohmann::json(nullptr);
+    j["mean_progress"] = s.mean_progress;
+    j["timeouts"] = s.timeouts;
+    j["shortcuts"] = s.shortcuts;
+    j["shortcut_jump_m"] = task.shortcut_jump;
+    j["other_ends"] = s.other;
+    nlohmann::json holes = nlohmann::json::array();
+    std::vector<std::pair<int, int>> caught(s.by_hole.begin(), s.by_hole.end());
+    std::stable_sort(caught.begin(), caught.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    for (const auto& [hole, count] : caught) holes.push_back({{"hole", hole}, {"episodes", count}});
+    j["holes"] = holes;
+    j["areas"] = nlohmann::json::array();
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& e : episodes) {
+      list.push_back({{"end", to_string(e.end)},
+                      {"hole", e.hole >= 0 ? nlohmann::json(e.hole + 1) : nlohmann::json(nullptr)},
+                      {"time_s", e.time_s},
+                      {"progress", e.progress}});
+    }
+    j["episode_list"] = list;
+    std::cout << j.dump(2) << "\n";
+    return exit_ok;
+  }
+  std::printf("whole-board agent on %s: %d of %d episodes reached the goal (%.1f %%)", maze.c_str(), s.goals,
+              s.episodes, 100.0 * s.goals / s.episodes);
+  if (s.goals) std::printf(", mean time %.2f s, best %.2f s", s.mean_goal_time_s, s.best_goal_time_s);
+  if (const std::string records = learning::records_text(maze); !records.empty()) std::printf(" (%s)", records.c_str());
+  std::printf("\nmean progress along the path %.1f %%; %d cut off after %d actions, %d off the board or unstable",
+              100.0 * s.mean_progress, s.timeouts, task.max_steps, s.other);
+  std::printf("; %d shortcuts (a path point %.3f m ahead in one action: not goals)\n", s.shortcuts, task.shortcut_jump);
+  if (!s.by_hole.empty()) {
+    std::printf("holes that caught the ball:");
+    for (const auto& [h, n] : s.by_hole) std::printf(" %d (%d)", h, n);
+    std::printf("\n");
+  }
+  return exit_ok;
+}
+
 int run(const PlayOptions& o) {
+  if (!o.agent.empty() && !o.follow_path && std::filesystem::is_regular_file(o.agent) &&
+      learning::is_whole_board_agent(o.agent)) {
+    return play_whole_board_agent(o);
+  }
   if (o.agent.empty() == !o.follow_path) {
     throw UsageError("--agent: give a committee file (brio train --all-areas) or --follow-path, one of the two");
   }
@@ -129,7 +204,8 @@ void add_play_command(CLI::App& app, int& exit_code) {
   static PlayOptions o;
   auto* c = app.add_subcommand("play", "Play a whole board from start to goal with a committee of area QCONs");
   o.command = c;
-  c->add_option("--agent", o.agent, "committee file written by brio train --all-areas");
+  c->add_option("--agent", o.agent,
+                "committee file written by brio train --all-areas, or a whole-board agent of brio train --whole-board");
   c->add_flag("--follow-path", o.follow_path, "play with the path-following rule instead (a baseline)");
   c->add_option("--maze", o.maze, "maze file or built-in name (default: the committee's; classic with --follow-path)");
   c->add_option("--episodes", o.episodes, "episodes to play (default 100)")->check(CLI::Range(1, 100000));

@@ -11,6 +11,7 @@
 #include "task_record.hpp"
 #include "work_pool.hpp"
 #include "training.hpp"
+#include "whole_board.hpp"
 
 #include <brio/data_files.hpp>
 #include <brio/maze_format.hpp>
@@ -32,14 +33,22 @@ using learning::RunSpec;
 // --trials, --steps, --eval-starts), then each parameter flag and --set on top, each changing its own value only
 void apply_options(TrainOptions& o) {
   const RunSpec& typed = o.spec;
-  RunSpec defaults = learning::default_run_spec(learning::task_kind(typed.task.area, o.all_areas),
-                                                learning::learner_from_string(o.learner));
+  if (o.whole_board && o.command->count("--learner") > 0) {
+    throw UsageError("--learner: not with --whole-board, whose learner is the lasting one with the whole board's set");
+  }
+  RunSpec defaults = o.whole_board ? learning::default_whole_board_spec()
+                                   : learning::default_run_spec(learning::task_kind(typed.task.area, o.all_areas),
+                                                                learning::learner_from_string(o.learner));
   defaults.maze = typed.maze;
   defaults.task.area = typed.task.area;
   defaults.seed = typed.seed;
-  defaults.max_trials = typed.max_trials;
-  defaults.max_steps = typed.max_steps;
-  defaults.evaluation_starts = typed.evaluation_starts;
+  // the whole board has its own counts; a typed flag replaces them
+  const auto typed_or_default = [&o](const char* flag, auto typed_value, auto default_value) {
+    return !o.whole_board || o.command->count(flag) > 0 ? typed_value : default_value;
+  };
+  defaults.max_trials = typed_or_default("--trials", typed.max_trials, defaults.max_trials);
+  defaults.max_steps = typed_or_default("--steps", typed.max_steps, defaults.max_steps);
+  defaults.evaluation_starts = typed_or_default("--eval-starts", typed.evaluation_starts, defaults.evaluation_starts);
   o.spec = std::move(defaults);
   for (const learning::Parameter& p : learning::parameters()) {
     if (p.name == "maze" || o.command->count("--" + p.name) == 0) continue;
@@ -84,7 +93,7 @@ void apply_options(TrainOptions& o) {
   }
   s.stop_when_learned = !o.keep_going;
   s.measure = learning::measure_from_string(o.measure);
-  if (s.measure == learning::Measure::stable && s.evaluation_starts < s.stable_pass) {
+  if (!o.whole_board && s.measure == learning::Measure::stable && s.evaluation_starts < s.stable_pass) {
     throw UsageError("--eval-starts: the stable measure needs " + std::to_string(s.stable_pass) +
                      " successes per evaluation, so at least as many starts (or --measure first-pass)");
   }
@@ -325,6 +334,7 @@ int run(TrainOptions& o) {
         "--handover-from", "--polish-rounds", "--polish-pick", "--speed-rounds", "--committees", "--area-seeds"}) {
     if (!o.all_areas && o.command->count(option) > 0) throw UsageError(std::string(option) + ": only with --all-areas");
   }
+  if (o.whole_board) return run_whole_board(o, maze, mechanism);
   if (o.all_areas) o.spec.task.area = 0;
   learning::resolve_inputs(o.spec, maze, o.all_areas);
   if (o.all_areas) return run_all_areas(o, maze, mechanism);
@@ -343,6 +353,12 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_flag("--all-areas", o.all_areas,
               "train one QCON per area of the maze, in parallel, and write them as one committee file (--out) that "
               "brio play plays from start to goal");
+  c->add_flag("--whole-board", o.whole_board,
+              "train one QCON over the whole board instead of areas (the flat learner: CyberRunner's observation of "
+              "the ball, plate angles, next five path points and progress, a reward for progress along the path, the "
+              "shortcut rule; the thesis's four actions) and write it to --out, which brio play plays; its defaults: "
+              "the area set with architecture=single-net teacher=0 progress-reward=26, --steps 9600, --eval-starts 5 "
+              "every 50 trials (docs/learning.md)");
   c->add_option("--jobs", o.jobs, "with --all-areas: areas trained at once (default: every core)")
       ->check(CLI::Range(1, 1024));
   c->add_option("--handover-rounds", o.handover_rounds,

@@ -1,6 +1,6 @@
 #pragma once
-// brio train's options, shared by its two halves: one QCON (train_command.cpp) and a committee of one QCON per area
-// (train_all_areas.cpp)
+// brio train's options, shared by its three parts: one QCON (train_command.cpp), a committee of one QCON per area
+// (train_all_areas.cpp) and one QCON over the whole board (train_whole_board.cpp)
 
 #include "cli_support.hpp"
 
@@ -29,6 +29,7 @@ struct TrainOptions {
   bool random_start = false;
   int random_trials = 0;
   bool all_areas = false;
+  bool whole_board = false;
   int jobs = 0;
   int handover_rounds = learning::CommitteeOptions{}.handover_rounds;
   std::string handover_check = "on";
@@ -45,5 +46,7 @@ struct TrainOptions {
 
 // brio train --all-areas: one QCON per area of the maze, in parallel, saved as one committee file
 int run_all_areas(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism);
+// brio train --whole-board: one QCON over the whole board (the flat learner), saved with its board task
+int run_whole_board(TrainOptions& o, const Maze& maze, const BoardMechanism& mechanism);
 
 }  // namespace brio::cli

@@ -329,6 +329,13 @@ ReplayAgent load_replay_agent(const std::filesystem::path& path, const ReplayOve
     throw InputError("agent", path.string() + ": a committee file, not a single QCON agent");
   }
   qcon::AgentFile file = qcon::load_agent_file(path);
+  for (const auto& [key, value] : file.metadata) {
+    if (key.rfind("brio.board.", 0) == 0) {
+      throw InputError("agent", path.string() +
+                                    ": a whole-board agent (the flat learner), not one of an "
+                                    "area or the two holes task: brio play plays it");
+    }
+  }
   const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());
   ReplayAgent out{std::move(file.agent), default_run_spec(), nullptr, record.has_value(), {}};
   BoardMechanism mechanism;

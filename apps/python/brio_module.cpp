@@ -59,8 +59,8 @@ GymTask task_named(const std::string& name) {
 GymSpec make_spec(const std::string& task, const std::string& maze, int area, const std::vector<std::string>& settings,
                   const std::string& observation, const std::string& actions, double control_period,
                   double path_point_spacing, double progress_reward, double hole_reward, double goal_reward,
-                  double shortcut_jump, double start_noise, std::optional<int> max_episode_steps, bool evaluation,
-                  const std::string& urdf) {
+                  double step_reward, double shortcut_jump, double start_noise, std::optional<int> max_episode_steps,
+                  bool evaluation, const std::string& urdf) {
   GymSpec spec;
   spec.evaluation = evaluation;
   spec.urdf = urdf;
@@ -75,6 +75,7 @@ GymSpec make_spec(const std::string& task, const std::string& maze, int area, co
   spec.board.progress_reward = progress_reward;
   spec.board.hole_reward = hole_reward;
   spec.board.goal_reward = goal_reward;
+  spec.board.step_reward = step_reward;
   spec.board.shortcut_jump = shortcut_jump;
   spec.board.start_noise = start_noise;
   if (max_episode_steps && *max_episode_steps < 1) {
@@ -199,17 +200,18 @@ void bind_environment(py::module_& m) {
       .def(py::init([](const std::string& task, const std::string& maze, int area,
                        const std::vector<std::string>& settings, const std::string& observation,
                        const std::string& actions, double control_period, double path_point_spacing,
-                       double progress_reward, double hole_reward, double goal_reward, double shortcut_jump,
-                       double start_noise, std::optional<int> max_episode_steps, bool evaluation,
+                       double progress_reward, double hole_reward, double goal_reward, double step_reward,
+                       double shortcut_jump, double start_noise, std::optional<int> max_episode_steps, bool evaluation,
                        const std::string& urdf) {
-             return std::make_unique<GymEnvironment>(make_spec(
-                 task, maze, area, settings, observation, actions, control_period, path_point_spacing, progress_reward,
-                 hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps, evaluation, urdf));
+             return std::make_unique<GymEnvironment>(make_spec(task, maze, area, settings, observation, actions,
+                                                               control_period, path_point_spacing, progress_reward,
+                                                               hole_reward, goal_reward, step_reward, shortcut_jump,
+                                                               start_noise, max_episode_steps, evaluation, urdf));
            }),
            py::arg("task"), py::arg("maze"), py::arg("area"), py::arg("settings"), py::arg("observation"),
            py::arg("actions"), py::arg("control_period"), py::arg("path_point_spacing"), py::arg("progress_reward"),
-           py::arg("hole_reward"), py::arg("goal_reward"), py::arg("shortcut_jump"), py::arg("start_noise"),
-           py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("urdf"))
+           py::arg("hole_reward"), py::arg("goal_reward"), py::arg("step_reward"), py::arg("shortcut_jump"),
+           py::arg("start_noise"), py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("urdf"))
       .def_property_readonly("observation_size", &GymEnvironment::observation_size)
       .def_property_readonly("discrete", &GymEnvironment::discrete)
       .def_property_readonly("action_count", &GymEnvironment::action_count)
@@ -254,19 +256,20 @@ void bind_vector_environment(py::module_& m) {
       .def(py::init([](const std::string& task, const std::string& maze, int area,
                        const std::vector<std::string>& settings, const std::string& observation,
                        const std::string& actions, double control_period, double path_point_spacing,
-                       double progress_reward, double hole_reward, double goal_reward, double shortcut_jump,
-                       double start_noise, std::optional<int> max_episode_steps, bool evaluation,
+                       double progress_reward, double hole_reward, double goal_reward, double step_reward,
+                       double shortcut_jump, double start_noise, std::optional<int> max_episode_steps, bool evaluation,
                        const std::string& urdf, int count, int threads) {
              return std::make_unique<GymVectorEnvironment>(
                  make_spec(task, maze, area, settings, observation, actions, control_period, path_point_spacing,
-                           progress_reward, hole_reward, goal_reward, shortcut_jump, start_noise, max_episode_steps,
-                           evaluation, urdf),
+                           progress_reward, hole_reward, goal_reward, step_reward, shortcut_jump, start_noise,
+                           max_episode_steps, evaluation, urdf),
                  count, threads);
            }),
            py::arg("task"), py::arg("maze"), py::arg("area"), py::arg("settings"), py::arg("observation"),
            py::arg("actions"), py::arg("control_period"), py::arg("path_point_spacing"), py::arg("progress_reward"),
-           py::arg("hole_reward"), py::arg("goal_reward"), py::arg("shortcut_jump"), py::arg("start_noise"),
-           py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("urdf"), py::arg("count"), py::arg("threads"))
+           py::arg("hole_reward"), py::arg("goal_reward"), py::arg("step_reward"), py::arg("shortcut_jump"),
+           py::arg("start_noise"), py::arg("max_episode_steps"), py::arg("evaluation"), py::arg("urdf"),
+           py::arg("count"), py::arg("threads"))
       .def_property_readonly("count", &GymVectorEnvironment::count)
       .def(
           "env", [](const GymVectorEnvironment& v, int i) -> const GymEnvironment& { return v.env(i); },

@@ -51,6 +51,7 @@ void BoardTaskConfig::validate() const {
   if (!in(progress_reward, -1e6, 1e6)) throw Error("board task: progress_reward must be in [-1e6, 1e6] per m");
   if (!in(hole_reward, -1e6, 1e6)) throw Error("board task: hole_reward must be in [-1e6, 1e6]");
   if (!in(goal_reward, -1e6, 1e6)) throw Error("board task: goal_reward must be in [-1e6, 1e6]");
+  if (!in(step_reward, -1e6, 1e6)) throw Error("board task: step_reward must be in [-1e6, 1e6]");
   ShortcutRule{shortcut_jump, path_reach, path_back}.validate("board task");
   if (!in(start_noise, 0.0, 0.1)) throw Error("board task: start_noise must be in [0, 0.1] m");
   if (max_steps < 1 || max_steps > 100000000) throw Error("board task: max_steps must be 1 to 100000000");
@@ -182,7 +183,7 @@ BoardStep BoardTask::advance() {
   if (move.shortcut) {
     out.end = BoardEnd::shortcut;
   } else {
-    out.reward = config_.progress_reward * out.advance;
+    out.reward = config_.progress_reward * out.advance + config_.step_reward;
     switch (event) {
       case Event::hole: out.end = BoardEnd::hole; break;
       case Event::goal: out.end = BoardEnd::goal; break;

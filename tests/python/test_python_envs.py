@@ -194,4 +194,20 @@ def test_board_rewards_add_up_to_progress():
     assert abs(obs[-1] - info["progress"]) < 1e-15 and info["progress"] * core.path_length >= core.along - 1e-12
 
 
+def test_board_step_reward_prices_time():
+    # the same actions from the same start with a price of 0.01 per step: each step pays exactly 0.01 less
+    plain = brio.make("brio/Board-v0", start_noise=0.0)
+    priced = brio.make("brio/Board-v0", start_noise=0.0, step_reward=-0.01)
+    obs, _ = plain.reset(seed=2)
+    priced.reset(seed=2)
+    along_x = np.sign(obs[6])
+    for k in range(60):
+        action = np.array([along_x if k < 3 else 0.0, 0.0])
+        _, r0, t0, _, _ = plain.step(action)
+        _, r1, t1, _, _ = priced.step(action)
+        assert t0 == t1 and abs(r1 - (r0 - 0.01)) < 1e-12, (k, r0, r1)
+        if t0:
+            break
+
+
 run(globals())

@@ -195,7 +195,7 @@ class TwoHolesEnv(LabyrinthEnv):
     def core_args(*, maze=None, max_episode_steps=None, evaluation=False, urdf=None, **parameters):
         """The native environment's arguments for these keyword arguments."""
         return ("two-holes", _maze_text(maze), 0, _settings(parameters), "thesis", "discrete", 0.05, 0.02, 0.0, 0.0,
-                0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps), _flag("evaluation", evaluation),
+                0.0, 0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps), _flag("evaluation", evaluation),
                 _file_text("urdf", urdf))
 
 
@@ -211,7 +211,7 @@ class AreaEnv(LabyrinthEnv):
     def core_args(*, maze=None, area=0, max_episode_steps=None, evaluation=False, urdf=None, **parameters):
         """The native environment's arguments for these keyword arguments."""
         return ("area", _maze_text(maze), _count("area", area), _settings(parameters), "thesis", "discrete", 0.05,
-                0.02, 0.0, 0.0, 0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps),
+                0.02, 0.0, 0.0, 0.0, 0.0, 0.057, 0.0, _count("max_episode_steps", max_episode_steps),
                 _flag("evaluation", evaluation), _file_text("urdf", urdf))
 
 
@@ -231,7 +231,7 @@ class BoardEnv(LabyrinthEnv):
     @staticmethod
     def core_args(*, maze=None, observation="cyberrunner", actions="rate", control_rate=55.0,
                   max_episode_steps=None, path_point_spacing=0.02, progress_reward=100.0, hole_reward=0.0,
-                  goal_reward=0.0, shortcut_jump=0.057, start_noise=0.001, urdf=None, **parameters):
+                  goal_reward=0.0, step_reward=0.0, shortcut_jump=0.057, start_noise=0.001, urdf=None, **parameters):
         """The native environment's arguments for these keyword arguments."""
         rate = _real("control_rate", control_rate)
         if not (math.isfinite(rate) and 0.1 <= rate <= 10000.0):
@@ -242,6 +242,7 @@ class BoardEnv(LabyrinthEnv):
         return ("board", _maze_text(maze), 0, _settings(parameters), observation, actions, 1.0 / rate,
                 _real("path_point_spacing", path_point_spacing), _real("progress_reward", progress_reward),
                 _real("hole_reward", hole_reward), _real("goal_reward", goal_reward),
+                _real("step_reward", step_reward),
                 _real("shortcut_jump", shortcut_jump), _real("start_noise", start_noise),
                 _count("max_episode_steps", max_episode_steps), False, _file_text("urdf", urdf))
 

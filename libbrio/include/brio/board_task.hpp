@@ -53,6 +53,7 @@ struct BoardTaskConfig {
   double progress_reward = 100.0;    ///< reward per metre the ball's path point moves forward (negative back)
   double hole_reward = 0.0;          ///< added when the ball falls into a hole
   double goal_reward = 0.0;          ///< added when it reaches the goal
+  double step_reward = 0.0;          ///< added on every step that does not end in a shortcut (a price on time)
   double shortcut_jump = 0.057;      ///< a step whose path point moves more than this far ahead (m) is a shortcut
   double path_reach = 0.2;           ///< the path point is searched up to this far ahead of the last one (m)
   double path_back = 0.03;           ///< and up to this far behind it (m)
@@ -78,7 +79,7 @@ const char* to_string(BoardEnd end) noexcept;
 
 /// One step's outcome.
 struct BoardStep {
-  double reward = 0.0;  ///< progress reward plus the hole or goal reward
+  double reward = 0.0;  ///< progress reward plus the step reward and the hole or goal reward
   BoardEnd end = BoardEnd::none;
   int hole = -1;         ///< the hole the ball fell into (0-based), else -1
   double advance = 0.0;  ///< how far the ball's path point moved this step (m; negative back)
