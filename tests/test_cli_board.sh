@@ -334,6 +334,9 @@ assert d["whole_board"] is True and d["trials"] == 4 and d["max_steps"] == 300, 
 assert 4 <= d["actions"] <= 4 * 300 and abs(d["played_s"] - 0.025 * d["actions"]) < 1e-9, d
 assert d["control_period_s"] == 0.025 and d["action_step_deg"] == 0.1 and d["evaluations"] == [], d
 assert 0.0 < d["best_trial_progress"] < 1.0, d
+# keep=best:3:30 by default: no evaluation ran, so the final agent is the only one judged, on 30 episodes
+k = d["kept"]
+assert k["after_trials"] == 4 and k["episodes"] == 30 and k["judged"] == [{"after_trials": 4, "goals": k["goals"]}], k
 PY
 grep -q "^brio.board.control_period" "$work/flat.qcon" || grep -q "brio.board.control_period" "$work/flat.qcon" \
   || fail "the whole-board agent lacks its board task"

@@ -353,12 +353,13 @@ void add_train_command(CLI::App& app, int& exit_code) {
   c->add_flag("--all-areas", o.all_areas,
               "train one QCON per area of the maze, in parallel, and write them as one committee file (--out) that "
               "brio play plays from start to goal");
-  c->add_flag("--whole-board", o.whole_board,
-              "train one QCON over the whole board instead of areas (the flat learner: CyberRunner's observation of "
-              "the ball, plate angles, next five path points and progress, a reward for progress along the path, the "
-              "shortcut rule; the thesis's four actions) and write it to --out, which brio play plays; its defaults: "
-              "the area set with architecture=single-net teacher=0 progress-reward=26, --steps 9600, --eval-starts 5 "
-              "every 50 trials (docs/learning.md)");
+  c->add_flag(
+      "--whole-board", o.whole_board,
+      "train one QCON over the whole board instead of areas (the flat learner: CyberRunner's observation of "
+      "the ball, plate angles, next five path points and progress, a reward for progress along the path, the "
+      "shortcut rule; the thesis's four actions) and write it to --out, which brio play plays; its defaults: "
+      "the area set with architecture=single-net teacher=0 progress-reward=26 alpha=0.01 keep=best:3:30, --steps "
+      "9600, --eval-starts 5 every 50 trials (docs/learning.md)");
   c->add_option("--jobs", o.jobs, "with --all-areas: areas trained at once (default: every core)")
       ->check(CLI::Range(1, 1024));
   c->add_option("--handover-rounds", o.handover_rounds,

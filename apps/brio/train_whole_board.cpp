@@ -111,6 +111,15 @@ int run_whole_board(TrainOptions& o, const Maze& maze, const BoardMechanism& mec
     nlohmann::json evaluations = nlohmann::json::array();
     for (const qcon::EvaluationInfo& e : r.evaluations) evaluations.push_back(evaluation_json(e));
     j["evaluations"] = evaluations;
+    if (r.kept_goals >= 0) {
+      nlohmann::json judged = nlohmann::json::array();
+      for (const auto& [after, goals] : r.judged) judged.push_back({{"after_trials", after}, {"goals", goals}});
+      j["kept"] = {{"after_trials", r.kept_after},
+                   {"goals", r.kept_goals},
+                   {"episodes", spec.keep_starts},
+                   {"judging_seed", learning::keep_judging_seed(spec.seed)},
+                   {"judged", judged}};
+    }
     j["actions"] = r.actions;
     j["evaluation_actions"] = r.evaluation_actions;
     j["played_s"] = static_cast<double>(r.actions) * task.control_period;
@@ -127,6 +136,10 @@ int run_whole_board(TrainOptions& o, const Maze& maze, const BoardMechanism& mec
     if (!r.evaluations.empty()) {
       std::printf("%zu greedy evaluations of %d starts: at most %d reached the goal\n", r.evaluations.size(),
                   spec.evaluation_starts, best_goals);
+    }
+    if (r.kept_goals >= 0) {
+      std::printf("kept: the agent after trial %lld, at the goal in %d of %d judging episodes\n", r.kept_after,
+                  r.kept_goals, spec.keep_starts);
     }
     if (!o.out.empty())
       std::printf("agent written to %s (brio play --agent %s plays it)\n", o.out.c_str(), o.out.c_str());

@@ -28,6 +28,12 @@ const std::vector<DefaultChoice> whole_board_choice_list = {
     {"progress-reward", "26",
      "docs/learning.md, The flat learner: the whole path is worth as much as classic's 26 areas' stretches together"},
     {"restart", "off", "as the area set's: one run, no fresh nets"},
+    {"alpha", "0.01",
+     "study S29: easy, choice seeds 1-2: at the area set's 0.04 no greedy episode reached the goal (0 of 100 each), "
+     "at 0.01 15 and 22 of 100"},
+    {"keep", "best:3:30",
+     "study S29: easy, choice seed 1: the greedy policy comes and goes; the best of the final agent and the 3 best "
+     "evaluations' reached the goal in 72 of 100 against the final agent's 15"},
 };
 
 constexpr int evaluation_max_steps_default = 9600;
@@ -104,6 +110,38 @@ InstabilityError diverged(const std::string& what, long long trial, const RunSpe
   return InstabilityError("whole board: " + what + " in trial " + std::to_string(trial) + " of seed " +
                           std::to_string(spec.seed) + " (learning rate alpha " +
                           app::shortest_text(spec.agent.learning_rate) + "; a lower alpha keeps it finite)");
+}
+
+// an evaluation's agent kept for keep=best
+struct Candidate {
+  long long after = 0;
+  int goals = 0;
+  qcon::QconState state;
+};
+
+// keep=best: the final agent and the candidates judged on the same fresh episodes; the most goals wins, then the
+// latest
+void keep_best(WholeBoardResult& r, const std::vector<Candidate>& candidates, const ModelPtr& model,
+               const RunSpec& spec, const BoardTaskConfig& task) {
+  const std::uint64_t seed = keep_judging_seed(spec.seed);
+  const auto goals_of = [&](qcon::QconAgent& agent) {
+    int goals = 0;
+    for (const auto& e : play_whole_board(model, task, agent, seed, spec.keep_starts)) goals += e.end == BoardEnd::goal;
+    return goals;
+  };
+  r.kept_after = r.trials;
+  r.kept_goals = goals_of(*r.agent);
+  r.judged.push_back({r.trials, r.kept_goals});
+  for (const Candidate& c : candidates) {
+    auto agent = std::make_unique<qcon::QconAgent>(r.agent->config(), c.state);
+    const int goals = goals_of(*agent);
+    r.judged.push_back({c.after, goals});
+    if (goals > r.kept_goals || (goals == r.kept_goals && c.after > r.kept_after)) {
+      r.kept_after = c.after;
+      r.kept_goals = goals;
+      r.agent = std::move(agent);
+    }
+  }
 }
 
 }  // namespace
@@ -201,6 +239,17 @@ WholeBoardResult train_whole_board(const ModelPtr& model, const RunSpec& spec, c
     return play.terminal && static_cast<BoardEnd>(play.reason) == BoardEnd::goal;
   };
   qcon::TrainerCallbacks callbacks;
+  std::vector<Candidate> candidates;
+  if (spec.keep_candidates > 0) {
+    callbacks.on_evaluation = [&](const qcon::EvaluationInfo& e) {
+      candidates.push_back({e.after_trials, e.passed, r.agent->state()});
+      // the C with the most goals, the latest first on a tie
+      std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        return a.goals != b.goals ? a.goals > b.goals : a.after > b.after;
+      });
+      if (candidates.size() > static_cast<std::size_t>(spec.keep_candidates)) candidates.pop_back();
+    };
+  }
   callbacks.on_trial = [&](const qcon::TrialInfo& t) {
     r.best_trial_progress = std::max(r.best_trial_progress, env.task().progress());
     if (r.first_goal_trial < 0 && t.terminal && static_cast<BoardEnd>(t.reason) == BoardEnd::goal) {
@@ -227,6 +276,7 @@ WholeBoardResult train_whole_board(const ModelPtr& model, const RunSpec& spec, c
   r.actions = env.actions();
   r.evaluation_actions = evaluation.actions();
   r.evaluations = summary.evaluations;
+  if (spec.keep_candidates > 0) keep_best(r, candidates, model, spec, task);
   return r;
 }
 

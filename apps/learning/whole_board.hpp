@@ -70,10 +70,17 @@ struct WholeBoardResult {
   std::vector<qcon::EvaluationInfo> evaluations;  // every greedy evaluation, in order
   long long first_goal_trial = -1;   // the first learning trial (1-based) that reached the goal, -1 if none
   double best_trial_progress = 0.0;  // the farthest a learning trial came, as a fraction of the path
+  // keep=best:C:N: the agent kept (after this many trials; the final agent's is trials), its goals of the N judging
+  // episodes (start seeds keep_judging_seed(seed) + k), and every candidate's (after trials, goals), final first
+  long long kept_after = -1;
+  int kept_goals = -1;
+  std::vector<std::pair<long long, int>> judged;
 };
 
 // trains one QCON on the whole board of model as spec says (trials, steps, seed, evaluations every evaluate_every
-// trials from evaluation_starts fixed starts, 0: none); progress(trial) after each trial
+// trials from evaluation_starts fixed starts, 0: none); with keep=best:C:N the agent kept is the one of the final
+// agent and the agents of the C evaluations with the most goals (then the latest) that reaches the goal most often
+// in N greedy episodes of task (then the latest); progress(trial) after each trial
 WholeBoardResult train_whole_board(const ModelPtr& model, const RunSpec& spec, const BoardTaskConfig& task,
                                    const std::function<void(long long)>& progress = {});
 
