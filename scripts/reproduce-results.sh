@@ -1110,6 +1110,95 @@ PY
   rm -rf "$st"
 }
 
+# one row of S29's CSVs: learner, board, seed, setting, trials, train_wall_s, the flat run's own counts (empty for a
+# committee) and brio play's 100 episodes; outcome "diverged" when training stopped with exit 1
+s29_row() {
+  python3 - "$@" <<'PY'
+import json, sys
+learner, board, seed, setting, trials, wall, train, play = sys.argv[1:9]
+head = f"{learner},{board},{seed},{setting},{trials},{wall}"
+try:
+    t = json.load(open(train))
+except (OSError, ValueError):
+    print(head + ",,,,,,,,,,,,diverged")
+    sys.exit()
+if learner == "flat":
+    first = "" if t["first_goal_trial"] is None else t["first_goal_trial"]
+    own = f"{t['played_s'] / 3600:.2f},{first},{t['best_trial_progress']:.3f}"
+else:
+    own = ",,"
+p = json.load(open(play))
+mean = "" if p["mean_goal_time_s"] is None else f"{p['mean_goal_time_s']:.2f}"
+best = "" if p["best_goal_time_s"] is None else f"{p['best_goal_time_s']:.2f}"
+holes = sum(h["episodes"] for h in p["holes"])
+print(f"{head},{own},{p['episodes']},{p['goals']},{mean},{best},{p['mean_progress']:.3f},{holes},{p['timeouts']},"
+      f"{p['shortcuts']},trained")
+PY
+}
+
+s29_header="learner,board,seed,setting,trials,train_wall_s,played_h,first_goal_trial,best_trial_progress,episodes,goals,mean_goal_time_s,best_goal_time_s,mean_progress,holes,timeouts,shortcuts,outcome"
+
+# trains one run of S29 (flat: brio train --whole-board; committee: the default command on one core) into $st and
+# appends its row to $st/rows.csv
+s29_run() {
+  local learner=$1 board=$2 seed=$3 setting=$4 trials=$5 start wall name
+  shift 5
+  name="$learner-$board-$seed-$setting-$trials"
+  start=$(date +%s.%N)
+  if [ "$learner" = flat ]; then
+    "$brio_bin" train --whole-board --maze "$board" --trials "$trials" --seed "$seed" "$@" --out "$st/$name.qcon" \
+      --json >"$st/$name.train.json" 2>"$st/$name.train.err" || true
+  else
+    local more=()
+    if [ "$board" = classic ]; then more=(--area-seeds 3); fi
+    "$brio_bin" train --maze "$board" --all-areas --trials "$trials" --seed "$seed" "${more[@]}" --jobs 1 "$@" \
+      --out "$st/$name.qcon" --json >"$st/$name.train.json" 2>"$st/$name.train.err" || true
+  fi
+  wall=$(python3 -c "import sys; print(round(float(sys.argv[2]) - float(sys.argv[1])))" "$start" "$(date +%s.%N)")
+  if [ -f "$st/$name.qcon" ]; then
+    "$brio_bin" play --agent "$st/$name.qcon" --episodes 100 --seed 77 --json >"$st/$name.play.json"
+  else
+    rm -f "$st/$name.train.json"
+  fi
+  s29_row "$learner" "$board" "$seed" "$setting" "$trials" "$wall" "$st/$name.train.json" "$st/$name.play.json" \
+    >>"$st/rows.csv"
+}
+
+# the flat learner's choices on easy (choice seeds 1-3) and a first look at classic (seed 1)
+section_S29_1() {
+  local d=docs/results/fast/s29 st
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  echo "$s29_header" >"$st/rows.csv"
+  s29_run flat easy 1 a04-last 1000 --set alpha=0.04 --set keep=last
+  s29_run flat easy 2 a04-last 1000 --set alpha=0.04 --set keep=last
+  s29_run flat easy 1 a01-last 1000 --set keep=last
+  s29_run flat easy 2 a01-last 1000 --set keep=last
+  s29_run flat easy 1 a01-last-price 1000 --set keep=last --set reward=-0.5/-0.002
+  s29_run flat easy 2 a01-last-price 1000 --set keep=last --set reward=-0.5/-0.002
+  s29_run flat easy 1 a01-last-g995 1000 --set keep=last --set gamma=0.995
+  s29_run flat easy 1 defaults 1000
+  s29_run flat easy 2 defaults 1000
+  s29_run flat easy 3 defaults 1000
+  s29_run flat classic 1 defaults 1000
+  s29_run flat classic 1 defaults 3000
+  mv "$st/rows.csv" "$d/flat-choices.csv"
+  rm -rf "$st"
+}
+
+# the flat learner beside the committee on the fresh block 8001-8003 (used once): easy both, classic the flat one
+section_S29_2() {
+  local d=docs/results/fast/s29 st seed
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  echo "$s29_header" >"$st/rows.csv"
+  for seed in 8001 8002 8003; do s29_run flat easy $seed defaults 1000; done
+  for seed in 8001 8002 8003; do s29_run committee easy $seed defaults 600; done
+  for seed in 8001 8002 8003; do s29_run flat classic $seed defaults 1000; done
+  mv "$st/rows.csv" "$d/flat-vs-committee.csv"
+  rm -rf "$st"
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1146,8 +1235,9 @@ sections=(
   "S26|the path-speed planner on three boards and both mechanisms"
   "S27|the planner by the committee's own actions; committees with larger steps and faster hand-overs"
   "S28|the rollout planner on three boards and both mechanisms; the real board's assumptions; real-board committees"
+  "S29|the flat learner (one QCON over the whole board) beside the committee (choice seeds 1-3; fresh block 8001-8003)"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2 section_S29_1 section_S29_2)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do
