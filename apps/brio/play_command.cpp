@@ -81,13 +81,11 @@ void print_summary(const PlayOptions& o, const learning::BoardPlayer& p, const l
 
 // a whole-board agent (brio train --whole-board) played greedily on its recorded board task, episode k from start
 // seed seed + k - 1
-int play_whole_board_agent(const PlayOptions& o) {
+int play_whole_board_agent(const PlayOptions& o, learning::ReplayWholeBoard& r) {
   for (const auto& [option, given] :
        {std::pair<const char*, bool>{"--set", !o.settings.empty()}, {"--trace", !o.trace.empty()}}) {
     if (given) throw UsageError(std::string(option) + ": not for a whole-board agent (brio train --whole-board)");
   }
-  learning::ReplayWholeBoard r =
-      learning::load_replay_whole_board(o.agent, o.maze.empty() ? std::nullopt : std::optional<std::string>(o.maze));
   for (const auto& w : r.warnings) std::fprintf(stderr, "brio: warning: %s\n", w.c_str());
   BoardTaskConfig task = r.task;
   task.start_noise = o.start_noise;
@@ -148,9 +146,10 @@ int play_whole_board_agent(const PlayOptions& o) {
 }
 
 int run(const PlayOptions& o) {
-  if (!o.agent.empty() && !o.follow_path && std::filesystem::is_regular_file(o.agent) &&
-      learning::is_whole_board_agent(o.agent)) {
-    return play_whole_board_agent(o);
+  if (!o.agent.empty() && !o.follow_path && std::filesystem::is_regular_file(o.agent)) {
+    std::optional<learning::ReplayWholeBoard> whole =
+        learning::load_replay_whole_board(o.agent, o.maze.empty() ? std::nullopt : std::optional<std::string>(o.maze));
+    if (whole) return play_whole_board_agent(o, *whole);
   }
   if (o.agent.empty() == !o.follow_path) {
     throw UsageError("--agent: give a committee file (brio train --all-areas) or --follow-path, one of the two");

@@ -46,7 +46,7 @@ void require_whole_board_command(const TrainOptions& o, const Maze& maze) {
       {{"--out", o.out}});
 }
 
-// an evaluation's plays: goals, mean progress (from their rewards there is no progress; counted by end) and ends
+// an evaluation's plays counted by how they ended, with their mean length and reward
 nlohmann::json evaluation_json(const qcon::EvaluationInfo& e) {
   int goals = 0, holes = 0, shortcuts = 0, cut = 0;
   for (const qcon::TrialInfo& p : e.plays) {

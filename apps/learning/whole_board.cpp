@@ -89,22 +89,6 @@ std::vector<BoardField> board_fields(BoardTaskConfig& c) {
   return f;
 }
 
-// true while every net of the agent can be saved: finite, within the agent file's bound
-bool savable(const qcon::QconAgent& agent) {
-  const qcon::QconState& st = agent.state();
-  for (const auto* nets : {&st.nets, &st.target_nets, &st.averaged_nets}) {
-    for (const qcon::NetParams& n : *nets) {
-      for (const Eigen::MatrixXd& w : n.weights) {
-        if (!w.allFinite() || w.cwiseAbs().maxCoeff() > qcon::max_abs_weight) return false;
-      }
-      for (const Eigen::VectorXd& b : n.biases) {
-        if (!b.allFinite() || b.cwiseAbs().maxCoeff() > qcon::max_abs_weight) return false;
-      }
-    }
-  }
-  return true;
-}
-
 // the run's divergence in the learning layer's terms: the trial, the seed and what keeps it finite
 InstabilityError diverged(const std::string& what, long long trial, const RunSpec& spec) {
   return InstabilityError("whole board: " + what + " in trial " + std::to_string(trial) + " of seed " +
@@ -262,7 +246,7 @@ WholeBoardResult train_whole_board(const ModelPtr& model, const RunSpec& spec, c
   bool unsavable = false;
   callbacks.stop = [&](const qcon::TrialInfo& t) {
     ended = t.trial + 1;
-    unsavable = !savable(*r.agent);
+    unsavable = !qcon::state_writable(r.agent->state());
     return unsavable;
   };
   qcon::TrainingSummary summary;
@@ -363,20 +347,14 @@ std::optional<BoardTaskConfig> whole_board_from_metadata(const qcon::AgentMetada
   return c;
 }
 
-bool is_whole_board_agent(const std::filesystem::path& path) {
-  if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) return false;
-  for (const auto& [k, v] : qcon::load_agent_file(path).metadata) {
-    if (k.rfind("brio.board.", 0) == 0) return true;
-  }
-  return false;
-}
-
-ReplayWholeBoard load_replay_whole_board(const std::filesystem::path& path, const std::optional<std::string>& maze) {
+std::optional<ReplayWholeBoard> load_replay_whole_board(const std::filesystem::path& path,
+                                                        const std::optional<std::string>& maze) {
+  if (qcon::load_agent_file_kind(path) != qcon::AgentFileKind::qcon) return std::nullopt;
   qcon::AgentFile file = qcon::load_agent_file(path);
+  const std::optional<BoardTaskConfig> task = whole_board_from_metadata(file.metadata, path.string());
+  if (!task) return std::nullopt;
   const std::optional<TaskRecord> record = from_metadata(file.metadata, path.string());
   if (!record) throw InputError("agent", path.string() + ": a board task without a brio task record");
-  const std::optional<BoardTaskConfig> task = whole_board_from_metadata(file.metadata, path.string());
-  if (!task) throw InputError("agent", path.string() + ": not a whole-board agent (its metadata holds no board task)");
   ReplayWholeBoard out{std::move(file.agent), nullptr, *task, {}};
   const Maze m = load_maze_by_name(maze.value_or(record->spec.maze));
   if (maze_hash(m) != record->maze_hash) {

@@ -123,10 +123,10 @@ struct ReplayWholeBoard {
   std::vector<std::string> warnings;
 };
 
-// true when path is a single-agent file whose metadata holds a board task (brio train --whole-board wrote it)
-bool is_whole_board_agent(const std::filesystem::path& path);
-// loads a whole-board agent for replay on its recorded maze (or maze, with a warning when it is another); throws
-// InputError when the recorded maze no longer matches its hash or the record is broken
-ReplayWholeBoard load_replay_whole_board(const std::filesystem::path& path, const std::optional<std::string>& maze);
+// loads a whole-board agent (brio train --whole-board wrote it) for replay on its recorded maze (or maze, with a
+// warning when it is another); nullopt when path is a committee or an agent without a board task; throws InputError
+// when the recorded maze no longer matches its hash or the record is broken
+std::optional<ReplayWholeBoard> load_replay_whole_board(const std::filesystem::path& path,
+                                                        const std::optional<std::string>& maze);
 
 }  // namespace brio::learning

@@ -46,8 +46,11 @@ std::string bound_text() {
   return b;
 }
 
+// finite and within the file's bound
+bool writable(const Eigen::MatrixXd& m) { return m.allFinite() && m.cwiseAbs().maxCoeff() <= max_abs_weight; }
+
 void require_writable(const Eigen::MatrixXd& m, const std::string& where) {
-  if (!m.allFinite() || m.cwiseAbs().maxCoeff() > max_abs_weight) {
+  if (!writable(m)) {
     throw Error("agent file: " + where + " holds a value that is not finite or beyond +-" + bound_text() +
                 ": such a net cannot be saved (did learning diverge?)");
   }
@@ -518,6 +521,20 @@ void validate_metadata(const AgentMetadata& metadata) {
     }
     if (v.size() > 65536) throw Error("agent metadata: the value of '" + k + "' is longer than 64 KiB");
   }
+}
+
+bool state_writable(const QconState& state) {
+  for (const auto* nets : {&state.nets, &state.target_nets, &state.averaged_nets}) {
+    for (const NetParams& n : *nets) {
+      for (const Eigen::MatrixXd& w : n.weights) {
+        if (!writable(w)) return false;
+      }
+      for (const Eigen::VectorXd& b : n.biases) {
+        if (!writable(b)) return false;
+      }
+    }
+  }
+  return true;
 }
 
 std::string format_agent(const QconAgent& agent, const AgentMetadata& metadata) {

@@ -46,6 +46,10 @@ struct CommitteeFile {
   int version = agent_format_version;  ///< the file's format version
 };
 
+/// True when every net of state (trained, target and averaged) can be written to an agent file: every weight and
+/// bias finite and within +-max_abs_weight.
+bool state_writable(const QconState& state);
+
 /// The text of one agent: config, schedule position, every net's weights (exact: loading gives back the same bits),
 /// and the metadata.
 std::string format_agent(const QconAgent& agent, const AgentMetadata& metadata = {});
