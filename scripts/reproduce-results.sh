@@ -992,6 +992,24 @@ section_S26_1() {
   done
 }
 
+# appends one committee's row to $4/committees.csv (the row's head $3, then the training's wall time from $1 and
+# what brio play reported in $2) and one row per area to $4/committee-areas.csv
+committee_rows() {
+  python3 - "$@" <<'PY'
+import json, sys
+t, p, head, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
+holes = " ".join(f"{h['hole']}:{h['episodes']}" for h in p["holes"])
+mean = f"{p['mean_goal_time_s']:.2f}" if p["goals"] else ""
+best = f"{p['best_goal_time_s']:.3f}" if p["goals"] else ""
+with open(f"{d}/committees.csv", "a") as f:
+    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']}\n")
+b, s, n = head.split(",")[:3]
+with open(f"{d}/committee-areas.csv", "a") as f:
+    for a in p["areas"]:
+        f.write(f"{b},{s},{n},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
+PY
+}
+
 # section S27 (2026-12-21, issue "fast play"): the planner by the committee's own discrete actions at five action
 # steps, and committees trained with larger action steps and faster hand-overs (choice seeds 1-3, play seed 77)
 section_S27_1() {
@@ -1028,19 +1046,7 @@ section_S27_2() {
     era now train --maze $board --all-areas --trials 600 --seed $seed "${more[@]}" "${sets[@]}" --jobs 2 \
       --out "$st/c.committee" --json >"$st/t.json"
     "$brio_bin" play --agent "$st/c.committee" --episodes 100 --seed 77 --json >"$st/p.json"
-    python3 - "$st/t.json" "$st/p.json" "$board,$seed,$name,$step,$handover,$speed,$tilt,$rounds" "$d" <<'PY'
-import json, sys
-t, p, head, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
-holes = " ".join(f"{h['hole']}:{h['episodes']}" for h in p["holes"])
-mean = f"{p['mean_goal_time_s']:.2f}" if p["goals"] else ""
-best = f"{p['best_goal_time_s']:.3f}" if p["goals"] else ""
-with open(f"{d}/committees.csv", "a") as f:
-    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']}\n")
-b, s, n = head.split(",")[:3]
-with open(f"{d}/committee-areas.csv", "a") as f:
-    for a in p["areas"]:
-        f.write(f"{b},{s},{n},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
-PY
+    committee_rows "$st/t.json" "$st/p.json" "$board,$seed,$name,$step,$handover,$speed,$tilt,$rounds" "$d"
   done
   rm -rf "$st"
 }
@@ -1199,6 +1205,59 @@ section_S29_2() {
   rm -rf "$st"
 }
 
+# section S30 (2026-12-25, issue "fast play"): lessons from the path-speed planner's law (teacher-rule=speed) beside
+# the path-following rule's, in committees with the thesis's and with larger steps and faster hand-overs (choice
+# seeds 1-3, play seed 77); also a price on time
+s30_header="board,seed,setting,action_step_deg,handover,teacher_rule,teacher_every,step_reward,train_wall_s,episodes,goals,mean_goal_time_s,best_goal_time_s,holes,timeouts"
+
+# trains one committee of S30 (the README's command on one core, with the row's settings) and plays it: a row into
+# $d/committees.csv and one per area into $d/committee-areas.csv
+s30_run() {
+  local board=$1 seed=$2 name=$3 step=$4 handover=$5 rule=$6 every=$7 price=$8 speed tilt more=()
+  speed=${handover%%:*}
+  tilt=${handover##*:}
+  [ "$board" = classic ] && more=(--area-seeds 3)
+  "$brio_bin" train --maze "$board" --all-areas --trials 600 --seed "$seed" "${more[@]}" --jobs 1 \
+    --set "action-step=$step" --set "handover=$handover" --set "start-speed=$speed" --set "start-tilt=$tilt" \
+    --set "teacher-rule=$rule" --set "teacher=$every" --set "reward=-0.5/$price" --out "$st/c.committee" \
+    --json >"$st/t.json"
+  "$brio_bin" play --agent "$st/c.committee" --episodes 100 --seed 77 --json >"$st/p.json"
+  committee_rows "$st/t.json" "$st/p.json" "$board,$seed,$name,$step,$handover,$rule,$every,$price" "$d"
+}
+
+section_S30_1() {
+  local d=docs/results/fast/s30 st row
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  echo "$s30_header" >"$d/committees.csv"
+  echo "board,seed,setting,area,entered,passed,mean_time_s" >"$d/committee-areas.csv"
+  # board seed name action-step handover teacher-rule teacher step-reward
+  for row in "easy 1 base-speed 0.1 0.1:1 speed 10 0" "easy 1 base-speed-t2 0.1 0.1:1 speed 2 0" \
+    "easy 1 fast-path 0.3 0.25:3 path 10 0" "easy 1 fast-speed 0.3 0.25:3 speed 10 0" \
+    "easy 1 fast-speed-t2 0.3 0.25:3 speed 2 0" "easy 2 fast-speed 0.3 0.25:3 speed 10 0" \
+    "easy 3 fast-speed 0.3 0.25:3 speed 10 0" "easy 1 fast-price 0.3 0.25:3 path 10 -0.01" \
+    "easy 1 fast-speed-price 0.3 0.25:3 speed 10 -0.01" "classic 1 base-speed 0.1 0.1:1 speed 10 0" \
+    "classic 1 step0.3-speed 0.3 0.1:1 speed 10 0" "classic 1 step0.3-speed-t2 0.3 0.1:1 speed 2 0" \
+    "classic 1 fast-speed 0.3 0.25:3 speed 10 0" "classic 1 step0.3-path-t2 0.3 0.1:1 path 2 0" \
+    "classic 2 step0.3-path 0.3 0.1:1 path 10 0" "classic 2 step0.3-speed-t2 0.3 0.1:1 speed 2 0"; do
+    read -r board seed name step handover rule every price <<<"$row"
+    s30_run "$board" "$seed" "$name" "$step" "$handover" "$rule" "$every" "$price"
+  done
+  rm -rf "$st"
+}
+
+# the setting chosen on classic's choice seeds (0.3 deg steps, lessons from the planner's law every 2nd trial) on the
+# fresh block 8101-8103, used once (2026-12-25)
+section_S30_2() {
+  local d=docs/results/fast/s30/held-out st seed
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  echo "$s30_header" >"$d/committees.csv"
+  echo "board,seed,setting,area,entered,passed,mean_time_s" >"$d/committee-areas.csv"
+  for seed in 8101 8102 8103; do s30_run classic "$seed" step0.3-speed-t2 0.3 0.1:1 speed 2 0; done
+  rm -rf "$st"
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1236,8 +1295,9 @@ sections=(
   "S27|the planner by the committee's own actions; committees with larger steps and faster hand-overs"
   "S28|the rollout planner on three boards and both mechanisms; the real board's assumptions; real-board committees"
   "S29|the flat learner (one QCON over the whole board) beside the committee (choice seeds 1-3; fresh block 8001-8003)"
+  "S30|the planner's law as a teacher of the areas (teacher-rule=speed; choice seeds 1-3, fresh block 8101-8103)"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2 section_S29_1 section_S29_2)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2 section_S29_1 section_S29_2 section_S30_1 section_S30_2)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do

@@ -186,6 +186,8 @@ python3 -c 'import sys; sys.exit(0 if open(sys.argv[1]).read() in open(sys.argv[
 # a library's refusal names the parameter and the value
 expect 2 "rolling=0.5: physics parameter rolling_resistance" -- "$brio" train --set rolling=0.5 --trials 1
 expect 2 "servo: expected 'urdf' or a rate in (0, " -- "$brio" train --set servo=0 --trials 1
+expect 2 "teacher-rule: expected 'path' or 'speed', got 'fast'" -- "$brio" train --set teacher-rule=fast --trials 1
+expect 2 "teacher-rule: speed follows the maze's marked path, and maze 'two-holes' has none" -- "$brio" train --set teacher-rule=speed --set teacher=3 --trials 1
 expect 2 "--alpha: expected a value, got ''" -- "$brio" train --alpha '' --trials 1
 expect 2 "--trace: expected a value, got ''" -- "$brio" sim --maze classic --tilt 0,1 --seconds 0.1 --trace ''
 expect 2 "--out: expected a value, got ''" -- "$brio" train --trials 1 --out=

@@ -5,6 +5,7 @@
 #include "check.hpp"
 
 #include <brio/brio.hpp>
+#include <brio/maze_areas.hpp>
 
 #include <algorithm>
 #include <array>
@@ -403,6 +404,83 @@ TEST_CASE(areas_are_controllable) {
     CHECK(path >= 17);
     if (area == 0) CHECK(straight <= 12);
   }
+}
+
+// the path-speed planner's law as a teacher of an area (follow_speed_profile, with S27's setting for 0.1 deg
+// actions on classic): on classic's 27 areas under the areas' actions (0.1 deg every 25 ms) and hand-overs (at most
+// 0.1 m/s and 1 deg), from 4 starts each on the area's stretch of path, it reaches the subgoal at least as often as
+// the path-following rule and in less time on average (measured: both 108 of 108, 1.15 s against 2.19 s; with a
+// corner speed of 0.06 m/s only 78, in 0.82 s); no play is faster than the rolling law allows, sqrt(2 d / a) for the straight distance d from start to
+// subgoal at the most acceleration a tilt of 3 deg about both axes gives, 5/7 g sin(3 deg) sqrt(2)
+struct TeacherPlays {
+  int reached = 0;
+  double seconds = 0.0;  // summed over the plays that reached the subgoal
+  bool beat_the_rolling_law = false;
+};
+
+template <typename Teacher>
+TeacherPlays teacher_plays(const brio::Maze& maze, int area, Teacher&& teacher) {
+  brio::TaskConfig config;
+  config.area = area;
+  config.action_period = 0.025;
+  config.random_start = true;
+  config.handover_speed = 0.1;
+  config.handover_tilt_deg = 1.0;
+  brio::LearningTask task(maze, mechanism, physics, config);
+  const double a = 5.0 / 7.0 * physics.gravity * std::sin(3.0 * std::numbers::pi / 180.0) * std::sqrt(2.0);
+  TeacherPlays out;
+  for (int start = 0; start < 4; ++start) {
+    brio::TaskState s = task.reset(500 + static_cast<std::uint64_t>(start));
+    const auto p0 = task.simulation().ball().position;
+    const double d = (brio::Vec2(p0.x(), p0.y()) - *task.subgoal()).norm();
+    for (int k = 0; k < 1200; ++k) {
+      const brio::TaskStep st = task.step(teacher(task, s));
+      s = st.state;
+      if (st.end == brio::TaskEnd::none) continue;
+      if (st.end == brio::TaskEnd::subgoal) {
+        const double t = (k + 1) * config.action_period;
+        ++out.reached;
+        out.seconds += t;
+        out.beat_the_rolling_law |= t < std::sqrt(2.0 * d / a) - 0.025;
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+TEST_CASE(speed_teacher_is_faster_than_the_path_rule) {
+  const brio::Maze classic = brio::load_maze_by_name("classic");
+  brio::MazeDef def = classic.def();
+  def.areas = brio::compute_areas(classic);
+  const brio::Maze maze(def);
+  brio::PathSpeedPlannerConfig law;
+  law.corner_speed = 0.03;
+  law.lead = 0.02;
+  law.reaction = 0.5;
+  const brio::PathSpeedProfile profile(brio::MazePath(maze.path()), mechanism, physics.gravity,
+                                       0.1 * std::numbers::pi / 180.0 / 0.025, law);
+  int path_reached = 0, speed_reached = 0;
+  double path_s = 0.0, speed_s = 0.0;
+  for (int area = 0; area < static_cast<int>(maze.areas().size()); ++area) {
+    const TeacherPlays path = teacher_plays(maze, area, [&](const brio::LearningTask& t, const brio::TaskState& s) {
+      return brio::follow_path(t, maze, s);
+    });
+    const TeacherPlays speed = teacher_plays(maze, area, [&](const brio::LearningTask& t, const brio::TaskState&) {
+      return brio::follow_speed_profile(t, profile);
+    });
+    CHECK(!path.beat_the_rolling_law && !speed.beat_the_rolling_law);
+    path_reached += path.reached;
+    speed_reached += speed.reached;
+    path_s += path.seconds;
+    speed_s += speed.seconds;
+  }
+  const int plays = 4 * static_cast<int>(maze.areas().size());
+  std::printf(
+      "classic's areas: the path rule reaches %d of %d subgoals in %.2f s on average, the speed law %d in %.2f s\n",
+      path_reached, plays, path_s / std::max(1, path_reached), speed_reached, speed_s / std::max(1, speed_reached));
+  CHECK(speed_reached >= path_reached);
+  CHECK(speed_s / std::max(1, speed_reached) < path_s / std::max(1, path_reached));
 }
 
 TEST_MAIN("test_learning_task")

@@ -103,6 +103,8 @@ expect 2 "the checkpoint is of another run: brio.run.curve is 'on' there and 'of
   --resume "$k" --out "$work/never.qcon"
 expect 2 "the checkpoint is of another run: brio.agent" -- "$brio" "${run[@]}" --curve "$work/c.csv" --alpha 0.02 \
   --resume "$k" --out "$work/never.qcon"
+expect 2 "brio.run.teacher_rule is 'path' there and 'speed' here" -- "$brio" "${run[@]}" --curve "$work/c.csv" \
+  --set teacher-rule=speed --resume "$k" --out "$work/never.qcon"
 expect 2 "brio.seed is '2' there and '3' here" -- "$brio" train --seed 3 --trials 120 --steps 200 --keep-going \
   --curve "$work/c.csv" --resume "$k" --out "$work/never.qcon"
 expect 2 "trials, so a budget of 8 trials leaves none to run" -- "$brio" train --seed 2 --trials 8 --steps 200 --keep-going \

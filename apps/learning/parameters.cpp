@@ -390,6 +390,16 @@ std::vector<Parameter> make_table() {  // NOLINT(readability-function-size)
                  s.teacher_every = k;
                },
                [](const RunSpec& s) -> std::string { return std::to_string(s.teacher_every); }});
+  t.push_back({"teacher-rule", "path | speed", "-",
+               "who plays the teacher's trials: the path-following rule, or the path-speed planner's law that "
+               "brakes into corners and rolls fast between them (default path)",
+               "speed",
+               [](RunSpec& s, const std::string& v) {
+                 const auto r = teacher_rule_from_string(v);
+                 if (!r) throw InputError("teacher-rule", "expected 'path' or 'speed', got '" + v + "'");
+                 s.teacher_rule = *r;
+               },
+               [](const RunSpec& s) -> std::string { return to_string(s.teacher_rule); }});
   t.push_back({"motor-scale", "NUMBER", "1/deg",
                "scale of the motor positions in the state (default 1: degrees, as the thesis)", "0.333",
                [](RunSpec& s, const std::string& v) { s.task.motor_scale = number("motor-scale", v); },

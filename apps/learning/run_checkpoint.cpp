@@ -74,6 +74,7 @@ private:
 qcon::AgentMetadata checkpoint_identity(const TaskRecord& record, const qcon::QconConfig& agent_config) {
   qcon::AgentMetadata m = to_metadata(record);
   m.emplace_back("brio.run.teacher_every", std::to_string(record.spec.teacher_every));
+  m.emplace_back("brio.run.teacher_rule", to_string(record.spec.teacher_rule));
   m.emplace_back("brio.checkpoint.agent_config", config_text(agent_config));
   return m;
 }

@@ -113,6 +113,37 @@ TaskConfig evaluation_task(const RunSpec& spec) {
   return t;
 }
 
+const char* to_string(TeacherRule rule) noexcept { return rule == TeacherRule::speed ? "speed" : "path"; }
+
+std::optional<TeacherRule> teacher_rule_from_string(const std::string& name) {
+  if (name == "path") return TeacherRule::path;
+  if (name == "speed") return TeacherRule::speed;
+  return std::nullopt;
+}
+
+PathSpeedPlannerConfig teacher_planner(double action_step_deg) {
+  // S27's search on classic by discrete actions: the best setting at each action step it tried
+  struct Row {
+    double step_deg, braking, corner_speed, gain, reaction;
+  };
+  constexpr Row rows[] = {{0.1, 1.0, 0.03, 8.0, 0.5},
+                          {0.2, 0.3, 0.03, 12.0, 0.5},
+                          {0.3, 0.3, 0.06, 8.0, 0.5},
+                          {0.5, 0.3, 0.06, 8.0, 0.0},
+                          {1.0, 0.3, 0.06, 12.0, 0.0}};
+  Row chosen = rows[0];
+  for (const Row& r : rows) {
+    if (r.step_deg <= action_step_deg + 1e-9) chosen = r;
+  }
+  PathSpeedPlannerConfig c;
+  c.braking = chosen.braking;
+  c.corner_speed = chosen.corner_speed;
+  c.lead = 0.02;
+  c.gain = chosen.gain;
+  c.reaction = chosen.reaction;
+  return c;
+}
+
 const char* to_string(Measure measure) noexcept { return measure == Measure::stable ? "stable" : "first-pass"; }
 
 Measure measure_from_string(const std::string& name) {

@@ -7,6 +7,7 @@
 #include <brio/board_mechanism.hpp>
 #include <brio/learning_task.hpp>
 #include <brio/model.hpp>
+#include <brio/path_speed_planner.hpp>
 #include <qcon/qcon_agent.hpp>
 
 #include <cstdint>
@@ -19,6 +20,12 @@ namespace brio::learning {
 enum class Measure {
   first_pass,  // the first greedy evaluation in which every start succeeds (the older, looser measure)
   stable,      // the first evaluation after which every evaluation of the next stable_window trials passes
+};
+
+// who plays a run's lessons (the teacher parameter's trials; docs/learning.md)
+enum class TeacherRule {
+  path,   // brio::follow_path: steer at a point just ahead on the marked path, the ball's velocity damped
+  speed,  // brio::follow_speed_profile: the path-speed planner's law, braking into corners (teacher_planner)
 };
 
 struct RunSpec {
@@ -45,12 +52,21 @@ struct RunSpec {
                             // again with fresh nets, replay and exploration from seeds derived from seed, the trials
                             // counting on; 0: never
   bool curve = false;       // evaluate every evaluate_every trials for the whole run, every start played
-  int teacher_every = 0;    // every K-th training trial (1st, K+1-th, ...) is played by brio::follow_path; 0: none
-  bool path_inputs_where_possible = false;  // resolve_inputs gives inputs=path to areas with a stretch of path
+  int teacher_every = 0;    // every K-th training trial (1st, K+1-th, ...) is played by the teacher; 0: none
+  TeacherRule teacher_rule = TeacherRule::path;  // who plays the lessons
+  bool path_inputs_where_possible = false;       // resolve_inputs gives inputs=path to areas with a stretch of path
   int keep_candidates = 0;  // 0: the agent as training ends is the run's agent; C: the best of it and the agents of
                             // the C best evaluations, played again from keep_starts fresh starts (keep=best)
   int keep_starts = 30;     // greedy plays from fresh starts that judge each kept candidate
 };
+
+// "path" or "speed" (the teacher-rule parameter and the checkpoint's record)
+const char* to_string(TeacherRule rule) noexcept;
+// the rule named name, or nullopt
+std::optional<TeacherRule> teacher_rule_from_string(const std::string& name);
+// the path-speed planner's setting the speed teacher plays for actions of action_step_deg: S27's best on classic at
+// the largest action step it tried (0.1, 0.2, 0.3, 0.5, 1 deg) not above this one (0.1 deg's below 0.1)
+PathSpeedPlannerConfig teacher_planner(double action_step_deg);
 
 // "first-pass" or "stable" (the CLI's --measure and the task record)
 const char* to_string(Measure measure) noexcept;

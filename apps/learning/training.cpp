@@ -6,11 +6,13 @@
 #include "learning_errors.hpp"
 
 #include <brio/path_follower.hpp>
+#include <brio/path_speed_planner.hpp>
 #include <qcon/error.hpp>
 #include <qcon/trainer.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 
 namespace brio::learning {
 
@@ -36,8 +38,22 @@ qcon::TrainerConfig trainer_config(const RunSpec& spec, const LabyrinthEnvironme
   }
   // the trainer finds the first pass itself (the first evaluation in which every play succeeded)
   trainer.evaluation.stop_when_all_pass = spec.stop_when_learned && spec.measure == Measure::first_pass;
-  // Lin's lessons from a teacher: the path-following rule plays every K-th trial, and the agent learns from it
-  if (spec.teacher_every > 0) {
+  // Lin's lessons from a teacher: the teacher plays every K-th trial, and the agent learns from it
+  if (spec.teacher_every > 0 && spec.teacher_rule == TeacherRule::speed) {
+    if (MazePath(maze.path()).length() <= 0.0) {
+      throw InputError("teacher-rule", "speed follows the maze's marked path, and maze '" + maze.name() +
+                                           "' has none (use teacher-rule=path, or teacher=0)");
+    }
+    const LearningTask& task = env.task();
+    const PathSpeedProfile profile(
+        MazePath(maze.path()), task.model()->mechanism(), task.model()->physics().gravity,
+        task.config().action_step_deg * (std::numbers::pi / 180.0) / task.config().action_period,
+        teacher_planner(task.config().action_step_deg));
+    trainer.teacher = [&spec, &env, profile](long long trial, const Eigen::VectorXd&) -> std::optional<int> {
+      if (trial % spec.teacher_every != 0) return std::nullopt;
+      return follow_speed_profile(env.task(), profile);
+    };
+  } else if (spec.teacher_every > 0) {
     trainer.teacher = [&spec, &env, &maze](long long trial, const Eigen::VectorXd& state) -> std::optional<int> {
       if (trial % spec.teacher_every != 0) return std::nullopt;
       TaskState s{};

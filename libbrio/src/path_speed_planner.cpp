@@ -30,52 +30,74 @@ double planner_tilt_limit(const BoardMechanism& m, const PathSpeedPlannerConfig&
   return config.tilt_limit_deg > 0.0 ? std::min(joint, config.tilt_limit_deg * (std::numbers::pi / 180.0)) : joint;
 }
 
-PathSpeedPlanner::PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config) : config_(config) {
+PathSpeedProfile::PathSpeedProfile(MazePath path, const BoardMechanism& mechanism, double gravity, double swing_rate,
+                                   const PathSpeedPlannerConfig& config)
+    : config_(config), path_(std::move(path)), gravity_(gravity) {
   config_.validate();
-  tilt_limit_ = planner_tilt_limit(task.model()->mechanism(), config_);
-  const double deg = std::numbers::pi / 180.0;
-  deceleration_ = config_.braking * 5.0 / 7.0 * task.model()->physics().gravity * std::sin(tilt_limit_);
-  // the commands' fastest turn of the tilt: the servo's rate, or one discrete step per control period
-  const BoardMechanism& m = task.model()->mechanism();
-  const double rate = task.config().actions == BoardActions::discrete
-                          ? task.config().action_step_deg * deg / task.config().control_period
-                          : std::min(m.pitch.max_velocity, m.roll.max_velocity);
-  swing_s_ = 2.0 * tilt_limit_ / rate;
-  const auto& p = task.path().points();
-  const double turn = std::cos(config_.corner_angle_deg * deg);
+  if (!(std::isfinite(swing_rate) && swing_rate > 0.0)) throw Error("planner: the tilt's turn rate must be positive");
+  if (!(path_.length() > 0.0)) throw Error("planner: the maze has no marked path to follow");
+  tilt_limit_ = planner_tilt_limit(mechanism, config_);
+  deceleration_ = config_.braking * 5.0 / 7.0 * gravity_ * std::sin(tilt_limit_);
+  swing_s_ = 2.0 * tilt_limit_ / swing_rate;
+  const auto& p = path_.points();
+  const double turn = std::cos(config_.corner_angle_deg * (std::numbers::pi / 180.0));
   double s = 0.0;
   for (std::size_t k = 1; k + 1 < p.size(); ++k) {
     s += (p[k] - p[k - 1]).norm();
     const Vec2 a = p[k] - p[k - 1], b = p[k + 1] - p[k];
     if (a.norm() > 0.0 && b.norm() > 0.0 && a.normalized().dot(b.normalized()) < turn) corners_.push_back(s);
   }
-  corners_.push_back(task.path().length());
+  corners_.push_back(path_.length());
 }
 
-double PathSpeedPlanner::speed_at(double s) const {
+double PathSpeedProfile::speed_at(double s) const {
   const auto next = std::lower_bound(corners_.begin(), corners_.end(), s);
   const double to_corner = next == corners_.end() ? 0.0 : std::max(0.0, *next - s);
   const double v = config_.corner_speed;
-  // the speed that brakes to v within to_corner after rolling on for the reaction time, u t + (u^2 - v^2) / 2a;
   // never below v, which needs no braking
-  const double ta = deceleration_ * config_.reaction * swing_s_;
-  const double u = -ta + std::sqrt(ta * ta + v * v + 2.0 * deceleration_ * to_corner);
-  return std::min(config_.top_speed, std::max(v, u));
+  return std::min(config_.top_speed, std::max(v, braking_speed(to_corner, v)));
 }
+
+double PathSpeedProfile::braking_speed(double distance, double end_speed) const {
+  // the speed u that brakes to end_speed within distance after rolling on for the reaction time,
+  // u t + (u^2 - v^2) / 2a = distance
+  const double ta = deceleration_ * config_.reaction * swing_s_;
+  return -ta + std::sqrt(ta * ta + end_speed * end_speed + 2.0 * deceleration_ * distance);
+}
+
+std::array<double, 2> PathSpeedProfile::wanted_tilt(const Vec2& p, const Vec2& v, double s, double speed) const {
+  // towards the path point lead ahead, at the profile's speed
+  Vec2 towards = path_.point_at(s + config_.lead) - p;
+  const double n = towards.norm();
+  towards = n > 1e-6 ? Vec2(towards / n) : path_.tangent_at(s);
+  const Vec2 wanted = config_.gain * (speed * towards - v);
+  // the tilt that rolls the ball at that acceleration (positive pitch towards +x, positive roll towards -y)
+  const double k = 5.0 / 7.0 * gravity_;
+  return {std::clamp(std::asin(std::clamp(wanted.x() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_),
+          std::clamp(-std::asin(std::clamp(wanted.y() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_)};
+}
+
+namespace {
+
+// the commands' fastest turn of the tilt (rad/s): the servo's rate, or one discrete step per control period
+double board_swing_rate(const BoardTask& task) {
+  const BoardMechanism& m = task.model()->mechanism();
+  return task.config().actions == BoardActions::discrete
+             ? task.config().action_step_deg * (std::numbers::pi / 180.0) / task.config().control_period
+             : std::min(m.pitch.max_velocity, m.roll.max_velocity);
+}
+
+}  // namespace
+
+PathSpeedPlanner::PathSpeedPlanner(const BoardTask& task, const PathSpeedPlannerConfig& config)
+    : profile_(task.path(), task.model()->mechanism(), task.model()->physics().gravity, board_swing_rate(task),
+               config) {}
 
 std::array<double, 2> PathSpeedPlanner::wanted_tilt(const BoardTask& task) const {
   const BallOnBoard b = task.simulation().ball();
   const Vec2 p(b.position.x(), b.position.y()), v(b.velocity.x(), b.velocity.y());
   const double s = task.along();
-  // towards the path point lead ahead, at the profile's speed
-  Vec2 towards = task.path().point_at(s + config_.lead) - p;
-  const double n = towards.norm();
-  towards = n > 1e-6 ? Vec2(towards / n) : task.path().tangent_at(s);
-  const Vec2 wanted = config_.gain * (speed_at(s) * towards - v);
-  // the tilt that rolls the ball at that acceleration (positive pitch towards +x, positive roll towards -y)
-  const double k = 5.0 / 7.0 * task.model()->physics().gravity;
-  return {std::clamp(std::asin(std::clamp(wanted.x() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_),
-          std::clamp(-std::asin(std::clamp(wanted.y() / k, -1.0, 1.0)), -tilt_limit_, tilt_limit_)};
+  return profile_.wanted_tilt(p, v, s, profile_.speed_at(s));
 }
 
 std::array<double, 2> PathSpeedPlanner::act(const BoardTask& task) const {
@@ -104,6 +126,26 @@ BoardStep PathSpeedPlanner::step(BoardTask& task) const {
   if (task.config().actions == BoardActions::discrete) return task.step(act_discrete(task));
   const auto u = act(task);
   return task.step(u[0], u[1]);
+}
+
+int follow_speed_profile(const LearningTask& task, const PathSpeedProfile& profile) {
+  const BallOnBoard b = task.simulation().ball();
+  const Vec2 p(b.position.x(), b.position.y()), v(b.velocity.x(), b.velocity.y());
+  const MazePath& path = profile.path();
+  const auto& stretch = task.stretch();
+  constexpr double margin = 0.05;
+  const double s = stretch ? path.nearest(p, std::max(0.0, stretch->first - margin),
+                                          std::min(path.length(), stretch->second + margin))
+                           : path.nearest(p);
+  double speed = profile.speed_at(s);
+  // a hand-over that needs a slow ball: brake by the same law to that speed at the stretch's end
+  const double handover = task.config().handover_speed;
+  if (stretch && std::isfinite(handover)) {
+    speed = std::min(speed, std::max(handover, profile.braking_speed(std::max(0.0, stretch->second - s), handover)));
+  }
+  const auto [pitch, roll] = profile.wanted_tilt(p, v, s, speed);
+  const SimState& now = task.simulation().state();
+  return LearningTask::action_towards(roll >= now.roll_command ? 1 : -1, pitch >= now.pitch_command ? 1 : -1);
 }
 
 PathTimeFloors path_time_floors(const std::vector<Vec2>& path, double gravity, double tilt) {
