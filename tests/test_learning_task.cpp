@@ -410,8 +410,9 @@ TEST_CASE(areas_are_controllable) {
 // actions on classic): on classic's 27 areas under the areas' actions (0.1 deg every 25 ms) and hand-overs (at most
 // 0.1 m/s and 1 deg), from 4 starts each on the area's stretch of path, it reaches the subgoal at least as often as
 // the path-following rule and in less time on average (measured: both 108 of 108, 1.15 s against 2.19 s; with a
-// corner speed of 0.06 m/s only 78, in 0.82 s); no play is faster than the rolling law allows, sqrt(2 d / a) for the straight distance d from start to
-// subgoal at the most acceleration a tilt of 3 deg about both axes gives, 5/7 g sin(3 deg) sqrt(2)
+// corner speed of 0.06 m/s only 78, in 0.82 s); no play is faster than the rolling law allows, sqrt(2 d / a) for
+// the straight distance d from start to subgoal at the most acceleration a tilt of 3 deg about both axes gives,
+// 5/7 g sin(3 deg) sqrt(2)
 struct TeacherPlays {
   int reached = 0;
   double seconds = 0.0;  // summed over the plays that reached the subgoal

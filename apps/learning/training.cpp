@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 namespace brio::learning {
 
@@ -40,13 +41,14 @@ qcon::TrainerConfig trainer_config(const RunSpec& spec, const LabyrinthEnvironme
   trainer.evaluation.stop_when_all_pass = spec.stop_when_learned && spec.measure == Measure::first_pass;
   // Lin's lessons from a teacher: the teacher plays every K-th trial, and the agent learns from it
   if (spec.teacher_every > 0 && spec.teacher_rule == TeacherRule::speed) {
-    if (MazePath(maze.path()).length() <= 0.0) {
+    MazePath path(maze.path());
+    if (path.length() <= 0.0) {
       throw InputError("teacher-rule", "speed follows the maze's marked path, and maze '" + maze.name() +
                                            "' has none (use teacher-rule=path, or teacher=0)");
     }
     const LearningTask& task = env.task();
     const PathSpeedProfile profile(
-        MazePath(maze.path()), task.model()->mechanism(), task.model()->physics().gravity,
+        std::move(path), task.model()->mechanism(), task.model()->physics().gravity,
         task.config().action_step_deg * (std::numbers::pi / 180.0) / task.config().action_period,
         teacher_planner(task.config().action_step_deg));
     trainer.teacher = [&spec, &env, profile](long long trial, const Eigen::VectorXd&) -> std::optional<int> {
