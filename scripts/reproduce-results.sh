@@ -1258,6 +1258,82 @@ section_S30_2() {
   rm -rf "$st"
 }
 
+# section S31 (2026-12-25, issue "fast play"): the areas' discount with the planner's lessons every 2nd trial, at
+# larger action steps, with moving hand-overs and under the real board's mechanism (choice seeds 1-2, play seed 77)
+s31_header="board,mechanism,seed,setting,action_step_deg,handover,gamma,teacher_every,alpha,speed_rounds,train_wall_s,episodes,goals,mean_goal_time_s,best_goal_time_s,holes,timeouts,shortcuts,outcome"
+
+# trains one committee of S31 (the README's command on one core with teacher-rule=speed and the row's settings; an
+# alpha of - keeps the area default) and plays it; a training that stops because the Q values diverged gets a row
+# with its outcome and no play
+s31_run() {
+  local board=$1 urdf=$2 seed=$3 name=$4 step=$5 handover=$6 gamma=$7 every=$8 alpha=$9 rounds=${10} speed tilt
+  local more=(--speed-rounds "$rounds") head
+  speed=${handover%%:*}
+  tilt=${handover##*:}
+  [ "$board" = classic ] && more+=(--area-seeds 3)
+  [ "$alpha" != - ] && more+=(--set "alpha=$alpha")
+  head="$board,$urdf,$seed,$name,$step,$handover,$gamma,$every,$alpha,$rounds"
+  if "$brio_bin" train --maze "$board" --urdf "$urdf" --all-areas --trials 600 --seed "$seed" "${more[@]}" --jobs 1 \
+    --set "action-step=$step" --set "handover=$handover" --set "start-speed=$speed" --set "start-tilt=$tilt" \
+    --set teacher-rule=speed --set "teacher=$every" --set "gamma=$gamma" --out "$st/c.committee" --json \
+    >"$st/t.json" 2>"$st/t.err"; then
+    "$brio_bin" play --agent "$st/c.committee" --episodes 100 --seed 77 --json >"$st/p.json"
+    python3 - "$st/t.json" "$st/p.json" "$head" "$d" <<'PY2'
+import json, sys
+t, p, head, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
+holes = " ".join(f"{h['hole']}:{h['episodes']}" for h in p["holes"])
+mean = f"{p['mean_goal_time_s']:.2f}" if p["goals"] else ""
+best = f"{p['best_goal_time_s']:.3f}" if p["goals"] else ""
+with open(f"{d}/committees.csv", "a") as f:
+    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']},"
+            f"{p['shortcuts']},trained\n")
+b, m, s, n = head.split(",")[:4]
+with open(f"{d}/committee-areas.csv", "a") as f:
+    for a in p["areas"]:
+        f.write(f"{b},{m},{s},{n},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
+PY2
+  elif grep -q "diverge" "$st/t.err"; then
+    echo "$head,,,,,,,,,diverged" >>"$d/committees.csv"
+  else
+    cat "$st/t.err" >&2
+    return 1
+  fi
+}
+
+s31_table() {
+  echo "$s31_header" >"$d/committees.csv"
+  echo "board,mechanism,seed,setting,area,entered,passed,mean_time_s" >"$d/committee-areas.csv"
+}
+
+section_S31_1() {
+  local d=docs/results/fast/s31 st row
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  s31_table
+  # board mechanism seed name action-step handover gamma teacher alpha speed-rounds
+  for row in "classic thesis 1 step0.3-ho0.25 0.3 0.25:3 0.985 2 - 0" \
+    "classic thesis 1 step0.3-g0.97 0.3 0.1:1 0.97 2 - 0" "classic thesis 2 step0.3-g0.97 0.3 0.1:1 0.97 2 - 0" \
+    "classic thesis 1 step0.3-g0.95 0.3 0.1:1 0.95 2 - 0" "classic thesis 1 step0.5-g0.97 0.5 0.1:1 0.97 2 - 0" \
+    "classic thesis 1 step1-g0.97 1 0.1:1 0.97 2 - 0" "classic thesis 2 step1-g0.97 1 0.1:1 0.97 2 - 0" \
+    "classic real 1 step0.3 0.3 0.1:1 0.985 2 0.02 0" "classic real 1 step0.3-g0.97 0.3 0.1:1 0.97 2 0.02 0" \
+    "classic real 1 step1 1 0.1:1 0.985 2 0.02 0" "easy thesis 1 step1-g0.97 1 0.1:1 0.97 2 - 0"; do
+    read -r board urdf seed name step handover gamma every alpha rounds <<<"$row"
+    s31_run "$board" "$urdf" "$seed" "$name" "$step" "$handover" "$gamma" "$every" "$alpha" "$rounds"
+  done
+  rm -rf "$st"
+}
+
+# the setting chosen on classic's choice seeds (1 deg steps, gamma 0.97, lessons from the planner's law every 2nd
+# trial) on the fresh block 8201-8203, used once (2026-12-25)
+section_S31_2() {
+  local d=docs/results/fast/s31/held-out st seed
+  st=$(mktemp -d)
+  mkdir -p "$d"
+  s31_table
+  for seed in 8201 8202 8203; do s31_run classic thesis "$seed" step1-g0.97 1 0.1:1 0.97 2 - 0; done
+  rm -rf "$st"
+}
+
 sections=(
   "1|the two holes geometry: a random policy and QCON against the hole radius"
   "2|Table 4.1, the learning rate (the thesis learner, 20 runs each)"
@@ -1296,8 +1372,9 @@ sections=(
   "S28|the rollout planner on three boards and both mechanisms; the real board's assumptions; real-board committees"
   "S29|the flat learner (one QCON over the whole board) beside the committee (choice seeds 1-3; fresh block 8001-8003)"
   "S30|the planner's law as a teacher of the areas (teacher-rule=speed; choice seeds 1-3, fresh block 8101-8103)"
+  "S31|the areas' discount with the planner's lessons, larger steps, the real board (choice seeds 1-2, fresh block 8201-8203)"
 )
-parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2 section_S29_1 section_S29_2 section_S30_1 section_S30_2)
+parts=(section_1_1 section_2_1 section_3_1 section_4_1 section_5_1 section_6_1 section_7_1 section_7_2 section_6_2 section_6_3 section_2_2 section_0_1 section_0b2_1 section_0_2 section_0b_1 section_0_3 section_0c_1 section_S1_1 section_S2_1 section_S3_1 section_S3_2 section_S3_3 section_S4_1 section_S4_2 section_S5_1 section_S3_4 section_S3_5 section_S6_1 section_S3_6 section_S4_3 section_S3_7 section_S4_4 section_S3_8 section_S7_1 section_S7_2 section_S8_1 section_S8_2 section_S9_1 section_S11_1 section_S12_1 section_S13_1 section_S14_1 section_S13_2 section_S15_1 section_S16_1 section_S17_1 section_S18_1 section_S20_1 section_S23_1 section_S24_1 section_S25_1 section_S26_1 section_S27_1 section_S27_2 section_S28_1 section_S28_2 section_S29_1 section_S29_2 section_S30_1 section_S30_2 section_S31_1 section_S31_2)
 run_section() {
   local name=$1 fn found=0
   for fn in "${parts[@]}"; do
