@@ -1317,7 +1317,8 @@ section_S31_1() {
     "classic thesis 1 step1-g0.97 1 0.1:1 0.97 2 - 0" "classic thesis 2 step1-g0.97 1 0.1:1 0.97 2 - 0" \
     "classic real 1 step0.3 0.3 0.1:1 0.985 2 0.02 0" "classic real 1 step0.3-g0.97 0.3 0.1:1 0.97 2 0.02 0" \
     "classic real 1 step1 1 0.1:1 0.985 2 0.02 0" "easy thesis 1 step1-g0.97 1 0.1:1 0.97 2 - 0" \
-    "classic real 1 step1-g0.97 1 0.1:1 0.97 2 0.02 0" "classic thesis 1 step1-g0.97-speed8 1 0.1:1 0.97 2 - 8"; do
+    "classic real 1 step1-g0.97 1 0.1:1 0.97 2 0.02 0" "classic thesis 1 step1-g0.97-speed8 1 0.1:1 0.97 2 - 8" \
+    "classic thesis 1 step1-g0.97-t10 1 0.1:1 0.97 10 - 0"; do
     read -r board urdf seed name step handover gamma every alpha rounds <<<"$row"
     s31_run "$board" "$urdf" "$seed" "$name" "$step" "$handover" "$gamma" "$every" "$alpha" "$rounds"
   done
