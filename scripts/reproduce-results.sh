@@ -993,20 +993,23 @@ section_S26_1() {
 }
 
 # appends one committee's row to $4/committees.csv (the row's head $3, then the training's wall time from $1 and
-# what brio play reported in $2) and one row per area to $4/committee-areas.csv
+# what brio play reported in $2; with $6 = shortcuts also its shortcuts and the outcome "trained") and one row per
+# area to $4/committee-areas.csv, keyed by the head's first $5 fields (default 3)
 committee_rows() {
   python3 - "$@" <<'PY'
 import json, sys
 t, p, head, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
+keys = int(sys.argv[5]) if len(sys.argv) > 5 else 3
+tail = f",{p['shortcuts']},trained" if len(sys.argv) > 6 and sys.argv[6] == "shortcuts" else ""
 holes = " ".join(f"{h['hole']}:{h['episodes']}" for h in p["holes"])
 mean = f"{p['mean_goal_time_s']:.2f}" if p["goals"] else ""
 best = f"{p['best_goal_time_s']:.3f}" if p["goals"] else ""
 with open(f"{d}/committees.csv", "a") as f:
-    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']}\n")
-b, s, n = head.split(",")[:3]
+    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']}{tail}\n")
+key = ",".join(head.split(",")[:keys])
 with open(f"{d}/committee-areas.csv", "a") as f:
     for a in p["areas"]:
-        f.write(f"{b},{s},{n},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
+        f.write(f"{key},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
 PY
 }
 
@@ -1278,20 +1281,7 @@ s31_run() {
     --set teacher-rule=speed --set "teacher=$every" --set "gamma=$gamma" --out "$st/c.committee" --json \
     >"$st/t.json" 2>"$st/t.err"; then
     "$brio_bin" play --agent "$st/c.committee" --episodes 100 --seed 77 --json >"$st/p.json"
-    python3 - "$st/t.json" "$st/p.json" "$head" "$d" <<'PY2'
-import json, sys
-t, p, head, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
-holes = " ".join(f"{h['hole']}:{h['episodes']}" for h in p["holes"])
-mean = f"{p['mean_goal_time_s']:.2f}" if p["goals"] else ""
-best = f"{p['best_goal_time_s']:.3f}" if p["goals"] else ""
-with open(f"{d}/committees.csv", "a") as f:
-    f.write(f"{head},{t['wall_seconds']:.1f},{p['episodes']},{p['goals']},{mean},{best},{holes},{p['timeouts']},"
-            f"{p['shortcuts']},trained\n")
-b, m, s, n = head.split(",")[:4]
-with open(f"{d}/committee-areas.csv", "a") as f:
-    for a in p["areas"]:
-        f.write(f"{b},{m},{s},{n},{a['name']},{a['entered']},{a['passed']},{a['mean_time_s']:.3f}\n")
-PY2
+    committee_rows "$st/t.json" "$st/p.json" "$head" "$d" 4 shortcuts
   elif grep -q "diverge" "$st/t.err"; then
     echo "$head,,,,,,,,,diverged" >>"$d/committees.csv"
   else
